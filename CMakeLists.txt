@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.20)
+project(snake_dc VERSION 0.1.0 LANGUAGES CXX)
+
+# One colcon package at the root (see docs/architecture.md, "Build layout").
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(BUILD_TESTING "Build the tests" ON)
+option(SNAKE_DC_BUILD_SIM "Build the DART simulator component" ON)
+option(SNAKE_DC_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+option(SNAKE_DC_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+# Installed executables find the installed libraries.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# Project warning set, applied with target_link_libraries(... PRIVATE snake_dc::warnings).
+add_library(snake_dc_warnings INTERFACE)
+install(TARGETS snake_dc_warnings EXPORT snake_dcTargets)
+add_library(snake_dc::warnings ALIAS snake_dc_warnings)
+target_compile_options(snake_dc_warnings INTERFACE
+  -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion -Wpedantic
+  $<$<BOOL:${SNAKE_DC_WARNINGS_AS_ERRORS}>:-Werror>)
+
+add_subdirectory(idl)
+add_subdirectory(components)
+add_subdirectory(hal)
+if(SNAKE_DC_BUILD_SIM)
+  add_subdirectory(sim)
+endif()
+add_subdirectory(tools)
+
+if(BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SNAKE_DC_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/snake_dc/config)
+install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/snake_dc)
+
+# Installed CMake package: find_package(snake_dc) gives snake_dc::interfaces, snake_dc::control_core, ...
+install(EXPORT snake_dcTargets NAMESPACE snake_dc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/snake_dc)
+configure_package_config_file(cmake/snake_dcConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/snake_dcConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/snake_dc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/snake_dcConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/snake_dcConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/snake_dcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/snake_dc)

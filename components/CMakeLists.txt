@@ -1,0 +1,3 @@
+add_subdirectory(controller/core)
+add_subdirectory(runtime)
+add_subdirectory(controller)

@@ -1,0 +1,93 @@
+#pragma once
+/// The paper's controller: serpenoid gait + travelling activation windows + shape-based compliance
+/// on each window's amplitude + absition + directional compliance switched by a dynamical system.
+///
+/// Pure and deterministic: plain numbers in, joint set points out. No DDS, YAML, clocks or heap
+/// allocation in step(); all storage is sized by the constructor.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "snake_dc/control/activation_windows.hpp"
+#include "snake_dc/control/controller_params.hpp"
+#include "snake_dc/control/friction_calibration.hpp"
+
+namespace snake_dc::control {
+
+/// Why step() did or did not advance the controller.
+enum class StepStatus {
+  kOk,                ///< integrated; set points updated
+  kRejectedSize,      ///< joint_angles or external_torque not of size module_count
+  kRejectedNonFinite, ///< a NaN or infinite angle or torque
+  kRejectedTime,      ///< time not finite, or earlier than the previous step
+};
+
+class DirectionalComplianceController {
+ public:
+  /// Throws std::invalid_argument listing every violation when validate(params) is not empty.
+  explicit DirectionalComplianceController(const ControllerParams& params);
+
+  /// Advances to `time` (s): joint angles (rad) and external torques (N·m, the environment's torque
+  /// on each joint, positive toward positive angle) per module, head to tail. A rejected input
+  /// changes nothing: set points and window state stay as they were.
+  StepStatus step(double time, const Eigen::Ref<const Eigen::VectorXd>& joint_angles,
+                  const Eigen::Ref<const Eigen::VectorXd>& external_torque);
+
+  /// Joint set points after the last accepted step, rad, head to tail.
+  const Eigen::VectorXd& setpoints() const { return setpoints_; }
+  /// The windows of a plane, head to tail (empty for the dorsal plane in planar mode).
+  const ActivationWindows& windows(Plane plane) const { return planes_[index(plane)].windows; }
+  /// External torques after the deadband, as used by the admittance, N·m.
+  const Eigen::VectorXd& used_torque() const { return used_torque_; }
+  /// Largest |previous set point - measured angle| seen in the last step, rad.
+  double max_tracking_error() const { return max_tracking_error_; }
+  /// Time of the last accepted step, s (0 before the first).
+  double time() const { return last_time_; }
+  const ControllerParams& params() const { return params_; }
+
+  /// Switches strategy; windows keep their amplitudes, modes restart from NC under "ds".
+  void set_strategy(Strategy strategy);
+  /// Changes a plane's gait; returns the violations and changes nothing if there are any.
+  /// A0 and omega apply at once (phase-continuous); a new eta or phi re-creates the windows.
+  std::vector<ParameterError> set_gait(Plane plane, const GaitParams& gait);
+
+  /// Starts collecting the friction offset (windows run NC, absitions stay zero).
+  void begin_friction_calibration();
+  /// Ends collection: the mean deviation of each plane becomes its friction offset, absitions
+  /// restart from zero. Returns false (offsets unchanged) if nothing was collected.
+  bool end_friction_calibration();
+  bool calibrating() const { return calibrating_; }
+  /// Friction offset c_p subtracted in the absition integral, rad.
+  double friction_offset(Plane plane) const { return planes_[index(plane)].friction_offset; }
+  void set_friction_offset(Plane plane, double offset) { planes_[index(plane)].friction_offset = offset; }
+
+  /// Back to the state right after construction (keeps friction offsets and strategy).
+  void reset();
+
+ private:
+  struct PlaneData {
+    bool enabled = false;
+    std::vector<Eigen::Index> joints;  // module indices of this plane
+    std::vector<double> s;             // body positions of those joints
+    std::vector<double> psi;           // wave phase at each joint, last step
+    std::vector<double> weights;       // joints x kMaxWindowsPerPlane, row-major
+    ActivationWindows windows;
+    double temporal_phase = 0.0;
+    double friction_offset = 0.0;
+    FrictionCalibration calibration;
+  };
+  static int index(Plane plane) { return static_cast<int>(plane); }
+  void configure_plane(Plane plane);
+  void step_plane(Plane plane, double dt, double dt_integrate);
+
+  ControllerParams params_;
+  PlaneData planes_[kPlaneCount];
+  Eigen::VectorXd setpoints_;
+  Eigen::VectorXd used_torque_;
+  double last_time_ = 0.0;
+  bool started_ = false;
+  bool calibrating_ = false;
+  double max_tracking_error_ = 0.0;
+};
+
+}  // namespace snake_dc::control

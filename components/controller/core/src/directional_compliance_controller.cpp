@@ -1,0 +1,203 @@
+#include "snake_dc/control/directional_compliance_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "snake_dc/control/directional_compliance.hpp"
+#include "snake_dc/control/serpenoid.hpp"
+#include "snake_dc/control/shape_admittance.hpp"
+
+namespace snake_dc::control {
+namespace {
+
+std::string describe(const std::vector<ParameterError>& errors) {
+  std::string text = "invalid controller parameters:";
+  for (const auto& e : errors) text += "\n  " + e.parameter + ": " + e.message;
+  return text;
+}
+
+double soft_deadband(double value, double band) {
+  if (value > band) return value - band;
+  if (value < -band) return value + band;
+  return 0.0;
+}
+
+}  // namespace
+
+DirectionalComplianceController::DirectionalComplianceController(const ControllerParams& params)
+    : params_(params) {
+  if (auto errors = validate(params_); !errors.empty()) throw std::invalid_argument(describe(errors));
+  const auto n = static_cast<Eigen::Index>(params_.module_count);
+  setpoints_ = Eigen::VectorXd::Zero(n);
+  used_torque_ = Eigen::VectorXd::Zero(n);
+  configure_plane(Plane::kLateral);
+  configure_plane(Plane::kDorsal);
+  reset();
+}
+
+void DirectionalComplianceController::configure_plane(Plane plane) {
+  PlaneData& data = planes_[index(plane)];
+  data.enabled = plane == Plane::kLateral || !params_.planar;
+  data.joints.clear();
+  data.s.clear();
+  const int n = params_.module_count;
+  const int first = params_.head_module_plane == plane ? 0 : 1;
+  for (int i = first; i < n; i += 2) {
+    data.joints.push_back(i);
+    data.s.push_back(static_cast<double>(i) / static_cast<double>(n - 1));
+  }
+  data.psi.assign(data.joints.size(), 0.0);
+  data.weights.assign(data.joints.size() * kMaxWindowsPerPlane, 0.0);
+  const GaitParams& gait = params_.plane(plane).gait;
+  data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope,
+                         params_.window_margin);
+}
+
+void DirectionalComplianceController::reset() {
+  for (Plane plane : {Plane::kLateral, Plane::kDorsal}) {
+    PlaneData& data = planes_[index(plane)];
+    const GaitParams& gait = params_.plane(plane).gait;
+    data.temporal_phase = 0.0;
+    data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope,
+                           params_.window_margin);
+    data.calibration.reset();
+  }
+  started_ = false;
+  calibrating_ = false;
+  last_time_ = 0.0;
+  max_tracking_error_ = 0.0;
+  used_torque_.setZero();
+  // Set points of the nominal shape at t = 0, so a caller can command before the first step.
+  for (Plane plane : {Plane::kLateral, Plane::kDorsal}) step_plane(plane, 0.0, 0.0);
+}
+
+StepStatus DirectionalComplianceController::step(
+    double time, const Eigen::Ref<const Eigen::VectorXd>& joint_angles,
+    const Eigen::Ref<const Eigen::VectorXd>& external_torque) {
+  const auto n = static_cast<Eigen::Index>(params_.module_count);
+  if (joint_angles.size() != n || external_torque.size() != n) return StepStatus::kRejectedSize;
+  if (!joint_angles.allFinite() || !external_torque.allFinite())
+    return StepStatus::kRejectedNonFinite;
+  if (!std::isfinite(time) || (started_ && time < last_time_)) return StepStatus::kRejectedTime;
+
+  const double dt = started_ ? time - last_time_ : 0.0;
+  const double dt_integrate = std::min(dt, 2.0 * params_.control_period);
+  max_tracking_error_ = (setpoints_ - joint_angles).cwiseAbs().maxCoeff();
+  for (Plane plane : {Plane::kLateral, Plane::kDorsal}) {
+    const double band = params_.plane(plane).torque_deadband;
+    for (Eigen::Index joint : planes_[index(plane)].joints)
+      used_torque_[joint] = soft_deadband(external_torque[joint], band);
+  }
+  for (Plane plane : {Plane::kLateral, Plane::kDorsal}) step_plane(plane, dt, dt_integrate);
+  started_ = true;
+  last_time_ = time;
+  return StepStatus::kOk;
+}
+
+void DirectionalComplianceController::step_plane(Plane plane, double dt, double dt_integrate) {
+  PlaneData& data = planes_[index(plane)];
+  const PlaneParams& p = params_.plane(plane);
+  if (!data.enabled) {
+    for (Eigen::Index joint : data.joints) setpoints_[joint] = 0.0;
+    return;
+  }
+  const GaitParams& gait = p.gait;
+  data.temporal_phase += gait.temporal_frequency * dt;
+  data.windows.update(data.temporal_phase, gait.amplitude);
+
+  const std::size_t joint_count = data.joints.size();
+  const std::size_t window_count = data.windows.size();
+  for (std::size_t i = 0; i < joint_count; ++i) {
+    data.psi[i] = wave_phase(gait.spatial_frequency, data.s[i], data.temporal_phase, gait.phase);
+    data.windows.weights(data.s[i], &data.weights[i * kMaxWindowsPerPlane]);
+  }
+
+  const AdmittanceGains gains{p.mass, p.damping, p.stiffness};
+  const double lower = threshold_lower(p);
+  const double upper = threshold_upper(p);
+  const double joints_inv = 1.0 / static_cast<double>(joint_count);
+  const double window_length = M_PI / gait.spatial_frequency;  // body lengths
+  for (std::size_t j = 0; j < window_count; ++j) {
+    Window& w = data.windows[j];
+    double force = 0.0;
+    double coverage = 0.0;
+    for (std::size_t i = 0; i < joint_count; ++i) {
+      const double weight = data.weights[i * kMaxWindowsPerPlane + j];
+      force += amplitude_jacobian(weight, data.psi[i]) * used_torque_[data.joints[i]];
+      coverage += weight;
+    }
+    w.force = force;
+    w.coverage = coverage * joints_inv;
+    w.presence = std::min(1.0, w.coverage / window_length);
+    if (dt_integrate <= 0.0) continue;
+
+    const ComplianceMode mode = calibrating_ ? ComplianceMode::kNominal : w.mode;
+    const AmplitudeState next = admittance_step(gains, gait.amplitude, force, dt_integrate, mode,
+                                                {w.amplitude, w.rate}, p.amplitude_min,
+                                                p.amplitude_max);
+    w.amplitude = next.amplitude;
+    w.rate = next.rate;
+    if (calibrating_) {
+      data.calibration.add(w.amplitude - gait.amplitude, w.presence);
+      continue;
+    }
+    // Paper eq. 7 for a window on the body (presence 1); see Window::presence.
+    w.absition +=
+        dt_integrate * w.presence * (w.amplitude - gait.amplitude - data.friction_offset);
+    w.mode = mode_for(params_.strategy, w.mode, w.absition, lower, upper);
+  }
+
+  for (std::size_t i = 0; i < joint_count; ++i) {
+    double amplitude = 0.0;
+    const double* row = &data.weights[i * kMaxWindowsPerPlane];
+    for (std::size_t j = 0; j < window_count; ++j) amplitude += row[j] * data.windows[j].amplitude;
+    setpoints_[data.joints[i]] = serpenoid_angle(gait.offset, amplitude, data.psi[i]);
+  }
+}
+
+void DirectionalComplianceController::set_strategy(Strategy strategy) {
+  params_.strategy = strategy;
+  const ComplianceMode fixed = mode_for(strategy, ComplianceMode::kNominal, 0.0, -1.0, 1.0);
+  for (PlaneData& data : planes_)
+    for (std::size_t j = 0; j < data.windows.size(); ++j) data.windows[j].mode = fixed;
+}
+
+std::vector<ParameterError> DirectionalComplianceController::set_gait(Plane plane,
+                                                                      const GaitParams& gait) {
+  ControllerParams candidate = params_;
+  candidate.plane(plane).gait = gait;
+  auto errors = validate(candidate);
+  if (!errors.empty()) return errors;
+  const GaitParams old = params_.plane(plane).gait;
+  params_ = candidate;
+  if (gait.spatial_frequency != old.spatial_frequency || gait.phase != old.phase) {
+    PlaneData& data = planes_[index(plane)];
+    data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope,
+                           params_.window_margin);
+  }
+  return errors;
+}
+
+void DirectionalComplianceController::begin_friction_calibration() {
+  for (PlaneData& data : planes_) data.calibration.reset();
+  calibrating_ = true;
+}
+
+bool DirectionalComplianceController::end_friction_calibration() {
+  calibrating_ = false;
+  bool any = false;
+  for (PlaneData& data : planes_) {
+    if (!data.enabled || !data.calibration.has_samples()) continue;
+    data.friction_offset = data.calibration.offset();
+    any = true;
+    for (std::size_t j = 0; j < data.windows.size(); ++j) {
+      data.windows[j].absition = 0.0;
+      data.windows[j].mode = mode_for(params_.strategy, ComplianceMode::kNominal, 0.0, -1.0, 1.0);
+    }
+  }
+  return any;
+}
+
+}  // namespace snake_dc::control

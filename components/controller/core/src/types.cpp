@@ -1,0 +1,34 @@
+#include "snake_dc/control/types.hpp"
+
+namespace snake_dc::control {
+
+std::string_view to_string(Strategy strategy) {
+  switch (strategy) {
+    case Strategy::kNominal: return "nc";
+    case Strategy::kPositive: return "pdc";
+    case Strategy::kNegative: return "ndc";
+    case Strategy::kDynamicalSystem: return "ds";
+  }
+  return "?";
+}
+
+std::string_view to_string(ComplianceMode mode) {
+  switch (mode) {
+    case ComplianceMode::kNominal: return "NC";
+    case ComplianceMode::kPositive: return "PDC";
+    case ComplianceMode::kNegative: return "NDC";
+  }
+  return "?";
+}
+
+std::string_view to_string(Plane plane) { return plane == Plane::kLateral ? "lateral" : "dorsal"; }
+
+std::optional<Strategy> strategy_from_string(std::string_view text) {
+  if (text == "nc") return Strategy::kNominal;
+  if (text == "pdc") return Strategy::kPositive;
+  if (text == "ndc") return Strategy::kNegative;
+  if (text == "ds") return Strategy::kDynamicalSystem;
+  return std::nullopt;
+}
+
+}  // namespace snake_dc::control

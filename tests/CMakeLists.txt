@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# snake_dc_add_test(NAME SOURCES... LIBS ...): one gtest executable; every TEST becomes a ctest
+# entry (discovered before the test run, so a crash names its test).
+function(snake_dc_add_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main snake_dc::warnings)
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}"
+    ENVIRONMENT "SNAKE_DC_SOURCE_DIR=${PROJECT_SOURCE_DIR};SNAKE_DC_BINARY_DIR=${PROJECT_BINARY_DIR}")
+endfunction()
+
+snake_dc_add_test(test_control_core
+  SOURCES control/test_activation_windows.cpp control/test_shape_admittance.cpp
+          control/test_controller.cpp control/test_controller_params.cpp
+  LIBS snake_dc::control_core LABELS core)
+# Own executable: it replaces the global operator new.
+snake_dc_add_test(test_control_step_allocation
+  SOURCES control/test_step_allocation.cpp LIBS snake_dc::control_core LABELS core)
