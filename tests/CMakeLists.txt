@@ -22,3 +22,7 @@ snake_dc_add_test(test_control_core
 # Own executable: it replaces the global operator new.
 snake_dc_add_test(test_control_step_allocation
   SOURCES control/test_step_allocation.cpp LIBS snake_dc::control_core LABELS core)
+
+snake_dc_add_test(test_runtime_pure
+  SOURCES runtime/test_lifecycle_state_machine.cpp runtime/test_parameters.cpp
+  LIBS snake_dc::runtime LABELS runtime)

@@ -1,0 +1,56 @@
+#pragma once
+/// One Fast DDS participant per process part, on the loopback-only default profile.
+///
+/// Default (always, unless opted out): UDPv4 restricted to 127.0.0.1 plus shared memory, no
+/// multicast locators, unicast initial peers on 127.0.0.1 for participant ids 0..31. Nothing leaves
+/// this machine. Opt-in multi-host: set SNAKE_DC_DDS_PROFILES_FILE to a Fast DDS XML file (for
+/// example config/dds/multi_host.xml) and SNAKE_DC_DDS_PROFILE to the participant profile name.
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace snake_dc::runtime {
+
+/// Participant QoS of the loopback-only default profile (see the file comment).
+eprosima::fastdds::dds::DomainParticipantQos loopback_participant_qos(const std::string& name);
+
+/// DDS domain id: ROS_DOMAIN_ID when set (0..232), else 0.
+int domain_id_from_environment();
+
+/// Owns a DomainParticipant and the topics and types registered on it.
+class DdsParticipant {
+ public:
+  /// Creates the participant (loopback profile unless the opt-in variables are set). Throws
+  /// std::runtime_error when Fast DDS refuses.
+  explicit DdsParticipant(const std::string& name, int domain_id = domain_id_from_environment());
+  ~DdsParticipant();
+  DdsParticipant(const DdsParticipant&) = delete;
+  DdsParticipant& operator=(const DdsParticipant&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+
+  /// The topic `dds_name` of the type behind `PubSubType` (registered once, shared).
+  template <class PubSubType>
+  eprosima::fastdds::dds::Topic* topic(const std::string& dds_name) {
+    return topic(dds_name, []() -> eprosima::fastdds::dds::TopicDataType* { return new PubSubType(); });
+  }
+
+ private:
+  using TypeFactory = eprosima::fastdds::dds::TopicDataType* (*)();
+  eprosima::fastdds::dds::Topic* topic(const std::string& dds_name, TypeFactory factory);
+
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::map<std::string, eprosima::fastdds::dds::TypeSupport> types_;
+};
+
+}  // namespace snake_dc::runtime

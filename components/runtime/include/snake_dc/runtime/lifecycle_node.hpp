@@ -1,0 +1,124 @@
+#pragma once
+/// A ROS 2-style managed node over Fast DDS: the base class of every snake_dc component.
+///
+/// DDS endpoints (as rclcpp_lifecycle names them, <node> = fully qualified name):
+///   publishes  <node>/transition_event   lifecycle_msgs/msg/TransitionEvent (reliable)
+///   services   <node>/change_state, <node>/get_state, <node>/get_available_states,
+///              <node>/get_available_transitions (lifecycle_msgs/srv/*)
+/// Parameters: `use_sim_time` (bool, false) plus what the component declares, loaded from the
+/// parameter files and overrides at every configure; a validation error is a FAILURE: the node
+/// stays unconfigured and last_error() says why.
+/// Threads: service requests arrive on DDS listener threads; change_state runs on the node's own
+/// worker so get_state keeps answering during a long configure. Transitions are serialised.
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "snake_dc/runtime/dds_participant.hpp"
+#include "snake_dc/runtime/lifecycle_state_machine.hpp"
+#include "snake_dc/runtime/parameters.hpp"
+
+namespace snake_dc::runtime {
+
+class LifecycleEndpoints;  // DDS side: services and transition events (lifecycle_node.cpp)
+class SimClock;
+
+class LifecycleNode {
+ public:
+  struct Options {
+    std::string name;                      ///< node name, e.g. "controller"
+    std::string ns = "/snake";             ///< namespace
+    std::vector<std::string> param_files;  ///< ROS 2 parameter files, in order
+    std::vector<std::string> overrides;    ///< "key:=value", applied after the files
+  };
+
+  LifecycleNode(Options options, ParameterDeclarations declarations);
+  virtual ~LifecycleNode();
+  LifecycleNode(const LifecycleNode&) = delete;
+  LifecycleNode& operator=(const LifecycleNode&) = delete;
+
+  /// Runs a public transition now (serialised with service-driven ones).
+  TransitionResult trigger(Transition transition);
+  /// Shuts down from whatever primary state the node is in (no-op once finalized).
+  void shutdown();
+  /// Stops serving change_state, shuts down through the lifecycle, closes the DDS endpoints.
+  /// Idempotent. Every component's destructor calls it first, while its callbacks still exist.
+  void stop();
+  State state() const { return state_.load(); }
+  /// The error of the last failed transition (parameter issues, exceptions), empty otherwise.
+  std::string last_error() const;
+
+  const std::string& name() const { return options_.name; }
+  const std::string& ns() const { return ns_; }
+  const std::string& fqn() const { return fqn_; }
+  /// Resolves a ROS name against this node's namespace ("joint_states" -> "/snake/joint_states").
+  std::string resolve(const std::string& ros_name) const;
+  DdsParticipant& participant() { return *participant_; }
+  const ParameterDeclarations& declarations() const { return declarations_; }
+  /// Parameters of the last successful configure.
+  const Parameters& parameters() const { return parameters_; }
+
+  /// Node time, ns: /clock when use_sim_time is true (0 until the first /clock), else system time.
+  std::int64_t now_ns() const;
+  /// Node time, s.
+  double now() const { return static_cast<double>(now_ns()) * 1e-9; }
+  bool use_sim_time() const { return use_sim_time_; }
+
+  void log_info(const std::string& message) const;
+  void log_warn(const std::string& message) const;
+  void log_error(const std::string& message) const;
+
+ protected:
+  /// Create DDS entities and read the (already validated) parameters. FAILURE keeps the node
+  /// unconfigured; set_error() explains why.
+  virtual CallbackReturn on_configure(const Parameters& parameters) = 0;
+  virtual CallbackReturn on_activate() { return CallbackReturn::kSuccess; }
+  virtual CallbackReturn on_deactivate() { return CallbackReturn::kSuccess; }
+  /// Release what on_configure created.
+  virtual CallbackReturn on_cleanup() { return CallbackReturn::kSuccess; }
+  virtual CallbackReturn on_shutdown(State /*previous*/) { return CallbackReturn::kSuccess; }
+  /// Put the hardware in a safe state; SUCCESS -> unconfigured, otherwise finalized.
+  virtual CallbackReturn on_error(State /*previous*/) { return CallbackReturn::kSuccess; }
+  /// Records the reason of a FAILURE or ERROR (also logged).
+  void set_error(const std::string& message);
+
+ private:
+  friend class LifecycleEndpoints;
+  void worker_loop();
+  void enqueue_change_state(std::uint8_t id, std::string label,
+                            std::function<void(bool)> done);
+
+  Options options_;
+  std::string ns_;
+  std::string fqn_;
+  ParameterDeclarations declarations_;
+  Parameters parameters_;
+  bool use_sim_time_ = false;
+  std::unique_ptr<DdsParticipant> participant_;
+  std::unique_ptr<SimClock> sim_clock_;
+  std::atomic<State> state_{State::kUnconfigured};
+  std::unique_ptr<LifecycleStateMachine> machine_;
+  std::mutex transition_mutex_;
+  mutable std::mutex error_mutex_;
+  std::string last_error_;
+  std::unique_ptr<LifecycleEndpoints> endpoints_;
+
+  struct Job {
+    std::uint8_t id;
+    std::string label;
+    std::function<void(bool)> done;
+  };
+  std::mutex jobs_mutex_;
+  std::condition_variable jobs_cv_;
+  std::deque<Job> jobs_;
+  bool stopping_ = false;
+  bool stopped_ = false;
+  std::thread worker_;
+};
+
+}  // namespace snake_dc::runtime

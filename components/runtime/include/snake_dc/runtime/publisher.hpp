@@ -1,0 +1,57 @@
+#pragma once
+/// Typed DDS publisher of one ROS topic.
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "snake_dc/runtime/dds_participant.hpp"
+#include "snake_dc/runtime/qos.hpp"
+#include "snake_dc/runtime/ros_names.hpp"
+
+namespace snake_dc::runtime {
+
+/// Publishes messages of PubSubType::type on DDS topic `dds_topic` ("rt/..." for ROS topics).
+template <class PubSubType>
+class Publisher {
+ public:
+  using Message = typename PubSubType::type;
+
+  Publisher(DdsParticipant& participant, const std::string& dds_topic, const QosProfile& qos)
+      : participant_(participant), topic_name_(dds_topic) {
+    auto* topic = participant.topic<PubSubType>(dds_topic);
+    publisher_ = participant.get()->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
+    writer_ = publisher_ ? publisher_->create_datawriter(topic, writer_qos(qos)) : nullptr;
+    if (writer_ == nullptr) throw std::runtime_error("cannot create DDS writer on " + dds_topic);
+  }
+  ~Publisher() {
+    publisher_->delete_datawriter(writer_);
+    participant_.get()->delete_publisher(publisher_);
+  }
+  Publisher(const Publisher&) = delete;
+  Publisher& operator=(const Publisher&) = delete;
+
+  /// Sends one sample; false when Fast DDS refused it.
+  bool publish(const Message& message) { return writer_->write(const_cast<Message*>(&message)); }
+  /// Sends one sample with write parameters (sample identities for request/reply).
+  bool publish(const Message& message, eprosima::fastrtps::rtps::WriteParams& params) {
+    return writer_->write(const_cast<Message*>(&message), params);
+  }
+  /// Number of matched readers.
+  int matched() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+  const std::string& topic_name() const { return topic_name_; }
+  eprosima::fastrtps::rtps::GUID_t guid() const { return writer_->guid(); }
+
+ private:
+  DdsParticipant& participant_;
+  std::string topic_name_;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+}  // namespace snake_dc::runtime

@@ -1,0 +1,116 @@
+#pragma once
+/// ROS 2 services over DDS request/reply topics, correlated as rmw_fastrtps (Humble, Jazzy) does:
+/// the client writes a request whose related_sample_identity carries its reply reader's GUID; the
+/// server answers with related_sample_identity = {that GUID (or the request writer's), request
+/// sequence number}; the client keeps replies that match its GUIDs and its sequence number.
+
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <string>
+
+#include "snake_dc/runtime/publisher.hpp"
+#include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/subscription.hpp"
+
+namespace snake_dc::runtime {
+
+/// Identity of one request, kept by a server to send its reply later.
+using RequestId = eprosima::fastrtps::rtps::SampleIdentity;
+
+template <class RequestPST, class ReplyPST>
+class ServiceServer {
+ public:
+  using Request = typename RequestPST::type;
+  using Reply = typename ReplyPST::type;
+  /// Called on the DDS listener thread; answer with reply(id, ...) now or later from any thread.
+  using Handler = std::function<void(const Request&, const RequestId&)>;
+
+  ServiceServer(DdsParticipant& participant, const std::string& ros_service, Handler handler)
+      : handler_(std::move(handler)),
+        replies_(participant, service_reply_to_dds(ros_service), QosProfile::services()),
+        requests_(participant, service_request_to_dds(ros_service), QosProfile::services(),
+                  [this](const Request& request, const eprosima::fastdds::dds::SampleInfo& info) {
+                    RequestId id = info.sample_identity;
+                    if (info.related_sample_identity.writer_guid() !=
+                        eprosima::fastrtps::rtps::GUID_t::unknown())
+                      id.writer_guid(info.related_sample_identity.writer_guid());
+                    handler_(request, id);
+                  }) {}
+
+  /// Sends the reply to request `id`.
+  bool reply(const RequestId& id, const Reply& reply) {
+    eprosima::fastrtps::rtps::WriteParams params;
+    params.related_sample_identity(id);
+    std::lock_guard<std::mutex> lock(write_mutex_);
+    return replies_.publish(reply, params);
+  }
+
+ private:
+  Handler handler_;
+  std::mutex write_mutex_;
+  Publisher<ReplyPST> replies_;
+  Subscription<RequestPST> requests_;
+};
+
+template <class RequestPST, class ReplyPST>
+class ServiceClient {
+ public:
+  using Request = typename RequestPST::type;
+  using Reply = typename ReplyPST::type;
+
+  ServiceClient(DdsParticipant& participant, const std::string& ros_service)
+      : requests_(participant, service_request_to_dds(ros_service), QosProfile::services()),
+        replies_(participant, service_reply_to_dds(ros_service), QosProfile::services(),
+                 [this](const Reply& reply, const eprosima::fastdds::dds::SampleInfo& info) {
+                   on_reply(reply, info);
+                 }) {}
+
+  /// True once a server's request reader and reply writer are both matched.
+  bool wait_for_service(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (requests_.matched() > 0 && replies_.matched() > 0) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return requests_.matched() > 0 && replies_.matched() > 0;
+  }
+
+  /// Sends `request` and waits for its reply; nullopt on timeout.
+  std::optional<Reply> call(const Request& request, std::chrono::milliseconds timeout) {
+    eprosima::fastrtps::rtps::WriteParams params;
+    params.related_sample_identity().writer_guid(replies_.guid());
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!requests_.publish(request, params)) return std::nullopt;
+    const auto sequence = params.sample_identity().sequence_number();
+    pending_[sequence] = std::nullopt;
+    const bool done = cv_.wait_for(lock, timeout, [&] { return pending_[sequence].has_value(); });
+    std::optional<Reply> result = done ? std::move(pending_[sequence]) : std::nullopt;
+    pending_.erase(sequence);
+    return result;
+  }
+
+ private:
+  void on_reply(const Reply& reply, const eprosima::fastdds::dds::SampleInfo& info) {
+    const auto& related = info.related_sample_identity;
+    if (related.writer_guid() != replies_.guid() && related.writer_guid() != requests_.guid()) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = pending_.find(related.sequence_number());
+    if (it == pending_.end()) return;  // a late reply to a call that timed out
+    it->second = reply;
+    cv_.notify_all();
+  }
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::map<eprosima::fastrtps::rtps::SequenceNumber_t, std::optional<Reply>> pending_;
+  Publisher<RequestPST> requests_;
+  Subscription<ReplyPST> replies_;
+};
+
+}  // namespace snake_dc::runtime

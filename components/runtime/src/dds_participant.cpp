@@ -1,0 +1,108 @@
+#include "snake_dc/runtime/dds_participant.hpp"
+
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <stdexcept>
+#include <string>
+
+namespace snake_dc::runtime {
+
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+constexpr const char* kLoopback = "127.0.0.1";
+constexpr std::uint32_t kInitialPeerRange = 32;  // participant ids probed on localhost
+
+rtps::Locator_t loopback_locator(std::uint32_t port) {
+  rtps::Locator_t locator;
+  locator.kind = LOCATOR_KIND_UDPv4;
+  rtps::IPLocator::setIPv4(locator, kLoopback);
+  locator.port = port;
+  return locator;
+}
+}  // namespace
+
+int domain_id_from_environment() {
+  const char* value = std::getenv("ROS_DOMAIN_ID");
+  if (value == nullptr || *value == '\0') return 0;
+  char* end = nullptr;
+  const long id = std::strtol(value, &end, 10);
+  if (*end != '\0' || id < 0 || id > 232)
+    throw std::runtime_error(std::string("ROS_DOMAIN_ID: expected an integer in [0, 232], got '") +
+                             value + "'");
+  return static_cast<int>(id);
+}
+
+dds::DomainParticipantQos loopback_participant_qos(const std::string& name) {
+  dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(name);
+  qos.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList.emplace_back(kLoopback);
+  udp->maxInitialPeersRange = kInitialPeerRange;
+  qos.transport().user_transports.push_back(udp);
+  qos.transport().user_transports.push_back(
+      std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  auto& builtin = qos.wire_protocol().builtin;
+  // Explicit unicast metatraffic on loopback and no multicast locator: discovery goes only to the
+  // initial peers (port 0: every participant id's well-known port).
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.push_back(loopback_locator(0));
+  builtin.metatrafficMulticastLocatorList.clear();
+  builtin.initialPeersList.clear();
+  builtin.initialPeersList.push_back(loopback_locator(0));
+  qos.wire_protocol().default_multicast_locator_list.clear();
+  return qos;
+}
+
+DdsParticipant::DdsParticipant(const std::string& name, int domain_id) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  const char* profiles_file = std::getenv("SNAKE_DC_DDS_PROFILES_FILE");
+  const char* profile = std::getenv("SNAKE_DC_DDS_PROFILE");
+  if (profiles_file != nullptr && *profiles_file != '\0') {
+    if (profile == nullptr || *profile == '\0')
+      throw std::runtime_error(
+          "SNAKE_DC_DDS_PROFILES_FILE is set but SNAKE_DC_DDS_PROFILE (the participant profile name) is not");
+    if (factory->load_XML_profiles_file(profiles_file) != ReturnCode_t::RETCODE_OK)
+      throw std::runtime_error(std::string("cannot load Fast DDS profiles from '") + profiles_file + "'");
+    participant_ = factory->create_participant_with_profile(static_cast<dds::DomainId_t>(domain_id),
+                                                            profile);
+    if (participant_ == nullptr)
+      throw std::runtime_error(std::string("no participant profile '") + profile + "' in '" +
+                               profiles_file + "'");
+  } else {
+    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id),
+                                               loopback_participant_qos(name));
+  }
+  if (participant_ == nullptr) throw std::runtime_error("Fast DDS refused to create participant " + name);
+}
+
+DdsParticipant::~DdsParticipant() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* DdsParticipant::topic(const std::string& dds_name, TypeFactory factory) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (auto it = topics_.find(dds_name); it != topics_.end()) return it->second;
+  dds::TypeSupport type(factory());
+  const std::string type_name = type.get_type_name();
+  auto known = types_.find(type_name);
+  if (known == types_.end()) {
+    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+      throw std::runtime_error("cannot register DDS type " + type_name);
+    known = types_.emplace(type_name, type).first;
+  }
+  dds::Topic* topic = participant_->create_topic(dds_name, type_name, dds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr)
+    throw std::runtime_error("cannot create DDS topic " + dds_name + " of type " + type_name);
+  topics_.emplace(dds_name, topic);
+  return topic;
+}
+
+}  // namespace snake_dc::runtime

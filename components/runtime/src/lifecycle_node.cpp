@@ -1,0 +1,267 @@
+#include "snake_dc/runtime/lifecycle_node.hpp"
+
+#include <chrono>
+
+#include "builtin_interfaces/msg/Time.h"
+#include "lifecycle_msgs/msg/TransitionEventPubSubTypes.h"
+#include "lifecycle_msgs/srv/ChangeStatePubSubTypes.h"
+#include "lifecycle_msgs/srv/GetAvailableStatesPubSubTypes.h"
+#include "lifecycle_msgs/srv/GetAvailableTransitionsPubSubTypes.h"
+#include "lifecycle_msgs/srv/GetStatePubSubTypes.h"
+#include "rosgraph_msgs/msg/ClockPubSubTypes.h"
+#include "snake_dc/runtime/logging.hpp"
+#include "snake_dc/runtime/publisher.hpp"
+#include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/service.hpp"
+#include "snake_dc/runtime/subscription.hpp"
+#include "snake_dc/runtime/time_conversions.hpp"
+
+namespace snake_dc::runtime {
+
+namespace lm = lifecycle_msgs::msg;
+namespace ls = lifecycle_msgs::srv;
+
+namespace {
+
+lm::State to_msg(State s) {
+  lm::State m;
+  m.id(static_cast<std::uint8_t>(s));
+  m.label(label(s));
+  return m;
+}
+
+lm::Transition to_msg(Transition t) {
+  lm::Transition m;
+  m.id(static_cast<std::uint8_t>(t));
+  m.label(label(t));
+  return m;
+}
+
+}  // namespace
+
+/// The latest /clock sample (use_sim_time).
+class SimClock {
+ public:
+  SimClock(DdsParticipant& participant)
+      : subscription_(participant, topic_to_dds("/clock"), QosProfile::sensor_data(),
+                      [this](const rosgraph_msgs::msg::Clock& m, const auto&) {
+                        now_ns_.store(to_ns(m.clock()));
+                      }) {}
+  std::int64_t now_ns() const { return now_ns_.load(); }
+
+ private:
+  std::atomic<std::int64_t> now_ns_{0};
+  Subscription<rosgraph_msgs::msg::ClockPubSubType> subscription_;
+};
+
+class LifecycleEndpoints {
+ public:
+  explicit LifecycleEndpoints(LifecycleNode& node)
+      : node_(node),
+        events_(node.participant(), topic_to_dds(node.fqn() + "/transition_event"),
+                QosProfile::reliable_default()),
+        change_state_(node.participant(), node.fqn() + "/change_state",
+                      [this](const ls::ChangeState_Request& request, const RequestId& id) {
+                        node_.enqueue_change_state(
+                            request.transition().id(), request.transition().label(),
+                            [this, id](bool success) {
+                              ls::ChangeState_Response reply;
+                              reply.success(success);
+                              change_state_.reply(id, reply);
+                            });
+                      }),
+        get_state_(node.participant(), node.fqn() + "/get_state",
+                   [this](const ls::GetState_Request&, const RequestId& id) {
+                     ls::GetState_Response reply;
+                     reply.current_state(to_msg(node_.state()));
+                     get_state_.reply(id, reply);
+                   }),
+        get_available_states_(node.participant(), node.fqn() + "/get_available_states",
+                              [this](const ls::GetAvailableStates_Request&, const RequestId& id) {
+                                ls::GetAvailableStates_Response reply;
+                                for (State s : all_states())
+                                  reply.available_states().push_back(to_msg(s));
+                                get_available_states_.reply(id, reply);
+                              }),
+        get_available_transitions_(
+            node.participant(), node.fqn() + "/get_available_transitions",
+            [this](const ls::GetAvailableTransitions_Request&, const RequestId& id) {
+              ls::GetAvailableTransitions_Response reply;
+              for (const auto& d : available_transitions(node_.state())) {
+                lm::TransitionDescription m;
+                m.transition(to_msg(d.transition));
+                m.start_state(to_msg(d.start));
+                m.goal_state(to_msg(d.goal));
+                reply.available_transitions().push_back(m);
+              }
+              get_available_transitions_.reply(id, reply);
+            }) {}
+
+  void publish_event(const TransitionDescription& edge) {
+    lm::TransitionEvent event;
+    event.timestamp(static_cast<std::uint64_t>(node_.now_ns()));
+    event.transition(to_msg(edge.transition));
+    event.start_state(to_msg(edge.start));
+    event.goal_state(to_msg(edge.goal));
+    events_.publish(event);
+  }
+
+ private:
+  LifecycleNode& node_;
+  Publisher<lm::TransitionEventPubSubType> events_;
+  ServiceServer<ls::ChangeState_RequestPubSubType, ls::ChangeState_ResponsePubSubType> change_state_;
+  ServiceServer<ls::GetState_RequestPubSubType, ls::GetState_ResponsePubSubType> get_state_;
+  ServiceServer<ls::GetAvailableStates_RequestPubSubType, ls::GetAvailableStates_ResponsePubSubType>
+      get_available_states_;
+  ServiceServer<ls::GetAvailableTransitions_RequestPubSubType,
+                ls::GetAvailableTransitions_ResponsePubSubType>
+      get_available_transitions_;
+};
+
+LifecycleNode::LifecycleNode(Options options, ParameterDeclarations declarations)
+    : options_(std::move(options)),
+      ns_(normalize_namespace(options_.ns)),
+      fqn_(node_fqn(ns_, options_.name)),
+      declarations_(std::move(declarations)) {
+  if (auto why = name_error(options_.name); !why.empty() || options_.name.find('/') != std::string::npos)
+    throw std::invalid_argument("invalid node name '" + options_.name + "': " +
+                                (why.empty() ? "contains '/'" : why));
+  if (auto why = name_error(ns_.empty() ? "/" : ns_); !why.empty())
+    throw std::invalid_argument("invalid namespace '" + options_.ns + "': " + why);
+  declarations_.declare({"use_sim_time", ParameterType::kBool, false,
+                         "take time from /clock instead of the system clock", {}, {}, {}});
+  participant_ = std::make_unique<DdsParticipant>(fqn_);
+  LifecycleStateMachine::Callbacks callbacks;
+  callbacks.on_configure = [this](State) {
+    try {
+      Parameters loaded = Parameters::load(declarations_, options_.param_files, fqn_, options_.overrides);
+      const bool sim = loaded.get_bool("use_sim_time");
+      if (sim && !sim_clock_) sim_clock_ = std::make_unique<SimClock>(*participant_);
+      use_sim_time_ = sim;
+      parameters_ = std::move(loaded);
+    } catch (const ParameterError& e) {
+      set_error(e.what());
+      return CallbackReturn::kFailure;
+    }
+    return on_configure(parameters_);
+  };
+  callbacks.on_cleanup = [this](State) { return on_cleanup(); };
+  callbacks.on_activate = [this](State) { return on_activate(); };
+  callbacks.on_deactivate = [this](State) { return on_deactivate(); };
+  callbacks.on_shutdown = [this](State previous) { return on_shutdown(previous); };
+  callbacks.on_error = [this](State previous) { return on_error(previous); };
+  machine_ = std::make_unique<LifecycleStateMachine>(
+      std::move(callbacks), [this](const TransitionDescription& edge) {
+        state_.store(edge.goal);
+        if (endpoints_) endpoints_->publish_event(edge);
+      });
+  endpoints_ = std::make_unique<LifecycleEndpoints>(*this);
+  worker_ = std::thread([this] { worker_loop(); });
+}
+
+LifecycleNode::~LifecycleNode() { stop(); }
+
+void LifecycleNode::stop() {
+  {
+    std::lock_guard<std::mutex> lock(jobs_mutex_);
+    if (stopped_) return;
+    stopped_ = true;
+    stopping_ = true;
+  }
+  jobs_cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+  shutdown();  // transition events still go out
+  endpoints_.reset();
+  sim_clock_.reset();
+}
+
+TransitionResult LifecycleNode::trigger(Transition transition) {
+  std::lock_guard<std::mutex> lock(transition_mutex_);
+  {
+    std::lock_guard<std::mutex> error_lock(error_mutex_);
+    last_error_.clear();
+  }
+  TransitionResult result = machine_->trigger(transition);
+  if (!result.accepted) {
+    set_error(result.error);
+  } else if (result.callback_return != CallbackReturn::kSuccess && last_error().empty()) {
+    set_error("transition " + label(transition) + " returned " +
+              (result.callback_return == CallbackReturn::kFailure ? "FAILURE" : "ERROR"));
+  }
+  return result;
+}
+
+void LifecycleNode::shutdown() {
+  switch (state()) {
+    case State::kUnconfigured: trigger(Transition::kUnconfiguredShutdown); break;
+    case State::kInactive: trigger(Transition::kInactiveShutdown); break;
+    case State::kActive: trigger(Transition::kActiveShutdown); break;
+    default: break;
+  }
+}
+
+std::string LifecycleNode::last_error() const {
+  std::lock_guard<std::mutex> lock(error_mutex_);
+  return last_error_;
+}
+
+void LifecycleNode::set_error(const std::string& message) {
+  {
+    std::lock_guard<std::mutex> lock(error_mutex_);
+    last_error_ = message;
+  }
+  log_error(message);
+}
+
+std::string LifecycleNode::resolve(const std::string& ros_name) const {
+  return resolve_name(ns_, options_.name, ros_name);
+}
+
+std::int64_t LifecycleNode::now_ns() const {
+  if (use_sim_time_ && sim_clock_) return sim_clock_->now_ns();
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+void LifecycleNode::log_info(const std::string& m) const { log(LogLevel::kInfo, fqn_, m); }
+void LifecycleNode::log_warn(const std::string& m) const { log(LogLevel::kWarn, fqn_, m); }
+void LifecycleNode::log_error(const std::string& m) const { log(LogLevel::kError, fqn_, m); }
+
+void LifecycleNode::enqueue_change_state(std::uint8_t id, std::string text,
+                                         std::function<void(bool)> done) {
+  {
+    std::lock_guard<std::mutex> lock(jobs_mutex_);
+    jobs_.push_back({id, std::move(text), std::move(done)});
+  }
+  jobs_cv_.notify_one();
+}
+
+void LifecycleNode::worker_loop() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(jobs_mutex_);
+      jobs_cv_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
+      if (stopping_) return;
+      job = std::move(jobs_.front());
+      jobs_.pop_front();
+    }
+    std::optional<Transition> transition;
+    {
+      std::lock_guard<std::mutex> lock(transition_mutex_);
+      transition = machine_->resolve(job.id, job.label);
+    }
+    if (!transition) {
+      set_error("Unable to start transition " + std::to_string(job.id) +
+                (job.label.empty() ? "" : " (" + job.label + ")") + " from current state " +
+                label(state()) + ": Transition is not registered.");
+      job.done(false);
+      continue;
+    }
+    const TransitionResult result = trigger(*transition);
+    job.done(result.accepted && result.callback_return == CallbackReturn::kSuccess);
+  }
+}
+
+}  // namespace snake_dc::runtime

@@ -1,0 +1,391 @@
+#include "snake_dc/runtime/parameters.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace snake_dc::runtime {
+
+std::string to_string(ParameterType type) {
+  switch (type) {
+    case ParameterType::kBool: return "bool";
+    case ParameterType::kInteger: return "integer";
+    case ParameterType::kDouble: return "double";
+    case ParameterType::kString: return "string";
+    case ParameterType::kDoubleArray: return "double array";
+    case ParameterType::kStringArray: return "string array";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  std::string s = out.str();
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+}  // namespace
+
+std::string to_string(const ParameterValue& value) {
+  struct Visitor {
+    std::string operator()(bool v) const { return v ? "true" : "false"; }
+    std::string operator()(std::int64_t v) const { return std::to_string(v); }
+    std::string operator()(double v) const { return number_text(v); }
+    std::string operator()(const std::string& v) const { return v; }
+    std::string operator()(const std::vector<double>& v) const {
+      std::string s = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + number_text(v[i]);
+      return s + "]";
+    }
+    std::string operator()(const std::vector<std::string>& v) const {
+      std::string s = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", \"" : "\"") + v[i] + "\"";
+      return s + "]";
+    }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+ParameterDeclarations& ParameterDeclarations::declare(ParameterDescriptor descriptor) {
+  const std::string name = descriptor.name;
+  declared_[name] = std::move(descriptor);
+  return *this;
+}
+
+const ParameterDescriptor* ParameterDeclarations::find(const std::string& name) const {
+  auto it = declared_.find(name);
+  return it == declared_.end() ? nullptr : &it->second;
+}
+
+std::string ParameterIssue::to_string() const {
+  std::string text = source;
+  if (line > 0) text += ":" + std::to_string(line);
+  text += ": ";
+  if (!key.empty()) text += "parameter '" + key + "': ";
+  return text + message;
+}
+
+namespace {
+
+std::string join_issues(const std::vector<ParameterIssue>& issues) {
+  std::string text;
+  for (const auto& i : issues) text += (text.empty() ? "" : "\n") + i.to_string();
+  return text;
+}
+
+struct Context {
+  const ParameterDeclarations& declarations;
+  std::vector<ParameterIssue>& issues;
+  std::map<std::string, ParameterValue>& values;
+  std::map<std::string, bool>& given;
+};
+
+std::string expectation(const ParameterDescriptor& d) {
+  std::string text = "expected " + std::string(d.type == ParameterType::kInteger ? "an " : "a ") +
+                     to_string(d.type);
+  if (!d.choices.empty()) {
+    text += " in {";
+    for (std::size_t i = 0; i < d.choices.size(); ++i) text += (i ? ", " : "") + d.choices[i];
+    text += "}";
+  }
+  if (d.min && d.max) {
+    text += " in [" + number_text(*d.min) + ", " + number_text(*d.max) + "]";
+  } else if (d.min) {
+    text += " >= " + number_text(*d.min);
+  } else if (d.max) {
+    text += " <= " + number_text(*d.max);
+  }
+  return text;
+}
+
+std::optional<bool> parse_bool(const std::string& s) {
+  if (s == "true" || s == "True" || s == "TRUE") return true;
+  if (s == "false" || s == "False" || s == "FALSE") return false;
+  return std::nullopt;
+}
+
+std::optional<std::int64_t> parse_int(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  std::size_t used = 0;
+  try {
+    const long long v = std::stoll(s, &used, 10);
+    if (used == s.size()) return static_cast<std::int64_t>(v);
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+std::optional<double> parse_double(const std::string& s) {
+  if (s == ".nan" || s == ".NaN" || s == ".NAN") return std::nan("");
+  if (s == ".inf" || s == ".Inf" || s == "+.inf") return INFINITY;
+  if (s == "-.inf" || s == "-.Inf") return -INFINITY;
+  if (s.empty()) return std::nullopt;
+  std::size_t used = 0;
+  try {
+    const double v = std::stod(s, &used);
+    if (used == s.size()) return v;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+// Converts one YAML node to the declared type; nullopt with `why` set when it does not fit.
+std::optional<ParameterValue> convert(const ParameterDescriptor& d, const YAML::Node& node,
+                                      std::string& why) {
+  auto got = [&]() -> std::string {
+    if (node.IsScalar()) return "'" + node.Scalar() + "'";
+    if (node.IsSequence()) return "a list";
+    if (node.IsMap()) return "a map";
+    return "nothing";
+  };
+  const bool quoted = node.IsScalar() && node.Tag() == "!";
+  auto in_range = [&](double v) {
+    return !(d.min && !(v >= *d.min)) && !(d.max && !(v <= *d.max));
+  };
+  switch (d.type) {
+    case ParameterType::kBool:
+      if (node.IsScalar() && !quoted)
+        if (auto v = parse_bool(node.Scalar())) return *v;
+      break;
+    case ParameterType::kInteger:
+      if (node.IsScalar() && !quoted)
+        if (auto v = parse_int(node.Scalar()); v && in_range(static_cast<double>(*v))) return *v;
+      break;
+    case ParameterType::kDouble:
+      // Integers are accepted for doubles ("stiffness: 5"), unlike rclcpp, which refuses them.
+      if (node.IsScalar() && !quoted)
+        if (auto v = parse_double(node.Scalar()); v && std::isfinite(*v) && in_range(*v)) return *v;
+      break;
+    case ParameterType::kString:
+      if (node.IsScalar()) {
+        const std::string& s = node.Scalar();
+        if (d.choices.empty()) return s;
+        for (const auto& c : d.choices)
+          if (c == s) return s;
+      }
+      break;
+    case ParameterType::kDoubleArray:
+      if (node.IsSequence()) {
+        std::vector<double> out;
+        for (const auto& item : node) {
+          auto v = item.IsScalar() ? parse_double(item.Scalar()) : std::nullopt;
+          if (!v || !std::isfinite(*v) || !in_range(*v)) {
+            why = expectation(d) + ", got element '" + (item.IsScalar() ? item.Scalar() : "?") + "'";
+            return std::nullopt;
+          }
+          out.push_back(*v);
+        }
+        return out;
+      }
+      break;
+    case ParameterType::kStringArray:
+      if (node.IsSequence()) {
+        std::vector<std::string> out;
+        for (const auto& item : node) {
+          if (!item.IsScalar()) {
+            why = expectation(d) + ", got a nested element";
+            return std::nullopt;
+          }
+          out.push_back(item.Scalar());
+        }
+        return out;
+      }
+      break;
+  }
+  why = expectation(d) + ", got " + got();
+  return std::nullopt;
+}
+
+void apply(Context& ctx, const std::string& source, const std::string& key, const YAML::Node& node,
+           bool has_lines = true) {
+  const int line = has_lines && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+  const ParameterDescriptor* d = ctx.declarations.find(key);
+  if (d == nullptr) {
+    ctx.issues.push_back({source, line, key, "unknown parameter (not declared by this node)"});
+    return;
+  }
+  std::string why;
+  if (auto value = convert(*d, node, why)) {
+    ctx.values[key] = std::move(*value);
+    ctx.given[key] = true;
+  } else {
+    ctx.issues.push_back({source, line, key, why});
+  }
+}
+
+void apply_map(Context& ctx, const std::string& source, const std::string& prefix,
+               const YAML::Node& map) {
+  for (const auto& entry : map) {
+    const std::string key = prefix.empty() ? entry.first.Scalar() : prefix + "." + entry.first.Scalar();
+    if (entry.second.IsMap()) {
+      apply_map(ctx, source, key, entry.second);
+    } else {
+      apply(ctx, source, key, entry.second);
+    }
+  }
+}
+
+bool node_matches(const std::string& key, const std::string& node_fqn) {
+  if (key == "/**" || key == node_fqn) return true;
+  const auto slash = node_fqn.rfind('/');
+  const std::string name = slash == std::string::npos ? node_fqn : node_fqn.substr(slash + 1);
+  if (key == name) return true;
+  // "/ns/**" applies to every node under /ns.
+  if (key.size() > 3 && key.compare(key.size() - 3, 3, "/**") == 0)
+    return node_fqn.rfind(key.substr(0, key.size() - 2), 0) == 0;
+  return false;
+}
+
+void read_file(Context& ctx, const std::string& path, const std::string& node_fqn) {
+  std::ifstream in(path);
+  if (!in) {
+    ctx.issues.push_back({path, 0, "", "cannot open parameter file (does it exist and is it readable?)"});
+    return;
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::ParserException& e) {
+    ctx.issues.push_back({path, e.mark.line + 1, "", "YAML syntax error: " + e.msg});
+    return;
+  }
+  if (!root.IsMap()) {
+    if (!root.IsNull())
+      ctx.issues.push_back({path, 1, "", "expected a map of node names to 'ros__parameters'"});
+    return;
+  }
+  for (const auto& entry : root) {
+    const std::string node_key = entry.first.Scalar();
+    if (!node_matches(node_key, node_fqn)) continue;
+    const YAML::Node params = entry.second["ros__parameters"];
+    if (!entry.second.IsMap() || !params) {
+      ctx.issues.push_back({path, entry.first.Mark().line + 1, "",
+                            "expected 'ros__parameters:' under '" + node_key + "'"});
+      continue;
+    }
+    if (!params.IsMap()) {
+      if (!params.IsNull())
+        ctx.issues.push_back({path, params.Mark().line + 1, "", "'ros__parameters' must be a map"});
+      continue;
+    }
+    apply_map(ctx, path, "", params);
+  }
+}
+
+void apply_override(Context& ctx, const std::string& text) {
+  const std::string source = "<command line>";
+  const auto sep = text.find(":=");
+  if (sep == std::string::npos || sep == 0) {
+    ctx.issues.push_back({source, 0, "", "override '" + text + "': expected key:=value"});
+    return;
+  }
+  const std::string key = text.substr(0, sep);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text.substr(sep + 2));
+  } catch (const YAML::ParserException& e) {
+    ctx.issues.push_back({source, 0, key, "value is not valid YAML: " + e.msg});
+    return;
+  }
+  apply(ctx, source, key, value, false);
+}
+
+void fill_defaults(Context& ctx) {
+  for (const auto& [name, d] : ctx.declarations.all()) {
+    if (ctx.values.count(name)) continue;
+    if (d.default_value) {
+      ctx.values[name] = *d.default_value;
+    } else {
+      ctx.issues.push_back({"<parameters>", 0, name, "required parameter is missing (" +
+                                                         expectation(d) + ": " + d.description + ")"});
+    }
+  }
+}
+
+}  // namespace
+
+ParameterError::ParameterError(std::vector<ParameterIssue> issues)
+    : std::runtime_error(join_issues(issues)), issues_(std::move(issues)) {}
+
+Parameters Parameters::load(const ParameterDeclarations& declarations,
+                            const std::vector<std::string>& files, const std::string& node_fqn,
+                            const std::vector<std::string>& overrides) {
+  Parameters p;
+  std::vector<ParameterIssue> issues;
+  Context ctx{declarations, issues, p.values_, p.given_};
+  for (const auto& file : files) read_file(ctx, file, node_fqn);
+  for (const auto& o : overrides) apply_override(ctx, o);
+  fill_defaults(ctx);
+  if (!issues.empty()) throw ParameterError(std::move(issues));
+  return p;
+}
+
+Parameters Parameters::defaults(const ParameterDeclarations& declarations) {
+  return load(declarations, {}, "/", {});
+}
+
+namespace {
+
+struct Tree {
+  const ParameterValue* value = nullptr;
+  std::map<std::string, Tree> children;
+};
+
+void emit_value(YAML::Emitter& out, const ParameterValue& value) {
+  struct Visitor {
+    YAML::Emitter& out;
+    void operator()(bool v) const { out << v; }
+    void operator()(std::int64_t v) const { out << v; }
+    void operator()(double v) const { out << YAML::Precision(17) << v; }
+    void operator()(const std::string& v) const { out << YAML::DoubleQuoted << v; }
+    void operator()(const std::vector<double>& v) const {
+      out << YAML::Flow << YAML::BeginSeq;
+      for (double x : v) out << YAML::Precision(17) << x;
+      out << YAML::EndSeq;
+    }
+    void operator()(const std::vector<std::string>& v) const {
+      out << YAML::Flow << YAML::BeginSeq;
+      for (const auto& x : v) out << YAML::DoubleQuoted << x;
+      out << YAML::EndSeq;
+    }
+  };
+  std::visit(Visitor{out}, value);
+}
+
+void emit_tree(YAML::Emitter& out, const Tree& tree) {
+  out << YAML::BeginMap;
+  for (const auto& [key, child] : tree.children) {
+    out << YAML::Key << key << YAML::Value;
+    if (child.value != nullptr) emit_value(out, *child.value);
+    else emit_tree(out, child);
+  }
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string Parameters::to_yaml(const std::string& node_name) const {
+  Tree root;
+  for (const auto& [name, value] : values_) {
+    Tree* node = &root;
+    std::string part;
+    std::istringstream in(name);
+    while (std::getline(in, part, '.')) node = &node->children[part];
+    node->value = &value;
+  }
+  YAML::Emitter out;
+  out << YAML::BeginMap << YAML::Key << node_name << YAML::Value << YAML::BeginMap
+      << YAML::Key << "ros__parameters" << YAML::Value;
+  emit_tree(out, root);
+  out << YAML::EndMap << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace snake_dc::runtime
