@@ -26,3 +26,20 @@ snake_dc_add_test(test_control_step_allocation
 snake_dc_add_test(test_runtime_pure
   SOURCES runtime/test_lifecycle_state_machine.cpp runtime/test_parameters.cpp
   LIBS snake_dc::runtime LABELS runtime)
+
+add_executable(dds_echo_peer helpers/dds_echo_peer.cpp)
+target_link_libraries(dds_echo_peer PRIVATE snake_dc::runtime)
+snake_dc_add_test(test_interfaces
+  SOURCES interfaces/test_type_names.cpp interfaces/test_roundtrip.cpp
+          interfaces/test_loopback_profile.cpp
+  LIBS snake_dc::runtime LABELS interfaces)
+add_dependencies(test_interfaces dds_echo_peer)
+
+add_library(snake_dc_test_probe STATIC helpers/lifecycle_probe.cpp)
+target_link_libraries(snake_dc_test_probe PUBLIC snake_dc::runtime)
+add_executable(lifecycle_probe helpers/lifecycle_probe_main.cpp)
+target_link_libraries(lifecycle_probe PRIVATE snake_dc_test_probe)
+snake_dc_add_test(test_runtime_dds
+  SOURCES runtime/test_lifecycle_node.cpp runtime/test_component_process.cpp
+  LIBS snake_dc_test_probe LABELS runtime)
+add_dependencies(test_runtime_dds lifecycle_probe snakectl)

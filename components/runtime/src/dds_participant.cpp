@@ -37,7 +37,7 @@ int domain_id_from_environment() {
   return static_cast<int>(id);
 }
 
-dds::DomainParticipantQos loopback_participant_qos(const std::string& name) {
+dds::DomainParticipantQos loopback_participant_qos(const std::string& name, bool shared_memory) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(name);
   qos.transport().use_builtin_transports = false;
@@ -45,8 +45,9 @@ dds::DomainParticipantQos loopback_participant_qos(const std::string& name) {
   udp->interfaceWhiteList.emplace_back(kLoopback);
   udp->maxInitialPeersRange = kInitialPeerRange;
   qos.transport().user_transports.push_back(udp);
-  qos.transport().user_transports.push_back(
-      std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  if (shared_memory)
+    qos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
   auto& builtin = qos.wire_protocol().builtin;
   // Explicit unicast metatraffic on loopback and no multicast locator: discovery goes only to the
   // initial peers (port 0: every participant id's well-known port).
@@ -56,10 +57,15 @@ dds::DomainParticipantQos loopback_participant_qos(const std::string& name) {
   builtin.initialPeersList.clear();
   builtin.initialPeersList.push_back(loopback_locator(0));
   qos.wire_protocol().default_multicast_locator_list.clear();
+  // Short-lived tools (snakectl) reuse participant ids right after the previous one left; a
+  // faster announcement period bounds how long rediscovery can take (default 3 s). Lease 20 s.
+  builtin.discovery_config.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(0, 500000000);
   return qos;
 }
 
-DdsParticipant::DdsParticipant(const std::string& name, int domain_id) {
+DdsParticipant::DdsParticipant(const std::string& name, ParticipantOptions options) {
+  const int domain_id = options.domain_id;
+  dds::DomainParticipantListener* listener = options.listener;
   auto* factory = dds::DomainParticipantFactory::get_instance();
   const char* profiles_file = std::getenv("SNAKE_DC_DDS_PROFILES_FILE");
   const char* profile = std::getenv("SNAKE_DC_DDS_PROFILE");
@@ -70,13 +76,16 @@ DdsParticipant::DdsParticipant(const std::string& name, int domain_id) {
     if (factory->load_XML_profiles_file(profiles_file) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error(std::string("cannot load Fast DDS profiles from '") + profiles_file + "'");
     participant_ = factory->create_participant_with_profile(static_cast<dds::DomainId_t>(domain_id),
-                                                            profile);
+                                                            profile, listener, dds::StatusMask::all() >> dds::StatusMask::data_on_readers());
     if (participant_ == nullptr)
       throw std::runtime_error(std::string("no participant profile '") + profile + "' in '" +
                                profiles_file + "'");
   } else {
     participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id),
-                                               loopback_participant_qos(name));
+                                               loopback_participant_qos(name, options.shared_memory), listener,
+                                               // Everything but data_on_readers: with it the
+                                               // participant listener would take every reader's data.
+                                               dds::StatusMask::all() >> dds::StatusMask::data_on_readers());
   }
   if (participant_ == nullptr) throw std::runtime_error("Fast DDS refused to create participant " + name);
 }

@@ -7,6 +7,7 @@
 /// example config/dds/multi_host.xml) and SNAKE_DC_DDS_PROFILE to the participant profile name.
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
@@ -19,18 +20,29 @@
 
 namespace snake_dc::runtime {
 
-/// Participant QoS of the loopback-only default profile (see the file comment).
-eprosima::fastdds::dds::DomainParticipantQos loopback_participant_qos(const std::string& name);
-
 /// DDS domain id: ROS_DOMAIN_ID when set (0..232), else 0.
 int domain_id_from_environment();
+
+/// Participant QoS of the loopback-only default profile (see the file comment). Without shared
+/// memory only UDP on 127.0.0.1 is used: short-lived tools take that, since a shared-memory port
+/// reused right after its last owner exited can stall discovery for seconds (Fast DDS 2.9).
+eprosima::fastdds::dds::DomainParticipantQos loopback_participant_qos(const std::string& name,
+                                                                      bool shared_memory = true);
+
+/// How a DdsParticipant is created.
+struct ParticipantOptions {
+  int domain_id = domain_id_from_environment();
+  bool shared_memory = true;  ///< false for short-lived tools (see loopback_participant_qos)
+  eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;  ///< discovery callbacks
+};
+
 
 /// Owns a DomainParticipant and the topics and types registered on it.
 class DdsParticipant {
  public:
   /// Creates the participant (loopback profile unless the opt-in variables are set). Throws
   /// std::runtime_error when Fast DDS refuses.
-  explicit DdsParticipant(const std::string& name, int domain_id = domain_id_from_environment());
+  explicit DdsParticipant(const std::string& name, ParticipantOptions options = {});
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;

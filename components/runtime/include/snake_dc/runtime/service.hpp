@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 #include <string>
 
@@ -81,17 +82,24 @@ class ServiceClient {
     return requests_.matched() > 0 && replies_.matched() > 0;
   }
 
-  /// Sends `request` and waits for its reply; nullopt on timeout.
+  /// Sends `request` and waits for its reply; nullopt on timeout. Not holding the lock while
+  /// writing matters: Fast DDS delivers to a server in this process synchronously, inside write().
   std::optional<Reply> call(const Request& request, std::chrono::milliseconds timeout) {
     eprosima::fastrtps::rtps::WriteParams params;
     params.related_sample_identity().writer_guid(replies_.guid());
-    std::unique_lock<std::mutex> lock(mutex_);
-    if (!requests_.publish(request, params)) return std::nullopt;
+    {
+      std::lock_guard<std::mutex> write_lock(write_mutex_);
+      if (!requests_.publish(request, params)) return std::nullopt;
+    }
     const auto sequence = params.sample_identity().sequence_number();
-    pending_[sequence] = std::nullopt;
-    const bool done = cv_.wait_for(lock, timeout, [&] { return pending_[sequence].has_value(); });
-    std::optional<Reply> result = done ? std::move(pending_[sequence]) : std::nullopt;
-    pending_.erase(sequence);
+    std::unique_lock<std::mutex> lock(mutex_);
+    const bool done = cv_.wait_for(lock, timeout, [&] { return arrived_.count(sequence) > 0; });
+    if (!done) {
+      abandoned_.insert(sequence);  // a late reply is dropped, not kept forever
+      return std::nullopt;
+    }
+    std::optional<Reply> result = std::move(arrived_[sequence]);
+    arrived_.erase(sequence);
     return result;
   }
 
@@ -100,15 +108,16 @@ class ServiceClient {
     const auto& related = info.related_sample_identity;
     if (related.writer_guid() != replies_.guid() && related.writer_guid() != requests_.guid()) return;
     std::lock_guard<std::mutex> lock(mutex_);
-    auto it = pending_.find(related.sequence_number());
-    if (it == pending_.end()) return;  // a late reply to a call that timed out
-    it->second = reply;
+    if (abandoned_.erase(related.sequence_number()) > 0) return;
+    arrived_[related.sequence_number()] = reply;
     cv_.notify_all();
   }
 
+  std::mutex write_mutex_;
   std::mutex mutex_;
   std::condition_variable cv_;
-  std::map<eprosima::fastrtps::rtps::SequenceNumber_t, std::optional<Reply>> pending_;
+  std::map<eprosima::fastrtps::rtps::SequenceNumber_t, Reply> arrived_;
+  std::set<eprosima::fastrtps::rtps::SequenceNumber_t> abandoned_;
   Publisher<RequestPST> requests_;
   Subscription<ReplyPST> replies_;
 };

@@ -1,0 +1,79 @@
+// Test component: a LifecycleNode whose callbacks do what its parameters say.
+//   configure_result, activate_result: success | failure | error | throw
+//   configure_delay: seconds on_configure takes;  gain: bounded value [0, 10]
+// While active it publishes sensor_msgs/JointState on ~/heartbeat at 50 Hz.
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include "lifecycle_probe.hpp"
+
+namespace snake_dc::test {
+
+using namespace snake_dc::runtime;
+
+ParameterDeclarations LifecycleProbe::declare() {
+  ParameterDeclarations d;
+  const std::vector<std::string> results = {"success", "failure", "error", "throw"};
+  d.declare({"configure_result", ParameterType::kString, std::string("success"), "what on_configure returns", {}, {}, results});
+  d.declare({"activate_result", ParameterType::kString, std::string("success"), "what on_activate returns", {}, {}, results});
+  d.declare({"configure_delay", ParameterType::kDouble, 0.0, "time on_configure takes, s", 0.0, 60.0, {}});
+  d.declare({"gain", ParameterType::kDouble, 1.0, "a bounded test value", 0.0, 10.0, {}});
+  return d;
+}
+
+LifecycleProbe::LifecycleProbe(Options options) : LifecycleNode(std::move(options), declare()) {}
+LifecycleProbe::~LifecycleProbe() { stop(); }
+
+CallbackReturn LifecycleProbe::result(const std::string& what) {
+  if (what == "failure") return CallbackReturn::kFailure;
+  if (what == "error") return CallbackReturn::kError;
+  if (what == "throw") throw std::runtime_error("probe callback threw");
+  return CallbackReturn::kSuccess;
+}
+
+CallbackReturn LifecycleProbe::on_configure(const Parameters& p) {
+  std::this_thread::sleep_for(std::chrono::duration<double>(p.get_double("configure_delay")));
+  activate_result_ = p.get_string("activate_result");
+  heartbeat_ = std::make_unique<Publisher<sensor_msgs::msg::JointStatePubSubType>>(
+      participant(), topic_to_dds(resolve("~/heartbeat")), QosProfile::sensor_data());
+  configured_count++;
+  return result(p.get_string("configure_result"));
+}
+
+CallbackReturn LifecycleProbe::on_activate() {
+  const auto r = result(activate_result_);
+  if (r != CallbackReturn::kSuccess) return r;
+  beating_ = true;
+  beat_thread_ = std::thread([this] {
+    sensor_msgs::msg::JointState js;
+    js.name({"probe"});
+    js.position({0.0});
+    while (beating_) {
+      js.position()[0] += 1.0;
+      heartbeat_->publish(js);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  return CallbackReturn::kSuccess;
+}
+
+CallbackReturn LifecycleProbe::on_deactivate() {
+  beating_ = false;
+  if (beat_thread_.joinable()) beat_thread_.join();
+  return CallbackReturn::kSuccess;
+}
+
+CallbackReturn LifecycleProbe::on_cleanup() {
+  heartbeat_.reset();
+  return CallbackReturn::kSuccess;
+}
+
+CallbackReturn LifecycleProbe::on_shutdown(State) {
+  on_deactivate();
+  heartbeat_.reset();
+  return CallbackReturn::kSuccess;
+}
+
+}  // namespace snake_dc::test

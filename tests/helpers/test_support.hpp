@@ -1,0 +1,126 @@
+#pragma once
+// Test helpers: unique names per test process, waiting on conditions, child processes.
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fcntl.h>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace snake_dc::test {
+
+/// A name unique to this test process ("<base>_<pid>"), so parallel tests never share topics.
+inline std::string unique(const std::string& base) { return base + "_" + std::to_string(::getpid()); }
+/// A fresh unique name on every call ("<base>_<pid>_<n>").
+inline std::string fresh(const std::string& base) {
+  static int n = 0;
+  return unique(base) + "_" + std::to_string(n++);
+}
+
+/// Polls `condition` every 5 ms until true or `timeout`; returns its last value.
+inline bool wait_until(const std::function<bool()>& condition,
+                       std::chrono::milliseconds timeout = std::chrono::milliseconds(5000)) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return condition();
+}
+
+/// Path of an executable built by this project (SNAKE_DC_BINARY_DIR is set by ctest).
+inline std::string built(const std::string& relative) {
+  const char* dir = std::getenv("SNAKE_DC_BINARY_DIR");
+  return std::string(dir ? dir : ".") + "/" + relative;
+}
+inline std::string source(const std::string& relative) {
+  const char* dir = std::getenv("SNAKE_DC_SOURCE_DIR");
+  return std::string(dir ? dir : ".") + "/" + relative;
+}
+
+/// A child process with stdout+stderr captured to a file.
+class ChildProcess {
+ public:
+  explicit ChildProcess(std::vector<std::string> argv) {
+    output_path_ = "/tmp/snake_dc_test_" + std::to_string(::getpid()) + "_" +
+                   std::to_string(counter()++) + ".log";
+    std::vector<char*> args;
+    for (auto& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, output_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    sigset_t none;
+    sigemptyset(&none);
+    posix_spawnattr_setsigmask(&attr, &none);  // the child gets SIGTERM/SIGINT normally
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
+    if (posix_spawn(&pid_, args[0], &actions, &attr, args.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
+  }
+  ~ChildProcess() {
+    if (running()) {
+      ::kill(pid_, SIGKILL);
+      wait(std::chrono::milliseconds(2000));
+    }
+  }
+  bool started() const { return pid_ > 0; }
+  bool running() {
+    if (pid_ <= 0 || exited_) return false;
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      exited_ = true;
+      status_ = status;
+      return false;
+    }
+    return true;
+  }
+  void signal(int sig) { if (pid_ > 0) ::kill(pid_, sig); }
+  /// Waits for exit; returns the exit code, or -1 on timeout, -(128 + sig) when killed by a signal.
+  int wait(std::chrono::milliseconds timeout) {
+    if (!wait_until([&] { return !running(); }, timeout)) return -1;
+    if (WIFEXITED(status_)) return WEXITSTATUS(status_);
+    return -(128 + WTERMSIG(status_));
+  }
+  std::string output() const {
+    std::ifstream in(output_path_);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+ private:
+  static int& counter() {
+    static int c = 0;
+    return c;
+  }
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  int status_ = 0;
+  std::string output_path_;
+};
+
+/// Runs a command to completion; returns exit code and fills `output`.
+inline int run_command(std::vector<std::string> argv, std::string& output,
+                       std::chrono::milliseconds timeout = std::chrono::milliseconds(20000)) {
+  ChildProcess child(std::move(argv));
+  const int code = child.wait(timeout);
+  output = child.output();
+  return code;
+}
+
+}  // namespace snake_dc::test

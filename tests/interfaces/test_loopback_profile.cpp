@@ -1,0 +1,75 @@
+// The default participant must keep DDS on this machine: every UDP socket it opens is bound to
+// 127.0.0.1 (no wildcard, no multicast group port), and the QoS has no multicast locator.
+#include <dirent.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "../helpers/test_support.hpp"
+#include "snake_dc/runtime/dds_participant.hpp"
+#include <fastrtps/utils/IPLocator.h>
+
+using namespace snake_dc::runtime;
+
+namespace {
+
+std::set<std::string> own_socket_inodes() {
+  std::set<std::string> inodes;
+  DIR* dir = opendir("/proc/self/fd");
+  while (dirent* e = readdir(dir)) {
+    char target[256] = {0};
+    const std::string path = std::string("/proc/self/fd/") + e->d_name;
+    if (readlink(path.c_str(), target, sizeof(target) - 1) > 0) {
+      const std::string t = target;
+      if (t.rfind("socket:[", 0) == 0) inodes.insert(t.substr(8, t.size() - 9));
+    }
+  }
+  closedir(dir);
+  return inodes;
+}
+
+// Local addresses (hex "0100007F:1CF2") of this process's UDP sockets.
+std::vector<std::string> own_udp_local_addresses() {
+  const auto inodes = own_socket_inodes();
+  std::vector<std::string> out;
+  for (const char* table : {"/proc/self/net/udp", "/proc/self/net/udp6"}) {
+    std::ifstream in(table);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      std::string sl, local, remote, st, queues, tr, retr, uid, timeout, inode;
+      fields >> sl >> local >> remote >> st >> queues >> tr >> retr >> uid >> timeout >> inode;
+      if (inodes.count(inode)) out.push_back(local);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(LoopbackProfile, QosHasNoMulticastAndLoopbackPeers) {
+  const auto qos = loopback_participant_qos("x");
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  EXPECT_TRUE(qos.wire_protocol().builtin.metatrafficMulticastLocatorList.empty());
+  EXPECT_TRUE(qos.wire_protocol().default_multicast_locator_list.empty());
+  ASSERT_FALSE(qos.wire_protocol().builtin.initialPeersList.empty());
+  for (const auto& l : qos.wire_protocol().builtin.initialPeersList)
+    EXPECT_EQ(eprosima::fastrtps::rtps::IPLocator::toIPv4string(l), "127.0.0.1");
+}
+
+TEST(LoopbackProfile, EverySocketIsBoundToLoopback) {
+  const auto before = own_udp_local_addresses();
+  EXPECT_TRUE(before.empty());
+  DdsParticipant participant(snake_dc::test::unique("loopback_probe"));
+  const auto sockets = own_udp_local_addresses();
+  ASSERT_FALSE(sockets.empty());
+  for (const auto& local : sockets) {
+    // 127.0.0.1 is 0100007F in /proc's little-endian hex.
+    EXPECT_EQ(local.substr(0, 8), "0100007F") << "socket bound to " << local;
+  }
+}

@@ -1,0 +1,423 @@
+// snakectl: the operator's command line, modelled on the `ros2` CLI.
+//   snakectl lifecycle get NODE            -> "unconfigured [1]"
+//   snakectl lifecycle set NODE TRANSITION -> "Transitioning successful" (exit 1 otherwise)
+//   snakectl lifecycle list NODE           -> available transitions
+//   snakectl lifecycle nodes               -> nodes with lifecycle services
+//   snakectl node list
+//   snakectl topic list [-t]
+//   snakectl topic echo TOPIC [--once]
+//   snakectl topic hz TOPIC [--count N]
+// Options: --timeout SECONDS (5), --namespace NS (/snake) for relative node and topic names.
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "lifecycle_msgs/msg/TransitionEventPubSubTypes.h"
+#include "lifecycle_msgs/srv/ChangeStatePubSubTypes.h"
+#include "lifecycle_msgs/srv/GetAvailableTransitionsPubSubTypes.h"
+#include "lifecycle_msgs/srv/GetStatePubSubTypes.h"
+#include "message_printers.hpp"
+#include "rosgraph_msgs/msg/ClockPubSubTypes.h"
+#include "sensor_msgs/msg/JointStatePubSubTypes.h"
+#include "snake_dc/runtime/component_main.hpp"
+#include "snake_dc/runtime/dds_participant.hpp"
+#include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/service.hpp"
+#include "snake_dc/runtime/subscription.hpp"
+#include "snake_msgs/msg/BodyStatePubSubTypes.h"
+#include "snake_msgs/msg/ControllerStatePubSubTypes.h"
+#include "snake_msgs/msg/GaitCommandPubSubTypes.h"
+#include "snake_msgs/msg/JointCommandPubSubTypes.h"
+#include "snake_msgs/msg/ModuleCommandArrayPubSubTypes.h"
+#include "snake_msgs/msg/ModuleFeedbackArrayPubSubTypes.h"
+
+namespace fdds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+using namespace snake_dc::runtime;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Options {
+  std::vector<std::string> words;
+  double timeout = 5.0;
+  std::string ns = "/snake";
+  bool once = false;
+  bool types = false;
+  int count = 0;  // hz: reports before exiting (0: until Ctrl-C)
+};
+
+int usage() {
+  std::cerr << "usage: snakectl lifecycle get|set|list NODE [TRANSITION] | lifecycle nodes |\n"
+               "                node list | topic list [-t] | topic echo TOPIC [--once] |\n"
+               "                topic hz TOPIC [--count N]\n"
+               "       options: --timeout SECONDS (default 5), --namespace NS (default /snake)\n";
+  return 2;
+}
+
+/// Collects participants and endpoints seen by discovery.
+class Discovery : public fdds::DomainParticipantListener {
+ public:
+  struct Endpoint {
+    std::string type;
+    bool reliable;
+    bool transient_local;
+  };
+  void on_participant_discovery(fdds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::ostringstream key;
+    key << info.info.m_guid.guidPrefix;
+    if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT)
+      participants_[key.str()] = info.info.m_participantName.to_string();
+    else if (info.status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
+             info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT)
+      participants_.erase(key.str());
+  }
+  void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
+    if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    writers_[info.info.topicName().to_string()].push_back(
+        {info.info.typeName().to_string(),
+         info.info.m_qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS,
+         info.info.m_qos.m_durability.kind == fdds::TRANSIENT_LOCAL_DURABILITY_QOS});
+  }
+  void on_subscriber_discovery(fdds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
+    if (info.status != rtps::ReaderDiscoveryInfo::DISCOVERED_READER) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    readers_[info.info.topicName().to_string()] = info.info.typeName().to_string();
+  }
+  std::set<std::string> participant_names() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::set<std::string> names;
+    for (const auto& [k, v] : participants_) names.insert(v);
+    return names;
+  }
+  std::map<std::string, std::string> topics() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::map<std::string, std::string> out(readers_.begin(), readers_.end());
+    for (const auto& [topic, list] : writers_) out[topic] = list.front().type;
+    return out;
+  }
+  std::vector<Endpoint> writers(const std::string& dds_topic) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = writers_.find(dds_topic);
+    return it == writers_.end() ? std::vector<Endpoint>{} : it->second;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::string> participants_;
+  std::map<std::string, std::vector<Endpoint>> writers_;
+  std::map<std::string, std::string> readers_;
+};
+
+struct AnySubscription {
+  virtual ~AnySubscription() = default;
+};
+template <class PST>
+struct TypedSubscription : AnySubscription {
+  TypedSubscription(DdsParticipant& p, const std::string& topic, const QosProfile& qos,
+                    std::function<void(const std::string&)> on_sample)
+      : sub(p, topic, qos, [on_sample](const typename PST::type& m, const fdds::SampleInfo&) {
+          std::ostringstream out;
+          snake_dc::tools::YamlWriter w(out);
+          snake_dc::tools::print(w, m);
+          on_sample(out.str());
+        }) {}
+  Subscription<PST> sub;
+};
+
+using SubscriptionFactory = std::unique_ptr<AnySubscription> (*)(
+    DdsParticipant&, const std::string&, const QosProfile&, std::function<void(const std::string&)>);
+
+template <class PST>
+std::unique_ptr<AnySubscription> make(DdsParticipant& p, const std::string& t, const QosProfile& q,
+                                      std::function<void(const std::string&)> f) {
+  return std::make_unique<TypedSubscription<PST>>(p, t, q, std::move(f));
+}
+
+const std::map<std::string, SubscriptionFactory>& registry() {
+  static const std::map<std::string, SubscriptionFactory> r = {
+      {"sensor_msgs::msg::dds_::JointState_", &make<sensor_msgs::msg::JointStatePubSubType>},
+      {"rosgraph_msgs::msg::dds_::Clock_", &make<rosgraph_msgs::msg::ClockPubSubType>},
+      {"lifecycle_msgs::msg::dds_::TransitionEvent_", &make<lifecycle_msgs::msg::TransitionEventPubSubType>},
+      {"snake_msgs::msg::dds_::GaitCommand_", &make<snake_msgs::msg::GaitCommandPubSubType>},
+      {"snake_msgs::msg::dds_::JointCommand_", &make<snake_msgs::msg::JointCommandPubSubType>},
+      {"snake_msgs::msg::dds_::ControllerState_", &make<snake_msgs::msg::ControllerStatePubSubType>},
+      {"snake_msgs::msg::dds_::ModuleFeedbackArray_", &make<snake_msgs::msg::ModuleFeedbackArrayPubSubType>},
+      {"snake_msgs::msg::dds_::ModuleCommandArray_", &make<snake_msgs::msg::ModuleCommandArrayPubSubType>},
+      {"snake_msgs::msg::dds_::BodyState_", &make<snake_msgs::msg::BodyStatePubSubType>},
+  };
+  return r;
+}
+
+/// "TypeName_" in the ROS form "pkg/msg/Name".
+std::string ros_type(const std::string& dds_type) {
+  std::string t = dds_type;
+  const auto pos = t.find("::dds_::");
+  if (pos != std::string::npos) t.erase(pos, 6);
+  if (!t.empty() && t.back() == '_') t.pop_back();
+  for (std::size_t p; (p = t.find("::")) != std::string::npos;) t.replace(p, 2, "/");
+  return t;
+}
+
+std::atomic<bool> g_interrupted{false};
+
+class Ctl {
+ public:
+  explicit Ctl(Options options)
+      : options_(std::move(options)),
+        participant_("snakectl", ParticipantOptions{domain_id_from_environment(), false, &discovery_}) {}
+
+  std::chrono::milliseconds timeout() const {
+    return std::chrono::milliseconds(static_cast<long>(options_.timeout * 1000));
+  }
+  std::string node_name(const std::string& node) const {
+    return node.front() == '/' ? node : node_fqn(options_.ns, node);
+  }
+  std::string topic_name(const std::string& topic) const {
+    return topic.front() == '/' ? topic : resolve_name(options_.ns, "snakectl", topic);
+  }
+
+  int not_found(const std::string& node) {
+    std::cerr << "Node not found: " << node << " (its lifecycle services did not answer within "
+              << options_.timeout << " s)\n";
+    return 1;
+  }
+
+  int lifecycle_get(const std::string& node) {
+    ServiceClient<lifecycle_msgs::srv::GetState_RequestPubSubType,
+                  lifecycle_msgs::srv::GetState_ResponsePubSubType>
+        client(participant_, node + "/get_state");
+    if (!client.wait_for_service(timeout())) return not_found(node);
+    auto reply = client.call({}, timeout());
+    if (!reply) return not_found(node);
+    std::cout << reply->current_state().label() << " [" << int(reply->current_state().id()) << "]\n";
+    return 0;
+  }
+
+  std::optional<lifecycle_msgs::srv::GetAvailableTransitions_Response> transitions(const std::string& node) {
+    ServiceClient<lifecycle_msgs::srv::GetAvailableTransitions_RequestPubSubType,
+                  lifecycle_msgs::srv::GetAvailableTransitions_ResponsePubSubType>
+        client(participant_, node + "/get_available_transitions");
+    if (!client.wait_for_service(timeout())) return std::nullopt;
+    return client.call({}, timeout());
+  }
+
+  int lifecycle_list(const std::string& node) {
+    auto reply = transitions(node);
+    if (!reply) return not_found(node);
+    for (const auto& t : reply->available_transitions())
+      std::cout << "- " << t.transition().label() << " [" << int(t.transition().id()) << "]\n\tStart: "
+                << t.start_state().label() << "\n\tGoal: " << t.goal_state().label() << "\n";
+    return 0;
+  }
+
+  int lifecycle_set(const std::string& node, const std::string& requested) {
+    auto available = transitions(node);
+    if (!available) return not_found(node);
+    std::optional<lifecycle_msgs::msg::Transition> chosen;
+    for (const auto& t : available->available_transitions())
+      if (t.transition().label() == requested || std::to_string(t.transition().id()) == requested)
+        chosen = t.transition();
+    if (!chosen) {
+      std::cerr << "Unknown transition requested, available ones are:\n";
+      for (const auto& t : available->available_transitions())
+        std::cerr << "- " << t.transition().label() << " [" << int(t.transition().id()) << "]\n";
+      return 1;
+    }
+    ServiceClient<lifecycle_msgs::srv::ChangeState_RequestPubSubType,
+                  lifecycle_msgs::srv::ChangeState_ResponsePubSubType>
+        client(participant_, node + "/change_state");
+    if (!client.wait_for_service(timeout())) return not_found(node);
+    lifecycle_msgs::srv::ChangeState_Request request;
+    request.transition(*chosen);
+    // A transition may take a while (configure loads a world): wait at least 60 s for it.
+    auto reply = client.call(request, std::max(timeout(), std::chrono::milliseconds(60000)));
+    if (!reply) {
+      std::cerr << "No reply from " << node << "/change_state\n";
+      return 1;
+    }
+    if (reply->success()) {
+      std::cout << "Transitioning successful\n";
+      return 0;
+    }
+    std::cout << "Transitioning failed\n";
+    return 1;
+  }
+
+  void spin_discovery() {
+    std::this_thread::sleep_for(std::min(timeout(), std::chrono::milliseconds(1500)));
+  }
+
+  int node_list(bool lifecycle_only) {
+    spin_discovery();
+    const auto topics = discovery_.topics();
+    for (const auto& name : discovery_.participant_names()) {
+      if (name.empty() || name.front() != '/') continue;  // not a snake_dc node (or snakectl)
+      if (lifecycle_only && !topics.count(service_request_to_dds(name + "/get_state"))) continue;
+      std::cout << name << "\n";
+    }
+    return 0;
+  }
+
+  int topic_list() {
+    spin_discovery();
+    for (const auto& [dds_topic, type] : discovery_.topics()) {
+      const std::string ros = dds_to_topic(dds_topic);
+      if (ros.empty()) continue;
+      std::cout << ros;
+      if (options_.types) std::cout << " [" << ros_type(type) << "]";
+      std::cout << "\n";
+    }
+    return 0;
+  }
+
+  // Waits for a writer on the topic, picks a compatible reader QoS, subscribes with the printer.
+  std::unique_ptr<AnySubscription> subscribe(const std::string& topic,
+                                             std::function<void(const std::string&)> on_sample,
+                                             int& error) {
+    const std::string dds_topic = topic_to_dds(topic);
+    const auto deadline = Clock::now() + timeout();
+    std::vector<Discovery::Endpoint> writers;
+    while (Clock::now() < deadline && (writers = discovery_.writers(dds_topic)).empty())
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (writers.empty()) {
+      std::cerr << "No publisher on " << topic << " within " << options_.timeout << " s\n";
+      error = 1;
+      return nullptr;
+    }
+    auto it = registry().find(writers.front().type);
+    if (it == registry().end()) {
+      std::cerr << "Cannot echo type " << ros_type(writers.front().type) << " (not known to snakectl)\n";
+      error = 1;
+      return nullptr;
+    }
+    QosProfile qos{true, true, 10};
+    for (const auto& w : writers) {
+      qos.reliable = qos.reliable && w.reliable;
+      qos.transient_local = qos.transient_local && w.transient_local;
+    }
+    return it->second(participant_, dds_topic, qos, std::move(on_sample));
+  }
+
+  int topic_echo(const std::string& topic) {
+    std::mutex m;
+    std::atomic<bool> done{false};
+    int error = 0;
+    auto sub = subscribe(topic, [&](const std::string& yaml) {
+      std::lock_guard<std::mutex> lock(m);
+      if (done) return;
+      std::cout << yaml << "---" << std::endl;
+      if (options_.once) done = true;
+    }, error);
+    if (!sub) return error;
+    while (!done && !g_interrupted) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return 0;
+  }
+
+  int topic_hz(const std::string& topic) {
+    std::mutex m;
+    std::vector<double> stamps;  // arrival times of the current window, s
+    int error = 0;
+    const auto start = Clock::now();
+    auto sub = subscribe(topic, [&](const std::string&) {
+      std::lock_guard<std::mutex> lock(m);
+      stamps.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    }, error);
+    if (!sub) return error;
+    int reports = 0;
+    while (!g_interrupted && (options_.count == 0 || reports < options_.count)) {
+      std::this_thread::sleep_for(std::chrono::seconds(1));
+      std::lock_guard<std::mutex> lock(m);
+      if (stamps.size() < 2) {
+        std::cout << "no new messages" << std::endl;
+        continue;
+      }
+      double min = 1e9, max = 0, sum = 0, sq = 0;
+      for (std::size_t i = 1; i < stamps.size(); ++i) {
+        const double d = stamps[i] - stamps[i - 1];
+        min = std::min(min, d);
+        max = std::max(max, d);
+        sum += d;
+        sq += d * d;
+      }
+      const double n = static_cast<double>(stamps.size() - 1);
+      const double mean = sum / n;
+      std::printf("average rate: %.3f\n\tmin: %.6fs max: %.6fs std dev: %.6fs window: %zu\n", 1.0 / mean,
+                  min, max, std::sqrt(std::max(0.0, sq / n - mean * mean)), stamps.size());
+      std::fflush(stdout);
+      stamps.erase(stamps.begin(), stamps.end() - 1);
+      ++reports;
+    }
+    return 0;
+  }
+
+  int run() {
+    const auto& w = options_.words;
+    if (w.size() >= 2 && w[0] == "lifecycle") {
+      if (w[1] == "nodes" && w.size() == 2) return node_list(true);
+      if (w.size() >= 3) {
+        const std::string node = node_name(w[2]);
+        if (w[1] == "get" && w.size() == 3) return lifecycle_get(node);
+        if (w[1] == "list" && w.size() == 3) return lifecycle_list(node);
+        if (w[1] == "set" && w.size() == 4) return lifecycle_set(node, w[3]);
+      }
+    } else if (w.size() == 2 && w[0] == "node" && w[1] == "list") {
+      return node_list(false);
+    } else if (w.size() >= 2 && w[0] == "topic") {
+      if (w[1] == "list" && w.size() == 2) return topic_list();
+      if (w[1] == "echo" && w.size() == 3) return topic_echo(topic_name(w[2]));
+      if (w[1] == "hz" && w.size() == 3) return topic_hz(topic_name(w[2]));
+    }
+    return usage();
+  }
+
+ private:
+  Options options_;
+  Discovery discovery_;
+  DdsParticipant participant_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+      return argv[++i];
+    };
+    try {
+      if (a == "--timeout") options.timeout = std::stod(next());
+      else if (a == "--namespace") options.ns = next();
+      else if (a == "--once") options.once = true;
+      else if (a == "-t" || a == "--show-types") options.types = true;
+      else if (a == "--count") options.count = std::stoi(next());
+      else if (a == "-h" || a == "--help") return usage();
+      else options.words.push_back(a);
+    } catch (const std::exception& e) {
+      std::cerr << "snakectl: " << a << ": " << e.what() << "\n";
+      return 2;
+    }
+  }
+  std::signal(SIGINT, [](int) { g_interrupted = true; });
+  std::signal(SIGTERM, [](int) { g_interrupted = true; });
+  try {
+    return Ctl(options).run();
+  } catch (const std::exception& e) {
+    std::cerr << "snakectl: " << e.what() << "\n";
+    return 1;
+  }
+}
