@@ -1,1 +1,3 @@
-# filled in by later work
+add_subdirectory(sea_model)
+add_subdirectory(core)
+add_subdirectory(component)

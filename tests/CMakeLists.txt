@@ -43,3 +43,7 @@ snake_dc_add_test(test_runtime_dds
   SOURCES runtime/test_lifecycle_node.cpp runtime/test_component_process.cpp
   LIBS snake_dc_test_probe LABELS runtime)
 add_dependencies(test_runtime_dds lifecycle_probe snakectl)
+
+snake_dc_add_test(test_hal_core
+  SOURCES hal/test_sea_model.cpp hal/test_hal_core.cpp
+  LIBS snake_dc::hal_core LABELS hal)

@@ -145,9 +145,15 @@ LifecycleNode::LifecycleNode(Options options, ParameterDeclarations declarations
     }
     return on_configure(parameters_);
   };
-  callbacks.on_cleanup = [this](State) { return on_cleanup(); };
+  callbacks.on_cleanup = [this](State) {
+    const auto r = on_cleanup();
+    return force_error_ ? CallbackReturn::kError : r;
+  };
   callbacks.on_activate = [this](State) { return on_activate(); };
-  callbacks.on_deactivate = [this](State) { return on_deactivate(); };
+  callbacks.on_deactivate = [this](State) {
+    const auto r = on_deactivate();
+    return force_error_ ? CallbackReturn::kError : r;
+  };
   callbacks.on_shutdown = [this](State previous) { return on_shutdown(previous); };
   callbacks.on_error = [this](State previous) { return on_error(previous); };
   machine_ = std::make_unique<LifecycleStateMachine>(
@@ -228,6 +234,12 @@ void LifecycleNode::log_info(const std::string& m) const { log(LogLevel::kInfo, 
 void LifecycleNode::log_warn(const std::string& m) const { log(LogLevel::kWarn, fqn_, m); }
 void LifecycleNode::log_error(const std::string& m) const { log(LogLevel::kError, fqn_, m); }
 
+void LifecycleNode::raise_error(const std::string& message) {
+  if (error_queued_.exchange(true)) return;
+  set_error(message);
+  enqueue_change_state(0, "<error>", [this](bool) { error_queued_ = false; });
+}
+
 void LifecycleNode::enqueue_change_state(std::uint8_t id, std::string text,
                                          std::function<void(bool)> done) {
   {
@@ -246,6 +258,18 @@ void LifecycleNode::worker_loop() {
       if (stopping_) return;
       job = std::move(jobs_.front());
       jobs_.pop_front();
+    }
+    if (job.label == "<error>") {
+      const State now = state();
+      const std::string reason = last_error();
+      if (now == State::kActive || now == State::kInactive) {
+        force_error_ = true;
+        trigger(now == State::kActive ? Transition::kDeactivate : Transition::kCleanup);
+        force_error_ = false;
+        set_error(reason);
+      }
+      job.done(true);
+      continue;
     }
     std::optional<Transition> transition;
     {

@@ -86,6 +86,10 @@ class LifecycleNode {
   virtual CallbackReturn on_error(State /*previous*/) { return CallbackReturn::kSuccess; }
   /// Records the reason of a FAILURE or ERROR (also logged).
   void set_error(const std::string& message);
+  /// A fault found outside a transition (a module stopped answering): on the worker, deactivate
+  /// (from active) or clean up (from inactive) with the result forced to ERROR, so the node goes
+  /// through errorprocessing and on_error. Safe to call from any thread, more than once.
+  void raise_error(const std::string& message);
 
  private:
   friend class LifecycleEndpoints;
@@ -117,6 +121,8 @@ class LifecycleNode {
   std::condition_variable jobs_cv_;
   std::deque<Job> jobs_;
   bool stopping_ = false;
+  std::atomic<bool> force_error_{false};
+  std::atomic<bool> error_queued_{false};
   bool stopped_ = false;
   std::thread worker_;
 };

@@ -1,0 +1,80 @@
+#pragma once
+/// HAL component: the series-elastic modules as joints, the same for simulated or real modules.
+///
+/// Topics (relative names, resolved in the node's namespace, default /snake):
+///   subscribes  joint_commands   snake_msgs/JointCommand   (best effort, keep last 1)
+///               module_feedback  snake_msgs/ModuleFeedbackArray (via the module bus)
+///   publishes   joint_states     sensor_msgs/JointState: position rad, velocity rad/s (filtered),
+///                                effort = SEA spring torque N·m; stamp = the feedback's stamp
+///               module_commands  snake_msgs/ModuleCommandArray (via the module bus)
+///               hal_diagnostics  snake_msgs/HalDiagnostics at 1/10 of the feedback rate
+/// Parameters:
+///   calibration_file (string, ""): module calibration YAML; "" = default SEA snake of module_count
+///   module_count (int, 16), module_timeout (s, 0.25), command_lifetime (s, 0.1),
+///   configure_timeout (s, 2.0), safe_mode ("hold" | "limp"), velocity_cutoff (Hz, 20)
+/// Lifecycle (as ros2_control hardware interfaces):
+///   configure   load calibration, open the bus, wait for feedback: exactly the calibrated ids
+///               must answer (missing, unexpected or duplicate ids -> FAILURE naming them).
+///   inactive    joint states are published; every feedback is answered with safe_mode.
+///   activate    joint commands are limited (position clamp, velocity slew) and forwarded; NaN,
+///               infinite or wrong-length commands are refused whole and counted.
+///   active      a feedback with no command within command_lifetime is answered with hold;
+///               fresh commands resume (slewed from the held angle).
+///   deactivate  back to inactive: modules get safe_mode.
+///   fault       no feedback for module_timeout -> error processing: commands stop, the modules
+///               get safe_mode once more, the node ends unconfigured with the fault in last_error.
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "snake_dc/hal/hal_core.hpp"
+#include "snake_dc/hal/module_bus.hpp"
+#include "snake_dc/runtime/lifecycle_node.hpp"
+
+namespace snake_dc::hal {
+
+class HalComponent : public runtime::LifecycleNode {
+ public:
+  /// Builds a bus for the configured node (default: DdsModuleBus); tests pass a test double.
+  using BusFactory = std::function<std::unique_ptr<ModuleBus>(HalComponent&)>;
+
+  explicit HalComponent(Options options, BusFactory bus_factory = {});
+  ~HalComponent() override;
+  static runtime::ParameterDeclarations declare();
+
+  /// Counters and status (thread safe copy).
+  HalCounters counters() const;
+  std::string status() const;
+
+ protected:
+  runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
+  runtime::CallbackReturn on_activate() override;
+  runtime::CallbackReturn on_deactivate() override;
+  runtime::CallbackReturn on_cleanup() override;
+  runtime::CallbackReturn on_shutdown(runtime::State previous) override;
+  runtime::CallbackReturn on_error(runtime::State previous) override;
+
+ private:
+  struct Endpoints;
+  void handle_feedback(const FeedbackFrame& frame);
+  void watchdog_loop();
+  void write_outside_lock(std::optional<CommandFrame> frame);
+  void release();
+  static double monotonic_now();
+
+  BusFactory bus_factory_;
+  mutable std::mutex mutex_;
+  std::unique_ptr<HalCore> core_;
+  std::unique_ptr<ModuleBus> bus_;
+  std::unique_ptr<Endpoints> endpoints_;
+  ModuleMode safe_mode_ = ModuleMode::kHold;
+  double configure_timeout_ = 2.0;
+  std::atomic<bool> configured_{false};
+  std::atomic<bool> watching_{false};
+  std::thread watchdog_;
+  std::uint64_t feedback_count_ = 0;
+};
+
+}  // namespace snake_dc::hal

@@ -1,0 +1,282 @@
+#include "snake_dc/hal/hal_component.hpp"
+
+#include <chrono>
+#include <condition_variable>
+
+#include "sensor_msgs/msg/JointStatePubSubTypes.h"
+#include "snake_dc/hal/dds_module_bus.hpp"
+#include "snake_dc/runtime/publisher.hpp"
+#include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/subscription.hpp"
+#include "snake_dc/runtime/time_conversions.hpp"
+#include "snake_msgs/msg/HalDiagnosticsPubSubTypes.h"
+#include "snake_msgs/msg/JointCommandPubSubTypes.h"
+
+namespace snake_dc::hal {
+
+using namespace snake_dc::runtime;
+
+struct HalComponent::Endpoints {
+  Publisher<sensor_msgs::msg::JointStatePubSubType> joint_states;
+  Publisher<snake_msgs::msg::HalDiagnosticsPubSubType> diagnostics;
+  std::unique_ptr<Subscription<snake_msgs::msg::JointCommandPubSubType>> commands;
+  sensor_msgs::msg::JointState state_msg;     // touched by the feedback thread only
+  snake_msgs::msg::HalDiagnostics diag_msg;   // idem
+  CommandFrame command_frame;                 // touched by the command thread only
+  std::mutex first_mutex;
+  std::condition_variable first_cv;
+  bool first_seen = false;
+  std::vector<std::string> first_problems;
+
+  explicit Endpoints(HalComponent& c)
+      : joint_states(c.participant(), topic_to_dds(c.resolve("joint_states")), QosProfile::sensor_data()),
+        diagnostics(c.participant(), topic_to_dds(c.resolve("hal_diagnostics")), QosProfile::sensor_data()) {}
+};
+
+ParameterDeclarations HalComponent::declare() {
+  ParameterDeclarations d;
+  d.declare({"calibration_file", ParameterType::kString, std::string(""),
+             "module calibration YAML; empty: default SEA snake of module_count modules", {}, {}, {}});
+  d.declare({"module_count", ParameterType::kInteger, std::int64_t{16},
+             "modules when no calibration file is given", 2.0, 256.0, {}});
+  d.declare({"module_timeout", ParameterType::kDouble, 0.25,
+             "no module feedback for this long is a fault, s (wall clock)", 0.001, 60.0, {}});
+  d.declare({"command_lifetime", ParameterType::kDouble, 0.1,
+             "feedback unanswered by the controller this long gets a hold, s", 0.001, 60.0, {}});
+  d.declare({"configure_timeout", ParameterType::kDouble, 2.0,
+             "how long configure waits for the modules to answer, s", 0.01, 600.0, {}});
+  d.declare({"safe_mode", ParameterType::kString, std::string("hold"),
+             "what the modules do while inactive and after a fault", {}, {}, {"hold", "limp"}});
+  d.declare({"velocity_cutoff", ParameterType::kDouble, 20.0,
+             "joint velocity low-pass cutoff, Hz (0: unfiltered)", 0.0, 10000.0, {}});
+  return d;
+}
+
+HalComponent::HalComponent(Options options, BusFactory bus_factory)
+    : LifecycleNode(std::move(options), declare()), bus_factory_(std::move(bus_factory)) {
+  if (!bus_factory_) {
+    bus_factory_ = [](HalComponent& c) {
+      return std::make_unique<DdsModuleBus>(c.participant(), c.resolve("module_feedback"),
+                                            c.resolve("module_commands"));
+    };
+  }
+}
+
+HalComponent::~HalComponent() { stop(); }
+
+double HalComponent::monotonic_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+HalCounters HalComponent::counters() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return core_ ? core_->counters() : HalCounters{};
+}
+
+std::string HalComponent::status() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return core_ ? core_->status() : "unconfigured";
+}
+
+CallbackReturn HalComponent::on_configure(const Parameters& p) {
+  RobotCalibration calibration;
+  try {
+    const std::string& file = p.get_string("calibration_file");
+    calibration = file.empty() ? default_calibration(static_cast<int>(p.get_int("module_count")))
+                               : load_calibration(file);
+  } catch (const CalibrationError& e) {
+    set_error(e.what());
+    return CallbackReturn::kFailure;
+  }
+  HalParams params;
+  params.module_timeout = p.get_double("module_timeout");
+  params.command_lifetime = p.get_double("command_lifetime");
+  params.velocity_cutoff_hz = p.get_double("velocity_cutoff");
+  safe_mode_ = p.get_string("safe_mode") == "limp" ? ModuleMode::kLimp : ModuleMode::kHold;
+  params.inactive_mode = safe_mode_;
+  configure_timeout_ = p.get_double("configure_timeout");
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    core_ = std::make_unique<HalCore>(calibration, params);
+    core_->reset(monotonic_now());
+    endpoints_ = std::make_unique<Endpoints>(*this);
+    auto& names = endpoints_->state_msg.name();
+    for (const auto& m : calibration.modules) names.push_back(m.joint_name);
+    endpoints_->state_msg.header().frame_id("snake_base");
+    endpoints_->commands = std::make_unique<Subscription<snake_msgs::msg::JointCommandPubSubType>>(
+        participant(), topic_to_dds(resolve("joint_commands")), QosProfile::sensor_data(),
+        [this](const snake_msgs::msg::JointCommand& m, const auto&) {
+          std::unique_lock<std::mutex> guard(mutex_);
+          if (!core_) return;
+          CommandFrame& frame = endpoints_->command_frame;
+          const auto result = core_->on_command(to_ns(m.header().stamp()), m.position(), m.velocity(),
+                                                monotonic_now(), frame);
+          guard.unlock();
+          if (result == CommandResult::kForwarded) bus_->write(frame);
+        });
+    bus_ = bus_factory_(*this);
+  }
+  std::string error;
+  if (!bus_->open([this](const FeedbackFrame& f) { handle_feedback(f); }, error)) {
+    set_error("cannot open the module bus: " + error);
+    release();
+    return CallbackReturn::kFailure;
+  }
+  {
+    std::unique_lock<std::mutex> lock(endpoints_->first_mutex);
+    if (!endpoints_->first_cv.wait_for(lock, std::chrono::duration<double>(configure_timeout_),
+                                       [&] { return endpoints_->first_seen; })) {
+      lock.unlock();
+      set_error("no module answered on " + resolve("module_feedback") + " within " +
+                std::to_string(configure_timeout_) + " s (expected " +
+                std::to_string(calibration.modules.size()) + " modules)");
+      release();
+      return CallbackReturn::kFailure;
+    }
+    if (!endpoints_->first_problems.empty()) {
+      std::string text = "modules do not match the calibration: ";
+      for (std::size_t i = 0; i < endpoints_->first_problems.size(); ++i)
+        text += (i ? "; " : "") + endpoints_->first_problems[i];
+      lock.unlock();
+      set_error(text);
+      release();
+      return CallbackReturn::kFailure;
+    }
+  }
+  configured_ = true;
+  watching_ = true;
+  watchdog_ = std::thread([this] { watchdog_loop(); });
+  log_info("configured: " + std::to_string(calibration.modules.size()) + " modules answered");
+  return CallbackReturn::kSuccess;
+}
+
+void HalComponent::handle_feedback(const FeedbackFrame& frame) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (!core_ || !endpoints_) return;
+  Endpoints& e = *endpoints_;
+  {
+    std::lock_guard<std::mutex> first(e.first_mutex);
+    if (!e.first_seen) {
+      e.first_problems = core_->check_modules(frame);
+      e.first_seen = true;
+      e.first_cv.notify_all();
+    }
+  }
+  if (!configured_) return;  // configure is still checking the modules
+  JointStates states;
+  std::string error;
+  std::optional<CommandFrame> safe;
+  if (!core_->on_feedback(frame, monotonic_now(), states, error, safe)) {
+    if (++feedback_count_ % 200 == 1) log_warn("feedback refused: " + error);
+    return;
+  }
+  e.state_msg.header().stamp(from_ns(states.stamp_ns));
+  e.state_msg.position(states.position);
+  e.state_msg.velocity(states.velocity);
+  e.state_msg.effort(states.effort);
+  const bool send_diagnostics = ++feedback_count_ % 10 == 0;
+  if (send_diagnostics) {
+    const auto& c = core_->counters();
+    e.diag_msg.header().stamp(from_ns(states.stamp_ns));
+    e.diag_msg.status(core_->status());
+    e.diag_msg.feedback_frames(c.feedback_frames);
+    e.diag_msg.commands_forwarded(c.commands_forwarded);
+    e.diag_msg.rejected_non_finite(c.rejected_non_finite);
+    e.diag_msg.rejected_wrong_length(c.rejected_wrong_length);
+    e.diag_msg.clamped_position(c.clamped_position);
+    e.diag_msg.slewed(c.slewed);
+    e.diag_msg.clamped_velocity(c.clamped_velocity);
+    e.diag_msg.stale_holds(c.stale_holds);
+    e.diag_msg.modules().resize(core_->last_feedback().size());
+    for (std::size_t i = 0; i < core_->last_feedback().size(); ++i) {
+      const auto& f = core_->last_feedback()[i];
+      auto& m = e.diag_msg.modules()[i];
+      m.id(f.id);
+      m.output_angle(f.output_angle);
+      m.spring_deflection(f.spring_deflection);
+      m.motor_angle(f.motor_angle);
+      m.velocity(f.velocity);
+      m.temperature(f.temperature);
+      m.fault_flags(f.fault_flags);
+    }
+  }
+  lock.unlock();
+  // Publish outside the lock: an in-process controller answers synchronously inside publish().
+  if (safe) bus_->write(*safe);
+  e.joint_states.publish(e.state_msg);
+  if (send_diagnostics) e.diagnostics.publish(e.diag_msg);
+}
+
+void HalComponent::watchdog_loop() {
+  while (watching_) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::string fault;
+    std::optional<CommandFrame> hold;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!core_) continue;
+      hold = core_->on_tick(monotonic_now(), fault);
+    }
+    if (hold) bus_->write(*hold);
+    if (!fault.empty()) {
+      raise_error("module fault: " + fault);
+      return;
+    }
+  }
+}
+
+CallbackReturn HalComponent::on_activate() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  core_->set_active(true);
+  return CallbackReturn::kSuccess;
+}
+
+CallbackReturn HalComponent::on_deactivate() {
+  CommandFrame safe;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    core_->set_active(false);
+    safe = core_->safe_frame(safe_mode_);
+  }
+  bus_->write(safe);
+  return CallbackReturn::kSuccess;
+}
+
+void HalComponent::release() {
+  watching_ = false;
+  if (watchdog_.joinable() && watchdog_.get_id() != std::this_thread::get_id()) watchdog_.join();
+  else if (watchdog_.joinable()) watchdog_.detach();
+  if (bus_) bus_->close();
+  std::lock_guard<std::mutex> lock(mutex_);
+  configured_ = false;
+  endpoints_.reset();
+  bus_.reset();
+  core_.reset();
+}
+
+CallbackReturn HalComponent::on_cleanup() {
+  release();
+  return CallbackReturn::kSuccess;
+}
+
+CallbackReturn HalComponent::on_shutdown(State previous) {
+  if (previous == State::kActive) on_deactivate();
+  release();
+  return CallbackReturn::kSuccess;
+}
+
+CallbackReturn HalComponent::on_error(State) {
+  // Leave the modules safe once more, then drop everything: the node ends unconfigured.
+  if (bus_) {
+    CommandFrame safe;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (core_) safe = core_->safe_frame(safe_mode_);
+    }
+    if (!safe.modules.empty()) bus_->write(safe);
+  }
+  release();
+  return CallbackReturn::kSuccess;
+}
+
+}  // namespace snake_dc::hal

@@ -1,0 +1,111 @@
+#pragma once
+/// The HAL's logic without middleware or clocks (the caller passes `now`, s, monotonic):
+/// feedback -> joint states, joint commands -> limited module commands, command lifetime,
+/// module timeout, and the safe commands of each state.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "snake_dc/hal/module_bus.hpp"
+#include "snake_dc/hal/module_calibration.hpp"
+#include "snake_dc/hal/sea_module_model.hpp"
+
+namespace snake_dc::hal {
+
+struct HalParams {
+  double module_timeout = 0.25;     ///< no feedback for this long -> fault, s (wall clock)
+  double command_lifetime = 0.1;    ///< a feedback unanswered this long gets a hold, s
+  ModuleMode inactive_mode = ModuleMode::kHold;  ///< what modules do while inactive: hold or limp
+  double velocity_cutoff_hz = 20.0; ///< joint velocity low-pass, Hz (0: raw)
+};
+
+/// Counters reported in diagnostics.
+struct HalCounters {
+  std::uint64_t feedback_frames = 0;
+  std::uint64_t commands_forwarded = 0;
+  std::uint64_t rejected_non_finite = 0;
+  std::uint64_t rejected_wrong_length = 0;
+  std::uint64_t clamped_position = 0;
+  std::uint64_t slewed = 0;
+  std::uint64_t clamped_velocity = 0;
+  std::uint64_t stale_holds = 0;
+};
+
+/// Joint states in body order, ready for sensor_msgs/JointState.
+struct JointStates {
+  std::int64_t stamp_ns = 0;
+  std::vector<double> position, velocity, effort;
+};
+
+enum class CommandResult {
+  kForwarded,           ///< `out` holds the module commands to write
+  kNotActive,           ///< valid, but the HAL is not active: nothing written
+  kRejectedNonFinite,   ///< a NaN or infinite entry: nothing written, counted
+  kRejectedWrongLength, ///< not one entry per joint: nothing written, counted
+};
+
+class HalCore {
+ public:
+  HalCore(RobotCalibration calibration, HalParams params);
+
+  /// Problems with who answered: missing, unexpected or duplicate ids (empty when exact).
+  std::vector<std::string> check_modules(const FeedbackFrame& frame) const;
+
+  /// Activation switches between forwarding commands and the inactive safe mode.
+  void set_active(bool active);
+  bool active() const { return active_; }
+
+  /// Converts a feedback frame (any module order) to joint states. Returns false with `error`
+  /// if the frame does not hold exactly the calibrated modules. When not active, `safe` receives
+  /// the inactive-mode answer to write at once (so a lockstep simulator keeps stepping).
+  bool on_feedback(const FeedbackFrame& frame, double now, JointStates& states, std::string& error,
+                   std::optional<CommandFrame>& safe);
+
+  /// Validates and limits a joint command stamped `stamp_ns` (the joint state it answers).
+  /// velocity may be empty. NaN/inf or wrong length are refused whole (the modules keep their
+  /// last command) and counted; out-of-limit entries are clamped/slewed and counted.
+  CommandResult on_command(std::int64_t stamp_ns, const std::vector<double>& position,
+                           const std::vector<double>& velocity, double now, CommandFrame& out);
+
+  /// Watchdog. Returns a hold frame when the newest feedback has waited longer than the command
+  /// lifetime (active only); sets `fault` when no feedback arrived for module_timeout.
+  std::optional<CommandFrame> on_tick(double now, std::string& fault);
+
+  /// Every module in `mode` (hold or limp), answering the newest feedback.
+  CommandFrame safe_frame(ModuleMode mode) const;
+
+  const HalCounters& counters() const { return counters_; }
+  const RobotCalibration& calibration() const { return calibration_; }
+  /// The last raw feedback in body order (empty before the first frame).
+  const std::vector<RawFeedback>& last_feedback() const { return last_feedback_; }
+  /// "ok", "holding: stale commands" or "fault: ..." for diagnostics.
+  const std::string& status() const { return status_; }
+  /// Clears the time base (call on configure): the module timeout starts counting again.
+  void reset(double now);
+
+ private:
+  std::uint64_t sequence_for(std::int64_t stamp_ns) const;
+
+  RobotCalibration calibration_;
+  HalParams params_;
+  std::vector<VelocityFilter> filters_;
+  std::vector<double> last_setpoint_;  // joint frame, for slewing
+  bool have_setpoint_ = false;
+  bool active_ = false;
+  HalCounters counters_;
+  std::vector<RawFeedback> last_feedback_;
+  std::int64_t last_stamp_ns_ = 0;
+  double last_feedback_time_ = 0.0;
+  double last_command_time_ = 0.0;
+  std::uint64_t newest_sequence_ = 0;
+  bool newest_answered_ = true;
+  double newest_arrival_ = 0.0;
+  std::array<std::pair<std::int64_t, std::uint64_t>, 32> recent_{};  // stamp -> sequence
+  std::size_t recent_next_ = 0;
+  std::string status_ = "ok";
+};
+
+}  // namespace snake_dc::hal

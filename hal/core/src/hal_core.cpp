@@ -1,0 +1,183 @@
+#include "snake_dc/hal/hal_core.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace snake_dc::hal {
+namespace {
+
+std::string join(const std::vector<std::uint16_t>& ids) {
+  std::string s;
+  for (auto id : ids) s += (s.empty() ? "" : ", ") + std::to_string(id);
+  return s;
+}
+
+}  // namespace
+
+HalCore::HalCore(RobotCalibration calibration, HalParams params)
+    : calibration_(std::move(calibration)), params_(params) {
+  filters_.assign(calibration_.modules.size(), VelocityFilter(params_.velocity_cutoff_hz));
+  last_setpoint_.assign(calibration_.modules.size(), 0.0);
+}
+
+void HalCore::reset(double now) {
+  last_feedback_time_ = now;
+  last_command_time_ = now;
+  newest_answered_ = true;
+  have_setpoint_ = false;
+  for (auto& f : filters_) f.reset();
+  status_ = "ok";
+}
+
+std::vector<std::string> HalCore::check_modules(const FeedbackFrame& frame) const {
+  std::map<std::uint16_t, int> seen;
+  for (const auto& m : frame.modules) ++seen[m.id];
+  std::set<std::uint16_t> expected;
+  for (const auto& m : calibration_.modules) expected.insert(m.id);
+  std::vector<std::uint16_t> missing, extra, duplicate;
+  for (auto id : expected)
+    if (!seen.count(id)) missing.push_back(id);
+  for (const auto& [id, count] : seen) {
+    if (!expected.count(id)) extra.push_back(id);
+    if (count > 1) duplicate.push_back(id);
+  }
+  std::vector<std::string> problems;
+  if (!missing.empty()) problems.push_back("missing module ids: " + join(missing));
+  if (!extra.empty()) problems.push_back("unexpected module ids: " + join(extra));
+  if (!duplicate.empty()) problems.push_back("duplicate module ids: " + join(duplicate));
+  return problems;
+}
+
+void HalCore::set_active(bool active) {
+  active_ = active;
+  have_setpoint_ = false;  // the first command after activation slews from the measured angle
+  newest_answered_ = true;
+}
+
+bool HalCore::on_feedback(const FeedbackFrame& frame, double now, JointStates& states,
+                          std::string& error, std::optional<CommandFrame>& safe) {
+  safe.reset();
+  const auto problems = check_modules(frame);
+  if (!problems.empty()) {
+    error = problems.front();
+    for (std::size_t i = 1; i < problems.size(); ++i) error += "; " + problems[i];
+    return false;
+  }
+  const std::size_t n = calibration_.modules.size();
+  last_feedback_.resize(n);
+  states.position.resize(n);
+  states.velocity.resize(n);
+  states.effort.resize(n);
+  const double dt = static_cast<double>(frame.stamp_ns - last_stamp_ns_) * 1e-9;
+  for (const auto& raw : frame.modules) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto& cal = calibration_.modules[j];
+      if (cal.id != raw.id) continue;
+      const JointSample sample = joint_from_feedback(cal, raw);
+      states.position[j] = sample.position;
+      states.velocity[j] = filters_[j].update(sample.velocity, dt);
+      states.effort[j] = sample.effort;
+      last_feedback_[j] = raw;
+      break;
+    }
+  }
+  states.stamp_ns = frame.stamp_ns;
+  last_stamp_ns_ = frame.stamp_ns;
+  last_feedback_time_ = now;
+  ++counters_.feedback_frames;
+  recent_[recent_next_] = {frame.stamp_ns, frame.sequence};
+  recent_next_ = (recent_next_ + 1) % recent_.size();
+  newest_sequence_ = frame.sequence;
+  newest_arrival_ = now;
+  newest_answered_ = false;
+  if (!have_setpoint_) last_setpoint_ = states.position;
+  if (!active_) {
+    safe = safe_frame(params_.inactive_mode);
+    newest_answered_ = true;
+  }
+  if (status_.rfind("fault", 0) != 0) status_ = "ok";
+  return true;
+}
+
+std::uint64_t HalCore::sequence_for(std::int64_t stamp_ns) const {
+  for (const auto& [stamp, sequence] : recent_)
+    if (stamp == stamp_ns && stamp != 0) return sequence;
+  return newest_sequence_;
+}
+
+CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<double>& position,
+                                  const std::vector<double>& velocity, double now,
+                                  CommandFrame& out) {
+  const std::size_t n = calibration_.modules.size();
+  if (position.size() != n || (!velocity.empty() && velocity.size() != n)) {
+    ++counters_.rejected_wrong_length;
+    return CommandResult::kRejectedWrongLength;
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!std::isfinite(position[j]) || (!velocity.empty() && !std::isfinite(velocity[j]))) {
+      ++counters_.rejected_non_finite;
+      return CommandResult::kRejectedNonFinite;
+    }
+  }
+  if (!active_) return CommandResult::kNotActive;
+  const double dt = have_setpoint_ ? std::max(0.0, now - last_command_time_) : 0.0;
+  out.feedback_sequence = sequence_for(stamp_ns);
+  out.stamp_ns = stamp_ns;
+  out.modules.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    std::uint32_t limits = 0;
+    double applied = 0.0;
+    // Slew from the last set point; before the first command, from the measured angle.
+    out.modules[j] = limited_command(calibration_.modules[j], position[j],
+                                     velocity.empty() ? 0.0 : velocity[j], last_setpoint_[j],
+                                     have_setpoint_ ? dt : 0.0, limits, applied);
+    if (limits & kLimitPosition) ++counters_.clamped_position;
+    if (limits & kLimitSlew) ++counters_.slewed;
+    if (limits & kLimitVelocity) ++counters_.clamped_velocity;
+    last_setpoint_[j] = applied;
+  }
+  have_setpoint_ = true;
+  last_command_time_ = now;
+  if (out.feedback_sequence == newest_sequence_) newest_answered_ = true;
+  ++counters_.commands_forwarded;
+  status_ = "ok";
+  return CommandResult::kForwarded;
+}
+
+std::optional<CommandFrame> HalCore::on_tick(double now, std::string& fault) {
+  fault.clear();
+  if (now - last_feedback_time_ > params_.module_timeout) {
+    fault = "no module feedback for " + std::to_string(now - last_feedback_time_) + " s (timeout " +
+            std::to_string(params_.module_timeout) + " s)";
+    status_ = "fault: " + fault;
+    return std::nullopt;
+  }
+  if (active_ && !newest_answered_ && now - newest_arrival_ > params_.command_lifetime) {
+    newest_answered_ = true;
+    ++counters_.stale_holds;
+    status_ = "holding: stale commands";
+    have_setpoint_ = false;  // resume by slewing from where the modules hold
+    return safe_frame(ModuleMode::kHold);
+  }
+  return std::nullopt;
+}
+
+CommandFrame HalCore::safe_frame(ModuleMode mode) const {
+  CommandFrame frame;
+  frame.feedback_sequence = newest_sequence_;
+  frame.stamp_ns = last_stamp_ns_;
+  for (std::size_t j = 0; j < calibration_.modules.size(); ++j) {
+    const auto& cal = calibration_.modules[j];
+    RawCommand c;
+    c.id = cal.id;
+    c.mode = mode;
+    c.position = j < last_feedback_.size() ? last_feedback_[j].output_angle : cal.zero_offset;
+    c.torque_limit = cal.torque_limit;
+    frame.modules.push_back(c);
+  }
+  return frame;
+}
+
+}  // namespace snake_dc::hal

@@ -1,0 +1,143 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "snake_dc/hal/hal_core.hpp"
+
+using namespace snake_dc::hal;
+
+namespace {
+
+FeedbackFrame frame_for(const RobotCalibration& cal, std::uint64_t seq, std::int64_t stamp_ns) {
+  FeedbackFrame f;
+  f.sequence = seq;
+  f.stamp_ns = stamp_ns;
+  for (auto it = cal.modules.rbegin(); it != cal.modules.rend(); ++it) {  // any order on the bus
+    RawFeedback r;
+    r.id = it->id;
+    r.output_angle = 0.01 * it->order;
+    r.spring_deflection = 0.001 * it->order;
+    f.modules.push_back(r);
+  }
+  return f;
+}
+
+struct Fixture : ::testing::Test {
+  RobotCalibration cal = default_calibration(4);
+  HalCore core{cal, HalParams{}};
+  JointStates states;
+  std::string error;
+  std::optional<CommandFrame> safe;
+  CommandFrame out;
+};
+
+}  // namespace
+
+TEST_F(Fixture, FeedbackBecomesJointStatesInBodyOrder) {
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 1, 1000), 0.0, states, error, safe));
+  ASSERT_EQ(states.position.size(), 4u);
+  EXPECT_DOUBLE_EQ(states.position[3], 0.03);
+  EXPECT_DOUBLE_EQ(states.effort[2], 35.0 * 0.002);
+  ASSERT_TRUE(safe.has_value());  // inactive: answered with hold at once
+  EXPECT_EQ(safe->modules[0].mode, ModuleMode::kHold);
+  EXPECT_EQ(safe->feedback_sequence, 1u);
+}
+
+TEST_F(Fixture, MissingExtraAndDuplicateModules) {
+  auto f = frame_for(cal, 1, 1);
+  f.modules.pop_back();  // id 1 missing
+  f.modules.push_back(f.modules.front());  // id 4 twice
+  RawFeedback stranger;
+  stranger.id = 99;
+  f.modules.push_back(stranger);
+  const auto problems = core.check_modules(f);
+  ASSERT_EQ(problems.size(), 3u);
+  EXPECT_EQ(problems[0], "missing module ids: 1");
+  EXPECT_EQ(problems[1], "unexpected module ids: 99");
+  EXPECT_EQ(problems[2], "duplicate module ids: 4");
+  EXPECT_FALSE(core.on_feedback(f, 0.0, states, error, safe));
+  EXPECT_EQ(error, "missing module ids: 1; unexpected module ids: 99; duplicate module ids: 4");
+}
+
+TEST_F(Fixture, CommandsForwardedOnlyWhenActiveAndMatchedToTheirFeedback) {
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 7, 5000), 0.0, states, error, safe));
+  EXPECT_EQ(core.on_command(5000, {0, 0.01, 0.02, 0.03}, {}, 0.001, out), CommandResult::kNotActive);
+  core.set_active(true);
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 8, 6000), 0.01, states, error, safe));
+  EXPECT_FALSE(safe.has_value());
+  ASSERT_EQ(core.on_command(5000, {0, 0.01, 0.02, 0.03}, {}, 0.011, out), CommandResult::kForwarded);
+  EXPECT_EQ(out.feedback_sequence, 7u);  // the stamp names the feedback it answers
+  ASSERT_EQ(core.on_command(6000, {0, 0.01, 0.02, 0.03}, {}, 0.012, out), CommandResult::kForwarded);
+  EXPECT_EQ(out.feedback_sequence, 8u);
+  EXPECT_EQ(out.modules[2].mode, ModuleMode::kPosition);
+  EXPECT_DOUBLE_EQ(out.modules[2].position, 0.02);
+  EXPECT_EQ(core.counters().commands_forwarded, 2u);
+}
+
+TEST_F(Fixture, EachRejectedCommandKindIsCountedAndNothingIsWritten) {
+  core.set_active(true);
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 1, 1), 0.0, states, error, safe));
+  out.modules.clear();
+  EXPECT_EQ(core.on_command(1, {0, NAN, 0, 0}, {}, 0.0, out), CommandResult::kRejectedNonFinite);
+  EXPECT_EQ(core.on_command(1, {0, 0, 0, 0}, {0, 0, INFINITY, 0}, 0.0, out), CommandResult::kRejectedNonFinite);
+  EXPECT_EQ(core.on_command(1, {0, 0, 0}, {}, 0.0, out), CommandResult::kRejectedWrongLength);
+  EXPECT_EQ(core.on_command(1, {0, 0, 0, 0}, {0, 0}, 0.0, out), CommandResult::kRejectedWrongLength);
+  EXPECT_TRUE(out.modules.empty());
+  EXPECT_EQ(core.counters().rejected_non_finite, 2u);
+  EXPECT_EQ(core.counters().rejected_wrong_length, 2u);
+  EXPECT_EQ(core.counters().commands_forwarded, 0u);
+}
+
+TEST_F(Fixture, OutOfLimitCommandsAreClampedAndSlewedFromTheMeasuredAngle) {
+  core.set_active(true);
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 1, 1), 0.0, states, error, safe));
+  ASSERT_EQ(core.on_command(1, {3.0, 0.0, 0.0, 0.0}, {}, 0.0, out), CommandResult::kForwarded);
+  EXPECT_DOUBLE_EQ(out.modules[0].position, M_PI / 2);  // first command: clamped, not slewed
+  EXPECT_EQ(core.counters().clamped_position, 1u);
+  ASSERT_EQ(core.on_command(1, {-M_PI / 2, 0.0, 0.0, 0.0}, {}, 0.01, out), CommandResult::kForwarded);
+  EXPECT_NEAR(out.modules[0].position, M_PI / 2 - 3.0 * 0.01, 1e-12);  // 3 rad/s for 10 ms
+  EXPECT_EQ(core.counters().slewed, 1u);
+}
+
+TEST_F(Fixture, StaleCommandsGetHoldThenFreshCommandsResume) {
+  core.set_active(true);
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 1, 1), 0.0, states, error, safe));
+  std::string fault;
+  EXPECT_FALSE(core.on_tick(0.05, fault).has_value());  // within the 0.1 s lifetime
+  auto hold = core.on_tick(0.11, fault);
+  ASSERT_TRUE(hold.has_value());
+  EXPECT_EQ(hold->modules[0].mode, ModuleMode::kHold);
+  EXPECT_EQ(hold->feedback_sequence, 1u);
+  EXPECT_EQ(core.status(), "holding: stale commands");
+  EXPECT_FALSE(core.on_tick(0.2, fault).has_value());  // once per feedback
+  EXPECT_EQ(core.counters().stale_holds, 1u);
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 2, 2), 0.21, states, error, safe));
+  ASSERT_EQ(core.on_command(2, {0, 0.01, 0.02, 0.03}, {}, 0.22, out), CommandResult::kForwarded);
+  EXPECT_EQ(core.status(), "ok");
+}
+
+TEST_F(Fixture, ModuleTimeoutIsAFault) {
+  core.reset(0.0);
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 1, 1), 0.1, states, error, safe));
+  std::string fault;
+  core.on_tick(0.3, fault);
+  EXPECT_TRUE(fault.empty());
+  core.on_tick(0.36, fault);  // 0.26 s > 0.25 s timeout
+  EXPECT_NE(fault.find("no module feedback for 0.26"), std::string::npos) << fault;
+  EXPECT_EQ(core.status().rfind("fault: ", 0), 0u);
+}
+
+TEST_F(Fixture, LimpSafeModeAndVelocityFilter) {
+  HalParams p;
+  p.inactive_mode = ModuleMode::kLimp;
+  p.velocity_cutoff_hz = 1.0;
+  HalCore limp(cal, p);
+  auto f = frame_for(cal, 1, 0);
+  ASSERT_TRUE(limp.on_feedback(f, 0.0, states, error, safe));
+  EXPECT_EQ(safe->modules[3].mode, ModuleMode::kLimp);
+  for (auto& m : f.modules) m.velocity = 1.0;
+  f.stamp_ns = 10000000;  // 10 ms later
+  ASSERT_TRUE(limp.on_feedback(f, 0.01, states, error, safe));
+  const double rc = 1.0 / (2.0 * M_PI);
+  EXPECT_NEAR(states.velocity[0], 0.01 / (rc + 0.01), 1e-12);  // first-order low-pass step
+}
