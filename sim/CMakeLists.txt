@@ -1,1 +1,2 @@
-# filled in by later work
+add_subdirectory(core)
+add_subdirectory(component)

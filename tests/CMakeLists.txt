@@ -47,3 +47,8 @@ add_dependencies(test_runtime_dds lifecycle_probe snakectl)
 snake_dc_add_test(test_hal_core
   SOURCES hal/test_sea_model.cpp hal/test_hal_core.cpp
   LIBS snake_dc::hal_core LABELS hal)
+
+if(SNAKE_DC_BUILD_SIM)
+  snake_dc_add_test(test_simulator SOURCES sim/test_simulator.cpp
+    LIBS snake_dc::sim_core snake_dc::control_core LABELS sim TIMEOUT 300)
+endif()

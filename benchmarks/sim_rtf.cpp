@@ -1,0 +1,69 @@
+// Simulator real-time factor per world: an open-loop serpenoid (the control core with zero
+// torque) drives the SEA snake at a 1 ms physics step, 5 ms control period. Prints the median,
+// min and max RTF over several runs, and the geometric centre's displacement as a sanity check.
+//   sim_rtf [--seconds S] [--runs N] WORLD.yaml...
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "snake_dc/control/directional_compliance_controller.hpp"
+#include "snake_dc/sim/snake_simulator.hpp"
+
+using namespace snake_dc;
+
+int main(int argc, char** argv) {
+  double seconds = 20.0;
+  int runs = 3;
+  std::vector<std::string> worlds;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--seconds" && i + 1 < argc) seconds = std::stod(argv[++i]);
+    else if (a == "--runs" && i + 1 < argc) runs = std::stoi(argv[++i]);
+    else worlds.push_back(a);
+  }
+  const char* urdf = std::getenv("SNAKE_DC_URDF");
+  std::printf("%-14s %8s %8s %8s %10s %10s %9s\n", "world", "RTF med", "RTF min", "RTF max", "steps/s",
+              "moved [m]", "contacts");
+  for (const auto& path : worlds) {
+    const auto world = sim::load_world_config(path);
+    std::vector<double> rtf;
+    double moved = 0.0;
+    std::size_t contacts = 0;
+    for (int r = 0; r < runs; ++r) {
+      sim::SimParams params;
+      params.robot_urdf = urdf ? urdf : "config/robots/sea_snake.urdf";
+      sim::SnakeSimulator simulator(world, params);
+      control::ControllerParams cp;
+      cp.planar = simulator.planar();
+      cp.strategy = control::Strategy::kNominal;
+      control::DirectionalComplianceController controller(cp);
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(16);
+      std::vector<hal::RawCommand> commands(16);
+      const auto start = simulator.body().geometric_center;
+      const int control_every = 5;
+      const auto steps = static_cast<long>(seconds / params.physics_step);
+      const auto t0 = std::chrono::steady_clock::now();
+      for (long k = 0; k < steps; ++k) {
+        if (k % control_every == 0) {
+          controller.step(simulator.time(), zero, zero);
+          for (int i = 0; i < 16; ++i) {
+            commands[static_cast<std::size_t>(i)] = {static_cast<std::uint16_t>(i + 1), hal::ModuleMode::kPosition,
+                                                     controller.setpoints()[i], 0.0, 7.0};
+          }
+          simulator.apply_commands(commands);
+        }
+        simulator.step();
+        contacts = std::max(contacts, simulator.contact_count());
+      }
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      rtf.push_back(seconds / wall);
+      moved = (simulator.body().geometric_center - start).head<2>().norm();
+    }
+    std::sort(rtf.begin(), rtf.end());
+    std::printf("%-14s %8.1f %8.1f %8.1f %10.0f %10.3f %9zu\n", world.name.c_str(), rtf[rtf.size() / 2],
+                rtf.front(), rtf.back(), rtf[rtf.size() / 2] / 0.001, moved, contacts);
+  }
+  return 0;
+}

@@ -1,0 +1,104 @@
+#pragma once
+/// The SEA snake in a DART world: one physics step at a time, deterministic for a seed.
+///
+/// Planar worlds (flat, peg_array) constrain the chain to the ground plane (planar root joint,
+/// dorsal joints welded) and model ground friction per link with a stiction anchor at two points
+/// (true static friction: a push below mu m g does not slide), so DART's ODE collision only
+/// handles the sparse peg and self contacts. The rock pile is full 3D with DART contacts on a
+/// ground box and rock boxes. Each module is a series-elastic actuator (hal::step_actuator):
+/// position loop -> motor -> spring -> output joint torque.
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "snake_dc/hal/module_bus.hpp"
+#include "snake_dc/hal/sea_module_model.hpp"
+#include "snake_dc/sim/world_config.hpp"
+
+namespace snake_dc::sim {
+
+/// Simulator settings that are not part of the world.
+struct SimParams {
+  std::string robot_urdf;           ///< path of the SEA snake URDF
+  double physics_step = 0.001;      ///< s
+  hal::SeaActuatorParams actuator;  ///< every module's actuator
+  double angle_noise = 0.0;         ///< std of output-angle noise, rad (0: off)
+  double torque_noise = 0.0;        ///< std of sensed-torque noise, N·m (0: off)
+  double encoder_resolution = 0.0;  ///< output encoder quantum, rad (0: ideal)
+  double pose_jitter = 0.0;         ///< std of start position jitter, m (trial perturbation)
+  std::uint64_t noise_seed = 0;     ///< seeds noise and jitter (0: the world seed)
+  double anchor_stiffness = 2000.0; ///< planar friction anchor spring, N/m
+  double anchor_damping = 8.0;      ///< planar friction anchor damper, N·s/m
+};
+
+/// Thrown when a world cannot be built (start pose in an obstacle, bad robot file, ...).
+class SimulatorError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Where the body really is.
+struct BodyTruth {
+  std::vector<Eigen::Vector3d> link_positions;   ///< body origins, world, m (head first)
+  std::vector<Eigen::Vector4d> link_orientations;  ///< quaternions x, y, z, w
+  Eigen::Vector3d geometric_center = Eigen::Vector3d::Zero();  ///< mean of link centres, m
+  Eigen::Vector3d center_velocity = Eigen::Vector3d::Zero();   ///< m/s
+  std::size_t contact_count = 0;
+};
+
+class SnakeSimulator {
+ public:
+  SnakeSimulator(const WorldConfig& world, const SimParams& params);
+  ~SnakeSimulator();
+  SnakeSimulator(const SnakeSimulator&) = delete;
+  SnakeSimulator& operator=(const SnakeSimulator&) = delete;
+
+  /// Modules (actuated joints), head to tail; module ids are 1..N in body order.
+  int module_count() const;
+  /// Applies module commands (by id). NaN/inf values, unknown ids, bad modes or a non-positive
+  /// torque limit are rejected one by one: that module keeps its last valid command. Returns the
+  /// number rejected.
+  int apply_commands(const std::vector<hal::RawCommand>& commands);
+  /// One physics step of physics_step seconds.
+  void step();
+  /// Module feedback now (with noise and quantisation if configured).
+  void feedback(hal::FeedbackFrame& out);
+  BodyTruth body() const;
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+  std::uint64_t rejected_commands() const { return rejected_; }
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  const WorldConfig& world() const { return world_; }
+  bool planar() const;
+  /// The start pose actually used (random ones drawn from the seed).
+  const StartPose& start() const { return start_; }
+  /// Pushes body `link` (0 = head) with a world-frame force for the next step only (tests).
+  void push(int link, const Eigen::Vector3d& force);
+  /// Contacts in the last physics step (cheap, unlike body()).
+  std::size_t contact_count() const;
+  /// Total kinetic energy, J.
+  double kinetic_energy() const;
+  /// "bodyA <-> bodyB" for each contact of the last step (diagnostics).
+  std::vector<std::string> contact_pairs() const;
+  /// Joint angles of the modules, rad (0 for welded ones).
+  std::vector<double> joint_positions() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  WorldConfig world_;
+  SimParams params_;
+  StartPose start_;
+  std::vector<Obstacle> obstacles_;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  std::uint64_t rejected_ = 0;
+};
+
+}  // namespace snake_dc::sim

@@ -1,0 +1,178 @@
+#include "snake_dc/sim/world_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <set>
+
+namespace snake_dc::sim {
+namespace {
+
+struct Reader {
+  std::string path;
+
+  std::string at(const YAML::Node& n) const {
+    return path + (n.Mark().line >= 0 ? ":" + std::to_string(n.Mark().line + 1) : "");
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& what) const {
+    throw WorldConfigError(at(n) + ": key '" + key + "': " + what);
+  }
+  double number(const YAML::Node& n, const std::string& key, double lo, double hi) const {
+    double v = 0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got '" + text(n) + "'");
+    }
+    if (!std::isfinite(v) || v < lo || v > hi)
+      fail(n, key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got '" + text(n) + "'");
+    return v;
+  }
+  bool boolean(const YAML::Node& n, const std::string& key) const {
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "expected true or false, got '" + text(n) + "'");
+    }
+  }
+  static std::string text(const YAML::Node& n) { return n.IsScalar() ? n.Scalar() : "a non-scalar"; }
+  static std::string fmt(double v) {
+    std::string s = std::to_string(v);
+    while (s.size() > 1 && s.back() == '0') s.pop_back();
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
+  }
+  void only(const YAML::Node& map, const std::string& section, const std::set<std::string>& keys) const {
+    if (!map.IsMap()) throw WorldConfigError(at(map) + ": '" + section + "' must be a map");
+    for (const auto& e : map) {
+      const std::string k = e.first.Scalar();
+      if (!keys.count(k)) {
+        std::string list;
+        for (const auto& x : keys) list += (list.empty() ? "" : ", ") + x;
+        throw WorldConfigError(at(e.first) + ": unknown key '" + section + "." + k + "' (expected one of " + list + ")");
+      }
+    }
+  }
+  void region(const YAML::Node& n, const std::string& key, Region& r) const {
+    only(n, key, {"x_min", "x_max", "y_min", "y_max"});
+    if (n["x_min"]) r.x_min = number(n["x_min"], key + ".x_min", -1e3, 1e3);
+    if (n["x_max"]) r.x_max = number(n["x_max"], key + ".x_max", -1e3, 1e3);
+    if (n["y_min"]) r.y_min = number(n["y_min"], key + ".y_min", -1e3, 1e3);
+    if (n["y_max"]) r.y_max = number(n["y_max"], key + ".y_max", -1e3, 1e3);
+    if (!(r.x_min < r.x_max && r.y_min < r.y_max))
+      throw WorldConfigError(at(n) + ": key '" + key + "': expected x_min < x_max and y_min < y_max");
+  }
+};
+
+}  // namespace
+
+WorldConfig load_world_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw WorldConfigError(path + ": cannot open world file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::ParserException& e) {
+    throw WorldConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  Reader r{path};
+  if (!root.IsMap() || !root["world"]) throw WorldConfigError(path + ": expected a top-level 'world:' map");
+  const YAML::Node w = root["world"];
+  r.only(w, "world", {"name", "terrain", "seed", "ground_friction", "lateral_friction",
+                      "obstacle_friction", "pegs", "rocks", "start"});
+  WorldConfig c;
+  if (w["name"]) c.name = w["name"].Scalar();
+  if (w["terrain"]) {
+    const std::string t = w["terrain"].Scalar();
+    if (t == "flat") c.terrain = Terrain::kFlat;
+    else if (t == "peg_array") c.terrain = Terrain::kPegArray;
+    else if (t == "rock_pile") c.terrain = Terrain::kRockPile;
+    else r.fail(w["terrain"], "world.terrain", "expected one of flat, peg_array, rock_pile, got '" + t + "'");
+  }
+  if (w["seed"]) c.seed = static_cast<std::uint64_t>(r.number(w["seed"], "world.seed", 0, 4294967295.0));
+  if (w["ground_friction"]) c.ground_friction = r.number(w["ground_friction"], "world.ground_friction", 0, 5);
+  c.lateral_friction = c.ground_friction;
+  if (w["lateral_friction"]) c.lateral_friction = r.number(w["lateral_friction"], "world.lateral_friction", 0, 5);
+  if (w["obstacle_friction"]) c.obstacle_friction = r.number(w["obstacle_friction"], "world.obstacle_friction", 0, 5);
+  if (const auto p = w["pegs"]) {
+    r.only(p, "pegs", {"layout", "radius", "height", "spacing", "density", "min_gap", "region"});
+    if (p["layout"]) {
+      const std::string l = p["layout"].Scalar();
+      if (l != "grid" && l != "random") r.fail(p["layout"], "pegs.layout", "expected grid or random, got '" + l + "'");
+      c.pegs.random = l == "random";
+    }
+    if (p["radius"]) c.pegs.radius = r.number(p["radius"], "pegs.radius", 0.001, 1.0);
+    if (p["height"]) c.pegs.height = r.number(p["height"], "pegs.height", 0.01, 5.0);
+    if (p["spacing"]) c.pegs.spacing = r.number(p["spacing"], "pegs.spacing", 0.01, 10.0);
+    if (p["density"]) c.pegs.density = r.number(p["density"], "pegs.density", 0.0, 1000.0);
+    if (p["min_gap"]) c.pegs.min_gap = r.number(p["min_gap"], "pegs.min_gap", 0.0, 10.0);
+    if (p["region"]) r.region(p["region"], "pegs.region", c.pegs.region);
+    if (!c.pegs.random && c.pegs.spacing <= 2 * c.pegs.radius)
+      r.fail(p["spacing"] ? p["spacing"] : p, "pegs.spacing", "expected more than 2 x radius so pegs do not overlap");
+  }
+  if (const auto k = w["rocks"]) {
+    r.only(k, "rocks", {"count", "size_min", "size_max", "pile_height", "region"});
+    if (k["count"]) c.rocks.count = static_cast<int>(r.number(k["count"], "rocks.count", 0, 5000));
+    if (k["size_min"]) c.rocks.size_min = r.number(k["size_min"], "rocks.size_min", 0.005, 2.0);
+    if (k["size_max"]) c.rocks.size_max = r.number(k["size_max"], "rocks.size_max", 0.005, 2.0);
+    if (k["pile_height"]) c.rocks.pile_height = r.number(k["pile_height"], "rocks.pile_height", 0.0, 2.0);
+    if (k["region"]) r.region(k["region"], "rocks.region", c.rocks.region);
+    if (c.rocks.size_min > c.rocks.size_max) r.fail(k, "rocks.size_min", "expected size_min <= size_max");
+  }
+  if (const auto s = w["start"]) {
+    r.only(s, "start", {"x", "y", "heading", "random", "region", "clearance"});
+    if (s["x"]) c.start.x = r.number(s["x"], "start.x", -1e3, 1e3);
+    if (s["y"]) c.start.y = r.number(s["y"], "start.y", -1e3, 1e3);
+    if (s["heading"]) c.start.heading = r.number(s["heading"], "start.heading", -10, 10);
+    if (s["random"]) c.start.random = r.boolean(s["random"], "start.random");
+    if (s["region"]) r.region(s["region"], "start.region", c.start.start_region);
+    if (s["clearance"]) c.start.clearance = r.number(s["clearance"], "start.clearance", 0, 1);
+  }
+  return c;
+}
+
+std::vector<Obstacle> place_obstacles(const WorldConfig& w) {
+  std::vector<Obstacle> out;
+  std::mt19937_64 rng(w.seed * 0x9E3779B97F4A7C15ull + 17);
+  if (w.terrain == Terrain::kPegArray) {
+    const auto& p = w.pegs;
+    if (!p.random) {
+      for (double x = p.region.x_min; x <= p.region.x_max + 1e-9; x += p.spacing)
+        for (double y = p.region.y_min; y <= p.region.y_max + 1e-9; y += p.spacing)
+          out.push_back({x, y, p.height / 2, 0, 0, 0, p.radius, 0, 0, 0});
+    } else {
+      const double area = (p.region.x_max - p.region.x_min) * (p.region.y_max - p.region.y_min);
+      const auto wanted = static_cast<std::size_t>(std::lround(p.density * area));
+      std::uniform_real_distribution<double> ux(p.region.x_min, p.region.x_max), uy(p.region.y_min, p.region.y_max);
+      const double min_centre = 2 * p.radius + p.min_gap;
+      for (std::size_t tries = 0; out.size() < wanted && tries < wanted * 200; ++tries) {
+        const double x = ux(rng), y = uy(rng);
+        bool ok = true;
+        for (const auto& o : out) ok &= std::hypot(o.x - x, o.y - y) >= min_centre;
+        if (ok) out.push_back({x, y, p.height / 2, 0, 0, 0, p.radius, 0, 0, 0});
+      }
+    }
+  } else if (w.terrain == Terrain::kRockPile) {
+    const auto& k = w.rocks;
+    std::uniform_real_distribution<double> ux(k.region.x_min, k.region.x_max), uy(k.region.y_min, k.region.y_max),
+        us(k.size_min, k.size_max), ua(-M_PI, M_PI), ut(-0.4, 0.4), uh(-k.pile_height, 0.0);
+    for (int i = 0; i < k.count; ++i) {
+      Obstacle o;
+      o.x = ux(rng);
+      o.y = uy(rng);
+      o.sx = us(rng);
+      o.sy = us(rng);
+      o.sz = us(rng);
+      o.yaw = ua(rng);
+      o.pitch = ut(rng);
+      o.roll = ut(rng);
+      o.z = o.sz / 2 + uh(rng);  // partly sunk into the ground
+      out.push_back(o);
+    }
+  }
+  return out;
+}
+
+}  // namespace snake_dc::sim
