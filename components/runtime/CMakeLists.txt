@@ -8,7 +8,8 @@ add_library(snake_dc_runtime
   src/lifecycle_state_machine.cpp
   src/lifecycle_node.cpp
   src/parameters.cpp
-  src/component_main.cpp)
+  src/component_main.cpp
+  src/config_files.cpp)
 add_library(snake_dc::runtime ALIAS snake_dc_runtime)
 set_target_properties(snake_dc_runtime PROPERTIES EXPORT_NAME runtime POSITION_INDEPENDENT_CODE ON)
 target_include_directories(snake_dc_runtime PUBLIC
@@ -20,3 +21,6 @@ target_link_libraries(snake_dc_runtime
 install(TARGETS snake_dc_runtime EXPORT snake_dcTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Build-tree fallback for shipped config files (installed binaries look next to themselves first).
+set_source_files_properties(src/config_files.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SNAKE_DC_SOURCE_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/config\"")

@@ -141,3 +141,20 @@ TEST_F(Fixture, LimpSafeModeAndVelocityFilter) {
   const double rc = 1.0 / (2.0 * M_PI);
   EXPECT_NEAR(states.velocity[0], 0.01 / (rc + 0.01), 1e-12);  // first-order low-pass step
 }
+
+TEST_F(Fixture, RepeatedFeedbackKeepsItsArrivalAndGetsItsAnswerAgain) {
+  core.set_active(true);
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 5, 5), 0.0, states, error, safe));
+  // The bus repeats sequence 5 every 50 ms: the hold still comes 0.1 s after the first arrival.
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 5, 5), 0.05, states, error, safe));
+  EXPECT_FALSE(safe.has_value());
+  std::string fault;
+  auto hold = core.on_tick(0.101, fault);
+  ASSERT_TRUE(hold.has_value());
+  EXPECT_EQ(hold->feedback_sequence, 5u);
+  // Another repeat after the answer: the answer is sent again (it was probably lost).
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 5, 5), 0.15, states, error, safe));
+  ASSERT_TRUE(safe.has_value());
+  EXPECT_EQ(safe->feedback_sequence, 5u);
+  EXPECT_EQ(safe->modules[0].mode, ModuleMode::kHold);
+}

@@ -57,8 +57,8 @@ void HalCore::set_active(bool active) {
 }
 
 bool HalCore::on_feedback(const FeedbackFrame& frame, double now, JointStates& states,
-                          std::string& error, std::optional<CommandFrame>& safe) {
-  safe.reset();
+                          std::string& error, std::optional<CommandFrame>& immediate) {
+  immediate.reset();
   const auto problems = check_modules(frame);
   if (!problems.empty()) {
     error = problems.front();
@@ -87,15 +87,21 @@ bool HalCore::on_feedback(const FeedbackFrame& frame, double now, JointStates& s
   last_stamp_ns_ = frame.stamp_ns;
   last_feedback_time_ = now;
   ++counters_.feedback_frames;
-  recent_[recent_next_] = {frame.stamp_ns, frame.sequence};
-  recent_next_ = (recent_next_ + 1) % recent_.size();
-  newest_sequence_ = frame.sequence;
-  newest_arrival_ = now;
-  newest_answered_ = false;
+  const bool repeat = have_newest_ && frame.sequence == newest_sequence_;
+  if (!repeat) {
+    recent_[recent_next_] = {frame.stamp_ns, frame.sequence};
+    recent_next_ = (recent_next_ + 1) % recent_.size();
+    newest_sequence_ = frame.sequence;
+    newest_arrival_ = now;
+    newest_answered_ = false;
+    have_newest_ = true;
+  }
   if (!have_setpoint_) last_setpoint_ = states.position;
   if (!active_) {
-    safe = safe_frame(params_.inactive_mode);
+    immediate = safe_frame(params_.inactive_mode);
     newest_answered_ = true;
+  } else if (repeat && newest_answered_ && last_answer_ && last_answer_->feedback_sequence == frame.sequence) {
+    immediate = last_answer_;
   }
   if (status_.rfind("fault", 0) != 0) status_ = "ok";
   return true;
@@ -141,6 +147,7 @@ CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<doubl
   have_setpoint_ = true;
   last_command_time_ = now;
   if (out.feedback_sequence == newest_sequence_) newest_answered_ = true;
+  last_answer_ = out;
   ++counters_.commands_forwarded;
   status_ = "ok";
   return CommandResult::kForwarded;
@@ -159,7 +166,8 @@ std::optional<CommandFrame> HalCore::on_tick(double now, std::string& fault) {
     ++counters_.stale_holds;
     status_ = "holding: stale commands";
     have_setpoint_ = false;  // resume by slewing from where the modules hold
-    return safe_frame(ModuleMode::kHold);
+    last_answer_ = safe_frame(ModuleMode::kHold);
+    return last_answer_;
   }
   return std::nullopt;
 }

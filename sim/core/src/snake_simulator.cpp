@@ -134,7 +134,9 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
       // changeParentJointType() does not keep the joint's placement: restore it.
       const Eigen::Isometry3d from_parent = rev->getTransformFromParentBodyNode();
       const Eigen::Isometry3d from_child = rev->getTransformFromChildBodyNode();
+      const std::string joint_name = rev->getName();
       auto* weld = bn->changeParentJointType<dd::WeldJoint>();
+      weld->setName(joint_name);
       weld->setTransformFromParentBodyNode(from_parent);
       weld->setTransformFromChildBodyNode(from_child);
     } else {
@@ -190,6 +192,7 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
   const double yaw = start_.heading + M_PI;  // body x points to the tail
   if (s.planar) {
     auto* root = s.bodies[0]->changeParentJointType<dd::PlanarJoint>();
+    root->setName("root");
     root->setXYPlane();
     Eigen::Isometry3d lift = Eigen::Isometry3d::Identity();
     lift.translation().z() = kBodyRadius;
@@ -198,6 +201,7 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
   } else {
     auto* root = dynamic_cast<dd::FreeJoint*>(s.bodies[0]->getParentJoint());
     if (root == nullptr) root = s.bodies[0]->changeParentJointType<dd::FreeJoint>();
+    root->setName("root");
     Eigen::Isometry3d tf = Eigen::Isometry3d::Identity();
     tf.translation() = Eigen::Vector3d(start_.x, start_.y, world.rocks.size_max + kBodyRadius + 0.01);
     tf.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -59,10 +59,12 @@ class HalCore {
   bool active() const { return active_; }
 
   /// Converts a feedback frame (any module order) to joint states. Returns false with `error`
-  /// if the frame does not hold exactly the calibrated modules. When not active, `safe` receives
-  /// the inactive-mode answer to write at once (so a lockstep simulator keeps stepping).
+  /// if the frame does not hold exactly the calibrated modules. `immediate` receives a frame to
+  /// write at once: the inactive-mode answer when not active (so a lockstep simulator keeps
+  /// stepping), or the last answer again when the bus repeats a feedback already answered (the
+  /// answer was lost). A repeat keeps its first arrival time for the command lifetime.
   bool on_feedback(const FeedbackFrame& frame, double now, JointStates& states, std::string& error,
-                   std::optional<CommandFrame>& safe);
+                   std::optional<CommandFrame>& immediate);
 
   /// Validates and limits a joint command stamped `stamp_ns` (the joint state it answers).
   /// velocity may be empty. NaN/inf or wrong length are refused whole (the modules keep their
@@ -101,6 +103,8 @@ class HalCore {
   double last_feedback_time_ = 0.0;
   double last_command_time_ = 0.0;
   std::uint64_t newest_sequence_ = 0;
+  bool have_newest_ = false;
+  std::optional<CommandFrame> last_answer_;
   bool newest_answered_ = true;
   double newest_arrival_ = 0.0;
   std::array<std::pair<std::int64_t, std::uint64_t>, 32> recent_{};  // stamp -> sequence

@@ -1,0 +1,16 @@
+#pragma once
+/// Finding the project's shipped files (worlds, robot model, parameter files) from any working
+/// directory: a path that exists is used as given; a relative one is then looked up in
+/// <exe>/../share/snake_dc/config (installed) and in the source tree's config/ (build tree).
+
+#include <string>
+
+namespace snake_dc::runtime {
+
+/// The path to use for `path`, or "" when it exists nowhere (see the file comment).
+std::string find_config_file(const std::string& path);
+
+/// The installed config directory next to the running executable (may not exist).
+std::string installed_config_dir();
+
+}  // namespace snake_dc::runtime

@@ -1,0 +1,32 @@
+#include "snake_dc/runtime/config_files.hpp"
+
+#include <filesystem>
+#include <system_error>
+
+namespace snake_dc::runtime {
+
+namespace fs = std::filesystem;
+
+std::string installed_config_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  return (exe.parent_path().parent_path() / "share" / "snake_dc" / "config").string();
+}
+
+std::string find_config_file(const std::string& path) {
+  std::error_code ec;
+  if (path.empty()) return {};
+  if (fs::exists(path, ec)) return path;
+  const fs::path p(path);
+  if (p.is_absolute()) return {};
+  for (const fs::path& base : {fs::path(installed_config_dir()), fs::path(SNAKE_DC_SOURCE_CONFIG_DIR)}) {
+    // Accept both "worlds/x.yaml" and "config/worlds/x.yaml".
+    for (const fs::path& candidate : {base / p, base.parent_path() / p}) {
+      if (fs::exists(candidate, ec)) return candidate.string();
+    }
+  }
+  return {};
+}
+
+}  // namespace snake_dc::runtime

@@ -1,0 +1,82 @@
+#pragma once
+/// Simulator component: the DART world standing in for the series-elastic modules.
+///
+/// Topics (relative names, resolved in the node's namespace, default /snake):
+///   subscribes  module_commands  snake_msgs/ModuleCommandArray (best effort)
+///   publishes   module_feedback  snake_msgs/ModuleFeedbackArray every control_period of sim time
+///               ground_truth     snake_msgs/BodyState every ground_truth_period of sim time
+///               /clock           rosgraph_msgs/Clock with every feedback (sim time, starts at 0)
+/// Parameters:
+///   world_file (string, "worlds/peg_array.yaml"), robot_file (string, "robots/sea_snake.urdf")
+///   mode ("lockstep" | "realtime"), physics_step (s, 0.001), control_period (s, 0.005),
+///   seed (int, -1: the world file's), random_start (bool, false), pose_jitter (m, 0),
+///   angle_noise (rad, 0), torque_noise (N·m, 0), encoder_resolution (rad, 0),
+///   ground_truth_period (s, 0.02), idle_feedback_rate (Hz, 50)
+/// Lifecycle:
+///   configure   builds the world (a bad world file or a start pose inside a peg is a FAILURE
+///               naming the problem); the modules then answer: feedback at idle_feedback_rate
+///               (wall clock), physics paused.
+///   activate    physics runs. lockstep: after each feedback, wait for the module command that
+///               answers it (feedback_sequence_number), apply it, advance control_period:
+///               deterministic and as fast as the CPU allows. realtime: keep pace with the wall
+///               clock, applying the newest command each period.
+///   deactivate  physics pauses (feedback continues at the idle rate).
+///   cleanup     the world is dropped.
+/// NaN, infinite or out-of-range module commands are rejected per module (it keeps its last
+/// valid command) and counted in the feedback's rejected_commands.
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "snake_dc/runtime/lifecycle_node.hpp"
+#include "snake_dc/sim/snake_simulator.hpp"
+
+namespace snake_dc::sim {
+
+class SimulatorComponent : public runtime::LifecycleNode {
+ public:
+  explicit SimulatorComponent(Options options);
+  ~SimulatorComponent() override;
+  static runtime::ParameterDeclarations declare();
+
+  /// Sim time of the last published feedback, s.
+  double sim_time() const { return sim_time_.load(); }
+
+ protected:
+  runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
+  runtime::CallbackReturn on_activate() override;
+  runtime::CallbackReturn on_deactivate() override;
+  runtime::CallbackReturn on_cleanup() override;
+  runtime::CallbackReturn on_shutdown(runtime::State previous) override;
+
+ private:
+  struct Endpoints;
+  void loop();
+  void publish_feedback();
+  void publish_ground_truth();
+  void release();
+
+  std::unique_ptr<SnakeSimulator> simulator_;
+  std::unique_ptr<Endpoints> endpoints_;
+  bool lockstep_ = true;
+  double control_period_ = 0.005;
+  double ground_truth_period_ = 0.02;
+  double idle_period_ = 0.02;
+  int steps_per_period_ = 5;
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<hal::RawCommand> pending_;  // newest command
+  std::uint64_t pending_sequence_ = 0;
+  bool have_pending_ = false;
+  std::atomic<bool> running_{false};
+  std::atomic<bool> looping_{false};
+  std::atomic<double> sim_time_{0.0};
+  std::thread thread_;
+  double next_ground_truth_ = 0.0;
+};
+
+}  // namespace snake_dc::sim

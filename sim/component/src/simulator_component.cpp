@@ -1,0 +1,261 @@
+#include "snake_dc/sim/simulator_component.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "rosgraph_msgs/msg/ClockPubSubTypes.h"
+#include "snake_dc/runtime/config_files.hpp"
+#include "snake_dc/runtime/publisher.hpp"
+#include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/subscription.hpp"
+#include "snake_dc/runtime/time_conversions.hpp"
+#include "snake_msgs/msg/BodyStatePubSubTypes.h"
+#include "snake_msgs/msg/ModuleCommandArrayPubSubTypes.h"
+#include "snake_msgs/msg/ModuleFeedbackArrayPubSubTypes.h"
+
+namespace snake_dc::sim {
+
+using namespace snake_dc::runtime;
+
+struct SimulatorComponent::Endpoints {
+  explicit Endpoints(SimulatorComponent& c)
+      : feedback(c.participant(), topic_to_dds(c.resolve("module_feedback")), QosProfile::sensor_data()),
+        ground_truth(c.participant(), topic_to_dds(c.resolve("ground_truth")), QosProfile::sensor_data()),
+        clock(c.participant(), topic_to_dds("/clock"), QosProfile::sensor_data()) {}
+  Publisher<snake_msgs::msg::ModuleFeedbackArrayPubSubType> feedback;
+  Publisher<snake_msgs::msg::BodyStatePubSubType> ground_truth;
+  Publisher<rosgraph_msgs::msg::ClockPubSubType> clock;
+  std::unique_ptr<Subscription<snake_msgs::msg::ModuleCommandArrayPubSubType>> commands;
+  hal::FeedbackFrame frame;
+  snake_msgs::msg::ModuleFeedbackArray feedback_msg;
+};
+
+ParameterDeclarations SimulatorComponent::declare() {
+  ParameterDeclarations d;
+  d.declare({"world_file", ParameterType::kString, std::string("worlds/peg_array.yaml"),
+             "world YAML (config/worlds/*.yaml)", {}, {}, {}});
+  d.declare({"robot_file", ParameterType::kString, std::string("robots/sea_snake.urdf"),
+             "robot URDF", {}, {}, {}});
+  d.declare({"mode", ParameterType::kString, std::string("lockstep"),
+             "lockstep: one control period per command (deterministic); realtime: wall clock pace",
+             {}, {}, {"lockstep", "realtime"}});
+  d.declare({"physics_step", ParameterType::kDouble, 0.001, "DART time step, s", 1e-5, 0.01, {}});
+  d.declare({"control_period", ParameterType::kDouble, 0.005, "module feedback period, s", 1e-4, 1.0, {}});
+  d.declare({"seed", ParameterType::kInteger, std::int64_t{-1}, "world seed (-1: the world file's)", -1.0, 4294967295.0, {}});
+  d.declare({"random_start", ParameterType::kBool, false, "draw the start pose from the seed", {}, {}, {}});
+  d.declare({"pose_jitter", ParameterType::kDouble, 0.0, "std of start position jitter, m", 0.0, 1.0, {}});
+  d.declare({"noise_seed", ParameterType::kInteger, std::int64_t{0}, "seed of noise and jitter (0: from the world seed)", 0.0, 4294967295.0, {}});
+  d.declare({"angle_noise", ParameterType::kDouble, 0.0, "std of joint angle noise, rad", 0.0, 1.0, {}});
+  d.declare({"torque_noise", ParameterType::kDouble, 0.0, "std of sensed torque noise, N·m", 0.0, 10.0, {}});
+  d.declare({"encoder_resolution", ParameterType::kDouble, 0.0, "output encoder quantum, rad (0: ideal)", 0.0, 1.0, {}});
+  d.declare({"ground_truth_period", ParameterType::kDouble, 0.02, "ground truth period, s of sim time", 0.001, 10.0, {}});
+  d.declare({"idle_feedback_rate", ParameterType::kDouble, 50.0, "feedback rate while paused, Hz (wall)", 1.0, 1000.0, {}});
+  return d;
+}
+
+SimulatorComponent::SimulatorComponent(Options options) : LifecycleNode(std::move(options), declare()) {}
+SimulatorComponent::~SimulatorComponent() { stop(); }
+
+CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
+  const std::string world_file = find_config_file(p.get_string("world_file"));
+  const std::string robot_file = find_config_file(p.get_string("robot_file"));
+  if (world_file.empty()) {
+    set_error("parameter 'world_file': no such file '" + p.get_string("world_file") + "'");
+    return CallbackReturn::kFailure;
+  }
+  if (robot_file.empty()) {
+    set_error("parameter 'robot_file': no such file '" + p.get_string("robot_file") + "'");
+    return CallbackReturn::kFailure;
+  }
+  control_period_ = p.get_double("control_period");
+  const double physics_step = p.get_double("physics_step");
+  const double ratio = control_period_ / physics_step;
+  if (std::abs(ratio - std::round(ratio)) > 1e-6) {
+    set_error("parameter 'control_period': expected a whole multiple of physics_step (" +
+              std::to_string(physics_step) + " s), got " + std::to_string(control_period_) + " s");
+    return CallbackReturn::kFailure;
+  }
+  steps_per_period_ = static_cast<int>(std::lround(ratio));
+  try {
+    WorldConfig world = load_world_config(world_file);
+    if (p.get_int("seed") >= 0) world.seed = static_cast<std::uint64_t>(p.get_int("seed"));
+    if (p.get_bool("random_start")) world.start.random = true;
+    SimParams params;
+    params.robot_urdf = robot_file;
+    params.physics_step = physics_step;
+    params.pose_jitter = p.get_double("pose_jitter");
+    params.noise_seed = static_cast<std::uint64_t>(p.get_int("noise_seed"));
+    params.angle_noise = p.get_double("angle_noise");
+    params.torque_noise = p.get_double("torque_noise");
+    params.encoder_resolution = p.get_double("encoder_resolution");
+    simulator_ = std::make_unique<SnakeSimulator>(world, params);
+  } catch (const std::exception& e) {
+    set_error(e.what());
+    return CallbackReturn::kFailure;
+  }
+  lockstep_ = p.get_string("mode") == "lockstep";
+  ground_truth_period_ = p.get_double("ground_truth_period");
+  idle_period_ = 1.0 / p.get_double("idle_feedback_rate");
+  next_ground_truth_ = 0.0;
+  endpoints_ = std::make_unique<Endpoints>(*this);
+  endpoints_->commands = std::make_unique<Subscription<snake_msgs::msg::ModuleCommandArrayPubSubType>>(
+      participant(), topic_to_dds(resolve("module_commands")), QosProfile::sensor_data(),
+      [this](const snake_msgs::msg::ModuleCommandArray& m, const auto&) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        pending_.resize(m.modules().size());
+        for (std::size_t i = 0; i < m.modules().size(); ++i) {
+          const auto& c = m.modules()[i];
+          pending_[i] = {c.id(), static_cast<hal::ModuleMode>(c.mode()), c.position(), c.velocity(), c.torque_limit()};
+        }
+        pending_sequence_ = m.feedback_sequence_number();
+        have_pending_ = true;
+        cv_.notify_all();
+      });
+  log_info("world '" + simulator_->world().name + "' (" + world_file + "): " +
+           std::to_string(simulator_->obstacles().size()) + " obstacles, start (" +
+           std::to_string(simulator_->start().x) + ", " + std::to_string(simulator_->start().y) + ", heading " +
+           std::to_string(simulator_->start().heading) + "), " + (lockstep_ ? "lockstep" : "realtime"));
+  looping_ = true;
+  thread_ = std::thread([this] { loop(); });
+  return CallbackReturn::kSuccess;
+}
+
+void SimulatorComponent::publish_feedback() {
+  Endpoints& e = *endpoints_;
+  simulator_->feedback(e.frame);
+  auto& m = e.feedback_msg;
+  m.header().stamp(from_ns(e.frame.stamp_ns));
+  m.sequence_number(e.frame.sequence);
+  m.modules().resize(e.frame.modules.size());
+  for (std::size_t i = 0; i < e.frame.modules.size(); ++i) {
+    const auto& f = e.frame.modules[i];
+    auto& out = m.modules()[i];
+    out.id(f.id);
+    out.output_angle(f.output_angle);
+    out.spring_deflection(f.spring_deflection);
+    out.motor_angle(f.motor_angle);
+    out.velocity(f.velocity);
+    out.temperature(f.temperature);
+    out.fault_flags(f.fault_flags);
+    out.rejected_commands(static_cast<std::uint32_t>(simulator_->rejected_commands()));
+  }
+  rosgraph_msgs::msg::Clock clock;
+  clock.clock(from_ns(e.frame.stamp_ns));
+  e.clock.publish(clock);
+  sim_time_ = simulator_->time();
+  e.feedback.publish(m);
+}
+
+void SimulatorComponent::publish_ground_truth() {
+  const BodyTruth truth = simulator_->body();
+  snake_msgs::msg::BodyState msg;
+  msg.header().stamp(from_ns(static_cast<std::int64_t>(std::llround(simulator_->time() * 1e9))));
+  msg.header().frame_id("world");
+  for (std::size_t i = 0; i < truth.link_positions.size(); ++i) {
+    geometry_msgs::msg::Pose pose;
+    pose.position().x(truth.link_positions[i].x());
+    pose.position().y(truth.link_positions[i].y());
+    pose.position().z(truth.link_positions[i].z());
+    pose.orientation().x(truth.link_orientations[i][0]);
+    pose.orientation().y(truth.link_orientations[i][1]);
+    pose.orientation().z(truth.link_orientations[i][2]);
+    pose.orientation().w(truth.link_orientations[i][3]);
+    msg.link_poses().push_back(pose);
+  }
+  msg.geometric_center().x(truth.geometric_center.x());
+  msg.geometric_center().y(truth.geometric_center.y());
+  msg.geometric_center().z(truth.geometric_center.z());
+  msg.center_velocity().x(truth.center_velocity.x());
+  msg.center_velocity().y(truth.center_velocity.y());
+  msg.center_velocity().z(truth.center_velocity.z());
+  msg.contact_count(static_cast<std::uint32_t>(truth.contact_count));
+  endpoints_->ground_truth.publish(msg);
+}
+
+void SimulatorComponent::loop() {
+  using Clock = std::chrono::steady_clock;
+  auto next_wall = Clock::now();
+  while (looping_) {
+    if (!running_) {
+      publish_feedback();
+      std::unique_lock<std::mutex> lock(mutex_);
+      cv_.wait_for(lock, std::chrono::duration<double>(idle_period_), [&] { return running_ || !looping_; });
+      next_wall = Clock::now();
+      continue;
+    }
+    if (simulator_->time() + 1e-12 >= next_ground_truth_) {
+      publish_ground_truth();
+      next_ground_truth_ += ground_truth_period_;
+    }
+    const std::uint64_t sequence = simulator_->steps();
+    publish_feedback();
+    std::vector<hal::RawCommand> commands;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (lockstep_) {
+        // Wait for the answer to this feedback; re-send it if it got lost (best effort).
+        while (looping_ && running_ && !(have_pending_ && pending_sequence_ == sequence)) {
+          if (!cv_.wait_for(lock, std::chrono::milliseconds(50), [&] {
+                return (have_pending_ && pending_sequence_ == sequence) || !running_ || !looping_;
+              })) {
+            lock.unlock();
+            publish_feedback();
+            lock.lock();
+          }
+        }
+        if (!running_ || !looping_) continue;
+      }
+      if (have_pending_) commands = pending_;
+      have_pending_ = false;
+    }
+    if (!commands.empty()) simulator_->apply_commands(commands);
+    for (int k = 0; k < steps_per_period_; ++k) simulator_->step();
+    if (!lockstep_) {
+      next_wall += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(control_period_));
+      std::this_thread::sleep_until(next_wall);
+    }
+  }
+}
+
+CallbackReturn SimulatorComponent::on_activate() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running_ = true;
+    have_pending_ = false;
+  }
+  cv_.notify_all();
+  return CallbackReturn::kSuccess;
+}
+
+CallbackReturn SimulatorComponent::on_deactivate() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running_ = false;
+  }
+  cv_.notify_all();
+  return CallbackReturn::kSuccess;
+}
+
+void SimulatorComponent::release() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    looping_ = false;
+    running_ = false;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  endpoints_.reset();
+  simulator_.reset();
+}
+
+CallbackReturn SimulatorComponent::on_cleanup() {
+  release();
+  return CallbackReturn::kSuccess;
+}
+
+CallbackReturn SimulatorComponent::on_shutdown(State) {
+  release();
+  return CallbackReturn::kSuccess;
+}
+
+}  // namespace snake_dc::sim
