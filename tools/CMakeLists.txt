@@ -1,3 +1,10 @@
 add_executable(snakectl snakectl/snakectl.cpp snakectl/message_printers.cpp)
 target_link_libraries(snakectl PRIVATE snake_dc::runtime snake_dc::warnings)
 install(TARGETS snakectl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(SNAKE_DC_BUILD_SIM)
+  add_executable(snake_launch launch/snake_launch.cpp)
+  target_link_libraries(snake_launch PRIVATE snake_dc::sim snake_dc::hal snake_dc::controller snake_dc::warnings)
+  install(TARGETS snake_launch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(PROGRAMS plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/snake_dc/tools)
+endif()

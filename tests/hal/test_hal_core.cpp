@@ -94,8 +94,9 @@ TEST_F(Fixture, OutOfLimitCommandsAreClampedAndSlewedFromTheMeasuredAngle) {
   ASSERT_EQ(core.on_command(1, {3.0, 0.0, 0.0, 0.0}, {}, 0.0, out), CommandResult::kForwarded);
   EXPECT_DOUBLE_EQ(out.modules[0].position, M_PI / 2);  // first command: clamped, not slewed
   EXPECT_EQ(core.counters().clamped_position, 1u);
-  ASSERT_EQ(core.on_command(1, {-M_PI / 2, 0.0, 0.0, 0.0}, {}, 0.01, out), CommandResult::kForwarded);
-  EXPECT_NEAR(out.modules[0].position, M_PI / 2 - 3.0 * 0.01, 1e-12);  // 3 rad/s for 10 ms
+  // 10 ms of module time (stamps) later, whatever the wall clock says: 3 rad/s x 10 ms.
+  ASSERT_EQ(core.on_command(1 + 10000000, {-M_PI / 2, 0.0, 0.0, 0.0}, {}, 0.0001, out), CommandResult::kForwarded);
+  EXPECT_NEAR(out.modules[0].position, M_PI / 2 - 3.0 * 0.01, 1e-12);
   EXPECT_EQ(core.counters().slewed, 1u);
 }
 

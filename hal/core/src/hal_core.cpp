@@ -128,7 +128,13 @@ CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<doubl
     }
   }
   if (!active_) return CommandResult::kNotActive;
-  const double dt = have_setpoint_ ? std::max(0.0, now - last_command_time_) : 0.0;
+  // Module time since the previous command; a stamp that does not advance (a repeated answer or a
+  // command without a stamp) slews as if one nominal wall interval had passed.
+  double dt = 0.0;
+  if (have_setpoint_) {
+    dt = stamp_ns > last_command_stamp_ns_ ? static_cast<double>(stamp_ns - last_command_stamp_ns_) * 1e-9
+                                           : std::max(0.0, now - last_command_time_);
+  }
   out.feedback_sequence = sequence_for(stamp_ns);
   out.stamp_ns = stamp_ns;
   out.modules.resize(n);
@@ -146,6 +152,7 @@ CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<doubl
   }
   have_setpoint_ = true;
   last_command_time_ = now;
+  last_command_stamp_ns_ = stamp_ns;
   if (out.feedback_sequence == newest_sequence_) newest_answered_ = true;
   last_answer_ = out;
   ++counters_.commands_forwarded;

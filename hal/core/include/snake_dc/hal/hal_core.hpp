@@ -66,7 +66,9 @@ class HalCore {
   bool on_feedback(const FeedbackFrame& frame, double now, JointStates& states, std::string& error,
                    std::optional<CommandFrame>& immediate);
 
-  /// Validates and limits a joint command stamped `stamp_ns` (the joint state it answers).
+  /// Validates and limits a joint command stamped `stamp_ns` (the joint state it answers). The
+  /// velocity slew uses module time (stamps), not `now`: a lockstep simulator runs faster than
+  /// the wall clock.
   /// velocity may be empty. NaN/inf or wrong length are refused whole (the modules keep their
   /// last command) and counted; out-of-limit entries are clamped/slewed and counted.
   CommandResult on_command(std::int64_t stamp_ns, const std::vector<double>& position,
@@ -96,6 +98,7 @@ class HalCore {
   std::vector<VelocityFilter> filters_;
   std::vector<double> last_setpoint_;  // joint frame, for slewing
   bool have_setpoint_ = false;
+  std::int64_t last_command_stamp_ns_ = 0;  // module time of the last command, for slewing
   bool active_ = false;
   HalCounters counters_;
   std::vector<RawFeedback> last_feedback_;

@@ -1,0 +1,84 @@
+#pragma once
+/// Controller component: the directional-compliance control core on the robot's topics.
+///
+/// Topics (relative names, resolved in the node's namespace, default /snake):
+///   subscribes  joint_states      sensor_msgs/JointState (effort = SEA torque, N·m)
+///               gait              snake_msgs/GaitCommand (reliable, transient local)
+///   publishes   joint_commands    snake_msgs/JointCommand, stamped with the joint state it answers
+///               controller_state  snake_msgs/ControllerState, every step
+/// The controller steps once per joint state (the HAL publishes one per module feedback), with
+/// the state's stamp as time, so a lockstep run is deterministic. External torque = -effort.
+/// Parameters: every field of control::ControllerParams under the same dotted names
+///   (strategy, planar, module_count, window_slope, window_margin, control_period,
+///    lateral.amplitude ... lateral.zero_amplitude_threshold, dorsal.*), and
+///   friction_calibration ("none" | "startup" | "file"), calibration_cycles (gait cycles, 3),
+///   calibration_file (YAML with lateral/dorsal offsets: read for "file", written after
+///   "startup" when set), state_timeout (s, 0.1, wall clock).
+/// Lifecycle:
+///   configure   validate parameters (each violation names its parameter and range: FAILURE,
+///               stays unconfigured), build the core, create the endpoints.
+///   activate    command output on; the gait resumes from the current shape and phase; the
+///               first activation runs the friction calibration when asked.
+///   active      malformed joint states (wrong length, NaN, inf) are dropped and counted; no
+///               joint state for state_timeout -> holding is reported (the HAL holds the
+///               modules), and the controller resumes when states return.
+///   deactivate  command output off: the HAL answers with its safe mode, the snake stops.
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "snake_dc/control/directional_compliance_controller.hpp"
+#include "snake_dc/runtime/lifecycle_node.hpp"
+
+namespace snake_dc::controller {
+
+/// The controller's parameter declarations (defaults = control::ControllerParams defaults).
+runtime::ParameterDeclarations declare_controller_parameters();
+/// ControllerParams from validated runtime parameters (control::validate() still applies).
+control::ControllerParams controller_params_from(const runtime::Parameters& p);
+
+class ControllerComponent : public runtime::LifecycleNode {
+ public:
+  explicit ControllerComponent(Options options);
+  ~ControllerComponent() override;
+
+  std::uint32_t rejected_joint_states() const { return rejected_.load(); }
+  bool holding() const { return holding_.load(); }
+
+ protected:
+  runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
+  runtime::CallbackReturn on_activate() override;
+  runtime::CallbackReturn on_deactivate() override;
+  runtime::CallbackReturn on_cleanup() override;
+  runtime::CallbackReturn on_shutdown(runtime::State previous) override;
+
+ private:
+  struct Endpoints;
+  void release();
+  void watchdog_loop();
+
+  std::mutex mutex_;
+  std::unique_ptr<control::DirectionalComplianceController> core_;
+  std::unique_ptr<Endpoints> endpoints_;
+  std::atomic<bool> active_{false};
+  std::atomic<bool> holding_{false};
+  std::atomic<std::uint32_t> rejected_{0};
+  std::atomic<bool> watching_{false};
+  std::thread watchdog_;
+  std::atomic<double> last_state_wall_{0.0};
+  double state_timeout_ = 0.1;
+  // Gait clock: state stamp minus the time spent inactive, so a re-activation resumes the phase.
+  double gait_offset_ = 0.0;
+  double last_gait_time_ = 0.0;
+  bool resync_ = true;
+  // Friction calibration.
+  std::string calibration_mode_ = "none";
+  std::string calibration_file_;
+  double calibration_duration_ = 0.0;
+  double calibration_end_ = -1.0;
+  bool calibrated_ = false;
+};
+
+}  // namespace snake_dc::controller

@@ -1,0 +1,260 @@
+#include "snake_dc/controller/controller_component.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include "sensor_msgs/msg/JointStatePubSubTypes.h"
+#include "snake_dc/runtime/config_files.hpp"
+#include "snake_dc/runtime/publisher.hpp"
+#include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/subscription.hpp"
+#include "snake_dc/runtime/time_conversions.hpp"
+#include "snake_msgs/msg/ControllerStatePubSubTypes.h"
+#include "snake_msgs/msg/GaitCommandPubSubTypes.h"
+#include "snake_msgs/msg/JointCommandPubSubTypes.h"
+
+namespace snake_dc::controller {
+
+using namespace snake_dc::runtime;
+using control::Plane;
+
+namespace {
+
+double wall_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void fill_plane(const control::DirectionalComplianceController& core, Plane plane,
+                snake_msgs::msg::PlaneState& out) {
+  const auto& windows = core.windows(plane);
+  out.friction_offset(core.friction_offset(plane));
+  out.windows().resize(windows.size());
+  const double a0 = core.params().plane(plane).gait.amplitude;
+  for (std::size_t j = 0; j < windows.size(); ++j) {
+    const auto& w = windows[j];
+    auto& m = out.windows()[j];
+    m.id(w.id);
+    m.s_left(w.s_left);
+    m.s_right(w.s_right);
+    m.nominal_amplitude(a0);
+    m.amplitude(w.amplitude);
+    m.amplitude_rate(w.rate);
+    m.force(w.force);
+    m.absition(w.absition);
+    m.mode(static_cast<std::uint8_t>(w.mode));
+  }
+}
+
+}  // namespace
+
+struct ControllerComponent::Endpoints {
+  explicit Endpoints(ControllerComponent& c)
+      : commands(c.participant(), topic_to_dds(c.resolve("joint_commands")), QosProfile::sensor_data()),
+        state(c.participant(), topic_to_dds(c.resolve("controller_state")), QosProfile::sensor_data()) {}
+  Publisher<snake_msgs::msg::JointCommandPubSubType> commands;
+  Publisher<snake_msgs::msg::ControllerStatePubSubType> state;
+  std::unique_ptr<Subscription<sensor_msgs::msg::JointStatePubSubType>> joint_states;
+  std::unique_ptr<Subscription<snake_msgs::msg::GaitCommandPubSubType>> gait;
+  snake_msgs::msg::JointCommand command_msg;
+  snake_msgs::msg::ControllerState state_msg;
+  Eigen::VectorXd angles, torques;
+};
+
+ControllerComponent::ControllerComponent(Options options)
+    : LifecycleNode(std::move(options), declare_controller_parameters()) {}
+
+ControllerComponent::~ControllerComponent() { stop(); }
+
+CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
+  const control::ControllerParams params = controller_params_from(p);
+  const auto errors = control::validate(params);
+  if (!errors.empty()) {
+    std::string text;
+    for (const auto& e : errors) text += (text.empty() ? "" : "\n") + ("parameter '" + e.parameter + "': " + e.message);
+    set_error(text);
+    return CallbackReturn::kFailure;
+  }
+  calibration_mode_ = p.get_string("friction_calibration");
+  calibration_file_ = p.get_string("calibration_file");
+  state_timeout_ = p.get_double("state_timeout");
+  calibration_duration_ =
+      p.get_double("calibration_cycles") * 2.0 * M_PI / std::max(1e-6, std::abs(params.lateral.gait.temporal_frequency));
+  std::lock_guard<std::mutex> lock(mutex_);
+  core_ = std::make_unique<control::DirectionalComplianceController>(params);
+  calibrated_ = false;
+  calibration_end_ = -1.0;
+  if (calibration_mode_ == "file") {
+    const std::string path = find_config_file(calibration_file_);
+    try {
+      if (path.empty()) throw std::runtime_error("no such file");
+      const YAML::Node root = YAML::LoadFile(path);
+      core_->set_friction_offset(Plane::kLateral, root["lateral"].as<double>());
+      core_->set_friction_offset(Plane::kDorsal, root["dorsal"] ? root["dorsal"].as<double>() : 0.0);
+      calibrated_ = true;
+    } catch (const std::exception& e) {
+      core_.reset();
+      set_error("parameter 'calibration_file': cannot read friction offsets from '" + calibration_file_ +
+                "' (expected 'lateral: <rad>' and optional 'dorsal: <rad>'): " + e.what());
+      return CallbackReturn::kFailure;
+    }
+  }
+  const auto n = static_cast<Eigen::Index>(params.module_count);
+  endpoints_ = std::make_unique<Endpoints>(*this);
+  endpoints_->angles = Eigen::VectorXd::Zero(n);
+  endpoints_->torques = Eigen::VectorXd::Zero(n);
+  endpoints_->state_msg.position_setpoints().resize(static_cast<std::size_t>(n));
+  endpoints_->state_msg.external_torque().resize(static_cast<std::size_t>(n));
+  endpoints_->joint_states = std::make_unique<Subscription<sensor_msgs::msg::JointStatePubSubType>>(
+      participant(), topic_to_dds(resolve("joint_states")), QosProfile::sensor_data(),
+      [this](const sensor_msgs::msg::JointState& js, const auto&) {
+        std::unique_lock<std::mutex> guard(mutex_);
+        if (!core_ || !active_) return;
+        Endpoints& e = *endpoints_;
+        const auto n_modules = static_cast<std::size_t>(core_->params().module_count);
+        bool ok = js.position().size() == n_modules && js.effort().size() == n_modules;
+        for (std::size_t i = 0; ok && i < n_modules; ++i) ok = std::isfinite(js.position()[i]) && std::isfinite(js.effort()[i]);
+        if (!ok) {
+          ++rejected_;
+          return;
+        }
+        last_state_wall_ = wall_now();
+        if (holding_.exchange(false)) log_info("joint states are back: resuming");
+        const double stamp = to_seconds(js.header().stamp());
+        if (resync_) {  // resume the gait clock where it stopped
+          gait_offset_ = stamp - last_gait_time_;
+          resync_ = false;
+        }
+        const double gait_time = stamp - gait_offset_;
+        for (std::size_t i = 0; i < n_modules; ++i) {
+          e.angles[static_cast<Eigen::Index>(i)] = js.position()[i];
+          e.torques[static_cast<Eigen::Index>(i)] = -js.effort()[i];  // SEA torque on the joint -> environment's torque
+        }
+        if (calibration_end_ < 0 && calibration_mode_ == "startup" && !calibrated_) {
+          core_->begin_friction_calibration();
+          calibration_end_ = gait_time + calibration_duration_;
+          log_info("friction calibration for " + std::to_string(calibration_duration_) + " s of gait");
+        }
+        if (core_->step(gait_time, e.angles, e.torques) != control::StepStatus::kOk) {
+          ++rejected_;
+          return;
+        }
+        last_gait_time_ = gait_time;
+        if (core_->calibrating() && gait_time >= calibration_end_) {
+          core_->end_friction_calibration();
+          calibrated_ = true;
+          log_info("friction offset: lateral " + std::to_string(core_->friction_offset(Plane::kLateral)) +
+                   " rad, dorsal " + std::to_string(core_->friction_offset(Plane::kDorsal)) + " rad");
+          if (!calibration_file_.empty()) {
+            std::ofstream out(calibration_file_);
+            out << "# friction offsets measured by " << fqn() << "\nlateral: " << core_->friction_offset(Plane::kLateral)
+                << "\ndorsal: " << core_->friction_offset(Plane::kDorsal) << "\n";
+          }
+        }
+        auto& cmd = e.command_msg;
+        cmd.header(js.header());
+        cmd.name(js.name());
+        cmd.position().assign(core_->setpoints().data(), core_->setpoints().data() + core_->setpoints().size());
+        auto& st = e.state_msg;
+        st.header(js.header());
+        st.strategy(std::string(control::to_string(core_->params().strategy)) + (core_->calibrating() ? " (calibrating)" : ""));
+        st.gait_time(gait_time);
+        st.holding(false);
+        st.rejected_joint_states(rejected_.load());
+        fill_plane(*core_, Plane::kLateral, st.lateral());
+        fill_plane(*core_, Plane::kDorsal, st.dorsal());
+        for (std::size_t i = 0; i < n_modules; ++i) {
+          st.position_setpoints()[i] = core_->setpoints()[static_cast<Eigen::Index>(i)];
+          st.external_torque()[i] = core_->used_torque()[static_cast<Eigen::Index>(i)];
+        }
+        guard.unlock();
+        // Publish outside the lock: an in-process HAL answers synchronously.
+        e.commands.publish(cmd);
+        e.state.publish(st);
+      });
+  endpoints_->gait = std::make_unique<Subscription<snake_msgs::msg::GaitCommandPubSubType>>(
+      participant(), topic_to_dds(resolve("gait")), QosProfile::latched(),
+      [this](const snake_msgs::msg::GaitCommand& g, const auto&) {
+        std::lock_guard<std::mutex> guard(mutex_);
+        if (!core_) return;
+        const auto strategy = control::strategy_from_string(g.strategy());
+        if (!g.strategy().empty() && !strategy) {
+          log_error("gait command refused: strategy '" + g.strategy() + "' is not one of nc, pdc, ndc, ds");
+          return;
+        }
+        if (g.planar() != core_->params().planar)
+          log_warn("gait command: planar cannot change while configured (reconfigure); ignoring the flag");
+        for (auto [plane, msg] : {std::pair{Plane::kLateral, &g.lateral()}, std::pair{Plane::kDorsal, &g.dorsal()}}) {
+          if (plane == Plane::kDorsal && core_->params().planar) continue;
+          control::GaitParams gait{msg->amplitude(), msg->spatial_frequency(), msg->temporal_frequency(),
+                                   msg->offset(), msg->phase()};
+          const auto refused = core_->set_gait(plane, gait);
+          for (const auto& e : refused) log_error("gait command refused: " + e.parameter + ": " + e.message);
+          if (!refused.empty()) return;
+        }
+        if (strategy) core_->set_strategy(*strategy);
+        log_info("gait command applied (strategy " + std::string(control::to_string(core_->params().strategy)) + ")");
+      });
+  watching_ = true;
+  watchdog_ = std::thread([this] { watchdog_loop(); });
+  return CallbackReturn::kSuccess;
+}
+
+void ControllerComponent::watchdog_loop() {
+  while (watching_) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!active_ || holding_) continue;
+    if (wall_now() - last_state_wall_.load() > state_timeout_) {
+      holding_ = true;
+      log_warn("no valid joint state for " + std::to_string(state_timeout_) + " s: holding (the HAL holds the modules)");
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!endpoints_) continue;
+      auto st = endpoints_->state_msg;
+      st.holding(true);
+      st.rejected_joint_states(rejected_.load());
+      endpoints_->state.publish(st);
+    }
+  }
+}
+
+CallbackReturn ControllerComponent::on_activate() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  resync_ = true;
+  last_state_wall_ = wall_now();
+  holding_ = false;
+  active_ = true;
+  return CallbackReturn::kSuccess;
+}
+
+CallbackReturn ControllerComponent::on_deactivate() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  active_ = false;
+  return CallbackReturn::kSuccess;
+}
+
+void ControllerComponent::release() {
+  watching_ = false;
+  if (watchdog_.joinable()) watchdog_.join();
+  active_ = false;
+  std::unique_ptr<Endpoints> endpoints;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    endpoints = std::move(endpoints_);
+    core_.reset();
+  }
+  endpoints.reset();  // outside the lock: a running callback may be waiting for it
+}
+
+CallbackReturn ControllerComponent::on_cleanup() {
+  release();
+  return CallbackReturn::kSuccess;
+}
+
+CallbackReturn ControllerComponent::on_shutdown(State) {
+  release();
+  return CallbackReturn::kSuccess;
+}
+
+}  // namespace snake_dc::controller

@@ -1,0 +1,93 @@
+#include <cmath>
+
+#include "snake_dc/controller/controller_component.hpp"
+
+namespace snake_dc::controller {
+
+using namespace snake_dc::runtime;
+using control::ControllerParams;
+using control::PlaneParams;
+
+namespace {
+
+void declare_plane(ParameterDeclarations& d, const std::string& plane, const PlaneParams& p) {
+  auto num = [&](const std::string& key, double value, const std::string& what) {
+    d.declare({plane + "." + key, ParameterType::kDouble, value, what, {}, {}, {}});
+  };
+  num("amplitude", p.gait.amplitude, "A0, nominal amplitude of new windows, rad");
+  num("spatial_frequency", p.gait.spatial_frequency, "eta, rad per body length (> 0)");
+  num("temporal_frequency", p.gait.temporal_frequency, "omega, rad/s");
+  num("offset", p.gait.offset, "kappa, rad");
+  num("phase", p.gait.phase, "phi, rad");
+  num("mass", p.mass, "M of the amplitude admittance, N·m·s²/rad (> 0)");
+  num("damping", p.damping, "B, N·m·s/rad (> 0)");
+  num("stiffness", p.stiffness, "K, N·m/rad (> 0)");
+  num("torque_deadband", p.torque_deadband, "external torque deadband, N·m (>= 0)");
+  num("amplitude_min", p.amplitude_min, "window amplitude clamp, rad");
+  num("amplitude_max", p.amplitude_max, "window amplitude clamp, rad");
+  num("threshold_scale", p.threshold_scale, "DS thresholds = +-scale * |A0|, rad·s (> 0)");
+  num("zero_amplitude_threshold", p.zero_amplitude_threshold, "DS threshold when A0 = 0, rad·s (> 0)");
+  num("threshold_upper", NAN, "explicit upper DS threshold, rad·s (.nan: derived)");
+  num("threshold_lower", NAN, "explicit lower DS threshold, rad·s (.nan: derived)");
+}
+
+void read_plane(const Parameters& p, const std::string& plane, PlaneParams& out) {
+  auto get = [&](const std::string& key) { return p.get_double(plane + "." + key); };
+  out.gait.amplitude = get("amplitude");
+  out.gait.spatial_frequency = get("spatial_frequency");
+  out.gait.temporal_frequency = get("temporal_frequency");
+  out.gait.offset = get("offset");
+  out.gait.phase = get("phase");
+  out.mass = get("mass");
+  out.damping = get("damping");
+  out.stiffness = get("stiffness");
+  out.torque_deadband = get("torque_deadband");
+  out.amplitude_min = get("amplitude_min");
+  out.amplitude_max = get("amplitude_max");
+  out.threshold_scale = get("threshold_scale");
+  out.zero_amplitude_threshold = get("zero_amplitude_threshold");
+  const double upper = get("threshold_upper"), lower = get("threshold_lower");
+  if (p.is_set(plane + ".threshold_upper")) out.threshold_upper = upper;
+  if (p.is_set(plane + ".threshold_lower")) out.threshold_lower = lower;
+}
+
+}  // namespace
+
+ParameterDeclarations declare_controller_parameters() {
+  const ControllerParams defaults;
+  ParameterDeclarations d;
+  d.declare({"strategy", ParameterType::kString, std::string("ds"), "compliance strategy", {}, {},
+             {"nc", "pdc", "ndc", "ds"}});
+  d.declare({"planar", ParameterType::kBool, defaults.planar, "only the lateral plane moves", {}, {}, {}});
+  d.declare({"module_count", ParameterType::kInteger, std::int64_t{defaults.module_count}, "modules, head to tail", 2.0, 256.0, {}});
+  d.declare({"window_slope", ParameterType::kDouble, defaults.window_slope, "m, sigmoid slope of the windows, 1/body length", {}, {}, {}});
+  d.declare({"window_margin", ParameterType::kDouble, defaults.window_margin, "window life beyond head and tail, body lengths", {}, {}, {}});
+  d.declare({"control_period", ParameterType::kDouble, defaults.control_period, "nominal step, s", {}, {}, {}});
+  declare_plane(d, "lateral", defaults.lateral);
+  PlaneParams dorsal = defaults.dorsal;
+  dorsal.gait.amplitude = 0.0;  // the paper's rock pile: dorsal A0 = 0
+  declare_plane(d, "dorsal", dorsal);
+  d.declare({"friction_calibration", ParameterType::kString, std::string("startup"),
+             "friction offset: none, startup (measure on first activation) or file", {}, {},
+             {"none", "startup", "file"}});
+  d.declare({"calibration_cycles", ParameterType::kDouble, 3.0, "gait cycles measured at startup", 0.5, 100.0, {}});
+  d.declare({"calibration_file", ParameterType::kString, std::string(""),
+             "friction offsets YAML: read for 'file', written after 'startup' when set", {}, {}, {}});
+  d.declare({"state_timeout", ParameterType::kDouble, 0.1, "no joint state this long -> holding, s (wall)", 0.001, 60.0, {}});
+  return d;
+}
+
+ControllerParams controller_params_from(const Parameters& p) {
+  ControllerParams c;
+  c.strategy = *control::strategy_from_string(p.get_string("strategy"));
+  c.planar = p.get_bool("planar");
+  c.module_count = static_cast<int>(p.get_int("module_count"));
+  c.window_slope = p.get_double("window_slope");
+  c.window_margin = p.get_double("window_margin");
+  c.control_period = p.get_double("control_period");
+  read_plane(p, "lateral", c.lateral);
+  read_plane(p, "dorsal", c.dorsal);
+  return c;
+}
+
+}  // namespace snake_dc::controller

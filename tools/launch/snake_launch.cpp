@@ -1,0 +1,507 @@
+// snake_launch: brings up the simulator, HAL and controller, drives their lifecycles, records the
+// run and summarises it.
+//   snake_launch LAUNCH.yaml [--duration S] [--single-process] [--output DIR] [--no-plots]
+//                [-p NODE:key:=value]...
+// Nodes are configured in file order and activated in reverse (controller, HAL, simulator), so
+// physics starts only when everything listens. Ctrl-C or the end of --duration (sim time)
+// deactivates and shuts everything down. A node that fails to configure stops the launch with
+// its error. Output: runs/<timestamp>/ with params/, logs/, *.csv, summary.json and plots.
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fcntl.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "lifecycle_msgs/srv/ChangeStatePubSubTypes.h"
+#include "sensor_msgs/msg/JointStatePubSubTypes.h"
+#include "snake_dc/controller/controller_component.hpp"
+#include "snake_dc/hal/hal_component.hpp"
+#include "snake_dc/runtime/component_main.hpp"
+#include "snake_dc/runtime/config_files.hpp"
+#include "snake_dc/runtime/service.hpp"
+#include "snake_dc/runtime/time_conversions.hpp"
+#include "snake_dc/sim/simulator_component.hpp"
+#include "snake_msgs/msg/BodyStatePubSubTypes.h"
+#include "snake_msgs/msg/ControllerStatePubSubTypes.h"
+#include "snake_msgs/msg/HalDiagnosticsPubSubTypes.h"
+#include "snake_msgs/msg/JointCommandPubSubTypes.h"
+
+extern char** environ;
+namespace fs = std::filesystem;
+using namespace snake_dc;
+using namespace snake_dc::runtime;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+struct NodeSpec {
+  std::string name, executable;
+  std::vector<std::string> params;     // resolved paths
+  std::vector<std::string> overrides;  // key:=value
+};
+
+struct LaunchSpec {
+  std::string name = "run", ns = "/snake", output_dir = "runs";
+  double duration = 120.0;
+  bool single_process = false, plots = true;
+  std::vector<NodeSpec> nodes;
+};
+
+[[noreturn]] void fail(const std::string& message) {
+  std::cerr << "snake_launch: " << message << std::endl;
+  std::exit(1);
+}
+
+LaunchSpec load_launch(const std::string& path) {
+  LaunchSpec spec;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    fail(path + ": " + e.what());
+  }
+  const YAML::Node l = root["launch"];
+  if (!l || !l.IsMap()) fail(path + ": expected a top-level 'launch:' map");
+  try {
+    if (l["name"]) spec.name = l["name"].as<std::string>();
+    if (l["namespace"]) spec.ns = l["namespace"].as<std::string>();
+    if (l["duration"]) spec.duration = l["duration"].as<double>();
+    if (l["single_process"]) spec.single_process = l["single_process"].as<bool>();
+    if (l["output_dir"]) spec.output_dir = l["output_dir"].as<std::string>();
+    if (l["plots"]) spec.plots = l["plots"].as<bool>();
+    for (const auto& n : l["nodes"]) {
+      NodeSpec node;
+      node.name = n["name"].as<std::string>();
+      node.executable = n["executable"].as<std::string>();
+      for (const auto& p : n["params"]) {
+        const std::string found = find_config_file(p.as<std::string>());
+        if (found.empty()) fail(path + ": node '" + node.name + "': parameter file '" + p.as<std::string>() + "' not found");
+        node.params.push_back(fs::absolute(found).string());
+      }
+      spec.nodes.push_back(node);
+    }
+  } catch (const YAML::Exception& e) {
+    fail(path + ": " + e.what());
+  }
+  if (spec.nodes.empty()) fail(path + ": 'launch.nodes' is empty");
+  return spec;
+}
+
+std::string bin_dir() {
+  std::error_code ec;
+  return fs::read_symlink("/proc/self/exe", ec).parent_path().string();
+}
+
+std::string find_executable(const std::string& name) {
+  for (const fs::path& dir : {fs::path(bin_dir()), fs::path(bin_dir()) / ".." / "sim" / "component",
+                              fs::path(bin_dir()) / ".." / "hal" / "component",
+                              fs::path(bin_dir()) / ".." / "components" / "controller"}) {
+    if (fs::exists(dir / name)) return (dir / name).string();
+  }
+  fail("executable '" + name + "' not found next to snake_launch (" + bin_dir() + ")");
+}
+
+/// A component: a child process, or an in-process node.
+struct RunningNode {
+  NodeSpec spec;
+  pid_t pid = -1;
+  std::string log;
+  std::unique_ptr<LifecycleNode> local;
+};
+
+struct Recorder {
+  std::mutex mutex;
+  std::ofstream joint_states, joint_commands, controller_state, ground_truth;
+  double sim_time = 0.0;
+  bool have_start = false;
+  Eigen::Vector3d start = Eigen::Vector3d::Zero(), last = Eigen::Vector3d::Zero();
+  double path_length = 0.0;
+  double last_controller_time = -1.0;
+  std::map<std::string, double> mode_seconds;  // "lateral.NC" -> window-seconds
+  std::map<std::uint32_t, std::uint8_t> last_mode;
+  int mode_switches = 0;
+  std::string modes_now;
+  std::uint32_t rejected_states = 0;
+  snake_msgs::msg::HalDiagnostics hal;
+  bool have_hal = false;
+  std::uint64_t samples = 0;
+};
+
+const char* kModeNames[] = {"NC", "PDC", "NDC"};
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  block_termination_signals();
+  std::string launch_file;
+  double duration_override = -1.0;
+  bool single = false, no_plots = false;
+  std::string output_override;
+  std::map<std::string, std::vector<std::string>> overrides;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) fail(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--duration") duration_override = std::stod(next());
+    else if (a == "--single-process") single = true;
+    else if (a == "--no-plots") no_plots = true;
+    else if (a == "--output") output_override = next();
+    else if (a == "-p") {
+      const std::string v = next();
+      const auto colon = v.find(':');
+      if (colon == std::string::npos || v.find(":=") == colon) fail("-p expects NODE:key:=value, got '" + v + "'");
+      overrides[v.substr(0, colon)].push_back(v.substr(colon + 1));
+    } else if (a == "-h" || a == "--help") {
+      std::cout << "usage: snake_launch LAUNCH.yaml [--duration S] [--single-process] [--output DIR] [--no-plots] [-p NODE:key:=value]...\n";
+      return 0;
+    } else if (launch_file.empty()) launch_file = a;
+    else fail("unexpected argument '" + a + "'");
+  }
+  if (launch_file.empty()) fail("usage: snake_launch LAUNCH.yaml [options] (try --help)");
+  const std::string found = find_config_file(launch_file);
+  if (found.empty()) fail("launch file '" + launch_file + "' not found");
+  LaunchSpec spec = load_launch(found);
+  if (duration_override >= 0) spec.duration = duration_override;
+  if (single) spec.single_process = true;
+  if (no_plots) spec.plots = false;
+  if (!output_override.empty()) spec.output_dir = output_override;
+  for (auto& n : spec.nodes) n.overrides = overrides[n.name];
+
+  // Run folder.
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::localtime(&now));
+  fs::path run_dir = fs::path(spec.output_dir) / (std::string(stamp) + "-" + spec.name);
+  for (int k = 1; fs::exists(run_dir); ++k) run_dir = fs::path(spec.output_dir) / (std::string(stamp) + "-" + spec.name + "-" + std::to_string(k));
+  fs::create_directories(run_dir / "params");
+  fs::create_directories(run_dir / "logs");
+  fs::copy_file(found, run_dir / "params" / "launch.yaml");
+  for (const auto& n : spec.nodes)
+    for (const auto& p : n.params) fs::copy_file(p, run_dir / "params" / (n.name + "_" + fs::path(p).filename().string()), fs::copy_options::overwrite_existing);
+  std::cout << "snake_launch: " << spec.name << " -> " << run_dir.string() << " ("
+            << (spec.single_process ? "single process" : "one process per component") << ")" << std::endl;
+
+  // Start the components.
+  std::vector<RunningNode> nodes;
+  for (const auto& n : spec.nodes) {
+    RunningNode r;
+    r.spec = n;
+    LifecycleNode::Options options{n.name, spec.ns, n.params, n.overrides};
+    if (spec.single_process) {
+      if (n.executable == "snake_sim") r.local = std::make_unique<sim::SimulatorComponent>(options);
+      else if (n.executable == "snake_hal") r.local = std::make_unique<hal::HalComponent>(options);
+      else if (n.executable == "snake_controller") r.local = std::make_unique<controller::ControllerComponent>(options);
+      else fail("single_process: unknown component executable '" + n.executable + "'");
+    } else {
+      std::vector<std::string> args = {find_executable(n.executable), "--name", n.name, "--namespace", spec.ns};
+      for (const auto& p : n.params) args.insert(args.end(), {"--params", p});
+      for (const auto& o : n.overrides) args.insert(args.end(), {"-p", o});
+      r.log = (run_dir / "logs" / (n.name + ".log")).string();
+      std::vector<char*> cargs;
+      for (auto& a : args) cargs.push_back(a.data());
+      cargs.push_back(nullptr);
+      posix_spawn_file_actions_t actions;
+      posix_spawn_file_actions_init(&actions);
+      posix_spawn_file_actions_addopen(&actions, 1, r.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      posix_spawn_file_actions_adddup2(&actions, 1, 2);
+      posix_spawnattr_t attr;
+      posix_spawnattr_init(&attr);
+      sigset_t none;
+      sigemptyset(&none);
+      posix_spawnattr_setsigmask(&attr, &none);
+      posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
+      if (posix_spawn(&r.pid, cargs[0], &actions, &attr, cargs.data(), environ) != 0) fail("cannot start " + args[0]);
+      posix_spawn_file_actions_destroy(&actions);
+      posix_spawnattr_destroy(&attr);
+    }
+    nodes.push_back(std::move(r));
+  }
+
+  DdsParticipant participant("/snake_launch");
+  auto shutdown_all = [&](int code) {
+    for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {
+      if (it->local) it->local->stop();
+      else if (it->pid > 0) kill(it->pid, SIGTERM);
+    }
+    for (auto& n : nodes) {
+      if (n.pid <= 0) continue;
+      int status = 0;
+      for (int k = 0; k < 100 && waitpid(n.pid, &status, WNOHANG) == 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (waitpid(n.pid, &status, WNOHANG) == 0) {
+        kill(n.pid, SIGKILL);
+        waitpid(n.pid, &status, 0);
+        std::cerr << "snake_launch: " << n.spec.name << " did not stop within 5 s: killed" << std::endl;
+      }
+    }
+    for (auto& n : nodes) n.local.reset();
+    return code;
+  };
+  auto node_error = [&](const RunningNode& n) {
+    if (n.local) return n.local->last_error();
+    std::ifstream in(n.log);
+    std::string line, errors;
+    while (std::getline(in, line))
+      if (line.find("[ERROR]") != std::string::npos) errors += line.substr(line.find("]: ") + 3) + "\n";
+    return errors.empty() ? std::string("(see ") + n.log + ")" : errors;
+  };
+  auto transition = [&](RunningNode& n, Transition t) -> bool {
+    if (n.local) {
+      const auto r = n.local->trigger(t);
+      return r.accepted && r.callback_return == CallbackReturn::kSuccess;
+    }
+    ServiceClient<lifecycle_msgs::srv::ChangeState_RequestPubSubType, lifecycle_msgs::srv::ChangeState_ResponsePubSubType>
+        client(participant, node_fqn(spec.ns, n.spec.name) + "/change_state");
+    if (!client.wait_for_service(std::chrono::milliseconds(10000))) return false;
+    lifecycle_msgs::srv::ChangeState_Request request;
+    request.transition().id(static_cast<std::uint8_t>(t));
+    auto reply = client.call(request, std::chrono::milliseconds(120000));
+    return reply && reply->success();
+  };
+
+  // Recording.
+  Recorder rec;
+  rec.joint_states.open(run_dir / "joint_states.csv");
+  rec.joint_commands.open(run_dir / "joint_commands.csv");
+  rec.controller_state.open(run_dir / "controller_state.csv");
+  rec.ground_truth.open(run_dir / "ground_truth.csv");
+  rec.joint_states << "t";
+  rec.joint_commands << "t";
+  for (int i = 0; i < 16; ++i) {
+    rec.joint_states << ",q" << i;
+    rec.joint_commands << ",q" << i;
+  }
+  for (int i = 0; i < 16; ++i) rec.joint_states << ",effort" << i;
+  rec.joint_states << "\n";
+  rec.joint_commands << "\n";
+  rec.controller_state << "t,strategy,holding,plane,window,s_left,s_right,nominal,amplitude,rate,force,absition,mode\n";
+  rec.ground_truth << "t,cx,cy,cz,vx,vy,contacts";
+  for (int i = 0; i < 17; ++i) rec.ground_truth << ",x" << i << ",y" << i;
+  rec.ground_truth << "\n";
+  const std::string ns = normalize_namespace(spec.ns);
+  Subscription<sensor_msgs::msg::JointStatePubSubType> js_sub(participant, topic_to_dds(ns + "/joint_states"), QosProfile::sensor_data(),
+      [&](const sensor_msgs::msg::JointState& m, const auto&) {
+        std::lock_guard<std::mutex> lock(rec.mutex);
+        rec.joint_states << to_seconds(m.header().stamp());
+        for (double v : m.position()) rec.joint_states << "," << v;
+        for (double v : m.effort()) rec.joint_states << "," << v;
+        rec.joint_states << "\n";
+      });
+  Subscription<snake_msgs::msg::JointCommandPubSubType> jc_sub(participant, topic_to_dds(ns + "/joint_commands"), QosProfile::sensor_data(),
+      [&](const snake_msgs::msg::JointCommand& m, const auto&) {
+        std::lock_guard<std::mutex> lock(rec.mutex);
+        rec.joint_commands << to_seconds(m.header().stamp());
+        for (double v : m.position()) rec.joint_commands << "," << v;
+        rec.joint_commands << "\n";
+      });
+  Subscription<snake_msgs::msg::ControllerStatePubSubType> cs_sub(participant, topic_to_dds(ns + "/controller_state"), QosProfile::sensor_data(),
+      [&](const snake_msgs::msg::ControllerState& m, const auto&) {
+        std::lock_guard<std::mutex> lock(rec.mutex);
+        const double t = to_seconds(m.header().stamp());
+        const double dt = rec.last_controller_time >= 0 ? t - rec.last_controller_time : 0.0;
+        rec.last_controller_time = t;
+        rec.rejected_states = m.rejected_joint_states();
+        std::string modes;
+        for (const auto& [plane, state] : {std::pair{"lateral", &m.lateral()}, std::pair{"dorsal", &m.dorsal()}}) {
+          if (state->windows().empty()) continue;
+          modes += std::string(plane == std::string("lateral") ? " L[" : " D[");
+          for (const auto& w : state->windows()) {
+            const std::uint8_t mode = w.mode() < 3 ? w.mode() : 0;
+            rec.controller_state << t << "," << m.strategy() << "," << m.holding() << "," << plane << "," << w.id() << ","
+                                 << w.s_left() << "," << w.s_right() << "," << w.nominal_amplitude() << "," << w.amplitude()
+                                 << "," << w.amplitude_rate() << "," << w.force() << "," << w.absition() << ","
+                                 << kModeNames[mode] << "\n";
+            // Only windows on the body count toward time in mode.
+            const double on_body = std::clamp(std::min(w.s_right(), 1.0) - std::max(w.s_left(), 0.0), 0.0, 1.0);
+            if (on_body > 0) rec.mode_seconds[std::string(plane) + "." + kModeNames[mode]] += dt;
+            const std::uint32_t key = w.id() * 2u + (plane == std::string("lateral") ? 0u : 1u);
+            auto it = rec.last_mode.find(key);
+            if (it != rec.last_mode.end() && it->second != mode) ++rec.mode_switches;
+            rec.last_mode[key] = mode;
+            if (on_body > 0) modes += std::string(kModeNames[mode]) + " ";
+          }
+          if (modes.back() == ' ') modes.pop_back();
+          modes += "]";
+        }
+        rec.modes_now = modes;
+      });
+  Subscription<snake_msgs::msg::BodyStatePubSubType> gt_sub(participant, topic_to_dds(ns + "/ground_truth"), QosProfile::sensor_data(),
+      [&](const snake_msgs::msg::BodyState& m, const auto&) {
+        std::lock_guard<std::mutex> lock(rec.mutex);
+        const double t = to_seconds(m.header().stamp());
+        if (spec.duration > 0 && t > spec.duration + 1e-9) {  // past the end: not part of the run
+          rec.sim_time = t;
+          return;
+        }
+        const Eigen::Vector3d c(m.geometric_center().x(), m.geometric_center().y(), m.geometric_center().z());
+        if (!rec.have_start) {
+          rec.start = c;
+          rec.last = c;
+          rec.have_start = true;
+        }
+        rec.path_length += (c - rec.last).head<2>().norm();
+        rec.last = c;
+        rec.sim_time = t;
+        ++rec.samples;
+        rec.ground_truth << t << "," << c.x() << "," << c.y() << "," << c.z() << "," << m.center_velocity().x() << ","
+                         << m.center_velocity().y() << "," << m.contact_count();
+        for (const auto& p : m.link_poses()) rec.ground_truth << "," << p.position().x() << "," << p.position().y();
+        rec.ground_truth << "\n";
+      });
+  Subscription<snake_msgs::msg::HalDiagnosticsPubSubType> hal_sub(participant, topic_to_dds(ns + "/hal_diagnostics"), QosProfile::sensor_data(),
+      [&](const snake_msgs::msg::HalDiagnostics& m, const auto&) {
+        std::lock_guard<std::mutex> lock(rec.mutex);
+        rec.hal = m;
+        rec.have_hal = true;
+      });
+
+  // Signals: a watcher thread turns SIGINT/SIGTERM into a stop request.
+  std::thread([] {
+    wait_for_termination_signal();
+    g_stop = true;
+  }).detach();
+
+  for (auto& n : nodes) {
+    std::cout << "snake_launch: configure " << n.spec.name << std::flush;
+    if (!transition(n, Transition::kConfigure)) {
+      std::cout << " FAILED" << std::endl;
+      std::cerr << "snake_launch: " << n.spec.name << " failed to configure:\n" << node_error(n) << std::endl;
+      return shutdown_all(1);
+    }
+    std::cout << " ok" << std::endl;
+  }
+  for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {
+    if (!transition(*it, Transition::kActivate)) {
+      std::cerr << "snake_launch: " << it->spec.name << " failed to activate:\n" << node_error(*it) << std::endl;
+      return shutdown_all(1);
+    }
+  }
+  std::cout << "snake_launch: all active; running " << (spec.duration > 0 ? std::to_string(spec.duration) + " s of sim time" : std::string("until Ctrl-C")) << std::endl;
+
+  const auto wall_start = Clock::now();
+  double last_print = 0.0;
+  while (!g_stop) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    double t;
+    {
+      std::lock_guard<std::mutex> lock(rec.mutex);
+      t = rec.sim_time;
+      const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+      if (wall - last_print >= 1.0) {
+        last_print = wall;
+        std::printf("\r  t %7.2f s | RTF %5.2f | displacement %6.3f m | modes%s        ", t, t / wall,
+                    (rec.last - rec.start).head<2>().norm(), rec.modes_now.c_str());
+        std::fflush(stdout);
+      }
+    }
+    if (spec.duration > 0 && t >= spec.duration) break;
+    for (auto& n : nodes) {
+      int status = 0;
+      if (n.pid > 0 && waitpid(n.pid, &status, WNOHANG) == n.pid) {
+        std::cerr << "\nsnake_launch: " << n.spec.name << " exited unexpectedly:\n" << node_error(n) << std::endl;
+        n.pid = -1;
+        return shutdown_all(1);
+      }
+    }
+  }
+  const double wall_total = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  std::cout << "\nsnake_launch: " << (g_stop ? "interrupted" : "done") << ", deactivating" << std::endl;
+  for (auto& n : nodes) transition(n, Transition::kDeactivate);  // simulator first: physics stops
+  const int code = shutdown_all(0);
+
+  // Summary.
+  std::lock_guard<std::mutex> lock(rec.mutex);
+  rec.joint_states.close();
+  rec.joint_commands.close();
+  rec.controller_state.close();
+  rec.ground_truth.close();
+  const double sim_time = spec.duration > 0 ? std::min(rec.sim_time, spec.duration) : rec.sim_time;
+  const Eigen::Vector3d displacement = rec.last - rec.start;
+  const control::ControllerParams cp = [&] {
+    for (const auto& n : spec.nodes)
+      if (n.executable == "snake_controller")
+        return controller::controller_params_from(Parameters::load(controller::declare_controller_parameters(), n.params,
+                                                                   node_fqn(spec.ns, n.name), n.overrides));
+    return control::ControllerParams{};
+  }();
+  // Obstacles for the top view: rebuilt from the simulator's world file and seed.
+  std::ofstream obstacles(run_dir / "obstacles.csv");
+  obstacles << "x,y,radius,sx,sy,yaw\n";
+  for (const auto& n : spec.nodes) {
+    if (n.executable != "snake_sim") continue;
+    const auto p = Parameters::load(sim::SimulatorComponent::declare(), n.params, node_fqn(spec.ns, n.name), n.overrides);
+    auto world = sim::load_world_config(find_config_file(p.get_string("world_file")));
+    if (p.get_int("seed") >= 0) world.seed = static_cast<std::uint64_t>(p.get_int("seed"));
+    for (const auto& o : sim::place_obstacles(world))
+      obstacles << o.x << "," << o.y << "," << o.radius << "," << o.sx << "," << o.sy << "," << o.yaw << "\n";
+  }
+  obstacles.close();  // the plot script reads it
+  std::ofstream json(run_dir / "summary.json");
+  json << std::setprecision(6) << "{\n  \"name\": \"" << json_escape(spec.name) << "\",\n"
+       << "  \"strategy\": \"" << control::to_string(cp.strategy) << "\",\n"
+       << "  \"sim_time_s\": " << sim_time << ",\n  \"wall_time_s\": " << wall_total << ",\n"
+       << "  \"real_time_factor\": " << (wall_total > 0 ? sim_time / wall_total : 0.0) << ",\n"
+       << "  \"displacement_m\": " << displacement.head<2>().norm() << ",\n"
+       << "  \"displacement_xy_m\": [" << displacement.x() << ", " << displacement.y() << "],\n"
+       << "  \"mean_velocity_m_s\": " << (sim_time > 0 ? displacement.head<2>().norm() / sim_time : 0.0) << ",\n"
+       << "  \"path_length_m\": " << rec.path_length << ",\n"
+       << "  \"mode_switches\": " << rec.mode_switches << ",\n  \"window_seconds_in_mode\": {";
+  bool first = true;
+  for (const auto& [k, v] : rec.mode_seconds) {
+    json << (first ? "" : ", ") << "\"" << k << "\": " << v;
+    first = false;
+  }
+  json << "},\n  \"thresholds\": {\"lateral\": [" << control::threshold_lower(cp.lateral) << ", "
+       << control::threshold_upper(cp.lateral) << "], \"dorsal\": [" << control::threshold_lower(cp.dorsal) << ", "
+       << control::threshold_upper(cp.dorsal) << "]},\n"
+       << "  \"rejected\": {\"controller_joint_states\": " << rec.rejected_states;
+  if (rec.have_hal)
+    json << ", \"hal_non_finite\": " << rec.hal.rejected_non_finite() << ", \"hal_wrong_length\": " << rec.hal.rejected_wrong_length()
+         << ", \"hal_stale_holds\": " << rec.hal.stale_holds() << ", \"hal_clamped_position\": " << rec.hal.clamped_position()
+         << ", \"hal_slewed\": " << rec.hal.slewed();
+  json << "},\n  \"ground_truth_samples\": " << rec.samples << ",\n  \"interrupted\": " << (g_stop ? "true" : "false") << "\n}\n";
+  json.close();
+  std::printf("snake_launch: displacement %.3f m in %.1f s of sim time (mean velocity %.4f m/s), RTF %.2f\n",
+              displacement.head<2>().norm(), sim_time, sim_time > 0 ? displacement.head<2>().norm() / sim_time : 0.0,
+              wall_total > 0 ? sim_time / wall_total : 0.0);
+  if (spec.plots) {
+    const std::string script = find_config_file("../tools/plot_run.py");
+    const std::string installed = (fs::path(bin_dir()) / ".." / "share" / "snake_dc" / "tools" / "plot_run.py").string();
+    const std::string plot = fs::exists(installed) ? installed : script;
+    if (!plot.empty() && fs::exists(plot)) {
+      const std::string cmd = "/usr/bin/python3 '" + plot + "' '" + run_dir.string() + "'";
+      if (std::system(cmd.c_str()) != 0) std::cerr << "snake_launch: plotting failed (" << cmd << ")" << std::endl;
+    } else {
+      std::cerr << "snake_launch: plot_run.py not found; skipping plots" << std::endl;
+    }
+  }
+  std::cout << "snake_launch: results in " << fs::absolute(run_dir).string() << "\n";
+  for (const auto& f : {"summary.json", "absition.png", "amplitude.png", "path.png"})
+    if (fs::exists(run_dir / f)) std::cout << "  " << (run_dir / f).string() << "\n";
+  return code;
+}
