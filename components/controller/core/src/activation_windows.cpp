@@ -89,4 +89,28 @@ void ActivationWindows::weights(double s, double* out) const {
   out[count_ - 1] = head_side;
 }
 
+namespace {
+constexpr double kMaxExponent = 300.0;  // exp(+-300) and their product stay finite in double
+double clamped_exp(double x) { return std::exp(std::clamp(x, -kMaxExponent, kMaxExponent)); }
+}  // namespace
+
+double ActivationWindows::sigmoid_factor(double s) const { return clamped_exp(-slope_ * s); }
+
+void ActivationWindows::weights_batch(const double* sigmoid_factors, std::size_t n, double* out,
+                                      std::size_t stride) const {
+  if (count_ == 0) return;
+  std::array<double, kMaxWindowsPerPlane> node_factor{};
+  for (std::size_t j = 0; j + 1 < count_; ++j) node_factor[j] = clamped_exp(slope_ * windows_[j].s_right);
+  for (std::size_t i = 0; i < n; ++i) {
+    double* row = out + i * stride;
+    double head_side = 1.0;
+    for (std::size_t j = 0; j + 1 < count_; ++j) {
+      const double tail_side = 1.0 / (1.0 + sigmoid_factors[i] * node_factor[j]);
+      row[j] = head_side - tail_side;
+      head_side = tail_side;
+    }
+    row[count_ - 1] = head_side;
+  }
+}
+
 }  // namespace snake_dc::control

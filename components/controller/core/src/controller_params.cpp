@@ -125,7 +125,8 @@ std::vector<ParameterError> validate(const ControllerParams& params) {
   if (params.module_count < 2 || params.module_count > 256)
     check.fail("module_count",
                "expected an integer in [2, 256], got " + std::to_string(params.module_count));
-  check.positive("window_slope", params.window_slope);
+  if (!(std::isfinite(params.window_slope) && params.window_slope > 0.0 && params.window_slope <= 200.0))
+    check.fail("window_slope", "expected a number in (0, 200] (1/body length), got " + format(params.window_slope));
   check.non_negative("window_margin", params.window_margin);
   check.positive("control_period", params.control_period);
   validate_plane(params, Plane::kLateral, check);

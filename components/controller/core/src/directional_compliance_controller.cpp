@@ -6,7 +6,6 @@
 #include <string>
 
 #include "snake_dc/control/directional_compliance.hpp"
-#include "snake_dc/control/serpenoid.hpp"
 #include "snake_dc/control/shape_admittance.hpp"
 
 namespace snake_dc::control {
@@ -48,11 +47,26 @@ void DirectionalComplianceController::configure_plane(Plane plane) {
     data.joints.push_back(i);
     data.s.push_back(static_cast<double>(i) / static_cast<double>(n - 1));
   }
-  data.psi.assign(data.joints.size(), 0.0);
+  data.sin_psi.assign(data.joints.size(), 0.0);
   data.weights.assign(data.joints.size() * kMaxWindowsPerPlane, 0.0);
   const GaitParams& gait = params_.plane(plane).gait;
   data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope,
                          params_.window_margin);
+  update_spatial_terms(plane);
+}
+
+void DirectionalComplianceController::update_spatial_terms(Plane plane) {
+  PlaneData& data = planes_[index(plane)];
+  const GaitParams& gait = params_.plane(plane).gait;
+  data.sin_spatial.resize(data.s.size());
+  data.cos_spatial.resize(data.s.size());
+  data.sigmoid_factor.resize(data.s.size());
+  for (std::size_t i = 0; i < data.s.size(); ++i) {
+    const double spatial = gait.spatial_frequency * data.s[i] + gait.phase;
+    data.sin_spatial[i] = std::sin(spatial);
+    data.cos_spatial[i] = std::cos(spatial);
+    data.sigmoid_factor[i] = data.windows.sigmoid_factor(data.s[i]);
+  }
 }
 
 void DirectionalComplianceController::reset() {
@@ -109,10 +123,14 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
 
   const std::size_t joint_count = data.joints.size();
   const std::size_t window_count = data.windows.size();
+  // sin(eta s - tau + phi) = sin(eta s + phi) cos(tau) - cos(eta s + phi) sin(tau): two trig
+  // calls per plane instead of one per joint.
+  const double sin_tau = std::sin(data.temporal_phase), cos_tau = std::cos(data.temporal_phase);
   for (std::size_t i = 0; i < joint_count; ++i) {
-    data.psi[i] = wave_phase(gait.spatial_frequency, data.s[i], data.temporal_phase, gait.phase);
-    data.windows.weights(data.s[i], &data.weights[i * kMaxWindowsPerPlane]);
+    data.sin_psi[i] = data.sin_spatial[i] * cos_tau - data.cos_spatial[i] * sin_tau;
   }
+  data.windows.weights_batch(data.sigmoid_factor.data(), joint_count, data.weights.data(),
+                             kMaxWindowsPerPlane);
 
   const AdmittanceGains gains{p.mass, p.damping, p.stiffness};
   const double lower = threshold_lower(p);
@@ -125,7 +143,7 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
     double coverage = 0.0;
     for (std::size_t i = 0; i < joint_count; ++i) {
       const double weight = data.weights[i * kMaxWindowsPerPlane + j];
-      force += amplitude_jacobian(weight, data.psi[i]) * used_torque_[data.joints[i]];
+      force += weight * data.sin_psi[i] * used_torque_[data.joints[i]];  // amplitude_jacobian()
       coverage += weight;
     }
     w.force = force;
@@ -153,7 +171,7 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
     double amplitude = 0.0;
     const double* row = &data.weights[i * kMaxWindowsPerPlane];
     for (std::size_t j = 0; j < window_count; ++j) amplitude += row[j] * data.windows[j].amplitude;
-    setpoints_[data.joints[i]] = serpenoid_angle(gait.offset, amplitude, data.psi[i]);
+    setpoints_[data.joints[i]] = gait.offset + amplitude * data.sin_psi[i];  // serpenoid_angle()
   }
 }
 
@@ -176,6 +194,7 @@ std::vector<ParameterError> DirectionalComplianceController::set_gait(Plane plan
     PlaneData& data = planes_[index(plane)];
     data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope,
                            params_.window_margin);
+    update_spatial_terms(plane);
   }
   return errors;
 }

@@ -52,6 +52,14 @@ class ActivationWindows {
   /// Weights w_j(s) of all alive windows at s; out must hold size() values.
   void weights(double s, double* out) const;
 
+  /// The same for n fixed body positions at once, given exp(-m s_i) for each (see
+  /// sigmoid_factor): the sigmoid exp(-m (s - s_k)) factors into exp(-m s) exp(m s_k), so a step
+  /// costs one exp per node instead of one per node and joint. Row i of `out` (stride values
+  /// apart) receives the weights at position i.
+  void weights_batch(const double* sigmoid_factors, std::size_t n, double* out, std::size_t stride) const;
+  /// exp(-m s) for weights_batch, with the exponent clamped so products stay finite.
+  double sigmoid_factor(double s) const;
+
   std::size_t size() const { return count_; }
   Window& operator[](std::size_t i) { return windows_[i]; }
   const Window& operator[](std::size_t i) const { return windows_[i]; }

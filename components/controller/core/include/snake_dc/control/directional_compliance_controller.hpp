@@ -69,7 +69,10 @@ class DirectionalComplianceController {
     bool enabled = false;
     std::vector<Eigen::Index> joints;  // module indices of this plane
     std::vector<double> s;             // body positions of those joints
-    std::vector<double> psi;           // wave phase at each joint, last step
+    std::vector<double> sin_psi;       // sin(psi), last step
+    std::vector<double> sin_spatial;   // sin(eta s + phi): sin(psi) = this cos(tau) - cos(..) sin(tau)
+    std::vector<double> cos_spatial;
+    std::vector<double> sigmoid_factor;  // exp(-m s), see ActivationWindows::weights_batch
     std::vector<double> weights;       // joints x kMaxWindowsPerPlane, row-major
     ActivationWindows windows;
     double temporal_phase = 0.0;
@@ -78,6 +81,7 @@ class DirectionalComplianceController {
   };
   static int index(Plane plane) { return static_cast<int>(plane); }
   void configure_plane(Plane plane);
+  void update_spatial_terms(Plane plane);
   void step_plane(Plane plane, double dt, double dt_integrate);
 
   ControllerParams params_;
