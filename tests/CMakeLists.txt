@@ -52,3 +52,12 @@ if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_simulator SOURCES sim/test_simulator.cpp
     LIBS snake_dc::sim_core snake_dc::control_core LABELS sim TIMEOUT 300)
 endif()
+
+snake_dc_add_test(test_controller_component SOURCES controller/test_controller_component.cpp
+  LIBS snake_dc::controller LABELS controller)
+if(SNAKE_DC_BUILD_SIM)
+  snake_dc_add_test(test_hal_with_simulator SOURCES hal/test_hal_with_simulator.cpp
+    LIBS snake_dc::hal snake_dc::sim LABELS hal TIMEOUT 180)
+  snake_dc_add_test(test_e2e SOURCES e2e/test_bringup.cpp LIBS snake_dc::runtime LABELS e2e TIMEOUT 400)
+  add_dependencies(test_e2e snake_launch snake_sim snake_hal snake_controller)
+endif()

@@ -395,6 +395,13 @@ int main(int argc, char** argv) {
     }
     std::cout << " ok" << std::endl;
   }
+  // The recording must see the run from t = 0: wait until it has matched every publisher.
+  const auto match_deadline = Clock::now() + std::chrono::seconds(10);
+  while (Clock::now() < match_deadline &&
+         !(js_sub.matched() > 0 && jc_sub.matched() > 0 && cs_sub.matched() > 0 && gt_sub.matched() > 0))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (!(js_sub.matched() > 0 && jc_sub.matched() > 0 && cs_sub.matched() > 0 && gt_sub.matched() > 0))
+    std::cerr << "snake_launch: warning: the recorder did not discover every topic within 10 s" << std::endl;
   for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {
     if (!transition(*it, Transition::kActivate)) {
       std::cerr << "snake_launch: " << it->spec.name << " failed to activate:\n" << node_error(*it) << std::endl;

@@ -1,0 +1,120 @@
+// The controller component over DDS: parameters, stepping on joint states, malformed and stale
+// states, deactivation.
+#include <gtest/gtest.h>
+
+#include <mutex>
+
+#include "../helpers/test_support.hpp"
+#include "sensor_msgs/msg/JointStatePubSubTypes.h"
+#include "snake_dc/controller/controller_component.hpp"
+#include "snake_dc/runtime/publisher.hpp"
+#include "snake_dc/runtime/subscription.hpp"
+#include "snake_dc/runtime/time_conversions.hpp"
+#include "snake_msgs/msg/ControllerStatePubSubTypes.h"
+#include "snake_msgs/msg/JointCommandPubSubTypes.h"
+
+using namespace snake_dc;
+using namespace snake_dc::runtime;
+using snake_dc::test::fresh;
+using snake_dc::test::wait_until;
+
+namespace {
+
+struct Rig {
+  std::string ns = "/" + fresh("ctl_test");
+  std::unique_ptr<controller::ControllerComponent> node;
+  DdsParticipant peer{fresh("ctl_peer")};
+  std::unique_ptr<Publisher<sensor_msgs::msg::JointStatePubSubType>> states;
+  std::unique_ptr<Subscription<snake_msgs::msg::JointCommandPubSubType>> commands;
+  std::unique_ptr<Subscription<snake_msgs::msg::ControllerStatePubSubType>> state;
+  std::mutex m;
+  std::vector<snake_msgs::msg::JointCommand> got;
+  bool saw_holding = false;
+  std::size_t windows_seen = 0;
+
+  explicit Rig(std::vector<std::string> overrides = {"friction_calibration:=none"}) {
+    node = std::make_unique<controller::ControllerComponent>(LifecycleNode::Options{"controller", ns, {}, overrides});
+    states = std::make_unique<Publisher<sensor_msgs::msg::JointStatePubSubType>>(peer, topic_to_dds(ns + "/joint_states"), QosProfile::reliable_default());
+    commands = std::make_unique<Subscription<snake_msgs::msg::JointCommandPubSubType>>(
+        peer, topic_to_dds(ns + "/joint_commands"), QosProfile::sensor_data(), [this](const auto& c, const auto&) {
+          std::lock_guard<std::mutex> lock(m);
+          got.push_back(c);
+        });
+    state = std::make_unique<Subscription<snake_msgs::msg::ControllerStatePubSubType>>(
+        peer, topic_to_dds(ns + "/controller_state"), QosProfile::sensor_data(), [this](const auto& s, const auto&) {
+          std::lock_guard<std::mutex> lock(m);
+          saw_holding |= s.holding();
+          windows_seen = std::max(windows_seen, s.lateral().windows().size());
+        });
+  }
+  void send(double t, std::vector<double> q, std::vector<double> effort) {
+    sensor_msgs::msg::JointState js;
+    js.header().stamp(from_ns(static_cast<std::int64_t>(t * 1e9)));
+    js.position(q);
+    js.effort(effort);
+    states->publish(js);
+  }
+  std::size_t count() {
+    std::lock_guard<std::mutex> lock(m);
+    return got.size();
+  }
+};
+
+}  // namespace
+
+TEST(ControllerComponent, InvalidParameterKeepsItUnconfiguredWithTheCoreMessage) {
+  Rig rig({"lateral.stiffness:=-1"});
+  const auto r = rig.node->trigger(Transition::kConfigure);
+  EXPECT_EQ(r.callback_return, CallbackReturn::kFailure);
+  EXPECT_EQ(rig.node->state(), State::kUnconfigured);
+  EXPECT_EQ(rig.node->last_error(), "parameter 'lateral.stiffness': expected a finite number > 0, got -1");
+}
+
+TEST(ControllerComponent, StepsOnJointStatesRejectsMalformedOnesAndReportsStaleness) {
+  Rig rig;
+  ASSERT_EQ(rig.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess);
+  ASSERT_TRUE(wait_until([&] { return rig.states->matched() > 0 && rig.commands->matched() > 0; }));
+  const std::vector<double> zeros(16, 0.0);
+  rig.send(0.0, zeros, zeros);  // inactive: no command
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(rig.count(), 0u);
+  ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
+  for (int k = 0; k < 20; ++k) {
+    rig.send(0.005 * k, zeros, zeros);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(wait_until([&] { return rig.count() >= 20; }));
+  {
+    std::lock_guard<std::mutex> lock(rig.m);
+    EXPECT_EQ(to_ns(rig.got.back().header().stamp()), static_cast<std::int64_t>(0.005 * 19 * 1e9));  // answers its state
+    ASSERT_EQ(rig.got.back().position().size(), 16u);
+    EXPECT_NE(rig.got.back().position()[0], 0.0);  // the serpenoid, not zeros
+  }
+  // Malformed: wrong length, NaN, infinite effort: dropped, counted, no command.
+  const std::size_t before = rig.count();
+  rig.send(0.2, std::vector<double>(15, 0.0), std::vector<double>(15, 0.0));
+  auto nan = zeros;
+  nan[3] = std::nan("");
+  rig.send(0.205, nan, zeros);
+  auto inf = zeros;
+  inf[0] = INFINITY;
+  rig.send(0.21, zeros, inf);
+  ASSERT_TRUE(wait_until([&] { return rig.node->rejected_joint_states() == 3u; }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(rig.count(), before);
+  // No states: holding is reported after state_timeout (0.1 s); states back: resumes.
+  ASSERT_TRUE(wait_until([&] { return rig.node->holding(); }, std::chrono::milliseconds(2000)));
+  ASSERT_TRUE(wait_until([&] {
+    std::lock_guard<std::mutex> lock(rig.m);
+    return rig.saw_holding;
+  }));
+  rig.send(0.3, zeros, zeros);
+  ASSERT_TRUE(wait_until([&] { return !rig.node->holding() && rig.count() > before; }));
+  EXPECT_GE(rig.windows_seen, 3u);
+  // Deactivated: states are no longer answered.
+  ASSERT_EQ(rig.node->trigger(Transition::kDeactivate).callback_return, CallbackReturn::kSuccess);
+  const std::size_t stopped = rig.count();
+  rig.send(0.305, zeros, zeros);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(rig.count(), stopped);
+}
