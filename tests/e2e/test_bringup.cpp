@@ -12,6 +12,7 @@
 
 namespace fs = std::filesystem;
 using snake_dc::test::built;
+using snake_dc::test::fresh;
 using snake_dc::test::run_command;
 using snake_dc::test::source;
 
@@ -42,7 +43,7 @@ TEST(Bringup, PegArrayRunThroughRealProcesses) {
   fs::remove_all(out);
   std::string log;
   const int code = run_command({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration",
-                                "10", "--output", out.string()},
+                                "10", "--output", out.string(), "--namespace", "/" + fresh("e2e")},
                                log, std::chrono::milliseconds(240000));
   ASSERT_EQ(code, 0) << log;
   for (const char* n : {"sim", "hal", "controller"})
@@ -87,7 +88,8 @@ TEST(Bringup, FailedConfigureStopsTheLaunchWithItsError) {
   const fs::path out = fs::path(::testing::TempDir()) / ("e2e_fail_" + std::to_string(::getpid()));
   std::string log;
   EXPECT_EQ(run_command({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "1",
-                         "--output", out.string(), "--no-plots", "-p", "sim:world_file:=worlds/missing.yaml"},
+                         "--output", out.string(), "--no-plots", "--namespace", "/" + fresh("e2e"), "-p",
+                         "sim:world_file:=worlds/missing.yaml"},
                         log, std::chrono::milliseconds(60000)),
             1);
   EXPECT_NE(log.find("sim failed to configure:\nparameter 'world_file': no such file 'worlds/missing.yaml'"), std::string::npos) << log;
@@ -98,7 +100,7 @@ TEST(Bringup, SingleProcessCompositionRuns) {
   fs::remove_all(out);
   std::string log;
   ASSERT_EQ(run_command({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "3",
-                         "--single-process", "--no-plots", "--output", out.string()},
+                         "--single-process", "--no-plots", "--output", out.string(), "--namespace", "/" + fresh("e2e")},
                         log, std::chrono::milliseconds(120000)),
             0)
       << log;

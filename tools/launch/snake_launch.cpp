@@ -1,7 +1,7 @@
 // snake_launch: brings up the simulator, HAL and controller, drives their lifecycles, records the
 // run and summarises it.
 //   snake_launch LAUNCH.yaml [--duration S] [--single-process] [--output DIR] [--no-plots]
-//                [-p NODE:key:=value]...
+//                [--namespace NS] [-p NODE:key:=value]...
 // Nodes are configured in file order and activated in reverse (controller, HAL, simulator), so
 // physics starts only when everything listens. Ctrl-C or the end of --duration (sim time)
 // deactivates and shuts everything down. A node that fails to configure stops the launch with
@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
   std::string launch_file;
   double duration_override = -1.0;
   bool single = false, no_plots = false;
-  std::string output_override;
+  std::string output_override, namespace_override;
   std::map<std::string, std::vector<std::string>> overrides;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -172,13 +172,14 @@ int main(int argc, char** argv) {
     else if (a == "--single-process") single = true;
     else if (a == "--no-plots") no_plots = true;
     else if (a == "--output") output_override = next();
+    else if (a == "--namespace") namespace_override = next();
     else if (a == "-p") {
       const std::string v = next();
       const auto colon = v.find(':');
       if (colon == std::string::npos || v.find(":=") == colon) fail("-p expects NODE:key:=value, got '" + v + "'");
       overrides[v.substr(0, colon)].push_back(v.substr(colon + 1));
     } else if (a == "-h" || a == "--help") {
-      std::cout << "usage: snake_launch LAUNCH.yaml [--duration S] [--single-process] [--output DIR] [--no-plots] [-p NODE:key:=value]...\n";
+      std::cout << "usage: snake_launch LAUNCH.yaml [--duration S] [--single-process] [--output DIR] [--no-plots] [--namespace NS] [-p NODE:key:=value]...\n";
       return 0;
     } else if (launch_file.empty()) launch_file = a;
     else fail("unexpected argument '" + a + "'");
@@ -191,6 +192,7 @@ int main(int argc, char** argv) {
   if (single) spec.single_process = true;
   if (no_plots) spec.plots = false;
   if (!output_override.empty()) spec.output_dir = output_override;
+  if (!namespace_override.empty()) spec.ns = namespace_override;
   for (auto& n : spec.nodes) n.overrides = overrides[n.name];
 
   // Run folder.
@@ -243,7 +245,7 @@ int main(int argc, char** argv) {
     nodes.push_back(std::move(r));
   }
 
-  DdsParticipant participant("/snake_launch");
+  DdsParticipant participant(normalize_namespace(spec.ns) + "/snake_launch");
   auto shutdown_all = [&](int code) {
     for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {
       if (it->local) it->local->stop();
