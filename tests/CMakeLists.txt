@@ -61,3 +61,8 @@ if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_e2e SOURCES e2e/test_bringup.cpp LIBS snake_dc::runtime LABELS e2e TIMEOUT 400)
   add_dependencies(test_e2e snake_launch snake_sim snake_hal snake_controller)
 endif()
+
+# The installed CMake package works from another project (find_package(snake_dc)).
+add_test(NAME installed_package_consumer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/check.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer)
+set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 300 LABELS package)
