@@ -4,6 +4,7 @@ project(snake_dc VERSION 0.1.0 LANGUAGES CXX)
 # One colcon package at the root (see docs/architecture.md, "Build layout").
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/SnakeDcHelpers.cmake)
 
 option(BUILD_TESTING "Build the tests" ON)
 option(SNAKE_DC_BUILD_SIM "Build the DART simulator component" ON)
