@@ -7,12 +7,15 @@ function(snake_dc_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main snake_dc::warnings)
+  # Where tests find the project's files and executables (compiled in: ctest's ENVIRONMENT list
+  # does not survive gtest_discover_tests' PROPERTIES).
+  target_compile_definitions(${name} PRIVATE
+    SNAKE_DC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SNAKE_DC_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}"
-    ENVIRONMENT "SNAKE_DC_SOURCE_DIR=${PROJECT_SOURCE_DIR};SNAKE_DC_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
 endfunction()
 
 snake_dc_add_test(test_control_core

@@ -39,15 +39,10 @@ inline bool wait_until(const std::function<bool()>& condition,
   return condition();
 }
 
-/// Path of an executable built by this project (SNAKE_DC_BINARY_DIR is set by ctest).
-inline std::string built(const std::string& relative) {
-  const char* dir = std::getenv("SNAKE_DC_BINARY_DIR");
-  return std::string(dir ? dir : ".") + "/" + relative;
-}
-inline std::string source(const std::string& relative) {
-  const char* dir = std::getenv("SNAKE_DC_SOURCE_DIR");
-  return std::string(dir ? dir : ".") + "/" + relative;
-}
+/// Path of a file built by this project (the build tree is compiled into each test).
+inline std::string built(const std::string& relative) { return std::string(SNAKE_DC_TEST_BINARY_DIR) + "/" + relative; }
+/// Path of a file in the source tree.
+inline std::string source(const std::string& relative) { return std::string(SNAKE_DC_TEST_SOURCE_DIR) + "/" + relative; }
 
 /// A child process with stdout+stderr captured to a file.
 class ChildProcess {
