@@ -69,3 +69,4 @@ endif()
 add_test(NAME installed_package_consumer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/check.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer)
 set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 300 LABELS package)
+snake_dc_add_test(test_hal_component SOURCES hal/test_hal_component.cpp LIBS snake_dc::hal LABELS hal)

@@ -227,7 +227,7 @@ void HalComponent::watchdog_loop() {
 
 CallbackReturn HalComponent::on_activate() {
   std::lock_guard<std::mutex> lock(mutex_);
-  core_->set_active(true);
+  core_->set_active(true, monotonic_now());
   return CallbackReturn::kSuccess;
 }
 

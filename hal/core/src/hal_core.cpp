@@ -50,8 +50,9 @@ std::vector<std::string> HalCore::check_modules(const FeedbackFrame& frame) cons
   return problems;
 }
 
-void HalCore::set_active(bool active) {
+void HalCore::set_active(bool active, double now) {
   active_ = active;
+  if (active) last_command_time_ = now;
   have_setpoint_ = false;  // the first command after activation slews from the measured angle
   newest_answered_ = true;
 }
@@ -103,8 +104,7 @@ bool HalCore::on_feedback(const FeedbackFrame& frame, double now, JointStates& s
   } else if (repeat && newest_answered_ && last_answer_ && last_answer_->feedback_sequence == frame.sequence) {
     immediate = last_answer_;
   }
-  if (status_.rfind("fault", 0) != 0) status_ = "ok";
-  return true;
+  return true;  // status: only a fresh command ends "holding" (on_command)
 }
 
 std::uint64_t HalCore::sequence_for(std::int64_t stamp_ns) const {
@@ -168,7 +168,9 @@ std::optional<CommandFrame> HalCore::on_tick(double now, std::string& fault) {
     status_ = "fault: " + fault;
     return std::nullopt;
   }
-  if (active_ && !newest_answered_ && now - newest_arrival_ > params_.command_lifetime) {
+  const bool stale = now - newest_arrival_ > params_.command_lifetime ||
+                     now - last_command_time_ > params_.command_lifetime;
+  if (active_ && !newest_answered_ && stale) {
     newest_answered_ = true;
     ++counters_.stale_holds;
     status_ = "holding: stale commands";

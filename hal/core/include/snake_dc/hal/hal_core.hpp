@@ -54,8 +54,9 @@ class HalCore {
   /// Problems with who answered: missing, unexpected or duplicate ids (empty when exact).
   std::vector<std::string> check_modules(const FeedbackFrame& frame) const;
 
-  /// Activation switches between forwarding commands and the inactive safe mode.
-  void set_active(bool active);
+  /// Activation switches between forwarding commands and the inactive safe mode; `now` starts the
+  /// command lifetime (no command within it after activation is stale too).
+  void set_active(bool active, double now = 0.0);
   bool active() const { return active_; }
 
   /// Converts a feedback frame (any module order) to joint states. Returns false with `error`
@@ -74,8 +75,10 @@ class HalCore {
   CommandResult on_command(std::int64_t stamp_ns, const std::vector<double>& position,
                            const std::vector<double>& velocity, double now, CommandFrame& out);
 
-  /// Watchdog. Returns a hold frame when the newest feedback has waited longer than the command
-  /// lifetime (active only); sets `fault` when no feedback arrived for module_timeout.
+  /// Watchdog. Returns a hold frame for the newest feedback when it is unanswered and either it
+  /// or the last command (activation, if none came since) is older than the command lifetime
+  /// (active only): a lockstep simulator waits for an answer, streaming modules keep getting
+  /// holds until fresh commands arrive. Sets `fault` when no feedback came for module_timeout.
   std::optional<CommandFrame> on_tick(double now, std::string& fault);
 
   /// Every module in `mode` (hold or limp), answering the newest feedback.
