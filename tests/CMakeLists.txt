@@ -27,7 +27,7 @@ snake_dc_add_test(test_control_step_allocation
   SOURCES control/test_step_allocation.cpp LIBS snake_dc::control_core LABELS core)
 
 snake_dc_add_test(test_runtime_pure
-  SOURCES runtime/test_lifecycle_state_machine.cpp runtime/test_parameters.cpp
+  SOURCES runtime/test_lifecycle_state_machine.cpp runtime/test_parameters.cpp runtime/test_rate_loop.cpp
   LIBS snake_dc::runtime LABELS runtime)
 
 add_executable(dds_echo_peer helpers/dds_echo_peer.cpp)

@@ -119,12 +119,18 @@ std::string find_executable(const std::string& name) {
   fail("executable '" + name + "' not found next to snake_launch (" + bin_dir() + ")");
 }
 
+using ChangeStateClient =
+    ServiceClient<lifecycle_msgs::srv::ChangeState_RequestPubSubType, lifecycle_msgs::srv::ChangeState_ResponsePubSubType>;
+
 /// A component: a child process, or an in-process node.
 struct RunningNode {
   NodeSpec spec;
   pid_t pid = -1;
   std::string log;
   std::unique_ptr<LifecycleNode> local;
+  // One client per node for the whole run: endpoints created at shutdown time, under full
+  // traffic, raced discovery and lost a request (seen in CI).
+  std::unique_ptr<ChangeStateClient> change_state;
 };
 
 struct Recorder {
@@ -261,7 +267,10 @@ int main(int argc, char** argv) {
         std::cerr << "snake_launch: " << n.spec.name << " did not stop within 5 s: killed" << std::endl;
       }
     }
-    for (auto& n : nodes) n.local.reset();
+    for (auto& n : nodes) {
+      n.change_state.reset();
+      n.local.reset();
+    }
     return code;
   };
   auto node_error = [&](const RunningNode& n) {
@@ -272,17 +281,20 @@ int main(int argc, char** argv) {
       if (line.find("[ERROR]") != std::string::npos) errors += line.substr(line.find("]: ") + 3) + "\n";
     return errors.empty() ? std::string("(see ") + n.log + ")" : errors;
   };
+  for (auto& n : nodes)
+    if (!n.local) n.change_state = std::make_unique<ChangeStateClient>(participant, node_fqn(spec.ns, n.spec.name) + "/change_state");
   auto transition = [&](RunningNode& n, Transition t) -> bool {
     if (n.local) {
       const auto r = n.local->trigger(t);
       return r.accepted && r.callback_return == CallbackReturn::kSuccess;
     }
-    ServiceClient<lifecycle_msgs::srv::ChangeState_RequestPubSubType, lifecycle_msgs::srv::ChangeState_ResponsePubSubType>
-        client(participant, node_fqn(spec.ns, n.spec.name) + "/change_state");
-    if (!client.wait_for_service(std::chrono::milliseconds(10000))) return false;
+    if (!n.change_state->wait_for_service(std::chrono::milliseconds(10000))) return false;
     lifecycle_msgs::srv::ChangeState_Request request;
     request.transition().id(static_cast<std::uint8_t>(t));
-    auto reply = client.call(request, std::chrono::milliseconds(120000));
+    // Configure may load a world; deactivation must not hold up shutdown (SIGTERM follows).
+    const auto timeout = t == Transition::kDeactivate ? std::chrono::milliseconds(5000) : std::chrono::milliseconds(120000);
+    auto reply = n.change_state->call(request, timeout);
+    if (!reply) std::cerr << "snake_launch: no reply from " << n.spec.name << " to " << label(t) << std::endl;
     return reply && reply->success();
   };
 

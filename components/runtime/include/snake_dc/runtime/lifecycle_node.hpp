@@ -22,6 +22,7 @@
 #include "snake_dc/runtime/dds_participant.hpp"
 #include "snake_dc/runtime/lifecycle_state_machine.hpp"
 #include "snake_dc/runtime/parameters.hpp"
+#include "snake_dc/runtime/rate_loop.hpp"
 
 namespace snake_dc::runtime {
 
@@ -68,6 +69,11 @@ class LifecycleNode {
   /// Node time, s.
   double now() const { return static_cast<double>(now_ns()) * 1e-9; }
   bool use_sim_time() const { return use_sim_time_; }
+  /// A rate loop on node time: wall clock, or /clock when use_sim_time (valid after configure).
+  std::unique_ptr<RateLoop> create_rate_loop(double period, RateLoop::Tick tick) {
+    if (!use_sim_time_) return std::make_unique<RateLoop>(period, std::move(tick));
+    return std::make_unique<RateLoop>(period, std::move(tick), [this] { return now(); });
+  }
 
   void log_info(const std::string& message) const;
   void log_warn(const std::string& message) const;

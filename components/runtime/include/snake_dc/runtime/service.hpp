@@ -72,14 +72,20 @@ class ServiceClient {
                    on_reply(reply, info);
                  }) {}
 
-  /// True once a server's request reader and reply writer are both matched.
+  /// True once a server's request reader and reply writer are both matched. The first time, it
+  /// then waits kSettle more: matching is seen here before the server has matched us, and a
+  /// volatile reader that matches the writer after a request was written drops that request.
   bool wait_for_service(std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (requests_.matched() > 0 && replies_.matched() > 0) return true;
+    while (!(requests_.matched() > 0 && replies_.matched() > 0)) {
+      if (std::chrono::steady_clock::now() >= deadline) return false;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    return requests_.matched() > 0 && replies_.matched() > 0;
+    if (!settled_) {
+      std::this_thread::sleep_for(kSettle);
+      settled_ = true;
+    }
+    return true;
   }
 
   /// Sends `request` and waits for its reply; nullopt on timeout. Not holding the lock while
@@ -113,6 +119,8 @@ class ServiceClient {
     cv_.notify_all();
   }
 
+  static constexpr std::chrono::milliseconds kSettle{100};
+  bool settled_ = false;
   std::mutex write_mutex_;
   std::mutex mutex_;
   std::condition_variable cv_;
