@@ -11,6 +11,7 @@
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
 #include "snake_msgs/msg/ControllerStatePubSubTypes.h"
+#include "snake_msgs/msg/GaitCommandPubSubTypes.h"
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
 
 using namespace snake_dc;
@@ -31,6 +32,8 @@ struct Rig {
   std::vector<snake_msgs::msg::JointCommand> got;
   bool saw_holding = false;
   std::size_t windows_seen = 0;
+  std::string last_strategy;
+  double last_nominal = 0.0;
 
   explicit Rig(std::vector<std::string> overrides = {"friction_calibration:=none"}) {
     node = std::make_unique<controller::ControllerComponent>(LifecycleNode::Options{"controller", ns, {}, overrides});
@@ -45,6 +48,8 @@ struct Rig {
           std::lock_guard<std::mutex> lock(m);
           saw_holding |= s.holding();
           windows_seen = std::max(windows_seen, s.lateral().windows().size());
+          last_strategy = s.strategy();
+          if (!s.lateral().windows().empty()) last_nominal = s.lateral().windows()[0].nominal_amplitude();
         });
   }
   void send(double t, std::vector<double> q, std::vector<double> effort) {
@@ -117,4 +122,39 @@ TEST(ControllerComponent, StepsOnJointStatesRejectsMalformedOnesAndReportsStalen
   rig.send(0.305, zeros, zeros);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   EXPECT_EQ(rig.count(), stopped);
+}
+
+TEST(ControllerComponent, GaitCommandsChangeStrategyAndAmplitudeWhileActiveAndBadOnesAreRefused) {
+  Rig rig;
+  ASSERT_EQ(rig.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess);
+  ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
+  Publisher<snake_msgs::msg::GaitCommandPubSubType> gait(rig.peer, topic_to_dds(rig.ns + "/gait"), QosProfile::latched());
+  ASSERT_TRUE(wait_until([&] { return gait.matched() > 0 && rig.states->matched() > 0; }));
+  const std::vector<double> zeros(16, 0.0);
+  double t = 0.0;
+  auto step_until = [&](const std::function<bool()>& done) {
+    return wait_until([&] {
+      rig.send(t += 0.005, zeros, zeros);
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      std::lock_guard<std::mutex> lock(rig.m);
+      return done();
+    });
+  };
+  ASSERT_TRUE(step_until([&] { return rig.last_strategy == "ds"; }));
+  snake_msgs::msg::GaitCommand g;
+  g.strategy("nc");
+  g.planar(true);
+  g.lateral().amplitude(0.4);
+  g.lateral().spatial_frequency(2.0 * M_PI);
+  g.lateral().temporal_frequency(2.0);
+  gait.publish(g);
+  ASSERT_TRUE(step_until([&] { return rig.last_strategy == "nc" && std::abs(rig.last_nominal - 0.4) < 1e-12; }));
+  g.strategy("pdc");
+  g.lateral().spatial_frequency(-1.0);  // invalid: the whole command is refused
+  gait.publish(g);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(step_until([&] { return true; }));
+  std::lock_guard<std::mutex> lock(rig.m);
+  EXPECT_EQ(rig.last_strategy, "nc");
+  EXPECT_DOUBLE_EQ(rig.last_nominal, 0.4);
 }
