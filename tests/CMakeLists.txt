@@ -53,7 +53,7 @@ snake_dc_add_test(test_hal_core
 
 if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_simulator SOURCES sim/test_simulator.cpp
-    LIBS snake_dc::sim_core snake_dc::control_core LABELS sim TIMEOUT 300)
+    LIBS snake_dc::sim snake_dc::control_core LABELS sim TIMEOUT 300)
 endif()
 
 snake_dc_add_test(test_controller_component SOURCES controller/test_controller_component.cpp

@@ -12,6 +12,8 @@
 #include "snake_msgs/msg/BodyStatePubSubTypes.h"
 #include "snake_msgs/msg/ModuleCommandArrayPubSubTypes.h"
 #include "snake_msgs/msg/ModuleFeedbackArrayPubSubTypes.h"
+#include "snake_msgs/srv/ResetSimulationPubSubTypes.h"
+#include "snake_dc/runtime/service.hpp"
 
 namespace snake_dc::sim {
 
@@ -26,6 +28,9 @@ struct SimulatorComponent::Endpoints {
   Publisher<snake_msgs::msg::BodyStatePubSubType> ground_truth;
   Publisher<rosgraph_msgs::msg::ClockPubSubType> clock;
   std::unique_ptr<Subscription<snake_msgs::msg::ModuleCommandArrayPubSubType>> commands;
+  std::unique_ptr<ServiceServer<snake_msgs::srv::ResetSimulation_RequestPubSubType,
+                                snake_msgs::srv::ResetSimulation_ResponsePubSubType>>
+      reset;
   hal::FeedbackFrame frame;
   snake_msgs::msg::ModuleFeedbackArray feedback_msg;
 };
@@ -89,6 +94,8 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
     params.torque_noise = p.get_double("torque_noise");
     params.encoder_resolution = p.get_double("encoder_resolution");
     simulator_ = std::make_unique<SnakeSimulator>(world, params);
+    world_ = world;
+    sim_params_ = params;
   } catch (const std::exception& e) {
     set_error(e.what());
     return CallbackReturn::kFailure;
@@ -111,6 +118,21 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
         have_pending_ = true;
         cv_.notify_all();
       });
+  endpoints_->reset = std::make_unique<ServiceServer<snake_msgs::srv::ResetSimulation_RequestPubSubType,
+                                                     snake_msgs::srv::ResetSimulation_ResponsePubSubType>>(
+      participant(), resolve("~/reset"), [this](const snake_msgs::srv::ResetSimulation_Request& r, const RequestId& id) {
+        // Building a world takes a while: not on the DDS listener thread.
+        std::thread([this, r, id] {
+          snake_msgs::srv::ResetSimulation_Response reply;
+          const std::string error = reset(r.seed(), r.random_start(), r.pose_jitter(), r.noise_seed());
+          reply.success(error.empty());
+          reply.message(error.empty() ? "start (" + std::to_string(simulator_->start().x) + ", " +
+                                            std::to_string(simulator_->start().y) + ", heading " +
+                                            std::to_string(simulator_->start().heading) + ")"
+                                      : error);
+          if (endpoints_ && endpoints_->reset) endpoints_->reset->reply(id, reply);
+        }).detach();
+      });
   log_info("world '" + simulator_->world().name + "' (" + world_file + "): " +
            std::to_string(simulator_->obstacles().size()) + " obstacles, start (" +
            std::to_string(simulator_->start().x) + ", " + std::to_string(simulator_->start().y) + ", heading " +
@@ -118,6 +140,33 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
   looping_ = true;
   thread_ = std::thread([this] { loop(); });
   return CallbackReturn::kSuccess;
+}
+
+std::string SimulatorComponent::reset(std::int64_t seed, bool random_start, double pose_jitter,
+                                      std::int64_t noise_seed) {
+  WorldConfig world = world_;
+  if (seed >= 0) world.seed = static_cast<std::uint64_t>(seed);
+  world.start.random = random_start || world_.start.random;
+  SimParams params = sim_params_;
+  params.pose_jitter = pose_jitter;
+  params.noise_seed = noise_seed > 0 ? static_cast<std::uint64_t>(noise_seed) : 0;
+  std::unique_ptr<SnakeSimulator> fresh;
+  try {
+    fresh = std::make_unique<SnakeSimulator>(world, params);
+  } catch (const std::exception& e) {
+    return e.what();  // the old world keeps running
+  }
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  simulator_ = std::move(fresh);
+  next_ground_truth_ = 0.0;
+  sim_time_ = 0.0;
+  {
+    std::lock_guard<std::mutex> pending(mutex_);
+    have_pending_ = false;
+  }
+  log_info("reset: seed " + std::to_string(world.seed) + ", start (" + std::to_string(simulator_->start().x) + ", " +
+           std::to_string(simulator_->start().y) + ", heading " + std::to_string(simulator_->start().heading) + ")");
+  return "";
 }
 
 void SimulatorComponent::publish_feedback() {
@@ -176,8 +225,10 @@ void SimulatorComponent::loop() {
   using Clock = std::chrono::steady_clock;
   auto next_wall = Clock::now();
   while (looping_) {
+    std::unique_lock<std::mutex> sim_lock(sim_mutex_);
     if (!running_) {
       publish_feedback();
+      sim_lock.unlock();
       std::unique_lock<std::mutex> lock(mutex_);
       cv_.wait_for(lock, std::chrono::duration<double>(idle_period_), [&] { return running_ || !looping_; });
       next_wall = Clock::now();
@@ -187,29 +238,41 @@ void SimulatorComponent::loop() {
       publish_ground_truth();
       next_ground_truth_ += ground_truth_period_;
     }
+    const SnakeSimulator* world = simulator_.get();
     const std::uint64_t sequence = simulator_->steps();
     publish_feedback();
     std::vector<hal::RawCommand> commands;
-    {
+    if (lockstep_) {
+      // Wait for the answer to this feedback without holding the world (a reset may come), and
+      // re-send it when it got lost (best effort).
+      sim_lock.unlock();
       std::unique_lock<std::mutex> lock(mutex_);
-      if (lockstep_) {
-        // Wait for the answer to this feedback; re-send it if it got lost (best effort).
-        while (looping_ && running_ && !(have_pending_ && pending_sequence_ == sequence)) {
-          if (!cv_.wait_for(lock, std::chrono::milliseconds(50), [&] {
-                return (have_pending_ && pending_sequence_ == sequence) || !running_ || !looping_;
-              })) {
-            lock.unlock();
-            publish_feedback();
-            lock.lock();
+      while (looping_ && running_ && !(have_pending_ && pending_sequence_ == sequence)) {
+        if (!cv_.wait_for(lock, std::chrono::milliseconds(50), [&] {
+              return (have_pending_ && pending_sequence_ == sequence) || !running_ || !looping_;
+            })) {
+          lock.unlock();
+          {
+            std::lock_guard<std::mutex> resend(sim_mutex_);
+            if (simulator_.get() == world) publish_feedback();
           }
+          lock.lock();
         }
-        if (!running_ || !looping_) continue;
       }
+      if (!running_ || !looping_) continue;
+      commands = pending_;
+      have_pending_ = false;
+      lock.unlock();
+      sim_lock.lock();
+      if (simulator_.get() != world) continue;  // reset while waiting: start over
+    } else {
+      std::lock_guard<std::mutex> lock(mutex_);
       if (have_pending_) commands = pending_;
       have_pending_ = false;
     }
     if (!commands.empty()) simulator_->apply_commands(commands);
     for (int k = 0; k < steps_per_period_; ++k) simulator_->step();
+    sim_lock.unlock();
     if (!lockstep_) {
       next_wall += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(control_period_));
       std::this_thread::sleep_until(next_wall);

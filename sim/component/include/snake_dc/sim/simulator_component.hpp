@@ -22,6 +22,8 @@
 ///               clock, applying the newest command each period.
 ///   deactivate  physics pauses (feedback continues at the idle rate).
 ///   cleanup     the world is dropped.
+/// Service ~/reset (snake_msgs/srv/ResetSimulation, configured states): rebuild the world with a
+/// new seed, start pose or jitter without restarting the process; sim time restarts at 0.
 /// NaN, infinite or out-of-range module commands are rejected per module (it keeps its last
 /// valid command) and counted in the feedback's rejected_commands.
 
@@ -58,8 +60,13 @@ class SimulatorComponent : public runtime::LifecycleNode {
   void publish_feedback();
   void publish_ground_truth();
   void release();
+  /// Rebuilds the world (see ~/reset); returns "" or the error.
+  std::string reset(std::int64_t seed, bool random_start, double pose_jitter, std::int64_t noise_seed);
 
   std::unique_ptr<SnakeSimulator> simulator_;
+  WorldConfig world_;
+  SimParams sim_params_;
+  std::mutex sim_mutex_;  // the loop thread vs. reset
   std::unique_ptr<Endpoints> endpoints_;
   bool lockstep_ = true;
   double control_period_ = 0.005;
