@@ -12,5 +12,5 @@ world:
     height: 0.15
     density: 8.0            # pegs per m²
     min_gap: 0.18           # free space between peg surfaces, m
-    region: {x_min: -1.2, x_max: 3.0, y_min: -1.5, y_max: 1.5}
+    region: {x_min: -1.2, x_max: 9.0, y_min: -2.0, y_max: 2.0}   # ~330 pegs: the demo stays in them for 120 s
   start: {x: 0.0, y: 0.0, heading: 0.0, clearance: 0.02}

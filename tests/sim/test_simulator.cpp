@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <fstream>
 
 #include "../helpers/test_support.hpp"
@@ -217,4 +218,18 @@ TEST(SimulatorComponent, ResetRebuildsTheWorldWithoutRestarting) {
   EXPECT_LT(component.sim_time(), 0.2);  // sim time restarted
   EXPECT_EQ(component.state(), State::kActive);
   ASSERT_TRUE(snake_dc::test::wait_until([&] { return component.sim_time() > 0.1; }));  // and runs on
+}
+
+TEST(WorldFiles, RandomPegsKeepTheirClearanceFromTheStartBody) {
+  auto w = world("peg_array");
+  w.start.clearance = 0.05;
+  const auto pegs = sim::place_obstacles(w);
+  ASSERT_GT(pegs.size(), 200u);
+  for (const auto& p : pegs) {
+    // The start body lies on y = 0 from x = -1.056 to 0 (heading 0).
+    const double cx = std::clamp(p.x, -1.056, 0.0);
+    EXPECT_GE(std::hypot(p.x - cx, p.y) - p.radius - 0.0255, 0.05 - 1e-9) << p.x << " " << p.y;
+  }
+  sim::SnakeSimulator s(w, params());  // and the simulator accepts the start
+  EXPECT_EQ(s.obstacles().size(), pegs.size());
 }

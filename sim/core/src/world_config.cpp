@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <random>
+#include <algorithm>
 #include <set>
 
 namespace snake_dc::sim {
@@ -133,7 +134,7 @@ WorldConfig load_world_config(const std::string& path) {
   return c;
 }
 
-std::vector<Obstacle> place_obstacles(const WorldConfig& w) {
+std::vector<Obstacle> place_obstacles(const WorldConfig& w, double body_length, double body_radius) {
   std::vector<Obstacle> out;
   std::mt19937_64 rng(w.seed * 0x9E3779B97F4A7C15ull + 17);
   if (w.terrain == Terrain::kPegArray) {
@@ -147,9 +148,18 @@ std::vector<Obstacle> place_obstacles(const WorldConfig& w) {
       const auto wanted = static_cast<std::size_t>(std::lround(p.density * area));
       std::uniform_real_distribution<double> ux(p.region.x_min, p.region.x_max), uy(p.region.y_min, p.region.y_max);
       const double min_centre = 2 * p.radius + p.min_gap;
+      // The start body: a segment from the head backwards along the heading.
+      const double hx = w.start.x, hy = w.start.y;
+      const double tx = hx - body_length * std::cos(w.start.heading), ty = hy - body_length * std::sin(w.start.heading);
+      auto clear_of_start = [&](double x, double y) {
+        if (w.start.random) return true;
+        const double dx = tx - hx, dy = ty - hy;
+        const double t = std::clamp(((x - hx) * dx + (y - hy) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+        return std::hypot(hx + t * dx - x, hy + t * dy - y) - p.radius - body_radius >= w.start.clearance + 1e-9;
+      };
       for (std::size_t tries = 0; out.size() < wanted && tries < wanted * 200; ++tries) {
         const double x = ux(rng), y = uy(rng);
-        bool ok = true;
+        bool ok = clear_of_start(x, y);
         for (const auto& o : out) ok &= std::hypot(o.x - x, o.y - y) >= min_centre;
         if (ok) out.push_back({x, y, p.height / 2, 0, 0, 0, p.radius, 0, 0, 0});
       }

@@ -72,7 +72,10 @@ struct Obstacle {
   double sx = 0, sy = 0, sz = 0;  ///< rock box size, m
 };
 
-/// Obstacles of a world, deterministic for its seed (pegs keep clear of each other by min_gap).
-std::vector<Obstacle> place_obstacles(const WorldConfig& world);
+/// Obstacles of a world, deterministic for its seed. Random pegs keep min_gap from each other and,
+/// for a given (not random) start, `start.clearance` from the straight start body of
+/// `body_length` m behind the head (grids are not moved: a start inside one is an error later).
+std::vector<Obstacle> place_obstacles(const WorldConfig& world, double body_length = 1.056,
+                                      double body_radius = 0.0255);
 
 }  // namespace snake_dc::sim
