@@ -463,11 +463,16 @@ int main(int argc, char** argv) {
   rec.ground_truth.close();
   const double sim_time = spec.duration > 0 ? std::min(rec.sim_time, spec.duration) : rec.sim_time;
   const Eigen::Vector3d displacement = rec.last - rec.start;
+  // The summary re-reads the parameter files (they were valid: the nodes configured with them).
   const control::ControllerParams cp = [&] {
-    for (const auto& n : spec.nodes)
-      if (n.executable == "snake_controller")
-        return controller::controller_params_from(Parameters::load(controller::declare_controller_parameters(), n.params,
-                                                                   node_fqn(spec.ns, n.name), n.overrides));
+    try {
+      for (const auto& n : spec.nodes)
+        if (n.executable == "snake_controller")
+          return controller::controller_params_from(Parameters::load(controller::declare_controller_parameters(),
+                                                                     n.params, node_fqn(spec.ns, n.name), n.overrides));
+    } catch (const std::exception& e) {
+      std::cerr << "snake_launch: summary: " << e.what() << std::endl;
+    }
     return control::ControllerParams{};
   }();
   // Obstacles for the top view: rebuilt from the simulator's world file and seed.
@@ -475,11 +480,15 @@ int main(int argc, char** argv) {
   obstacles << "x,y,radius,sx,sy,yaw\n";
   for (const auto& n : spec.nodes) {
     if (n.executable != "snake_sim") continue;
-    const auto p = Parameters::load(sim::SimulatorComponent::declare(), n.params, node_fqn(spec.ns, n.name), n.overrides);
-    auto world = sim::load_world_config(find_config_file(p.get_string("world_file")));
-    if (p.get_int("seed") >= 0) world.seed = static_cast<std::uint64_t>(p.get_int("seed"));
-    for (const auto& o : sim::place_obstacles(world))
-      obstacles << o.x << "," << o.y << "," << o.radius << "," << o.sx << "," << o.sy << "," << o.yaw << "\n";
+    try {
+      const auto p = Parameters::load(sim::SimulatorComponent::declare(), n.params, node_fqn(spec.ns, n.name), n.overrides);
+      auto world = sim::load_world_config(find_config_file(p.get_string("world_file")));
+      if (p.get_int("seed") >= 0) world.seed = static_cast<std::uint64_t>(p.get_int("seed"));
+      for (const auto& o : sim::place_obstacles(world))
+        obstacles << o.x << "," << o.y << "," << o.radius << "," << o.sx << "," << o.sy << "," << o.yaw << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "snake_launch: obstacles for the plot: " << e.what() << std::endl;
+    }
   }
   obstacles.close();  // the plot script reads it
   std::ofstream json(run_dir / "summary.json");

@@ -1,7 +1,10 @@
 #include "snake_dc/sim/simulator_component.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 #include "snake_dc/runtime/config_files.hpp"
@@ -55,6 +58,7 @@ ParameterDeclarations SimulatorComponent::declare() {
   d.declare({"encoder_resolution", ParameterType::kDouble, 0.0, "output encoder quantum, rad (0: ideal)", 0.0, 1.0, {}});
   d.declare({"ground_truth_period", ParameterType::kDouble, 0.02, "ground truth period, s of sim time", 0.001, 10.0, {}});
   d.declare({"idle_feedback_rate", ParameterType::kDouble, 50.0, "feedback rate while paused, Hz (wall)", 1.0, 1000.0, {}});
+  d.declare({"latency_report", ParameterType::kString, std::string(""), "write loop-latency statistics here on deactivate", {}, {}, {}});
   return d;
 }
 
@@ -101,6 +105,14 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
     return CallbackReturn::kFailure;
   }
   lockstep_ = p.get_string("mode") == "lockstep";
+  latency_report_ = p.get_string("latency_report");
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    latency_us_.clear();
+    latency_us_.reserve(1 << 20);
+    missed_ = 0;
+    published_.fill({~0ull, 0.0});
+  }
   ground_truth_period_ = p.get_double("ground_truth_period");
   idle_period_ = 1.0 / p.get_double("idle_feedback_rate");
   next_ground_truth_ = 0.0;
@@ -116,6 +128,12 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
         }
         pending_sequence_ = m.feedback_sequence_number();
         have_pending_ = true;
+        const auto& slot = published_[pending_sequence_ % published_.size()];
+        if (running_ && slot.first == pending_sequence_ && last_answered_ != pending_sequence_) {
+          const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+          if (latency_us_.size() < latency_us_.capacity()) latency_us_.push_back((now - slot.second) * 1e6);
+          last_answered_ = pending_sequence_;
+        }
         cv_.notify_all();
       });
   endpoints_->reset = std::make_unique<ServiceServer<snake_msgs::srv::ResetSimulation_RequestPubSubType,
@@ -192,6 +210,18 @@ void SimulatorComponent::publish_feedback() {
   clock.clock(from_ns(e.frame.stamp_ns));
   e.clock.publish(clock);
   sim_time_ = simulator_->time();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& slot = published_[e.frame.sequence % published_.size()];
+    if (slot.first != e.frame.sequence) {  // a re-send keeps the first publish time
+      // Realtime: the previous feedback's period ended; was it answered?
+      if (running_ && !lockstep_ && e.frame.sequence > 0 && last_answered_ != e.frame.sequence - static_cast<std::uint64_t>(steps_per_period_) &&
+          published_[(e.frame.sequence - static_cast<std::uint64_t>(steps_per_period_)) % published_.size()].first ==
+              e.frame.sequence - static_cast<std::uint64_t>(steps_per_period_))
+        ++missed_;
+      slot = {e.frame.sequence, std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count()};
+    }
+  }
   e.feedback.publish(m);
 }
 
@@ -290,12 +320,35 @@ CallbackReturn SimulatorComponent::on_activate() {
   return CallbackReturn::kSuccess;
 }
 
+SimulatorComponent::LatencyStats SimulatorComponent::latency() const {
+  std::vector<double> v;
+  LatencyStats s;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    v = latency_us_;
+    s.missed = missed_;
+  }
+  s.cycles = v.size();
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.median_us = v[v.size() / 2];
+  s.p99_us = v[std::min(v.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(v.size())))];
+  s.max_us = v.back();
+  return s;
+}
+
 CallbackReturn SimulatorComponent::on_deactivate() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     running_ = false;
   }
   cv_.notify_all();
+  const LatencyStats s = latency();
+  char text[256];
+  std::snprintf(text, sizeof(text), "loop latency over %zu cycles: median %.1f us, p99 %.1f us, max %.1f us, missed %zu (%s)",
+                s.cycles, s.median_us, s.p99_us, s.max_us, s.missed, lockstep_ ? "lockstep" : "realtime");
+  log_info(text);
+  if (!latency_report_.empty()) std::ofstream(latency_report_) << text << "\n";
   return CallbackReturn::kSuccess;
 }
 

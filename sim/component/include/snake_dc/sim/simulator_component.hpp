@@ -11,7 +11,8 @@
 ///   mode ("lockstep" | "realtime"), physics_step (s, 0.001), control_period (s, 0.005),
 ///   seed (int, -1: the world file's), random_start (bool, false), pose_jitter (m, 0),
 ///   angle_noise (rad, 0), torque_noise (N·m, 0), encoder_resolution (rad, 0),
-///   ground_truth_period (s, 0.02), idle_feedback_rate (Hz, 50)
+///   ground_truth_period (s, 0.02), idle_feedback_rate (Hz, 50), latency_report (string, ""):
+///   file to write the loop-latency statistics to on deactivate (they are also logged)
 /// Lifecycle:
 ///   configure   builds the world (a bad world file or a start pose inside a peg is a FAILURE
 ///               naming the problem); the modules then answer: feedback at idle_feedback_rate
@@ -27,6 +28,7 @@
 /// NaN, infinite or out-of-range module commands are rejected per module (it keeps its last
 /// valid command) and counted in the feedback's rejected_commands.
 
+#include <array>
 #include <atomic>
 #include <condition_variable>
 #include <memory>
@@ -46,6 +48,15 @@ class SimulatorComponent : public runtime::LifecycleNode {
 
   /// Sim time of the last published feedback, s.
   double sim_time() const { return sim_time_.load(); }
+
+  /// Loop latency: from publishing a feedback to receiving the module command that answers it
+  /// (simulator -> HAL -> controller -> HAL -> simulator), wall clock.
+  struct LatencyStats {
+    std::size_t cycles = 0;
+    double median_us = 0, p99_us = 0, max_us = 0;
+    std::size_t missed = 0;  ///< realtime: feedback periods that ended unanswered
+  };
+  LatencyStats latency() const;
 
  protected:
   runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
@@ -74,7 +85,7 @@ class SimulatorComponent : public runtime::LifecycleNode {
   double idle_period_ = 0.02;
   int steps_per_period_ = 5;
 
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<hal::RawCommand> pending_;  // newest command
   std::uint64_t pending_sequence_ = 0;
@@ -84,6 +95,12 @@ class SimulatorComponent : public runtime::LifecycleNode {
   std::atomic<double> sim_time_{0.0};
   std::thread thread_;
   double next_ground_truth_ = 0.0;
+  // Loop latency (guarded by mutex_): publish time of recent feedback sequences, samples in us.
+  std::array<std::pair<std::uint64_t, double>, 64> published_{};
+  std::vector<double> latency_us_;
+  std::size_t missed_ = 0;
+  std::uint64_t last_answered_ = ~0ull;
+  std::string latency_report_;
 };
 
 }  // namespace snake_dc::sim
