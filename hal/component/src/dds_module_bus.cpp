@@ -1,5 +1,7 @@
 #include "snake_dc/hal/dds_module_bus.hpp"
 
+#include "snake_dc/hal/module_messages.hpp"
+
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/subscription.hpp"
@@ -21,12 +23,8 @@ struct DdsModuleBus::Endpoints {
                        frame.sequence = m.sequence_number();
                        frame.stamp_ns = to_ns(m.header().stamp());
                        frame.modules.resize(m.modules().size());
-                       for (std::size_t i = 0; i < m.modules().size(); ++i) {
-                         const auto& f = m.modules()[i];
-                         frame.modules[i] = {f.id(), f.output_angle(), f.spring_deflection(),
-                                             f.motor_angle(), f.velocity(), f.temperature(),
-                                             f.fault_flags()};
-                       }
+                       for (std::size_t i = 0; i < m.modules().size(); ++i)
+                         frame.modules[i] = from_message(m.modules()[i]);
                        on_feedback(frame);
                      }) {}
   FeedbackHandler on_feedback;
@@ -67,15 +65,7 @@ bool DdsModuleBus::write(const CommandFrame& frame) {
   m.header().stamp(from_ns(frame.stamp_ns));
   m.feedback_sequence_number(frame.feedback_sequence);
   m.modules().resize(frame.modules.size());
-  for (std::size_t i = 0; i < frame.modules.size(); ++i) {
-    auto& c = m.modules()[i];
-    const auto& r = frame.modules[i];
-    c.id(r.id);
-    c.mode(static_cast<std::uint8_t>(r.mode));
-    c.position(r.position);
-    c.velocity(r.velocity);
-    c.torque_limit(r.torque_limit);
-  }
+  for (std::size_t i = 0; i < frame.modules.size(); ++i) to_message(frame.modules[i], m.modules()[i]);
   return endpoints_->commands.publish(m);
 }
 

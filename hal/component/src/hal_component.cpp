@@ -5,6 +5,7 @@
 
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/hal/dds_module_bus.hpp"
+#include "snake_dc/hal/module_messages.hpp"
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/subscription.hpp"
@@ -188,17 +189,8 @@ void HalComponent::handle_feedback(const FeedbackFrame& frame) {
     e.diag_msg.clamped_velocity(c.clamped_velocity);
     e.diag_msg.stale_holds(c.stale_holds);
     e.diag_msg.modules().resize(core_->last_feedback().size());
-    for (std::size_t i = 0; i < core_->last_feedback().size(); ++i) {
-      const auto& f = core_->last_feedback()[i];
-      auto& m = e.diag_msg.modules()[i];
-      m.id(f.id);
-      m.output_angle(f.output_angle);
-      m.spring_deflection(f.spring_deflection);
-      m.motor_angle(f.motor_angle);
-      m.velocity(f.velocity);
-      m.temperature(f.temperature);
-      m.fault_flags(f.fault_flags);
-    }
+    for (std::size_t i = 0; i < core_->last_feedback().size(); ++i)
+      to_message(core_->last_feedback()[i], e.diag_msg.modules()[i]);
   }
   lock.unlock();
   // Publish outside the lock: an in-process controller answers synchronously inside publish().

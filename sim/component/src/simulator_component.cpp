@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
+#include "snake_dc/hal/module_messages.hpp"
 #include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
@@ -122,10 +123,7 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
       [this](const snake_msgs::msg::ModuleCommandArray& m, const auto&) {
         std::lock_guard<std::mutex> lock(mutex_);
         pending_.resize(m.modules().size());
-        for (std::size_t i = 0; i < m.modules().size(); ++i) {
-          const auto& c = m.modules()[i];
-          pending_[i] = {c.id(), static_cast<hal::ModuleMode>(c.mode()), c.position(), c.velocity(), c.torque_limit()};
-        }
+        for (std::size_t i = 0; i < m.modules().size(); ++i) pending_[i] = hal::from_message(m.modules()[i]);
         pending_sequence_ = m.feedback_sequence_number();
         have_pending_ = true;
         const auto& slot = published_[pending_sequence_ % published_.size()];
@@ -195,16 +193,8 @@ void SimulatorComponent::publish_feedback() {
   m.sequence_number(e.frame.sequence);
   m.modules().resize(e.frame.modules.size());
   for (std::size_t i = 0; i < e.frame.modules.size(); ++i) {
-    const auto& f = e.frame.modules[i];
-    auto& out = m.modules()[i];
-    out.id(f.id);
-    out.output_angle(f.output_angle);
-    out.spring_deflection(f.spring_deflection);
-    out.motor_angle(f.motor_angle);
-    out.velocity(f.velocity);
-    out.temperature(f.temperature);
-    out.fault_flags(f.fault_flags);
-    out.rejected_commands(static_cast<std::uint32_t>(simulator_->rejected_commands()));
+    hal::to_message(e.frame.modules[i], m.modules()[i]);
+    m.modules()[i].rejected_commands(static_cast<std::uint32_t>(simulator_->rejected_commands()));
   }
   rosgraph_msgs::msg::Clock clock;
   clock.clock(from_ns(e.frame.stamp_ns));
