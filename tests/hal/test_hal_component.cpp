@@ -87,12 +87,13 @@ TEST(HalComponent, InactiveAnswersEveryFeedbackWithSafeModeAndActiveForwards) {
   ASSERT_TRUE(wait_until([&] { return commands.matched() > 0; }));
   rig.clear();
   snake_msgs::msg::JointCommand c;
-  c.header().stamp(from_ns(static_cast<std::int64_t>(rig.seq.load()) * 5000000));
   std::vector<double> q(16, 0.0);
   q[0] = 0.05;
   c.position(q);
-  commands.publish(c);
+  // Published every cycle, as a controller does (best effort: the first may precede the match).
   ASSERT_TRUE(wait_until([&] {
+    c.header().stamp(from_ns(static_cast<std::int64_t>(rig.seq.load()) * 5000000));
+    commands.publish(c);
     for (const auto& f : rig.written())
       if (!f.modules.empty() && f.modules[0].mode == hal::ModuleMode::kPosition) return true;
     return false;

@@ -259,8 +259,10 @@ TEST(CrossProcess, JointStateEchoedByAnotherProcess) {
   js.name({"j0", "j1"});
   js.position({0.5, -0.25});
   js.effort({1.5, 2.5});
-  ASSERT_TRUE(pub.publish(js));
+  // Re-sent until echoed: our writer can match the peer's reader before the peer matched us, and
+  // a volatile reader drops what was written before its match.
   ASSERT_TRUE(wait_until([&] {
+    pub.publish(js);
     std::lock_guard<std::mutex> lock(m);
     return got.has_value();
   })) << peer.output();
