@@ -9,6 +9,7 @@
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/publisher.hpp"
+#include "snake_dc/runtime/steady_clock.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
@@ -22,10 +23,6 @@ using namespace snake_dc::runtime;
 using control::Plane;
 
 namespace {
-
-double wall_now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 void fill_plane(const control::DirectionalComplianceController& core, Plane plane,
                 snake_msgs::msg::PlaneState& out) {
@@ -120,7 +117,7 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
           ++rejected_;
           return;
         }
-        last_state_wall_ = wall_now();
+        last_state_wall_ = steady_seconds();
         if (holding_.exchange(false)) log_info("joint states are back: resuming");
         const double stamp = to_seconds(js.header().stamp());
         if (resync_) {  // resume the gait clock where it stopped
@@ -206,7 +203,7 @@ void ControllerComponent::watchdog_loop() {
   while (watching_) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
     if (!active_ || holding_) continue;
-    if (wall_now() - last_state_wall_.load() > state_timeout_) {
+    if (steady_seconds() - last_state_wall_.load() > state_timeout_) {
       holding_ = true;
       log_warn("no valid joint state for " + std::to_string(state_timeout_) + " s: holding (the HAL holds the modules)");
       std::lock_guard<std::mutex> lock(mutex_);
@@ -222,7 +219,7 @@ void ControllerComponent::watchdog_loop() {
 CallbackReturn ControllerComponent::on_activate() {
   std::lock_guard<std::mutex> lock(mutex_);
   resync_ = true;
-  last_state_wall_ = wall_now();
+  last_state_wall_ = steady_seconds();
   holding_ = false;
   active_ = true;
   return CallbackReturn::kSuccess;

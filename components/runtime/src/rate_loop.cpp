@@ -3,17 +3,14 @@
 #include <chrono>
 #include <cmath>
 
-namespace snake_dc::runtime {
+#include "snake_dc/runtime/steady_clock.hpp"
 
-namespace {
-double wall_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-}  // namespace
+namespace snake_dc::runtime {
 
 RateLoop::RateLoop(double period, Tick tick, Clock clock)
     : period_(period), tick_(std::move(tick)), clock_(std::move(clock)) {
-  if (!clock_) clock_ = wall_seconds;
+  wall_ = !clock_;
+  if (wall_) clock_ = steady_seconds;
   first_ = clock_() + period_;
   thread_ = std::thread([this] { run(); });
 }
@@ -28,10 +25,9 @@ void RateLoop::stop() {
 void RateLoop::run() {
   using Steady = std::chrono::steady_clock;
   const Clock& now_of = clock_;
-  const bool wall = clock_.target<double (*)()>() != nullptr;  // our own steady clock: sleep on it
   double next = first_;
   while (running_) {
-    if (wall) {
+    if (wall_) {
       std::this_thread::sleep_until(Steady::time_point(std::chrono::duration_cast<Steady::duration>(
           std::chrono::duration<double>(next))));
     } else {

@@ -7,6 +7,7 @@
 #include "snake_dc/hal/dds_module_bus.hpp"
 #include "snake_dc/hal/module_messages.hpp"
 #include "snake_dc/runtime/publisher.hpp"
+#include "snake_dc/runtime/steady_clock.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
@@ -65,10 +66,6 @@ HalComponent::HalComponent(Options options, BusFactory bus_factory)
 
 HalComponent::~HalComponent() { stop(); }
 
-double HalComponent::monotonic_now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 HalCounters HalComponent::counters() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return core_ ? core_->counters() : HalCounters{};
@@ -99,7 +96,7 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     core_ = std::make_unique<HalCore>(calibration, params);
-    core_->reset(monotonic_now());
+    core_->reset(steady_seconds());
     endpoints_ = std::make_unique<Endpoints>(*this);
     auto& names = endpoints_->state_msg.name();
     for (const auto& m : calibration.modules) names.push_back(m.joint_name);
@@ -111,7 +108,7 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
           if (!core_) return;
           CommandFrame& frame = endpoints_->command_frame;
           const auto result = core_->on_command(to_ns(m.header().stamp()), m.position(), m.velocity(),
-                                                monotonic_now(), frame);
+                                                steady_seconds(), frame);
           guard.unlock();
           if (result == CommandResult::kForwarded) bus_->write(frame);
         });
@@ -167,7 +164,7 @@ void HalComponent::handle_feedback(const FeedbackFrame& frame) {
   JointStates states;
   std::string error;
   std::optional<CommandFrame> safe;
-  if (!core_->on_feedback(frame, monotonic_now(), states, error, safe)) {
+  if (!core_->on_feedback(frame, steady_seconds(), states, error, safe)) {
     if (++feedback_count_ % 200 == 1) log_warn("feedback refused: " + error);
     return;
   }
@@ -207,7 +204,7 @@ void HalComponent::watchdog_loop() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!core_) continue;
-      hold = core_->on_tick(monotonic_now(), fault);
+      hold = core_->on_tick(steady_seconds(), fault);
     }
     if (hold) bus_->write(*hold);
     if (!fault.empty()) {
@@ -219,7 +216,7 @@ void HalComponent::watchdog_loop() {
 
 CallbackReturn HalComponent::on_activate() {
   std::lock_guard<std::mutex> lock(mutex_);
-  core_->set_active(true, monotonic_now());
+  core_->set_active(true, steady_seconds());
   return CallbackReturn::kSuccess;
 }
 

@@ -10,6 +10,7 @@
 #include "snake_dc/hal/module_messages.hpp"
 #include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/publisher.hpp"
+#include "snake_dc/runtime/steady_clock.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
@@ -128,7 +129,7 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
         have_pending_ = true;
         const auto& slot = published_[pending_sequence_ % published_.size()];
         if (running_ && slot.first == pending_sequence_ && last_answered_ != pending_sequence_) {
-          const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+          const double now = steady_seconds();
           if (latency_us_.size() < latency_us_.capacity()) latency_us_.push_back((now - slot.second) * 1e6);
           last_answered_ = pending_sequence_;
         }
@@ -209,7 +210,7 @@ void SimulatorComponent::publish_feedback() {
           published_[(e.frame.sequence - static_cast<std::uint64_t>(steps_per_period_)) % published_.size()].first ==
               e.frame.sequence - static_cast<std::uint64_t>(steps_per_period_))
         ++missed_;
-      slot = {e.frame.sequence, std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count()};
+      slot = {e.frame.sequence, steady_seconds()};
     }
   }
   e.feedback.publish(m);

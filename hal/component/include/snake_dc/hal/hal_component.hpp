@@ -62,7 +62,6 @@ class HalComponent : public runtime::LifecycleNode {
   void watchdog_loop();
   void write_outside_lock(std::optional<CommandFrame> frame);
   void release();
-  static double monotonic_now();
 
   BusFactory bus_factory_;
   mutable std::mutex mutex_;
