@@ -177,7 +177,7 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
 
 void DirectionalComplianceController::set_strategy(Strategy strategy) {
   params_.strategy = strategy;
-  const ComplianceMode fixed = mode_for(strategy, ComplianceMode::kNominal, 0.0, -1.0, 1.0);
+  const ComplianceMode fixed = initial_mode(strategy);
   for (PlaneData& data : planes_)
     for (std::size_t j = 0; j < data.windows.size(); ++j) data.windows[j].mode = fixed;
 }
@@ -213,7 +213,7 @@ bool DirectionalComplianceController::end_friction_calibration() {
     any = true;
     for (std::size_t j = 0; j < data.windows.size(); ++j) {
       data.windows[j].absition = 0.0;
-      data.windows[j].mode = mode_for(params_.strategy, ComplianceMode::kNominal, 0.0, -1.0, 1.0);
+      data.windows[j].mode = initial_mode(params_.strategy);
     }
   }
   return any;

@@ -33,16 +33,22 @@ inline ComplianceMode next_mode(ComplianceMode current, double absition, double 
   return current;
 }
 
+/// Mode a window starts in under `strategy` (NC for "ds", else the fixed mode).
+inline ComplianceMode initial_mode(Strategy strategy) {
+  switch (strategy) {
+    case Strategy::kPositive: return ComplianceMode::kPositive;
+    case Strategy::kNegative: return ComplianceMode::kNegative;
+    case Strategy::kNominal:
+    case Strategy::kDynamicalSystem: break;
+  }
+  return ComplianceMode::kNominal;
+}
+
 /// Mode a window uses under `strategy`: the fixed mode, or next_mode() for "ds".
 inline ComplianceMode mode_for(Strategy strategy, ComplianceMode current, double absition,
                                double lower, double upper) {
-  switch (strategy) {
-    case Strategy::kNominal: return ComplianceMode::kNominal;
-    case Strategy::kPositive: return ComplianceMode::kPositive;
-    case Strategy::kNegative: return ComplianceMode::kNegative;
-    case Strategy::kDynamicalSystem: return next_mode(current, absition, lower, upper);
-  }
-  return current;
+  if (strategy == Strategy::kDynamicalSystem) return next_mode(current, absition, lower, upper);
+  return initial_mode(strategy);
 }
 
 }  // namespace snake_dc::control
