@@ -206,12 +206,16 @@ void ControllerComponent::watchdog_loop() {
     if (steady_seconds() - last_state_wall_.load() > state_timeout_) {
       holding_ = true;
       log_warn("no valid joint state for " + std::to_string(state_timeout_) + " s: holding (the HAL holds the modules)");
-      std::lock_guard<std::mutex> lock(mutex_);
+      std::unique_lock<std::mutex> lock(mutex_);
       if (!endpoints_) continue;
       auto st = endpoints_->state_msg;
       st.holding(true);
       st.rejected_joint_states(rejected_.load());
-      endpoints_->state.publish(st);
+      auto* publisher = &endpoints_->state;
+      lock.unlock();
+      // Outside the lock, as everywhere: an in-process subscriber gets the sample inside publish().
+      // endpoints_ outlives this loop (release() joins the watchdog first).
+      publisher->publish(st);
     }
   }
 }

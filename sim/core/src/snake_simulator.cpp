@@ -313,8 +313,8 @@ void SnakeSimulator::step() {
     const bool limp = m.command.mode == hal::ModuleMode::kLimp;
     const double velocity = m.command.mode == hal::ModuleMode::kPosition ? m.command.velocity : 0.0;
     const double q = m.joint->getPosition(0), dq = m.joint->getVelocity(0);
-    const double motor = limp ? 0.0 : hal::position_loop_torque(p, m.actuator, m.command.position, velocity);
-    const double tau = hal::step_actuator(p, m.actuator, m.command.position, velocity, limp, q, dq, dt);
+    double motor = 0.0;
+    const double tau = hal::step_actuator(p, m.actuator, m.command.position, velocity, limp, q, dq, dt, &motor);
     m.joint->setForce(0, tau);
     // Winding heats with torque squared and cools toward 25 deg C.
     m.temperature += dt * (0.02 * motor * motor - 0.01 * (m.temperature - 25.0));

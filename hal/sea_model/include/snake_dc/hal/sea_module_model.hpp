@@ -103,11 +103,12 @@ inline double spring_output_torque(const SeaActuatorParams& p, const SeaActuator
 }
 
 /// Advances the motor by dt (semi-implicit Euler) under the position loop and the spring, with
-/// the output at (output_angle, output_velocity). Returns the spring torque on the output.
+/// the output at (output_angle, output_velocity). Returns the spring torque on the output;
+/// `motor_torque`, when given, receives the loop's (clamped) motor torque of this step.
 /// limp: motor torque zero (the joint is back-drivable through the spring).
 double step_actuator(const SeaActuatorParams& p, SeaActuatorState& s, double setpoint,
                      double setpoint_velocity, bool limp, double output_angle,
-                     double output_velocity, double dt);
+                     double output_velocity, double dt, double* motor_torque = nullptr);
 
 /// First-order low-pass on velocity, cutoff in Hz (0 disables filtering).
 class VelocityFilter {
