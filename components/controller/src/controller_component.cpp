@@ -65,38 +65,53 @@ ControllerComponent::ControllerComponent(Options options)
 
 ControllerComponent::~ControllerComponent() { stop(); }
 
-CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
-  const control::ControllerParams params = controller_params_from(p);
-  const auto errors = control::validate(params);
+ControllerSetup controller_setup_from(const Parameters& p) {
+  ControllerSetup setup;
+  setup.params = controller_params_from(p);
+  const auto errors = control::validate(setup.params);
   if (!errors.empty()) {
     std::string text;
     for (const auto& e : errors) text += (text.empty() ? "" : "\n") + ("parameter '" + e.parameter + "': " + e.message);
-    set_error(text);
-    return CallbackReturn::kFailure;
+    throw std::runtime_error(text);
   }
-  calibration_mode_ = p.get_string("friction_calibration");
-  calibration_file_ = p.get_string("calibration_file");
-  state_timeout_ = p.get_double("state_timeout");
-  calibration_duration_ =
-      p.get_double("calibration_cycles") * 2.0 * M_PI / std::max(1e-6, std::abs(params.lateral.gait.temporal_frequency));
-  std::lock_guard<std::mutex> lock(mutex_);
-  core_ = std::make_unique<control::DirectionalComplianceController>(params);
-  calibrated_ = false;
-  calibration_end_ = -1.0;
-  if (calibration_mode_ == "file") {
-    const std::string path = find_config_file(calibration_file_);
+  setup.calibration_mode = p.get_string("friction_calibration");
+  setup.calibration_file = p.get_string("calibration_file");
+  if (setup.calibration_mode == "startup")
+    setup.calibration_duration = p.get_double("calibration_cycles") * 2.0 * M_PI /
+                                 std::max(1e-6, std::abs(setup.params.lateral.gait.temporal_frequency));
+  if (setup.calibration_mode == "file") {
+    const std::string path = find_config_file(setup.calibration_file);
     try {
       if (path.empty()) throw std::runtime_error("no such file");
       const YAML::Node root = YAML::LoadFile(path);
-      core_->set_friction_offset(Plane::kLateral, root["lateral"].as<double>());
-      core_->set_friction_offset(Plane::kDorsal, root["dorsal"] ? root["dorsal"].as<double>() : 0.0);
-      calibrated_ = true;
+      setup.lateral_offset = root["lateral"].as<double>();
+      setup.dorsal_offset = root["dorsal"] ? root["dorsal"].as<double>() : 0.0;
     } catch (const std::exception& e) {
-      core_.reset();
-      set_error("parameter 'calibration_file': cannot read friction offsets from '" + calibration_file_ +
-                "' (expected 'lateral: <rad>' and optional 'dorsal: <rad>'): " + e.what());
-      return CallbackReturn::kFailure;
+      throw std::runtime_error("parameter 'calibration_file': cannot read friction offsets from '" +
+                               setup.calibration_file + "' (expected 'lateral: <rad>' and optional 'dorsal: <rad>'): " +
+                               e.what());
     }
+  }
+  return setup;
+}
+
+CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
+  ControllerSetup setup;
+  try {
+    setup = controller_setup_from(p);
+  } catch (const std::exception& e) {
+    set_error(e.what());
+    return CallbackReturn::kFailure;
+  }
+  const control::ControllerParams& params = setup.params;
+  calibration_file_ = setup.calibration_mode == "startup" ? setup.calibration_file : "";
+  state_timeout_ = p.get_double("state_timeout");
+  std::lock_guard<std::mutex> lock(mutex_);
+  core_ = std::make_unique<control::DirectionalComplianceController>(params);
+  calibration_ = control::StartupCalibration(setup.calibration_duration);
+  if (setup.calibration_mode == "file") {
+    core_->set_friction_offset(Plane::kLateral, setup.lateral_offset);
+    core_->set_friction_offset(Plane::kDorsal, setup.dorsal_offset);
   }
   const auto n = static_cast<Eigen::Index>(params.module_count);
   endpoints_ = std::make_unique<Endpoints>(*this);
@@ -129,19 +144,14 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
           e.angles[static_cast<Eigen::Index>(i)] = js.position()[i];
           e.torques[static_cast<Eigen::Index>(i)] = -js.effort()[i];  // SEA torque on the joint -> environment's torque
         }
-        if (calibration_end_ < 0 && calibration_mode_ == "startup" && !calibrated_) {
-          core_->begin_friction_calibration();
-          calibration_end_ = gait_time + calibration_duration_;
-          log_info("friction calibration for " + std::to_string(calibration_duration_) + " s of gait");
-        }
+        if (calibration_.begin_if_due(*core_, gait_time))
+          log_info("friction calibration for " + std::to_string(calibration_.duration()) + " s of gait");
         if (core_->step(gait_time, e.angles, e.torques) != control::StepStatus::kOk) {
           ++rejected_;
           return;
         }
         last_gait_time_ = gait_time;
-        if (core_->calibrating() && gait_time >= calibration_end_) {
-          core_->end_friction_calibration();
-          calibrated_ = true;
+        if (calibration_.end_if_due(*core_, gait_time)) {
           log_info("friction offset: lateral " + std::to_string(core_->friction_offset(Plane::kLateral)) +
                    " rad, dorsal " + std::to_string(core_->friction_offset(Plane::kDorsal)) + " rad");
           if (!calibration_file_.empty()) {

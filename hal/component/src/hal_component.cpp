@@ -76,22 +76,29 @@ std::string HalComponent::status() const {
   return core_ ? core_->status() : "unconfigured";
 }
 
+HalSetup hal_setup_from(const Parameters& p) {
+  HalSetup setup;
+  const std::string& file = p.get_string("calibration_file");
+  setup.calibration = file.empty() ? default_calibration(static_cast<int>(p.get_int("module_count")))
+                                   : load_calibration(file);
+  setup.params.module_timeout = p.get_double("module_timeout");
+  setup.params.command_lifetime = p.get_double("command_lifetime");
+  setup.params.velocity_cutoff_hz = p.get_double("velocity_cutoff");
+  setup.params.inactive_mode = p.get_string("safe_mode") == "limp" ? ModuleMode::kLimp : ModuleMode::kHold;
+  return setup;
+}
+
 CallbackReturn HalComponent::on_configure(const Parameters& p) {
-  RobotCalibration calibration;
+  HalSetup setup;
   try {
-    const std::string& file = p.get_string("calibration_file");
-    calibration = file.empty() ? default_calibration(static_cast<int>(p.get_int("module_count")))
-                               : load_calibration(file);
+    setup = hal_setup_from(p);
   } catch (const CalibrationError& e) {
     set_error(e.what());
     return CallbackReturn::kFailure;
   }
-  HalParams params;
-  params.module_timeout = p.get_double("module_timeout");
-  params.command_lifetime = p.get_double("command_lifetime");
-  params.velocity_cutoff_hz = p.get_double("velocity_cutoff");
-  safe_mode_ = p.get_string("safe_mode") == "limp" ? ModuleMode::kLimp : ModuleMode::kHold;
-  params.inactive_mode = safe_mode_;
+  RobotCalibration calibration = setup.calibration;
+  const HalParams params = setup.params;
+  safe_mode_ = params.inactive_mode;
   configure_timeout_ = p.get_double("configure_timeout");
   {
     std::lock_guard<std::mutex> lock(mutex_);

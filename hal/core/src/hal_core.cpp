@@ -92,6 +92,7 @@ bool HalCore::on_feedback(const FeedbackFrame& frame, double now, JointStates& s
   if (!repeat) {
     recent_[recent_next_] = {frame.stamp_ns, frame.sequence};
     recent_next_ = (recent_next_ + 1) % recent_.size();
+    recent_count_ = std::min(recent_count_ + 1, recent_.size());
     newest_sequence_ = frame.sequence;
     newest_arrival_ = now;
     newest_answered_ = false;
@@ -108,9 +109,15 @@ bool HalCore::on_feedback(const FeedbackFrame& frame, double now, JointStates& s
 }
 
 std::uint64_t HalCore::sequence_for(std::int64_t stamp_ns) const {
-  for (const auto& [stamp, sequence] : recent_)
-    if (stamp == stamp_ns && stamp != 0) return sequence;
+  for (std::size_t i = 0; i < recent_count_; ++i)
+    if (recent_[i].first == stamp_ns) return recent_[i].second;
   return newest_sequence_;
+}
+
+bool HalCore::stamp_seen(std::int64_t stamp_ns) const {
+  for (std::size_t i = 0; i < recent_count_; ++i)
+    if (recent_[i].first == stamp_ns) return true;
+  return false;
 }
 
 CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<double>& position,
@@ -128,12 +135,14 @@ CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<doubl
     }
   }
   if (!active_) return CommandResult::kNotActive;
-  // Module time since the previous command; a stamp that does not advance (a repeated answer or a
-  // command without a stamp) slews as if one nominal wall interval had passed.
+  // Module time since the previous command. A stamp that does not advance but answers a feedback
+  // we saw (a repeated answer; a paused simulator's frames) means no module time passed: no slew,
+  // however long the wall clock took. A stamp we never saw (a command without one) slews by the
+  // wall time since the previous command.
   double dt = 0.0;
   if (have_setpoint_) {
-    dt = stamp_ns > last_command_stamp_ns_ ? static_cast<double>(stamp_ns - last_command_stamp_ns_) * 1e-9
-                                           : std::max(0.0, now - last_command_time_);
+    if (stamp_ns > last_command_stamp_ns_) dt = static_cast<double>(stamp_ns - last_command_stamp_ns_) * 1e-9;
+    else if (!stamp_seen(stamp_ns)) dt = std::max(0.0, now - last_command_time_);
   }
   out.feedback_sequence = sequence_for(stamp_ns);
   out.stamp_ns = stamp_ns;

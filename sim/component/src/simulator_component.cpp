@@ -53,6 +53,7 @@ ParameterDeclarations SimulatorComponent::declare() {
   d.declare({"control_period", ParameterType::kDouble, 0.005, "module feedback period, s", 1e-4, 1.0, {}});
   d.declare({"seed", ParameterType::kInteger, std::int64_t{-1}, "world seed (-1: the world file's)", -1.0, 4294967295.0, {}});
   d.declare({"random_start", ParameterType::kBool, false, "draw the start pose from the seed", {}, {}, {}});
+  d.declare({"start_seed", ParameterType::kInteger, std::int64_t{-1}, "seed of a random start pose (-1: the world file's)", -1.0, 4294967295.0, {}});
   d.declare({"pose_jitter", ParameterType::kDouble, 0.0, "std of start position jitter, m", 0.0, 1.0, {}});
   d.declare({"noise_seed", ParameterType::kInteger, std::int64_t{0}, "seed of noise and jitter (0: from the world seed)", 0.0, 4294967295.0, {}});
   d.declare({"angle_noise", ParameterType::kDouble, 0.0, "std of joint angle noise, rad", 0.0, 1.0, {}});
@@ -67,41 +68,45 @@ ParameterDeclarations SimulatorComponent::declare() {
 SimulatorComponent::SimulatorComponent(Options options) : LifecycleNode(std::move(options), declare()) {}
 SimulatorComponent::~SimulatorComponent() { stop(); }
 
-CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
+SimulationSetup simulation_setup_from(const Parameters& p) {
+  SimulationSetup setup;
   const std::string world_file = find_config_file(p.get_string("world_file"));
   const std::string robot_file = find_config_file(p.get_string("robot_file"));
-  if (world_file.empty()) {
-    set_error("parameter 'world_file': no such file '" + p.get_string("world_file") + "'");
-    return CallbackReturn::kFailure;
-  }
-  if (robot_file.empty()) {
-    set_error("parameter 'robot_file': no such file '" + p.get_string("robot_file") + "'");
-    return CallbackReturn::kFailure;
-  }
-  control_period_ = p.get_double("control_period");
+  if (world_file.empty()) throw std::runtime_error("parameter 'world_file': no such file '" + p.get_string("world_file") + "'");
+  if (robot_file.empty()) throw std::runtime_error("parameter 'robot_file': no such file '" + p.get_string("robot_file") + "'");
+  setup.world_file = world_file;
+  setup.control_period = p.get_double("control_period");
   const double physics_step = p.get_double("physics_step");
-  const double ratio = control_period_ / physics_step;
-  if (std::abs(ratio - std::round(ratio)) > 1e-6) {
-    set_error("parameter 'control_period': expected a whole multiple of physics_step (" +
-              std::to_string(physics_step) + " s), got " + std::to_string(control_period_) + " s");
-    return CallbackReturn::kFailure;
-  }
-  steps_per_period_ = static_cast<int>(std::lround(ratio));
+  const double ratio = setup.control_period / physics_step;
+  if (std::abs(ratio - std::round(ratio)) > 1e-6)
+    throw std::runtime_error("parameter 'control_period': expected a whole multiple of physics_step (" +
+                             std::to_string(physics_step) + " s), got " + std::to_string(setup.control_period) + " s");
+  setup.steps_per_period = static_cast<int>(std::lround(ratio));
+  setup.ground_truth_period = p.get_double("ground_truth_period");
+  setup.world = load_world_config(world_file);
+  if (p.get_int("seed") >= 0) setup.world.seed = static_cast<std::uint64_t>(p.get_int("seed"));
+  if (p.get_bool("random_start")) setup.world.start.random = true;
+  if (p.get_int("start_seed") >= 0) setup.world.start.seed = static_cast<std::uint64_t>(p.get_int("start_seed"));
+  SimParams& params = setup.params;
+  params.robot_urdf = robot_file;
+  params.physics_step = physics_step;
+  params.pose_jitter = p.get_double("pose_jitter");
+  params.noise_seed = static_cast<std::uint64_t>(p.get_int("noise_seed"));
+  params.angle_noise = p.get_double("angle_noise");
+  params.torque_noise = p.get_double("torque_noise");
+  params.encoder_resolution = p.get_double("encoder_resolution");
+  return setup;
+}
+
+CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
   try {
-    WorldConfig world = load_world_config(world_file);
-    if (p.get_int("seed") >= 0) world.seed = static_cast<std::uint64_t>(p.get_int("seed"));
-    if (p.get_bool("random_start")) world.start.random = true;
-    SimParams params;
-    params.robot_urdf = robot_file;
-    params.physics_step = physics_step;
-    params.pose_jitter = p.get_double("pose_jitter");
-    params.noise_seed = static_cast<std::uint64_t>(p.get_int("noise_seed"));
-    params.angle_noise = p.get_double("angle_noise");
-    params.torque_noise = p.get_double("torque_noise");
-    params.encoder_resolution = p.get_double("encoder_resolution");
-    simulator_ = std::make_unique<SnakeSimulator>(world, params);
-    world_ = world;
-    sim_params_ = params;
+    SimulationSetup setup = simulation_setup_from(p);
+    control_period_ = setup.control_period;
+    steps_per_period_ = setup.steps_per_period;
+    simulator_ = std::make_unique<SnakeSimulator>(setup.world, setup.params);
+    world_ = setup.world;
+    sim_params_ = setup.params;
+    world_file_ = setup.world_file;
   } catch (const std::exception& e) {
     set_error(e.what());
     return CallbackReturn::kFailure;
@@ -150,7 +155,7 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
           if (endpoints_ && endpoints_->reset) endpoints_->reset->reply(id, reply);
         }).detach();
       });
-  log_info("world '" + simulator_->world().name + "' (" + world_file + "): " +
+  log_info("world '" + simulator_->world().name + "' (" + world_file_ + "): " +
            std::to_string(simulator_->obstacles().size()) + " obstacles, start (" +
            std::to_string(simulator_->start().x) + ", " + std::to_string(simulator_->start().y) + ", heading " +
            std::to_string(simulator_->start().heading) + "), " + (lockstep_ ? "lockstep" : "realtime"));

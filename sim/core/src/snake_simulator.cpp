@@ -51,6 +51,8 @@ struct SnakeSimulator::Impl {
   std::vector<Module> modules;
   std::vector<FrictionPoint> friction;
   std::mt19937_64 noise;
+  hal::FeedbackFrame feedback_sample;                 // the sample of step feedback_step
+  std::uint64_t feedback_step = ~std::uint64_t{0};
   bool planar = true;
   // Obstacles are kept out of the world and only the ones near the body are in the collision
   // group (see cull_obstacles): DART updates every collision object each step, so a 100-peg
@@ -148,7 +150,7 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
   }
 
   // Start pose: head at (x, y), body laid straight behind it. Random poses come from the seed.
-  std::mt19937_64 pose_rng(world.seed * 104729 + 11);
+  std::mt19937_64 pose_rng((world.start.seed != 0 ? world.start.seed : world.seed) * 104729 + 11);
   auto body_length = 0.0;
   for (double l : s.body_lengths) body_length += l;
   auto clear_of_pegs = [&](const StartPose& p, std::string* why) {
@@ -360,6 +362,13 @@ void SnakeSimulator::push(int link, const Eigen::Vector3d& force) {
 
 void SnakeSimulator::feedback(hal::FeedbackFrame& out) {
   Impl& s = *impl_;
+  // One sensor sample per physics step: reading again (a lockstep re-send, idle feedback while
+  // paused) returns the same sample and draws no noise, so the trajectory does not depend on how
+  // often the world was read.
+  if (s.feedback_step == steps_) {
+    out = s.feedback_sample;
+    return;
+  }
   out.sequence = steps_;
   out.stamp_ns = static_cast<std::int64_t>(std::llround(time_ * 1e9));
   out.modules.resize(s.modules.size());
@@ -383,6 +392,8 @@ void SnakeSimulator::feedback(hal::FeedbackFrame& out) {
     f.fault_flags = m.faults;
     m.faults = 0;
   }
+  s.feedback_sample = out;
+  s.feedback_step = steps_;
 }
 
 BodyTruth SnakeSimulator::body() const {

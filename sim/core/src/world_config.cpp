@@ -123,11 +123,12 @@ WorldConfig load_world_config(const std::string& path) {
     if (c.rocks.size_min > c.rocks.size_max) r.fail(k, "rocks.size_min", "expected size_min <= size_max");
   }
   if (const auto s = w["start"]) {
-    r.only(s, "start", {"x", "y", "heading", "random", "region", "clearance"});
+    r.only(s, "start", {"x", "y", "heading", "random", "seed", "region", "clearance"});
     if (s["x"]) c.start.x = r.number(s["x"], "start.x", -1e3, 1e3);
     if (s["y"]) c.start.y = r.number(s["y"], "start.y", -1e3, 1e3);
     if (s["heading"]) c.start.heading = r.number(s["heading"], "start.heading", -10, 10);
     if (s["random"]) c.start.random = r.boolean(s["random"], "start.random");
+    if (s["seed"]) c.start.seed = static_cast<std::uint64_t>(r.number(s["seed"], "start.seed", 0, 4294967295.0));
     if (s["region"]) r.region(s["region"], "start.region", c.start.start_region);
     if (s["clearance"]) c.start.clearance = r.number(s["clearance"], "start.clearance", 0, 1);
   }

@@ -219,4 +219,19 @@ bool DirectionalComplianceController::end_friction_calibration() {
   return any;
 }
 
+bool StartupCalibration::begin_if_due(DirectionalComplianceController& controller, double time) {
+  if (duration_ <= 0.0 || started_) return false;
+  controller.begin_friction_calibration();
+  end_ = time + duration_;
+  started_ = true;
+  return true;
+}
+
+bool StartupCalibration::end_if_due(DirectionalComplianceController& controller, double time) {
+  if (!started_ || finished_ || !controller.calibrating() || time < end_) return false;
+  controller.end_friction_calibration();
+  finished_ = true;
+  return true;
+}
+
 }  // namespace snake_dc::control

@@ -39,6 +39,21 @@ runtime::ParameterDeclarations declare_controller_parameters();
 /// ControllerParams from validated runtime parameters (control::validate() still applies).
 control::ControllerParams controller_params_from(const runtime::Parameters& p);
 
+/// Everything the controller's parameters describe: the core's parameters, validated, and the
+/// friction calibration (a "file" calibration is read here).
+struct ControllerSetup {
+  control::ControllerParams params;
+  std::string calibration_mode = "none";  ///< none | startup | file
+  std::string calibration_file;           ///< as given (written after "startup" when set)
+  double calibration_duration = 0.0;      ///< startup calibration, s of gait time
+  double lateral_offset = 0.0, dorsal_offset = 0.0;  ///< read from the file for "file", rad
+};
+
+/// Builds the setup (the component's and snake_experiment's one way). Throws std::runtime_error
+/// listing every violated parameter ("parameter 'lateral.mass': ..."), or naming the calibration
+/// file and what it should hold.
+ControllerSetup controller_setup_from(const runtime::Parameters& p);
+
 class ControllerComponent : public runtime::LifecycleNode {
  public:
   explicit ControllerComponent(Options options);
@@ -74,11 +89,8 @@ class ControllerComponent : public runtime::LifecycleNode {
   double last_gait_time_ = 0.0;
   bool resync_ = true;
   // Friction calibration.
-  std::string calibration_mode_ = "none";
   std::string calibration_file_;
-  double calibration_duration_ = 0.0;
-  double calibration_end_ = -1.0;
-  bool calibrated_ = false;
+  control::StartupCalibration calibration_;
 };
 
 }  // namespace snake_dc::controller

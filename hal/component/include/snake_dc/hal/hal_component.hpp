@@ -35,6 +35,16 @@
 
 namespace snake_dc::hal {
 
+/// What the HAL's parameters describe.
+struct HalSetup {
+  RobotCalibration calibration;
+  HalParams params;
+};
+
+/// Builds the setup from validated parameters (the component's and snake_experiment's one way).
+/// Throws CalibrationError for a bad calibration file.
+HalSetup hal_setup_from(const runtime::Parameters& parameters);
+
 class HalComponent : public runtime::LifecycleNode {
  public:
   /// Builds a bus for the configured node (default: DdsModuleBus); tests pass a test double.

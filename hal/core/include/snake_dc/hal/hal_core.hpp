@@ -70,6 +70,8 @@ class HalCore {
   /// Validates and limits a joint command stamped `stamp_ns` (the joint state it answers). The
   /// velocity slew uses module time (stamps), not `now`: a lockstep simulator runs faster than
   /// the wall clock.
+  /// A stamp that does not advance but belongs to a feedback seen (a repeated answer) does not
+  /// slew at all; an unknown one slews by the wall time since the previous command.
   /// velocity may be empty. NaN/inf or wrong length are refused whole (the modules keep their
   /// last command) and counted; out-of-limit entries are clamped/slewed and counted.
   CommandResult on_command(std::int64_t stamp_ns, const std::vector<double>& position,
@@ -95,6 +97,7 @@ class HalCore {
 
  private:
   std::uint64_t sequence_for(std::int64_t stamp_ns) const;
+  bool stamp_seen(std::int64_t stamp_ns) const;  // a recent feedback had this stamp
 
   RobotCalibration calibration_;
   HalParams params_;
@@ -115,6 +118,7 @@ class HalCore {
   double newest_arrival_ = 0.0;
   std::array<std::pair<std::int64_t, std::uint64_t>, 32> recent_{};  // stamp -> sequence
   std::size_t recent_next_ = 0;
+  std::size_t recent_count_ = 0;
   std::string status_ = "ok";
 };
 

@@ -9,7 +9,8 @@
 /// Parameters:
 ///   world_file (string, "worlds/peg_array.yaml"), robot_file (string, "robots/sea_snake.urdf")
 ///   mode ("lockstep" | "realtime"), physics_step (s, 0.001), control_period (s, 0.005),
-///   seed (int, -1: the world file's), random_start (bool, false), pose_jitter (m, 0),
+///   seed (int, -1: the world file's), random_start (bool, false), start_seed (int, -1: the world
+///   file's start.seed; draws a random start over the same obstacles), pose_jitter (m, 0),
 ///   angle_noise (rad, 0), torque_noise (N·m, 0), encoder_resolution (rad, 0),
 ///   ground_truth_period (s, 0.02), idle_feedback_rate (Hz, 50), latency_report (string, ""):
 ///   file to write the loop-latency statistics to on deactivate (they are also logged)
@@ -39,6 +40,20 @@
 #include "snake_dc/sim/snake_simulator.hpp"
 
 namespace snake_dc::sim {
+
+/// What the simulator's parameters describe: the world, the simulator settings and the loop timing.
+struct SimulationSetup {
+  WorldConfig world;
+  SimParams params;
+  std::string world_file;       ///< resolved path
+  double control_period = 0.005;  ///< s between module feedbacks
+  int steps_per_period = 5;     ///< physics steps per control period
+  double ground_truth_period = 0.02;  ///< s of sim time
+};
+
+/// Builds the setup from validated parameters (the component's and snake_experiment's one way).
+/// Throws std::runtime_error naming the parameter or the world file's key.
+SimulationSetup simulation_setup_from(const runtime::Parameters& parameters);
 
 class SimulatorComponent : public runtime::LifecycleNode {
  public:
@@ -77,6 +92,7 @@ class SimulatorComponent : public runtime::LifecycleNode {
   std::unique_ptr<SnakeSimulator> simulator_;
   WorldConfig world_;
   SimParams sim_params_;
+  std::string world_file_;
   std::mutex sim_mutex_;  // the loop thread vs. reset
   std::unique_ptr<Endpoints> endpoints_;
   bool lockstep_ = true;

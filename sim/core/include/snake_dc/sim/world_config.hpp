@@ -39,6 +39,7 @@ struct StartPose {
   double x = 0.0, y = 0.0;    ///< head position, m
   double heading = 0.0;       ///< rad, direction of travel (head first)
   bool random = false;        ///< draw x, y, heading from the seed inside start_region
+  std::uint64_t seed = 0;     ///< seed of the random start (0: the world seed), so poses vary over one obstacle field
   Region start_region{-0.3, 0.3, -0.3, 0.3};
   double clearance = 0.03;    ///< free space around the body required from obstacles, m
 };

@@ -5,6 +5,8 @@
 
 namespace snake_dc::control {
 
+class DirectionalComplianceController;
+
 /// Weighted running mean of amplitude deviations (rad); weights are window body coverage.
 class FrictionCalibration {
  public:
@@ -22,6 +24,29 @@ class FrictionCalibration {
  private:
   double weighted_sum_ = 0.0;
   double weight_ = 0.0;
+};
+
+/// The startup schedule: calibrate for `duration` s of gait time from the first step, then use the
+/// measured offsets. One schedule for the controller component and snake_experiment, so both run
+/// the same controller.
+class StartupCalibration {
+ public:
+  /// `duration` s of gait time; <= 0: no calibration.
+  explicit StartupCalibration(double duration = 0.0) : duration_(duration) {}
+  /// Call before each step at gait time `time`, s: the first call starts calibrating. True then.
+  bool begin_if_due(DirectionalComplianceController& controller, double time);
+  /// Call after each accepted step: ends the calibration once `time` reaches its end. True then.
+  bool end_if_due(DirectionalComplianceController& controller, double time);
+  /// True once the offsets are measured (or when there is nothing to measure).
+  bool done() const { return duration_ <= 0.0 || finished_; }
+  /// Calibration length, s of gait time.
+  double duration() const { return duration_; }
+
+ private:
+  double duration_ = 0.0;
+  double end_ = 0.0;
+  bool started_ = false;
+  bool finished_ = false;
 };
 
 }  // namespace snake_dc::control
