@@ -100,6 +100,21 @@ TEST_F(Fixture, OutOfLimitCommandsAreClampedAndSlewedFromTheMeasuredAngle) {
   EXPECT_EQ(core.counters().slewed, 1u);
 }
 
+TEST_F(Fixture, ARepeatedStampKeepsTheSetPointHoweverLongTheWallClockTook) {
+  // A paused lockstep simulator repeats the feedback of one step; answers to it must not move
+  // the modules by wall time (that made runs depend on how often the world was read).
+  core.set_active(true);
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 0, 0), 0.0, states, error, safe));
+  ASSERT_EQ(core.on_command(0, {0.5, 0.0, 0.0, 0.0}, {}, 0.0, out), CommandResult::kForwarded);
+  EXPECT_DOUBLE_EQ(out.modules[0].position, 0.5);  // first command: not slewed
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 0, 0), 5.0, states, error, safe));
+  ASSERT_EQ(core.on_command(0, {-0.5, 0.0, 0.0, 0.0}, {}, 5.0, out), CommandResult::kForwarded);
+  EXPECT_DOUBLE_EQ(out.modules[0].position, 0.5);  // stamp 0 again: no module time passed
+  // A stamp no feedback had (a command without one) slews by wall time: 3 rad/s x 0.1 s.
+  ASSERT_EQ(core.on_command(-7, {-0.5, 0.0, 0.0, 0.0}, {}, 5.1, out), CommandResult::kForwarded);
+  EXPECT_NEAR(out.modules[0].position, 0.5 - 0.3, 1e-12);
+}
+
 TEST_F(Fixture, StaleCommandsGetHoldThenFreshCommandsResume) {
   core.set_active(true);
   ASSERT_TRUE(core.on_feedback(frame_for(cal, 1, 1), 0.0, states, error, safe));

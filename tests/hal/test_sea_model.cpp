@@ -80,9 +80,12 @@ TEST(SeaModel, EachLimit) {
   c.velocity_limit = 2.0;
   std::uint32_t limits = 0;
   double applied = 0.0;
-  auto cmd = limited_command(c, 1.5, 0.0, 0.99, 0.0, limits, applied);
+  auto cmd = limited_command(c, 1.5, 0.0, 0.0, -1.0, limits, applied);  // no previous: not slewed
   EXPECT_EQ(limits, kLimitPosition);
   EXPECT_DOUBLE_EQ(applied, 1.0);
+  cmd = limited_command(c, 0.5, 0.0, 0.2, 0.0, limits, applied);  // no time passed: stays
+  EXPECT_EQ(limits, kLimitSlew);
+  EXPECT_DOUBLE_EQ(applied, 0.2);
   cmd = limited_command(c, 0.5, 0.0, 0.0, 0.01, limits, applied);  // 0.5 rad in 10 ms > 2 rad/s
   EXPECT_EQ(limits, kLimitSlew);
   EXPECT_DOUBLE_EQ(applied, 0.02);

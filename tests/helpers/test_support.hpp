@@ -2,13 +2,11 @@
 // Test helpers: unique names per test process, waiting on conditions, child processes.
 
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
-#include <fcntl.h>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -16,7 +14,8 @@
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "snake_dc/runtime/child_process.hpp"
+
 
 namespace snake_dc::test {
 
@@ -50,22 +49,7 @@ class ChildProcess {
   explicit ChildProcess(std::vector<std::string> argv) {
     output_path_ = "/tmp/snake_dc_test_" + std::to_string(::getpid()) + "_" +
                    std::to_string(counter()++) + ".log";
-    std::vector<char*> args;
-    for (auto& a : argv) args.push_back(a.data());
-    args.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, output_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    sigset_t none;
-    sigemptyset(&none);
-    posix_spawnattr_setsigmask(&attr, &none);  // the child gets SIGTERM/SIGINT normally
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-    if (posix_spawn(&pid_, args[0], &actions, &attr, args.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attr);
+    pid_ = snake_dc::runtime::spawn_process(argv, output_path_);
   }
   ~ChildProcess() {
     if (running()) {

@@ -7,11 +7,8 @@
 // deactivates and shuts everything down. A node that fails to configure stops the launch with
 // its error. Output: runs/<timestamp>/ with params/, logs/, *.csv, summary.json and plots.
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
-
-#include <fcntl.h>
 
 #include <algorithm>
 #include <atomic>
@@ -32,6 +29,8 @@
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/controller/controller_component.hpp"
 #include "snake_dc/hal/hal_component.hpp"
+#include "snake_dc/launch/launch_spec.hpp"
+#include "snake_dc/runtime/child_process.hpp"
 #include "snake_dc/runtime/component_main.hpp"
 #include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/service.hpp"
@@ -42,7 +41,6 @@
 #include "snake_msgs/msg/HalDiagnosticsPubSubTypes.h"
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
 
-extern char** environ;
 namespace fs = std::filesystem;
 using namespace snake_dc;
 using namespace snake_dc::runtime;
@@ -52,18 +50,8 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 
-struct NodeSpec {
-  std::string name, executable;
-  std::vector<std::string> params;     // resolved paths
-  std::vector<std::string> overrides;  // key:=value
-};
-
-struct LaunchSpec {
-  std::string name = "run", ns = "/snake", output_dir = "runs";
-  double duration = 120.0;
-  bool single_process = false, plots = true;
-  std::vector<NodeSpec> nodes;
-};
+using launch::LaunchSpec;
+using launch::NodeSpec;
 
 [[noreturn]] void fail(const std::string& message) {
   std::cerr << "snake_launch: " << message << std::endl;
@@ -71,38 +59,11 @@ struct LaunchSpec {
 }
 
 LaunchSpec load_launch(const std::string& path) {
-  LaunchSpec spec;
-  YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    fail(path + ": " + e.what());
+    return launch::load_launch_spec(path);
+  } catch (const launch::LaunchSpecError& e) {
+    fail(e.what());
   }
-  const YAML::Node l = root["launch"];
-  if (!l || !l.IsMap()) fail(path + ": expected a top-level 'launch:' map");
-  try {
-    if (l["name"]) spec.name = l["name"].as<std::string>();
-    if (l["namespace"]) spec.ns = l["namespace"].as<std::string>();
-    if (l["duration"]) spec.duration = l["duration"].as<double>();
-    if (l["single_process"]) spec.single_process = l["single_process"].as<bool>();
-    if (l["output_dir"]) spec.output_dir = l["output_dir"].as<std::string>();
-    if (l["plots"]) spec.plots = l["plots"].as<bool>();
-    for (const auto& n : l["nodes"]) {
-      NodeSpec node;
-      node.name = n["name"].as<std::string>();
-      node.executable = n["executable"].as<std::string>();
-      for (const auto& p : n["params"]) {
-        const std::string found = find_config_file(p.as<std::string>());
-        if (found.empty()) fail(path + ": node '" + node.name + "': parameter file '" + p.as<std::string>() + "' not found");
-        node.params.push_back(fs::absolute(found).string());
-      }
-      spec.nodes.push_back(node);
-    }
-  } catch (const YAML::Exception& e) {
-    fail(path + ": " + e.what());
-  }
-  if (spec.nodes.empty()) fail(path + ": 'launch.nodes' is empty");
-  return spec;
 }
 
 std::string bin_dir() {
@@ -231,22 +192,8 @@ int main(int argc, char** argv) {
       for (const auto& p : n.params) args.insert(args.end(), {"--params", p});
       for (const auto& o : n.overrides) args.insert(args.end(), {"-p", o});
       r.log = (run_dir / "logs" / (n.name + ".log")).string();
-      std::vector<char*> cargs;
-      for (auto& a : args) cargs.push_back(a.data());
-      cargs.push_back(nullptr);
-      posix_spawn_file_actions_t actions;
-      posix_spawn_file_actions_init(&actions);
-      posix_spawn_file_actions_addopen(&actions, 1, r.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      posix_spawn_file_actions_adddup2(&actions, 1, 2);
-      posix_spawnattr_t attr;
-      posix_spawnattr_init(&attr);
-      sigset_t none;
-      sigemptyset(&none);
-      posix_spawnattr_setsigmask(&attr, &none);
-      posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-      if (posix_spawn(&r.pid, cargs[0], &actions, &attr, cargs.data(), environ) != 0) fail("cannot start " + args[0]);
-      posix_spawn_file_actions_destroy(&actions);
-      posix_spawnattr_destroy(&attr);
+      r.pid = spawn_process(args, r.log);
+      if (r.pid < 0) fail("cannot start " + args[0]);
     }
     nodes.push_back(std::move(r));
   }
@@ -304,6 +251,7 @@ int main(int argc, char** argv) {
   rec.joint_commands.open(run_dir / "joint_commands.csv");
   rec.controller_state.open(run_dir / "controller_state.csv");
   rec.ground_truth.open(run_dir / "ground_truth.csv");
+  rec.ground_truth << std::setprecision(17);  // full precision: trajectories are compared across runs
   rec.joint_states << "t";
   rec.joint_commands << "t";
   for (int i = 0; i < 16; ++i) {

@@ -136,8 +136,8 @@ CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<doubl
   }
   if (!active_) return CommandResult::kNotActive;
   // Module time since the previous command. A stamp that does not advance but answers a feedback
-  // we saw (a repeated answer; a paused simulator's frames) means no module time passed: no slew,
-  // however long the wall clock took. A stamp we never saw (a command without one) slews by the
+  // we saw (a repeated answer; a paused simulator's frames) means no module time passed: the set
+  // point stays, however long the wall clock took. A stamp we never saw (a command without one) slews by the
   // wall time since the previous command.
   double dt = 0.0;
   if (have_setpoint_) {
@@ -153,7 +153,7 @@ CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<doubl
     // Slew from the last set point; before the first command, from the measured angle.
     out.modules[j] = limited_command(calibration_.modules[j], position[j],
                                      velocity.empty() ? 0.0 : velocity[j], last_setpoint_[j],
-                                     have_setpoint_ ? dt : 0.0, limits, applied);
+                                     have_setpoint_ ? dt : -1.0, limits, applied);
     if (limits & kLimitPosition) ++counters_.clamped_position;
     if (limits & kLimitSlew) ++counters_.slewed;
     if (limits & kLimitVelocity) ++counters_.clamped_velocity;

@@ -13,7 +13,7 @@ RawCommand limited_command(const ModuleCalibration& c, double joint_position, do
     position = std::clamp(position, c.position_min, c.position_max);
     limits |= kLimitPosition;
   }
-  if (dt > 0.0) {
+  if (dt >= 0.0) {
     const double max_step = c.velocity_limit * dt;
     const double step = position - previous_joint_position;
     if (std::abs(step) > max_step) {

@@ -1,10 +1,12 @@
 #include "snake_dc/sim/snake_simulator.hpp"
 
 #include <dart/collision/ode/ode.hpp>
+#include <ode/odeinit.h>
 #include <dart/dart.hpp>
 #include <dart/utils/urdf/urdf.hpp>
 
 #include <algorithm>
+#include <mutex>
 #include <cmath>
 #include <filesystem>
 
@@ -87,6 +89,15 @@ bool SnakeSimulator::planar() const { return impl_->planar; }
 int SnakeSimulator::module_count() const { return static_cast<int>(impl_->modules.size()); }
 
 SnakeSimulator::~SnakeSimulator() = default;
+
+namespace {
+/// ODE's per-thread collision data for the calling thread (the component builds the world in
+/// one thread and steps it in another).
+void ensure_ode_thread_data() {
+  thread_local const bool allocated = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
+  if (!allocated) throw SimulatorError("ODE could not allocate its per-thread data");
+}
+}  // namespace
 
 SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params)
     : impl_(std::make_unique<Impl>()), world_(world), params_(params), start_(world.start) {
@@ -271,7 +282,15 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
   s.world = dart::simulation::World::create("snake_dc");
   s.world->setTimeStep(params.physics_step);
   s.world->setGravity(Eigen::Vector3d(0, 0, -kGravity));
-  s.world->getConstraintSolver()->setCollisionDetector(dart::collision::OdeCollisionDetector::create());
+  {
+    // Separate simulators may run in separate threads (snake_experiment): ODE's initialisation
+    // (dInitODE2 inside DART's detector) is not thread safe, and each thread needs ODE's
+    // per-thread collision data.
+    static std::mutex ode_init;
+    std::lock_guard<std::mutex> lock(ode_init);
+    s.world->getConstraintSolver()->setCollisionDetector(dart::collision::OdeCollisionDetector::create());
+    ensure_ode_thread_data();
+  }
   s.world->addSkeleton(s.snake);
   if (!s.planar) {  // the ground is always in the collision group
     const auto* ground = s.obstacles->getBodyNode(s.obstacles->getNumBodyNodes() - 1)->getShapeNode(0);
@@ -306,6 +325,7 @@ int SnakeSimulator::apply_commands(const std::vector<hal::RawCommand>& commands)
 
 void SnakeSimulator::step() {
   Impl& s = *impl_;
+  ensure_ode_thread_data();
   const double dt = params_.physics_step;
   s.snake->clearExternalForces();
   for (auto& m : s.modules) {

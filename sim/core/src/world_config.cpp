@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "snake_dc/sim/yaml_reader.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -11,61 +13,7 @@
 namespace snake_dc::sim {
 namespace {
 
-struct Reader {
-  std::string path;
-
-  std::string at(const YAML::Node& n) const {
-    return path + (n.Mark().line >= 0 ? ":" + std::to_string(n.Mark().line + 1) : "");
-  }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& what) const {
-    throw WorldConfigError(at(n) + ": key '" + key + "': " + what);
-  }
-  double number(const YAML::Node& n, const std::string& key, double lo, double hi) const {
-    double v = 0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got '" + text(n) + "'");
-    }
-    if (!std::isfinite(v) || v < lo || v > hi)
-      fail(n, key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got '" + text(n) + "'");
-    return v;
-  }
-  bool boolean(const YAML::Node& n, const std::string& key) const {
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected true or false, got '" + text(n) + "'");
-    }
-  }
-  static std::string text(const YAML::Node& n) { return n.IsScalar() ? n.Scalar() : "a non-scalar"; }
-  static std::string fmt(double v) {
-    std::string s = std::to_string(v);
-    while (s.size() > 1 && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s;
-  }
-  void only(const YAML::Node& map, const std::string& section, const std::set<std::string>& keys) const {
-    if (!map.IsMap()) throw WorldConfigError(at(map) + ": '" + section + "' must be a map");
-    for (const auto& e : map) {
-      const std::string k = e.first.Scalar();
-      if (!keys.count(k)) {
-        std::string list;
-        for (const auto& x : keys) list += (list.empty() ? "" : ", ") + x;
-        throw WorldConfigError(at(e.first) + ": unknown key '" + section + "." + k + "' (expected one of " + list + ")");
-      }
-    }
-  }
-  void region(const YAML::Node& n, const std::string& key, Region& r) const {
-    only(n, key, {"x_min", "x_max", "y_min", "y_max"});
-    if (n["x_min"]) r.x_min = number(n["x_min"], key + ".x_min", -1e3, 1e3);
-    if (n["x_max"]) r.x_max = number(n["x_max"], key + ".x_max", -1e3, 1e3);
-    if (n["y_min"]) r.y_min = number(n["y_min"], key + ".y_min", -1e3, 1e3);
-    if (n["y_max"]) r.y_max = number(n["y_max"], key + ".y_max", -1e3, 1e3);
-    if (!(r.x_min < r.x_max && r.y_min < r.y_max))
-      throw WorldConfigError(at(n) + ": key '" + key + "': expected x_min < x_max and y_min < y_max");
-  }
-};
+using Reader = YamlReader<WorldConfigError>;
 
 }  // namespace
 

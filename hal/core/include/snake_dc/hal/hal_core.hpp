@@ -70,8 +70,8 @@ class HalCore {
   /// Validates and limits a joint command stamped `stamp_ns` (the joint state it answers). The
   /// velocity slew uses module time (stamps), not `now`: a lockstep simulator runs faster than
   /// the wall clock.
-  /// A stamp that does not advance but belongs to a feedback seen (a repeated answer) does not
-  /// slew at all; an unknown one slews by the wall time since the previous command.
+  /// A stamp that does not advance but belongs to a feedback seen (a repeated answer) keeps the
+  /// last set point (no module time passed); an unknown one slews by the wall time since the previous command.
   /// velocity may be empty. NaN/inf or wrong length are refused whole (the modules keep their
   /// last command) and counted; out-of-limit entries are clamped/slewed and counted.
   CommandResult on_command(std::int64_t stamp_ns, const std::vector<double>& position,

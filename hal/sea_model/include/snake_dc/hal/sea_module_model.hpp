@@ -65,7 +65,8 @@ enum CommandLimit : std::uint32_t {
 };
 
 /// A joint set point made safe for the module: position clamped to the limits, then slewed from
-/// `previous` (rad) by at most velocity_limit * dt, feed-forward velocity clamped. `limits`
+/// `previous` (rad) by at most velocity_limit * dt (dt < 0: not slewed, there is no previous; dt = 0:
+/// stays at `previous`), feed-forward velocity clamped. `limits`
 /// receives the CommandLimit bits that applied. Inputs must be finite (checked by the caller).
 RawCommand limited_command(const ModuleCalibration& c, double joint_position, double joint_velocity,
                            double previous_joint_position, double dt, std::uint32_t& limits,

@@ -1,0 +1,20 @@
+#pragma once
+/// Starting a program with its output in a log file: how snake_launch starts components,
+/// snake_experiment starts snake_launch, and the tests start executables.
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace snake_dc::runtime {
+
+/// Starts argv[0] (a path) with stdout and stderr written to `log_path` (truncated), and
+/// SIGINT/SIGTERM unblocked (component mains block them in their own threads). Returns the pid, or
+/// -1 when the program cannot be started.
+pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log_path);
+
+/// Waits for `pid`; its exit code, 128 + signal when a signal ended it, -1 on error.
+int wait_process(pid_t pid);
+
+}  // namespace snake_dc::runtime

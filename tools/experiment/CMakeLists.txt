@@ -1,0 +1,9 @@
+# snake_experiment: the paper's comparison (strategies x poses x trials), in-process or through DDS.
+snake_dc_add_library(experiment
+  SOURCES src/experiment_config.cpp src/closed_loop_trial.cpp src/trial_metrics.cpp src/experiment_report.cpp
+  PUBLIC_LIBS snake_dc::launch snake_dc::control_core snake_dc::sim_core
+  PRIVATE_LIBS snake_dc::sim snake_dc::hal snake_dc::controller snake_dc::runtime yaml-cpp)
+add_executable(snake_experiment snake_experiment.cpp)
+target_link_libraries(snake_experiment PRIVATE snake_dc::experiment snake_dc::runtime snake_dc::warnings Threads::Threads)
+set_target_properties(snake_experiment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+install(TARGETS snake_experiment RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

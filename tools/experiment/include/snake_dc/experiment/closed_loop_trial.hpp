@@ -1,0 +1,49 @@
+#pragma once
+/// One trial of an experiment, two ways:
+///  - in this process: the simulator core, the HAL core and the controller core called in the
+///    order the components call them in lockstep (simulator feedback -> HAL joint states ->
+///    controller step -> HAL limits -> simulator command -> one control period of physics), built
+///    by the components' own setup functions from the same parameter files. No DDS: fast, and
+///    independent trials run in parallel.
+///  - through DDS: snake_launch runs the component processes in lockstep; the trajectory is read
+///    back from the run's ground_truth.csv.
+/// For the same trial both give the same trajectory (tests/experiment).
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "snake_dc/experiment/experiment_config.hpp"
+#include "snake_dc/experiment/trial_metrics.hpp"
+
+namespace snake_dc::experiment {
+
+struct TrialResult {
+  TrialSpec spec;
+  std::string error;                        ///< empty when the trial ran
+  double start_x = 0, start_y = 0, start_heading = 0;  ///< the start pose used (head), m, rad
+  std::vector<TrajectorySample> trajectory; ///< geometric centre every sample_period
+  TrialMetrics metrics;
+  std::uint64_t mode_switches = 0;          ///< window mode changes, both planes (in-process only)
+  double mode_time[3] = {0, 0, 0};          ///< window-seconds on the body in NC, PDC, NDC (in-process only)
+  double lateral_offset = 0, dorsal_offset = 0;  ///< friction offsets used, rad (in-process only)
+  std::uint64_t rejected_commands = 0;      ///< commands the simulator refused
+  double sim_seconds = 0;                   ///< simulated
+  double wall_seconds = 0;
+};
+
+/// Runs `trial` in-process for config.duration s of sim time. `progress` (optional) gets the sim
+/// time now and then; `cancel` (optional) stops early (the result is then marked with an error).
+TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec& trial,
+                                 const std::function<void(double)>& progress = {},
+                                 const std::atomic<bool>* cancel = nullptr);
+
+/// Runs `trial` through snake_launch (`snake_launch` is its path) in namespace `ns`, writing the
+/// run into `output_dir`. The metrics come from the recorded ground truth.
+TrialResult run_trial_through_dds(const ExperimentConfig& config, const TrialSpec& trial,
+                                  const std::string& snake_launch, const std::string& output_dir,
+                                  const std::string& ns);
+
+}  // namespace snake_dc::experiment

@@ -1,0 +1,83 @@
+#pragma once
+/// An experiment file (config/experiments/*.yaml): the paper's comparison as data. Strategies x
+/// initial poses x trials, each a run of a launch file's nodes for `duration` s of sim time.
+///
+/// A trial is the launch with a few parameter overrides: the simulator draws a random start pose
+/// from `start_seed` (one per pose, the same for every strategy and trial) and its sensor noise
+/// and pose jitter from `noise_seed` (one per pose and trial, the same for every strategy: the
+/// strategies meet the same perturbations). The controller gets the strategy.
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "snake_dc/control/types.hpp"
+#include "snake_dc/launch/launch_spec.hpp"
+
+namespace snake_dc::experiment {
+
+/// What makes the trials of one pose differ.
+struct Perturbation {
+  double pose_jitter = 0.01;   ///< std of the start position jitter, m (heading: 2 rad/m of it)
+  double angle_noise = 0.0;    ///< std of joint angle noise, rad
+  double torque_noise = 0.0;   ///< std of sensed torque noise, N·m
+};
+
+/// When the robot counts as jammed: its geometric centre moved less than `distance` over the
+/// last `window` seconds. A jam is one entry into that state.
+struct JamCriterion {
+  double window = 5.0;     ///< s
+  double distance = 0.02;  ///< m
+};
+
+struct ExperimentConfig {
+  std::string name;
+  std::string file;                       ///< where it was read from
+  std::string launch_file;                ///< resolved path
+  launch::LaunchSpec launch;              ///< nodes and their parameter files
+  /// Experiment-wide parameter overrides per node name ("sim" -> {"world_file:=..."}).
+  std::map<std::string, std::vector<std::string>> overrides;
+  double duration = 120.0;                ///< s of sim time per trial
+  std::vector<control::Strategy> strategies;
+  int poses = 5;
+  std::uint64_t pose_seed = 1;            ///< pose k starts from seed pose_seed + k
+  int trials = 4;                         ///< per strategy and pose
+  std::uint64_t trial_seed = 1;           ///< noise seed of (pose k, trial j): see trial_plan()
+  Perturbation perturbation;
+  JamCriterion jam;
+  double sample_period = 0.02;            ///< trajectory sampling, s of sim time (= ground_truth_period)
+};
+
+/// Thrown for a bad experiment file: what() names the file, line, key and the expectation.
+class ExperimentConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Reads an experiment file; the launch file and parameter files are found with
+/// runtime::find_config_file. Throws ExperimentConfigError (or launch::LaunchSpecError).
+ExperimentConfig load_experiment_config(const std::string& path);
+
+/// One run of the plan.
+struct TrialSpec {
+  int index = 0;                          ///< position in the plan
+  control::Strategy strategy = control::Strategy::kNominal;
+  int pose = 0, trial = 0;
+  std::uint64_t start_seed = 0, noise_seed = 0;
+};
+
+/// Every trial, strategy-major: strategies x poses x trials.
+std::vector<TrialSpec> trial_plan(const ExperimentConfig& config);
+
+/// The parameter overrides of one trial per node name: the experiment's, then the trial's
+/// (simulator: random_start, start_seed, noise_seed, pose_jitter, angle_noise, torque_noise,
+/// ground_truth_period; controller: strategy). Both the in-process and the DDS paths use these.
+std::map<std::string, std::vector<std::string>> trial_overrides(const ExperimentConfig& config,
+                                                                const TrialSpec& trial);
+
+/// "ds_p2_t3" for file names.
+std::string trial_label(const TrialSpec& trial);
+
+}  // namespace snake_dc::experiment

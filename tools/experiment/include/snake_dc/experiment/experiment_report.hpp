@@ -1,0 +1,33 @@
+#pragma once
+/// What an experiment leaves behind: trials.csv (one row per trial), trajectories/<label>.csv,
+/// summary.json (per strategy: mean and standard deviation of the velocity over all trials,
+/// per-pose means, mode switches, jams) for tools/plot_experiment.py (the paper's Fig. 6).
+
+#include <string>
+#include <vector>
+
+#include "snake_dc/experiment/closed_loop_trial.hpp"
+
+namespace snake_dc::experiment {
+
+/// Per-strategy aggregate over its trials.
+struct StrategySummary {
+  control::Strategy strategy = control::Strategy::kNominal;
+  int trials = 0, failed = 0;
+  double mean_velocity = 0, std_velocity = 0;  ///< over trials (sample std), m/s
+  double mean_displacement = 0;                ///< m
+  std::vector<double> pose_mean_velocity;      ///< per pose, m/s
+  double mean_mode_switches = 0, mean_jams = 0, mean_jammed_time = 0;
+  double mode_fraction[3] = {0, 0, 0};         ///< share of window time in NC, PDC, NDC
+};
+
+std::vector<StrategySummary> summarize(const ExperimentConfig& config, const std::vector<TrialResult>& results);
+
+/// Writes trials.csv, trajectories/ and summary.json into `dir` (created).
+void write_report(const std::string& dir, const ExperimentConfig& config, const std::vector<TrialResult>& results,
+                  double wall_seconds, int jobs);
+
+/// A table of the summaries for the terminal.
+std::string summary_table(const std::vector<StrategySummary>& summaries);
+
+}  // namespace snake_dc::experiment

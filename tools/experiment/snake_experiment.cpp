@@ -1,0 +1,229 @@
+// snake_experiment: the paper's comparison (Fig. 6) from an experiment file.
+//   snake_experiment EXPERIMENT.yaml [--jobs N] [--output DIR] [--duration S] [--poses N]
+//                    [--trials N] [--strategies nc,ds,...] [--dds] [--only INDEX] [--no-plots]
+// Runs strategies x poses x trials, each config.duration s of sim time, in-process on N worker
+// threads (default: every core), or with --dds one after another through snake_launch (the full
+// component stack over Fast DDS). Writes runs/experiments/<stamp>-<name>/ with trials.csv,
+// trajectories/, summary.json and fig6.png; prints a summary table.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "snake_dc/experiment/closed_loop_trial.hpp"
+#include "snake_dc/experiment/experiment_report.hpp"
+#include "snake_dc/runtime/child_process.hpp"
+#include "snake_dc/runtime/config_files.hpp"
+
+namespace fs = std::filesystem;
+using namespace snake_dc;
+using namespace snake_dc::experiment;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& message) {
+  std::cerr << "snake_experiment: " << message << std::endl;
+  std::exit(2);
+}
+
+const char* kUsage =
+    "usage: snake_experiment EXPERIMENT.yaml [--jobs N] [--output DIR] [--duration S] [--poses N]\n"
+    "                        [--trials N] [--strategies nc,pdc,ndc,ds] [--dds] [--only INDEX] [--no-plots]\n";
+
+std::string format_duration(double s) {
+  char text[32];
+  if (s >= 60) std::snprintf(text, sizeof(text), "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  else std::snprintf(text, sizeof(text), "%.0fs", s);
+  return text;
+}
+
+/// One status line: a bar on a terminal (redrawn), a line every 10% otherwise (logs, CI).
+class Progress {
+ public:
+  Progress(std::size_t trials, double total_sim) : trials_(trials), total_(total_sim), tty_(isatty(2) != 0) {}
+  void add_sim(double seconds) { sim_.fetch_add(static_cast<long long>(seconds * 1000.0)); }
+  void trial_done() { ++done_; }
+  void print(bool final = false) {
+    const double sim = static_cast<double>(sim_.load()) / 1000.0;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const double fraction = total_ > 0 ? std::min(1.0, sim / total_) : 1.0;
+    const int decile = static_cast<int>(fraction * 10);
+    if (!tty_ && !final && decile <= last_decile_) return;
+    last_decile_ = decile;
+    std::string bar(30, '.');
+    for (int i = 0; i < static_cast<int>(fraction * 30); ++i) bar[static_cast<std::size_t>(i)] = '#';
+    const double eta = fraction > 0 ? wall * (1 - fraction) / fraction : 0;
+    std::fprintf(stderr, "%s[%s] %3.0f%%  %zu/%zu trials  sim %.0f s  RTF %.1f  elapsed %s  ETA %s%s",
+                 tty_ ? "\r" : "", bar.c_str(), 100 * fraction, done_.load(), trials_, sim,
+                 wall > 0 ? sim / wall : 0.0, format_duration(wall).c_str(), format_duration(eta).c_str(),
+                 tty_ && !final ? "   " : "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  std::size_t trials_;
+  double total_;
+  bool tty_;
+  std::atomic<long long> sim_{0};
+  std::atomic<std::size_t> done_{0};
+  int last_decile_ = -1;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+std::string bin_dir() {
+  std::error_code ec;
+  return fs::read_symlink("/proc/self/exe", ec).parent_path().string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string file, output = "runs/experiments";
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  double duration = -1;
+  int poses = -1, trials = -1, only = -1;
+  std::string strategies;
+  bool dds = false, plots = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) fail("option " + a + " needs a value\n" + kUsage);
+      return argv[++i];
+    };
+    auto number = [&](const std::string& text) {
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used != text.size()) throw std::invalid_argument(text);
+        return v;
+      } catch (const std::exception&) {
+        fail("option " + a + ": expected a number, got '" + text + "'");
+      }
+    };
+    if (a == "--jobs") jobs = static_cast<int>(number(next()));
+    else if (a == "--output") output = next();
+    else if (a == "--duration") duration = number(next());
+    else if (a == "--poses") poses = static_cast<int>(number(next()));
+    else if (a == "--trials") trials = static_cast<int>(number(next()));
+    else if (a == "--only") only = static_cast<int>(number(next()));
+    else if (a == "--strategies") strategies = next();
+    else if (a == "--dds") dds = true;
+    else if (a == "--no-plots") plots = false;
+    else if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      return 0;
+    } else if (!a.empty() && a[0] == '-') fail("unknown option '" + a + "'\n" + kUsage);
+    else if (file.empty()) file = a;
+    else fail("one experiment file expected, got '" + file + "' and '" + a + "'");
+  }
+  if (file.empty()) fail(std::string("no experiment file\n") + kUsage);
+  if (jobs < 1) fail("--jobs: expected at least 1");
+  const std::string path = runtime::find_config_file(file);
+  if (path.empty()) fail("no such experiment file '" + file + "'");
+  ExperimentConfig config;
+  try {
+    config = load_experiment_config(path);
+  } catch (const std::exception& e) {
+    fail(e.what());
+  }
+  if (duration > 0) config.duration = duration;
+  if (poses > 0) config.poses = poses;
+  if (trials > 0) config.trials = trials;
+  if (!strategies.empty()) {
+    config.strategies.clear();
+    std::stringstream list(strategies);
+    for (std::string s; std::getline(list, s, ',');) {
+      const auto strategy = control::strategy_from_string(s);
+      if (!strategy) fail("--strategies: expected nc, pdc, ndc or ds, got '" + s + "'");
+      config.strategies.push_back(*strategy);
+    }
+  }
+  std::vector<TrialSpec> plan = trial_plan(config);
+  if (only >= 0) {
+    if (only >= static_cast<int>(plan.size())) fail("--only: the plan has " + std::to_string(plan.size()) + " trials");
+    plan = {plan[static_cast<std::size_t>(only)]};
+  }
+  if (dds) jobs = 1;  // each DDS trial is three processes already
+  jobs = std::min<int>(jobs, static_cast<int>(plan.size()));
+
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::localtime(&now));
+  fs::path dir = fs::path(output) / (std::string(stamp) + "-" + config.name + (dds ? "-dds" : ""));
+  for (int k = 1; fs::exists(dir); ++k) dir = fs::path(output) / (std::string(stamp) + "-" + config.name + "-" + std::to_string(k));
+  fs::create_directories(dir);
+  std::printf("snake_experiment: %s: %zu trials of %.0f s (%zu strategies x %d poses x %d trials), %s, %d job%s -> %s\n",
+              config.name.c_str(), plan.size(), config.duration, config.strategies.size(), config.poses, config.trials,
+              dds ? "through DDS (snake_launch)" : "in-process", jobs, jobs == 1 ? "" : "s", dir.string().c_str());
+  std::fflush(stdout);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<TrialResult> results(plan.size());
+  Progress progress(plan.size(), config.duration * static_cast<double>(plan.size()));
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> finished{false};
+  std::vector<std::thread> workers;
+  const std::string launcher = (fs::path(bin_dir()) / "snake_launch").string();
+  if (dds && !fs::exists(launcher)) fail("--dds: snake_launch not found next to snake_experiment (" + launcher + ")");
+  for (int w = 0; w < jobs; ++w) {
+    workers.emplace_back([&] {
+      for (std::size_t k = next++; k < plan.size(); k = next++) {
+        double reported = 0;
+        if (dds) {
+          results[k] = run_trial_through_dds(config, plan[k], launcher,
+                                             (dir / "dds" / trial_label(plan[k])).string(),
+                                             "/snake_experiment_" + std::to_string(::getpid()));
+          progress.add_sim(config.duration);
+        } else {
+          results[k] = run_trial_in_process(config, plan[k], [&](double t) {
+            progress.add_sim(t - reported);
+            reported = t;
+          });
+        }
+        progress.trial_done();
+      }
+    });
+  }
+  std::thread printer([&] {
+    while (!finished) {
+      progress.print();
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+  });
+  for (auto& w : workers) w.join();
+  finished = true;
+  printer.join();
+  progress.print(true);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  write_report(dir.string(), config, results, wall, jobs);
+  const auto summaries = summarize(config, results);
+  std::cout << summary_table(summaries);
+  int failed = 0;
+  for (const auto& r : results)
+    if (!r.error.empty()) {
+      ++failed;
+      std::cerr << "snake_experiment: trial " << trial_label(r.spec) << " failed: " << r.error << std::endl;
+    }
+  if (plots) {
+    const std::string script = runtime::find_config_file("../tools/plot_experiment.py");
+    if (!script.empty()) {
+      const pid_t pid = runtime::spawn_process({"/usr/bin/python3", script, dir.string()}, (dir / "plot.log").string());
+      if (pid < 0 || runtime::wait_process(pid) != 0)
+        std::cerr << "snake_experiment: plotting failed (see " << (dir / "plot.log").string() << ")" << std::endl;
+    } else {
+      std::cerr << "snake_experiment: plot_experiment.py not found; skipping the figure" << std::endl;
+    }
+  }
+  std::printf("snake_experiment: %zu trials in %s wall (%.0f s of sim time, %d job%s); results in %s\n", results.size(),
+              format_duration(wall).c_str(), config.duration * static_cast<double>(results.size()), jobs,
+              jobs == 1 ? "" : "s", fs::absolute(dir).string().c_str());
+  return failed ? 1 : 0;
+}

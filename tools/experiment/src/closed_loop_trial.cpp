@@ -1,0 +1,183 @@
+#include "snake_dc/experiment/closed_loop_trial.hpp"
+
+#include <array>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "snake_dc/controller/controller_component.hpp"
+#include "snake_dc/hal/hal_component.hpp"
+#include "snake_dc/runtime/child_process.hpp"
+#include "snake_dc/runtime/parameters.hpp"
+#include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/time_conversions.hpp"
+#include "snake_dc/sim/simulator_component.hpp"
+
+namespace snake_dc::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+using control::Plane;
+
+double wall_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The parameters node `executable` of the launch gets for this trial.
+runtime::Parameters trial_parameters(const ExperimentConfig& config, const TrialSpec& trial,
+                                     const std::string& executable,
+                                     const runtime::ParameterDeclarations& declarations) {
+  const launch::NodeSpec& node = *config.launch.node_running(executable);
+  std::vector<std::string> overrides = node.overrides;
+  const auto extra = trial_overrides(config, trial);
+  if (auto it = extra.find(node.name); it != extra.end()) overrides.insert(overrides.end(), it->second.begin(), it->second.end());
+  return runtime::Parameters::load(declarations, node.params, runtime::node_fqn(config.launch.ns, node.name), overrides);
+}
+
+/// Counts window mode changes and window time per mode, windows followed by id.
+class ModeTracker {
+ public:
+  void update(const control::ActivationWindows& windows, int plane, double dt, TrialResult& out) {
+    for (std::size_t j = 0; j < windows.size(); ++j) {
+      const control::Window& w = windows[j];
+      auto& slot = last_[static_cast<std::size_t>(plane)][w.id % kSlots];
+      if (slot.first == w.id && slot.second != w.mode) ++out.mode_switches;
+      slot = {w.id, w.mode};
+      out.mode_time[static_cast<int>(w.mode)] += dt * w.presence;
+    }
+  }
+
+ private:
+  static constexpr std::size_t kSlots = 64;  // more than ever alive at once
+  std::array<std::array<std::pair<std::uint32_t, control::ComplianceMode>, kSlots>, 2> last_{};
+};
+
+}  // namespace
+
+TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec& trial,
+                                 const std::function<void(double)>& progress, const std::atomic<bool>* cancel) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TrialResult result;
+  result.spec = trial;
+  try {
+    const sim::SimulationSetup ss =
+        sim::simulation_setup_from(trial_parameters(config, trial, "snake_sim", sim::SimulatorComponent::declare()));
+    const hal::HalSetup hs = hal::hal_setup_from(trial_parameters(config, trial, "snake_hal", hal::HalComponent::declare()));
+    const controller::ControllerSetup cs = controller::controller_setup_from(
+        trial_parameters(config, trial, "snake_controller", controller::declare_controller_parameters()));
+
+    sim::SnakeSimulator simulator(ss.world, ss.params);
+    result.start_x = simulator.start().x;
+    result.start_y = simulator.start().y;
+    result.start_heading = simulator.start().heading;
+    hal::HalCore hal(hs.calibration, hs.params);
+    hal.reset(0.0);
+    hal.set_active(true, 0.0);
+    control::DirectionalComplianceController core(cs.params);
+    control::StartupCalibration calibration(cs.calibration_duration);
+    if (cs.calibration_mode == "file") {
+      core.set_friction_offset(Plane::kLateral, cs.lateral_offset);
+      core.set_friction_offset(Plane::kDorsal, cs.dorsal_offset);
+    }
+
+    const auto n = static_cast<Eigen::Index>(cs.params.module_count);
+    Eigen::VectorXd angles(n), torques(n);
+    std::vector<double> setpoints(static_cast<std::size_t>(n));
+    hal::FeedbackFrame feedback;
+    hal::JointStates states;
+    hal::CommandFrame command;
+    std::optional<hal::CommandFrame> immediate;
+    std::string error;
+    ModeTracker modes;
+    double next_sample = 0.0, last_time = 0.0, last_report = 0.0;
+    result.trajectory.reserve(static_cast<std::size_t>(config.duration / config.sample_period) + 2);
+    auto sample = [&] {
+      const Eigen::Vector3d c = simulator.body().geometric_center;
+      result.trajectory.push_back({simulator.time(), c.x(), c.y(), c.z()});
+      next_sample += config.sample_period;
+    };
+    while (true) {
+      if (simulator.time() + 1e-12 >= next_sample) sample();  // as the simulator component's ground truth
+      if (simulator.time() >= config.duration - 1e-9) break;
+      if (cancel && cancel->load()) throw std::runtime_error("cancelled");
+      simulator.feedback(feedback);
+      if (!hal.on_feedback(feedback, simulator.time(), states, error, immediate))
+        throw std::runtime_error("HAL refused the feedback: " + error);
+      // As the controller component: the stamp through a message, tau_ext = -effort.
+      const double time = runtime::to_seconds(runtime::from_ns(states.stamp_ns));
+      for (Eigen::Index i = 0; i < n; ++i) {
+        angles[i] = states.position[static_cast<std::size_t>(i)];
+        torques[i] = -states.effort[static_cast<std::size_t>(i)];
+      }
+      calibration.begin_if_due(core, time);
+      if (core.step(time, angles, torques) != control::StepStatus::kOk)
+        throw std::runtime_error("the controller refused the joint state at t = " + std::to_string(time));
+      calibration.end_if_due(core, time);
+      for (Eigen::Index i = 0; i < n; ++i) setpoints[static_cast<std::size_t>(i)] = core.setpoints()[i];
+      if (hal.on_command(states.stamp_ns, setpoints, {}, simulator.time(), command) == hal::CommandResult::kForwarded)
+        simulator.apply_commands(command.modules);
+      if (!core.calibrating()) {
+        modes.update(core.windows(Plane::kLateral), 0, time - last_time, result);
+        modes.update(core.windows(Plane::kDorsal), 1, time - last_time, result);
+      }
+      last_time = time;
+      for (int k = 0; k < ss.steps_per_period; ++k) simulator.step();
+      if (progress && simulator.time() - last_report >= 1.0) {
+        progress(simulator.time());
+        last_report = simulator.time();
+      }
+    }
+    result.lateral_offset = core.friction_offset(Plane::kLateral);
+    result.dorsal_offset = core.friction_offset(Plane::kDorsal);
+    result.rejected_commands = simulator.rejected_commands();
+    result.sim_seconds = simulator.time();
+  } catch (const std::exception& e) {
+    result.error = e.what();
+  }
+  result.metrics = trial_metrics(result.trajectory, config.jam, config.duration);
+  result.wall_seconds = wall_since(t0);
+  if (progress) progress(config.duration);
+  return result;
+}
+
+TrialResult run_trial_through_dds(const ExperimentConfig& config, const TrialSpec& trial,
+                                  const std::string& snake_launch, const std::string& output_dir,
+                                  const std::string& ns) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TrialResult result;
+  result.spec = trial;
+  fs::create_directories(output_dir);
+  std::vector<std::string> args = {snake_launch, config.launch_file, "--duration", std::to_string(config.duration),
+                                   "--output", output_dir, "--no-plots", "--namespace", ns};
+  for (const auto& [node, overrides] : trial_overrides(config, trial))
+    for (const auto& o : overrides) args.insert(args.end(), {"-p", node + ":" + o});
+  const std::string log = (fs::path(output_dir) / "snake_launch.log").string();
+  const pid_t pid = runtime::spawn_process(args, log);
+  const int code = pid > 0 ? runtime::wait_process(pid) : -1;
+  result.wall_seconds = wall_since(t0);
+  if (code != 0) {
+    result.error = "snake_launch exited with " + std::to_string(code) + " (log: " + log + ")";
+    return result;
+  }
+  fs::path run_dir;
+  for (const auto& e : fs::directory_iterator(output_dir))
+    if (e.is_directory() && fs::exists(e.path() / "ground_truth.csv")) run_dir = e.path();
+  std::ifstream in(run_dir / "ground_truth.csv");
+  std::string line;
+  std::getline(in, line);  // header: t,cx,cy,cz,...
+  while (std::getline(in, line)) {
+    std::stringstream fields(line);
+    TrajectorySample s;
+    char comma = 0;
+    if (!(fields >> s.t >> comma >> s.x >> comma >> s.y >> comma >> s.z)) continue;
+    if (s.t > config.duration + 1e-9) break;  // the launch stops a little after the duration
+    result.trajectory.push_back(s);
+  }
+  if (result.trajectory.empty()) result.error = "no ground truth in " + (run_dir / "ground_truth.csv").string();
+  else result.sim_seconds = result.trajectory.back().t;
+  result.metrics = trial_metrics(result.trajectory, config.jam, config.duration);
+  return result;
+}
+
+}  // namespace snake_dc::experiment

@@ -1,0 +1,130 @@
+#include "snake_dc/experiment/experiment_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "snake_dc/runtime/config_files.hpp"
+#include "snake_dc/sim/yaml_reader.hpp"
+
+namespace snake_dc::experiment {
+
+using Reader = sim::YamlReader<ExperimentConfigError>;
+
+ExperimentConfig load_experiment_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ExperimentConfigError(path + ": cannot open experiment file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::ParserException& e) {
+    throw ExperimentConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  const Reader r{path};
+  const YAML::Node x = root["experiment"];
+  if (!x || !x.IsMap()) throw ExperimentConfigError(path + ": expected a top-level 'experiment:' map");
+  r.only(x, "experiment", {"name", "launch", "overrides", "duration", "strategies", "poses", "pose_seed", "trials",
+                           "trial_seed", "perturbation", "jam", "sample_period"});
+  ExperimentConfig c;
+  c.file = path;
+  if (!x["name"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.name' is required");
+  c.name = r.string(x["name"], "experiment.name");
+  if (!x["launch"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.launch' is required (a launch file)");
+  const std::string launch = r.string(x["launch"], "experiment.launch");
+  c.launch_file = runtime::find_config_file(launch);
+  if (c.launch_file.empty()) r.fail(x["launch"], "experiment.launch", "no such launch file '" + launch + "'");
+  c.launch = launch::load_launch_spec(c.launch_file);
+  if (const auto o = x["overrides"]) {
+    if (!o.IsMap()) r.fail(o, "experiment.overrides", "expected a map of node name -> list of 'key:=value'");
+    for (const auto& e : o) {
+      const std::string node = e.first.Scalar();
+      bool known = false;
+      for (const auto& n : c.launch.nodes) known = known || n.name == node;
+      if (!known) r.fail(e.first, "experiment.overrides." + node, "no node '" + node + "' in " + c.launch_file);
+      for (const auto& v : r.strings(e.second, "experiment.overrides." + node)) {
+        if (v.find(":=") == std::string::npos)
+          r.fail(e.second, "experiment.overrides." + node, "expected 'key:=value', got '" + v + "'");
+        c.overrides[node].push_back(v);
+      }
+    }
+  }
+  for (const char* exe : {"snake_sim", "snake_hal", "snake_controller"})
+    if (!c.launch.node_running(exe))
+      throw ExperimentConfigError(path + ": launch file " + c.launch_file + " has no node running " + exe);
+  if (x["duration"]) c.duration = r.number(x["duration"], "experiment.duration", 0.01, 1e5);
+  if (!x["strategies"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.strategies' is required");
+  for (const auto& s : x["strategies"]) {
+    const auto strategy = control::strategy_from_string(r.string(s, "experiment.strategies"));
+    if (!strategy) r.fail(s, "experiment.strategies", "expected nc, pdc, ndc or ds, got '" + s.Scalar() + "'");
+    c.strategies.push_back(*strategy);
+  }
+  if (c.strategies.empty()) r.fail(x["strategies"], "experiment.strategies", "expected at least one strategy");
+  if (x["poses"]) c.poses = static_cast<int>(r.integer(x["poses"], "experiment.poses", 1, 1000));
+  if (x["pose_seed"]) c.pose_seed = static_cast<std::uint64_t>(r.integer(x["pose_seed"], "experiment.pose_seed", 1, 4000000000LL));
+  if (x["trials"]) c.trials = static_cast<int>(r.integer(x["trials"], "experiment.trials", 1, 1000));
+  if (x["trial_seed"]) c.trial_seed = static_cast<std::uint64_t>(r.integer(x["trial_seed"], "experiment.trial_seed", 1, 4000000000LL));
+  if (const auto p = x["perturbation"]) {
+    r.only(p, "experiment.perturbation", {"pose_jitter", "angle_noise", "torque_noise"});
+    if (p["pose_jitter"]) c.perturbation.pose_jitter = r.number(p["pose_jitter"], "experiment.perturbation.pose_jitter", 0, 1);
+    if (p["angle_noise"]) c.perturbation.angle_noise = r.number(p["angle_noise"], "experiment.perturbation.angle_noise", 0, 1);
+    if (p["torque_noise"]) c.perturbation.torque_noise = r.number(p["torque_noise"], "experiment.perturbation.torque_noise", 0, 100);
+  }
+  if (const auto j = x["jam"]) {
+    r.only(j, "experiment.jam", {"window", "distance"});
+    if (j["window"]) c.jam.window = r.number(j["window"], "experiment.jam.window", 0.1, 1e4);
+    if (j["distance"]) c.jam.distance = r.number(j["distance"], "experiment.jam.distance", 0, 100);
+  }
+  if (x["sample_period"]) c.sample_period = r.number(x["sample_period"], "experiment.sample_period", 0.001, 10);
+  return c;
+}
+
+std::vector<TrialSpec> trial_plan(const ExperimentConfig& config) {
+  std::vector<TrialSpec> plan;
+  for (const auto strategy : config.strategies)
+    for (int pose = 0; pose < config.poses; ++pose)
+      for (int trial = 0; trial < config.trials; ++trial) {
+        TrialSpec t;
+        t.index = static_cast<int>(plan.size());
+        t.strategy = strategy;
+        t.pose = pose;
+        t.trial = trial;
+        t.start_seed = config.pose_seed + static_cast<std::uint64_t>(pose);
+        // Distinct per (pose, trial), shared by the strategies (common random numbers).
+        t.noise_seed = config.trial_seed * std::uint64_t{1000003} + static_cast<std::uint64_t>(pose) * std::uint64_t{1009} +
+                       static_cast<std::uint64_t>(trial) + std::uint64_t{1};
+        plan.push_back(t);
+      }
+  return plan;
+}
+
+std::map<std::string, std::vector<std::string>> trial_overrides(const ExperimentConfig& config,
+                                                                const TrialSpec& trial) {
+  auto out = config.overrides;
+  auto number = [](double v) {
+    char text[64];
+    std::snprintf(text, sizeof(text), "%.17g", v);
+    std::string value(text);
+    if (value.find_first_of(".eEn") == std::string::npos) value += ".0";  // a double, not an integer
+    return value;
+  };
+  auto& sim = out[config.launch.node_running("snake_sim")->name];
+  sim.push_back("random_start:=true");
+  sim.push_back("start_seed:=" + std::to_string(trial.start_seed));
+  sim.push_back("noise_seed:=" + std::to_string(trial.noise_seed));
+  sim.push_back("pose_jitter:=" + number(config.perturbation.pose_jitter));
+  sim.push_back("angle_noise:=" + number(config.perturbation.angle_noise));
+  sim.push_back("torque_noise:=" + number(config.perturbation.torque_noise));
+  sim.push_back("ground_truth_period:=" + number(config.sample_period));
+  sim.push_back("mode:=lockstep");
+  out[config.launch.node_running("snake_controller")->name].push_back("strategy:=" +
+                                                                       std::string(control::to_string(trial.strategy)));
+  return out;
+}
+
+std::string trial_label(const TrialSpec& trial) {
+  return std::string(control::to_string(trial.strategy)) + "_p" + std::to_string(trial.pose) + "_t" +
+         std::to_string(trial.trial);
+}
+
+}  // namespace snake_dc::experiment

@@ -1,0 +1,150 @@
+#include "snake_dc/experiment/experiment_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace snake_dc::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string json_list(const std::vector<double>& v) {
+  std::ostringstream s;
+  s << std::setprecision(9) << "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
+  return s.str() + "]";
+}
+
+}  // namespace
+
+std::vector<StrategySummary> summarize(const ExperimentConfig& config, const std::vector<TrialResult>& results) {
+  std::vector<StrategySummary> out;
+  for (const auto strategy : config.strategies) {
+    StrategySummary s;
+    s.strategy = strategy;
+    std::vector<double> v;
+    std::vector<double> pose_sum(static_cast<std::size_t>(config.poses), 0.0);
+    std::vector<int> pose_count(static_cast<std::size_t>(config.poses), 0);
+    double mode_total = 0;
+    for (const auto& r : results) {
+      if (r.spec.strategy != strategy) continue;
+      if (!r.error.empty()) {
+        ++s.failed;
+        continue;
+      }
+      ++s.trials;
+      v.push_back(r.metrics.mean_velocity);
+      s.mean_displacement += r.metrics.displacement;
+      pose_sum[static_cast<std::size_t>(r.spec.pose)] += r.metrics.mean_velocity;
+      ++pose_count[static_cast<std::size_t>(r.spec.pose)];
+      s.mean_mode_switches += static_cast<double>(r.mode_switches);
+      s.mean_jams += r.metrics.jams;
+      s.mean_jammed_time += r.metrics.jammed_time;
+      for (int m = 0; m < 3; ++m) {
+        s.mode_fraction[m] += r.mode_time[m];
+        mode_total += r.mode_time[m];
+      }
+    }
+    if (s.trials > 0) {
+      const double n = s.trials;
+      for (double x : v) s.mean_velocity += x / n;
+      for (double x : v) s.std_velocity += (x - s.mean_velocity) * (x - s.mean_velocity);
+      s.std_velocity = s.trials > 1 ? std::sqrt(s.std_velocity / (n - 1)) : 0.0;
+      s.mean_displacement /= n;
+      s.mean_mode_switches /= n;
+      s.mean_jams /= n;
+      s.mean_jammed_time /= n;
+    }
+    for (int m = 0; m < 3; ++m) s.mode_fraction[m] = mode_total > 0 ? s.mode_fraction[m] / mode_total : 0.0;
+    for (std::size_t p = 0; p < pose_sum.size(); ++p)
+      s.pose_mean_velocity.push_back(pose_count[p] ? pose_sum[p] / pose_count[p] : NAN);
+    out.push_back(s);
+  }
+  return out;
+}
+
+void write_report(const std::string& dir, const ExperimentConfig& config, const std::vector<TrialResult>& results,
+                  double wall_seconds, int jobs) {
+  fs::create_directories(fs::path(dir) / "trajectories");
+  std::ofstream csv(fs::path(dir) / "trials.csv");
+  csv << "index,strategy,pose,trial,start_seed,noise_seed,start_x,start_y,start_heading,displacement,mean_velocity,"
+         "path_length,jams,jammed_time,mode_switches,time_nc,time_pdc,time_ndc,lateral_offset,dorsal_offset,"
+         "rejected_commands,sim_seconds,wall_seconds,error\n";
+  csv << std::setprecision(9);
+  for (const auto& r : results) {
+    csv << r.spec.index << "," << control::to_string(r.spec.strategy) << "," << r.spec.pose << "," << r.spec.trial << ","
+        << r.spec.start_seed << "," << r.spec.noise_seed << "," << r.start_x << "," << r.start_y << "," << r.start_heading
+        << "," << r.metrics.displacement << "," << r.metrics.mean_velocity << "," << r.metrics.path_length << ","
+        << r.metrics.jams << "," << r.metrics.jammed_time << "," << r.mode_switches << "," << r.mode_time[0] << ","
+        << r.mode_time[1] << "," << r.mode_time[2] << "," << r.lateral_offset << "," << r.dorsal_offset << ","
+        << r.rejected_commands << "," << r.sim_seconds << "," << r.wall_seconds << "," << json_string(r.error) << "\n";
+    std::ofstream traj(fs::path(dir) / "trajectories" / (trial_label(r.spec) + ".csv"));
+    traj << std::setprecision(17) << "t,cx,cy,cz\n";
+    for (const auto& s : r.trajectory) traj << s.t << "," << s.x << "," << s.y << "," << s.z << "\n";
+  }
+  const auto summaries = summarize(config, results);
+  std::ofstream json(fs::path(dir) / "summary.json");
+  double sim_total = 0, wall_total = 0;
+  for (const auto& r : results) {
+    sim_total += r.sim_seconds;
+    wall_total += r.wall_seconds;
+  }
+  json << std::setprecision(9) << "{\n  \"name\": " << json_string(config.name) << ",\n  \"file\": " << json_string(config.file)
+       << ",\n  \"duration\": " << config.duration << ",\n  \"poses\": " << config.poses << ",\n  \"trials_per_pose\": "
+       << config.trials << ",\n  \"trials\": " << results.size() << ",\n  \"jobs\": " << jobs
+       << ",\n  \"wall_seconds\": " << wall_seconds << ",\n  \"sim_seconds\": " << sim_total
+       << ",\n  \"trial_wall_seconds\": " << wall_total << ",\n  \"jam\": {\"window\": " << config.jam.window
+       << ", \"distance\": " << config.jam.distance << "},\n  \"strategies\": [\n";
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    const auto& s = summaries[i];
+    json << "    {\"strategy\": " << json_string(std::string(control::to_string(s.strategy))) << ", \"trials\": " << s.trials
+         << ", \"failed\": " << s.failed << ", \"mean_velocity\": " << s.mean_velocity << ", \"std_velocity\": "
+         << s.std_velocity << ", \"mean_displacement\": " << s.mean_displacement << ",\n     \"pose_mean_velocity\": "
+         << json_list(s.pose_mean_velocity) << ",\n     \"mean_mode_switches\": " << s.mean_mode_switches
+         << ", \"mean_jams\": " << s.mean_jams << ", \"mean_jammed_time\": " << s.mean_jammed_time
+         << ", \"mode_fraction\": {\"nc\": " << s.mode_fraction[0] << ", \"pdc\": " << s.mode_fraction[1]
+         << ", \"ndc\": " << s.mode_fraction[2] << "}}" << (i + 1 < summaries.size() ? "," : "") << "\n";
+  }
+  json << "  ]\n}\n";
+}
+
+std::string summary_table(const std::vector<StrategySummary>& summaries) {
+  std::ostringstream s;
+  char line[256];
+  std::snprintf(line, sizeof(line), "%-9s %6s %12s %12s %9s %9s %7s %6s %6s %6s  per-pose mean velocity [cm/s]\n",
+                "strategy", "trials", "v mean[cm/s]", "v std[cm/s]", "switches", "jams", "jam[s]", "NC", "PDC", "NDC");
+  s << line;
+  for (const auto& x : summaries) {
+    std::snprintf(line, sizeof(line), "%-9s %6d %12.2f %12.2f %9.1f %9.1f %7.1f %5.0f%% %5.0f%% %5.0f%% ",
+                  std::string(control::to_string(x.strategy)).c_str(), x.trials, 100 * x.mean_velocity,
+                  100 * x.std_velocity, x.mean_mode_switches, x.mean_jams, x.mean_jammed_time, 100 * x.mode_fraction[0],
+                  100 * x.mode_fraction[1], 100 * x.mode_fraction[2]);
+    s << line;
+    for (double v : x.pose_mean_velocity) {
+      std::snprintf(line, sizeof(line), " %5.2f", 100 * v);
+      s << line;
+    }
+    if (x.failed) s << "  (" << x.failed << " failed)";
+    s << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace snake_dc::experiment

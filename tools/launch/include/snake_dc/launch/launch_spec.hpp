@@ -1,0 +1,37 @@
+#pragma once
+/// A launch file (config/launch/*.yaml): which components run, with which parameter files.
+/// Read by snake_launch and by snake_experiment, which runs the same nodes in-process.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace snake_dc::launch {
+
+/// One component of a launch.
+struct NodeSpec {
+  std::string name, executable;
+  std::vector<std::string> params;     ///< resolved absolute paths, in order
+  std::vector<std::string> overrides;  ///< key:=value, applied after the files
+};
+
+struct LaunchSpec {
+  std::string name = "run", ns = "/snake", output_dir = "runs";
+  double duration = 120.0;             ///< s of sim time (0: until stopped)
+  bool single_process = false, plots = true;
+  std::vector<NodeSpec> nodes;         ///< configured in this order, activated in reverse
+
+  /// The node running `executable` ("snake_sim"), or nullptr.
+  const NodeSpec* node_running(const std::string& executable) const;
+};
+
+/// Thrown for a bad launch file; what() names the file and the problem.
+class LaunchSpecError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Reads a launch file; parameter files are found with runtime::find_config_file.
+LaunchSpec load_launch_spec(const std::string& path);
+
+}  // namespace snake_dc::launch
