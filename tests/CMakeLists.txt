@@ -70,3 +70,9 @@ add_test(NAME installed_package_consumer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/check.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer)
 set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 300 LABELS package)
 snake_dc_add_test(test_hal_component SOURCES hal/test_hal_component.cpp LIBS snake_dc::hal LABELS hal)
+
+if(SNAKE_DC_BUILD_SIM)
+  snake_dc_add_test(test_experiment SOURCES experiment/test_experiment.cpp
+    LIBS snake_dc::experiment snake_dc::runtime LABELS experiment TIMEOUT 300)
+  add_dependencies(test_experiment snake_experiment snake_launch snake_sim snake_hal snake_controller)
+endif()

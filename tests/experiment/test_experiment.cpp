@@ -1,0 +1,193 @@
+// snake_experiment: the experiment file, the trial plan, the metrics against closed forms, the
+// in-process path against the DDS path, threads against one at a time, and the command line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "snake_dc/experiment/closed_loop_trial.hpp"
+#include "snake_dc/experiment/experiment_report.hpp"
+#include "../helpers/test_support.hpp"
+
+using namespace snake_dc;
+using namespace snake_dc::experiment;
+using namespace snake_dc::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const fs::path path = fs::temp_directory_path() / (fresh("experiment") + "_" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string load_error(const std::string& text) {
+  try {
+    load_experiment_config(write_file("bad.yaml", text));
+  } catch (const ExperimentConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+ExperimentConfig peg_array(double duration) {
+  ExperimentConfig c = load_experiment_config(source("config/experiments/peg_array.yaml"));
+  c.duration = duration;
+  return c;
+}
+
+const char* kGood =
+    "experiment:\n  name: t\n  launch: launch/experiment_peg_array.yaml\n  strategies: [nc, ds]\n";
+
+}  // namespace
+
+TEST(ExperimentConfig, ReadsTheShippedFiles) {
+  const auto c = load_experiment_config(source("config/experiments/peg_array.yaml"));
+  EXPECT_EQ(c.name, "peg_array");
+  EXPECT_EQ(c.strategies.size(), 4u);
+  EXPECT_EQ(c.poses, 5);
+  EXPECT_EQ(c.trials, 4);
+  EXPECT_DOUBLE_EQ(c.duration, 120.0);
+  EXPECT_EQ(trial_plan(c).size(), 80u);
+  const auto r = load_experiment_config(source("config/experiments/rock_pile.yaml"));
+  EXPECT_EQ(trial_plan(r).size(), 80u);
+}
+
+TEST(ExperimentConfig, EachErrorNamesFileLineAndKey) {
+  EXPECT_NE(load_error(std::string(kGood) + "  trials: many\n")
+                .find("_bad.yaml:5: key 'experiment.trials': expected a whole number in [1, 1000], got 'many'"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kGood) + "  colour: red\n")
+                .find(":5: unknown key 'experiment.colour' (expected one of"),
+            std::string::npos);
+  EXPECT_NE(load_error("experiment:\n  name: t\n  launch: launch/experiment_peg_array.yaml\n  strategies: [nc, fast]\n")
+                .find(":4: key 'experiment.strategies': expected nc, pdc, ndc or ds, got 'fast'"),
+            std::string::npos);
+  EXPECT_NE(load_error("experiment:\n  name: t\n  launch: launch/nope.yaml\n  strategies: [nc]\n")
+                .find(":3: key 'experiment.launch': no such launch file 'launch/nope.yaml'"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kGood) + "  overrides: {planner: ['a:=1']}\n")
+                .find("key 'experiment.overrides.planner': no node 'planner' in"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kGood) + "  perturbation: {torque_noise: -1}\n")
+                .find("key 'experiment.perturbation.torque_noise': expected a number in [0, 100], got '-1'"),
+            std::string::npos);
+  EXPECT_NE(load_error("experiment:\n  name: t\n  strategies: [nc]\n").find("key 'experiment.launch' is required"),
+            std::string::npos);
+  EXPECT_NE(load_error("experiment: [").find("YAML syntax error"), std::string::npos);
+}
+
+TEST(TrialPlan, StrategiesMeetTheSamePosesAndPerturbations) {
+  auto c = peg_array(1.0);
+  const auto plan = trial_plan(c);
+  std::set<std::uint64_t> noise_seeds;
+  for (const auto& t : plan) {
+    EXPECT_EQ(t.start_seed, c.pose_seed + static_cast<std::uint64_t>(t.pose));
+    if (t.strategy == plan.front().strategy) noise_seeds.insert(t.noise_seed);
+    for (const auto& u : plan) {  // the same (pose, trial) has the same seeds under every strategy
+      if (u.pose == t.pose && u.trial == t.trial) {
+        EXPECT_EQ(u.noise_seed, t.noise_seed);
+      }
+    }
+  }
+  EXPECT_EQ(noise_seeds.size(), static_cast<std::size_t>(c.poses * c.trials));  // all distinct
+  const auto overrides = trial_overrides(c, plan[7]);
+  const auto& sim = overrides.at("sim");
+  EXPECT_NE(std::find(sim.begin(), sim.end(), "start_seed:=" + std::to_string(plan[7].start_seed)), sim.end());
+  EXPECT_NE(std::find(sim.begin(), sim.end(), "torque_noise:=0.050000000000000003"), sim.end());
+  EXPECT_EQ(overrides.at("controller").back(), "strategy:=nc");
+}
+
+TEST(TrialMetrics, DisplacementVelocityAndJamsMatchClosedForms) {
+  // 0.05 m/s along x for 10 s, stopped for 8 s, then 0.05 m/s along y for 2 s; samples every 0.02 s.
+  std::vector<TrajectorySample> path;
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 0.02 * k;
+    TrajectorySample s{t, 0.05 * std::min(t, 10.0), 0.05 * std::max(0.0, t - 18.0), 0.0};
+    path.push_back(s);
+  }
+  const TrialMetrics m = trial_metrics(path, JamCriterion{5.0, 0.02}, 20.0);
+  EXPECT_NEAR(m.displacement, std::hypot(0.5, 0.1), 1e-12);
+  EXPECT_NEAR(m.mean_velocity, std::hypot(0.5, 0.1) / 20.0, 1e-12);
+  EXPECT_NEAR(m.path_length, 0.6, 1e-9);
+  EXPECT_EQ(m.jams, 1);
+  // Jammed once the last 5 s moved < 2 cm: 0.05 (15 - t) < 0.02 from t = 14.6 s, until 2 cm of y
+  // at 18.4 s: 3.8 s.
+  EXPECT_NEAR(m.jammed_time, 3.8, 0.05);
+}
+
+TEST(ClosedLoopTrial, InProcessAndThroughDdsGiveTheSameTrajectory) {
+  auto c = peg_array(3.0);
+  const TrialSpec trial = trial_plan(c)[static_cast<std::size_t>(3 * c.poses * c.trials + 5)];  // ds, with noise
+  ASSERT_EQ(trial.strategy, control::Strategy::kDynamicalSystem);
+  const TrialResult local = run_trial_in_process(c, trial);
+  ASSERT_TRUE(local.error.empty()) << local.error;
+  const std::string out = (fs::temp_directory_path() / fresh("experiment_dds")).string();
+  const TrialResult dds = run_trial_through_dds(c, trial, built("tools/snake_launch"), out, "/" + fresh("exp"));
+  ASSERT_TRUE(dds.error.empty()) << dds.error;
+  ASSERT_EQ(local.trajectory.size(), 151u);
+  ASSERT_EQ(dds.trajectory.size(), local.trajectory.size());
+  for (std::size_t i = 0; i < local.trajectory.size(); ++i) {
+    const auto& a = local.trajectory[i];
+    const auto& b = dds.trajectory[i];
+    ASSERT_NEAR(a.t, b.t, 1e-9);
+    ASSERT_EQ(a.x, b.x) << "t = " << a.t;  // bit for bit: the same computations in the same order
+    ASSERT_EQ(a.y, b.y) << "t = " << a.t;
+  }
+  EXPECT_GT(local.metrics.displacement, 0.05);  // it moved: the comparison is not of two still snakes
+  EXPECT_EQ(local.metrics.displacement, dds.metrics.displacement);
+}
+
+TEST(ClosedLoopTrial, ParallelTrialsEqualTrialsRunOneAtATime) {
+  auto c = peg_array(2.0);
+  const auto plan = trial_plan(c);
+  const TrialSpec a = plan[0], b = plan[static_cast<std::size_t>(c.poses * c.trials + 6)];
+  const TrialResult a1 = run_trial_in_process(c, a), b1 = run_trial_in_process(c, b);
+  TrialResult a2, b2;
+  std::thread ta([&] { a2 = run_trial_in_process(c, a); });
+  std::thread tb([&] { b2 = run_trial_in_process(c, b); });
+  ta.join();
+  tb.join();
+  ASSERT_TRUE(a1.error.empty() && b1.error.empty() && a2.error.empty() && b2.error.empty());
+  ASSERT_EQ(a1.trajectory.size(), a2.trajectory.size());
+  for (std::size_t i = 0; i < a1.trajectory.size(); ++i) {
+    ASSERT_EQ(a1.trajectory[i].x, a2.trajectory[i].x);
+    ASSERT_EQ(b1.trajectory[i].y, b2.trajectory[i].y);
+  }
+  EXPECT_NE(a1.trajectory.back().x, b1.trajectory.back().x);  // different poses really differ
+}
+
+TEST(SnakeExperiment, WritesOneRowPerTrialTheSummaryAndTheFigure) {
+  const std::string out = (fs::temp_directory_path() / fresh("experiment_cli")).string();
+  std::string output;
+  const int code = run_command({built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"),
+                                "--duration", "1", "--poses", "2", "--trials", "1", "--strategies", "nc,pdc",
+                                "--output", out, "--jobs", "2"},
+                               output, std::chrono::seconds(120));
+  ASSERT_EQ(code, 0) << output;
+  ASSERT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
+  const fs::path dir = fs::directory_iterator(out)->path();
+  std::ifstream trials(dir / "trials.csv");
+  std::string line;
+  std::vector<std::string> rows;
+  while (std::getline(trials, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 5u);  // header + 2 strategies x 2 poses x 1 trial
+  EXPECT_EQ(rows[1].rfind("0,nc,0,0,", 0), 0u);
+  EXPECT_EQ(rows[4].rfind("3,pdc,1,0,", 0), 0u);
+  std::ifstream json(dir / "summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  EXPECT_NE(summary.find("\"strategy\": \"pdc\", \"trials\": 2, \"failed\": 0"), std::string::npos) << summary;
+  EXPECT_TRUE(fs::exists(dir / "trajectories" / "pdc_p1_t0.csv"));
+  EXPECT_TRUE(fs::exists(dir / "fig6.png")) << output;
+  EXPECT_NE(output.find("strategy  trials v mean[cm/s]"), std::string::npos);
+
+  EXPECT_EQ(run_command({built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"), "--strategies",
+                         "fast"},
+                        output),
+            2);
+  EXPECT_NE(output.find("snake_experiment: --strategies: expected nc, pdc, ndc or ds, got 'fast'"), std::string::npos);
+}
