@@ -6,10 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <thread>
+#include <sstream>
 
 #include "snake_dc/experiment/closed_loop_trial.hpp"
 #include "snake_dc/experiment/experiment_report.hpp"
+#include "snake_dc/experiment/trial_record.hpp"
 #include "../helpers/test_support.hpp"
 
 using namespace snake_dc;
@@ -142,23 +143,54 @@ TEST(ClosedLoopTrial, InProcessAndThroughDdsGiveTheSameTrajectory) {
   EXPECT_EQ(local.metrics.displacement, dds.metrics.displacement);
 }
 
-TEST(ClosedLoopTrial, ParallelTrialsEqualTrialsRunOneAtATime) {
-  auto c = peg_array(2.0);
-  const auto plan = trial_plan(c);
-  const TrialSpec a = plan[0], b = plan[static_cast<std::size_t>(c.poses * c.trials + 6)];
-  const TrialResult a1 = run_trial_in_process(c, a), b1 = run_trial_in_process(c, b);
-  TrialResult a2, b2;
-  std::thread ta([&] { a2 = run_trial_in_process(c, a); });
-  std::thread tb([&] { b2 = run_trial_in_process(c, b); });
-  ta.join();
-  tb.join();
-  ASSERT_TRUE(a1.error.empty() && b1.error.empty() && a2.error.empty() && b2.error.empty());
-  ASSERT_EQ(a1.trajectory.size(), a2.trajectory.size());
-  for (std::size_t i = 0; i < a1.trajectory.size(); ++i) {
-    ASSERT_EQ(a1.trajectory[i].x, a2.trajectory[i].x);
-    ASSERT_EQ(b1.trajectory[i].y, b2.trajectory[i].y);
+TEST(TrialRecord, RoundTripsEveryBit) {
+  auto c = peg_array(0.5);
+  TrialResult r = run_trial_in_process(c, trial_plan(c)[3]);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  r.error = "two\nlines";
+  const std::string text = encode_trial_record(r);
+  std::istringstream in(text);
+  std::string first;
+  std::getline(in, first);
+  TrialResult back;
+  ASSERT_TRUE(decode_trial_record(first, in, back));
+  EXPECT_EQ(back.spec.index, 3);
+  EXPECT_EQ(back.error, "two lines");
+  EXPECT_EQ(back.start_heading, r.start_heading);
+  EXPECT_EQ(back.mean_amplitude[0], r.mean_amplitude[0]);
+  EXPECT_EQ(back.wall_seconds, r.wall_seconds);
+  ASSERT_EQ(back.trajectory.size(), r.trajectory.size());
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) ASSERT_EQ(back.trajectory[i].x, r.trajectory[i].x);
+  std::istringstream cut(text.substr(0, text.size() / 2));
+  std::getline(cut, first);
+  EXPECT_FALSE(decode_trial_record(first, cut, back));
+}
+
+namespace {
+/// trials.csv of a snake_experiment run into `out`, without the wall-time column.
+std::vector<std::string> run_rows(const std::vector<std::string>& extra, const std::string& out) {
+  std::vector<std::string> args = {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"),
+                                   "--duration", "1", "--poses", "2", "--trials", "1", "--strategies", "nc,pdc",
+                                   "--output", out};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::string output;
+  EXPECT_EQ(run_command(args, output, std::chrono::seconds(120)), 0) << output;
+  std::vector<std::string> rows;
+  if (!fs::exists(out)) return rows;
+  for (const auto& e : fs::directory_iterator(out)) {
+    std::ifstream trials(e.path() / "trials.csv");
+    // Without the last two columns (wall_seconds, error: the error is "" in every row here).
+    for (std::string line; std::getline(trials, line);) rows.push_back(line.substr(0, line.rfind(',', line.rfind(',') - 1)));
   }
-  EXPECT_NE(a1.trajectory.back().x, b1.trajectory.back().x);  // different poses really differ
+  return rows;
+}
+}  // namespace
+
+TEST(SnakeExperiment, WorkerProcessesGiveTheResultsOfOne) {
+  const auto one = run_rows({"--jobs", "1", "--no-plots"}, (fs::temp_directory_path() / fresh("experiment_j1")).string());
+  const auto two = run_rows({"--jobs", "2", "--no-plots"}, (fs::temp_directory_path() / fresh("experiment_j2")).string());
+  ASSERT_EQ(one.size(), 5u);
+  EXPECT_EQ(one, two);  // every column but the wall time, to the 9 digits written
 }
 
 TEST(SnakeExperiment, WritesOneRowPerTrialTheSummaryAndTheFigure) {

@@ -1,12 +1,17 @@
 // snake_experiment: the paper's comparison (Fig. 6) from an experiment file.
 //   snake_experiment EXPERIMENT.yaml [--jobs N] [--output DIR] [--duration S] [--poses N]
-//                    [--trials N] [--strategies nc,ds,...] [--dds] [--only INDEX] [--no-plots]
-// Runs strategies x poses x trials, each config.duration s of sim time, in-process on N worker
-// threads (default: every core), or with --dds one after another through snake_launch (the full
-// component stack over Fast DDS). Writes runs/experiments/<stamp>-<name>/ with trials.csv,
-// trajectories/, summary.json and fig6.png; prints a summary table.
+//                    [--trials N] [--strategies nc,ds,...] [--pose-seed N] [--trial-seed N]
+//                    [--dds] [--only INDEX] [--no-plots] [-p NODE:key:=value]...
+// Runs strategies x poses x trials, each config.duration s of sim time, in-process in N worker
+// processes (default: one per core), or with --dds one after another through snake_launch (the
+// full component stack over Fast DDS). Writes runs/experiments/<stamp>-<name>/ with trials.csv,
+// trajectories/, summary.json and fig6.png; prints a summary table. -p adds a parameter override
+// for a node of the launch (after the experiment's own), e.g. -p controller:lateral.stiffness:=2.0;
+// --pose-seed/--trial-seed draw other poses and perturbations (judge a change on fresh seeds).
+#include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +24,7 @@
 
 #include "snake_dc/experiment/closed_loop_trial.hpp"
 #include "snake_dc/experiment/experiment_report.hpp"
+#include "snake_dc/experiment/trial_record.hpp"
 #include "snake_dc/runtime/child_process.hpp"
 #include "snake_dc/runtime/config_files.hpp"
 
@@ -35,7 +41,8 @@ namespace {
 
 const char* kUsage =
     "usage: snake_experiment EXPERIMENT.yaml [--jobs N] [--output DIR] [--duration S] [--poses N]\n"
-    "                        [--trials N] [--strategies nc,pdc,ndc,ds] [--dds] [--only INDEX] [--no-plots]\n";
+    "                        [--trials N] [--strategies nc,pdc,ndc,ds] [--pose-seed N] [--trial-seed N]\n"
+    "                        [--dds] [--only INDEX] [--no-plots] [-p NODE:key:=value]...\n";
 
 std::string format_duration(double s) {
   char text[32];
@@ -90,6 +97,8 @@ int main(int argc, char** argv) {
   double duration = -1;
   int poses = -1, trials = -1, only = -1;
   std::string strategies;
+  std::vector<std::string> overrides;
+  long long pose_seed = -1, trial_seed = -1;
   bool dds = false, plots = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -114,6 +123,9 @@ int main(int argc, char** argv) {
     else if (a == "--trials") trials = static_cast<int>(number(next()));
     else if (a == "--only") only = static_cast<int>(number(next()));
     else if (a == "--strategies") strategies = next();
+    else if (a == "--pose-seed") pose_seed = static_cast<long long>(number(next()));
+    else if (a == "--trial-seed") trial_seed = static_cast<long long>(number(next()));
+    else if (a == "-p") overrides.push_back(next());
     else if (a == "--dds") dds = true;
     else if (a == "--no-plots") plots = false;
     else if (a == "-h" || a == "--help") {
@@ -133,6 +145,18 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     fail(e.what());
   }
+  for (const auto& o : overrides) {
+    const auto colon = o.find(':');
+    if (colon == std::string::npos || o.find(":=") == std::string::npos || o.find(":=") <= colon)
+      fail("-p: expected NODE:key:=value, got '" + o + "'");
+    const std::string node = o.substr(0, colon);
+    bool known = false;
+    for (const auto& n : config.launch.nodes) known = known || n.name == node;
+    if (!known) fail("-p: no node '" + node + "' in " + config.launch_file);
+    config.overrides[node].push_back(o.substr(colon + 1));
+  }
+  if (pose_seed > 0) config.pose_seed = static_cast<std::uint64_t>(pose_seed);
+  if (trial_seed > 0) config.trial_seed = static_cast<std::uint64_t>(trial_seed);
   if (duration > 0) config.duration = duration;
   if (poses > 0) config.poses = poses;
   if (trials > 0) config.trials = trials;
@@ -167,37 +191,115 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<TrialResult> results(plan.size());
   Progress progress(plan.size(), config.duration * static_cast<double>(plan.size()));
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> finished{false};
-  std::vector<std::thread> workers;
   const std::string launcher = (fs::path(bin_dir()) / "snake_launch").string();
   if (dds && !fs::exists(launcher)) fail("--dds: snake_launch not found next to snake_experiment (" + launcher + ")");
-  for (int w = 0; w < jobs; ++w) {
-    workers.emplace_back([&] {
-      for (std::size_t k = next++; k < plan.size(); k = next++) {
-        double reported = 0;
-        if (dds) {
-          results[k] = run_trial_through_dds(config, plan[k], launcher,
-                                             (dir / "dds" / trial_label(plan[k])).string(),
-                                             "/snake_experiment_" + std::to_string(::getpid()));
-          progress.add_sim(config.duration);
-        } else {
-          results[k] = run_trial_in_process(config, plan[k], [&](double t) {
-            progress.add_sim(t - reported);
-            reported = t;
-          });
-        }
-        progress.trial_done();
+  std::atomic<bool> finished{false};
+  std::thread printer;
+  auto start_printer = [&] {
+    printer = std::thread([&] {
+      while (!finished) {
+        progress.print();
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
       }
     });
-  }
-  std::thread printer([&] {
-    while (!finished) {
-      progress.print();
-      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  };
+  if (dds) {
+    start_printer();
+    for (std::size_t k = 0; k < plan.size(); ++k) {
+      results[k] = run_trial_through_dds(config, plan[k], launcher, (dir / "dds" / trial_label(plan[k])).string(),
+                                         "/snake_experiment_" + std::to_string(::getpid()));
+      progress.add_sim(config.duration);
+      progress.trial_done();
     }
-  });
-  for (auto& w : workers) w.join();
+  } else {
+    // Worker processes (see trial_record.hpp for why not threads) take the next trial from a
+    // counter in shared memory and send progress lines and result records through a pipe.
+    auto* next = static_cast<std::atomic<std::size_t>*>(
+        mmap(nullptr, sizeof(std::atomic<std::size_t>), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0));
+    if (next == MAP_FAILED) fail("cannot map the shared trial counter");
+    new (next) std::atomic<std::size_t>(0);
+    std::vector<pid_t> pids;
+    std::vector<int> pipes;
+    for (int w = 0; w < jobs; ++w) {
+      int fds[2];
+      if (pipe(fds) != 0) fail("cannot create a pipe for worker " + std::to_string(w));
+      const pid_t pid = fork();
+      if (pid < 0) fail("cannot start worker " + std::to_string(w));
+      if (pid == 0) {  // worker: no threads, no DDS; only the trials
+        close(fds[0]);
+        FILE* out = fdopen(fds[1], "w");
+        for (std::size_t k = next->fetch_add(1); k < plan.size(); k = next->fetch_add(1)) {
+          double reported = 0;
+          const TrialResult r = run_trial_in_process(config, plan[k], [&](double t) {
+            std::fprintf(out, "P %.3f\n", t - reported);
+            std::fflush(out);
+            reported = t;
+          });
+          const std::string record = encode_trial_record(r);
+          std::fwrite(record.data(), 1, record.size(), out);
+          std::fflush(out);
+        }
+        std::fclose(out);
+        _exit(0);
+      }
+      close(fds[1]);
+      pids.push_back(pid);
+      pipes.push_back(fds[0]);
+    }
+    start_printer();
+    std::vector<std::thread> readers;
+    std::mutex results_mutex;
+    for (int fd : pipes) {
+      readers.emplace_back([&, fd] {
+        FILE* in = fdopen(fd, "r");
+        std::string buffer;
+        char chunk[4096];
+        while (std::fgets(chunk, sizeof(chunk), in)) {
+          buffer += chunk;
+          if (buffer.empty() || buffer.back() != '\n') continue;  // a longer line: keep reading
+          if (buffer[0] == 'P') {
+            progress.add_sim(std::atof(buffer.c_str() + 2));
+            buffer.clear();
+            continue;
+          }
+          if (buffer.rfind("R ", 0) == 0) {
+            std::string record;
+            while (std::fgets(chunk, sizeof(chunk), in)) {
+              record += chunk;
+              if (record.size() >= 5 && record.compare(record.size() - 5, 5, "\nend\n") == 0) break;
+            }
+            std::istringstream stream(record);
+            TrialResult r;
+            if (decode_trial_record(buffer.substr(0, buffer.size() - 1), stream, r) && r.spec.index >= 0) {
+              std::lock_guard<std::mutex> lock(results_mutex);
+              const auto k = static_cast<std::size_t>(
+                  std::find_if(plan.begin(), plan.end(), [&](const TrialSpec& t) { return t.index == r.spec.index; }) -
+                  plan.begin());
+              if (k < plan.size()) {
+                r.spec = plan[k];
+                r.metrics = trial_metrics(r.trajectory, config.jam, config.duration);
+                results[k] = std::move(r);
+              }
+            }
+            progress.trial_done();
+          }
+          buffer.clear();
+        }
+        std::fclose(in);
+      });
+    }
+    for (auto& r : readers) r.join();
+    for (pid_t pid : pids) {
+      const int code = runtime::wait_process(pid);
+      if (code != 0) std::cerr << "snake_experiment: a worker exited with " << code << std::endl;
+    }
+    munmap(next, sizeof(std::atomic<std::size_t>));
+    for (std::size_t k = 0; k < plan.size(); ++k)
+      if (results[k].trajectory.empty() && results[k].error.empty()) {
+        results[k].spec = plan[k];
+        results[k].error = "no result from its worker (it crashed: see the messages above)";
+      }
+  }
   finished = true;
   printer.join();
   progress.print(true);

@@ -283,9 +283,10 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
   s.world->setTimeStep(params.physics_step);
   s.world->setGravity(Eigen::Vector3d(0, 0, -kGravity));
   {
-    // Separate simulators may run in separate threads (snake_experiment): ODE's initialisation
-    // (dInitODE2 inside DART's detector) is not thread safe, and each thread needs ODE's
-    // per-thread collision data.
+    // ODE's initialisation (dInitODE2 inside DART's detector) is not thread safe, and a thread
+    // that steps a world needs ODE's per-thread data (the component builds the world on one
+    // thread and steps it on another). Two worlds stepped concurrently in one process are still
+    // not safe with DART 6.12's ODE detector: snake_experiment runs workers as processes.
     static std::mutex ode_init;
     std::lock_guard<std::mutex> lock(ode_init);
     s.world->getConstraintSolver()->setCollisionDetector(dart::collision::OdeCollisionDetector::create());

@@ -35,22 +35,30 @@ runtime::Parameters trial_parameters(const ExperimentConfig& config, const Trial
   return runtime::Parameters::load(declarations, node.params, runtime::node_fqn(config.launch.ns, node.name), overrides);
 }
 
-/// Counts window mode changes and window time per mode, windows followed by id.
-class ModeTracker {
+/// Window mode changes, time per mode, peak absitions and mean amplitudes; windows followed by id.
+class WindowStatistics {
  public:
-  void update(const control::ActivationWindows& windows, int plane, double dt, TrialResult& out) {
+  void update(const control::ActivationWindows& windows, std::size_t plane, double dt, TrialResult& out) {
     for (std::size_t j = 0; j < windows.size(); ++j) {
       const control::Window& w = windows[j];
-      auto& slot = last_[static_cast<std::size_t>(plane)][w.id % kSlots];
+      auto& slot = last_[plane][w.id % kSlots];
       if (slot.first == w.id && slot.second != w.mode) ++out.mode_switches;
       slot = {w.id, w.mode};
       out.mode_time[static_cast<int>(w.mode)] += dt * w.presence;
+      out.absition_peak[plane] = std::max(out.absition_peak[plane], std::abs(w.absition));
+      amplitude_sum_[plane] += dt * w.presence * w.amplitude;
+      weight_[plane] += dt * w.presence;
     }
+  }
+  /// Writes the mean amplitudes into `out`.
+  void finish(TrialResult& out) const {
+    for (std::size_t p = 0; p < 2; ++p) out.mean_amplitude[p] = weight_[p] > 0 ? amplitude_sum_[p] / weight_[p] : 0.0;
   }
 
  private:
   static constexpr std::size_t kSlots = 64;  // more than ever alive at once
   std::array<std::array<std::pair<std::uint32_t, control::ComplianceMode>, kSlots>, 2> last_{};
+  std::array<double, 2> amplitude_sum_{}, weight_{};
 };
 
 }  // namespace
@@ -89,7 +97,7 @@ TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec
     hal::CommandFrame command;
     std::optional<hal::CommandFrame> immediate;
     std::string error;
-    ModeTracker modes;
+    WindowStatistics modes;
     double next_sample = 0.0, last_time = 0.0, last_report = 0.0;
     result.trajectory.reserve(static_cast<std::size_t>(config.duration / config.sample_period) + 2);
     auto sample = [&] {
@@ -128,6 +136,7 @@ TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec
         last_report = simulator.time();
       }
     }
+    modes.finish(result);
     result.lateral_offset = core.friction_offset(Plane::kLateral);
     result.dorsal_offset = core.friction_offset(Plane::kDorsal);
     result.rejected_commands = simulator.rejected_commands();

@@ -57,6 +57,10 @@ std::vector<StrategySummary> summarize(const ExperimentConfig& config, const std
       s.mean_mode_switches += static_cast<double>(r.mode_switches);
       s.mean_jams += r.metrics.jams;
       s.mean_jammed_time += r.metrics.jammed_time;
+      for (int p = 0; p < 2; ++p) {
+        s.mean_absition_peak[p] += r.absition_peak[p];
+        s.mean_amplitude[p] += r.mean_amplitude[p];
+      }
       for (int m = 0; m < 3; ++m) {
         s.mode_fraction[m] += r.mode_time[m];
         mode_total += r.mode_time[m];
@@ -71,6 +75,10 @@ std::vector<StrategySummary> summarize(const ExperimentConfig& config, const std
       s.mean_mode_switches /= n;
       s.mean_jams /= n;
       s.mean_jammed_time /= n;
+      for (int p = 0; p < 2; ++p) {
+        s.mean_absition_peak[p] /= n;
+        s.mean_amplitude[p] /= n;
+      }
     }
     for (int m = 0; m < 3; ++m) s.mode_fraction[m] = mode_total > 0 ? s.mode_fraction[m] / mode_total : 0.0;
     for (std::size_t p = 0; p < pose_sum.size(); ++p)
@@ -86,6 +94,7 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
   std::ofstream csv(fs::path(dir) / "trials.csv");
   csv << "index,strategy,pose,trial,start_seed,noise_seed,start_x,start_y,start_heading,displacement,mean_velocity,"
          "path_length,jams,jammed_time,mode_switches,time_nc,time_pdc,time_ndc,lateral_offset,dorsal_offset,"
+         "absition_peak_lateral,absition_peak_dorsal,mean_amplitude_lateral,mean_amplitude_dorsal,"
          "rejected_commands,sim_seconds,wall_seconds,error\n";
   csv << std::setprecision(9);
   for (const auto& r : results) {
@@ -94,6 +103,7 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
         << "," << r.metrics.displacement << "," << r.metrics.mean_velocity << "," << r.metrics.path_length << ","
         << r.metrics.jams << "," << r.metrics.jammed_time << "," << r.mode_switches << "," << r.mode_time[0] << ","
         << r.mode_time[1] << "," << r.mode_time[2] << "," << r.lateral_offset << "," << r.dorsal_offset << ","
+        << r.absition_peak[0] << "," << r.absition_peak[1] << "," << r.mean_amplitude[0] << "," << r.mean_amplitude[1] << ","
         << r.rejected_commands << "," << r.sim_seconds << "," << r.wall_seconds << "," << json_string(r.error) << "\n";
     std::ofstream traj(fs::path(dir) / "trajectories" / (trial_label(r.spec) + ".csv"));
     traj << std::setprecision(17) << "t,cx,cy,cz\n";
@@ -108,10 +118,19 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
   }
   json << std::setprecision(9) << "{\n  \"name\": " << json_string(config.name) << ",\n  \"file\": " << json_string(config.file)
        << ",\n  \"duration\": " << config.duration << ",\n  \"poses\": " << config.poses << ",\n  \"trials_per_pose\": "
-       << config.trials << ",\n  \"trials\": " << results.size() << ",\n  \"jobs\": " << jobs
+       << config.trials << ",\n  \"pose_seed\": " << config.pose_seed << ",\n  \"trial_seed\": " << config.trial_seed
+       << ",\n  \"trials\": " << results.size() << ",\n  \"jobs\": " << jobs
        << ",\n  \"wall_seconds\": " << wall_seconds << ",\n  \"sim_seconds\": " << sim_total
        << ",\n  \"trial_wall_seconds\": " << wall_total << ",\n  \"jam\": {\"window\": " << config.jam.window
-       << ", \"distance\": " << config.jam.distance << "},\n  \"strategies\": [\n";
+       << ", \"distance\": " << config.jam.distance << "},\n  \"overrides\": {";
+  bool first_node = true;
+  for (const auto& [node, list] : config.overrides) {
+    json << (first_node ? "" : ", ") << json_string(node) << ": [";
+    for (std::size_t i = 0; i < list.size(); ++i) json << (i ? ", " : "") << json_string(list[i]);
+    json << "]";
+    first_node = false;
+  }
+  json << "},\n  \"strategies\": [\n";
   for (std::size_t i = 0; i < summaries.size(); ++i) {
     const auto& s = summaries[i];
     json << "    {\"strategy\": " << json_string(std::string(control::to_string(s.strategy))) << ", \"trials\": " << s.trials
@@ -120,7 +139,10 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
          << json_list(s.pose_mean_velocity) << ",\n     \"mean_mode_switches\": " << s.mean_mode_switches
          << ", \"mean_jams\": " << s.mean_jams << ", \"mean_jammed_time\": " << s.mean_jammed_time
          << ", \"mode_fraction\": {\"nc\": " << s.mode_fraction[0] << ", \"pdc\": " << s.mode_fraction[1]
-         << ", \"ndc\": " << s.mode_fraction[2] << "}}" << (i + 1 < summaries.size() ? "," : "") << "\n";
+         << ", \"ndc\": " << s.mode_fraction[2] << "},\n     \"mean_absition_peak\": {\"lateral\": "
+         << s.mean_absition_peak[0] << ", \"dorsal\": " << s.mean_absition_peak[1]
+         << "}, \"mean_amplitude\": {\"lateral\": " << s.mean_amplitude[0] << ", \"dorsal\": " << s.mean_amplitude[1]
+         << "}}" << (i + 1 < summaries.size() ? "," : "") << "\n";
   }
   json << "  ]\n}\n";
 }
@@ -128,14 +150,15 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
 std::string summary_table(const std::vector<StrategySummary>& summaries) {
   std::ostringstream s;
   char line[256];
-  std::snprintf(line, sizeof(line), "%-9s %6s %12s %12s %9s %9s %7s %6s %6s %6s  per-pose mean velocity [cm/s]\n",
-                "strategy", "trials", "v mean[cm/s]", "v std[cm/s]", "switches", "jams", "jam[s]", "NC", "PDC", "NDC");
+  std::snprintf(line, sizeof(line), "%-9s %6s %12s %12s %9s %6s %7s %6s %6s %6s %8s %6s  per-pose mean velocity [cm/s]\n",
+                "strategy", "trials", "v mean[cm/s]", "v std[cm/s]", "switches", "jams", "jam[s]", "NC", "PDC", "NDC",
+                "|Aint|pk", "A mean");
   s << line;
   for (const auto& x : summaries) {
-    std::snprintf(line, sizeof(line), "%-9s %6d %12.2f %12.2f %9.1f %9.1f %7.1f %5.0f%% %5.0f%% %5.0f%% ",
+    std::snprintf(line, sizeof(line), "%-9s %6d %12.2f %12.2f %9.1f %6.1f %7.1f %5.0f%% %5.0f%% %5.0f%% %8.2f %6.2f ",
                   std::string(control::to_string(x.strategy)).c_str(), x.trials, 100 * x.mean_velocity,
                   100 * x.std_velocity, x.mean_mode_switches, x.mean_jams, x.mean_jammed_time, 100 * x.mode_fraction[0],
-                  100 * x.mode_fraction[1], 100 * x.mode_fraction[2]);
+                  100 * x.mode_fraction[1], 100 * x.mode_fraction[2], x.mean_absition_peak[0], x.mean_amplitude[0]);
     s << line;
     for (double v : x.pose_mean_velocity) {
       std::snprintf(line, sizeof(line), " %5.2f", 100 * v);

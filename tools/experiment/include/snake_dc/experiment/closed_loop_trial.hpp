@@ -29,6 +29,8 @@ struct TrialResult {
   std::uint64_t mode_switches = 0;          ///< window mode changes, both planes (in-process only)
   double mode_time[3] = {0, 0, 0};          ///< window-seconds on the body in NC, PDC, NDC (in-process only)
   double lateral_offset = 0, dorsal_offset = 0;  ///< friction offsets used, rad (in-process only)
+  double absition_peak[2] = {0, 0};         ///< largest |absition| of any window, lateral/dorsal, rad·s (in-process only)
+  double mean_amplitude[2] = {0, 0};        ///< window amplitude averaged over window time on the body, rad (in-process only)
   std::uint64_t rejected_commands = 0;      ///< commands the simulator refused
   double sim_seconds = 0;                   ///< simulated
   double wall_seconds = 0;

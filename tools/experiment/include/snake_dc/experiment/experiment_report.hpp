@@ -19,6 +19,8 @@ struct StrategySummary {
   std::vector<double> pose_mean_velocity;      ///< per pose, m/s
   double mean_mode_switches = 0, mean_jams = 0, mean_jammed_time = 0;
   double mode_fraction[3] = {0, 0, 0};         ///< share of window time in NC, PDC, NDC
+  double mean_absition_peak[2] = {0, 0};       ///< mean over trials of the peak |absition|, lateral/dorsal, rad·s
+  double mean_amplitude[2] = {0, 0};           ///< mean over trials of the mean window amplitude, rad
 };
 
 std::vector<StrategySummary> summarize(const ExperimentConfig& config, const std::vector<TrialResult>& results);
