@@ -254,6 +254,32 @@ TEST(Controller, FrictionCalibrationRemovesConstantOffset) {
   EXPECT_LT(cal_max, 0.3 * raw_max);
 }
 
+TEST(Controller, StartupCalibrationRunsOnceFromTheFirstStepForItsDuration) {
+  auto params = planar_params();
+  DirectionalComplianceController c(params);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(params.module_count);
+  StartupCalibration none;
+  EXPECT_TRUE(none.done());
+  EXPECT_FALSE(none.begin_if_due(c, 0.0));
+  EXPECT_FALSE(c.calibrating());
+
+  StartupCalibration schedule(2.0);
+  EXPECT_FALSE(schedule.done());
+  EXPECT_TRUE(schedule.begin_if_due(c, 0.5));  // the first step starts it
+  EXPECT_TRUE(c.calibrating());
+  EXPECT_FALSE(schedule.begin_if_due(c, 0.6));  // once
+  for (double t = 0.5; t < 2.5 - 1e-9; t += 0.005) {
+    ASSERT_EQ(c.step(t, zero, zero), StepStatus::kOk);
+    EXPECT_FALSE(schedule.end_if_due(c, t)) << t;  // not before 0.5 + 2.0 s
+  }
+  ASSERT_EQ(c.step(2.5, zero, zero), StepStatus::kOk);
+  EXPECT_TRUE(schedule.end_if_due(c, 2.5));
+  EXPECT_FALSE(c.calibrating());
+  EXPECT_TRUE(schedule.done());
+  EXPECT_FALSE(schedule.end_if_due(c, 3.0));
+  EXPECT_FALSE(schedule.begin_if_due(c, 3.0));  // never again in this configuration
+}
+
 TEST(Controller, DeterministicBitForBit) {
   auto params = spatial_params();
   params.dorsal.gait.amplitude = 0.2;

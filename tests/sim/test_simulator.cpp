@@ -114,6 +114,46 @@ TEST(Simulator, SameSeedSameCommandsSameTrajectoryBitForBit) {
     EXPECT_EQ(fa.modules[i].spring_deflection, fb.modules[i].spring_deflection);
 }
 
+TEST(Simulator, ReadingFeedbackAgainAtTheSameStepGivesTheSameSampleAndDrawsNoNoise) {
+  // A paused or re-sending lockstep simulator is read more often than it steps: the sensor sample
+  // belongs to the step, so the run cannot depend on how often it was read.
+  auto p = params();
+  p.angle_noise = 0.01;
+  p.torque_noise = 0.1;
+  p.noise_seed = 5;
+  sim::SnakeSimulator once(world("flat"), p), often(world("flat"), p);
+  hal::FeedbackFrame a, b, c;
+  for (int k = 0; k < 20; ++k) {
+    once.feedback(a);
+    often.feedback(b);
+    often.feedback(c);
+    ASSERT_EQ(b.modules[3].output_angle, c.modules[3].output_angle);
+    ASSERT_EQ(a.modules[3].output_angle, b.modules[3].output_angle);  // the extra read drew nothing
+    ASSERT_EQ(a.modules[5].spring_deflection, b.modules[5].spring_deflection);
+    once.step();
+    often.step();
+  }
+  once.feedback(a);
+  often.feedback(b);
+  EXPECT_NE(a.modules[3].output_angle, c.modules[3].output_angle);  // a new step is a new sample
+}
+
+TEST(WorldFiles, StartSeedDrawsAnotherPoseOverTheSameObstacles) {
+  auto w = world("experiment_peg_array");
+  w.start.seed = 11;
+  sim::SnakeSimulator a(w, params());
+  w.start.seed = 12;
+  sim::SnakeSimulator b(w, params());
+  w.start.seed = 11;
+  sim::SnakeSimulator c(w, params());
+  EXPECT_NE(a.start().heading, b.start().heading);
+  EXPECT_EQ(a.start().heading, c.start().heading);
+  ASSERT_EQ(a.obstacles().size(), b.obstacles().size());
+  EXPECT_EQ(a.obstacles()[17].x, b.obstacles()[17].x);
+  EXPECT_GE(a.start().x, -1.0);
+  EXPECT_LE(a.start().x, 1.0);
+}
+
 TEST(Simulator, OpenLoopSerpenoidInPegArrayMovesForward) {
   sim::SnakeSimulator s(world("peg_array"), params());
   const double heading = s.start().heading;

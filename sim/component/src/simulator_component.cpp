@@ -62,6 +62,7 @@ ParameterDeclarations SimulatorComponent::declare() {
   d.declare({"ground_truth_period", ParameterType::kDouble, 0.02, "ground truth period, s of sim time", 0.001, 10.0, {}});
   d.declare({"idle_feedback_rate", ParameterType::kDouble, 50.0, "feedback rate while paused, Hz (wall)", 1.0, 1000.0, {}});
   d.declare({"latency_report", ParameterType::kString, std::string(""), "write loop-latency statistics here on deactivate", {}, {}, {}});
+  d.declare({"latency_warmup", ParameterType::kDouble, 1.0, "sim time before loop latency counts (first cycles wake caches and discovery), s", 0.0, 1e6, {}});
   return d;
 }
 
@@ -113,6 +114,7 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
   }
   lockstep_ = p.get_string("mode") == "lockstep";
   latency_report_ = p.get_string("latency_report");
+  latency_warmup_ = p.get_double("latency_warmup");
   {
     std::lock_guard<std::mutex> lock(mutex_);
     latency_us_.clear();
@@ -135,7 +137,8 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
         const auto& slot = published_[pending_sequence_ % published_.size()];
         if (running_ && slot.first == pending_sequence_ && last_answered_ != pending_sequence_) {
           const double now = steady_seconds();
-          if (latency_us_.size() < latency_us_.capacity()) latency_us_.push_back((now - slot.second) * 1e6);
+          if (sim_time_.load() >= latency_warmup_ && latency_us_.size() < latency_us_.capacity())
+            latency_us_.push_back((now - slot.second) * 1e6);
           last_answered_ = pending_sequence_;
         }
         cv_.notify_all();
@@ -211,7 +214,7 @@ void SimulatorComponent::publish_feedback() {
     auto& slot = published_[e.frame.sequence % published_.size()];
     if (slot.first != e.frame.sequence) {  // a re-send keeps the first publish time
       // Realtime: the previous feedback's period ended; was it answered?
-      if (running_ && !lockstep_ && e.frame.sequence > 0 && last_answered_ != e.frame.sequence - static_cast<std::uint64_t>(steps_per_period_) &&
+      if (running_ && !lockstep_ && sim_time_.load() >= latency_warmup_ && e.frame.sequence > 0 && last_answered_ != e.frame.sequence - static_cast<std::uint64_t>(steps_per_period_) &&
           published_[(e.frame.sequence - static_cast<std::uint64_t>(steps_per_period_)) % published_.size()].first ==
               e.frame.sequence - static_cast<std::uint64_t>(steps_per_period_))
         ++missed_;

@@ -194,10 +194,17 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
                                      std::to_string(world.seed) + ")");
   }
   if (params.pose_jitter > 0) {
+    // A jittered pose must stay clear of the pegs too: redraw (from the noise stream, so still
+    // deterministic) until it is, as an experimenter would re-place the robot.
     std::normal_distribution<double> j(0.0, params.pose_jitter);
-    start_.x += j(s.noise);
-    start_.y += j(s.noise);
-    start_.heading += 2.0 * j(s.noise);  // 1 cm of jitter ~ 0.02 rad
+    const StartPose drawn = start_;
+    for (int tries = 0; tries < 100; ++tries) {
+      start_ = drawn;
+      start_.x += j(s.noise);
+      start_.y += j(s.noise);
+      start_.heading += 2.0 * j(s.noise);  // 1 cm of jitter ~ 0.02 rad
+      if (clear_of_pegs(start_, nullptr)) break;
+    }
   }
   std::string why;
   if (!clear_of_pegs(start_, &why)) throw SimulatorError(why);

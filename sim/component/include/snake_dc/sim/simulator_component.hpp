@@ -13,7 +13,8 @@
 ///   file's start.seed; draws a random start over the same obstacles), pose_jitter (m, 0),
 ///   angle_noise (rad, 0), torque_noise (N·m, 0), encoder_resolution (rad, 0),
 ///   ground_truth_period (s, 0.02), idle_feedback_rate (Hz, 50), latency_report (string, ""):
-///   file to write the loop-latency statistics to on deactivate (they are also logged)
+///   file to write the loop-latency statistics to on deactivate (they are also logged),
+///   latency_warmup (s of sim time, 1): cycles before it are not counted
 /// Lifecycle:
 ///   configure   builds the world (a bad world file or a start pose inside a peg is a FAILURE
 ///               naming the problem); the modules then answer: feedback at idle_feedback_rate
@@ -117,6 +118,7 @@ class SimulatorComponent : public runtime::LifecycleNode {
   std::size_t missed_ = 0;
   std::uint64_t last_answered_ = ~0ull;
   std::string latency_report_;
+  double latency_warmup_ = 1.0;  // s of sim time
 };
 
 }  // namespace snake_dc::sim

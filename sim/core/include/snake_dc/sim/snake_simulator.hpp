@@ -31,7 +31,7 @@ struct SimParams {
   double angle_noise = 0.0;         ///< std of output-angle noise, rad (0: off)
   double torque_noise = 0.0;        ///< std of sensed-torque noise, N·m (0: off)
   double encoder_resolution = 0.0;  ///< output encoder quantum, rad (0: ideal)
-  double pose_jitter = 0.0;         ///< std of start position jitter, m (trial perturbation)
+  double pose_jitter = 0.0;         ///< std of start position jitter, m (trial perturbation; redrawn until clear of pegs)
   std::uint64_t noise_seed = 0;     ///< seeds noise and jitter (0: the world seed)
   double anchor_stiffness = 2000.0; ///< planar friction anchor spring, N/m
   double anchor_damping = 8.0;      ///< planar friction anchor damper, N·s/m
