@@ -18,14 +18,7 @@ using Reader = YamlReader<WorldConfigError>;
 }  // namespace
 
 WorldConfig load_world_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw WorldConfigError(path + ": cannot open world file");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::ParserException& e) {
-    throw WorldConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = Reader::load(path, "world file");
   Reader r{path};
   if (!root.IsMap() || !root["world"]) throw WorldConfigError(path + ": expected a top-level 'world:' map");
   const YAML::Node w = root["world"];

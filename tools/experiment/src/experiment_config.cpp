@@ -13,14 +13,7 @@ namespace snake_dc::experiment {
 using Reader = sim::YamlReader<ExperimentConfigError>;
 
 ExperimentConfig load_experiment_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ExperimentConfigError(path + ": cannot open experiment file");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::ParserException& e) {
-    throw ExperimentConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = Reader::load(path, "experiment file");
   const Reader r{path};
   const YAML::Node x = root["experiment"];
   if (!x || !x.IsMap()) throw ExperimentConfigError(path + ": expected a top-level 'experiment:' map");

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -18,6 +19,16 @@ template <class Error>
 struct YamlReader {
   std::string path;
 
+  /// Parses the file `path`; `what` names it in the error ("world file").
+  static YAML::Node load(const std::string& path, const std::string& what) {
+    std::ifstream in(path);
+    if (!in) throw Error(path + ": cannot open " + what);
+    try {
+      return YAML::Load(in);
+    } catch (const YAML::ParserException& e) {
+      throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    }
+  }
   std::string at(const YAML::Node& n) const {
     return path + (n.Mark().line >= 0 ? ":" + std::to_string(n.Mark().line + 1) : "");
   }
