@@ -75,4 +75,7 @@ if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_experiment SOURCES experiment/test_experiment.cpp
     LIBS snake_dc::experiment snake_dc::runtime LABELS experiment TIMEOUT 300)
   add_dependencies(test_experiment snake_experiment snake_launch snake_sim snake_hal snake_controller)
+  # Two network namespaces as two hosts (root and iproute2; skipped otherwise).
+  snake_dc_add_test(test_multi_host SOURCES dds/test_multi_host.cpp LIBS snake_dc::runtime LABELS dds TIMEOUT 120)
+  add_dependencies(test_multi_host snake_sim snakectl)
 endif()

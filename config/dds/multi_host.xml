@@ -4,9 +4,10 @@
   components/runtime/include/snake_dc/runtime/dds_participant.hpp). Use on a robot network:
     export SNAKE_DC_DDS_PROFILES_FILE=/path/to/multi_host.xml
     export SNAKE_DC_DDS_PROFILE=snake_dc_multi_host
-  Discovery by unicast initial peers (list every host below, replacing the example addresses).
-  Status: loads in Fast DDS 2.9; a two-namespace test on one machine did not discover (Fast DDS
-  treats both namespaces as the same host and uses loopback between them) and is left open.
+  Discovery by unicast initial peers (list every host below, replacing the example addresses),
+  UDPv4 only (shared memory is per machine). Tested between two network namespaces joined by a
+  veth pair with exactly these addresses (tests/dds/test_multi_host.cpp): the simulator's feedback
+  crosses with this profile and does not with the default loopback one.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
