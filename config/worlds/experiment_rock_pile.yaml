@@ -4,8 +4,9 @@ world:
   name: experiment_rock_pile
   terrain: rock_pile
   seed: 3
-  ground_friction: 0.6
-  obstacle_friction: 0.6
+  ground_friction: 0.2      # the skin along the body (rough rock outdoors; same anisotropy 3 as the peg array)
+  lateral_friction: 0.6     # across the body: without anisotropy a serpenoid slithers backward (tested)
+  obstacle_friction: 0.6    # a cap: rocks take the skin's coefficients
   rocks:
     count: 360
     size_min: 0.04

@@ -175,6 +175,22 @@ TEST(Simulator, SerpenoidDirectionFollowsFrictionAnisotropy) {
   EXPECT_LT(run_serpenoid(isotropic, 10.0).x(), -0.1);
 }
 
+TEST(Simulator, ThreeDimensionalGroundHasTheSameAnisotropy) {
+  // The rock-pile physics (DART contacts, free root) on open ground: the skin's anisotropic
+  // friction makes the same wave go head first, isotropic friction takes it backward, as in the
+  // planar model above.
+  auto open_ground = world("rock_pile");
+  open_ground.rocks.count = 0;
+  open_ground.ground_friction = 0.1;
+  open_ground.lateral_friction = 0.3;
+  sim::SnakeSimulator anisotropic(open_ground, params());
+  ASSERT_FALSE(anisotropic.planar());
+  EXPECT_GT(run_serpenoid(anisotropic, 10.0).x(), 0.3);
+  open_ground.lateral_friction = open_ground.ground_friction = 0.3;
+  sim::SnakeSimulator isotropic(open_ground, params());
+  EXPECT_LT(run_serpenoid(isotropic, 10.0).x(), -0.05);
+}
+
 TEST(Simulator, FeedbackTorqueIsStiffnessTimesDeflectionAndFollowsCommands) {
   sim::SnakeSimulator s(world("flat"), params());
   s.apply_commands(hold_all(16, 0.3));

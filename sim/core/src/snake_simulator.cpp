@@ -91,6 +91,11 @@ int SnakeSimulator::module_count() const { return static_cast<int>(impl_->module
 SnakeSimulator::~SnakeSimulator() = default;
 
 namespace {
+/// A coefficient above any skin's: with DART's min() rule the snake's own coefficients apply.
+constexpr double kUnboundedFriction = 100.0;
+}  // namespace
+
+namespace {
 /// ODE's per-thread collision data for the calling thread (the component builds the world in
 /// one thread and steps it in another).
 void ensure_ode_thread_data() {
@@ -128,7 +133,18 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
     tf.translation() = Eigen::Vector3d(length / 2, 0, 0);
     tf.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
     node->setRelativeTransform(tf);
-    node->getDynamicsAspect()->setFrictionCoeff(world.obstacle_friction);
+    if (s.planar) {
+      node->getDynamicsAspect()->setFrictionCoeff(world.obstacle_friction);  // vs pegs; ground: anchors
+    } else {
+      // 3D: the skin's anisotropic friction on every contact (DART takes the smaller coefficient
+      // of the two shapes per direction, and the first direction from the shape that sets one):
+      // ground_friction along the body axis (the capsule's z), lateral_friction across it.
+      auto* dynamics = node->getDynamicsAspect();
+      dynamics->setPrimaryFrictionCoeff(world.ground_friction);
+      dynamics->setSecondaryFrictionCoeff(world.lateral_friction);
+      dynamics->setFirstFrictionDirection(Eigen::Vector3d::UnitZ());
+      dynamics->setFirstFrictionDirectionFrame(node);
+    }
     s.bodies.push_back(bn);
     s.body_lengths.push_back(length);
   }
@@ -282,7 +298,7 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
     pair.first->setTransformFromParentBodyNode(tf);
     auto* node = pair.second->createShapeNodeWith<dd::VisualAspect, dd::CollisionAspect, dd::DynamicsAspect>(
         std::make_shared<dd::BoxShape>(Eigen::Vector3d(40, 40, 0.1)));
-    node->getDynamicsAspect()->setFrictionCoeff(world.ground_friction);
+    node->getDynamicsAspect()->setFrictionCoeff(kUnboundedFriction);  // the skin's coefficients apply
   }
   s.obstacles->setMobile(false);
 

@@ -48,9 +48,9 @@ struct WorldConfig {
   std::string name = "flat";
   Terrain terrain = Terrain::kFlat;
   std::uint64_t seed = 1;
-  double ground_friction = 0.3;    ///< mu along the body axis (planar friction model)
-  double lateral_friction = 0.3;   ///< mu normal to the body axis (anisotropy when different)
-  double obstacle_friction = 0.2;  ///< mu between body and pegs / rocks
+  double ground_friction = 0.3;    ///< the skin's mu along the body axis (3D: on every contact)
+  double lateral_friction = 0.3;   ///< the skin's mu across the body axis (anisotropy when different)
+  double obstacle_friction = 0.2;  ///< mu between body and pegs; for rocks (3D) a cap on the skin's
   PegArrayConfig pegs;
   RockPileConfig rocks;
   StartPose start;
