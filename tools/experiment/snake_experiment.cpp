@@ -8,7 +8,6 @@
 // trajectories/, summary.json and fig6.png; prints a summary table. -p adds a parameter override
 // for a node of the launch (after the experiment's own), e.g. -p controller:lateral.stiffness:=2.0;
 // --pose-seed/--trial-seed draw other poses and perturbations (judge a change on fresh seeds).
-#include <sys/mman.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,13 +17,12 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
-#include <mutex>
 #include <sstream>
 #include <thread>
 
 #include "snake_dc/experiment/closed_loop_trial.hpp"
 #include "snake_dc/experiment/experiment_report.hpp"
-#include "snake_dc/experiment/trial_record.hpp"
+#include "snake_dc/experiment/worker_pool.hpp"
 #include "snake_dc/runtime/child_process.hpp"
 #include "snake_dc/runtime/config_files.hpp"
 
@@ -212,93 +210,13 @@ int main(int argc, char** argv) {
       progress.trial_done();
     }
   } else {
-    // Worker processes (see trial_record.hpp for why not threads) take the next trial from a
-    // counter in shared memory and send progress lines and result records through a pipe.
-    auto* next = static_cast<std::atomic<std::size_t>*>(
-        mmap(nullptr, sizeof(std::atomic<std::size_t>), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0));
-    if (next == MAP_FAILED) fail("cannot map the shared trial counter");
-    new (next) std::atomic<std::size_t>(0);
-    std::vector<pid_t> pids;
-    std::vector<int> pipes;
-    for (int w = 0; w < jobs; ++w) {
-      int fds[2];
-      if (pipe(fds) != 0) fail("cannot create a pipe for worker " + std::to_string(w));
-      const pid_t pid = fork();
-      if (pid < 0) fail("cannot start worker " + std::to_string(w));
-      if (pid == 0) {  // worker: no threads, no DDS; only the trials
-        close(fds[0]);
-        FILE* out = fdopen(fds[1], "w");
-        for (std::size_t k = next->fetch_add(1); k < plan.size(); k = next->fetch_add(1)) {
-          double reported = 0;
-          const TrialResult r = run_trial_in_process(config, plan[k], [&](double t) {
-            std::fprintf(out, "P %.3f\n", t - reported);
-            std::fflush(out);
-            reported = t;
-          });
-          const std::string record = encode_trial_record(r);
-          std::fwrite(record.data(), 1, record.size(), out);
-          std::fflush(out);
-        }
-        std::fclose(out);
-        _exit(0);
-      }
-      close(fds[1]);
-      pids.push_back(pid);
-      pipes.push_back(fds[0]);
+    try {
+      results = run_trials_in_workers(config, plan, jobs,
+                                      {start_printer, [&](double t) { progress.add_sim(t); },
+                                       [&] { progress.trial_done(); }});
+    } catch (const std::exception& e) {
+      fail(e.what());
     }
-    start_printer();
-    std::vector<std::thread> readers;
-    std::mutex results_mutex;
-    for (int fd : pipes) {
-      readers.emplace_back([&, fd] {
-        FILE* in = fdopen(fd, "r");
-        std::string buffer;
-        char chunk[4096];
-        while (std::fgets(chunk, sizeof(chunk), in)) {
-          buffer += chunk;
-          if (buffer.empty() || buffer.back() != '\n') continue;  // a longer line: keep reading
-          if (buffer[0] == 'P') {
-            progress.add_sim(std::atof(buffer.c_str() + 2));
-            buffer.clear();
-            continue;
-          }
-          if (buffer.rfind("R ", 0) == 0) {
-            std::string record;
-            while (std::fgets(chunk, sizeof(chunk), in)) {
-              record += chunk;
-              if (record.size() >= 5 && record.compare(record.size() - 5, 5, "\nend\n") == 0) break;
-            }
-            std::istringstream stream(record);
-            TrialResult r;
-            if (decode_trial_record(buffer.substr(0, buffer.size() - 1), stream, r) && r.spec.index >= 0) {
-              std::lock_guard<std::mutex> lock(results_mutex);
-              const auto k = static_cast<std::size_t>(
-                  std::find_if(plan.begin(), plan.end(), [&](const TrialSpec& t) { return t.index == r.spec.index; }) -
-                  plan.begin());
-              if (k < plan.size()) {
-                r.spec = plan[k];
-                r.metrics = trial_metrics(r.trajectory, config.jam, config.duration);
-                results[k] = std::move(r);
-              }
-            }
-            progress.trial_done();
-          }
-          buffer.clear();
-        }
-        std::fclose(in);
-      });
-    }
-    for (auto& r : readers) r.join();
-    for (pid_t pid : pids) {
-      const int code = runtime::wait_process(pid);
-      if (code != 0) std::cerr << "snake_experiment: a worker exited with " << code << std::endl;
-    }
-    munmap(next, sizeof(std::atomic<std::size_t>));
-    for (std::size_t k = 0; k < plan.size(); ++k)
-      if (results[k].trajectory.empty() && results[k].error.empty()) {
-        results[k].spec = plan[k];
-        results[k].error = "no result from its worker (it crashed: see the messages above)";
-      }
   }
   finished = true;
   printer.join();
