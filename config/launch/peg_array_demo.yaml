@@ -8,5 +8,5 @@ launch:
   plots: true
   nodes:                   # configured in this order, activated in reverse
     - {name: sim, executable: snake_sim, params: [params/sim_peg_array.yaml]}
-    - {name: hal, executable: snake_hal, params: [params/hal.yaml]}
+    - {name: hal, executable: snake_hal, params: [params/hal.yaml, params/hal_lockstep.yaml]}
     - {name: controller, executable: snake_controller, params: [params/controller.yaml]}
