@@ -155,6 +155,7 @@ std::string summary_table(const std::vector<StrategySummary>& summaries) {
                 "|Aint|pk", "A mean");
   s << line;
   for (const auto& x : summaries) {
+    if (x.trials == 0 && x.failed == 0) continue;  // not in this run (--only)
     std::snprintf(line, sizeof(line), "%-9s %6d %12.2f %12.2f %9.1f %6.1f %7.1f %5.0f%% %5.0f%% %5.0f%% %8.2f %6.2f ",
                   std::string(control::to_string(x.strategy)).c_str(), x.trials, 100 * x.mean_velocity,
                   100 * x.std_velocity, x.mean_mode_switches, x.mean_jams, x.mean_jammed_time, 100 * x.mode_fraction[0],
