@@ -159,6 +159,7 @@ TEST(TrialRecord, RoundTripsEveryBit) {
   EXPECT_EQ(back.start_heading, r.start_heading);
   EXPECT_EQ(back.mean_amplitude[0], r.mean_amplitude[0]);
   EXPECT_EQ(back.wall_seconds, r.wall_seconds);
+  EXPECT_EQ(back.self_contact_time, r.self_contact_time);
   ASSERT_EQ(back.trajectory.size(), r.trajectory.size());
   for (std::size_t i = 0; i < r.trajectory.size(); ++i) ASSERT_EQ(back.trajectory[i].x, r.trajectory[i].x);
   std::istringstream cut(text.substr(0, text.size() / 2));
@@ -215,7 +216,7 @@ TEST(SnakeExperiment, WritesOneRowPerTrialTheSummaryAndTheFigure) {
   EXPECT_NE(summary.find("\"strategy\": \"pdc\", \"trials\": 2, \"failed\": 0"), std::string::npos) << summary;
   EXPECT_TRUE(fs::exists(dir / "trajectories" / "pdc_p1_t0.csv"));
   EXPECT_TRUE(fs::exists(dir / "fig6.png")) << output;
-  EXPECT_NE(output.find("strategy  trials v mean[cm/s]"), std::string::npos);
+  EXPECT_NE(output.find("strategy  trials v mean[cm/s]"), std::string::npos) << output;
 
   EXPECT_EQ(run_command({built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"), "--strategies",
                          "fast"},

@@ -191,6 +191,19 @@ TEST(Simulator, ThreeDimensionalGroundHasTheSameAnisotropy) {
   EXPECT_LT(run_serpenoid(isotropic, 10.0).x(), -0.05);
 }
 
+TEST(Simulator, SelfContactsAreCountedWhenTheBodyCoils) {
+  sim::SnakeSimulator s(world("flat"), params());
+  std::size_t most = s.self_contact_count();
+  EXPECT_EQ(most, 0u);  // straight
+  s.apply_commands(hold_all(16, 1.5));  // every joint to 1.5 rad the same way: the body coils
+  for (int k = 0; k < 3000; ++k) {
+    s.step();
+    ASSERT_LE(s.self_contact_count(), s.contact_count());  // a subset of the step's contacts
+    most = std::max(most, s.self_contact_count());
+  }
+  EXPECT_GT(most, 0u);
+}
+
 TEST(Simulator, FeedbackTorqueIsStiffnessTimesDeflectionAndFollowsCommands) {
   sim::SnakeSimulator s(world("flat"), params());
   s.apply_commands(hold_all(16, 0.3));

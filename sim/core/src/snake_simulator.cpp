@@ -483,6 +483,18 @@ std::size_t SnakeSimulator::contact_count() const {
   return impl_->world->getLastCollisionResult().getNumContacts();
 }
 
+std::size_t SnakeSimulator::self_contact_count() const {
+  std::size_t n = 0;
+  const auto* snake = impl_->snake.get();
+  auto on_snake = [snake](const dart::collision::CollisionObject* o) {
+    const auto* node = dynamic_cast<const dd::ShapeNode*>(o->getShapeFrame());
+    return node && node->getSkeleton().get() == snake;
+  };
+  for (const auto& c : impl_->world->getLastCollisionResult().getContacts())
+    n += on_snake(c.collisionObject1) && on_snake(c.collisionObject2);
+  return n;
+}
+
 std::vector<double> SnakeSimulator::joint_positions() const {
   std::vector<double> q;
   for (const auto& m : impl_->modules) q.push_back(m.joint ? m.joint->getPosition(0) : 0.0);

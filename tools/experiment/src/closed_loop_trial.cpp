@@ -131,6 +131,7 @@ TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec
       }
       last_time = time;
       for (int k = 0; k < ss.steps_per_period; ++k) simulator.step();
+      if (simulator.self_contact_count() > 0) result.self_contact_time += ss.control_period;
       if (progress && simulator.time() - last_report >= 1.0) {
         progress(simulator.time());
         last_report = simulator.time();

@@ -57,6 +57,7 @@ std::vector<StrategySummary> summarize(const ExperimentConfig& config, const std
       s.mean_mode_switches += static_cast<double>(r.mode_switches);
       s.mean_jams += r.metrics.jams;
       s.mean_jammed_time += r.metrics.jammed_time;
+      s.mean_self_contact_time += r.self_contact_time;
       for (int p = 0; p < 2; ++p) {
         s.mean_absition_peak[p] += r.absition_peak[p];
         s.mean_amplitude[p] += r.mean_amplitude[p];
@@ -75,6 +76,7 @@ std::vector<StrategySummary> summarize(const ExperimentConfig& config, const std
       s.mean_mode_switches /= n;
       s.mean_jams /= n;
       s.mean_jammed_time /= n;
+      s.mean_self_contact_time /= n;
       for (int p = 0; p < 2; ++p) {
         s.mean_absition_peak[p] /= n;
         s.mean_amplitude[p] /= n;
@@ -95,7 +97,7 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
   csv << "index,strategy,pose,trial,start_seed,noise_seed,start_x,start_y,start_heading,displacement,mean_velocity,"
          "path_length,jams,jammed_time,mode_switches,time_nc,time_pdc,time_ndc,lateral_offset,dorsal_offset,"
          "absition_peak_lateral,absition_peak_dorsal,mean_amplitude_lateral,mean_amplitude_dorsal,"
-         "rejected_commands,sim_seconds,wall_seconds,error\n";
+         "self_contact_time,rejected_commands,sim_seconds,wall_seconds,error\n";
   csv << std::setprecision(9);
   for (const auto& r : results) {
     csv << r.spec.index << "," << control::to_string(r.spec.strategy) << "," << r.spec.pose << "," << r.spec.trial << ","
@@ -104,6 +106,7 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
         << r.metrics.jams << "," << r.metrics.jammed_time << "," << r.mode_switches << "," << r.mode_time[0] << ","
         << r.mode_time[1] << "," << r.mode_time[2] << "," << r.lateral_offset << "," << r.dorsal_offset << ","
         << r.absition_peak[0] << "," << r.absition_peak[1] << "," << r.mean_amplitude[0] << "," << r.mean_amplitude[1] << ","
+        << r.self_contact_time << ","
         << r.rejected_commands << "," << r.sim_seconds << "," << r.wall_seconds << "," << json_string(r.error) << "\n";
     std::ofstream traj(fs::path(dir) / "trajectories" / (trial_label(r.spec) + ".csv"));
     traj << std::setprecision(17) << "t,cx,cy,cz\n";
@@ -141,7 +144,8 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
          << ", \"mode_fraction\": {\"nc\": " << s.mode_fraction[0] << ", \"pdc\": " << s.mode_fraction[1]
          << ", \"ndc\": " << s.mode_fraction[2] << "},\n     \"mean_absition_peak\": {\"lateral\": "
          << s.mean_absition_peak[0] << ", \"dorsal\": " << s.mean_absition_peak[1]
-         << "}, \"mean_amplitude\": {\"lateral\": " << s.mean_amplitude[0] << ", \"dorsal\": " << s.mean_amplitude[1]
+         << "}, \"mean_self_contact_time\": " << s.mean_self_contact_time
+         << ", \"mean_amplitude\": {\"lateral\": " << s.mean_amplitude[0] << ", \"dorsal\": " << s.mean_amplitude[1]
          << "}}" << (i + 1 < summaries.size() ? "," : "") << "\n";
   }
   json << "  ]\n}\n";
@@ -150,16 +154,17 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
 std::string summary_table(const std::vector<StrategySummary>& summaries) {
   std::ostringstream s;
   char line[256];
-  std::snprintf(line, sizeof(line), "%-9s %6s %12s %12s %9s %6s %7s %6s %6s %6s %8s %6s  per-pose mean velocity [cm/s]\n",
+  std::snprintf(line, sizeof(line), "%-9s %6s %12s %12s %9s %6s %7s %6s %6s %6s %8s %6s %7s  per-pose mean velocity [cm/s]\n",
                 "strategy", "trials", "v mean[cm/s]", "v std[cm/s]", "switches", "jams", "jam[s]", "NC", "PDC", "NDC",
-                "|Aint|pk", "A mean");
+                "|Aint|pk", "A mean", "self[s]");
   s << line;
   for (const auto& x : summaries) {
     if (x.trials == 0 && x.failed == 0) continue;  // not in this run (--only)
-    std::snprintf(line, sizeof(line), "%-9s %6d %12.2f %12.2f %9.1f %6.1f %7.1f %5.0f%% %5.0f%% %5.0f%% %8.2f %6.2f ",
+    std::snprintf(line, sizeof(line), "%-9s %6d %12.2f %12.2f %9.1f %6.1f %7.1f %5.0f%% %5.0f%% %5.0f%% %8.2f %6.2f %7.1f ",
                   std::string(control::to_string(x.strategy)).c_str(), x.trials, 100 * x.mean_velocity,
                   100 * x.std_velocity, x.mean_mode_switches, x.mean_jams, x.mean_jammed_time, 100 * x.mode_fraction[0],
-                  100 * x.mode_fraction[1], 100 * x.mode_fraction[2], x.mean_absition_peak[0], x.mean_amplitude[0]);
+                  100 * x.mode_fraction[1], 100 * x.mode_fraction[2], x.mean_absition_peak[0], x.mean_amplitude[0],
+                  x.mean_self_contact_time);
     s << line;
     for (double v : x.pose_mean_velocity) {
       std::snprintf(line, sizeof(line), " %5.2f", 100 * v);

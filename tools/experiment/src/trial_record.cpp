@@ -17,7 +17,7 @@ std::string encode_trial_record(const TrialResult& r) {
   s << "stats " << r.mode_switches << " " << r.mode_time[0] << " " << r.mode_time[1] << " " << r.mode_time[2] << " "
     << r.lateral_offset << " " << r.dorsal_offset << " " << r.absition_peak[0] << " " << r.absition_peak[1] << " "
     << r.mean_amplitude[0] << " " << r.mean_amplitude[1] << " " << r.rejected_commands << " " << r.sim_seconds << " "
-    << r.wall_seconds << "\n";
+    << r.wall_seconds << " " << r.self_contact_time << "\n";
   s << "trajectory " << r.trajectory.size() << "\n";
   for (const auto& p : r.trajectory) s << p.t << " " << p.x << " " << p.y << " " << p.z << "\n";
   s << "end\n";
@@ -34,7 +34,7 @@ bool decode_trial_record(const std::string& first_line, std::istream& in, TrialR
   if (!(in >> tag >> r.start_x >> r.start_y >> r.start_heading) || tag != "start") return false;
   if (!(in >> tag >> r.mode_switches >> r.mode_time[0] >> r.mode_time[1] >> r.mode_time[2] >> r.lateral_offset >>
         r.dorsal_offset >> r.absition_peak[0] >> r.absition_peak[1] >> r.mean_amplitude[0] >> r.mean_amplitude[1] >>
-        r.rejected_commands >> r.sim_seconds >> r.wall_seconds) ||
+        r.rejected_commands >> r.sim_seconds >> r.wall_seconds >> r.self_contact_time) ||
       tag != "stats")
     return false;
   std::size_t n = 0;

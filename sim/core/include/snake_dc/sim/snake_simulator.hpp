@@ -82,6 +82,8 @@ class SnakeSimulator {
   void push(int link, const Eigen::Vector3d& force);
   /// Contacts in the last physics step (cheap, unlike body()).
   std::size_t contact_count() const;
+  /// Of those, contacts between two of the snake's own bodies (self-collision).
+  std::size_t self_contact_count() const;
   /// Total kinetic energy, J.
   double kinetic_energy() const;
   /// "bodyA <-> bodyB" for each contact of the last step (diagnostics).

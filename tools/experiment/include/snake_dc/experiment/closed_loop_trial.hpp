@@ -32,6 +32,7 @@ struct TrialResult {
   double absition_peak[2] = {0, 0};         ///< largest |absition| of any window, lateral/dorsal, rad·s (in-process only)
   double mean_amplitude[2] = {0, 0};        ///< window amplitude averaged over window time on the body, rad (in-process only)
   std::uint64_t rejected_commands = 0;      ///< commands the simulator refused
+  double self_contact_time = 0;             ///< s with the body touching itself, sampled per control period (in-process only)
   double sim_seconds = 0;                   ///< simulated
   double wall_seconds = 0;
 };

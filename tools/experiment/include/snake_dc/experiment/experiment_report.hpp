@@ -21,6 +21,7 @@ struct StrategySummary {
   double mode_fraction[3] = {0, 0, 0};         ///< share of window time in NC, PDC, NDC
   double mean_absition_peak[2] = {0, 0};       ///< mean over trials of the peak |absition|, lateral/dorsal, rad·s
   double mean_amplitude[2] = {0, 0};           ///< mean over trials of the mean window amplitude, rad
+  double mean_self_contact_time = 0;           ///< s per trial with the body touching itself
 };
 
 std::vector<StrategySummary> summarize(const ExperimentConfig& config, const std::vector<TrialResult>& results);
