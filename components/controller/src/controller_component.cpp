@@ -106,19 +106,25 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
   const control::ControllerParams& params = setup.params;
   calibration_file_ = setup.calibration_mode == "startup" ? setup.calibration_file : "";
   state_timeout_ = p.get_double("state_timeout");
-  std::lock_guard<std::mutex> lock(mutex_);
-  core_ = std::make_unique<control::DirectionalComplianceController>(params);
-  calibration_ = control::StartupCalibration(setup.calibration_duration);
-  if (setup.calibration_mode == "file") {
-    core_->set_friction_offset(Plane::kLateral, setup.lateral_offset);
-    core_->set_friction_offset(Plane::kDorsal, setup.dorsal_offset);
-  }
+  auto endpoints = std::make_unique<Endpoints>(*this);
   const auto n = static_cast<Eigen::Index>(params.module_count);
-  endpoints_ = std::make_unique<Endpoints>(*this);
-  endpoints_->angles = Eigen::VectorXd::Zero(n);
-  endpoints_->torques = Eigen::VectorXd::Zero(n);
-  endpoints_->state_msg.position_setpoints().resize(static_cast<std::size_t>(n));
-  endpoints_->state_msg.external_torque().resize(static_cast<std::size_t>(n));
+  endpoints->angles = Eigen::VectorXd::Zero(n);
+  endpoints->torques = Eigen::VectorXd::Zero(n);
+  endpoints->state_msg.position_setpoints().resize(static_cast<std::size_t>(n));
+  endpoints->state_msg.external_torque().resize(static_cast<std::size_t>(n));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    core_ = std::make_unique<control::DirectionalComplianceController>(params);
+    calibration_ = control::StartupCalibration(setup.calibration_duration);
+    if (setup.calibration_mode == "file") {
+      core_->set_friction_offset(Plane::kLateral, setup.lateral_offset);
+      core_->set_friction_offset(Plane::kDorsal, setup.dorsal_offset);
+    }
+    endpoints_ = std::move(endpoints);
+  }
+  // Readers are created outside mutex_: creating one matches the writers of this process, and a
+  // writer that delivers intra-process meanwhile runs our callback, which waits for mutex_ while
+  // holding Fast DDS locks the creation needs (a deadlock seen once under load, composed).
   endpoints_->joint_states = std::make_unique<Subscription<sensor_msgs::msg::JointStatePubSubType>>(
       participant(), topic_to_dds(resolve("joint_states")), QosProfile::sensor_data(),
       [this](const sensor_msgs::msg::JointState& js, const auto&) {

@@ -101,13 +101,20 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
   safe_mode_ = params.inactive_mode;
   configure_timeout_ = p.get_double("configure_timeout");
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    core_ = std::make_unique<HalCore>(calibration, params);
-    core_->reset(steady_seconds());
-    endpoints_ = std::make_unique<Endpoints>(*this);
-    auto& names = endpoints_->state_msg.name();
+    auto endpoints = std::make_unique<Endpoints>(*this);
+    auto& names = endpoints->state_msg.name();
     for (const auto& m : calibration.modules) names.push_back(m.joint_name);
-    endpoints_->state_msg.header().frame_id("snake_base");
+    endpoints->state_msg.header().frame_id("snake_base");
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      core_ = std::make_unique<HalCore>(calibration, params);
+      core_->reset(steady_seconds());
+      endpoints_ = std::move(endpoints);
+    }
+    // Bus and reader outside mutex_ (see the controller's on_configure: an intra-process delivery
+    // during reader creation would wait for mutex_ in our callback). The bus first: the command
+    // callback writes to it.
+    bus_ = bus_factory_(*this);
     endpoints_->commands = std::make_unique<Subscription<snake_msgs::msg::JointCommandPubSubType>>(
         participant(), topic_to_dds(resolve("joint_commands")), QosProfile::sensor_data(),
         [this](const snake_msgs::msg::JointCommand& m, const auto&) {
@@ -119,7 +126,6 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
           guard.unlock();
           if (result == CommandResult::kForwarded) bus_->write(frame);
         });
-    bus_ = bus_factory_(*this);
   }
   std::string error;
   if (!bus_->open([this](const FeedbackFrame& f) { handle_feedback(f); }, error)) {
