@@ -82,11 +82,6 @@ class Progress {
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
 };
 
-std::string bin_dir() {
-  std::error_code ec;
-  return fs::read_symlink("/proc/self/exe", ec).parent_path().string();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -148,9 +143,7 @@ int main(int argc, char** argv) {
     if (colon == std::string::npos || o.find(":=") == std::string::npos || o.find(":=") <= colon)
       fail("-p: expected NODE:key:=value, got '" + o + "'");
     const std::string node = o.substr(0, colon);
-    bool known = false;
-    for (const auto& n : config.launch.nodes) known = known || n.name == node;
-    if (!known) fail("-p: no node '" + node + "' in " + config.launch_file);
+    if (!config.launch.node_named(node)) fail("-p: no node '" + node + "' in " + config.launch_file);
     config.overrides[node].push_back(o.substr(colon + 1));
   }
   if (pose_seed > 0) config.pose_seed = static_cast<std::uint64_t>(pose_seed);
@@ -189,7 +182,7 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<TrialResult> results(plan.size());
   Progress progress(plan.size(), config.duration * static_cast<double>(plan.size()));
-  const std::string launcher = (fs::path(bin_dir()) / "snake_launch").string();
+  const std::string launcher = (fs::path(runtime::executable_dir()) / "snake_launch").string();
   if (dds && !fs::exists(launcher)) fail("--dds: snake_launch not found next to snake_experiment (" + launcher + ")");
   std::atomic<bool> finished{false};
   std::thread printer;

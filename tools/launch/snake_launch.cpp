@@ -66,18 +66,13 @@ LaunchSpec load_launch(const std::string& path) {
   }
 }
 
-std::string bin_dir() {
-  std::error_code ec;
-  return fs::read_symlink("/proc/self/exe", ec).parent_path().string();
-}
-
 std::string find_executable(const std::string& name) {
-  for (const fs::path& dir : {fs::path(bin_dir()), fs::path(bin_dir()) / ".." / "sim" / "component",
-                              fs::path(bin_dir()) / ".." / "hal" / "component",
-                              fs::path(bin_dir()) / ".." / "components" / "controller"}) {
+  for (const fs::path& dir : {fs::path(executable_dir()), fs::path(executable_dir()) / ".." / "sim" / "component",
+                              fs::path(executable_dir()) / ".." / "hal" / "component",
+                              fs::path(executable_dir()) / ".." / "components" / "controller"}) {
     if (fs::exists(dir / name)) return (dir / name).string();
   }
-  fail("executable '" + name + "' not found next to snake_launch (" + bin_dir() + ")");
+  fail("executable '" + name + "' not found next to snake_launch (" + executable_dir() + ")");
 }
 
 using ChangeStateClient =
@@ -469,7 +464,7 @@ int main(int argc, char** argv) {
               wall_total > 0 ? sim_time / wall_total : 0.0);
   if (spec.plots) {
     const std::string script = find_config_file("../tools/plot_run.py");
-    const std::string installed = (fs::path(bin_dir()) / ".." / "share" / "snake_dc" / "tools" / "plot_run.py").string();
+    const std::string installed = (fs::path(executable_dir()) / ".." / "share" / "snake_dc" / "tools" / "plot_run.py").string();
     const std::string plot = fs::exists(installed) ? installed : script;
     if (!plot.empty() && fs::exists(plot)) {
       const std::string cmd = "/usr/bin/python3 '" + plot + "' '" + run_dir.string() + "'";

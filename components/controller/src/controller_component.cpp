@@ -95,6 +95,15 @@ ControllerSetup controller_setup_from(const Parameters& p) {
   return setup;
 }
 
+std::unique_ptr<control::DirectionalComplianceController> make_controller_core(const ControllerSetup& setup) {
+  auto core = std::make_unique<control::DirectionalComplianceController>(setup.params);
+  if (setup.calibration_mode == "file") {
+    core->set_friction_offset(Plane::kLateral, setup.lateral_offset);
+    core->set_friction_offset(Plane::kDorsal, setup.dorsal_offset);
+  }
+  return core;
+}
+
 CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
   ControllerSetup setup;
   try {
@@ -114,12 +123,8 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
   endpoints->state_msg.external_torque().resize(static_cast<std::size_t>(n));
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    core_ = std::make_unique<control::DirectionalComplianceController>(params);
+    core_ = make_controller_core(setup);
     calibration_ = control::StartupCalibration(setup.calibration_duration);
-    if (setup.calibration_mode == "file") {
-      core_->set_friction_offset(Plane::kLateral, setup.lateral_offset);
-      core_->set_friction_offset(Plane::kDorsal, setup.dorsal_offset);
-    }
     endpoints_ = std::move(endpoints);
   }
   // Readers are created outside mutex_: creating one matches the writers of this process, and a

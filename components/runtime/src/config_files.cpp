@@ -7,11 +7,17 @@ namespace snake_dc::runtime {
 
 namespace fs = std::filesystem;
 
-std::string installed_config_dir() {
+std::string executable_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) return {};
-  return (exe.parent_path().parent_path() / "share" / "snake_dc" / "config").string();
+  return exe.parent_path().string();
+}
+
+std::string installed_config_dir() {
+  const std::string bin = executable_dir();
+  if (bin.empty()) return {};
+  return (fs::path(bin).parent_path() / "share" / "snake_dc" / "config").string();
 }
 
 std::string find_config_file(const std::string& path) {

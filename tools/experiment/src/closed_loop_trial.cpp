@@ -64,7 +64,7 @@ class WindowStatistics {
 }  // namespace
 
 TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec& trial,
-                                 const std::function<void(double)>& progress, const std::atomic<bool>* cancel) {
+                                 const std::function<void(double)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   TrialResult result;
   result.spec = trial;
@@ -82,12 +82,9 @@ TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec
     hal::HalCore hal(hs.calibration, hs.params);
     hal.reset(0.0);
     hal.set_active(true, 0.0);
-    control::DirectionalComplianceController core(cs.params);
+    const auto core_owner = controller::make_controller_core(cs);
+    control::DirectionalComplianceController& core = *core_owner;
     control::StartupCalibration calibration(cs.calibration_duration);
-    if (cs.calibration_mode == "file") {
-      core.set_friction_offset(Plane::kLateral, cs.lateral_offset);
-      core.set_friction_offset(Plane::kDorsal, cs.dorsal_offset);
-    }
 
     const auto n = static_cast<Eigen::Index>(cs.params.module_count);
     Eigen::VectorXd angles(n), torques(n);
@@ -108,7 +105,6 @@ TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec
     while (true) {
       if (simulator.time() + 1e-12 >= next_sample) sample();  // as the simulator component's ground truth
       if (simulator.time() >= config.duration - 1e-9) break;
-      if (cancel && cancel->load()) throw std::runtime_error("cancelled");
       simulator.feedback(feedback);
       if (!hal.on_feedback(feedback, simulator.time(), states, error, immediate))
         throw std::runtime_error("HAL refused the feedback: " + error);

@@ -32,9 +32,7 @@ ExperimentConfig load_experiment_config(const std::string& path) {
     if (!o.IsMap()) r.fail(o, "experiment.overrides", "expected a map of node name -> list of 'key:=value'");
     for (const auto& e : o) {
       const std::string node = e.first.Scalar();
-      bool known = false;
-      for (const auto& n : c.launch.nodes) known = known || n.name == node;
-      if (!known) r.fail(e.first, "experiment.overrides." + node, "no node '" + node + "' in " + c.launch_file);
+      if (!c.launch.node_named(node)) r.fail(e.first, "experiment.overrides." + node, "no node '" + node + "' in " + c.launch_file);
       for (const auto& v : r.strings(e.second, "experiment.overrides." + node)) {
         if (v.find(":=") == std::string::npos)
           r.fail(e.second, "experiment.overrides." + node, "expected 'key:=value', got '" + v + "'");

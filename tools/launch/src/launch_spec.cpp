@@ -14,6 +14,12 @@ const NodeSpec* LaunchSpec::node_running(const std::string& executable) const {
   return nullptr;
 }
 
+const NodeSpec* LaunchSpec::node_named(const std::string& node_name) const {
+  for (const auto& n : nodes)
+    if (n.name == node_name) return &n;
+  return nullptr;
+}
+
 LaunchSpec load_launch_spec(const std::string& path) {
   LaunchSpec spec;
   YAML::Node root;

@@ -54,6 +54,9 @@ struct ControllerSetup {
 /// file and what it should hold.
 ControllerSetup controller_setup_from(const runtime::Parameters& p);
 
+/// A core built from the setup: its parameters, and the file's friction offsets for "file".
+std::unique_ptr<control::DirectionalComplianceController> make_controller_core(const ControllerSetup& setup);
+
 class ControllerComponent : public runtime::LifecycleNode {
  public:
   explicit ControllerComponent(Options options);

@@ -13,4 +13,7 @@ std::string find_config_file(const std::string& path);
 /// The installed config directory next to the running executable (may not exist).
 std::string installed_config_dir();
 
+/// The directory of the running executable ("" if /proc/self/exe cannot be read).
+std::string executable_dir();
+
 }  // namespace snake_dc::runtime

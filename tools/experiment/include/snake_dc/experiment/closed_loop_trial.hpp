@@ -9,7 +9,6 @@
 ///    back from the run's ground_truth.csv.
 /// For the same trial both give the same trajectory (tests/experiment).
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -38,10 +37,9 @@ struct TrialResult {
 };
 
 /// Runs `trial` in-process for config.duration s of sim time. `progress` (optional) gets the sim
-/// time now and then; `cancel` (optional) stops early (the result is then marked with an error).
+/// time now and then.
 TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec& trial,
-                                 const std::function<void(double)>& progress = {},
-                                 const std::atomic<bool>* cancel = nullptr);
+                                 const std::function<void(double)>& progress = {});
 
 /// Runs `trial` through snake_launch (`snake_launch` is its path) in namespace `ns`, writing the
 /// run into `output_dir`. The metrics come from the recorded ground truth.

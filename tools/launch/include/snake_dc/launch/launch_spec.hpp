@@ -23,6 +23,8 @@ struct LaunchSpec {
 
   /// The node running `executable` ("snake_sim"), or nullptr.
   const NodeSpec* node_running(const std::string& executable) const;
+  /// The node called `name` ("sim"), or nullptr.
+  const NodeSpec* node_named(const std::string& node_name) const;
 };
 
 /// Thrown for a bad launch file; what() names the file and the problem.
