@@ -79,3 +79,8 @@ if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_multi_host SOURCES dds/test_multi_host.cpp LIBS snake_dc::runtime LABELS dds TIMEOUT 120)
   add_dependencies(test_multi_host snake_sim snakectl)
 endif()
+
+# Every colcon option and event handler that ./run's build line passes is known to the installed
+# colcon (a missing extension package fails here by name, not as colcon's usage dump).
+add_test(NAME setup_colcon_options COMMAND ${PROJECT_SOURCE_DIR}/run check-colcon)
+set_tests_properties(setup_colcon_options PROPERTIES TIMEOUT 60 LABELS setup)
