@@ -1,13 +1,16 @@
 // snake_experiment: the paper's comparison (Fig. 6) from an experiment file.
 //   snake_experiment EXPERIMENT.yaml [--jobs N] [--output DIR] [--duration S] [--poses N]
 //                    [--trials N] [--strategies nc,ds,...] [--pose-seed N] [--trial-seed N]
-//                    [--dds] [--only INDEX] [--no-plots] [-p NODE:key:=value]...
+//                    [--dds] [--only INDEX] [--no-plots] [--calibrate-on WORLD | --no-calibration]
+//                    [-p NODE:key:=value]...
 // Runs strategies x poses x trials, each config.duration s of sim time, in-process in N worker
 // processes (default: one per core), or with --dds one after another through snake_launch (the
 // full component stack over Fast DDS). Writes runs/experiments/<stamp>-<name>/ with trials.csv,
 // trajectories/, summary.json and fig6.png; prints a summary table. -p adds a parameter override
 // for a node of the launch (after the experiment's own), e.g. -p controller:lateral.stiffness:=2.0;
 // --pose-seed/--trial-seed draw other poses and perturbations (judge a change on fresh seeds).
+// --calibrate-on WORLD runs the paper's friction calibration on that open ground before the
+// trials (the experiment file's `calibration:` does the same); --no-calibration skips the file's.
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,6 +19,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -40,7 +44,8 @@ namespace {
 const char* kUsage =
     "usage: snake_experiment EXPERIMENT.yaml [--jobs N] [--output DIR] [--duration S] [--poses N]\n"
     "                        [--trials N] [--strategies nc,pdc,ndc,ds] [--pose-seed N] [--trial-seed N]\n"
-    "                        [--dds] [--only INDEX] [--no-plots] [-p NODE:key:=value]...\n";
+    "                        [--dds] [--only INDEX] [--no-plots] [--calibrate-on WORLD | --no-calibration]\n"
+    "                        [-p NODE:key:=value]...\n";
 
 std::string format_duration(double s) {
   char text[32];
@@ -92,7 +97,8 @@ int main(int argc, char** argv) {
   std::string strategies;
   std::vector<std::string> overrides;
   long long pose_seed = -1, trial_seed = -1;
-  bool dds = false, plots = true;
+  bool dds = false, plots = true, no_calibration = false;
+  std::string calibrate_on;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -120,6 +126,8 @@ int main(int argc, char** argv) {
     else if (a == "--trial-seed") trial_seed = static_cast<long long>(number(next()));
     else if (a == "-p") overrides.push_back(next());
     else if (a == "--dds") dds = true;
+    else if (a == "--calibrate-on") calibrate_on = next();
+    else if (a == "--no-calibration") no_calibration = true;
     else if (a == "--no-plots") plots = false;
     else if (a == "-h" || a == "--help") {
       std::cout << kUsage;
@@ -146,6 +154,13 @@ int main(int argc, char** argv) {
     if (!config.launch.node_named(node)) fail("-p: no node '" + node + "' in " + config.launch_file);
     config.overrides[node].push_back(o.substr(colon + 1));
   }
+  if (!calibrate_on.empty() && no_calibration) fail("--calibrate-on and --no-calibration exclude each other");
+  if (!calibrate_on.empty()) {
+    if (runtime::find_config_file(calibrate_on).empty()) fail("--calibrate-on: no such world file '" + calibrate_on + "'");
+    config.calibration.enabled = true;
+    config.calibration.world = calibrate_on;
+  }
+  if (no_calibration) config.calibration.enabled = false;
   if (pose_seed > 0) config.pose_seed = static_cast<std::uint64_t>(pose_seed);
   if (trial_seed > 0) config.trial_seed = static_cast<std::uint64_t>(trial_seed);
   if (duration > 0) config.duration = duration;
@@ -178,6 +193,27 @@ int main(int argc, char** argv) {
               config.name.c_str(), plan.size(), config.duration, config.strategies.size(), config.poses, config.trials,
               dds ? "through DDS (snake_launch)" : "in-process", jobs, jobs == 1 ? "" : "s", dir.string().c_str());
   std::fflush(stdout);
+
+  if (config.calibration.enabled) {
+    // The paper's protocol: calibrate on open ground first; every trial then loads the offsets.
+    const std::string offsets_file = fs::absolute(dir / "friction_offsets.yaml").string();
+    try {
+      const CalibrationRun cal = run_open_ground_calibration(config, offsets_file);
+      use_calibration_file(config, offsets_file);
+      std::ofstream drift(dir / "open_ground.csv");
+      drift << "plane,region,peak_abs_absition\n";
+      for (int p = 0; p < 2; ++p) {
+        const char* plane = p == 0 ? "lateral" : "dorsal";
+        drift << plane << ",window," << cal.run.absition_peak[p] << "\n";
+        for (std::size_t r = 0; r < cal.region_drift[p].size(); ++r) drift << plane << "," << r << "," << cal.region_drift[p][r] << "\n";
+      }
+      std::printf("snake_experiment: open-ground calibration on %s: lateral offset %.4f rad; drift over %.0f s: peak |absition| %.3f rad·s (lateral), %.3f (dorsal); %.2f cm/s -> %s\n",
+                  config.calibration.world.c_str(), cal.run.lateral_offset, config.calibration.drift,
+                  cal.run.absition_peak[0], cal.run.absition_peak[1], 100.0 * cal.run.metrics.mean_velocity, offsets_file.c_str());
+    } catch (const std::exception& e) {
+      fail(e.what());
+    }
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<TrialResult> results(plan.size());

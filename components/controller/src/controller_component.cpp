@@ -86,13 +86,37 @@ ControllerSetup controller_setup_from(const Parameters& p) {
       const YAML::Node root = YAML::LoadFile(path);
       setup.lateral_offset = root["lateral"].as<double>();
       setup.dorsal_offset = root["dorsal"] ? root["dorsal"].as<double>() : 0.0;
+      const auto regions = [&](const char* key, std::vector<double>& out) {
+        if (!root[key]) return;
+        out = root[key].as<std::vector<double>>();
+        if (static_cast<int>(out.size()) != setup.params.region_count)
+          throw std::runtime_error("key '" + std::string(key) + "': expected " +
+                                   std::to_string(setup.params.region_count) + " offsets (region_count), got " +
+                                   std::to_string(out.size()));
+      };
+      regions("lateral_regions", setup.lateral_region_offsets);
+      regions("dorsal_regions", setup.dorsal_region_offsets);
     } catch (const std::exception& e) {
       throw std::runtime_error("parameter 'calibration_file': cannot read friction offsets from '" +
-                               setup.calibration_file + "' (expected 'lateral: <rad>' and optional 'dorsal: <rad>'): " +
-                               e.what());
+                               setup.calibration_file + "' (expected 'lateral: <rad>', optional 'dorsal: <rad>' and "
+                               "'lateral_regions'/'dorsal_regions': [<rad> per region]): " + e.what());
     }
   }
   return setup;
+}
+
+void write_friction_offsets(const std::string& path, const control::DirectionalComplianceController& core,
+                            const std::string& source) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << "# friction offsets measured by " << source << " (rad)\n";
+  for (Plane plane : {Plane::kLateral, Plane::kDorsal}) {
+    const std::string name(control::to_string(plane));
+    out << name << ": " << core.friction_offset(plane) << "\n" << name << "_regions: [";
+    for (int r = 0; r < core.region_count(); ++r) out << (r ? ", " : "") << core.region(plane, r).friction_offset;
+    out << "]\n";
+  }
+  if (!out) throw std::runtime_error("cannot write friction offsets to '" + path + "'");
 }
 
 std::unique_ptr<control::DirectionalComplianceController> make_controller_core(const ControllerSetup& setup) {
@@ -100,6 +124,10 @@ std::unique_ptr<control::DirectionalComplianceController> make_controller_core(c
   if (setup.calibration_mode == "file") {
     core->set_friction_offset(Plane::kLateral, setup.lateral_offset);
     core->set_friction_offset(Plane::kDorsal, setup.dorsal_offset);
+    for (std::size_t r = 0; r < setup.lateral_region_offsets.size(); ++r)
+      core->set_region_friction_offset(Plane::kLateral, static_cast<int>(r), setup.lateral_region_offsets[r]);
+    for (std::size_t r = 0; r < setup.dorsal_region_offsets.size(); ++r)
+      core->set_region_friction_offset(Plane::kDorsal, static_cast<int>(r), setup.dorsal_region_offsets[r]);
   }
   return core;
 }
@@ -166,9 +194,11 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
           log_info("friction offset: lateral " + std::to_string(core_->friction_offset(Plane::kLateral)) +
                    " rad, dorsal " + std::to_string(core_->friction_offset(Plane::kDorsal)) + " rad");
           if (!calibration_file_.empty()) {
-            std::ofstream out(calibration_file_);
-            out << "# friction offsets measured by " << fqn() << "\nlateral: " << core_->friction_offset(Plane::kLateral)
-                << "\ndorsal: " << core_->friction_offset(Plane::kDorsal) << "\n";
+            try {
+              write_friction_offsets(calibration_file_, *core_, fqn());
+            } catch (const std::exception& ex) {
+              log_error(ex.what());
+            }
           }
         }
         auto& cmd = e.command_msg;

@@ -63,6 +63,13 @@ ParameterDeclarations declare_controller_parameters() {
   d.declare({"window_slope", ParameterType::kDouble, defaults.window_slope, "m, sigmoid slope of the windows, 1/body length", {}, {}, {}});
   d.declare({"window_margin", ParameterType::kDouble, defaults.window_margin, "window life beyond head and tail, body lengths", {}, {}, {}});
   d.declare({"control_period", ParameterType::kDouble, defaults.control_period, "nominal step, s", {}, {}, {}});
+  d.declare({"absition_frame", ParameterType::kString, std::string(control::to_string(defaults.absition_frame)),
+             "absition and DS mode per travelling window or per body region", {}, {}, {"window", "region"}});
+  d.declare({"region_count", ParameterType::kInteger, std::int64_t{defaults.region_count},
+             "body regions of the region frame, head to tail", 1.0, double(control::kMaxBodyRegions), {}});
+  d.declare({"exit_rule", ParameterType::kString, std::string(control::to_string(defaults.exit_rule)),
+             "DS return to NC: absition at zero, back inside the thresholds, or threshold as nominal in eq. 7",
+             {}, {}, {"zero", "threshold", "substituted"}});
   declare_plane(d, "lateral", defaults.lateral);
   PlaneParams dorsal = defaults.dorsal;
   dorsal.gait.amplitude = 0.0;  // the paper's rock pile: dorsal A0 = 0
@@ -85,6 +92,9 @@ ControllerParams controller_params_from(const Parameters& p) {
   c.window_slope = p.get_double("window_slope");
   c.window_margin = p.get_double("window_margin");
   c.control_period = p.get_double("control_period");
+  c.absition_frame = *control::absition_frame_from_string(p.get_string("absition_frame"));
+  c.region_count = static_cast<int>(p.get_int("region_count"));
+  c.exit_rule = *control::exit_rule_from_string(p.get_string("exit_rule"));
   read_plane(p, "lateral", c.lateral);
   read_plane(p, "dorsal", c.dorsal);
   return c;

@@ -59,6 +59,13 @@ ParameterDeclarations SimulatorComponent::declare() {
   d.declare({"angle_noise", ParameterType::kDouble, 0.0, "std of joint angle noise, rad", 0.0, 1.0, {}});
   d.declare({"torque_noise", ParameterType::kDouble, 0.0, "std of sensed torque noise, N·m", 0.0, 10.0, {}});
   d.declare({"encoder_resolution", ParameterType::kDouble, 0.0, "output encoder quantum, rad (0: ideal)", 0.0, 1.0, {}});
+  const hal::SeaActuatorParams actuator;
+  d.declare({"actuator.position_gain", ParameterType::kDouble, actuator.position_gain,
+             "Kp of each module's motor position loop, N·m/rad", 0.1, 1e4, {}});
+  d.declare({"actuator.velocity_gain", ParameterType::kDouble, actuator.velocity_gain,
+             "Kd of each module's motor position loop, N·m·s/rad", 0.0, 1e3, {}});
+  d.declare({"actuator.spring_stiffness", ParameterType::kDouble, actuator.spring_stiffness,
+             "series spring of each module, N·m/rad (the HAL's calibration must use the same)", 0.1, 1e4, {}});
   d.declare({"ground_truth_period", ParameterType::kDouble, 0.02, "ground truth period, s of sim time", 0.001, 10.0, {}});
   d.declare({"idle_feedback_rate", ParameterType::kDouble, 50.0, "feedback rate while paused, Hz (wall)", 1.0, 1000.0, {}});
   d.declare({"latency_report", ParameterType::kString, std::string(""), "write loop-latency statistics here on deactivate", {}, {}, {}});
@@ -96,6 +103,9 @@ SimulationSetup simulation_setup_from(const Parameters& p) {
   params.angle_noise = p.get_double("angle_noise");
   params.torque_noise = p.get_double("torque_noise");
   params.encoder_resolution = p.get_double("encoder_resolution");
+  params.actuator.position_gain = p.get_double("actuator.position_gain");
+  params.actuator.velocity_gain = p.get_double("actuator.velocity_gain");
+  params.actuator.spring_stiffness = p.get_double("actuator.spring_stiffness");
   return setup;
 }
 

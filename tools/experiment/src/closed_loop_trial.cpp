@@ -3,7 +3,9 @@
 #include <array>
 #include <chrono>
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "snake_dc/controller/controller_component.hpp"
@@ -25,24 +27,43 @@ double wall_since(std::chrono::steady_clock::time_point t0) {
 }
 
 /// The parameters node `executable` of the launch gets for this trial.
+using NodeOverrides = std::map<std::string, std::vector<std::string>>;
+
 runtime::Parameters trial_parameters(const ExperimentConfig& config, const TrialSpec& trial,
                                      const std::string& executable,
-                                     const runtime::ParameterDeclarations& declarations) {
+                                     const runtime::ParameterDeclarations& declarations,
+                                     const NodeOverrides& last) {
   const launch::NodeSpec& node = *config.launch.node_running(executable);
   std::vector<std::string> overrides = node.overrides;
-  const auto extra = trial_overrides(config, trial);
-  if (auto it = extra.find(node.name); it != extra.end()) overrides.insert(overrides.end(), it->second.begin(), it->second.end());
+  for (const NodeOverrides& extra : {trial_overrides(config, trial), last})
+    if (auto it = extra.find(node.name); it != extra.end()) overrides.insert(overrides.end(), it->second.begin(), it->second.end());
   return runtime::Parameters::load(declarations, node.params, runtime::node_fqn(config.launch.ns, node.name), overrides);
 }
 
 /// Window mode changes, time per mode, peak absitions and mean amplitudes; windows followed by id.
+/// In the region frame the switches are counted on the regions (a window crossing into a region
+/// of another mode is no switch).
 class WindowStatistics {
  public:
-  void update(const control::ActivationWindows& windows, std::size_t plane, double dt, TrialResult& out) {
+  void update(const control::DirectionalComplianceController& core, Plane p, double dt, TrialResult& out) {
+    const control::ActivationWindows& windows = core.windows(p);
+    const auto plane = static_cast<std::size_t>(p);
+    const bool by_region = core.params().absition_frame == control::AbsitionFrame::kRegion;
+    if (by_region) {
+      for (int r = 0; r < core.region_count(); ++r) {
+        const control::BodyRegion& region = core.region(p, r);
+        auto& last = region_mode_[plane][static_cast<std::size_t>(r)];
+        if (last && region.mode != *last) ++out.mode_switches;
+        last = region.mode;
+        region_peak_[plane].resize(static_cast<std::size_t>(core.region_count()), 0.0);
+        region_peak_[plane][static_cast<std::size_t>(r)] =
+            std::max(region_peak_[plane][static_cast<std::size_t>(r)], std::abs(region.absition));
+      }
+    }
     for (std::size_t j = 0; j < windows.size(); ++j) {
       const control::Window& w = windows[j];
       auto& slot = last_[plane][w.id % kSlots];
-      if (slot.first == w.id && slot.second != w.mode) ++out.mode_switches;
+      if (!by_region && slot.first == w.id && slot.second != w.mode) ++out.mode_switches;
       slot = {w.id, w.mode};
       out.mode_time[static_cast<int>(w.mode)] += dt * w.presence;
       out.absition_peak[plane] = std::max(out.absition_peak[plane], std::abs(w.absition));
@@ -54,26 +75,34 @@ class WindowStatistics {
   void finish(TrialResult& out) const {
     for (std::size_t p = 0; p < 2; ++p) out.mean_amplitude[p] = weight_[p] > 0 ? amplitude_sum_[p] / weight_[p] : 0.0;
   }
+  /// Peak |absition| per region (region frame), per plane.
+  const std::vector<double>& region_peak(std::size_t plane) const { return region_peak_[plane]; }
 
  private:
+  std::array<std::array<std::optional<control::ComplianceMode>, control::kMaxBodyRegions>, 2> region_mode_{};
+  std::array<std::vector<double>, 2> region_peak_{};
   static constexpr std::size_t kSlots = 64;  // more than ever alive at once
   std::array<std::array<std::pair<std::uint32_t, control::ComplianceMode>, kSlots>, 2> last_{};
   std::array<double, 2> amplitude_sum_{}, weight_{};
 };
 
-}  // namespace
 
-TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec& trial,
-                                 const std::function<void(double)>& progress) {
+/// Called once a trial ends, with its controller and statistics.
+using TrialFinish = std::function<void(const control::DirectionalComplianceController&, const WindowStatistics&)>;
+
+/// The in-process loop; `last` overrides come after the trial's.
+TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& trial,
+                            const std::function<void(double)>& progress, const NodeOverrides& last,
+                            const TrialFinish& finish) {
   const auto t0 = std::chrono::steady_clock::now();
   TrialResult result;
   result.spec = trial;
   try {
     const sim::SimulationSetup ss =
-        sim::simulation_setup_from(trial_parameters(config, trial, "snake_sim", sim::SimulatorComponent::declare()));
-    const hal::HalSetup hs = hal::hal_setup_from(trial_parameters(config, trial, "snake_hal", hal::HalComponent::declare()));
+        sim::simulation_setup_from(trial_parameters(config, trial, "snake_sim", sim::SimulatorComponent::declare(), last));
+    const hal::HalSetup hs = hal::hal_setup_from(trial_parameters(config, trial, "snake_hal", hal::HalComponent::declare(), last));
     const controller::ControllerSetup cs = controller::controller_setup_from(
-        trial_parameters(config, trial, "snake_controller", controller::declare_controller_parameters()));
+        trial_parameters(config, trial, "snake_controller", controller::declare_controller_parameters(), last));
 
     sim::SnakeSimulator simulator(ss.world, ss.params);
     result.start_x = simulator.start().x;
@@ -122,8 +151,8 @@ TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec
       if (hal.on_command(states.stamp_ns, setpoints, {}, simulator.time(), command) == hal::CommandResult::kForwarded)
         simulator.apply_commands(command.modules);
       if (!core.calibrating()) {
-        modes.update(core.windows(Plane::kLateral), 0, time - last_time, result);
-        modes.update(core.windows(Plane::kDorsal), 1, time - last_time, result);
+        modes.update(core, Plane::kLateral, time - last_time, result);
+        modes.update(core, Plane::kDorsal, time - last_time, result);
       }
       last_time = time;
       for (int k = 0; k < ss.steps_per_period; ++k) simulator.step();
@@ -134,6 +163,7 @@ TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec
       }
     }
     modes.finish(result);
+    if (finish) finish(core, modes);
     result.lateral_offset = core.friction_offset(Plane::kLateral);
     result.dorsal_offset = core.friction_offset(Plane::kDorsal);
     result.rejected_commands = simulator.rejected_commands();
@@ -145,6 +175,48 @@ TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec
   result.wall_seconds = wall_since(t0);
   if (progress) progress(config.duration);
   return result;
+}
+
+}  // namespace
+
+TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec& trial,
+                                 const std::function<void(double)>& progress) {
+  return run_closed_loop(config, trial, progress, {}, {});
+}
+
+CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const std::string& file) {
+  const std::string sim = config.launch.node_running("snake_sim")->name;
+  const std::string controller = config.launch.node_running("snake_controller")->name;
+  ExperimentConfig open = config;
+  const double omega = std::abs(controller::controller_setup_from(trial_parameters(
+                                    config, {}, "snake_controller", controller::declare_controller_parameters(), {}))
+                                    .params.lateral.gait.temporal_frequency);
+  open.duration = config.calibration.cycles * 2.0 * M_PI / std::max(1e-6, omega) + config.calibration.drift;
+  TrialSpec spec;
+  spec.strategy = control::Strategy::kNominal;
+  spec.start_seed = 1;
+  spec.noise_seed = config.trial_seed * std::uint64_t{1000003};  // sensor noise as the trials have it
+  char cycles[64];
+  std::snprintf(cycles, sizeof(cycles), "%.17g", config.calibration.cycles);
+  const NodeOverrides last = {
+      {sim, {"world_file:=" + config.calibration.world, "random_start:=false", "pose_jitter:=0.0"}},
+      {controller, {"friction_calibration:=startup", std::string("calibration_cycles:=") + cycles, "calibration_file:=\"\""}}};
+  CalibrationRun out;
+  out.file = file;
+  out.run = run_closed_loop(open, spec, {}, last,
+                            [&](const control::DirectionalComplianceController& core, const WindowStatistics& stats) {
+                              controller::write_friction_offsets(file, core, "snake_experiment's open-ground calibration on " +
+                                                                                 config.calibration.world);
+                              for (std::size_t p = 0; p < 2; ++p) out.region_drift[p] = stats.region_peak(p);
+                            });
+  if (!out.run.error.empty()) throw std::runtime_error("open-ground calibration on " + config.calibration.world + ": " + out.run.error);
+  return out;
+}
+
+void use_calibration_file(ExperimentConfig& config, const std::string& file) {
+  auto& o = config.overrides[config.launch.node_running("snake_controller")->name];
+  o.push_back("friction_calibration:=file");
+  o.push_back("calibration_file:=" + file);
 }
 
 TrialResult run_trial_through_dds(const ExperimentConfig& config, const TrialSpec& trial,

@@ -18,7 +18,7 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   const YAML::Node x = root["experiment"];
   if (!x || !x.IsMap()) throw ExperimentConfigError(path + ": expected a top-level 'experiment:' map");
   r.only(x, "experiment", {"name", "launch", "overrides", "duration", "strategies", "poses", "pose_seed", "trials",
-                           "trial_seed", "perturbation", "jam", "sample_period"});
+                           "trial_seed", "perturbation", "jam", "sample_period", "calibration"});
   ExperimentConfig c;
   c.file = path;
   if (!x["name"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.name' is required");
@@ -65,6 +65,17 @@ ExperimentConfig load_experiment_config(const std::string& path) {
     r.only(j, "experiment.jam", {"window", "distance"});
     if (j["window"]) c.jam.window = r.number(j["window"], "experiment.jam.window", 0.1, 1e4);
     if (j["distance"]) c.jam.distance = r.number(j["distance"], "experiment.jam.distance", 0, 100);
+  }
+  if (const auto k = x["calibration"]) {
+    r.only(k, "experiment.calibration", {"world", "cycles", "drift"});
+    c.calibration.enabled = true;
+    if (k["world"]) {
+      c.calibration.world = r.string(k["world"], "experiment.calibration.world");
+      if (runtime::find_config_file(c.calibration.world).empty())
+        r.fail(k["world"], "experiment.calibration.world", "no such world file '" + c.calibration.world + "'");
+    }
+    if (k["cycles"]) c.calibration.cycles = r.number(k["cycles"], "experiment.calibration.cycles", 0.5, 100);
+    if (k["drift"]) c.calibration.drift = r.number(k["drift"], "experiment.calibration.drift", 0, 1e4);
   }
   if (x["sample_period"]) c.sample_period = r.number(x["sample_period"], "experiment.sample_period", 0.001, 10);
   return c;

@@ -129,6 +129,13 @@ std::vector<ParameterError> validate(const ControllerParams& params) {
     check.fail("window_slope", "expected a number in (0, 200] (1/body length), got " + format(params.window_slope));
   check.non_negative("window_margin", params.window_margin);
   check.positive("control_period", params.control_period);
+  if (params.region_count < 1 || params.region_count > kMaxBodyRegions)
+    check.fail("region_count", "expected an integer in [1, " + std::to_string(kMaxBodyRegions) + "], got " +
+                                   std::to_string(params.region_count));
+  else if (params.module_count >= 2 && 2 * params.region_count > params.module_count)
+    check.fail("region_count", "expected at most module_count / 2 = " + std::to_string(params.module_count / 2) +
+                                   " (a joint of each plane in every region), got " +
+                                   std::to_string(params.region_count));
   validate_plane(params, Plane::kLateral, check);
   if (!params.planar) validate_plane(params, Plane::kDorsal, check);
   return errors;

@@ -48,6 +48,12 @@ void DirectionalComplianceController::configure_plane(Plane plane) {
     data.s.push_back(static_cast<double>(i) / static_cast<double>(n - 1));
   }
   data.sin_psi.assign(data.joints.size(), 0.0);
+  data.joint_region.clear();
+  data.region_joints.fill(0);
+  for (double s : data.s) {
+    data.joint_region.push_back(region_of(s, params_.region_count));
+    ++data.region_joints[static_cast<std::size_t>(data.joint_region.back())];
+  }
   data.weights.assign(data.joints.size() * kMaxWindowsPerPlane, 0.0);
   const GaitParams& gait = params_.plane(plane).gait;
   data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope,
@@ -77,6 +83,12 @@ void DirectionalComplianceController::reset() {
     data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope,
                            params_.window_margin);
     data.calibration.reset();
+    for (BodyRegion& r : data.regions) {
+      const double offset = r.friction_offset;
+      r = BodyRegion{};
+      r.friction_offset = offset;
+      r.mode = initial_mode(params_.strategy);
+    }
   }
   started_ = false;
   calibrating_ = false;
@@ -137,18 +149,38 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
   const double upper = threshold_upper(p);
   const double joints_inv = 1.0 / static_cast<double>(joint_count);
   const double window_length = M_PI / gait.spatial_frequency;  // body lengths
+  const bool by_region = params_.absition_frame == AbsitionFrame::kRegion;
+  const int region_count = params_.region_count;
+  const ExitRule rule = params_.exit_rule;
   for (std::size_t j = 0; j < window_count; ++j) {
     Window& w = data.windows[j];
     double force = 0.0;
     double coverage = 0.0;
+    std::array<double, kMaxBodyRegions> region_weight{};
     for (std::size_t i = 0; i < joint_count; ++i) {
       const double weight = data.weights[i * kMaxWindowsPerPlane + j];
       force += weight * data.sin_psi[i] * used_torque_[data.joints[i]];  // amplitude_jacobian()
       coverage += weight;
+      region_weight[static_cast<std::size_t>(data.joint_region[i])] += weight;
     }
     w.force = force;
     w.coverage = coverage * joints_inv;
     w.presence = std::min(1.0, w.coverage / window_length);
+    if (by_region) {
+      // The window takes the mode of the region holding most of its weight (off the body: the
+      // end region it is entering or leaving).
+      int home = 0.5 * (w.s_left + w.s_right) < 0.5 ? 0 : region_count - 1;
+      double best = 1e-9;
+      for (int r = 0; r < region_count; ++r) {
+        if (region_weight[static_cast<std::size_t>(r)] > best) {
+          best = region_weight[static_cast<std::size_t>(r)];
+          home = r;
+        }
+      }
+      const BodyRegion& region = data.regions[static_cast<std::size_t>(home)];
+      w.mode = region.mode;
+      w.absition = region.absition;
+    }
     if (dt_integrate <= 0.0) continue;
 
     const ComplianceMode mode = calibrating_ ? ComplianceMode::kNominal : w.mode;
@@ -161,25 +193,51 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
       data.calibration.add(w.amplitude - gait.amplitude, w.presence);
       continue;
     }
+    if (by_region) continue;
     // Paper eq. 7 for a window on the body (presence 1); see Window::presence.
-    w.absition +=
-        dt_integrate * w.presence * (w.amplitude - gait.amplitude - data.friction_offset);
-    w.mode = mode_for(params_.strategy, w.mode, w.absition, lower, upper);
+    w.absition += dt_integrate * w.presence *
+                  absition_rate(rule, w.mode, w.amplitude - gait.amplitude - data.friction_offset,
+                                gait.amplitude, lower, upper);
+    w.mode = mode_for(params_.strategy, w.mode, w.absition, lower, upper, rule);
   }
 
+  std::array<double, kMaxBodyRegions> region_sum{};
   for (std::size_t i = 0; i < joint_count; ++i) {
     double amplitude = 0.0;
     const double* row = &data.weights[i * kMaxWindowsPerPlane];
     for (std::size_t j = 0; j < window_count; ++j) amplitude += row[j] * data.windows[j].amplitude;
     setpoints_[data.joints[i]] = gait.offset + amplitude * data.sin_psi[i];  // serpenoid_angle()
+    region_sum[static_cast<std::size_t>(data.joint_region[i])] += amplitude - gait.amplitude;
   }
+  // Region bookkeeping (eq. 7 per region: the local amplitude A(s) the joints of the region carry).
+  for (int r = 0; r < region_count; ++r) {
+    BodyRegion& region = data.regions[static_cast<std::size_t>(r)];
+    const int joints = data.region_joints[static_cast<std::size_t>(r)];
+    region.deviation = joints > 0 ? region_sum[static_cast<std::size_t>(r)] / static_cast<double>(joints) : 0.0;
+    if (dt_integrate <= 0.0 || joints == 0) continue;
+    if (calibrating_) {
+      region.calibration.add(region.deviation, 1.0);
+      continue;
+    }
+    region.absition += dt_integrate * absition_rate(rule, region.mode, region.deviation - region.friction_offset,
+                                                    gait.amplitude, lower, upper);
+    region.mode = mode_for(params_.strategy, region.mode, region.absition, lower, upper, rule);
+  }
+}
+
+void DirectionalComplianceController::set_friction_offset(Plane plane, double offset) {
+  PlaneData& data = planes_[index(plane)];
+  data.friction_offset = offset;
+  for (BodyRegion& r : data.regions) r.friction_offset = offset;
 }
 
 void DirectionalComplianceController::set_strategy(Strategy strategy) {
   params_.strategy = strategy;
   const ComplianceMode fixed = initial_mode(strategy);
-  for (PlaneData& data : planes_)
+  for (PlaneData& data : planes_) {
     for (std::size_t j = 0; j < data.windows.size(); ++j) data.windows[j].mode = fixed;
+    for (BodyRegion& r : data.regions) r.mode = fixed;
+  }
 }
 
 std::vector<ParameterError> DirectionalComplianceController::set_gait(Plane plane,
@@ -200,7 +258,10 @@ std::vector<ParameterError> DirectionalComplianceController::set_gait(Plane plan
 }
 
 void DirectionalComplianceController::begin_friction_calibration() {
-  for (PlaneData& data : planes_) data.calibration.reset();
+  for (PlaneData& data : planes_) {
+    data.calibration.reset();
+    for (BodyRegion& r : data.regions) r.calibration.reset();
+  }
   calibrating_ = true;
 }
 
@@ -214,6 +275,11 @@ bool DirectionalComplianceController::end_friction_calibration() {
     for (std::size_t j = 0; j < data.windows.size(); ++j) {
       data.windows[j].absition = 0.0;
       data.windows[j].mode = initial_mode(params_.strategy);
+    }
+    for (BodyRegion& r : data.regions) {
+      if (r.calibration.has_samples()) r.friction_offset = r.calibration.offset();
+      r.absition = 0.0;
+      r.mode = initial_mode(params_.strategy);
     }
   }
   return any;

@@ -31,4 +31,28 @@ std::optional<Strategy> strategy_from_string(std::string_view text) {
   return std::nullopt;
 }
 
+std::string_view to_string(AbsitionFrame frame) { return frame == AbsitionFrame::kRegion ? "region" : "window"; }
+
+std::string_view to_string(ExitRule rule) {
+  switch (rule) {
+    case ExitRule::kZero: return "zero";
+    case ExitRule::kThreshold: return "threshold";
+    case ExitRule::kSubstituted: return "substituted";
+  }
+  return "?";
+}
+
+std::optional<AbsitionFrame> absition_frame_from_string(std::string_view text) {
+  if (text == "window") return AbsitionFrame::kWindow;
+  if (text == "region") return AbsitionFrame::kRegion;
+  return std::nullopt;
+}
+
+std::optional<ExitRule> exit_rule_from_string(std::string_view text) {
+  if (text == "zero") return ExitRule::kZero;
+  if (text == "threshold") return ExitRule::kThreshold;
+  if (text == "substituted") return ExitRule::kSubstituted;
+  return std::nullopt;
+}
+
 }  // namespace snake_dc::control

@@ -10,10 +10,10 @@
 /// the state's stamp as time, so a lockstep run is deterministic. External torque = -effort.
 /// Parameters: every field of control::ControllerParams under the same dotted names
 ///   (strategy, planar, module_count, window_slope, window_margin, control_period,
-///    lateral.amplitude ... lateral.zero_amplitude_threshold, dorsal.*), and
+///    absition_frame, region_count, exit_rule, lateral.amplitude ... lateral.zero_amplitude_threshold, dorsal.*), and
 ///   friction_calibration ("none" | "startup" | "file"), calibration_cycles (gait cycles, 3),
-///   calibration_file (YAML with lateral/dorsal offsets: read for "file", written after
-///   "startup" when set), state_timeout (s, 0.1, wall clock).
+///   calibration_file (YAML with lateral/dorsal offsets and optional per-region lists
+///   lateral_regions/dorsal_regions: read for "file", written after "startup" when set), state_timeout (s, 0.1, wall clock).
 /// Lifecycle:
 ///   configure   validate parameters (each violation names its parameter and range: FAILURE,
 ///               stays unconfigured), build the core, create the endpoints.
@@ -27,7 +27,9 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "snake_dc/control/directional_compliance_controller.hpp"
 #include "snake_dc/runtime/lifecycle_node.hpp"
@@ -47,7 +49,14 @@ struct ControllerSetup {
   std::string calibration_file;           ///< as given (written after "startup" when set)
   double calibration_duration = 0.0;      ///< startup calibration, s of gait time
   double lateral_offset = 0.0, dorsal_offset = 0.0;  ///< read from the file for "file", rad
+  /// Per-region offsets from the file (empty: the plane's offset for every region), rad.
+  std::vector<double> lateral_region_offsets, dorsal_region_offsets;
 };
+
+/// Writes the core's friction offsets as a calibration file ("file" mode reads it back);
+/// `source` is said in its comment line. Throws std::runtime_error naming the path on failure.
+void write_friction_offsets(const std::string& path, const control::DirectionalComplianceController& core,
+                            const std::string& source);
 
 /// Builds the setup (the component's and snake_experiment's one way). Throws std::runtime_error
 /// listing every violated parameter ("parameter 'lateral.mass': ..."), or naming the calibration

@@ -14,7 +14,9 @@
 ///   angle_noise (rad, 0), torque_noise (N·m, 0), encoder_resolution (rad, 0),
 ///   ground_truth_period (s, 0.02), idle_feedback_rate (Hz, 50), latency_report (string, ""):
 ///   file to write the loop-latency statistics to on deactivate (they are also logged),
-///   latency_warmup (s of sim time, 1): cycles before it are not counted
+///   latency_warmup (s of sim time, 1): cycles before it are not counted,
+///   actuator.position_gain / actuator.velocity_gain / actuator.spring_stiffness (every module's
+///   motor loop and series spring; defaults hal::SeaActuatorParams)
 /// Lifecycle:
 ///   configure   builds the world (a bad world file or a start pose inside a peg is a FAILURE
 ///               naming the problem); the modules then answer: feedback at idle_feedback_rate

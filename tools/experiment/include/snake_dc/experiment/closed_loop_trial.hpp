@@ -41,6 +41,20 @@ struct TrialResult {
 TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec& trial,
                                  const std::function<void(double)>& progress = {});
 
+/// The open-ground calibration's outcome (see OpenGroundCalibration).
+struct CalibrationRun {
+  std::string file;                    ///< the friction offsets written (controller calibration file)
+  TrialResult run;                     ///< the open-ground run; absition_peak: the drift budget
+  std::vector<double> region_drift[2]; ///< peak |absition| per body region after calibration, rad·s
+};
+
+/// Runs the experiment's open-ground calibration in-process (NC, fixed start on the calibration
+/// world) and writes the offsets to `file`. Throws std::runtime_error when the run fails.
+CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const std::string& file);
+
+/// The controller overrides that make every trial load `file` (friction_calibration:=file).
+void use_calibration_file(ExperimentConfig& config, const std::string& file);
+
 /// Runs `trial` through snake_launch (`snake_launch` is its path) in namespace `ns`, writing the
 /// run into `output_dir`. The metrics come from the recorded ground truth.
 TrialResult run_trial_through_dds(const ExperimentConfig& config, const TrialSpec& trial,

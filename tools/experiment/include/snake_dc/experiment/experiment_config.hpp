@@ -32,6 +32,17 @@ struct JamCriterion {
   double distance = 0.02;  ///< m
 };
 
+/// The paper's friction calibration (Sec. III-A): "several gait cycles on the ground" before the
+/// trials. NC runs on `world` for `cycles` gait cycles; the offsets go to a file every trial loads.
+/// The same run then goes on for `drift` s with the offsets applied: the peak |absition| there is
+/// the calibration's drift budget on open ground (what the DS would see with nothing to push on).
+struct OpenGroundCalibration {
+  bool enabled = false;
+  std::string world = "worlds/flat.yaml";  ///< the open ground (a world file)
+  double cycles = 5.0;                     ///< gait cycles measured
+  double drift = 60.0;                     ///< s of open ground after the calibration
+};
+
 struct ExperimentConfig {
   std::string name;
   std::string file;                       ///< where it was read from
@@ -48,6 +59,7 @@ struct ExperimentConfig {
   Perturbation perturbation;
   JamCriterion jam;
   double sample_period = 0.02;            ///< trajectory sampling, s of sim time (= ground_truth_period)
+  OpenGroundCalibration calibration;      ///< off: each trial calibrates as its parameter files say
 };
 
 /// Thrown for a bad experiment file: what() names the file, line, key and the expectation.

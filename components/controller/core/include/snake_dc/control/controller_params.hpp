@@ -47,6 +47,13 @@ struct ControllerParams {
   /// How far beyond the head and tail a window lives (so births and deaths are smooth), body lengths.
   double window_margin = 0.2;
   double control_period = 0.005;  ///< nominal step, s (> 0); integration steps are capped at 2x this
+  /// Where absition, friction offset and DS mode are kept: per travelling window or per body region.
+  AbsitionFrame absition_frame = AbsitionFrame::kWindow;
+  /// Body regions of equal length from the head for the "region" frame (paper: anterior,
+  /// mid-section, posterior), 1..kMaxBodyRegions, each holding a joint of every moving plane.
+  int region_count = 3;
+  /// When a window in PDC/NDC returns to NC (Sec. III-C).
+  ExitRule exit_rule = ExitRule::kZero;
   PlaneParams lateral;
   PlaneParams dorsal;
 
@@ -75,5 +82,7 @@ int max_windows_alive(const ControllerParams& params, Plane plane);
 
 /// Capacity of the fixed window storage of one plane (no allocation in step()).
 inline constexpr int kMaxWindowsPerPlane = 32;
+/// Capacity of the fixed region storage of one plane.
+inline constexpr int kMaxBodyRegions = 8;
 
 }  // namespace snake_dc::control

@@ -6,9 +6,11 @@
 /// allocation in step(); all storage is sized by the constructor.
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "snake_dc/control/activation_windows.hpp"
+#include "snake_dc/control/body_regions.hpp"
 #include "snake_dc/control/controller_params.hpp"
 #include "snake_dc/control/friction_calibration.hpp"
 
@@ -37,6 +39,10 @@ class DirectionalComplianceController {
   const Eigen::VectorXd& setpoints() const { return setpoints_; }
   /// The windows of a plane, head to tail (empty for the dorsal plane in planar mode).
   const ActivationWindows& windows(Plane plane) const { return planes_[index(plane)].windows; }
+  /// The body regions of a plane, head to tail (region_count() of them; kept in both frames, used
+  /// for the modes only in the "region" frame).
+  const BodyRegion& region(Plane plane, int r) const { return planes_[index(plane)].regions[static_cast<std::size_t>(r)]; }
+  int region_count() const { return params_.region_count; }
   /// External torques after the deadband, as used by the admittance, N·m.
   const Eigen::VectorXd& used_torque() const { return used_torque_; }
   /// Largest |previous set point - measured angle| seen in the last step, rad.
@@ -57,9 +63,14 @@ class DirectionalComplianceController {
   /// restart from zero. Returns false (offsets unchanged) if nothing was collected.
   bool end_friction_calibration();
   bool calibrating() const { return calibrating_; }
-  /// Friction offset c_p subtracted in the absition integral, rad.
+  /// Friction offset c_p subtracted in the window absition integral, rad.
   double friction_offset(Plane plane) const { return planes_[index(plane)].friction_offset; }
-  void set_friction_offset(Plane plane, double offset) { planes_[index(plane)].friction_offset = offset; }
+  /// Sets the plane's offset and, as a default, every region's.
+  void set_friction_offset(Plane plane, double offset);
+  /// Friction offset of one region (region frame), rad.
+  void set_region_friction_offset(Plane plane, int r, double offset) {
+    planes_[index(plane)].regions[static_cast<std::size_t>(r)].friction_offset = offset;
+  }
 
   /// Back to the state right after construction (keeps friction offsets and strategy).
   void reset();
@@ -78,6 +89,9 @@ class DirectionalComplianceController {
     double temporal_phase = 0.0;
     double friction_offset = 0.0;
     FrictionCalibration calibration;
+    std::vector<int> joint_region;     // region of each joint of this plane
+    std::array<int, kMaxBodyRegions> region_joints{};  // joints per region
+    std::array<BodyRegion, kMaxBodyRegions> regions{};
   };
   static int index(Plane plane) { return static_cast<int>(plane); }
   void configure_plane(Plane plane);

@@ -1,0 +1,134 @@
+#!/usr/bin/env python3
+"""Factorial study of the paper's DS readings on tuning seeds (issue: the paper's result).
+
+Runs snake_experiment once per variant and tabulates per-strategy mean velocity, DS mode
+switches, PDC time and peak absition. NC and PDC do not depend on the absition settings, so they
+run once per (environment, regime, actuator); DS runs for every reading x exit rule x calibration.
+
+  tools/studies/absition_study.py [--out DIR] [--only SUBSTRING] [--pose-seed 901 --trial-seed 9 --poses 3]
+
+Reads install/ (./run build first). Writes DIR/study.csv and prints a markdown table.
+"""
+import argparse
+import csv
+import itertools
+import json
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+EXE = os.path.join(ROOT, "install", "bin", "snake_experiment")
+SHARE = os.path.join(ROOT, "install", "share", "snake_dc", "config")
+
+# Environment -> (experiment file, {regime: (sim overrides, calibration world)}).
+ENVIRONMENTS = {
+    "peg_array": ("peg_array", {
+        "skin": ([], "worlds/flat.yaml"),
+        "bare": (["sim:world_file:=worlds/experiment_peg_board.yaml"], "worlds/flat_board.yaml"),
+    }),
+    "rock_pile": ("rock_pile", {
+        "skin": ([], "worlds/flat_rock_pile.yaml"),
+    }),
+}
+ACTUATORS = {
+    "stiff": [],
+    # params/sim_sea_snake_actuator.yaml as overrides (the published body, spring 8, joint 5 N·m/rad).
+    "robot": ["sim:robot_file:=robots/sea_snake_published.urdf", "sim:actuator.spring_stiffness:=8.0",
+              "sim:actuator.position_gain:=13.333333333333334",
+              "hal:calibration_file:=calibration/sea_snake_spring8.yaml"],
+}
+FRAMES = ["window", "region"]
+EXITS = ["zero", "threshold", "substituted"]
+CALIBRATIONS = ["open_ground", "in_field"]
+
+
+def run(experiment, strategies, overrides, calibration_world, args, tag):
+    out = os.path.join(args.out, tag)
+    os.makedirs(out, exist_ok=True)
+    exp_file = os.path.join(SHARE, "experiments", experiment + ".yaml")
+    cmd = [EXE, exp_file, "--strategies", ",".join(strategies), "--no-plots", "--output", out,
+           "--pose-seed", str(args.pose_seed), "--trial-seed", str(args.trial_seed),
+           "--poses", str(args.poses), "--trials", str(args.trials), "--duration", str(args.duration)]
+    if calibration_world:
+        cmd += ["--calibrate-on", calibration_world]
+    else:
+        cmd += ["--no-calibration"]
+    for o in overrides:
+        cmd += ["-p", o]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    if res.returncode != 0:
+        sys.stderr.write(f"{tag}: failed\n{res.stdout[-2000:]}\n{res.stderr[-2000:]}\n")
+        return None, None
+    runs = sorted(d for d in os.listdir(out) if os.path.isdir(os.path.join(out, d)))
+    run_dir = os.path.join(out, runs[-1])
+    summary = json.load(open(os.path.join(run_dir, "summary.json")))
+    drift = None
+    drift_file = os.path.join(run_dir, "open_ground.csv")
+    if os.path.exists(drift_file):
+        rows = list(csv.DictReader(open(drift_file)))
+        drift = max(float(r["peak_abs_absition"]) for r in rows if r["plane"] == "lateral")
+    return {s["strategy"]: s for s in summary["strategies"]}, drift
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default=os.path.join(ROOT, "runs", "studies", "absition"))
+    ap.add_argument("--only", default="", help="run only variants whose tag contains this")
+    ap.add_argument("--environments", default="peg_array")
+    ap.add_argument("--actuators", default="stiff")
+    ap.add_argument("--pose-seed", type=int, default=901)
+    ap.add_argument("--trial-seed", type=int, default=9)
+    ap.add_argument("--poses", type=int, default=3)
+    ap.add_argument("--trials", type=int, default=1)
+    ap.add_argument("--duration", type=float, default=120.0)
+    args = ap.parse_args()
+    rows = []
+    for env in args.environments.split(","):
+        experiment, regimes = ENVIRONMENTS[env]
+        for (regime, (sim_overrides, flat)), actuator in itertools.product(regimes.items(), args.actuators.split(",")):
+            base = sim_overrides + ACTUATORS[actuator]
+            tag = f"{env}-{regime}-{actuator}-baseline"
+            if args.only in tag:
+                result, _ = run(experiment, ["nc", "pdc"], base, None, args, tag)
+                if result:
+                    for s in ("nc", "pdc"):
+                        rows.append(dict(environment=env, regime=regime, actuator=actuator, strategy=s,
+                                         frame="", exit_rule="", calibration="", v=result[s]["mean_velocity"],
+                                         switches=result[s]["mean_mode_switches"], pdc=result[s]["mode_fraction"]["pdc"],
+                                         ndc=result[s]["mode_fraction"]["ndc"],
+                                         peak=result[s]["mean_absition_peak"]["lateral"], drift=""))
+            for frame, exit_rule, cal in itertools.product(FRAMES, EXITS, CALIBRATIONS):
+                tag = f"{env}-{regime}-{actuator}-{frame}-{exit_rule}-{cal}"
+                if args.only not in tag:
+                    continue
+                overrides = base + [f"controller:absition_frame:={frame}", f"controller:exit_rule:={exit_rule}"]
+                if cal == "in_field":
+                    overrides.append("controller:friction_calibration:=startup")
+                result, drift = run(experiment, ["ds"], overrides, flat if cal == "open_ground" else None, args, tag)
+                if not result:
+                    continue
+                d = result["ds"]
+                rows.append(dict(environment=env, regime=regime, actuator=actuator, strategy="ds", frame=frame,
+                                 exit_rule=exit_rule, calibration=cal, v=d["mean_velocity"],
+                                 switches=d["mean_mode_switches"], pdc=d["mode_fraction"]["pdc"],
+                                 ndc=d["mode_fraction"]["ndc"], peak=d["mean_absition_peak"]["lateral"],
+                                 drift="" if drift is None else drift))
+                print(f"{tag}: ds {100 * d['mean_velocity']:.2f} cm/s, switches {d['mean_mode_switches']:.1f}, "
+                      f"PDC {100 * d['mode_fraction']['pdc']:.0f} %, NDC {100 * d['mode_fraction']['ndc']:.0f} %", flush=True)
+    os.makedirs(args.out, exist_ok=True)
+    with open(os.path.join(args.out, "study.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()) if rows else ["none"])
+        w.writeheader()
+        w.writerows(rows)
+    print("| env | regime | actuator | strategy | frame | exit | calibration | v [cm/s] | switches | PDC % | NDC % | peak abs. [rad·s] | open-ground drift [rad·s] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        drift = f"{r['drift']:.2f}" if r["drift"] != "" else ""
+        print(f"| {r['environment']} | {r['regime']} | {r['actuator']} | {r['strategy']} | {r['frame']} | {r['exit_rule']} | "
+              f"{r['calibration']} | {100 * r['v']:.2f} | {r['switches']:.1f} | {100 * r['pdc']:.0f} | {100 * r['ndc']:.0f} | "
+              f"{r['peak']:.2f} | {drift} |")
+
+
+if __name__ == "__main__":
+    main()
