@@ -6,6 +6,7 @@
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/hal/dds_module_bus.hpp"
 #include "snake_dc/hal/module_messages.hpp"
+#include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/steady_clock.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
@@ -79,8 +80,10 @@ std::string HalComponent::status() const {
 HalSetup hal_setup_from(const Parameters& p) {
   HalSetup setup;
   const std::string& file = p.get_string("calibration_file");
+  // Found like every other config file (the run folder, then the installed config/).
+  const std::string found = file.empty() ? "" : runtime::find_config_file(file);
   setup.calibration = file.empty() ? default_calibration(static_cast<int>(p.get_int("module_count")))
-                                   : load_calibration(file);
+                                   : load_calibration(found.empty() ? file : found);
   setup.params.module_timeout = p.get_double("module_timeout");
   setup.params.command_lifetime = p.get_double("command_lifetime");
   setup.params.velocity_cutoff_hz = p.get_double("velocity_cutoff");

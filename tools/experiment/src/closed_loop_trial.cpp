@@ -82,7 +82,13 @@ class WindowStatistics {
   std::array<std::array<std::optional<control::ComplianceMode>, control::kMaxBodyRegions>, 2> region_mode_{};
   std::array<std::vector<double>, 2> region_peak_{};
   static constexpr std::size_t kSlots = 64;  // more than ever alive at once
-  std::array<std::array<std::pair<std::uint32_t, control::ComplianceMode>, kSlots>, 2> last_{};
+  // Slots start with an id no window has (id 0 is the first window born).
+  static constexpr std::pair<std::uint32_t, control::ComplianceMode> kEmpty{UINT32_MAX, control::ComplianceMode::kNominal};
+  std::array<std::array<std::pair<std::uint32_t, control::ComplianceMode>, kSlots>, 2> last_ = [] {
+    std::array<std::array<std::pair<std::uint32_t, control::ComplianceMode>, kSlots>, 2> slots{};
+    for (auto& plane : slots) plane.fill(kEmpty);
+    return slots;
+  }();
   std::array<double, 2> amplitude_sum_{}, weight_{};
 };
 

@@ -19,15 +19,16 @@ double ActivationWindows::node_position(std::int64_t k) const {
   return (static_cast<double>(k) * M_PI + tau_ - phi_) / eta_;
 }
 
-Window ActivationWindows::make_window(std::int64_t k, double nominal_amplitude) {
+Window ActivationWindows::make_window(std::int64_t k, double nominal_amplitude, ComplianceMode initial) {
   Window w;
+  w.mode = initial;
   w.id = next_id_++;
   w.node_index = k;
   w.amplitude = nominal_amplitude;
   return w;
 }
 
-void ActivationWindows::update(double temporal_phase, double nominal_amplitude) {
+void ActivationWindows::update(double temporal_phase, double nominal_amplitude, ComplianceMode initial) {
   tau_ = temporal_phase;
   // Alive: s_{k+1} > -margin and s_k < 1 + margin.
   const double lo_bound = (-margin_ * eta_ - tau_ + phi_) / M_PI - 1.0;
@@ -41,7 +42,7 @@ void ActivationWindows::update(double temporal_phase, double nominal_amplitude) 
                         windows_[count_ - 1].node_index >= k_lo;
   if (!overlaps) {
     count_ = 0;
-    for (std::int64_t k = k_lo; k <= k_hi; ++k) windows_[count_++] = make_window(k, nominal_amplitude);
+    for (std::int64_t k = k_lo; k <= k_hi; ++k) windows_[count_++] = make_window(k, nominal_amplitude, initial);
   } else {
     // Discard at the head side.
     std::size_t drop_front = 0;
@@ -61,12 +62,12 @@ void ActivationWindows::update(double temporal_phase, double nominal_amplitude) 
                          windows_.begin() + static_cast<std::ptrdiff_t>(count_ + born_front));
       // Born head-most last so ids increase in birth order from the tail side of the new ones.
       for (std::size_t i = born_front; i-- > 0;)
-        windows_[i] = make_window(k_lo + static_cast<std::int64_t>(i), nominal_amplitude);
+        windows_[i] = make_window(k_lo + static_cast<std::int64_t>(i), nominal_amplitude, initial);
       count_ += born_front;
     }
     // Births at the tail side (wave travelling headward, omega < 0).
     while (windows_[count_ - 1].node_index < k_hi) {
-      windows_[count_] = make_window(windows_[count_ - 1].node_index + 1, nominal_amplitude);
+      windows_[count_] = make_window(windows_[count_ - 1].node_index + 1, nominal_amplitude, initial);
       ++count_;
     }
   }

@@ -131,7 +131,7 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
   }
   const GaitParams& gait = p.gait;
   data.temporal_phase += gait.temporal_frequency * dt;
-  data.windows.update(data.temporal_phase, gait.amplitude);
+  data.windows.update(data.temporal_phase, gait.amplitude, initial_mode(params_.strategy));
 
   const std::size_t joint_count = data.joints.size();
   const std::size_t window_count = data.windows.size();

@@ -40,8 +40,10 @@ class ActivationWindows {
   void configure(double eta, double phi, double slope, double margin);
 
   /// Moves the windows to temporal phase tau (rad): windows that left are discarded, windows that
-  /// entered are born with `nominal_amplitude` and zero rate, force and absition. No allocation.
-  void update(double temporal_phase, double nominal_amplitude);
+  /// entered are born with `nominal_amplitude`, zero rate, force and absition, and mode
+  /// `initial` (the strategy's: a PDC-only window is PDC from birth). No allocation.
+  void update(double temporal_phase, double nominal_amplitude,
+              ComplianceMode initial = ComplianceMode::kNominal);
 
   /// Removes every window (the next update() creates a fresh set).
   void clear() { count_ = 0; }
@@ -69,7 +71,7 @@ class ActivationWindows {
   std::uint32_t births() const { return next_id_; }
 
  private:
-  Window make_window(std::int64_t k, double nominal_amplitude);
+  Window make_window(std::int64_t k, double nominal_amplitude, ComplianceMode initial);
 
   double eta_ = 2.0 * M_PI;
   double phi_ = 0.0;
