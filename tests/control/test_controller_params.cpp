@@ -81,7 +81,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"threshold scale", [](auto& p) { p.dorsal.threshold_scale = 0; },
                 "dorsal.threshold_scale", "> 0"},
         BadCase{"unstable", [](auto& p) { p.lateral.mass = 0.001; }, "lateral.mass",
-                "unstable"}),
+                "unstable"},
+        BadCase{"no regions", [](auto& p) { p.region_count = 0; }, "region_count",
+                "expected an integer in [1, 8], got 0"},
+        BadCase{"regions without joints", [](auto& p) { p.module_count = 6; p.region_count = 4; }, "region_count",
+                "expected at most module_count / 2 = 3 (a joint of each plane in every region), got 4"}),
     [](const ::testing::TestParamInfo<BadCase>& case_info) {
       std::string n = case_info.param.name;
       for (auto& ch : n)

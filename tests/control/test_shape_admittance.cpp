@@ -114,3 +114,48 @@ TEST(DirectionalCompliance, DynamicalSystemTransitionTable) {
     EXPECT_EQ(mode_for(Strategy::kNegative, M::kNominal, a, lo, hi), M::kNegative);
   }
 }
+
+TEST(DirectionalCompliance, ExitRuleTransitionTables) {
+  const double lo = -1.0, hi = 2.0;
+  using M = ComplianceMode;
+  struct Row { M from; double absition; M zero, threshold, substituted; };
+  // Entry is the same under every rule; the way back differs only for "threshold".
+  const Row rows[] = {
+      {M::kNominal, -1.01, M::kPositive, M::kPositive, M::kPositive},
+      {M::kNominal, 2.01, M::kNegative, M::kNegative, M::kNegative},
+      {M::kNominal, 0.5, M::kNominal, M::kNominal, M::kNominal},
+      {M::kPositive, -1.01, M::kPositive, M::kPositive, M::kPositive},
+      {M::kPositive, -1.0, M::kPositive, M::kNominal, M::kPositive},
+      {M::kPositive, -0.5, M::kPositive, M::kNominal, M::kPositive},
+      {M::kPositive, 0.0, M::kNominal, M::kNominal, M::kNominal},
+      {M::kNegative, 2.01, M::kNegative, M::kNegative, M::kNegative},
+      {M::kNegative, 2.0, M::kNegative, M::kNominal, M::kNegative},
+      {M::kNegative, 1.0, M::kNegative, M::kNominal, M::kNegative},
+      {M::kNegative, 0.0, M::kNominal, M::kNominal, M::kNominal},
+  };
+  for (const auto& r : rows) {
+    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi, ExitRule::kZero), r.zero) << to_string(r.from) << " at " << r.absition;
+    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi, ExitRule::kThreshold), r.threshold) << to_string(r.from) << " at " << r.absition;
+    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi, ExitRule::kSubstituted), r.substituted) << to_string(r.from) << " at " << r.absition;
+  }
+}
+
+TEST(DirectionalCompliance, AbsitionRateSubstitutesTheThresholdOnlyInDirectionalCompliance) {
+  const double a0 = 0.6, lo = -1.2, hi = 1.2, deviation = 0.05;  // A_d - A0 - c
+  for (ExitRule rule : {ExitRule::kZero, ExitRule::kThreshold, ExitRule::kSubstituted})
+    EXPECT_DOUBLE_EQ(absition_rate(rule, ComplianceMode::kNominal, deviation, a0, lo, hi), deviation);
+  for (ExitRule rule : {ExitRule::kZero, ExitRule::kThreshold}) {
+    EXPECT_DOUBLE_EQ(absition_rate(rule, ComplianceMode::kPositive, deviation, a0, lo, hi), deviation);
+    EXPECT_DOUBLE_EQ(absition_rate(rule, ComplianceMode::kNegative, deviation, a0, lo, hi), deviation);
+  }
+  // A_d - A_thresh: (A0 + 0.05) - (-1.2) in PDC, (A0 + 0.05) - 1.2 in NDC.
+  EXPECT_DOUBLE_EQ(absition_rate(ExitRule::kSubstituted, ComplianceMode::kPositive, deviation, a0, lo, hi), 0.65 + 1.2);
+  EXPECT_DOUBLE_EQ(absition_rate(ExitRule::kSubstituted, ComplianceMode::kNegative, deviation, a0, lo, hi), 0.65 - 1.2);
+}
+
+TEST(DirectionalCompliance, NamesParseBack) {
+  for (AbsitionFrame f : {AbsitionFrame::kWindow, AbsitionFrame::kRegion}) EXPECT_EQ(absition_frame_from_string(to_string(f)), f);
+  for (ExitRule r : {ExitRule::kZero, ExitRule::kThreshold, ExitRule::kSubstituted}) EXPECT_EQ(exit_rule_from_string(to_string(r)), r);
+  EXPECT_FALSE(absition_frame_from_string("rank"));
+  EXPECT_FALSE(exit_rule_from_string("never"));
+}

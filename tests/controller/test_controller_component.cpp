@@ -2,6 +2,7 @@
 // states, deactivation.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <mutex>
 
 #include "../helpers/test_support.hpp"
@@ -157,4 +158,32 @@ TEST(ControllerComponent, GaitCommandsChangeStrategyAndAmplitudeWhileActiveAndBa
   std::lock_guard<std::mutex> lock(rig.m);
   EXPECT_EQ(rig.last_strategy, "nc");
   EXPECT_DOUBLE_EQ(rig.last_nominal, 0.4);
+}
+
+TEST(ControllerComponent, CalibrationFileRoundTripsPerRegionOffsetsAndRefusesTheWrongCount) {
+  control::ControllerParams params;
+  params.absition_frame = control::AbsitionFrame::kRegion;
+  control::DirectionalComplianceController core(params);
+  core.set_friction_offset(control::Plane::kLateral, -0.03);
+  core.set_region_friction_offset(control::Plane::kLateral, 1, -0.0625);
+  const std::string file = (std::filesystem::temp_directory_path() / (fresh("offsets") + ".yaml")).string();
+  controller::write_friction_offsets(file, core, "a test");
+  const auto declarations = controller::declare_controller_parameters();
+  const auto setup = controller::controller_setup_from(Parameters::load(
+      declarations, {}, "/snake/controller", {"friction_calibration:=file", "calibration_file:=" + file, "absition_frame:=region"}));
+  EXPECT_EQ(setup.lateral_offset, -0.03);
+  ASSERT_EQ(setup.lateral_region_offsets.size(), 3u);
+  EXPECT_EQ(setup.lateral_region_offsets[0], -0.03);
+  EXPECT_EQ(setup.lateral_region_offsets[1], -0.0625);
+  const auto rebuilt = controller::make_controller_core(setup);
+  EXPECT_EQ(rebuilt->region(control::Plane::kLateral, 1).friction_offset, -0.0625);
+  EXPECT_EQ(rebuilt->region(control::Plane::kLateral, 2).friction_offset, -0.03);
+  try {
+    controller::controller_setup_from(Parameters::load(
+        declarations, {}, "/snake/controller", {"friction_calibration:=file", "calibration_file:=" + file, "region_count:=2"}));
+    FAIL() << "accepted 3 region offsets for 2 regions";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'lateral_regions': expected 2 offsets (region_count), got 3"), std::string::npos)
+        << e.what();
+  }
 }

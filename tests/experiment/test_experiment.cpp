@@ -80,6 +80,39 @@ TEST(ExperimentConfig, EachErrorNamesFileLineAndKey) {
   EXPECT_NE(load_error("experiment:\n  name: t\n  strategies: [nc]\n").find("key 'experiment.launch' is required"),
             std::string::npos);
   EXPECT_NE(load_error("experiment: [").find("YAML syntax error"), std::string::npos);
+  EXPECT_NE(load_error(std::string(kGood) + "  calibration: {world: worlds/nope.yaml}\n")
+                .find(":5: key 'experiment.calibration.world': no such world file 'worlds/nope.yaml'"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kGood) + "  calibration: {cycles: 0}\n")
+                .find("key 'experiment.calibration.cycles': expected a number in [0.5, 100], got '0'"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kGood) + "  calibration: {ground: flat}\n")
+                .find("unknown key 'experiment.calibration.ground'"),
+            std::string::npos);
+}
+
+TEST(OpenGroundCalibration, WritesTheOffsetsTheTrialsLoadAndMeasuresTheDrift) {
+  ExperimentConfig config = load_experiment_config(
+      write_file("cal.yaml", std::string(kGood) + "  calibration: {world: worlds/flat.yaml, cycles: 2.0, drift: 10.0}\n"));
+  ASSERT_TRUE(config.calibration.enabled);
+  config.overrides["controller"].push_back("absition_frame:=region");
+  const std::string file = (fs::temp_directory_path() / (fresh("offsets") + ".yaml")).string();
+  const CalibrationRun cal = run_open_ground_calibration(config, file);
+  ASSERT_TRUE(cal.run.error.empty()) << cal.run.error;
+  // Two cycles at omega 1.5 rad/s, then the drift run: the whole run's length.
+  EXPECT_NEAR(cal.run.sim_seconds, 2.0 * 2.0 * M_PI / 1.5 + 10.0, 0.01);
+  ASSERT_EQ(cal.region_drift[0].size(), 3u);  // region_count 3
+  for (double peak : cal.region_drift[0]) EXPECT_GT(peak, 0.0);
+  // The file holds the offsets the run measured; a trial that loads it starts from them.
+  use_calibration_file(config, file);
+  config.duration = 2.0;
+  const TrialResult trial = run_trial_in_process(config, trial_plan(config)[0]);
+  ASSERT_TRUE(trial.error.empty()) << trial.error;
+  EXPECT_EQ(trial.lateral_offset, cal.run.lateral_offset);
+  EXPECT_LT(cal.run.lateral_offset, 0.0);  // ground friction lowers the amplitude
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("lateral_regions: ["), std::string::npos) << text;
 }
 
 TEST(TrialPlan, StrategiesMeetTheSamePosesAndPerturbations) {

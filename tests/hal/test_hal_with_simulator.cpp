@@ -2,6 +2,8 @@
 // commands reaching the modules, and the module-timeout fault.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <mutex>
 
 #include "../helpers/test_support.hpp"
@@ -80,4 +82,36 @@ TEST(HalWithSimulator, ConfigureFailsWhenNoModuleAnswers) {
   hal::HalComponent hal(LifecycleNode::Options{"hal", "/" + fresh("nobody"), {}, {"configure_timeout:=0.3"}});
   EXPECT_EQ(hal.trigger(Transition::kConfigure).callback_return, CallbackReturn::kFailure);
   EXPECT_NE(hal.last_error().find("no module answered on"), std::string::npos) << hal.last_error();
+}
+
+TEST(HalWithSimulator, ThePublishedRobotPresetHasTheRealJointStiffnessAndOneSpringOnBothSides) {
+  // params/sim_sea_snake_actuator.yaml claims: spring 8 N·m/rad and a joint stiffness of 5 N·m/rad
+  // (HEBI's strategy-3 positionKp) from a motor loop in series with the spring.
+  const auto sim_setup = sim::simulation_setup_from(Parameters::load(
+      sim::SimulatorComponent::declare(), {test::source("config/params/sim_sea_snake_actuator.yaml")}, "/snake/sim"));
+  const hal::SeaActuatorParams& a = sim_setup.params.actuator;
+  EXPECT_EQ(a.spring_stiffness, 8.0);
+  hal::SeaActuatorState s;
+  double torque = 0.0;
+  for (int k = 0; k < 20000; ++k) torque = hal::step_actuator(a, s, 0.0, 0.0, false, 0.1, 0.0, 0.001);  // output held at 0.1 rad
+  EXPECT_NEAR(torque / -0.1, 5.0, 1e-6);
+  // The HAL reads torque with the same spring.
+  const auto hal_setup = hal::hal_setup_from(Parameters::load(
+      hal::HalComponent::declare(), {}, "/snake/hal", {"calibration_file:=calibration/sea_snake_spring8.yaml"}));
+  ASSERT_EQ(hal_setup.calibration.modules.size(), 16u);
+  for (const auto& m : hal_setup.calibration.modules) EXPECT_EQ(m.spring_stiffness, a.spring_stiffness);
+  // The published totals: 1.174 m and 3.657 kg (CMU SEA Snake specification), read off the URDF
+  // (each link's collision cylinder and inertial mass).
+  std::ifstream in(sim_setup.params.robot_urdf);
+  const std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto sum_of = [&](const std::string& key, const std::string& after) {
+    double sum = 0.0;
+    for (std::size_t at = urdf.find(after); at != std::string::npos; at = urdf.find(after, at + 1)) {
+      const std::size_t v = urdf.find(key, at) + key.size();
+      sum += std::stod(urdf.substr(v, urdf.find('"', v) - v));
+    }
+    return sum;
+  };
+  EXPECT_NEAR(sum_of("<mass value=\"", "<inertial>"), 3.657, 1e-9);
+  EXPECT_NEAR(sum_of("length=\"", "<collision>"), 1.174, 1e-9);
 }

@@ -152,6 +152,7 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
   const bool by_region = params_.absition_frame == AbsitionFrame::kRegion;
   const int region_count = params_.region_count;
   const ExitRule rule = params_.exit_rule;
+  std::array<int, kMaxWindowsPerPlane> home_region{};
   for (std::size_t j = 0; j < window_count; ++j) {
     Window& w = data.windows[j];
     double force = 0.0;
@@ -177,9 +178,8 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
           home = r;
         }
       }
-      const BodyRegion& region = data.regions[static_cast<std::size_t>(home)];
-      w.mode = region.mode;
-      w.absition = region.absition;
+      home_region[j] = home;
+      w.mode = data.regions[static_cast<std::size_t>(home)].mode;
     }
     if (dt_integrate <= 0.0) continue;
 
@@ -222,6 +222,14 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
     region.absition += dt_integrate * absition_rate(rule, region.mode, region.deviation - region.friction_offset,
                                                     gait.amplitude, lower, upper);
     region.mode = mode_for(params_.strategy, region.mode, region.absition, lower, upper, rule);
+  }
+  if (!by_region) return;
+  // Windows show their region's state after this step (as in the window frame, the mode shown is
+  // the one the next step applies).
+  for (std::size_t j = 0; j < window_count; ++j) {
+    const BodyRegion& region = data.regions[static_cast<std::size_t>(home_region[j])];
+    data.windows[j].mode = region.mode;
+    data.windows[j].absition = region.absition;
   }
 }
 
