@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Plots of one snake_launch run folder: absition.png (per window, thresholds, mode shaded, like
-the paper's Fig. 5), amplitude.png (desired amplitude per window, Fig. 2/3) and path.png (top view
-of the geometric centre and body through the pegs). Usage: plot_run.py RUN_DIR"""
+the paper's Fig. 5), regions.png (absition per body region, anterior / mid-section / posterior,
+thresholds, DC episodes shaded: Figs. 2c and 5b/c as the paper names them), amplitude.png
+(desired amplitude per window, Fig. 2/3) and path.png (top view of the geometric centre and body
+through the pegs). Usage: plot_run.py RUN_DIR"""
 import csv
 import json
 import os
@@ -25,6 +27,48 @@ def windows_by_plane(rows):
     for r in rows:
         planes.setdefault(r["plane"], {}).setdefault(int(r["window"]), []).append(r)
     return planes
+
+
+def regions_by_plane(rows):
+    planes = {}
+    for r in rows:
+        planes.setdefault(r["plane"], {}).setdefault(int(r["region"]), []).append(r)
+    return planes
+
+
+REGION_NAMES = {3: ["anterior", "mid-section", "posterior"]}
+
+
+def plot_regions(run, planes, summary):
+    fig, axes = plt.subplots(len(planes), 1, figsize=(11, 3.6 * len(planes)), squeeze=False)
+    frame = summary.get("absition_frame", "window")
+    for ax, (plane, regions) in zip(axes[:, 0], sorted(planes.items())):
+        names = REGION_NAMES.get(len(regions), [f"region {k}" for k in range(len(regions))])
+        for k, rows in sorted(regions.items()):
+            t = [float(r["t"]) for r in rows]
+            line, = ax.plot(t, [float(r["absition"]) for r in rows], lw=1.2, label=names[k])
+            # Shade each DC episode of this region in its line's colour, dotted edges as in Fig. 5.
+            start = None
+            for i, r in enumerate(rows + [None]):
+                in_dc = r is not None and r["mode"] in MODE_COLOURS
+                if in_dc and start is None:
+                    start = i
+                elif not in_dc and start is not None:
+                    ax.axvspan(t[start], t[i - 1], color=line.get_color(), alpha=0.15, lw=0)
+                    ax.axvline(t[start], color=line.get_color(), ls=":", lw=0.8)
+                    start = None
+        lo, hi = summary["thresholds"][plane]
+        ax.axhline(lo, color="k", ls="-.", lw=0.8)
+        ax.axhline(hi, color="k", ls="-.", lw=0.8)
+        used = "the DS modes live here" if frame == "region" else "measured only: the DS modes live on the windows"
+        ax.set_title(f"{plane}: absition per body region ({used}; shaded: PDC or NDC)")
+        ax.set_xlabel("sim time [s]")
+        ax.set_ylabel("absition [rad·s]")
+        ax.legend(loc="upper left")
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "regions.png"), dpi=110)
+    plt.close(fig)
 
 
 def plot_series(run, planes, summary, key, ylabel, filename, thresholds):
@@ -99,6 +143,11 @@ def main():
     if planes:
         plot_series(run, planes, summary, "absition", "absition [rad·s]", "absition.png", True)
         plot_series(run, planes, summary, "amplitude", "amplitude [rad]", "amplitude.png", False)
+    regions_file = os.path.join(run, "regions.csv")
+    if os.path.exists(regions_file):
+        regions = regions_by_plane(read_csv(regions_file))
+        if regions:
+            plot_regions(run, regions, summary)
     plot_path(run, summary)
 
 

@@ -2,7 +2,7 @@
 //   snake_experiment EXPERIMENT.yaml [--jobs N] [--output DIR] [--duration S] [--poses N]
 //                    [--trials N] [--strategies nc,ds,...] [--pose-seed N] [--trial-seed N]
 //                    [--dds] [--only INDEX] [--no-plots] [--calibrate-on WORLD | --no-calibration]
-//                    [-p NODE:key:=value]...
+//                    [--calibrate-only] [-p NODE:key:=value]...
 // Runs strategies x poses x trials, each config.duration s of sim time, in-process in N worker
 // processes (default: one per core), or with --dds one after another through snake_launch (the
 // full component stack over Fast DDS). Writes runs/experiments/<stamp>-<name>/ with trials.csv,
@@ -10,7 +10,9 @@
 // for a node of the launch (after the experiment's own), e.g. -p controller:lateral.stiffness:=2.0;
 // --pose-seed/--trial-seed draw other poses and perturbations (judge a change on fresh seeds).
 // --calibrate-on WORLD runs the paper's friction calibration on that open ground before the
-// trials (the experiment file's `calibration:` does the same); --no-calibration skips the file's.
+// trials (the experiment file's `calibration:` does the same); --no-calibration skips the file's;
+// --calibrate-only writes friction_offsets.yaml and open_ground.csv and runs no trial (a
+// calibration file for launches: config/calibration/).
 #include <unistd.h>
 
 #include <algorithm>
@@ -45,7 +47,7 @@ const char* kUsage =
     "usage: snake_experiment EXPERIMENT.yaml [--jobs N] [--output DIR] [--duration S] [--poses N]\n"
     "                        [--trials N] [--strategies nc,pdc,ndc,ds] [--pose-seed N] [--trial-seed N]\n"
     "                        [--dds] [--only INDEX] [--no-plots] [--calibrate-on WORLD | --no-calibration]\n"
-    "                        [-p NODE:key:=value]...\n";
+    "                        [--calibrate-only] [-p NODE:key:=value]...\n";
 
 std::string format_duration(double s) {
   char text[32];
@@ -97,7 +99,7 @@ int main(int argc, char** argv) {
   std::string strategies;
   std::vector<std::string> overrides;
   long long pose_seed = -1, trial_seed = -1;
-  bool dds = false, plots = true, no_calibration = false;
+  bool dds = false, plots = true, no_calibration = false, calibrate_only = false;
   std::string calibrate_on;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -128,6 +130,7 @@ int main(int argc, char** argv) {
     else if (a == "--dds") dds = true;
     else if (a == "--calibrate-on") calibrate_on = next();
     else if (a == "--no-calibration") no_calibration = true;
+    else if (a == "--calibrate-only") calibrate_only = true;
     else if (a == "--no-plots") plots = false;
     else if (a == "-h" || a == "--help") {
       std::cout << kUsage;
@@ -161,6 +164,8 @@ int main(int argc, char** argv) {
     config.calibration.world = calibrate_on;
   }
   if (no_calibration) config.calibration.enabled = false;
+  if (calibrate_only && !config.calibration.enabled)
+    fail("--calibrate-only: the experiment has no 'calibration:' (or give --calibrate-on WORLD)");
   if (pose_seed > 0) config.pose_seed = static_cast<std::uint64_t>(pose_seed);
   if (trial_seed > 0) config.trial_seed = static_cast<std::uint64_t>(trial_seed);
   if (duration > 0) config.duration = duration;
@@ -213,6 +218,7 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       fail(e.what());
     }
+    if (calibrate_only) return 0;
   }
 
   const auto t0 = std::chrono::steady_clock::now();

@@ -91,15 +91,17 @@ struct RunningNode {
 
 struct Recorder {
   std::mutex mutex;
-  std::ofstream joint_states, joint_commands, controller_state, ground_truth;
+  std::ofstream joint_states, joint_commands, controller_state, regions, ground_truth;
   double sim_time = 0.0;
   bool have_start = false;
   Eigen::Vector3d start = Eigen::Vector3d::Zero(), last = Eigen::Vector3d::Zero();
   double path_length = 0.0;
   double last_controller_time = -1.0;
   std::map<std::string, double> mode_seconds;  // "lateral.NC" -> window-seconds
-  std::map<std::uint32_t, std::uint8_t> last_mode;
+  std::map<std::uint32_t, std::uint8_t> last_mode;         // per window (window frame)
+  std::map<std::uint32_t, std::uint8_t> last_region_mode;  // per region (region frame)
   int mode_switches = 0;
+  int dc_episodes = 0;  // entries from NC into PDC or NDC (regions or windows, as the frame keeps them)
   std::string modes_now;
   std::uint32_t rejected_states = 0;
   snake_msgs::msg::HalDiagnostics hal;
@@ -245,6 +247,7 @@ int main(int argc, char** argv) {
   rec.joint_states.open(run_dir / "joint_states.csv");
   rec.joint_commands.open(run_dir / "joint_commands.csv");
   rec.controller_state.open(run_dir / "controller_state.csv");
+  rec.regions.open(run_dir / "regions.csv");
   rec.ground_truth.open(run_dir / "ground_truth.csv");
   rec.ground_truth << std::setprecision(17);  // full precision: trajectories are compared across runs
   rec.joint_states << "t";
@@ -257,6 +260,7 @@ int main(int argc, char** argv) {
   rec.joint_states << "\n";
   rec.joint_commands << "\n";
   rec.controller_state << "t,strategy,holding,plane,window,s_left,s_right,nominal,amplitude,rate,force,absition,mode\n";
+  rec.regions << "t,frame,plane,region,s_begin,s_end,deviation,friction_offset,absition,mode\n";
   rec.ground_truth << "t,cx,cy,cz,vx,vy,contacts";
   for (int i = 0; i < 17; ++i) rec.ground_truth << ",x" << i << ",y" << i;
   rec.ground_truth << "\n";
@@ -286,6 +290,23 @@ int main(int argc, char** argv) {
         std::string modes;
         for (const auto& [plane, state] : {std::pair{"lateral", &m.lateral()}, std::pair{"dorsal", &m.dorsal()}}) {
           if (state->windows().empty()) continue;
+          // In the region frame the modes live on the regions: a window crossing into a region of
+          // another mode is no switch.
+          const bool by_region = state->absition_frame() == "region";
+          for (std::size_t r = 0; r < state->regions().size(); ++r) {
+            const auto& g = state->regions()[r];
+            const std::uint8_t mode = g.mode() < 3 ? g.mode() : 0;
+            rec.regions << t << "," << state->absition_frame() << "," << plane << "," << r << "," << g.s_begin() << ","
+                        << g.s_end() << "," << g.deviation() << "," << g.friction_offset() << "," << g.absition() << ","
+                        << kModeNames[mode] << "\n";
+            const std::uint32_t key = static_cast<std::uint32_t>(r) * 2u + (plane == std::string("lateral") ? 0u : 1u);
+            auto it = rec.last_region_mode.find(key);
+            if (by_region && it != rec.last_region_mode.end() && it->second != mode) {
+              ++rec.mode_switches;
+              rec.dc_episodes += it->second == 0 ? 1 : 0;
+            }
+            rec.last_region_mode[key] = mode;
+          }
           modes += std::string(plane == std::string("lateral") ? " L[" : " D[");
           for (const auto& w : state->windows()) {
             const std::uint8_t mode = w.mode() < 3 ? w.mode() : 0;
@@ -298,7 +319,10 @@ int main(int argc, char** argv) {
             if (on_body > 0) rec.mode_seconds[std::string(plane) + "." + kModeNames[mode]] += dt;
             const std::uint32_t key = w.id() * 2u + (plane == std::string("lateral") ? 0u : 1u);
             auto it = rec.last_mode.find(key);
-            if (it != rec.last_mode.end() && it->second != mode) ++rec.mode_switches;
+            if (!by_region && it != rec.last_mode.end() && it->second != mode) {
+              ++rec.mode_switches;
+              rec.dc_episodes += it->second == 0 ? 1 : 0;
+            }
             rec.last_mode[key] = mode;
             if (on_body > 0) modes += std::string(kModeNames[mode]) + " ";
           }
@@ -403,6 +427,7 @@ int main(int argc, char** argv) {
   rec.joint_states.close();
   rec.joint_commands.close();
   rec.controller_state.close();
+  rec.regions.close();
   rec.ground_truth.close();
   const double sim_time = spec.duration > 0 ? std::min(rec.sim_time, spec.duration) : rec.sim_time;
   const Eigen::Vector3d displacement = rec.last - rec.start;
@@ -443,7 +468,9 @@ int main(int argc, char** argv) {
        << "  \"displacement_xy_m\": [" << displacement.x() << ", " << displacement.y() << "],\n"
        << "  \"mean_velocity_m_s\": " << (sim_time > 0 ? displacement.head<2>().norm() / sim_time : 0.0) << ",\n"
        << "  \"path_length_m\": " << rec.path_length << ",\n"
-       << "  \"mode_switches\": " << rec.mode_switches << ",\n  \"window_seconds_in_mode\": {";
+       << "  \"absition_frame\": \"" << control::to_string(cp.absition_frame) << "\",\n"
+       << "  \"mode_switches\": " << rec.mode_switches << ",\n  \"dc_episodes\": " << rec.dc_episodes << ",\n"
+       << "  \"window_seconds_in_mode\": {";
   bool first = true;
   for (const auto& [k, v] : rec.mode_seconds) {
     json << (first ? "" : ", ") << "\"" << k << "\": " << v;
@@ -474,7 +501,7 @@ int main(int argc, char** argv) {
     }
   }
   std::cout << "snake_launch: results in " << fs::absolute(run_dir).string() << "\n";
-  for (const auto& f : {"summary.json", "absition.png", "amplitude.png", "path.png"})
+  for (const auto& f : {"summary.json", "absition.png", "regions.png", "amplitude.png", "path.png"})
     if (fs::exists(run_dir / f)) std::cout << "  " << (run_dir / f).string() << "\n";
   return code;
 }

@@ -43,6 +43,18 @@ void fill_plane(const control::DirectionalComplianceController& core, Plane plan
     m.absition(w.absition);
     m.mode(static_cast<std::uint8_t>(w.mode));
   }
+  out.absition_frame(std::string(control::to_string(core.params().absition_frame)));
+  out.regions().resize(windows.size() > 0 ? static_cast<std::size_t>(core.region_count()) : 0);
+  for (std::size_t r = 0; r < out.regions().size(); ++r) {
+    const control::BodyRegion& region = core.region(plane, static_cast<int>(r));
+    auto& m = out.regions()[r];
+    m.s_begin(static_cast<double>(r) / core.region_count());
+    m.s_end(static_cast<double>(r + 1) / core.region_count());
+    m.deviation(region.deviation);
+    m.friction_offset(region.friction_offset);
+    m.absition(region.absition);
+    m.mode(static_cast<std::uint8_t>(region.mode));
+  }
 }
 
 }  // namespace
