@@ -66,7 +66,7 @@ TEST(ExperimentConfig, EachErrorNamesFileLineAndKey) {
                 .find(":5: unknown key 'experiment.colour' (expected one of"),
             std::string::npos);
   EXPECT_NE(load_error("experiment:\n  name: t\n  launch: launch/experiment_peg_array.yaml\n  strategies: [nc, fast]\n")
-                .find(":4: key 'experiment.strategies': expected nc, pdc, ndc or ds, got 'fast'"),
+                .find(":4: key 'experiment.strategies': expected nc, pdc, ndc, ds or ds_pdc, got 'fast'"),
             std::string::npos);
   EXPECT_NE(load_error("experiment:\n  name: t\n  launch: launch/nope.yaml\n  strategies: [nc]\n")
                 .find(":3: key 'experiment.launch': no such launch file 'launch/nope.yaml'"),
@@ -104,7 +104,7 @@ TEST(OpenGroundCalibration, WritesTheOffsetsTheTrialsLoadAndMeasuresTheDrift) {
   ASSERT_EQ(cal.region_drift[0].size(), 3u);  // region_count 3
   for (double peak : cal.region_drift[0]) EXPECT_GT(peak, 0.0);
   // The file holds the offsets the run measured; a trial that loads it starts from them.
-  use_calibration_file(config, file);
+  use_calibration_file(config, trial_plan(config)[0].strategy, file);
   config.duration = 2.0;
   const TrialResult trial = run_trial_in_process(config, trial_plan(config)[0]);
   ASSERT_TRUE(trial.error.empty()) << trial.error;
@@ -255,5 +255,5 @@ TEST(SnakeExperiment, WritesOneRowPerTrialTheSummaryAndTheFigure) {
                          "fast"},
                         output),
             2);
-  EXPECT_NE(output.find("snake_experiment: --strategies: expected nc, pdc, ndc or ds, got 'fast'"), std::string::npos);
+  EXPECT_NE(output.find("snake_experiment: --strategies: expected nc, pdc, ndc, ds or ds_pdc, got 'fast'"), std::string::npos);
 }

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -23,9 +24,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <thread>
 
+#include "snake_dc/control/directional_compliance.hpp"
 #include "snake_dc/experiment/closed_loop_trial.hpp"
 #include "snake_dc/experiment/experiment_report.hpp"
 #include "snake_dc/experiment/worker_pool.hpp"
@@ -176,7 +179,7 @@ int main(int argc, char** argv) {
     std::stringstream list(strategies);
     for (std::string s; std::getline(list, s, ',');) {
       const auto strategy = control::strategy_from_string(s);
-      if (!strategy) fail("--strategies: expected nc, pdc, ndc or ds, got '" + s + "'");
+      if (!strategy) fail("--strategies: expected " + std::string(control::strategy_names()) + ", got '" + s + "'");
       config.strategies.push_back(*strategy);
     }
   }
@@ -201,22 +204,32 @@ int main(int argc, char** argv) {
 
   if (config.calibration.enabled) {
     // The paper's protocol: calibrate on open ground first; every trial then loads the offsets.
-    const std::string offsets_file = fs::absolute(dir / "friction_offsets.yaml").string();
-    try {
-      const CalibrationRun cal = run_open_ground_calibration(config, offsets_file);
-      use_calibration_file(config, offsets_file);
-      std::ofstream drift(dir / "open_ground.csv");
-      drift << "plane,region,peak_abs_absition\n";
-      for (int p = 0; p < 2; ++p) {
-        const char* plane = p == 0 ? "lateral" : "dorsal";
-        drift << plane << ",window," << cal.run.absition_peak[p] << "\n";
-        for (std::size_t r = 0; r < cal.region_drift[p].size(); ++r) drift << plane << "," << r << "," << cal.region_drift[p][r] << "\n";
+    // One calibration per resting mode in the plan (NC for nc and ds, PDC for pdc and ds_pdc, NDC
+    // for ndc): the offset is what that mode shows on open ground.
+    std::map<control::ComplianceMode, std::vector<control::Strategy>> by_rest;
+    for (const auto s : config.strategies) by_rest[control::initial_mode(s)].push_back(s);
+    std::ofstream drift(dir / "open_ground.csv");
+    drift << "resting_mode,plane,region,peak_abs_absition\n";
+    for (const auto& [rest, resting] : by_rest) {
+      const std::string mode_name = control::to_string(rest).data();
+      std::string lower = mode_name;
+      for (auto& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      const std::string offsets_file = fs::absolute(dir / ("friction_offsets_" + lower + ".yaml")).string();
+      try {
+        const CalibrationRun cal = run_open_ground_calibration(config, offsets_file, resting.front());
+        for (const auto s : resting) use_calibration_file(config, s, offsets_file);
+        for (int p = 0; p < 2; ++p) {
+          const char* plane = p == 0 ? "lateral" : "dorsal";
+          drift << mode_name << "," << plane << ",window," << cal.run.absition_peak[p] << "\n";
+          for (std::size_t r = 0; r < cal.region_drift[p].size(); ++r)
+            drift << mode_name << "," << plane << "," << r << "," << cal.region_drift[p][r] << "\n";
+        }
+        std::printf("snake_experiment: open-ground calibration (%s) on %s: lateral offset %.4f rad; drift over %.0f s: peak |absition| %.3f rad·s (lateral), %.3f (dorsal); %.2f cm/s -> %s\n",
+                    mode_name.c_str(), config.calibration.world.c_str(), cal.run.lateral_offset, config.calibration.drift,
+                    cal.run.absition_peak[0], cal.run.absition_peak[1], 100.0 * cal.run.metrics.mean_velocity, offsets_file.c_str());
+      } catch (const std::exception& e) {
+        fail(e.what());
       }
-      std::printf("snake_experiment: open-ground calibration on %s: lateral offset %.4f rad; drift over %.0f s: peak |absition| %.3f rad·s (lateral), %.3f (dorsal); %.2f cm/s -> %s\n",
-                  config.calibration.world.c_str(), cal.run.lateral_offset, config.calibration.drift,
-                  cal.run.absition_peak[0], cal.run.absition_peak[1], 100.0 * cal.run.metrics.mean_velocity, offsets_file.c_str());
-    } catch (const std::exception& e) {
-      fail(e.what());
     }
     if (calibrate_only) return 0;
   }

@@ -241,7 +241,7 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
         if (!core_) return;
         const auto strategy = control::strategy_from_string(g.strategy());
         if (!g.strategy().empty() && !strategy) {
-          log_error("gait command refused: strategy '" + g.strategy() + "' is not one of nc, pdc, ndc, ds");
+          log_error("gait command refused: strategy '" + g.strategy() + "' is not one of " + std::string(control::strategy_names()));
           return;
         }
         if (g.planar() != core_->params().planar)

@@ -57,7 +57,7 @@ ParameterDeclarations declare_controller_parameters() {
   const ControllerParams defaults;
   ParameterDeclarations d;
   d.declare({"strategy", ParameterType::kString, std::string("ds"), "compliance strategy", {}, {},
-             {"nc", "pdc", "ndc", "ds"}});
+             {"nc", "pdc", "ndc", "ds", "ds_pdc"}});
   d.declare({"planar", ParameterType::kBool, defaults.planar, "only the lateral plane moves", {}, {}, {}});
   d.declare({"module_count", ParameterType::kInteger, std::int64_t{defaults.module_count}, "modules, head to tail", 2.0, 256.0, {}});
   d.declare({"window_slope", ParameterType::kDouble, defaults.window_slope, "m, sigmoid slope of the windows, 1/body length", {}, {}, {}});
@@ -67,6 +67,8 @@ ParameterDeclarations declare_controller_parameters() {
              "absition and DS mode per travelling window or per body region", {}, {}, {"window", "region"}});
   d.declare({"region_count", ParameterType::kInteger, std::int64_t{defaults.region_count},
              "body regions of the region frame, head to tail", 1.0, double(control::kMaxBodyRegions), {}});
+  d.declare({"absition_source", ParameterType::kString, std::string(control::to_string(defaults.absition_source)),
+             "region absition of A_d (the paper) or of the amplitude the joints reached", {}, {}, {"desired", "measured"}});
   d.declare({"exit_rule", ParameterType::kString, std::string(control::to_string(defaults.exit_rule)),
              "DS return to NC: absition at zero, back inside the thresholds, or threshold as nominal in eq. 7",
              {}, {}, {"zero", "threshold", "substituted"}});
@@ -95,6 +97,7 @@ ControllerParams controller_params_from(const Parameters& p) {
   c.absition_frame = *control::absition_frame_from_string(p.get_string("absition_frame"));
   c.region_count = static_cast<int>(p.get_int("region_count"));
   c.exit_rule = *control::exit_rule_from_string(p.get_string("exit_rule"));
+  c.absition_source = *control::absition_source_from_string(p.get_string("absition_source"));
   read_plane(p, "lateral", c.lateral);
   read_plane(p, "dorsal", c.dorsal);
   return c;

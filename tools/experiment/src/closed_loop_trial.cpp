@@ -190,16 +190,18 @@ TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec
   return run_closed_loop(config, trial, progress, {}, {});
 }
 
-CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const std::string& file) {
+CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const std::string& file,
+                                           control::Strategy strategy) {
   const std::string sim = config.launch.node_running("snake_sim")->name;
   const std::string controller = config.launch.node_running("snake_controller")->name;
   ExperimentConfig open = config;
+  open.strategy_overrides.clear();
   const double omega = std::abs(controller::controller_setup_from(trial_parameters(
                                     config, {}, "snake_controller", controller::declare_controller_parameters(), {}))
                                     .params.lateral.gait.temporal_frequency);
   open.duration = config.calibration.cycles * 2.0 * M_PI / std::max(1e-6, omega) + config.calibration.drift;
   TrialSpec spec;
-  spec.strategy = control::Strategy::kNominal;
+  spec.strategy = strategy;
   spec.start_seed = 1;
   spec.noise_seed = config.trial_seed * std::uint64_t{1000003};  // sensor noise as the trials have it
   char cycles[64];
@@ -219,8 +221,8 @@ CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const
   return out;
 }
 
-void use_calibration_file(ExperimentConfig& config, const std::string& file) {
-  auto& o = config.overrides[config.launch.node_running("snake_controller")->name];
+void use_calibration_file(ExperimentConfig& config, control::Strategy strategy, const std::string& file) {
+  auto& o = config.strategy_overrides[strategy][config.launch.node_running("snake_controller")->name];
   o.push_back("friction_calibration:=file");
   o.push_back("calibration_file:=" + file);
 }

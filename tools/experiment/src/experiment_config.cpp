@@ -47,7 +47,7 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   if (!x["strategies"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.strategies' is required");
   for (const auto& s : x["strategies"]) {
     const auto strategy = control::strategy_from_string(r.string(s, "experiment.strategies"));
-    if (!strategy) r.fail(s, "experiment.strategies", "expected nc, pdc, ndc or ds, got '" + s.Scalar() + "'");
+    if (!strategy) r.fail(s, "experiment.strategies", "expected " + std::string(control::strategy_names()) + ", got '" + s.Scalar() + "'");
     c.strategies.push_back(*strategy);
   }
   if (c.strategies.empty()) r.fail(x["strategies"], "experiment.strategies", "expected at least one strategy");
@@ -103,6 +103,8 @@ std::vector<TrialSpec> trial_plan(const ExperimentConfig& config) {
 std::map<std::string, std::vector<std::string>> trial_overrides(const ExperimentConfig& config,
                                                                 const TrialSpec& trial) {
   auto out = config.overrides;
+  if (auto it = config.strategy_overrides.find(trial.strategy); it != config.strategy_overrides.end())
+    for (const auto& [node, list] : it->second) out[node].insert(out[node].end(), list.begin(), list.end());
   auto number = [](double v) {
     char text[64];
     std::snprintf(text, sizeof(text), "%.17g", v);

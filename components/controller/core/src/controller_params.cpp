@@ -136,6 +136,8 @@ std::vector<ParameterError> validate(const ControllerParams& params) {
     check.fail("region_count", "expected at most module_count / 2 = " + std::to_string(params.module_count / 2) +
                                    " (a joint of each plane in every region), got " +
                                    std::to_string(params.region_count));
+  if (params.absition_source == AbsitionSource::kMeasured && params.absition_frame != AbsitionFrame::kRegion)
+    check.fail("absition_source", "expected 'desired' with absition_frame 'window' ('measured' is kept per body region), got 'measured'");
   validate_plane(params, Plane::kLateral, check);
   if (!params.planar) validate_plane(params, Plane::kDorsal, check);
   return errors;

@@ -96,7 +96,7 @@ void DirectionalComplianceController::reset() {
   max_tracking_error_ = 0.0;
   used_torque_.setZero();
   // Set points of the nominal shape at t = 0, so a caller can command before the first step.
-  for (Plane plane : {Plane::kLateral, Plane::kDorsal}) step_plane(plane, 0.0, 0.0);
+  for (Plane plane : {Plane::kLateral, Plane::kDorsal}) step_plane(plane, 0.0, 0.0, nullptr);
 }
 
 StepStatus DirectionalComplianceController::step(
@@ -116,13 +116,14 @@ StepStatus DirectionalComplianceController::step(
     for (Eigen::Index joint : planes_[index(plane)].joints)
       used_torque_[joint] = soft_deadband(external_torque[joint], band);
   }
-  for (Plane plane : {Plane::kLateral, Plane::kDorsal}) step_plane(plane, dt, dt_integrate);
+  for (Plane plane : {Plane::kLateral, Plane::kDorsal}) step_plane(plane, dt, dt_integrate, &joint_angles);
   started_ = true;
   last_time_ = time;
   return StepStatus::kOk;
 }
 
-void DirectionalComplianceController::step_plane(Plane plane, double dt, double dt_integrate) {
+void DirectionalComplianceController::step_plane(Plane plane, double dt, double dt_integrate,
+                                                 const Eigen::Ref<const Eigen::VectorXd>* angles) {
   PlaneData& data = planes_[index(plane)];
   const PlaneParams& p = params_.plane(plane);
   if (!data.enabled) {
@@ -183,7 +184,9 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
     }
     if (dt_integrate <= 0.0) continue;
 
-    const ComplianceMode mode = calibrating_ ? ComplianceMode::kNominal : w.mode;
+    // Calibrating: the strategy's resting mode (NC for ds, PDC for ds_pdc), so the offset is what
+    // that mode shows on open ground.
+    const ComplianceMode mode = calibrating_ ? initial_mode(params_.strategy) : w.mode;
     const AmplitudeState next = admittance_step(gains, gait.amplitude, force, dt_integrate, mode,
                                                 {w.amplitude, w.rate}, p.amplitude_min,
                                                 p.amplitude_max);
@@ -201,19 +204,32 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
     w.mode = mode_for(params_.strategy, w.mode, w.absition, lower, upper, rule);
   }
 
-  std::array<double, kMaxBodyRegions> region_sum{};
+  std::array<double, kMaxBodyRegions> region_sum{}, measured_num{}, measured_den{};
+  const bool measured = params_.absition_source == AbsitionSource::kMeasured && angles != nullptr;
   for (std::size_t i = 0; i < joint_count; ++i) {
     double amplitude = 0.0;
     const double* row = &data.weights[i * kMaxWindowsPerPlane];
     for (std::size_t j = 0; j < window_count; ++j) amplitude += row[j] * data.windows[j].amplitude;
     setpoints_[data.joints[i]] = gait.offset + amplitude * data.sin_psi[i];  // serpenoid_angle()
-    region_sum[static_cast<std::size_t>(data.joint_region[i])] += amplitude - gait.amplitude;
+    const auto r = static_cast<std::size_t>(data.joint_region[i]);
+    region_sum[r] += amplitude - gait.amplitude;
+    if (measured) {  // least squares of theta_i - kappa = A sin(psi_i) over the region
+      measured_num[r] += ((*angles)[data.joints[i]] - gait.offset) * data.sin_psi[i];
+      measured_den[r] += data.sin_psi[i] * data.sin_psi[i];
+    }
   }
   // Region bookkeeping (eq. 7 per region: the local amplitude A(s) the joints of the region carry).
   for (int r = 0; r < region_count; ++r) {
     BodyRegion& region = data.regions[static_cast<std::size_t>(r)];
     const int joints = data.region_joints[static_cast<std::size_t>(r)];
-    region.deviation = joints > 0 ? region_sum[static_cast<std::size_t>(r)] / static_cast<double>(joints) : 0.0;
+    if (measured) {
+      // A region whose joints all sit near wave nodes says little about its amplitude: keep the
+      // last estimate until the wave has moved on (sum sin^2 >= 0.25, one joint at 30 degrees).
+      if (measured_den[static_cast<std::size_t>(r)] >= 0.25)
+        region.deviation = measured_num[static_cast<std::size_t>(r)] / measured_den[static_cast<std::size_t>(r)] - gait.amplitude;
+    } else {
+      region.deviation = joints > 0 ? region_sum[static_cast<std::size_t>(r)] / static_cast<double>(joints) : 0.0;
+    }
     if (dt_integrate <= 0.0 || joints == 0) continue;
     if (calibrating_) {
       region.calibration.add(region.deviation, 1.0);

@@ -8,9 +8,12 @@ std::string_view to_string(Strategy strategy) {
     case Strategy::kPositive: return "pdc";
     case Strategy::kNegative: return "ndc";
     case Strategy::kDynamicalSystem: return "ds";
+    case Strategy::kDynamicalSystemPdc: return "ds_pdc";
   }
   return "?";
 }
+
+std::string_view strategy_names() { return "nc, pdc, ndc, ds or ds_pdc"; }
 
 std::string_view to_string(ComplianceMode mode) {
   switch (mode) {
@@ -28,6 +31,7 @@ std::optional<Strategy> strategy_from_string(std::string_view text) {
   if (text == "pdc") return Strategy::kPositive;
   if (text == "ndc") return Strategy::kNegative;
   if (text == "ds") return Strategy::kDynamicalSystem;
+  if (text == "ds_pdc") return Strategy::kDynamicalSystemPdc;
   return std::nullopt;
 }
 
@@ -40,6 +44,14 @@ std::string_view to_string(ExitRule rule) {
     case ExitRule::kSubstituted: return "substituted";
   }
   return "?";
+}
+
+std::string_view to_string(AbsitionSource source) { return source == AbsitionSource::kMeasured ? "measured" : "desired"; }
+
+std::optional<AbsitionSource> absition_source_from_string(std::string_view text) {
+  if (text == "desired") return AbsitionSource::kDesired;
+  if (text == "measured") return AbsitionSource::kMeasured;
+  return std::nullopt;
 }
 
 std::optional<AbsitionFrame> absition_frame_from_string(std::string_view text) {

@@ -10,7 +10,7 @@
 /// the state's stamp as time, so a lockstep run is deterministic. External torque = -effort.
 /// Parameters: every field of control::ControllerParams under the same dotted names
 ///   (strategy, planar, module_count, window_slope, window_margin, control_period,
-///    absition_frame, region_count, exit_rule, lateral.amplitude ... lateral.zero_amplitude_threshold, dorsal.*), and
+///    absition_frame, region_count, absition_source, exit_rule, lateral.amplitude ... lateral.zero_amplitude_threshold, dorsal.*), and
 ///   friction_calibration ("none" | "startup" | "file"), calibration_cycles (gait cycles, 3),
 ///   calibration_file (YAML with lateral/dorsal offsets and optional per-region lists
 ///   lateral_regions/dorsal_regions: read for "file", written after "startup" when set), state_timeout (s, 0.1, wall clock).

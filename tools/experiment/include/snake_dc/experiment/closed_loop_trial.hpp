@@ -48,12 +48,14 @@ struct CalibrationRun {
   std::vector<double> region_drift[2]; ///< peak |absition| per body region after calibration, rad·s
 };
 
-/// Runs the experiment's open-ground calibration in-process (NC, fixed start on the calibration
-/// world) and writes the offsets to `file`. Throws std::runtime_error when the run fails.
-CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const std::string& file);
+/// Runs the experiment's open-ground calibration in-process (fixed start on the calibration world,
+/// the controller under `strategy`, which calibrates in its resting mode) and writes the offsets
+/// to `file`. Throws std::runtime_error when the run fails.
+CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const std::string& file,
+                                           control::Strategy strategy = control::Strategy::kNominal);
 
-/// The controller overrides that make every trial load `file` (friction_calibration:=file).
-void use_calibration_file(ExperimentConfig& config, const std::string& file);
+/// The controller overrides that make the trials of `strategy` load `file` (friction_calibration:=file).
+void use_calibration_file(ExperimentConfig& config, control::Strategy strategy, const std::string& file);
 
 /// Runs `trial` through snake_launch (`snake_launch` is its path) in namespace `ns`, writing the
 /// run into `output_dir`. The metrics come from the recorded ground truth.

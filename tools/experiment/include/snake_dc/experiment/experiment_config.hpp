@@ -60,6 +60,9 @@ struct ExperimentConfig {
   JamCriterion jam;
   double sample_period = 0.02;            ///< trajectory sampling, s of sim time (= ground_truth_period)
   OpenGroundCalibration calibration;      ///< off: each trial calibrates as its parameter files say
+  /// Overrides per strategy, after the experiment's (the open-ground calibration file of the
+  /// strategy's resting mode), per node name.
+  std::map<control::Strategy, std::map<std::string, std::vector<std::string>>> strategy_overrides;
 };
 
 /// Thrown for a bad experiment file: what() names the file, line, key and the expectation.

@@ -13,7 +13,10 @@ namespace snake_dc::control {
 
 /// State of one body region of one plane.
 struct BodyRegion {
-  double deviation = 0.0;        ///< mean of A(s_i) - A0 over the region's joints, last step, rad
+  /// Amplitude deviation of the region, last step, rad: the mean of A(s_i) - A0 over its joints
+  /// (source "desired"), or the least-squares amplitude of the measured joint angles minus A0
+  /// ("measured").
+  double deviation = 0.0;
   double absition = 0.0;         ///< eq. 7 over the region, rad·s
   double friction_offset = 0.0;  ///< c subtracted in the absition, rad
   ComplianceMode mode = ComplianceMode::kNominal;

@@ -52,6 +52,10 @@ struct ControllerParams {
   /// Body regions of equal length from the head for the "region" frame (paper: anterior,
   /// mid-section, posterior), 1..kMaxBodyRegions, each holding a joint of every moving plane.
   int region_count = 3;
+  /// What the region absition integrates: A_d (the paper) or the shape the joints reached
+  /// ("measured": needs the region frame; on series-elastic joints the body can be forced much
+  /// further from its shape than A_d shows).
+  AbsitionSource absition_source = AbsitionSource::kDesired;
   /// When a window in PDC/NDC returns to NC (Sec. III-C).
   ExitRule exit_rule = ExitRule::kZero;
   PlaneParams lateral;

@@ -16,24 +16,28 @@ inline double filter_rate(ComplianceMode mode, double rate) {
   return rate;
 }
 
-/// The "ds" switch: NC -> PDC when absition < lower, NC -> NDC when absition > upper (lower < 0 <
-/// upper, rad·s). The way back to NC is the exit rule's: at zero (kZero, kSubstituted: PDC once
+/// The "ds" switch around a resting mode (NC for "ds", PDC for "ds_pdc"): from rest, PDC when
+/// absition < lower and NDC when absition > upper (lower < 0 < upper, rad·s; a mode never switches
+/// to itself). The way back to rest is the exit rule's: at zero (kZero, kSubstituted: PDC once
 /// absition >= 0, NDC once <= 0) or inside the thresholds (kThreshold: PDC once >= lower, NDC once
 /// <= upper).
 inline ComplianceMode next_mode(ComplianceMode current, double absition, double lower,
-                                double upper, ExitRule rule = ExitRule::kZero) {
+                                double upper, ExitRule rule = ExitRule::kZero,
+                                ComplianceMode resting = ComplianceMode::kNominal) {
   const bool at_band = rule == ExitRule::kThreshold;
-  switch (current) {
-    case ComplianceMode::kNominal:
-      if (absition < lower) return ComplianceMode::kPositive;
-      if (absition > upper) return ComplianceMode::kNegative;
-      return ComplianceMode::kNominal;
-    case ComplianceMode::kPositive:
-      return absition >= (at_band ? lower : 0.0) ? ComplianceMode::kNominal : ComplianceMode::kPositive;
-    case ComplianceMode::kNegative:
-      return absition <= (at_band ? upper : 0.0) ? ComplianceMode::kNominal : ComplianceMode::kNegative;
+  if (current == resting) {
+    if (absition < lower && resting != ComplianceMode::kPositive) return ComplianceMode::kPositive;
+    if (absition > upper && resting != ComplianceMode::kNegative) return ComplianceMode::kNegative;
+    return resting;
   }
-  return current;
+  switch (current) {
+    case ComplianceMode::kPositive:
+      return absition >= (at_band ? lower : 0.0) ? resting : ComplianceMode::kPositive;
+    case ComplianceMode::kNegative:
+      return absition <= (at_band ? upper : 0.0) ? resting : ComplianceMode::kNegative;
+    case ComplianceMode::kNominal: break;  // NC is only ever the resting mode
+  }
+  return resting;
 }
 
 /// The integrand of eq. 7, rad: `deviation` = A_d - A0 - c (amplitude minus nominal minus friction
@@ -45,10 +49,11 @@ inline double absition_rate(ExitRule rule, ComplianceMode mode, double deviation
   return deviation + nominal - (mode == ComplianceMode::kPositive ? lower : upper);
 }
 
-/// Mode a window starts in under `strategy` (NC for "ds", else the fixed mode).
+/// Mode a window starts in under `strategy` (NC for "ds", PDC for "ds_pdc", else the fixed mode).
 inline ComplianceMode initial_mode(Strategy strategy) {
   switch (strategy) {
-    case Strategy::kPositive: return ComplianceMode::kPositive;
+    case Strategy::kPositive:
+    case Strategy::kDynamicalSystemPdc: return ComplianceMode::kPositive;
     case Strategy::kNegative: return ComplianceMode::kNegative;
     case Strategy::kNominal:
     case Strategy::kDynamicalSystem: break;
@@ -56,10 +61,11 @@ inline ComplianceMode initial_mode(Strategy strategy) {
   return ComplianceMode::kNominal;
 }
 
-/// Mode a window uses under `strategy`: the fixed mode, or next_mode() for "ds".
+/// Mode a window uses under `strategy`: the fixed mode, or next_mode() around its resting mode.
 inline ComplianceMode mode_for(Strategy strategy, ComplianceMode current, double absition,
                                double lower, double upper, ExitRule rule = ExitRule::kZero) {
-  if (strategy == Strategy::kDynamicalSystem) return next_mode(current, absition, lower, upper, rule);
+  if (strategy == Strategy::kDynamicalSystem || strategy == Strategy::kDynamicalSystemPdc)
+    return next_mode(current, absition, lower, upper, rule, initial_mode(strategy));
   return initial_mode(strategy);
 }
 

@@ -57,7 +57,8 @@ class DirectionalComplianceController {
   /// A0 and omega apply at once (phase-continuous); a new eta or phi re-creates the windows.
   std::vector<ParameterError> set_gait(Plane plane, const GaitParams& gait);
 
-  /// Starts collecting the friction offset (windows run NC, absitions stay zero).
+  /// Starts collecting the friction offset (windows run the strategy's resting mode, initial_mode():
+  /// NC for nc and ds, PDC for pdc and ds_pdc; absitions stay zero).
   void begin_friction_calibration();
   /// Ends collection: the mean deviation of each plane becomes its friction offset, absitions
   /// restart from zero. Returns false (offsets unchanged) if nothing was collected.
@@ -96,7 +97,7 @@ class DirectionalComplianceController {
   static int index(Plane plane) { return static_cast<int>(plane); }
   void configure_plane(Plane plane);
   void update_spatial_terms(Plane plane);
-  void step_plane(Plane plane, double dt, double dt_integrate);
+  void step_plane(Plane plane, double dt, double dt_integrate, const Eigen::Ref<const Eigen::VectorXd>* angles);
 
   ControllerParams params_;
   PlaneData planes_[kPlaneCount];
