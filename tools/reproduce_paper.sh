@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The paper's comparison (Fig. 6) in simulation: both environments, 4 strategies x 5 poses x
-# 4 trials x 120 s each (160 trials), in-process on every core. Prints each summary and the wall
+# The paper's comparison (Fig. 6) in simulation: both environments, 5 strategies (the paper's four
+# and ds_pdc) x 5 poses x
+# 4 trials x 120 s each (200 trials), in-process on every core. Prints each summary and the wall
 # time of the whole; results in runs/experiments/. Extra arguments go to every snake_experiment
 # (e.g. --jobs 1, or --duration 30 for a quick look).
 #   tools/reproduce_paper.sh [snake_experiment options]

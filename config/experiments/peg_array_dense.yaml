@@ -8,7 +8,7 @@ experiment:
   overrides:
     sim: ["world_file:=worlds/experiment_peg_array_dense.yaml"]
   duration: 120.0
-  strategies: [nc, ndc, pdc, ds]
+  strategies: [nc, ndc, pdc, ds, ds_pdc]   # ds_pdc: beyond the paper (docs/reproduction.md)
   poses: 5
   pose_seed: 101
   trials: 4
@@ -19,3 +19,4 @@ experiment:
     torque_noise: 0.05
   jam: {window: 5.0, distance: 0.02}
   sample_period: 0.02
+  calibration: {world: worlds/flat.yaml, cycles: 5.0, drift: 120.0}

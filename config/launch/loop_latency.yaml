@@ -6,6 +6,6 @@ launch:
   plots: false
   output_dir: runs
   nodes:
-    - {name: sim, executable: snake_sim, params: [params/sim_realtime.yaml]}
+    - {name: sim, executable: snake_sim, params: [params/sim_realtime.yaml, params/sim_sea_snake_actuator.yaml]}
     - {name: hal, executable: snake_hal, params: [params/hal.yaml]}
     - {name: controller, executable: snake_controller, params: [params/controller.yaml]}

@@ -4,6 +4,7 @@
 controller:
   ros__parameters:
     planar: false
+    calibration_file: calibration/open_ground_rock_pile.yaml   # both planes, the rock pile's skin
     dorsal:
       amplitude: 0.0
       spatial_frequency: 6.283185307179586

@@ -1,4 +1,5 @@
-# Simulator on the experiments' peg field (random start poses, see worlds/experiment_peg_array.yaml).
+# Simulator on the experiments' peg field as the paper ran it: bare modules on the board
+# (worlds/experiment_peg_board.yaml; the outdoor skin's field: experiments/peg_array_skin.yaml).
 sim:
   ros__parameters:
-    world_file: worlds/experiment_peg_array.yaml
+    world_file: worlds/experiment_peg_board.yaml

@@ -4,8 +4,9 @@ world:
   name: experiment_rock_pile
   terrain: rock_pile
   seed: 3
-  ground_friction: 0.2      # the skin along the body (rough rock outdoors; same anisotropy 3 as the peg array)
-  lateral_friction: 0.6     # across the body: without anisotropy a serpenoid slithers backward (tested)
+  ground_friction: 0.1      # the skin along the body: the same skin as on the peg field (docs/reproduction.md: with
+                            # the real joint stiffness the robot cannot crawl on open ground at 0.2 / 0.6)
+  lateral_friction: 0.3     # across the body: anisotropy 3 (without it a serpenoid slithers backward)
   obstacle_friction: 0.6    # a cap: rocks take the skin's coefficients
   rocks:
     count: 360

@@ -185,3 +185,23 @@ TEST(BodyRegions, WindowFrameKeepsModesPerWindow) {
     }
   }
 }
+
+TEST(BodyRegions, CalibrationRunsInTheStrategysRestingMode) {
+  // A torque that squeezes the tail half: under ds the calibration runs NC (the amplitude yields,
+  // the offset is negative); under ds_pdc it runs PDC (the amplitude cannot fall below A0: offset 0).
+  for (const Strategy strategy : {Strategy::kDynamicalSystem, Strategy::kDynamicalSystemPdc}) {
+    const ControllerParams p = standing_halves(strategy);
+    DirectionalComplianceController c(p);
+    double t = 0.0;
+    c.begin_friction_calibration();
+    run_for(c, t, 10.0, tail_torque(p, -1.0));
+    ASSERT_TRUE(c.end_friction_calibration());
+    const double offset = c.region(Plane::kLateral, 1).friction_offset;
+    if (strategy == Strategy::kDynamicalSystem) {
+      EXPECT_LT(offset, -0.3 * tail_deviation(p, 1.0));
+    } else {
+      EXPECT_NEAR(offset, 0.0, 1e-12);
+      EXPECT_EQ(c.region(Plane::kLateral, 1).mode, ComplianceMode::kPositive);
+    }
+  }
+}

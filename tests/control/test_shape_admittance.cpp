@@ -159,3 +159,24 @@ TEST(DirectionalCompliance, NamesParseBack) {
   EXPECT_FALSE(absition_frame_from_string("rank"));
   EXPECT_FALSE(exit_rule_from_string("never"));
 }
+
+TEST(DirectionalCompliance, DsPdcRestsInPdcAndRelaxesThroughNdc) {
+  const double lo = -1.0, hi = 2.0;
+  using M = ComplianceMode;
+  struct Row { M from; double absition; ExitRule rule; M to; };
+  const Row rows[] = {
+      {M::kPositive, 0.0, ExitRule::kZero, M::kPositive},    {M::kPositive, -5.0, ExitRule::kZero, M::kPositive},
+      {M::kPositive, 2.01, ExitRule::kZero, M::kNegative},   {M::kPositive, 1.99, ExitRule::kZero, M::kPositive},
+      {M::kNegative, 0.5, ExitRule::kZero, M::kNegative},    {M::kNegative, 0.0, ExitRule::kZero, M::kPositive},
+      {M::kNegative, 2.0, ExitRule::kThreshold, M::kPositive}, {M::kNegative, 2.01, ExitRule::kThreshold, M::kNegative},
+      {M::kNominal, 0.0, ExitRule::kZero, M::kPositive},     // NC is no mode of ds_pdc: back to rest
+  };
+  for (const auto& r : rows)
+    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi, r.rule, M::kPositive), r.to) << to_string(r.from) << " at " << r.absition;
+  EXPECT_EQ(initial_mode(Strategy::kDynamicalSystemPdc), M::kPositive);
+  EXPECT_EQ(mode_for(Strategy::kDynamicalSystemPdc, M::kPositive, 2.5, lo, hi), M::kNegative);
+  EXPECT_EQ(mode_for(Strategy::kDynamicalSystem, M::kNominal, 2.5, lo, hi), M::kNegative);
+  EXPECT_EQ(strategy_from_string("ds_pdc"), Strategy::kDynamicalSystemPdc);
+  EXPECT_EQ(to_string(Strategy::kDynamicalSystemPdc), "ds_pdc");
+  EXPECT_EQ(strategy_names(), "nc, pdc, ndc, ds or ds_pdc");
+}

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <vector>
 #include <sstream>
 
 #include "../helpers/test_support.hpp"
@@ -52,16 +53,27 @@ TEST(Bringup, PegArrayRunThroughRealProcesses) {
   const fs::path run = only_run(out);
   ASSERT_FALSE(run.empty());
   for (const char* f : {"summary.json", "joint_states.csv", "joint_commands.csv", "controller_state.csv",
-                        "ground_truth.csv", "obstacles.csv", "path.png", "absition.png", "amplitude.png",
+                        "ground_truth.csv", "obstacles.csv", "regions.csv", "path.png", "absition.png", "regions.png", "amplitude.png",
                         "params/launch.yaml", "logs/sim.log", "logs/hal.log", "logs/controller.log"})
     EXPECT_TRUE(fs::exists(run / f)) << f;
   const std::string summary = slurp(run / "summary.json");
   EXPECT_NEAR(json_number(summary, "sim_time_s"), 10.0, 0.05);
   EXPECT_GT(json_number(summary, "displacement_m"), 0.1) << summary;
-  // Heading 0 in the demo world: forward is +x.
+  // Forward: from the tail toward the head at the start (the demo's start pose is drawn from a seed).
   const auto xy = summary.find("\"displacement_xy_m\": [");
   ASSERT_NE(xy, std::string::npos);
-  EXPECT_GT(std::stod(summary.substr(xy + 22)), 0.1) << summary;
+  const std::string pair = summary.substr(xy + 22);
+  const double dx = std::stod(pair), dy = std::stod(pair.substr(pair.find(',') + 1));
+  std::ifstream gt(run / "ground_truth.csv");
+  std::string header, first;
+  std::getline(gt, header);
+  std::getline(gt, first);
+  std::vector<double> v;
+  std::stringstream cells(first);
+  for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+  ASSERT_EQ(v.size(), 7u + 2u * 17u) << header;  // t,cx,cy,cz,vx,vy,contacts, then x,y per link
+  const double fx = v[7] - v[7 + 2 * 16], fy = v[8] - v[8 + 2 * 16];  // head minus tail
+  EXPECT_GT((dx * fx + dy * fy) / std::hypot(fx, fy), 0.1) << summary;
   EXPECT_EQ(json_number(summary, "controller_joint_states"), 0.0);
   // The controller state shows travelling windows: many distinct ids over 10 s.
   std::set<std::string> windows;

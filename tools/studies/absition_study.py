@@ -24,23 +24,31 @@ SHARE = os.path.join(ROOT, "install", "share", "snake_dc", "config")
 # Environment -> (experiment file, {regime: (sim overrides, calibration world)}).
 ENVIRONMENTS = {
     "peg_array": ("peg_array", {
-        "skin": ([], "worlds/flat.yaml"),
-        "bare": (["sim:world_file:=worlds/experiment_peg_board.yaml"], "worlds/flat_board.yaml"),
+        "bare": ([], "worlds/flat_board.yaml"),  # the experiment's default: bare modules on the board
+        "skin": (["sim:world_file:=worlds/experiment_peg_array.yaml"], "worlds/flat.yaml"),
     }),
     "rock_pile": ("rock_pile", {
         "skin": ([], "worlds/flat_rock_pile.yaml"),
     }),
 }
 ACTUATORS = {
-    "stiff": [],
-    # params/sim_sea_snake_actuator.yaml as overrides (the published body, spring 8, joint 5 N·m/rad).
-    "robot": ["sim:robot_file:=robots/sea_snake_published.urdf", "sim:actuator.spring_stiffness:=8.0",
-              "sim:actuator.position_gain:=13.333333333333334",
-              "hal:calibration_file:=calibration/sea_snake_spring8.yaml"],
+    # The launches' default since the fidelity study: the real robot (params/sim_sea_snake_actuator.yaml,
+    # calibration/sea_snake_spring8.yaml).
+    "robot": [],
+    # The stiff model of the first reproduction: spring 35, motor loop 60 (about 22 N·m/rad at the
+    # joint), the 1.056 m / 3.38 kg body, the HAL's default spring.
+    "stiff": ["sim:robot_file:=robots/sea_snake.urdf", "sim:actuator.spring_stiffness:=35.0",
+              "sim:actuator.position_gain:=60.0", "hal:calibration_file:=\"\""],
 }
-FRAMES = ["window", "region"]
-EXITS = ["zero", "threshold", "substituted"]
-CALIBRATIONS = ["open_ground", "in_field"]
+# The DS variants: (strategy, frame, exit rule, calibration, absition source). The paper's "ds" in
+# every reading; "measured" only where it can apply (region frame); "ds_pdc" (beyond the paper)
+# in the region frame, calibrated on open ground.
+VARIANTS = (
+    [("ds", f, e, c, "desired") for f in ("window", "region") for e in ("zero", "threshold", "substituted")
+     for c in ("open_ground", "in_field")]
+    + [("ds", "region", "zero", "open_ground", "measured")]
+    + [("ds_pdc", "region", e, "open_ground", "desired") for e in ("zero", "threshold")]
+)
 
 
 def run(experiment, strategies, overrides, calibration_world, args, tag):
@@ -67,7 +75,7 @@ def run(experiment, strategies, overrides, calibration_world, args, tag):
     drift_file = os.path.join(run_dir, "open_ground.csv")
     if os.path.exists(drift_file):
         rows = list(csv.DictReader(open(drift_file)))
-        drift = max(float(r["peak_abs_absition"]) for r in rows if r["plane"] == "lateral")
+        drift = max(float(r["peak_abs_absition"]) for r in rows if r["plane"] == "lateral")  # over resting modes
     return {s["strategy"]: s for s in summary["strategies"]}, drift
 
 
@@ -76,12 +84,14 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "runs", "studies", "absition"))
     ap.add_argument("--only", default="", help="run only variants whose tag contains this")
     ap.add_argument("--environments", default="peg_array")
-    ap.add_argument("--actuators", default="stiff")
+    ap.add_argument("--actuators", default="robot")
     ap.add_argument("--pose-seed", type=int, default=901)
     ap.add_argument("--trial-seed", type=int, default=9)
     ap.add_argument("--poses", type=int, default=3)
     ap.add_argument("--trials", type=int, default=1)
     ap.add_argument("--duration", type=float, default=120.0)
+    ap.add_argument("--window-zero-only", action="store_true",
+                    help="window frame: only exit 'zero' with open-ground calibration (it never switches otherwise)")
     args = ap.parse_args()
     rows = []
     for env in args.environments.split(","):
@@ -94,40 +104,43 @@ def main():
                 if result:
                     for s in ("nc", "pdc"):
                         rows.append(dict(environment=env, regime=regime, actuator=actuator, strategy=s,
-                                         frame="", exit_rule="", calibration="", v=result[s]["mean_velocity"],
+                                         frame="", exit_rule="", calibration="", source="", v=result[s]["mean_velocity"],
                                          switches=result[s]["mean_mode_switches"], pdc=result[s]["mode_fraction"]["pdc"],
                                          ndc=result[s]["mode_fraction"]["ndc"],
-                                         peak=result[s]["mean_absition_peak"]["lateral"], drift=""))
-            for frame, exit_rule, cal in itertools.product(FRAMES, EXITS, CALIBRATIONS):
-                tag = f"{env}-{regime}-{actuator}-{frame}-{exit_rule}-{cal}"
-                if args.only not in tag:
+                                         peak=result[s]["mean_absition_peak"]["lateral"],
+                                         jammed=result[s]["mean_jammed_time"], drift=""))
+            for strategy, frame, exit_rule, cal, source in VARIANTS:
+                tag = f"{env}-{regime}-{actuator}-{strategy}-{frame}-{exit_rule}-{cal}-{source}"
+                if args.only not in tag or (args.window_zero_only and frame == "window" and
+                                            (exit_rule, cal) != ("zero", "open_ground")):
                     continue
-                overrides = base + [f"controller:absition_frame:={frame}", f"controller:exit_rule:={exit_rule}"]
-                if cal == "in_field":
-                    overrides.append("controller:friction_calibration:=startup")
-                result, drift = run(experiment, ["ds"], overrides, flat if cal == "open_ground" else None, args, tag)
+                overrides = base + [f"controller:absition_frame:={frame}", f"controller:exit_rule:={exit_rule}",
+                                    f"controller:absition_source:={source}"]
+                if cal == "in_field":  # the first reproduction's: two cycles among the obstacles
+                    overrides += ["controller:friction_calibration:=startup", "controller:calibration_cycles:=2.0"]
+                result, drift = run(experiment, [strategy], overrides, flat if cal == "open_ground" else None, args, tag)
                 if not result:
                     continue
-                d = result["ds"]
-                rows.append(dict(environment=env, regime=regime, actuator=actuator, strategy="ds", frame=frame,
-                                 exit_rule=exit_rule, calibration=cal, v=d["mean_velocity"],
+                d = result[strategy]
+                rows.append(dict(environment=env, regime=regime, actuator=actuator, strategy=strategy, frame=frame,
+                                 exit_rule=exit_rule, calibration=cal, source=source, v=d["mean_velocity"],
                                  switches=d["mean_mode_switches"], pdc=d["mode_fraction"]["pdc"],
                                  ndc=d["mode_fraction"]["ndc"], peak=d["mean_absition_peak"]["lateral"],
-                                 drift="" if drift is None else drift))
-                print(f"{tag}: ds {100 * d['mean_velocity']:.2f} cm/s, switches {d['mean_mode_switches']:.1f}, "
+                                 jammed=d["mean_jammed_time"], drift="" if drift is None else drift))
+                print(f"{tag}: {strategy} {100 * d['mean_velocity']:.2f} cm/s, switches {d['mean_mode_switches']:.1f}, "
                       f"PDC {100 * d['mode_fraction']['pdc']:.0f} %, NDC {100 * d['mode_fraction']['ndc']:.0f} %", flush=True)
     os.makedirs(args.out, exist_ok=True)
     with open(os.path.join(args.out, "study.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()) if rows else ["none"])
         w.writeheader()
         w.writerows(rows)
-    print("| env | regime | actuator | strategy | frame | exit | calibration | v [cm/s] | switches | PDC % | NDC % | peak abs. [rad·s] | open-ground drift [rad·s] |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| env | regime | actuator | strategy | frame | exit | calibration | source | v [cm/s] | switches | PDC % | NDC % | jammed [s] | peak abs. [rad·s] | open-ground drift [rad·s] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         drift = f"{r['drift']:.2f}" if r["drift"] != "" else ""
         print(f"| {r['environment']} | {r['regime']} | {r['actuator']} | {r['strategy']} | {r['frame']} | {r['exit_rule']} | "
-              f"{r['calibration']} | {100 * r['v']:.2f} | {r['switches']:.1f} | {100 * r['pdc']:.0f} | {100 * r['ndc']:.0f} | "
-              f"{r['peak']:.2f} | {drift} |")
+              f"{r['calibration']} | {r['source']} | {100 * r['v']:.2f} | {r['switches']:.1f} | {100 * r['pdc']:.0f} | "
+              f"{100 * r['ndc']:.0f} | {r['jammed']:.1f} | {r['peak']:.2f} | {drift} |")
 
 
 if __name__ == "__main__":

@@ -196,19 +196,19 @@ CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const
   const std::string controller = config.launch.node_running("snake_controller")->name;
   ExperimentConfig open = config;
   open.strategy_overrides.clear();
-  const double omega = std::abs(controller::controller_setup_from(trial_parameters(
-                                    config, {}, "snake_controller", controller::declare_controller_parameters(), {}))
-                                    .params.lateral.gait.temporal_frequency);
-  open.duration = config.calibration.cycles * 2.0 * M_PI / std::max(1e-6, omega) + config.calibration.drift;
-  TrialSpec spec;
-  spec.strategy = strategy;
-  spec.start_seed = 1;
-  spec.noise_seed = config.trial_seed * std::uint64_t{1000003};  // sensor noise as the trials have it
   char cycles[64];
   std::snprintf(cycles, sizeof(cycles), "%.17g", config.calibration.cycles);
   const NodeOverrides last = {
       {sim, {"world_file:=" + config.calibration.world, "random_start:=false", "pose_jitter:=0.0"}},
       {controller, {"friction_calibration:=startup", std::string("calibration_cycles:=") + cycles, "calibration_file:=\"\""}}};
+  TrialSpec spec;
+  spec.strategy = strategy;
+  spec.start_seed = 1;
+  spec.noise_seed = config.trial_seed * std::uint64_t{1000003};  // sensor noise as the trials have it
+  const double omega = std::abs(controller::controller_setup_from(trial_parameters(
+                                    open, spec, "snake_controller", controller::declare_controller_parameters(), last))
+                                    .params.lateral.gait.temporal_frequency);
+  open.duration = config.calibration.cycles * 2.0 * M_PI / std::max(1e-6, omega) + config.calibration.drift;
   CalibrationRun out;
   out.file = file;
   out.run = run_closed_loop(open, spec, {}, last,
