@@ -49,13 +49,19 @@ const char* kGood =
 TEST(ExperimentConfig, ReadsTheShippedFiles) {
   const auto c = load_experiment_config(source("config/experiments/peg_array.yaml"));
   EXPECT_EQ(c.name, "peg_array");
-  EXPECT_EQ(c.strategies.size(), 4u);
+  EXPECT_EQ(c.strategies.size(), 5u);  // the paper's four and ds_pdc
+  EXPECT_EQ(c.strategies.back(), control::Strategy::kDynamicalSystemPdc);
   EXPECT_EQ(c.poses, 5);
   EXPECT_EQ(c.trials, 4);
   EXPECT_DOUBLE_EQ(c.duration, 120.0);
-  EXPECT_EQ(trial_plan(c).size(), 80u);
-  const auto r = load_experiment_config(source("config/experiments/rock_pile.yaml"));
-  EXPECT_EQ(trial_plan(r).size(), 80u);
+  EXPECT_EQ(trial_plan(c).size(), 100u);
+  EXPECT_TRUE(c.calibration.enabled);
+  EXPECT_EQ(c.calibration.world, "worlds/flat_board.yaml");
+  for (const char* name : {"rock_pile", "peg_array_skin", "peg_array_dense"}) {
+    const auto r = load_experiment_config(source(std::string("config/experiments/") + name + ".yaml"));
+    EXPECT_EQ(trial_plan(r).size(), 100u) << name;
+    EXPECT_TRUE(r.calibration.enabled) << name;
+  }
 }
 
 TEST(ExperimentConfig, EachErrorNamesFileLineAndKey) {
