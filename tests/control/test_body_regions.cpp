@@ -205,3 +205,37 @@ TEST(BodyRegions, CalibrationRunsInTheStrategysRestingMode) {
     }
   }
 }
+
+TEST(BodyRegions, MeasuredSourceFitsTheAmplitudeTheJointsReached) {
+  // Joints held on a serpenoid of amplitude A0 + d (the body forced off its shape while A_d stays
+  // at A0, no torque): "measured" sees d in every region, "desired" sees nothing.
+  for (const AbsitionSource source : {AbsitionSource::kMeasured, AbsitionSource::kDesired}) {
+    ControllerParams p = standing_halves(Strategy::kNominal);
+    p.absition_source = source;
+    DirectionalComplianceController c(p);
+    const double a0 = p.lateral.gait.amplitude, d = -0.2;
+    VectorXd q = VectorXd::Zero(p.module_count);
+    for (int i = 0; i < p.module_count; i += 2) q[i] = (a0 + d) * sin_psi(static_cast<double>(i) / (p.module_count - 1));
+    const VectorXd tau = VectorXd::Zero(p.module_count);
+    double t = 0.0;
+    for (int k = 0; k < 2000; ++k) {  // 10 s
+      t += p.control_period;
+      ASSERT_EQ(c.step(t, q, tau), StepStatus::kOk);
+    }
+    for (int r = 0; r < 2; ++r) {
+      const double expected = source == AbsitionSource::kMeasured ? d : 0.0;
+      EXPECT_NEAR(c.region(Plane::kLateral, r).deviation, expected, 1e-12) << to_string(source) << " region " << r;
+      // The first step only starts the clock: 1999 steps integrate.
+      EXPECT_NEAR(c.region(Plane::kLateral, r).absition, (10.0 - p.control_period) * expected, 1e-9)
+          << to_string(source) << " region " << r;
+    }
+  }
+  // Kept per region only.
+  ControllerParams window = standing_halves(Strategy::kNominal);
+  window.absition_source = AbsitionSource::kMeasured;
+  window.absition_frame = AbsitionFrame::kWindow;
+  const auto errors = validate(window);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].parameter, "absition_source");
+  EXPECT_EQ(errors[0].message, "expected 'desired' with absition_frame 'window' ('measured' is kept per body region), got 'measured'");
+}
