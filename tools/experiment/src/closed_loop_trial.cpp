@@ -26,9 +26,9 @@ double wall_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// The parameters node `executable` of the launch gets for this trial.
 using NodeOverrides = std::map<std::string, std::vector<std::string>>;
 
+/// The parameters node `executable` of the launch gets for this trial, `last` after the trial's.
 runtime::Parameters trial_parameters(const ExperimentConfig& config, const TrialSpec& trial,
                                      const std::string& executable,
                                      const runtime::ParameterDeclarations& declarations,
@@ -50,12 +50,12 @@ class WindowStatistics {
     const auto plane = static_cast<std::size_t>(p);
     const bool by_region = core.params().absition_frame == control::AbsitionFrame::kRegion;
     if (by_region) {
+      region_peak_[plane].resize(static_cast<std::size_t>(core.region_count()), 0.0);
       for (int r = 0; r < core.region_count(); ++r) {
         const control::BodyRegion& region = core.region(p, r);
         auto& last = region_mode_[plane][static_cast<std::size_t>(r)];
         if (last && region.mode != *last) ++out.mode_switches;
         last = region.mode;
-        region_peak_[plane].resize(static_cast<std::size_t>(core.region_count()), 0.0);
         region_peak_[plane][static_cast<std::size_t>(r)] =
             std::max(region_peak_[plane][static_cast<std::size_t>(r)], std::abs(region.absition));
       }
@@ -196,19 +196,19 @@ CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const
   const std::string controller = config.launch.node_running("snake_controller")->name;
   ExperimentConfig open = config;
   open.strategy_overrides.clear();
-  char cycles[64];
-  std::snprintf(cycles, sizeof(cycles), "%.17g", config.calibration.cycles);
   const NodeOverrides last = {
       {sim, {"world_file:=" + config.calibration.world, "random_start:=false", "pose_jitter:=0.0"}},
-      {controller, {"friction_calibration:=startup", std::string("calibration_cycles:=") + cycles, "calibration_file:=\"\""}}};
+      {controller, {"friction_calibration:=startup", "calibration_cycles:=" + override_number(config.calibration.cycles),
+                    "calibration_file:=\"\""}}};
   TrialSpec spec;
   spec.strategy = strategy;
   spec.start_seed = 1;
   spec.noise_seed = config.trial_seed * std::uint64_t{1000003};  // sensor noise as the trials have it
-  const double omega = std::abs(controller::controller_setup_from(trial_parameters(
-                                    open, spec, "snake_controller", controller::declare_controller_parameters(), last))
-                                    .params.lateral.gait.temporal_frequency);
-  open.duration = config.calibration.cycles * 2.0 * M_PI / std::max(1e-6, omega) + config.calibration.drift;
+  // The controller's own startup calibration length (the cycles in gait time), then the drift.
+  open.duration = controller::controller_setup_from(trial_parameters(open, spec, "snake_controller",
+                                                                     controller::declare_controller_parameters(), last))
+                      .calibration_duration +
+                  config.calibration.drift;
   CalibrationRun out;
   out.file = file;
   out.run = run_closed_loop(open, spec, {}, last,

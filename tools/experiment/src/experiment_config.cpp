@@ -105,13 +105,7 @@ std::map<std::string, std::vector<std::string>> trial_overrides(const Experiment
   auto out = config.overrides;
   if (auto it = config.strategy_overrides.find(trial.strategy); it != config.strategy_overrides.end())
     for (const auto& [node, list] : it->second) out[node].insert(out[node].end(), list.begin(), list.end());
-  auto number = [](double v) {
-    char text[64];
-    std::snprintf(text, sizeof(text), "%.17g", v);
-    std::string value(text);
-    if (value.find_first_of(".eEn") == std::string::npos) value += ".0";  // a double, not an integer
-    return value;
-  };
+  const auto number = override_number;
   auto& sim = out[config.launch.node_running("snake_sim")->name];
   sim.push_back("random_start:=true");
   sim.push_back("start_seed:=" + std::to_string(trial.start_seed));
@@ -123,6 +117,14 @@ std::map<std::string, std::vector<std::string>> trial_overrides(const Experiment
   sim.push_back("mode:=lockstep");
   out[config.launch.node_running("snake_controller")->name].push_back("strategy:=" +
                                                                        std::string(control::to_string(trial.strategy)));
+  return out;
+}
+
+std::string override_number(double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.17g", value);
+  std::string out(text);
+  if (out.find_first_of(".eEn") == std::string::npos) out += ".0";  // a double, not an integer
   return out;
 }
 

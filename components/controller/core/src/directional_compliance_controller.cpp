@@ -158,12 +158,10 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
     Window& w = data.windows[j];
     double force = 0.0;
     double coverage = 0.0;
-    std::array<double, kMaxBodyRegions> region_weight{};
     for (std::size_t i = 0; i < joint_count; ++i) {
       const double weight = data.weights[i * kMaxWindowsPerPlane + j];
       force += weight * data.sin_psi[i] * used_torque_[data.joints[i]];  // amplitude_jacobian()
       coverage += weight;
-      region_weight[static_cast<std::size_t>(data.joint_region[i])] += weight;
     }
     w.force = force;
     w.coverage = coverage * joints_inv;
@@ -171,6 +169,9 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
     if (by_region) {
       // The window takes the mode of the region holding most of its weight (off the body: the
       // end region it is entering or leaving).
+      std::array<double, kMaxBodyRegions> region_weight{};
+      for (std::size_t i = 0; i < joint_count; ++i)
+        region_weight[static_cast<std::size_t>(data.joint_region[i])] += data.weights[i * kMaxWindowsPerPlane + j];
       int home = 0.5 * (w.s_left + w.s_right) < 0.5 ? 0 : region_count - 1;
       double best = 1e-9;
       for (int r = 0; r < region_count; ++r) {

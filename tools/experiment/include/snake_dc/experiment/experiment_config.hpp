@@ -92,6 +92,9 @@ std::vector<TrialSpec> trial_plan(const ExperimentConfig& config);
 std::map<std::string, std::vector<std::string>> trial_overrides(const ExperimentConfig& config,
                                                                 const TrialSpec& trial);
 
+/// A double as an override value: every bit kept, always read back as a double ("5.0", not "5").
+std::string override_number(double value);
+
 /// "ds_p2_t3" for file names.
 std::string trial_label(const TrialSpec& trial);
 
