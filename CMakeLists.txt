@@ -24,6 +24,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Project warning set, applied with target_link_libraries(... PRIVATE snake_dc::warnings).
@@ -34,6 +36,7 @@ target_compile_options(snake_dc_warnings INTERFACE
   -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion -Wpedantic
   $<$<BOOL:${SNAKE_DC_WARNINGS_AS_ERRORS}>:-Werror>)
 
+add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(components)
 add_subdirectory(hal)

@@ -17,6 +17,8 @@
   <depend>fastcdr</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>cli11</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
   <depend>dartsim</depend>
 
   <test_depend>gtest</test_depend>

@@ -69,8 +69,10 @@ void percentile_harness() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  percentile_harness();
+  // Google Benchmark's own flags (--help prints them and exits 0); anything else is refused.
   benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  percentile_harness();
   benchmark::RunSpecifiedBenchmarks();
   return 0;
 }

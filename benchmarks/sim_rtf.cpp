@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "snake_dc/control/directional_compliance_controller.hpp"
+#include "snake_dc/runtime/command_line.hpp"
 #include "snake_dc/sim/snake_simulator.hpp"
 
 using namespace snake_dc;
@@ -17,12 +18,11 @@ int main(int argc, char** argv) {
   double seconds = 20.0;
   int runs = 3;
   std::vector<std::string> worlds;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--seconds" && i + 1 < argc) seconds = std::stod(argv[++i]);
-    else if (a == "--runs" && i + 1 < argc) runs = std::stoi(argv[++i]);
-    else worlds.push_back(a);
-  }
+  CLI::App app("Simulator real-time factor per world (open-loop serpenoid, 1 ms physics step).", "sim_rtf");
+  app.add_option("--seconds", seconds, "Sim seconds per run")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--runs", runs, "Runs per world")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("worlds", worlds, "World files")->required()->check(CLI::ExistingFile);
+  if (auto code = runtime::parse_command_line(app, argc, argv)) return *code;
   const char* urdf = std::getenv("SNAKE_DC_URDF");
   std::printf("%-14s %8s %8s %8s %10s %10s %9s\n", "world", "RTF med", "RTF min", "RTF max", "steps/s",
               "moved [m]", "contacts");

@@ -27,8 +27,11 @@ snake_dc_add_test(test_control_core
 snake_dc_add_test(test_control_step_allocation
   SOURCES control/test_step_allocation.cpp LIBS snake_dc::control_core LABELS core)
 
+snake_dc_add_test(test_yaml SOURCES common/yaml/test_yaml_reader.cpp LIBS snake_dc::yaml LABELS common)
+
 snake_dc_add_test(test_runtime_pure
   SOURCES runtime/test_lifecycle_state_machine.cpp runtime/test_parameters.cpp runtime/test_rate_loop.cpp
+          runtime/test_command_line.cpp
   LIBS snake_dc::runtime LABELS runtime)
 
 add_executable(dds_echo_peer helpers/dds_echo_peer.cpp)
@@ -62,8 +65,15 @@ snake_dc_add_test(test_controller_component SOURCES controller/test_controller_c
 if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_hal_with_simulator SOURCES hal/test_hal_with_simulator.cpp
     LIBS snake_dc::hal snake_dc::sim LABELS hal TIMEOUT 180)
-  snake_dc_add_test(test_e2e SOURCES e2e/test_bringup.cpp LIBS snake_dc::runtime LABELS e2e TIMEOUT 400)
-  add_dependencies(test_e2e snake_launch snake_sim snake_hal snake_controller)
+  snake_dc_add_test(test_e2e SOURCES e2e/test_bringup.cpp e2e/test_command_lines.cpp
+    LIBS snake_dc::runtime LABELS e2e TIMEOUT 400)
+  add_dependencies(test_e2e snake_launch snake_sim snake_hal snake_controller snake_experiment snakectl)
+  if(SNAKE_DC_BUILD_BENCHMARKS)
+    add_dependencies(test_e2e sim_rtf control_step)
+  endif()
+  snake_dc_add_test(test_launch SOURCES launch/test_launch_spec.cpp launch/test_run_summary.cpp
+    LIBS snake_dc::launch nlohmann_json::nlohmann_json LABELS launch)
+  add_dependencies(test_launch snake_sim snake_hal snake_controller)
 endif()
 
 # The installed CMake package works from another project (find_package(snake_dc)).
@@ -74,7 +84,7 @@ snake_dc_add_test(test_hal_component SOURCES hal/test_hal_component.cpp LIBS sna
 
 if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_experiment SOURCES experiment/test_experiment.cpp
-    LIBS snake_dc::experiment snake_dc::runtime LABELS experiment TIMEOUT 300)
+    LIBS snake_dc::experiment snake_dc::runtime nlohmann_json::nlohmann_json LABELS experiment TIMEOUT 300)
   add_dependencies(test_experiment snake_experiment snake_launch snake_sim snake_hal snake_controller)
   # Two network namespaces as two hosts (root and iproute2; skipped otherwise).
   snake_dc_add_test(test_multi_host SOURCES dds/test_multi_host.cpp LIBS snake_dc::runtime LABELS dds TIMEOUT 120)

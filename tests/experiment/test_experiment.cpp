@@ -2,6 +2,8 @@
 // in-process path against the DDS path, threads against one at a time, and the command line.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -251,8 +253,14 @@ TEST(SnakeExperiment, WritesOneRowPerTrialTheSummaryAndTheFigure) {
   EXPECT_EQ(rows[1].rfind("0,nc,0,0,", 0), 0u);
   EXPECT_EQ(rows[4].rfind("3,pdc,1,0,", 0), 0u);
   std::ifstream json(dir / "summary.json");
-  const std::string summary((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
-  EXPECT_NE(summary.find("\"strategy\": \"pdc\", \"trials\": 2, \"failed\": 0"), std::string::npos) << summary;
+  const auto summary = nlohmann::json::parse(json);  // an independent reader of what we wrote
+  ASSERT_EQ(summary["strategies"].size(), 2u);
+  EXPECT_EQ(summary["strategies"][1]["strategy"], "pdc");
+  EXPECT_EQ(summary["strategies"][1]["trials"], 2);
+  EXPECT_EQ(summary["strategies"][1]["failed"], 0);
+  EXPECT_EQ(summary["strategies"][1]["pose_mean_velocity"].size(), 2u);
+  EXPECT_EQ(summary["trials"], 4);
+  EXPECT_EQ(summary["poses"], 2);
   EXPECT_TRUE(fs::exists(dir / "trajectories" / "pdc_p1_t0.csv"));
   EXPECT_TRUE(fs::exists(dir / "fig6.png")) << output;
   EXPECT_NE(output.find("strategy  trials v mean[cm/s]"), std::string::npos) << output;

@@ -115,10 +115,21 @@ TEST(SeaModel, CalibrationErrorsNameTheProblem) {
   EXPECT_EQ(error_of("modules:\n  - {id: 1}\n  - {id: 1}\n"), ": duplicate module id 1");
   EXPECT_EQ(error_of("modules:\n  - {id: 1, order: 1}\n  - {id: 2}\n"), ": module id 2: order 1 used twice");
   EXPECT_EQ(error_of("modules:\n  - {id: 1}\n  - {id: 2, stiffnes: 3}\n"),
-            ":3: unknown key 'stiffnes' (expected one of id, order, name, direction, zero_offset, "
-            "spring_stiffness, torque_offset, position_limits, velocity_limit, torque_limit)");
+            ":3: unknown key 'modules[1].stiffnes' (expected one of direction, id, name, order, "
+            "position_limits, spring_stiffness, torque_limit, torque_offset, velocity_limit, zero_offset)");
   EXPECT_EQ(error_of("modules:\n  - {id: 1}\n  - {id: 2, spring_stiffness: soft}\n"),
-            ":3: key 'spring_stiffness': expected a finite number, got 'soft'");
+            ":3: key 'modules[1].spring_stiffness': expected a number in [0, 100000], got 'soft'");
+  EXPECT_EQ(error_of("modules:\n  - {id: 1}\n  - {id: 2.5}\n"),
+            ":3: key 'modules[1].id': expected a whole number in [0, 65535], got '2.5'");
+  EXPECT_EQ(error_of("defaults: {torque_limit: 3}\nmodules:\n  - {id: 1, torque_limit: 2}\n  - {id: 2}\n"
+                     "defaults: {torque_limit: 4}\n"),
+            ":5: duplicate key 'defaults' (first at line 1)");
+  EXPECT_EQ(error_of("modules:\n  - {id: 1, id: 3}\n  - {id: 2}\n"),
+            ":2: duplicate key 'modules[0].id' (first at line 2)");
+  EXPECT_EQ(error_of("defaults: {id: 4}\nmodules:\n  - {id: 1}\n  - {id: 2}\n"),
+            ":1: key 'defaults.id': belongs to a module, not to defaults");
+  EXPECT_EQ(error_of("modules:\n  - {id: 1}\n  - {id: 2}\nspares: []\n"),
+            ":4: unknown key 'calibration.spares' (expected one of defaults, modules)");
   EXPECT_EQ(error_of("modules:\n  - {id: 1, direction: 2}\n  - {id: 2}\n"), ": module id 1: direction must be 1 or -1");
   EXPECT_EQ(error_of("modules: 3\n"), ": expected a map with a 'modules' list");
   EXPECT_EQ(error_of("modules:\n  - {id: 1, position_limits: [1, -1]}\n  - {id: 2}\n"),

@@ -92,5 +92,7 @@ TEST(ComponentProcess, AutostartWithBadParameterFileExitsWithItsError) {
 TEST(ComponentProcess, UnknownArgumentIsRefused) {
   std::string out;
   EXPECT_EQ(run_command({probe(), "--frobnicate"}, out), 2);
-  EXPECT_NE(out.find("unknown argument '--frobnicate'"), std::string::npos) << out;
+  EXPECT_NE(out.find("lifecycle_probe: The following argument was not expected: --frobnicate\n"
+                     "usage: lifecycle_probe [OPTIONS]\nRun with --help for more information.\n"),
+            std::string::npos) << out;
 }

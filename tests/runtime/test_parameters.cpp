@@ -122,3 +122,50 @@ TEST(Parameters, AllIssuesReportedTogether) {
   EXPECT_NE(text.find("'b'"), std::string::npos);
   EXPECT_NE(text.find("'world'"), std::string::npos);
 }
+
+TEST(Parameters, DuplicateKeyIsRefusedWithBothLines) {
+  const auto f = write("dup.yaml", "controller:\n  ros__parameters:\n    world: w\n    lateral:\n      stiffness: 3\n"
+                                   "      stiffness: 4\n");
+  EXPECT_EQ(issues_of({f}, {"world:=w"}),
+            f + ":6: duplicate key 'controller.ros__parameters.lateral.stiffness' (first at line 5)");
+  const auto g = write("dup_section.yaml", "controller:\n  ros__parameters:\n    world: w\n"
+                                           "controller:\n  ros__parameters:\n    world: v\n");
+  EXPECT_EQ(issues_of({g}, {"world:=w"}), g + ":4: duplicate key 'controller' (first at line 1)");
+}
+
+TEST(Parameters, SectionsAsRos2ParameterFilesAllow) {
+  const auto f = write("sections.yaml",
+                       "/**:\n  ros__parameters:\n    world: everyone\n"
+                       "/snake/**:\n  ros__parameters:\n    planar: false\n"
+                       "/snake/controller:\n  ros__parameters:\n    strategy: pdc\n"
+                       "/other/controller:\n  ros__parameters:\n    strategy: nc\n");
+  const auto p = Parameters::load(declarations(), {f}, "/snake/controller");
+  EXPECT_EQ(p.get_string("world"), "everyone");
+  EXPECT_FALSE(p.get_bool("planar"));
+  EXPECT_EQ(p.get_string("strategy"), "pdc");  // not /other/controller's
+  EXPECT_TRUE(p.warnings().empty());
+}
+
+TEST(Parameters, FileWithNoSectionForTheNodeIsAWarningNamingFileAndNode) {
+  const auto f = write("elsewhere.yaml", "hal:\n  ros__parameters:\n    rate: 5\n");
+  const auto p = Parameters::load(declarations(), {f}, "/snake/controller", {"world:=w"});
+  ASSERT_EQ(p.warnings().size(), 1u);
+  EXPECT_EQ(p.warnings()[0].to_string(),
+            f + ": no section for node '/snake/controller' (expected '/**:', '/snake/controller:' or "
+                "'controller:'), so the file sets nothing for it");
+  EXPECT_FALSE(p.is_set("strategy"));
+}
+
+TEST(Parameters, OnlyRosParametersUnderANodeSection) {
+  const auto f = write("extra.yaml", "controller:\n  ros__parameters:\n    world: w\n  parameters:\n    planar: false\n");
+  EXPECT_EQ(issues_of({f}), f + ":4: unknown key 'parameters' under 'controller' (expected only 'ros__parameters')");
+}
+
+TEST(Parameters, FileIssuesWithoutDeclarations) {
+  const auto ok = write("ok_shape.yaml", "anyone:\n  ros__parameters:\n    anything: 1\n");
+  EXPECT_TRUE(parameter_file_issues(ok).empty());
+  const auto bad = write("bad_shape.yaml", "anyone:\n  ros__parameters:\n    a: 1\n    a: 2\n");
+  const auto issues = parameter_file_issues(bad);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].to_string(), bad + ":4: duplicate key 'anyone.ros__parameters.a' (first at line 3)");
+}

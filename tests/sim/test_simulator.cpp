@@ -251,6 +251,8 @@ TEST(WorldFiles, EachBadWorldFileIsRefusedWithItsOwnMessage) {
             ":2: key 'pegs.spacing': expected more than 2 x radius so pegs do not overlap");
   EXPECT_EQ(world_error("world: [1, 2\n").rfind(":2: YAML syntax error", 0), 0u);
   EXPECT_EQ(world_error("terrain: flat\n"), ": expected a top-level 'world:' map");
+  EXPECT_EQ(world_error("world:\n  terrain: flat\n  ground_friction: 0.3\n  ground_friction: 0.6\n"),
+            ":4: duplicate key 'world.ground_friction' (first at line 3)");
   EXPECT_EQ(world_error("world:\n  terrain: peg_array\n  pegs: {layout: grid, spacing: 0.3, region: {x_min: -0.3, x_max: 0.3, y_min: -0.3, y_max: 0.3}}\n"),
             "start pose (x 0.000000, y 0.000000, heading 0.000000) intersects the peg at (-0.300000, 0.000000): "
             "clearance -0.045500 m < 0.030000 m");

@@ -2,7 +2,7 @@
 //   snake_experiment EXPERIMENT.yaml [--jobs N] [--output DIR] [--duration S] [--poses N]
 //                    [--trials N] [--strategies nc,ds,...] [--pose-seed N] [--trial-seed N]
 //                    [--dds] [--only INDEX] [--no-plots] [--calibrate-on WORLD | --no-calibration]
-//                    [--calibrate-only] [-p NODE:key:=value]...
+//                    [--calibrate-only] [-p NODE:key:=value]...   (--help lists them)
 // Runs strategies x poses x trials, each config.duration s of sim time, in-process in N worker
 // processes (default: one per core), or with --dds one after another through snake_launch (the
 // full component stack over Fast DDS). Writes runs/experiments/<stamp>-<name>/ with trials.csv,
@@ -33,6 +33,7 @@
 #include "snake_dc/experiment/experiment_report.hpp"
 #include "snake_dc/experiment/worker_pool.hpp"
 #include "snake_dc/runtime/child_process.hpp"
+#include "snake_dc/runtime/command_line.hpp"
 #include "snake_dc/runtime/config_files.hpp"
 
 namespace fs = std::filesystem;
@@ -45,12 +46,6 @@ namespace {
   std::cerr << "snake_experiment: " << message << std::endl;
   std::exit(2);
 }
-
-const char* kUsage =
-    "usage: snake_experiment EXPERIMENT.yaml [--jobs N] [--output DIR] [--duration S] [--poses N]\n"
-    "                        [--trials N] [--strategies nc,pdc,ndc,ds] [--pose-seed N] [--trial-seed N]\n"
-    "                        [--dds] [--only INDEX] [--no-plots] [--calibrate-on WORLD | --no-calibration]\n"
-    "                        [--calibrate-only] [-p NODE:key:=value]...\n";
 
 std::string format_duration(double s) {
   char text[32];
@@ -104,46 +99,28 @@ int main(int argc, char** argv) {
   long long pose_seed = -1, trial_seed = -1;
   bool dds = false, plots = true, no_calibration = false, calibrate_only = false;
   std::string calibrate_on;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) fail("option " + a + " needs a value\n" + kUsage);
-      return argv[++i];
-    };
-    auto number = [&](const std::string& text) {
-      try {
-        std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used != text.size()) throw std::invalid_argument(text);
-        return v;
-      } catch (const std::exception&) {
-        fail("option " + a + ": expected a number, got '" + text + "'");
-      }
-    };
-    if (a == "--jobs") jobs = static_cast<int>(number(next()));
-    else if (a == "--output") output = next();
-    else if (a == "--duration") duration = number(next());
-    else if (a == "--poses") poses = static_cast<int>(number(next()));
-    else if (a == "--trials") trials = static_cast<int>(number(next()));
-    else if (a == "--only") only = static_cast<int>(number(next()));
-    else if (a == "--strategies") strategies = next();
-    else if (a == "--pose-seed") pose_seed = static_cast<long long>(number(next()));
-    else if (a == "--trial-seed") trial_seed = static_cast<long long>(number(next()));
-    else if (a == "-p") overrides.push_back(next());
-    else if (a == "--dds") dds = true;
-    else if (a == "--calibrate-on") calibrate_on = next();
-    else if (a == "--no-calibration") no_calibration = true;
-    else if (a == "--calibrate-only") calibrate_only = true;
-    else if (a == "--no-plots") plots = false;
-    else if (a == "-h" || a == "--help") {
-      std::cout << kUsage;
-      return 0;
-    } else if (!a.empty() && a[0] == '-') fail("unknown option '" + a + "'\n" + kUsage);
-    else if (file.empty()) file = a;
-    else fail("one experiment file expected, got '" + file + "' and '" + a + "'");
-  }
-  if (file.empty()) fail(std::string("no experiment file\n") + kUsage);
-  if (jobs < 1) fail("--jobs: expected at least 1");
+  CLI::App app("The paper's comparison (Fig. 6): strategies x poses x trials of the experiment file, "
+               "in-process in worker processes (or --dds through snake_launch), with a summary table.",
+               "snake_experiment");
+  app.add_option("experiment_file", file, "Experiment file (a path, or one under config/: experiments/peg_array.yaml)")
+      ->required();
+  app.add_option("--jobs", jobs, "Worker processes (default: one per core)")->check(CLI::PositiveNumber);
+  app.add_option("--output", output, "Folder for the experiment folder")->capture_default_str();
+  app.add_option("--duration", duration, "Seconds of sim time per trial (default: the file's)")->check(CLI::PositiveNumber);
+  app.add_option("--poses", poses, "Initial poses (default: the file's)")->check(CLI::PositiveNumber);
+  app.add_option("--trials", trials, "Trials per pose (default: the file's)")->check(CLI::PositiveNumber);
+  app.add_option("--strategies", strategies, "Comma-separated strategies: " + std::string(control::strategy_names()));
+  app.add_option("--pose-seed", pose_seed, "Seed of the initial poses (default: the file's)")->check(CLI::PositiveNumber);
+  app.add_option("--trial-seed", trial_seed, "Seed of the perturbations (default: the file's)")->check(CLI::PositiveNumber);
+  app.add_option("--only", only, "Run only trial INDEX of the plan")->check(CLI::NonNegativeNumber);
+  app.add_flag("--dds", dds, "Run each trial through snake_launch (the components over Fast DDS)");
+  app.add_flag("!--no-plots", plots, "Skip fig6.png");
+  app.add_option("--calibrate-on", calibrate_on, "Open-ground world for the friction calibration before the trials");
+  app.add_flag("--no-calibration", no_calibration, "Skip the experiment file's calibration");
+  app.add_flag("--calibrate-only", calibrate_only, "Write friction_offsets_<mode>.yaml and run no trial");
+  app.add_option("-p,--param", overrides, "Parameter override NODE:key:=value for a node of the launch (repeatable)")
+      ->allow_extra_args(false);
+  if (auto code = runtime::parse_command_line(app, argc, argv)) return *code;
   const std::string path = runtime::find_config_file(file);
   if (path.empty()) fail("no such experiment file '" + file + "'");
   ExperimentConfig config;

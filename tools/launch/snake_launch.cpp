@@ -1,7 +1,7 @@
 // snake_launch: brings up the simulator, HAL and controller, drives their lifecycles, records the
 // run and summarises it.
 //   snake_launch LAUNCH.yaml [--duration S] [--single-process] [--output DIR] [--no-plots]
-//                [--namespace NS] [-p NODE:key:=value]...
+//                [--namespace NS] [-p NODE:key:=value]...   (--help lists them)
 // Nodes are configured in file order and activated in reverse (controller, HAL, simulator), so
 // physics starts only when everything listens. Ctrl-C or the end of --duration (sim time)
 // deactivates and shuts everything down. A node that fails to configure stops the launch with
@@ -29,7 +29,10 @@
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/controller/controller_component.hpp"
 #include "snake_dc/hal/hal_component.hpp"
+#include "snake_dc/launch/component_executables.hpp"
 #include "snake_dc/launch/launch_spec.hpp"
+#include "snake_dc/launch/run_summary.hpp"
+#include "snake_dc/runtime/command_line.hpp"
 #include "snake_dc/runtime/child_process.hpp"
 #include "snake_dc/runtime/component_main.hpp"
 #include "snake_dc/runtime/config_files.hpp"
@@ -64,15 +67,6 @@ LaunchSpec load_launch(const std::string& path) {
   } catch (const launch::LaunchSpecError& e) {
     fail(e.what());
   }
-}
-
-std::string find_executable(const std::string& name) {
-  for (const fs::path& dir : {fs::path(executable_dir()), fs::path(executable_dir()) / ".." / "sim" / "component",
-                              fs::path(executable_dir()) / ".." / "hal" / "component",
-                              fs::path(executable_dir()) / ".." / "components" / "controller"}) {
-    if (fs::exists(dir / name)) return (dir / name).string();
-  }
-  fail("executable '" + name + "' not found next to snake_launch (" + executable_dir() + ")");
 }
 
 using ChangeStateClient =
@@ -111,11 +105,6 @@ struct Recorder {
 
 const char* kModeNames[] = {"NC", "PDC", "NDC"};
 
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) o += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-  return o;
-}
 
 }  // namespace
 
@@ -125,30 +114,30 @@ int main(int argc, char** argv) {
   double duration_override = -1.0;
   bool single = false, no_plots = false;
   std::string output_override, namespace_override;
+  std::vector<std::string> node_overrides;
+  CLI::App app("Brings up the launch file's components, drives their lifecycles, records the run "
+               "(CSV, summary.json, plots) and shuts them down at the end of --duration or on Ctrl-C.",
+               "snake_launch");
+  app.add_option("launch_file", launch_file, "Launch file (a path, or one under config/: launch/peg_array_demo.yaml)")
+      ->required();
+  app.add_option("--duration", duration_override, "Seconds of sim time (0: until Ctrl-C); overrides the file's")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--single-process", single, "Run the components as threads of this process");
+  app.add_option("--output", output_override, "Folder for the run folder (default: the file's output_dir)");
+  app.add_flag("--no-plots", no_plots, "Skip plot_run.py");
+  app.add_option("--namespace", namespace_override, "Namespace of every node (default: the file's)");
+  app.add_option("-p,--param", node_overrides, "Parameter override NODE:key:=value (repeatable)")
+      ->allow_extra_args(false);
+  if (auto code = parse_command_line(app, argc, argv)) return *code;
   std::map<std::string, std::vector<std::string>> overrides;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) fail(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--duration") duration_override = std::stod(next());
-    else if (a == "--single-process") single = true;
-    else if (a == "--no-plots") no_plots = true;
-    else if (a == "--output") output_override = next();
-    else if (a == "--namespace") namespace_override = next();
-    else if (a == "-p") {
-      const std::string v = next();
-      const auto colon = v.find(':');
-      if (colon == std::string::npos || v.find(":=") == colon) fail("-p expects NODE:key:=value, got '" + v + "'");
-      overrides[v.substr(0, colon)].push_back(v.substr(colon + 1));
-    } else if (a == "-h" || a == "--help") {
-      std::cout << "usage: snake_launch LAUNCH.yaml [--duration S] [--single-process] [--output DIR] [--no-plots] [--namespace NS] [-p NODE:key:=value]...\n";
-      return 0;
-    } else if (launch_file.empty()) launch_file = a;
-    else fail("unexpected argument '" + a + "'");
+  for (const auto& v : node_overrides) {
+    const auto colon = v.find(':');
+    if (colon == std::string::npos || v.find(":=") == colon || v.find(":=") == std::string::npos) {
+      std::cerr << "snake_launch: -p: expected NODE:key:=value, got '" << v << "'\n" << usage_line(app) << "\n";
+      return kUsageExitCode;
+    }
+    overrides[v.substr(0, colon)].push_back(v.substr(colon + 1));
   }
-  if (launch_file.empty()) fail("usage: snake_launch LAUNCH.yaml [options] (try --help)");
   const std::string found = find_config_file(launch_file);
   if (found.empty()) fail("launch file '" + launch_file + "' not found");
   LaunchSpec spec = load_launch(found);
@@ -157,6 +146,8 @@ int main(int argc, char** argv) {
   if (no_plots) spec.plots = false;
   if (!output_override.empty()) spec.output_dir = output_override;
   if (!namespace_override.empty()) spec.ns = namespace_override;
+  for (const auto& [node, list] : overrides)
+    if (!spec.node_named(node)) fail("-p: no node '" + node + "' in " + found);
   for (auto& n : spec.nodes) n.overrides = overrides[n.name];
 
   // Run folder.
@@ -185,7 +176,7 @@ int main(int argc, char** argv) {
       else if (n.executable == "snake_controller") r.local = std::make_unique<controller::ControllerComponent>(options);
       else fail("single_process: unknown component executable '" + n.executable + "'");
     } else {
-      std::vector<std::string> args = {find_executable(n.executable), "--name", n.name, "--namespace", spec.ns};
+      std::vector<std::string> args = {launch::find_component_executable(n.executable), "--name", n.name, "--namespace", spec.ns};
       for (const auto& p : n.params) args.insert(args.end(), {"--params", p});
       for (const auto& o : n.overrides) args.insert(args.end(), {"-p", o});
       r.log = (run_dir / "logs" / (n.name + ".log")).string();
@@ -420,7 +411,7 @@ int main(int argc, char** argv) {
   const double wall_total = std::chrono::duration<double>(Clock::now() - wall_start).count();
   std::cout << "\nsnake_launch: " << (g_stop ? "interrupted" : "done") << ", deactivating" << std::endl;
   for (auto& n : nodes) transition(n, Transition::kDeactivate);  // simulator first: physics stops
-  const int code = shutdown_all(0);
+  int code = shutdown_all(0);
 
   // Summary.
   std::lock_guard<std::mutex> lock(rec.mutex);
@@ -459,36 +450,36 @@ int main(int argc, char** argv) {
     }
   }
   obstacles.close();  // the plot script reads it
-  std::ofstream json(run_dir / "summary.json");
-  json << std::setprecision(6) << "{\n  \"name\": \"" << json_escape(spec.name) << "\",\n"
-       << "  \"strategy\": \"" << control::to_string(cp.strategy) << "\",\n"
-       << "  \"sim_time_s\": " << sim_time << ",\n  \"wall_time_s\": " << wall_total << ",\n"
-       << "  \"real_time_factor\": " << (wall_total > 0 ? sim_time / wall_total : 0.0) << ",\n"
-       << "  \"displacement_m\": " << displacement.head<2>().norm() << ",\n"
-       << "  \"displacement_xy_m\": [" << displacement.x() << ", " << displacement.y() << "],\n"
-       << "  \"mean_velocity_m_s\": " << (sim_time > 0 ? displacement.head<2>().norm() / sim_time : 0.0) << ",\n"
-       << "  \"path_length_m\": " << rec.path_length << ",\n"
-       << "  \"absition_frame\": \"" << control::to_string(cp.absition_frame) << "\",\n"
-       << "  \"mode_switches\": " << rec.mode_switches << ",\n  \"dc_episodes\": " << rec.dc_episodes << ",\n"
-       << "  \"window_seconds_in_mode\": {";
-  bool first = true;
-  for (const auto& [k, v] : rec.mode_seconds) {
-    json << (first ? "" : ", ") << "\"" << k << "\": " << v;
-    first = false;
-  }
-  json << "},\n  \"thresholds\": {\"lateral\": [" << control::threshold_lower(cp.lateral) << ", "
-       << control::threshold_upper(cp.lateral) << "], \"dorsal\": [" << control::threshold_lower(cp.dorsal) << ", "
-       << control::threshold_upper(cp.dorsal) << "]},\n"
-       << "  \"rejected\": {\"controller_joint_states\": " << rec.rejected_states;
+  launch::RunSummary summary;
+  summary.name = spec.name;
+  summary.strategy = control::to_string(cp.strategy);
+  summary.sim_time_s = sim_time;
+  summary.wall_time_s = wall_total;
+  summary.displacement_xy_m = {displacement.x(), displacement.y()};
+  summary.path_length_m = rec.path_length;
+  summary.absition_frame = control::to_string(cp.absition_frame);
+  summary.mode_switches = rec.mode_switches;
+  summary.dc_episodes = rec.dc_episodes;
+  summary.window_seconds_in_mode = rec.mode_seconds;
+  summary.lateral_thresholds = {control::threshold_lower(cp.lateral), control::threshold_upper(cp.lateral)};
+  summary.dorsal_thresholds = {control::threshold_lower(cp.dorsal), control::threshold_upper(cp.dorsal)};
+  summary.rejected = {{"controller_joint_states", rec.rejected_states}};
   if (rec.have_hal)
-    json << ", \"hal_non_finite\": " << rec.hal.rejected_non_finite() << ", \"hal_wrong_length\": " << rec.hal.rejected_wrong_length()
-         << ", \"hal_stale_holds\": " << rec.hal.stale_holds() << ", \"hal_clamped_position\": " << rec.hal.clamped_position()
-         << ", \"hal_slewed\": " << rec.hal.slewed();
-  json << "},\n  \"ground_truth_samples\": " << rec.samples << ",\n  \"interrupted\": " << (g_stop ? "true" : "false") << "\n}\n";
-  json.close();
+    summary.rejected.insert(summary.rejected.end(), {{"hal_non_finite", rec.hal.rejected_non_finite()},
+                                                     {"hal_wrong_length", rec.hal.rejected_wrong_length()},
+                                                     {"hal_stale_holds", rec.hal.stale_holds()},
+                                                     {"hal_clamped_position", rec.hal.clamped_position()},
+                                                     {"hal_slewed", rec.hal.slewed()}});
+  summary.ground_truth_samples = rec.samples;
+  summary.interrupted = g_stop;
+  try {
+    launch::write_run_summary((run_dir / "summary.json").string(), summary);
+  } catch (const std::exception& e) {
+    std::cerr << "snake_launch: " << e.what() << std::endl;
+    code = code == 0 ? 1 : code;
+  }
   std::printf("snake_launch: displacement %.3f m in %.1f s of sim time (mean velocity %.4f m/s), RTF %.2f\n",
-              displacement.head<2>().norm(), sim_time, sim_time > 0 ? displacement.head<2>().norm() / sim_time : 0.0,
-              wall_total > 0 ? sim_time / wall_total : 0.0);
+              summary.displacement_m(), sim_time, summary.mean_velocity_m_s(), summary.real_time_factor());
   if (spec.plots) {
     const std::string script = find_config_file("../tools/plot_run.py");
     const std::string installed = (fs::path(executable_dir()) / ".." / "share" / "snake_dc" / "tools" / "plot_run.py").string();

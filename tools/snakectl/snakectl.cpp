@@ -29,6 +29,7 @@
 #include "message_printers.hpp"
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
+#include "snake_dc/runtime/command_line.hpp"
 #include "snake_dc/runtime/component_main.hpp"
 #include "snake_dc/runtime/dds_participant.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
@@ -393,25 +394,42 @@ class Ctl {
 
 int main(int argc, char** argv) {
   Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--timeout") options.timeout = std::stod(next());
-      else if (a == "--namespace") options.ns = next();
-      else if (a == "--once") options.once = true;
-      else if (a == "-t" || a == "--show-types") options.types = true;
-      else if (a == "--count") options.count = std::stoi(next());
-      else if (a == "-h" || a == "--help") return usage();
-      else options.words.push_back(a);
-    } catch (const std::exception& e) {
-      std::cerr << "snakectl: " << a << ": " << e.what() << "\n";
-      return 2;
-    }
-  }
+  CLI::App app("The operator's command line for snake_dc nodes over DDS, modelled on the ros2 CLI.", "snakectl");
+  app.fallthrough();  // --timeout and --namespace also after the subcommand, as ros2 takes them
+  app.require_subcommand(1);
+  app.add_option("--timeout", options.timeout, "Seconds to wait for discovery and replies")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--namespace", options.ns, "Namespace of relative node and topic names")->capture_default_str();
+  std::string node, transition, topic;
+  auto leaf = [&](CLI::App* parent, const std::string& name, const std::string& help, std::vector<std::string> words) {
+    CLI::App* sub = parent->add_subcommand(name, help);
+    sub->callback([&options, words] { options.words = words; });
+    return sub;
+  };
+  CLI::App* lifecycle = app.add_subcommand("lifecycle", "Lifecycle nodes: state, transitions")->require_subcommand(1);
+  CLI::App* get = leaf(lifecycle, "get", "Print the node's state (\"inactive [2]\")", {"lifecycle", "get"});
+  get->add_option("node", node, "Node name (relative to --namespace, or /absolute)")->required();
+  CLI::App* set = leaf(lifecycle, "set", "Request a transition (\"Transitioning successful\")", {"lifecycle", "set"});
+  set->add_option("node", node, "Node name")->required();
+  set->add_option("transition", transition, "Transition label or id (configure, activate, 3, ...)")->required();
+  CLI::App* list = leaf(lifecycle, "list", "List the transitions available now", {"lifecycle", "list"});
+  list->add_option("node", node, "Node name")->required();
+  leaf(lifecycle, "nodes", "List the nodes that have lifecycle services", {"lifecycle", "nodes"});
+  CLI::App* node_cmd = app.add_subcommand("node", "Nodes")->require_subcommand(1);
+  leaf(node_cmd, "list", "List the nodes seen", {"node", "list"});
+  CLI::App* topic_cmd = app.add_subcommand("topic", "Topics")->require_subcommand(1);
+  CLI::App* topic_list = leaf(topic_cmd, "list", "List the topics seen", {"topic", "list"});
+  topic_list->add_flag("-t,--show-types", options.types, "Show each topic's type");
+  CLI::App* echo = leaf(topic_cmd, "echo", "Print the messages of a topic as YAML", {"topic", "echo"});
+  echo->add_option("topic", topic, "Topic name")->required();
+  echo->add_flag("--once", options.once, "Exit after the first message");
+  CLI::App* hz = leaf(topic_cmd, "hz", "Print a topic's rate", {"topic", "hz"});
+  hz->add_option("topic", topic, "Topic name")->required();
+  hz->add_option("--count", options.count, "Reports before exiting (0: until Ctrl-C)")->check(CLI::NonNegativeNumber);
+  if (auto code = parse_command_line(app, argc, argv)) return *code;
+  if (!node.empty()) options.words.push_back(node);
+  if (!transition.empty()) options.words.push_back(transition);
+  if (!topic.empty()) options.words.push_back(topic);
   std::signal(SIGINT, [](int) { g_interrupted = true; });
   std::signal(SIGTERM, [](int) { g_interrupted = true; });
   try {

@@ -1,6 +1,6 @@
 #include "snake_dc/controller/controller_component.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include "snake_dc/yaml/yaml_reader.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -93,26 +93,29 @@ ControllerSetup controller_setup_from(const Parameters& p) {
                                  std::max(1e-6, std::abs(setup.params.lateral.gait.temporal_frequency));
   if (setup.calibration_mode == "file") {
     const std::string path = find_config_file(setup.calibration_file);
-    try {
-      if (path.empty()) throw std::runtime_error("no such file");
-      const YAML::Node root = YAML::LoadFile(path);
-      setup.lateral_offset = root["lateral"].as<double>();
-      setup.dorsal_offset = root["dorsal"] ? root["dorsal"].as<double>() : 0.0;
-      const auto regions = [&](const char* key, std::vector<double>& out) {
-        if (!root[key]) return;
-        out = root[key].as<std::vector<double>>();
-        if (static_cast<int>(out.size()) != setup.params.region_count)
-          throw std::runtime_error("key '" + std::string(key) + "': expected " +
-                                   std::to_string(setup.params.region_count) + " offsets (region_count), got " +
-                                   std::to_string(out.size()));
-      };
-      regions("lateral_regions", setup.lateral_region_offsets);
-      regions("dorsal_regions", setup.dorsal_region_offsets);
-    } catch (const std::exception& e) {
-      throw std::runtime_error("parameter 'calibration_file': cannot read friction offsets from '" +
-                               setup.calibration_file + "' (expected 'lateral: <rad>', optional 'dorsal: <rad>' and "
-                               "'lateral_regions'/'dorsal_regions': [<rad> per region]): " + e.what());
-    }
+    if (path.empty())
+      throw std::runtime_error("parameter 'calibration_file': no such file '" + setup.calibration_file +
+                               "' (expected 'lateral: <rad>', optional 'dorsal: <rad>' and "
+                               "'lateral_regions'/'dorsal_regions': [<rad> per region])");
+    using Reader = yaml::YamlReader<std::runtime_error>;
+    const YAML::Node root = Reader::load(path, "friction offsets file");
+    const Reader r{path};
+    r.only(root, "friction offsets", {"lateral", "dorsal", "lateral_regions", "dorsal_regions"});
+    if (!root["lateral"]) throw std::runtime_error(path + ": key 'lateral' is required (the lateral offset, rad)");
+    setup.lateral_offset = r.number(root["lateral"], "lateral", -10, 10);
+    if (root["dorsal"]) setup.dorsal_offset = r.number(root["dorsal"], "dorsal", -10, 10);
+    const auto regions = [&](const char* key, std::vector<double>& out) {
+      const YAML::Node list = root[key];
+      if (!list) return;
+      if (!list.IsSequence()) r.fail(list, key, "expected a list of offsets (rad), one per region");
+      if (static_cast<int>(list.size()) != setup.params.region_count)
+        r.fail(list, key, "expected " + std::to_string(setup.params.region_count) + " offsets (region_count), got " +
+                              std::to_string(list.size()));
+      out.clear();
+      for (const auto& v : list) out.push_back(r.number(v, key, -10, 10));
+    };
+    regions("lateral_regions", setup.lateral_region_offsets);
+    regions("dorsal_regions", setup.dorsal_region_offsets);
   }
   return setup;
 }

@@ -4,42 +4,39 @@
 #include <signal.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 
+#include "snake_dc/runtime/command_line.hpp"
+#include "snake_dc/runtime/logging.hpp"
+
 namespace snake_dc::runtime {
 
-ComponentArguments parse_component_arguments(int argc, char** argv, const std::string& default_name) {
-  ComponentArguments args;
-  args.options.name = default_name;
-  auto value = [&](int& i, const std::string& flag) -> std::string {
-    if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-    return argv[++i];
-  };
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--params" || a == "--params-file") {
-      args.options.param_files.push_back(value(i, a));
-    } else if (a == "--namespace" || a == "-n") {
-      args.options.ns = value(i, a);
-    } else if (a == "--name") {
-      args.options.name = value(i, a);
-    } else if (a == "--autostart") {
-      args.autostart = true;
-    } else if (a == "-p") {
-      args.options.overrides.push_back(value(i, a));
-    } else if (a == "--print-parameters") {
-      args.print_parameters = true;
-    } else if (a == "--ros-args") {
-      // accepted for familiarity; the flags above work with or without it
-    } else {
-      throw std::invalid_argument("unknown argument '" + a +
-                                  "' (expected --params FILE, --namespace NS, --name NAME, "
-                                  "--autostart, -p key:=value, --print-parameters)");
-    }
+std::optional<int> parse_component_arguments(int argc, char** argv, ComponentArguments& args) {
+  const std::string exe = std::filesystem::path(argc > 0 ? argv[0] : "component").filename().string();
+  CLI::App app("snake_dc lifecycle component '" + args.options.name +
+                   "' (ROS 2 lifecycle over Fast DDS; --print-parameters lists its parameters)",
+               exe);
+  RosArguments ros;
+  add_ros_arguments(app, ros);
+  app.add_option("-n,--namespace", args.options.ns, "Node namespace (as -r __ns:=)")->capture_default_str();
+  app.add_option("--name", args.options.name, "Node name (as -r __node:=)")->capture_default_str();
+  app.add_flag("--autostart", args.autostart, "Configure and activate at start");
+  app.add_flag("--print-parameters", args.print_parameters,
+               "Print the declared parameters with types, defaults and ranges, and exit");
+  if (auto code = parse_command_line(app, argc, argv)) return code;
+  try {
+    apply_remaps(ros.remaps, args.options.ns, args.options.name);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << exe << ": " << e.what() << "\n" << usage_line(app) << "\n";
+    return kUsageExitCode;
   }
-  return args;
+  args.options.param_files = ros.param_files;
+  args.options.overrides = ros.overrides;
+  if (!ros.log_level.empty()) set_log_level(*log_level_from_string(ros.log_level));
+  return std::nullopt;
 }
 
 void block_termination_signals() {
@@ -82,12 +79,8 @@ std::string describe_parameters(const ParameterDeclarations& declarations) {
 int run_component(int argc, char** argv, const std::string& default_name, ComponentFactory factory) {
   block_termination_signals();
   ComponentArguments args;
-  try {
-    args = parse_component_arguments(argc, argv, default_name);
-  } catch (const std::exception& e) {
-    std::cerr << argv[0] << ": " << e.what() << "\n";
-    return 2;
-  }
+  args.options.name = default_name;
+  if (auto code = parse_component_arguments(argc, argv, args)) return *code;
   std::unique_ptr<LifecycleNode> node;
   try {
     node = factory(args.options);

@@ -135,6 +135,7 @@ LifecycleNode::LifecycleNode(Options options, ParameterDeclarations declarations
   callbacks.on_configure = [this](State) {
     try {
       Parameters loaded = Parameters::load(declarations_, options_.param_files, fqn_, options_.overrides);
+      for (const auto& w : loaded.warnings()) log_warn(w.to_string());
       const bool sim = loaded.get_bool("use_sim_time");
       if (sim && !sim_clock_) sim_clock_ = std::make_unique<SimClock>(*participant_);
       use_sim_time_ = sim;

@@ -1,19 +1,38 @@
 #include "snake_dc/runtime/logging.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <mutex>
 
 namespace snake_dc::runtime {
 
-void log(LogLevel level, const std::string& logger, const std::string& message) {
-  static const bool debug = [] {
+namespace {
+
+std::atomic<int>& threshold() {
+  static std::atomic<int> level{[] {
     const char* v = std::getenv("SNAKE_DC_LOG_LEVEL");
-    return v != nullptr && std::strcmp(v, "debug") == 0;
-  }();
-  if (level == LogLevel::kDebug && !debug) return;
+    const auto parsed = log_level_from_string(v == nullptr ? "" : v);
+    return static_cast<int>(parsed.value_or(LogLevel::kInfo));
+  }()};
+  return level;
+}
+
+}  // namespace
+
+std::optional<LogLevel> log_level_from_string(const std::string& text) {
+  if (text == "debug") return LogLevel::kDebug;
+  if (text == "info") return LogLevel::kInfo;
+  if (text == "warn") return LogLevel::kWarn;
+  if (text == "error") return LogLevel::kError;
+  return std::nullopt;
+}
+
+void set_log_level(LogLevel level) { threshold().store(static_cast<int>(level)); }
+
+void log(LogLevel level, const std::string& logger, const std::string& message) {
+  if (static_cast<int>(level) < threshold().load()) return;
   static std::mutex mutex;
   const char* names[] = {"DEBUG", "INFO", "WARN", "ERROR"};
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(

@@ -1,9 +1,9 @@
 #include "snake_dc/runtime/parameters.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
-#include <fstream>
+#include <functional>
+
+#include "snake_dc/yaml/yaml_reader.hpp"
 #include <sstream>
 
 namespace snake_dc::runtime {
@@ -83,6 +83,7 @@ std::string join_issues(const std::vector<ParameterIssue>& issues) {
 struct Context {
   const ParameterDeclarations& declarations;
   std::vector<ParameterIssue>& issues;
+  std::vector<ParameterIssue>& warnings;
   std::map<std::string, ParameterValue>& values;
   std::map<std::string, bool>& given;
 };
@@ -243,39 +244,52 @@ bool node_matches(const std::string& key, const std::string& node_fqn) {
   return false;
 }
 
-void read_file(Context& ctx, const std::string& path, const std::string& node_fqn) {
-  std::ifstream in(path);
-  if (!in) {
-    ctx.issues.push_back({path, 0, "", "cannot open parameter file (does it exist and is it readable?)"});
-    return;
-  }
+// Reads a parameter file and checks its shape (a map of node sections, each holding only a
+// 'ros__parameters' map); calls `visit(section, params)` for every well-formed section.
+void for_each_section(const std::string& path, std::vector<ParameterIssue>& issues,
+                      const std::function<void(const std::string&, const YAML::Node&)>& visit) {
   YAML::Node root;
   try {
-    root = YAML::Load(in);
-  } catch (const YAML::ParserException& e) {
-    ctx.issues.push_back({path, e.mark.line + 1, "", "YAML syntax error: " + e.msg});
+    root = yaml::load_file(path, "parameter file (does it exist and is it readable?)");
+  } catch (const yaml::YamlFileError& e) {
+    issues.push_back({path, e.line, "", e.detail});
     return;
   }
   if (!root.IsMap()) {
-    if (!root.IsNull())
-      ctx.issues.push_back({path, 1, "", "expected a map of node names to 'ros__parameters'"});
+    if (!root.IsNull()) issues.push_back({path, 1, "", "expected a map of node names to 'ros__parameters'"});
     return;
   }
   for (const auto& entry : root) {
-    const std::string node_key = entry.first.Scalar();
-    if (!node_matches(node_key, node_fqn)) continue;
-    const YAML::Node params = entry.second["ros__parameters"];
-    if (!entry.second.IsMap() || !params) {
-      ctx.issues.push_back({path, entry.first.Mark().line + 1, "",
-                            "expected 'ros__parameters:' under '" + node_key + "'"});
+    const std::string section = entry.first.Scalar();
+    const YAML::Node params = entry.second.IsMap() ? entry.second["ros__parameters"] : YAML::Node();
+    if (!params) {
+      issues.push_back({path, entry.first.Mark().line + 1, "", "expected 'ros__parameters:' under '" + section + "'"});
       continue;
     }
+    for (const auto& key : entry.second)
+      if (key.first.Scalar() != "ros__parameters")
+        issues.push_back({path, key.first.Mark().line + 1, "", "unknown key '" + key.first.Scalar() + "' under '" +
+                                                                  section + "' (expected only 'ros__parameters')"});
     if (!params.IsMap()) {
-      if (!params.IsNull())
-        ctx.issues.push_back({path, params.Mark().line + 1, "", "'ros__parameters' must be a map"});
+      if (!params.IsNull()) issues.push_back({path, params.Mark().line + 1, "", "'ros__parameters' must be a map"});
       continue;
     }
+    visit(section, params);
+  }
+}
+
+void read_file(Context& ctx, const std::string& path, const std::string& node_fqn) {
+  bool matched = false;
+  const std::size_t issues_before = ctx.issues.size();
+  for_each_section(path, ctx.issues, [&](const std::string& section, const YAML::Node& params) {
+    if (!node_matches(section, node_fqn)) return;
+    matched = true;
     apply_map(ctx, path, "", params);
+  });
+  if (!matched && ctx.issues.size() == issues_before) {
+    const std::string name = node_fqn.substr(node_fqn.rfind('/') + 1);
+    ctx.warnings.push_back({path, 0, "", "no section for node '" + node_fqn + "' (expected '/**:', '" + node_fqn +
+                                             ":' or '" + name + ":'), so the file sets nothing for it"});
   }
 }
 
@@ -311,6 +325,12 @@ void fill_defaults(Context& ctx) {
 
 }  // namespace
 
+std::vector<ParameterIssue> parameter_file_issues(const std::string& path) {
+  std::vector<ParameterIssue> issues;
+  for_each_section(path, issues, [](const std::string&, const YAML::Node&) {});
+  return issues;
+}
+
 ParameterError::ParameterError(std::vector<ParameterIssue> issues)
     : std::runtime_error(join_issues(issues)), issues_(std::move(issues)) {}
 
@@ -319,7 +339,7 @@ Parameters Parameters::load(const ParameterDeclarations& declarations,
                             const std::vector<std::string>& overrides) {
   Parameters p;
   std::vector<ParameterIssue> issues;
-  Context ctx{declarations, issues, p.values_, p.given_};
+  Context ctx{declarations, issues, p.warnings_, p.values_, p.given_};
   for (const auto& file : files) read_file(ctx, file, node_fqn);
   for (const auto& o : overrides) apply_override(ctx, o);
   fill_defaults(ctx);

@@ -1,72 +1,40 @@
 #include "snake_dc/hal/module_calibration.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include "snake_dc/yaml/yaml_reader.hpp"
 
-#include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <map>
 #include <algorithm>
+#include <cstdio>
+#include <map>
 #include <set>
 
 namespace snake_dc::hal {
 namespace {
 
-std::string where(const std::string& path, const YAML::Node& node) {
-  const int line = node.Mark().line;
-  return path + (line >= 0 ? ":" + std::to_string(line + 1) : "");
-}
+using Reader = yaml::YamlReader<CalibrationError>;
 
-double read_double(const std::string& path, const YAML::Node& node, const std::string& key) {
-  try {
-    const double v = node.as<double>();
-    if (std::isfinite(v)) return v;
-  } catch (const YAML::Exception&) {
-  }
-  throw CalibrationError(where(path, node) + ": key '" + key + "': expected a finite number, got '" +
-                         (node.IsScalar() ? node.Scalar() : std::string("a non-scalar")) + "'");
-}
-
-void apply(const std::string& path, const YAML::Node& map, ModuleCalibration& m, bool is_module) {
-  static const std::set<std::string> known = {"id", "order", "name", "direction", "zero_offset",
-                                              "spring_stiffness", "torque_offset",
-                                              "position_limits", "velocity_limit", "torque_limit"};
+void apply(const Reader& r, const YAML::Node& map, const std::string& section, ModuleCalibration& m,
+           bool is_module) {
+  r.only(map, section, {"id", "order", "name", "direction", "zero_offset", "spring_stiffness",
+                        "torque_offset", "position_limits", "velocity_limit", "torque_limit"});
   for (const auto& entry : map) {
     const std::string key = entry.first.Scalar();
+    const std::string full = section + "." + key;
     const YAML::Node& v = entry.second;
-    if (!known.count(key))
-      throw CalibrationError(where(path, entry.first) + ": unknown key '" + key + "' (expected one of id, order, name, direction, zero_offset, spring_stiffness, torque_offset, position_limits, velocity_limit, torque_limit)");
     if ((key == "id" || key == "order" || key == "name") && !is_module)
-      throw CalibrationError(where(path, entry.first) + ": key '" + key + "' belongs to a module, not to defaults");
-    if (key == "id") {
-      const double d = read_double(path, v, key);
-      if (d < 0 || d > 65535 || d != std::floor(d))
-        throw CalibrationError(where(path, v) + ": key 'id': expected an integer in [0, 65535], got '" + v.Scalar() + "'");
-      m.id = static_cast<std::uint16_t>(d);
-    } else if (key == "order") {
-      const double d = read_double(path, v, key);
-      if (d < 0 || d != std::floor(d))
-        throw CalibrationError(where(path, v) + ": key 'order': expected an integer >= 0, got '" + v.Scalar() + "'");
-      m.order = static_cast<int>(d);
-    } else if (key == "name") {
-      m.joint_name = v.Scalar();
-    } else if (key == "direction") {
-      m.direction = read_double(path, v, key);
-    } else if (key == "zero_offset") {
-      m.zero_offset = read_double(path, v, key);
-    } else if (key == "spring_stiffness") {
-      m.spring_stiffness = read_double(path, v, key);
-    } else if (key == "torque_offset") {
-      m.torque_offset = read_double(path, v, key);
-    } else if (key == "velocity_limit") {
-      m.velocity_limit = read_double(path, v, key);
-    } else if (key == "torque_limit") {
-      m.torque_limit = read_double(path, v, key);
-    } else if (key == "position_limits") {
-      if (!v.IsSequence() || v.size() != 2)
-        throw CalibrationError(where(path, v) + ": key 'position_limits': expected [min, max] in rad");
-      m.position_min = read_double(path, v[0], key);
-      m.position_max = read_double(path, v[1], key);
+      r.fail(entry.first, full, "belongs to a module, not to defaults");
+    if (key == "id") m.id = static_cast<std::uint16_t>(r.integer(v, full, 0, 65535));
+    else if (key == "order") m.order = static_cast<int>(r.integer(v, full, 0, 65535));
+    else if (key == "name") m.joint_name = r.string(v, full);
+    else if (key == "direction") m.direction = r.number(v, full, -1e3, 1e3);  // validate() says it must be +-1
+    else if (key == "zero_offset") m.zero_offset = r.number(v, full, -10, 10);
+    else if (key == "spring_stiffness") m.spring_stiffness = r.number(v, full, 0, 1e5);
+    else if (key == "torque_offset") m.torque_offset = r.number(v, full, -1e3, 1e3);
+    else if (key == "velocity_limit") m.velocity_limit = r.number(v, full, 0, 1e4);
+    else if (key == "torque_limit") m.torque_limit = r.number(v, full, 0, 1e4);
+    else if (key == "position_limits") {
+      if (!v.IsSequence() || v.size() != 2) r.fail(v, full, "expected [min, max] in rad");
+      m.position_min = r.number(v[0], full, -10, 10);
+      m.position_max = r.number(v[1], full, -10, 10);
     }
   }
 }
@@ -103,29 +71,22 @@ std::vector<std::string> validate(const RobotCalibration& cal, const std::string
 }
 
 RobotCalibration load_calibration(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw CalibrationError(path + ": cannot open calibration file");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::ParserException& e) {
-    throw CalibrationError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = Reader::load(path, "calibration file");
+  const Reader r{path};
   if (!root.IsMap() || !root["modules"] || !root["modules"].IsSequence())
     throw CalibrationError(path + ": expected a map with a 'modules' list");
+  r.only(root, "calibration", {"defaults", "modules"});
   ModuleCalibration defaults;
-  if (root["defaults"]) {
-    if (!root["defaults"].IsMap()) throw CalibrationError(where(path, root["defaults"]) + ": 'defaults' must be a map");
-    apply(path, root["defaults"], defaults, false);
-  }
+  if (root["defaults"]) apply(r, root["defaults"], "defaults", defaults, false);
   RobotCalibration cal;
   int index = 0;
   for (const auto& node : root["modules"]) {
-    if (!node.IsMap()) throw CalibrationError(where(path, node) + ": each module must be a map");
-    if (!node["id"]) throw CalibrationError(where(path, node) + ": module " + std::to_string(index) + " has no 'id'");
+    const std::string section = "modules[" + std::to_string(index) + "]";
+    if (!node.IsMap()) throw CalibrationError(r.at(node) + ": '" + section + "' must be a map");
+    if (!node["id"]) throw CalibrationError(r.at(node) + ": module " + std::to_string(index) + " has no 'id'");
     ModuleCalibration m = defaults;
     m.order = index;
-    apply(path, node, m, true);
+    apply(r, node, section, m, true);
     if (m.joint_name.empty()) m.joint_name = default_name(m.order);
     cal.modules.push_back(m);
     ++index;

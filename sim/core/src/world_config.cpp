@@ -2,7 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "snake_dc/sim/yaml_reader.hpp"
+#include "snake_dc/yaml/yaml_reader.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -13,7 +13,18 @@
 namespace snake_dc::sim {
 namespace {
 
-using Reader = YamlReader<WorldConfigError>;
+using Reader = yaml::YamlReader<WorldConfigError>;
+
+/// Reads a world Region (x_min, x_max, y_min, y_max) over its defaults.
+void read_region(const Reader& r, const YAML::Node& n, const std::string& key, Region& region) {
+  r.only(n, key, {"x_min", "x_max", "y_min", "y_max"});
+  if (n["x_min"]) region.x_min = r.number(n["x_min"], key + ".x_min", -1e3, 1e3);
+  if (n["x_max"]) region.x_max = r.number(n["x_max"], key + ".x_max", -1e3, 1e3);
+  if (n["y_min"]) region.y_min = r.number(n["y_min"], key + ".y_min", -1e3, 1e3);
+  if (n["y_max"]) region.y_max = r.number(n["y_max"], key + ".y_max", -1e3, 1e3);
+  if (!(region.x_min < region.x_max && region.y_min < region.y_max))
+    throw WorldConfigError(r.at(n) + ": key '" + key + "': expected x_min < x_max and y_min < y_max");
+}
 
 }  // namespace
 
@@ -50,7 +61,7 @@ WorldConfig load_world_config(const std::string& path) {
     if (p["spacing"]) c.pegs.spacing = r.number(p["spacing"], "pegs.spacing", 0.01, 10.0);
     if (p["density"]) c.pegs.density = r.number(p["density"], "pegs.density", 0.0, 1000.0);
     if (p["min_gap"]) c.pegs.min_gap = r.number(p["min_gap"], "pegs.min_gap", 0.0, 10.0);
-    if (p["region"]) r.region(p["region"], "pegs.region", c.pegs.region);
+    if (p["region"]) read_region(r, p["region"], "pegs.region", c.pegs.region);
     if (!c.pegs.random && c.pegs.spacing <= 2 * c.pegs.radius)
       r.fail(p["spacing"] ? p["spacing"] : p, "pegs.spacing", "expected more than 2 x radius so pegs do not overlap");
   }
@@ -60,7 +71,7 @@ WorldConfig load_world_config(const std::string& path) {
     if (k["size_min"]) c.rocks.size_min = r.number(k["size_min"], "rocks.size_min", 0.005, 2.0);
     if (k["size_max"]) c.rocks.size_max = r.number(k["size_max"], "rocks.size_max", 0.005, 2.0);
     if (k["pile_height"]) c.rocks.pile_height = r.number(k["pile_height"], "rocks.pile_height", 0.0, 2.0);
-    if (k["region"]) r.region(k["region"], "rocks.region", c.rocks.region);
+    if (k["region"]) read_region(r, k["region"], "rocks.region", c.rocks.region);
     if (c.rocks.size_min > c.rocks.size_max) r.fail(k, "rocks.size_min", "expected size_min <= size_max");
   }
   if (const auto s = w["start"]) {
@@ -70,7 +81,7 @@ WorldConfig load_world_config(const std::string& path) {
     if (s["heading"]) c.start.heading = r.number(s["heading"], "start.heading", -10, 10);
     if (s["random"]) c.start.random = r.boolean(s["random"], "start.random");
     if (s["seed"]) c.start.seed = static_cast<std::uint64_t>(r.number(s["seed"], "start.seed", 0, 4294967295.0));
-    if (s["region"]) r.region(s["region"], "start.region", c.start.start_region);
+    if (s["region"]) read_region(r, s["region"], "start.region", c.start.start_region);
     if (s["clearance"]) c.start.clearance = r.number(s["clearance"], "start.clearance", 0, 1);
   }
   return c;

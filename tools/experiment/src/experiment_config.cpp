@@ -6,11 +6,11 @@
 #include <fstream>
 
 #include "snake_dc/runtime/config_files.hpp"
-#include "snake_dc/sim/yaml_reader.hpp"
+#include "snake_dc/yaml/yaml_reader.hpp"
 
 namespace snake_dc::experiment {
 
-using Reader = sim::YamlReader<ExperimentConfigError>;
+using Reader = yaml::YamlReader<ExperimentConfigError>;
 
 ExperimentConfig load_experiment_config(const std::string& path) {
   const YAML::Node root = Reader::load(path, "experiment file");

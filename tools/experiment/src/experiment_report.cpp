@@ -1,36 +1,19 @@
 #include "snake_dc/experiment/experiment_report.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 namespace snake_dc::experiment {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string json_list(const std::vector<double>& v) {
-  std::ostringstream s;
-  s << std::setprecision(9) << "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
-  return s.str() + "]";
-}
 
 }  // namespace
 
@@ -107,7 +90,7 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
         << r.mode_time[1] << "," << r.mode_time[2] << "," << r.lateral_offset << "," << r.dorsal_offset << ","
         << r.absition_peak[0] << "," << r.absition_peak[1] << "," << r.mean_amplitude[0] << "," << r.mean_amplitude[1] << ","
         << r.self_contact_time << ","
-        << r.rejected_commands << "," << r.sim_seconds << "," << r.wall_seconds << "," << json_string(r.error) << "\n";
+        << r.rejected_commands << "," << r.sim_seconds << "," << r.wall_seconds << "," << nlohmann::json(r.error).dump() << "\n";  // JSON-quoted, as before
     std::ofstream traj(fs::path(dir) / "trajectories" / (trial_label(r.spec) + ".csv"));
     traj << std::setprecision(17) << "t,cx,cy,cz\n";
     for (const auto& s : r.trajectory) traj << s.t << "," << s.x << "," << s.y << "," << s.z << "\n";
@@ -119,36 +102,44 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
     sim_total += r.sim_seconds;
     wall_total += r.wall_seconds;
   }
-  json << std::setprecision(9) << "{\n  \"name\": " << json_string(config.name) << ",\n  \"file\": " << json_string(config.file)
-       << ",\n  \"duration\": " << config.duration << ",\n  \"poses\": " << config.poses << ",\n  \"trials_per_pose\": "
-       << config.trials << ",\n  \"pose_seed\": " << config.pose_seed << ",\n  \"trial_seed\": " << config.trial_seed
-       << ",\n  \"trials\": " << results.size() << ",\n  \"jobs\": " << jobs
-       << ",\n  \"wall_seconds\": " << wall_seconds << ",\n  \"sim_seconds\": " << sim_total
-       << ",\n  \"trial_wall_seconds\": " << wall_total << ",\n  \"jam\": {\"window\": " << config.jam.window
-       << ", \"distance\": " << config.jam.distance << "},\n  \"overrides\": {";
-  bool first_node = true;
-  for (const auto& [node, list] : config.overrides) {
-    json << (first_node ? "" : ", ") << json_string(node) << ": [";
-    for (std::size_t i = 0; i < list.size(); ++i) json << (i ? ", " : "") << json_string(list[i]);
-    json << "]";
-    first_node = false;
+  // nlohmann-json: full round-trip precision, NaN (a strategy with no finished trial) as null.
+  nlohmann::ordered_json j;
+  j["name"] = config.name;
+  j["file"] = config.file;
+  j["duration"] = config.duration;
+  j["poses"] = config.poses;
+  j["trials_per_pose"] = config.trials;
+  j["pose_seed"] = config.pose_seed;
+  j["trial_seed"] = config.trial_seed;
+  j["trials"] = results.size();
+  j["jobs"] = jobs;
+  j["wall_seconds"] = wall_seconds;
+  j["sim_seconds"] = sim_total;
+  j["trial_wall_seconds"] = wall_total;
+  j["jam"] = {{"window", config.jam.window}, {"distance", config.jam.distance}};
+  j["overrides"] = nlohmann::ordered_json::object();
+  for (const auto& [node, list] : config.overrides) j["overrides"][node] = list;
+  j["strategies"] = nlohmann::ordered_json::array();
+  for (const auto& s : summaries) {
+    nlohmann::ordered_json e;
+    e["strategy"] = control::to_string(s.strategy);
+    e["trials"] = s.trials;
+    e["failed"] = s.failed;
+    e["mean_velocity"] = s.mean_velocity;
+    e["std_velocity"] = s.std_velocity;
+    e["mean_displacement"] = s.mean_displacement;
+    e["pose_mean_velocity"] = s.pose_mean_velocity;
+    e["mean_mode_switches"] = s.mean_mode_switches;
+    e["mean_jams"] = s.mean_jams;
+    e["mean_jammed_time"] = s.mean_jammed_time;
+    e["mode_fraction"] = {{"nc", s.mode_fraction[0]}, {"pdc", s.mode_fraction[1]}, {"ndc", s.mode_fraction[2]}};
+    e["mean_absition_peak"] = {{"lateral", s.mean_absition_peak[0]}, {"dorsal", s.mean_absition_peak[1]}};
+    e["mean_self_contact_time"] = s.mean_self_contact_time;
+    e["mean_amplitude"] = {{"lateral", s.mean_amplitude[0]}, {"dorsal", s.mean_amplitude[1]}};
+    j["strategies"].push_back(std::move(e));
   }
-  json << "},\n  \"strategies\": [\n";
-  for (std::size_t i = 0; i < summaries.size(); ++i) {
-    const auto& s = summaries[i];
-    json << "    {\"strategy\": " << json_string(std::string(control::to_string(s.strategy))) << ", \"trials\": " << s.trials
-         << ", \"failed\": " << s.failed << ", \"mean_velocity\": " << s.mean_velocity << ", \"std_velocity\": "
-         << s.std_velocity << ", \"mean_displacement\": " << s.mean_displacement << ",\n     \"pose_mean_velocity\": "
-         << json_list(s.pose_mean_velocity) << ",\n     \"mean_mode_switches\": " << s.mean_mode_switches
-         << ", \"mean_jams\": " << s.mean_jams << ", \"mean_jammed_time\": " << s.mean_jammed_time
-         << ", \"mode_fraction\": {\"nc\": " << s.mode_fraction[0] << ", \"pdc\": " << s.mode_fraction[1]
-         << ", \"ndc\": " << s.mode_fraction[2] << "},\n     \"mean_absition_peak\": {\"lateral\": "
-         << s.mean_absition_peak[0] << ", \"dorsal\": " << s.mean_absition_peak[1]
-         << "}, \"mean_self_contact_time\": " << s.mean_self_contact_time
-         << ", \"mean_amplitude\": {\"lateral\": " << s.mean_amplitude[0] << ", \"dorsal\": " << s.mean_amplitude[1]
-         << "}}" << (i + 1 < summaries.size() ? "," : "") << "\n";
-  }
-  json << "  ]\n}\n";
+  json << j.dump(2) << "\n";
+  if (!json) throw std::runtime_error("cannot write " + (fs::path(dir) / "summary.json").string());
 }
 
 std::string summary_table(const std::vector<StrategySummary>& summaries) {

@@ -1,10 +1,13 @@
 #include "snake_dc/launch/launch_spec.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
+#include <map>
 
+#include "snake_dc/launch/component_executables.hpp"
 #include "snake_dc/runtime/config_files.hpp"
+#include "snake_dc/runtime/parameters.hpp"
+#include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/yaml/yaml_reader.hpp"
 
 namespace snake_dc::launch {
 
@@ -20,39 +23,70 @@ const NodeSpec* LaunchSpec::node_named(const std::string& node_name) const {
   return nullptr;
 }
 
-LaunchSpec load_launch_spec(const std::string& path) {
-  LaunchSpec spec;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw LaunchSpecError(path + ": " + e.what());
-  }
-  const YAML::Node l = root["launch"];
-  if (!l || !l.IsMap()) throw LaunchSpecError(path + ": expected a top-level 'launch:' map");
-  try {
-    if (l["name"]) spec.name = l["name"].as<std::string>();
-    if (l["namespace"]) spec.ns = l["namespace"].as<std::string>();
-    if (l["duration"]) spec.duration = l["duration"].as<double>();
-    if (l["single_process"]) spec.single_process = l["single_process"].as<bool>();
-    if (l["output_dir"]) spec.output_dir = l["output_dir"].as<std::string>();
-    if (l["plots"]) spec.plots = l["plots"].as<bool>();
-    for (const auto& n : l["nodes"]) {
-      NodeSpec node;
-      node.name = n["name"].as<std::string>();
-      node.executable = n["executable"].as<std::string>();
-      for (const auto& p : n["params"]) {
-        const std::string found = runtime::find_config_file(p.as<std::string>());
-        if (found.empty())
-          throw LaunchSpecError(path + ": node '" + node.name + "': parameter file '" + p.as<std::string>() + "' not found");
-        node.params.push_back(std::filesystem::absolute(found).string());
-      }
-      spec.nodes.push_back(node);
+namespace {
+
+using Reader = yaml::YamlReader<LaunchSpecError>;
+
+NodeSpec read_node(const Reader& r, const YAML::Node& n, const std::string& key) {
+  if (!n.IsMap()) r.fail(n, key, "expected a map {name, executable, params}");
+  r.only(n, key, {"name", "executable", "params"});
+  NodeSpec node;
+  node.line = n.Mark().line + 1;
+  if (!n["name"]) r.fail(n, key + ".name", "required (the node name)");
+  node.name = r.string(n["name"], key + ".name");
+  if (node.name.empty() || node.name.find('/') != std::string::npos || !runtime::name_error(node.name).empty())
+    r.fail(n["name"], key + ".name", "expected a ROS node name ([A-Za-z0-9_], no '/'), got '" + node.name + "'");
+  if (!n["executable"]) r.fail(n, key + ".executable", "required (snake_sim, snake_hal or snake_controller)");
+  node.executable = r.string(n["executable"], key + ".executable");
+  if (find_component_executable(node.executable).empty())
+    r.fail(n["executable"], key + ".executable",
+           "no executable '" + node.executable + "' next to this program (" + runtime::executable_dir() + ")");
+  if (const auto params = n["params"]) {
+    for (const auto& file : r.strings(params, key + ".params")) {
+      const std::string found = runtime::find_config_file(file);
+      if (found.empty()) r.fail(params, key + ".params", "parameter file '" + file + "' not found");
+      const auto issues = runtime::parameter_file_issues(found);
+      if (!issues.empty())
+        r.fail(params, key + ".params", "parameter file '" + file + "' does not parse: " + issues.front().to_string());
+      node.params.push_back(std::filesystem::absolute(found).string());
     }
-  } catch (const YAML::Exception& e) {
-    throw LaunchSpecError(path + ": " + e.what());
   }
-  if (spec.nodes.empty()) throw LaunchSpecError(path + ": 'launch.nodes' is empty");
+  return node;
+}
+
+}  // namespace
+
+LaunchSpec load_launch_spec(const std::string& path) {
+  const YAML::Node root = Reader::load(path, "launch file");
+  const Reader r{path};
+  const YAML::Node l = root.IsMap() ? root["launch"] : YAML::Node();
+  if (!l || !l.IsMap()) throw LaunchSpecError(path + ": expected a top-level 'launch:' map");
+  r.only(root, "", {"launch"});
+  r.only(l, "launch", {"name", "namespace", "duration", "single_process", "output_dir", "plots", "nodes"});
+  LaunchSpec spec;
+  if (l["name"]) spec.name = r.string(l["name"], "launch.name");
+  if (l["namespace"]) {
+    spec.ns = r.string(l["namespace"], "launch.namespace");
+    if (!runtime::name_error(spec.ns).empty() || spec.ns.find('~') != std::string::npos)
+      r.fail(l["namespace"], "launch.namespace", "expected a ROS namespace such as /snake, got '" + spec.ns + "'");
+  }
+  if (l["duration"]) spec.duration = r.number(l["duration"], "launch.duration", 0, 1e7);
+  if (l["single_process"]) spec.single_process = r.boolean(l["single_process"], "launch.single_process");
+  if (l["output_dir"]) spec.output_dir = r.string(l["output_dir"], "launch.output_dir");
+  if (l["plots"]) spec.plots = r.boolean(l["plots"], "launch.plots");
+  const YAML::Node nodes = l["nodes"];
+  if (!nodes || !nodes.IsSequence() || nodes.size() == 0)
+    throw LaunchSpecError(r.at(nodes ? nodes : l) + ": key 'launch.nodes': expected a list of at least one node");
+  std::map<std::string, int> first_line;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::string key = "launch.nodes[" + std::to_string(i) + "]";
+    NodeSpec node = read_node(r, nodes[i], key);
+    const auto [it, fresh] = first_line.emplace(node.name, node.line);
+    if (!fresh)
+      r.fail(nodes[i]["name"], key + ".name",
+             "node name '" + node.name + "' used twice (first at line " + std::to_string(it->second) + ")");
+    spec.nodes.push_back(std::move(node));
+  }
   return spec;
 }
 

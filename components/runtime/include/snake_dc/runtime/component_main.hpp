@@ -1,12 +1,13 @@
 #pragma once
-/// The executable around one or more components:
-///   <exe> [--params FILE]... [--namespace NS] [--name NAME] [--autostart] [-p key:=value]...
-///         [--print-parameters]
+/// The executable around one or more components (CLI11, the convention of command_line.hpp):
+///   <exe> [--ros-args] [--params-file FILE]... [-p key:=value]... [-r __ns:=/x] [-r __node:=n]
+///         [--log-level L] [--namespace NS] [--name NAME] [--autostart] [--print-parameters]
 /// --autostart configures and activates (exit code 1 with the error if either fails).
 /// SIGINT/SIGTERM: orderly shutdown through the lifecycle, exit code 0.
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,9 @@ struct ComponentArguments {
   bool print_parameters = false;
 };
 
-/// Parses the arguments above; throws std::invalid_argument naming the bad argument.
-ComponentArguments parse_component_arguments(int argc, char** argv, const std::string& default_name);
+/// Parses the arguments above into `args` (whose options.name is the default name). Returns
+/// nullopt to go on, or the exit code (0 after --help; 2, with the error on stderr, for a bad line).
+std::optional<int> parse_component_arguments(int argc, char** argv, ComponentArguments& args);
 
 /// Blocks SIGINT and SIGTERM in this thread and every thread created after (call first in main).
 void block_termination_signals();

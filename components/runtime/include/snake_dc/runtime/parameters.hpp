@@ -67,6 +67,10 @@ class ParameterError : public std::runtime_error {
 };
 
 /// A validated, complete set of values for one node.
+/// The problems of a parameter file that need no declarations to see: cannot open, YAML syntax,
+/// a key given twice, a section without 'ros__parameters' (what launch checks before starting).
+std::vector<ParameterIssue> parameter_file_issues(const std::string& path);
+
 class Parameters {
  public:
   /// Reads `files` in order (later files and then overrides win) for node `node_fqn`
@@ -91,6 +95,8 @@ class Parameters {
   /// Whether a value was given (file or override) rather than defaulted.
   bool is_set(const std::string& name) const { return given_.count(name) > 0; }
   const std::map<std::string, ParameterValue>& values() const { return values_; }
+  /// What was read but not refused: a parameter file with no section for the node.
+  const std::vector<ParameterIssue>& warnings() const { return warnings_; }
   /// The values as a ROS 2 parameter file for `node_name` (nested maps), for run records.
   std::string to_yaml(const std::string& node_name) const;
 
@@ -103,6 +109,7 @@ class Parameters {
   }
   std::map<std::string, ParameterValue> values_;
   std::map<std::string, bool> given_;
+  std::vector<ParameterIssue> warnings_;
 };
 
 }  // namespace snake_dc::runtime

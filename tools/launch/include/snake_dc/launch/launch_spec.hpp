@@ -13,6 +13,7 @@ struct NodeSpec {
   std::string name, executable;
   std::vector<std::string> params;     ///< resolved absolute paths, in order
   std::vector<std::string> overrides;  ///< key:=value, applied after the files
+  int line = 0;                        ///< where the launch file declares it (1-based)
 };
 
 struct LaunchSpec {
@@ -33,7 +34,9 @@ class LaunchSpecError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Reads a launch file; parameter files are found with runtime::find_config_file.
+/// Reads and validates a launch file before anything starts: known keys only, node names unique
+/// and valid, executables found (find_component_executable), parameter files found (with
+/// runtime::find_config_file) and well-formed. Each error names the launch file, line and key.
 LaunchSpec load_launch_spec(const std::string& path);
 
 }  // namespace snake_dc::launch

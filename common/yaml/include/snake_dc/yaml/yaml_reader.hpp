@@ -1,37 +1,54 @@
 #pragma once
 /// Reading YAML config files with errors that name the file, line, key and what was expected
 /// ("worlds/x.yaml:7: key 'pegs.radius': expected a number in [0.001, 1], got 'big'").
-/// One reader for the world files and the experiment files; `Error` is the exception thrown.
+/// The one reader for every config file: parameters, worlds, experiments, launch, calibration.
+/// A key given twice in one map is refused with both lines (yaml-cpp keeps both silently and
+/// which one a lookup returns is its own affair).
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "snake_dc/sim/world_config.hpp"
+namespace snake_dc::yaml {
 
-namespace snake_dc::sim {
+/// A file that cannot be opened, is not YAML, or repeats a key. what() is "file[:line]: detail".
+class YamlFileError : public std::runtime_error {
+ public:
+  YamlFileError(std::string file, int line, std::string detail);
+  std::string file;    ///< the path as given
+  int line;            ///< 1-based; 0 when the problem has no line (cannot open)
+  std::string detail;  ///< the problem without the location
+};
 
+/// Parses the file at `path`; `what` names it in the error ("world file"). Throws YamlFileError.
+YAML::Node load_file(const std::string& path, const std::string& what);
+
+/// The first key given twice in one map anywhere under `node`, as an error text
+/// ("duplicate key 'world.pegs.radius' (first at line 4)"); empty when there is none.
+/// `line` is set to the repeat's 1-based line.
+std::string find_duplicate_key(const YAML::Node& node, int& line);
+
+/// "path:line" of a node; the path alone when the node has no position.
+std::string location(const std::string& path, const YAML::Node& node);
+
+/// Typed reads of one file's nodes; every failure throws `Error` with file:line: key.
 template <class Error>
 struct YamlReader {
   std::string path;
 
-  /// Parses the file `path`; `what` names it in the error ("world file").
+  /// Parses the file `path` (load_file); `what` names it in the error ("world file").
   static YAML::Node load(const std::string& path, const std::string& what) {
-    std::ifstream in(path);
-    if (!in) throw Error(path + ": cannot open " + what);
     try {
-      return YAML::Load(in);
-    } catch (const YAML::ParserException& e) {
-      throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+      return load_file(path, what);
+    } catch (const YamlFileError& e) {
+      throw Error(e.what());
     }
   }
-  std::string at(const YAML::Node& n) const {
-    return path + (n.Mark().line >= 0 ? ":" + std::to_string(n.Mark().line + 1) : "");
-  }
+  std::string at(const YAML::Node& n) const { return location(path, n); }
   [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& what) const {
     throw Error(at(n) + ": key '" + key + "': " + what);
   }
@@ -82,6 +99,7 @@ struct YamlReader {
     if (!s.empty() && s.back() == '.') s.pop_back();
     return s;
   }
+  /// Refuses any key of `map` not in `keys` ("unknown key 'section.k' (expected one of ...)").
   void only(const YAML::Node& map, const std::string& section, const std::set<std::string>& keys) const {
     if (!map.IsMap()) throw Error(at(map) + ": '" + section + "' must be a map");
     for (const auto& e : map) {
@@ -89,20 +107,11 @@ struct YamlReader {
       if (!keys.count(k)) {
         std::string list;
         for (const auto& x : keys) list += (list.empty() ? "" : ", ") + x;
-        throw Error(at(e.first) + ": unknown key '" + section + "." + k + "' (expected one of " + list + ")");
+        throw Error(at(e.first) + ": unknown key '" + (section.empty() ? k : section + "." + k) +
+                    "' (expected one of " + list + ")");
       }
     }
   }
-  /// Reads a world Region (x_min, x_max, y_min, y_max).
-  void region(const YAML::Node& n, const std::string& key, Region& r) const {
-    only(n, key, {"x_min", "x_max", "y_min", "y_max"});
-    if (n["x_min"]) r.x_min = number(n["x_min"], key + ".x_min", -1e3, 1e3);
-    if (n["x_max"]) r.x_max = number(n["x_max"], key + ".x_max", -1e3, 1e3);
-    if (n["y_min"]) r.y_min = number(n["y_min"], key + ".y_min", -1e3, 1e3);
-    if (n["y_max"]) r.y_max = number(n["y_max"], key + ".y_max", -1e3, 1e3);
-    if (!(r.x_min < r.x_max && r.y_min < r.y_max))
-      throw Error(at(n) + ": key '" + key + "': expected x_min < x_max and y_min < y_max");
-  }
 };
 
-}  // namespace snake_dc::sim
+}  // namespace snake_dc::yaml

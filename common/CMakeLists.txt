@@ -1,0 +1,2 @@
+# Below everything: what every layer uses and that knows nothing of DDS, physics or control.
+add_subdirectory(yaml)
