@@ -38,6 +38,7 @@ target_compile_options(snake_dc_warnings INTERFACE
 
 add_subdirectory(common)
 add_subdirectory(idl)
+add_subdirectory(modules)
 add_subdirectory(components)
 add_subdirectory(hal)
 if(SNAKE_DC_BUILD_SIM)

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
       cp.strategy = control::Strategy::kNominal;
       control::DirectionalComplianceController controller(cp);
       const Eigen::VectorXd zero = Eigen::VectorXd::Zero(16);
-      std::vector<hal::RawCommand> commands(16);
+      std::vector<modules::RawCommand> commands(16);
       const auto start = simulator.body().geometric_center;
       const int control_every = 5;
       const auto steps = static_cast<long>(seconds / params.physics_step);
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
         if (k % control_every == 0) {
           controller.step(simulator.time(), zero, zero);
           for (int i = 0; i < 16; ++i) {
-            commands[static_cast<std::size_t>(i)] = {static_cast<std::uint16_t>(i + 1), hal::ModuleMode::kPosition,
+            commands[static_cast<std::size_t>(i)] = {static_cast<std::uint16_t>(i + 1), modules::ModuleMode::kPosition,
                                                      controller.setpoints()[i], 0.0, 7.0};
           }
           simulator.apply_commands(commands);

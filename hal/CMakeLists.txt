@@ -1,3 +1,2 @@
-add_subdirectory(sea_model)
 add_subdirectory(core)
 add_subdirectory(component)

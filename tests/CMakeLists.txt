@@ -51,9 +51,15 @@ snake_dc_add_test(test_runtime_dds
   LIBS snake_dc_test_probe LABELS runtime)
 add_dependencies(test_runtime_dds lifecycle_probe snakectl)
 
+snake_dc_add_test(test_modules SOURCES modules/test_sea_actuator.cpp modules/test_module_messages.cpp
+  LIBS snake_dc::module_messages LABELS modules)
 snake_dc_add_test(test_hal_core
-  SOURCES hal/test_sea_model.cpp hal/test_hal_core.cpp
+  SOURCES hal/test_joint_mapping.cpp hal/test_module_calibration.cpp hal/test_hal_core.cpp
   LIBS snake_dc::hal_core LABELS hal)
+# The layers of docs/architecture.md, from CMake's own dependency graph of the targets.
+add_test(NAME architecture_layers
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/layers_scratch)
+set_tests_properties(architecture_layers PROPERTIES TIMEOUT 120 LABELS architecture)
 
 if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_simulator SOURCES sim/test_simulator.cpp

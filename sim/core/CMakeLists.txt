@@ -1,5 +1,5 @@
 # Simulator core: the SEA snake and its worlds in DART (no middleware).
 find_package(DART 6.12 CONFIG REQUIRED COMPONENTS collision-ode utils-urdf)
 snake_dc_add_library(sim_core SOURCES src/world_config.cpp src/snake_simulator.cpp
-  PUBLIC_LIBS snake_dc::hal_core Eigen3::Eigen yaml-cpp
-  PRIVATE_LIBS dart dart-collision-ode dart-utils-urdf snake_dc::interfaces snake_dc::yaml)
+  PUBLIC_LIBS snake_dc::modules Eigen3::Eigen yaml-cpp
+  PRIVATE_LIBS dart dart-collision-ode dart-utils-urdf snake_dc::yaml)

@@ -20,12 +20,12 @@ using snake_dc::test::wait_until;
 
 namespace {
 
-hal::FeedbackFrame frame(std::uint64_t seq, int modules = 16) {
-  hal::FeedbackFrame f;
+modules::FeedbackFrame frame(std::uint64_t seq, int modules = 16) {
+  modules::FeedbackFrame f;
   f.sequence = seq;
   f.stamp_ns = static_cast<std::int64_t>(seq) * 5000000;
   for (int i = 0; i < modules; ++i) {
-    hal::RawFeedback r;
+    modules::RawFeedback r;
     r.id = static_cast<std::uint16_t>(i + 1);
     r.output_angle = 0.01 * i;
     f.modules.push_back(r);
@@ -60,7 +60,7 @@ struct Rig {
     feeding = false;
     if (feeder.joinable()) feeder.join();
   }
-  std::vector<hal::CommandFrame> written() {
+  std::vector<modules::CommandFrame> written() {
     std::lock_guard<std::mutex> lock(wire->mutex);
     return wire->written;
   }
@@ -78,7 +78,7 @@ TEST(HalComponent, InactiveAnswersEveryFeedbackWithSafeModeAndActiveForwards) {
   ASSERT_EQ(rig.hal->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess) << rig.hal->last_error();
   ASSERT_TRUE(wait_until([&] { return rig.written().size() > 5; }));
   for (const auto& f : rig.written())
-    for (const auto& m : f.modules) ASSERT_EQ(m.mode, hal::ModuleMode::kLimp);  // inactive: limp
+    for (const auto& m : f.modules) ASSERT_EQ(m.mode, modules::ModuleMode::kLimp);  // inactive: limp
   // Active: joint commands reach the bus, limited.
   DdsParticipant peer(fresh("hal_fake_peer"));
   Publisher<snake_msgs::msg::JointCommandPubSubType> commands(peer, topic_to_dds(rig.ns + "/joint_commands"),
@@ -95,14 +95,14 @@ TEST(HalComponent, InactiveAnswersEveryFeedbackWithSafeModeAndActiveForwards) {
     c.header().stamp(from_ns(static_cast<std::int64_t>(rig.seq.load()) * 5000000));
     commands.publish(c);
     for (const auto& f : rig.written())
-      if (!f.modules.empty() && f.modules[0].mode == hal::ModuleMode::kPosition) return true;
+      if (!f.modules.empty() && f.modules[0].mode == modules::ModuleMode::kPosition) return true;
     return false;
   }));
   // Deactivate: the modules get the safe mode again.
   ASSERT_EQ(rig.hal->trigger(Transition::kDeactivate).callback_return, CallbackReturn::kSuccess);
   rig.clear();
   ASSERT_TRUE(wait_until([&] { return !rig.written().empty(); }));
-  EXPECT_EQ(rig.written().back().modules[3].mode, hal::ModuleMode::kLimp);
+  EXPECT_EQ(rig.written().back().modules[3].mode, modules::ModuleMode::kLimp);
 }
 
 TEST(HalComponent, ActiveWithoutCommandsHoldsEachFeedbackAfterTheLifetime) {
@@ -111,7 +111,7 @@ TEST(HalComponent, ActiveWithoutCommandsHoldsEachFeedbackAfterTheLifetime) {
   ASSERT_EQ(rig.hal->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess);
   ASSERT_EQ(rig.hal->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
   ASSERT_TRUE(wait_until([&] { return rig.hal->counters().stale_holds > 0; }));
-  EXPECT_EQ(rig.written().back().modules[0].mode, hal::ModuleMode::kHold);
+  EXPECT_EQ(rig.written().back().modules[0].mode, modules::ModuleMode::kHold);
   EXPECT_EQ(rig.hal->status(), "holding: stale commands");
 }
 
@@ -124,7 +124,7 @@ TEST(HalComponent, ModuleTimeoutGoesThroughErrorProcessingToUnconfigured) {
   ASSERT_TRUE(wait_until([&] { return rig.hal->state() == State::kUnconfigured; }));
   EXPECT_NE(rig.hal->last_error().find("module fault: no module feedback for"), std::string::npos) << rig.hal->last_error();
   // on_error left the modules safe once more before closing the bus.
-  EXPECT_EQ(rig.written().back().modules[0].mode, hal::ModuleMode::kHold);
+  EXPECT_EQ(rig.written().back().modules[0].mode, modules::ModuleMode::kHold);
 }
 
 TEST(HalComponent, ConfigureFailures) {

@@ -5,6 +5,7 @@
 #include "snake_dc/hal/hal_core.hpp"
 
 using namespace snake_dc::hal;
+using namespace snake_dc::modules;
 
 namespace {
 

@@ -89,11 +89,11 @@ TEST(HalWithSimulator, ThePublishedRobotPresetHasTheRealJointStiffnessAndOneSpri
   // (HEBI's strategy-3 positionKp) from a motor loop in series with the spring.
   const auto sim_setup = sim::simulation_setup_from(Parameters::load(
       sim::SimulatorComponent::declare(), {test::source("config/params/sim_sea_snake_actuator.yaml")}, "/snake/sim"));
-  const hal::SeaActuatorParams& a = sim_setup.params.actuator;
+  const modules::SeaActuatorParams& a = sim_setup.params.actuator;
   EXPECT_EQ(a.spring_stiffness, 8.0);
-  hal::SeaActuatorState s;
+  modules::SeaActuatorState s;
   double torque = 0.0;
-  for (int k = 0; k < 20000; ++k) torque = hal::step_actuator(a, s, 0.0, 0.0, false, 0.1, 0.0, 0.001);  // output held at 0.1 rad
+  for (int k = 0; k < 20000; ++k) torque = modules::step_actuator(a, s, 0.0, 0.0, false, 0.1, 0.0, 0.001);  // output held at 0.1 rad
   EXPECT_NEAR(torque / -0.1, 5.0, 1e-6);
   // The HAL reads torque with the same spring.
   const auto hal_setup = hal::hal_setup_from(Parameters::load(

@@ -17,7 +17,7 @@ class FakeModuleBus : public hal::ModuleBus {
   struct Wire {
     std::mutex mutex;
     FeedbackHandler handler;
-    std::vector<hal::CommandFrame> written;
+    std::vector<modules::CommandFrame> written;
     bool open = false;
     bool fail_open = false;
   };
@@ -37,7 +37,7 @@ class FakeModuleBus : public hal::ModuleBus {
     wire_->open = false;
     wire_->handler = nullptr;
   }
-  bool write(const hal::CommandFrame& frame) override {
+  bool write(const modules::CommandFrame& frame) override {
     std::lock_guard<std::mutex> lock(wire_->mutex);
     if (!wire_->open) return false;
     wire_->written.push_back(frame);
@@ -49,7 +49,7 @@ class FakeModuleBus : public hal::ModuleBus {
 };
 
 /// Delivers one feedback frame through the bus (no-op when closed).
-inline void inject(FakeModuleBus::Wire& wire, const hal::FeedbackFrame& frame) {
+inline void inject(FakeModuleBus::Wire& wire, const modules::FeedbackFrame& frame) {
   FakeModuleBus::FeedbackHandler handler;
   {
     std::lock_guard<std::mutex> lock(wire.mutex);

@@ -21,9 +21,9 @@ sim::SimParams params() {
 
 sim::WorldConfig world(const std::string& name) { return sim::load_world_config(source("config/worlds/" + name + ".yaml")); }
 
-std::vector<hal::RawCommand> hold_all(int n, double q = 0.0) {
-  std::vector<hal::RawCommand> c;
-  for (int i = 0; i < n; ++i) c.push_back({static_cast<std::uint16_t>(i + 1), hal::ModuleMode::kPosition, q, 0.0, 7.0});
+std::vector<modules::RawCommand> hold_all(int n, double q = 0.0) {
+  std::vector<modules::RawCommand> c;
+  for (int i = 0; i < n; ++i) c.push_back({static_cast<std::uint16_t>(i + 1), modules::ModuleMode::kPosition, q, 0.0, 7.0});
   return c;
 }
 
@@ -107,7 +107,7 @@ TEST(Simulator, SameSeedSameCommandsSameTrajectoryBitForBit) {
   EXPECT_EQ(da.x(), db.x());
   EXPECT_EQ(da.y(), db.y());
   EXPECT_EQ(a.joint_positions(), b.joint_positions());
-  hal::FeedbackFrame fa, fb;
+  modules::FeedbackFrame fa, fb;
   a.feedback(fa);
   b.feedback(fb);
   for (std::size_t i = 0; i < fa.modules.size(); ++i)
@@ -122,7 +122,7 @@ TEST(Simulator, ReadingFeedbackAgainAtTheSameStepGivesTheSameSampleAndDrawsNoNoi
   p.torque_noise = 0.1;
   p.noise_seed = 5;
   sim::SnakeSimulator once(world("flat"), p), often(world("flat"), p);
-  hal::FeedbackFrame a, b, c;
+  modules::FeedbackFrame a, b, c;
   for (int k = 0; k < 20; ++k) {
     once.feedback(a);
     often.feedback(b);
@@ -208,7 +208,7 @@ TEST(Simulator, FeedbackTorqueIsStiffnessTimesDeflectionAndFollowsCommands) {
   sim::SnakeSimulator s(world("flat"), params());
   s.apply_commands(hold_all(16, 0.3));
   for (int k = 0; k < 2000; ++k) s.step();
-  hal::FeedbackFrame f;
+  modules::FeedbackFrame f;
   s.feedback(f);
   ASSERT_EQ(f.modules.size(), 16u);
   EXPECT_NEAR(f.modules[0].output_angle, 0.3, 0.02);  // lateral joints follow

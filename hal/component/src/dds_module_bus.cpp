@@ -1,6 +1,6 @@
 #include "snake_dc/hal/dds_module_bus.hpp"
 
-#include "snake_dc/hal/module_messages.hpp"
+#include "snake_dc/modules/module_messages.hpp"
 
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
@@ -24,11 +24,11 @@ struct DdsModuleBus::Endpoints {
                        frame.stamp_ns = to_ns(m.header().stamp());
                        frame.modules.resize(m.modules().size());
                        for (std::size_t i = 0; i < m.modules().size(); ++i)
-                         frame.modules[i] = from_message(m.modules()[i]);
+                         frame.modules[i] = modules::from_message(m.modules()[i]);
                        on_feedback(frame);
                      }) {}
   FeedbackHandler on_feedback;
-  FeedbackFrame frame;  // reused: no allocation per sample once sized
+  modules::FeedbackFrame frame;  // reused: no allocation per sample once sized
   snake_msgs::msg::ModuleCommandArray message;
   Publisher<snake_msgs::msg::ModuleCommandArrayPubSubType> commands;
   Subscription<snake_msgs::msg::ModuleFeedbackArrayPubSubType> feedback_sub;
@@ -58,14 +58,14 @@ void DdsModuleBus::close() {
   endpoints_.reset();
 }
 
-bool DdsModuleBus::write(const CommandFrame& frame) {
+bool DdsModuleBus::write(const modules::CommandFrame& frame) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!endpoints_) return false;
   auto& m = endpoints_->message;
   m.header().stamp(from_ns(frame.stamp_ns));
   m.feedback_sequence_number(frame.feedback_sequence);
   m.modules().resize(frame.modules.size());
-  for (std::size_t i = 0; i < frame.modules.size(); ++i) to_message(frame.modules[i], m.modules()[i]);
+  for (std::size_t i = 0; i < frame.modules.size(); ++i) modules::to_message(frame.modules[i], m.modules()[i]);
   return endpoints_->commands.publish(m);
 }
 

@@ -5,7 +5,7 @@
 
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/hal/dds_module_bus.hpp"
-#include "snake_dc/hal/module_messages.hpp"
+#include "snake_dc/modules/module_messages.hpp"
 #include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/steady_clock.hpp"
@@ -25,7 +25,7 @@ struct HalComponent::Endpoints {
   std::unique_ptr<Subscription<snake_msgs::msg::JointCommandPubSubType>> commands;
   sensor_msgs::msg::JointState state_msg;     // touched by the feedback thread only
   snake_msgs::msg::HalDiagnostics diag_msg;   // idem
-  CommandFrame command_frame;                 // touched by the command thread only
+  modules::CommandFrame command_frame;                 // touched by the command thread only
   std::mutex first_mutex;
   std::condition_variable first_cv;
   bool first_seen = false;
@@ -87,7 +87,7 @@ HalSetup hal_setup_from(const Parameters& p) {
   setup.params.module_timeout = p.get_double("module_timeout");
   setup.params.command_lifetime = p.get_double("command_lifetime");
   setup.params.velocity_cutoff_hz = p.get_double("velocity_cutoff");
-  setup.params.inactive_mode = p.get_string("safe_mode") == "limp" ? ModuleMode::kLimp : ModuleMode::kHold;
+  setup.params.inactive_mode = p.get_string("safe_mode") == "limp" ? modules::ModuleMode::kLimp : modules::ModuleMode::kHold;
   return setup;
 }
 
@@ -123,7 +123,7 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
         [this](const snake_msgs::msg::JointCommand& m, const auto&) {
           std::unique_lock<std::mutex> guard(mutex_);
           if (!core_) return;
-          CommandFrame& frame = endpoints_->command_frame;
+          modules::CommandFrame& frame = endpoints_->command_frame;
           const auto result = core_->on_command(to_ns(m.header().stamp()), m.position(), m.velocity(),
                                                 steady_seconds(), frame);
           guard.unlock();
@@ -131,7 +131,7 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
         });
   }
   std::string error;
-  if (!bus_->open([this](const FeedbackFrame& f) { handle_feedback(f); }, error)) {
+  if (!bus_->open([this](const modules::FeedbackFrame& f) { handle_feedback(f); }, error)) {
     set_error("cannot open the module bus: " + error);
     release();
     return CallbackReturn::kFailure;
@@ -164,7 +164,7 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
   return CallbackReturn::kSuccess;
 }
 
-void HalComponent::handle_feedback(const FeedbackFrame& frame) {
+void HalComponent::handle_feedback(const modules::FeedbackFrame& frame) {
   std::unique_lock<std::mutex> lock(mutex_);
   if (!core_ || !endpoints_) return;
   Endpoints& e = *endpoints_;
@@ -179,7 +179,7 @@ void HalComponent::handle_feedback(const FeedbackFrame& frame) {
   if (!configured_) return;  // configure is still checking the modules
   JointStates states;
   std::string error;
-  std::optional<CommandFrame> safe;
+  std::optional<modules::CommandFrame> safe;
   if (!core_->on_feedback(frame, steady_seconds(), states, error, safe)) {
     if (++feedback_count_ % 200 == 1) log_warn("feedback refused: " + error);
     return;
@@ -203,7 +203,7 @@ void HalComponent::handle_feedback(const FeedbackFrame& frame) {
     e.diag_msg.stale_holds(c.stale_holds);
     e.diag_msg.modules().resize(core_->last_feedback().size());
     for (std::size_t i = 0; i < core_->last_feedback().size(); ++i)
-      to_message(core_->last_feedback()[i], e.diag_msg.modules()[i]);
+      modules::to_message(core_->last_feedback()[i], e.diag_msg.modules()[i]);
   }
   lock.unlock();
   // Publish outside the lock: an in-process controller answers synchronously inside publish().
@@ -216,7 +216,7 @@ void HalComponent::watchdog_loop() {
   while (watching_) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     std::string fault;
-    std::optional<CommandFrame> hold;
+    std::optional<modules::CommandFrame> hold;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!core_) continue;
@@ -237,7 +237,7 @@ CallbackReturn HalComponent::on_activate() {
 }
 
 CallbackReturn HalComponent::on_deactivate() {
-  CommandFrame safe;
+  modules::CommandFrame safe;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     core_->set_active(false);
@@ -273,7 +273,7 @@ CallbackReturn HalComponent::on_shutdown(State previous) {
 CallbackReturn HalComponent::on_error(State) {
   // Leave the modules safe once more, then drop everything: the node ends unconfigured.
   if (bus_) {
-    CommandFrame safe;
+    modules::CommandFrame safe;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (core_) safe = core_->safe_frame(safe_mode_);

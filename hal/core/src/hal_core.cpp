@@ -31,7 +31,7 @@ void HalCore::reset(double now) {
   status_ = "ok";
 }
 
-std::vector<std::string> HalCore::check_modules(const FeedbackFrame& frame) const {
+std::vector<std::string> HalCore::check_modules(const modules::FeedbackFrame& frame) const {
   std::map<std::uint16_t, int> seen;
   for (const auto& m : frame.modules) ++seen[m.id];
   std::set<std::uint16_t> expected;
@@ -57,8 +57,8 @@ void HalCore::set_active(bool active, double now) {
   newest_answered_ = true;
 }
 
-bool HalCore::on_feedback(const FeedbackFrame& frame, double now, JointStates& states,
-                          std::string& error, std::optional<CommandFrame>& immediate) {
+bool HalCore::on_feedback(const modules::FeedbackFrame& frame, double now, JointStates& states,
+                          std::string& error, std::optional<modules::CommandFrame>& immediate) {
   immediate.reset();
   const auto problems = check_modules(frame);
   if (!problems.empty()) {
@@ -122,7 +122,7 @@ bool HalCore::stamp_seen(std::int64_t stamp_ns) const {
 
 CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<double>& position,
                                   const std::vector<double>& velocity, double now,
-                                  CommandFrame& out) {
+                                  modules::CommandFrame& out) {
   const std::size_t n = calibration_.modules.size();
   if (position.size() != n || (!velocity.empty() && velocity.size() != n)) {
     ++counters_.rejected_wrong_length;
@@ -169,7 +169,7 @@ CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<doubl
   return CommandResult::kForwarded;
 }
 
-std::optional<CommandFrame> HalCore::on_tick(double now, std::string& fault) {
+std::optional<modules::CommandFrame> HalCore::on_tick(double now, std::string& fault) {
   fault.clear();
   if (now - last_feedback_time_ > params_.module_timeout) {
     fault = "no module feedback for " + std::to_string(now - last_feedback_time_) + " s (timeout " +
@@ -184,19 +184,19 @@ std::optional<CommandFrame> HalCore::on_tick(double now, std::string& fault) {
     ++counters_.stale_holds;
     status_ = "holding: stale commands";
     have_setpoint_ = false;  // resume by slewing from where the modules hold
-    last_answer_ = safe_frame(ModuleMode::kHold);
+    last_answer_ = safe_frame(modules::ModuleMode::kHold);
     return last_answer_;
   }
   return std::nullopt;
 }
 
-CommandFrame HalCore::safe_frame(ModuleMode mode) const {
-  CommandFrame frame;
+modules::CommandFrame HalCore::safe_frame(modules::ModuleMode mode) const {
+  modules::CommandFrame frame;
   frame.feedback_sequence = newest_sequence_;
   frame.stamp_ns = last_stamp_ns_;
   for (std::size_t j = 0; j < calibration_.modules.size(); ++j) {
     const auto& cal = calibration_.modules[j];
-    RawCommand c;
+    modules::RawCommand c;
     c.id = cal.id;
     c.mode = mode;
     c.position = j < last_feedback_.size() ? last_feedback_[j].output_angle : cal.zero_offset;

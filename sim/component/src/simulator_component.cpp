@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
-#include "snake_dc/hal/module_messages.hpp"
+#include "snake_dc/modules/module_messages.hpp"
 #include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/steady_clock.hpp"
@@ -36,7 +36,7 @@ struct SimulatorComponent::Endpoints {
   std::unique_ptr<ServiceServer<snake_msgs::srv::ResetSimulation_RequestPubSubType,
                                 snake_msgs::srv::ResetSimulation_ResponsePubSubType>>
       reset;
-  hal::FeedbackFrame frame;
+  modules::FeedbackFrame frame;
   snake_msgs::msg::ModuleFeedbackArray feedback_msg;
 };
 
@@ -59,7 +59,7 @@ ParameterDeclarations SimulatorComponent::declare() {
   d.declare({"angle_noise", ParameterType::kDouble, 0.0, "std of joint angle noise, rad", 0.0, 1.0, {}});
   d.declare({"torque_noise", ParameterType::kDouble, 0.0, "std of sensed torque noise, N·m", 0.0, 10.0, {}});
   d.declare({"encoder_resolution", ParameterType::kDouble, 0.0, "output encoder quantum, rad (0: ideal)", 0.0, 1.0, {}});
-  const hal::SeaActuatorParams actuator;
+  const modules::SeaActuatorParams actuator;
   d.declare({"actuator.position_gain", ParameterType::kDouble, actuator.position_gain,
              "Kp of each module's motor position loop, N·m/rad", 0.1, 1e4, {}});
   d.declare({"actuator.velocity_gain", ParameterType::kDouble, actuator.velocity_gain,
@@ -141,7 +141,7 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
       [this](const snake_msgs::msg::ModuleCommandArray& m, const auto&) {
         std::lock_guard<std::mutex> lock(mutex_);
         pending_.resize(m.modules().size());
-        for (std::size_t i = 0; i < m.modules().size(); ++i) pending_[i] = hal::from_message(m.modules()[i]);
+        for (std::size_t i = 0; i < m.modules().size(); ++i) pending_[i] = modules::from_message(m.modules()[i]);
         pending_sequence_ = m.feedback_sequence_number();
         have_pending_ = true;
         const auto& slot = published_[pending_sequence_ % published_.size()];
@@ -212,7 +212,7 @@ void SimulatorComponent::publish_feedback() {
   m.sequence_number(e.frame.sequence);
   m.modules().resize(e.frame.modules.size());
   for (std::size_t i = 0; i < e.frame.modules.size(); ++i) {
-    hal::to_message(e.frame.modules[i], m.modules()[i]);
+    modules::to_message(e.frame.modules[i], m.modules()[i]);
     m.modules()[i].rejected_commands(static_cast<std::uint32_t>(simulator_->rejected_commands()));
   }
   rosgraph_msgs::msg::Clock clock;
@@ -280,7 +280,7 @@ void SimulatorComponent::loop() {
     const SnakeSimulator* world = simulator_.get();
     const std::uint64_t sequence = simulator_->steps();
     publish_feedback();
-    std::vector<hal::RawCommand> commands;
+    std::vector<modules::RawCommand> commands;
     if (lockstep_) {
       // Wait for the answer to this feedback without holding the world (a reset may come), and
       // re-send it when it got lost (best effort).

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "snake_msgs/msg/ModuleFeedback.h"
+#include "snake_dc/modules/module_faults.hpp"
 
 namespace snake_dc::sim {
 
@@ -23,8 +23,8 @@ constexpr double kBodyRadius = 0.0255;  // m, from the URDF's cylinders
 
 struct Module {
   dd::Joint* joint = nullptr;  // null when welded (dorsal joints of a planar world)
-  hal::SeaActuatorState actuator;
-  hal::RawCommand command;     // last valid command
+  modules::SeaActuatorState actuator;
+  modules::RawCommand command;     // last valid command
   double temperature = 30.0;
   std::uint32_t faults = 0;
 };
@@ -53,7 +53,7 @@ struct SnakeSimulator::Impl {
   std::vector<Module> modules;
   std::vector<FrictionPoint> friction;
   std::mt19937_64 noise;
-  hal::FeedbackFrame feedback_sample;                 // the sample of step feedback_step
+  modules::FeedbackFrame feedback_sample;                 // the sample of step feedback_step
   std::uint64_t feedback_step = ~std::uint64_t{0};
   bool planar = true;
   // Obstacles are kept out of the world and only the ones near the body are in the collision
@@ -156,7 +156,7 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
     if (rev == nullptr) throw SimulatorError("robot model: joint of body " + bn->getName() + " is not revolute");
     Module m;
     m.command.id = static_cast<std::uint16_t>(i);
-    m.command.mode = hal::ModuleMode::kHold;
+    m.command.mode = modules::ModuleMode::kHold;
     m.command.torque_limit = params.actuator.torque_limit;
     const bool dorsal = std::abs(rev->getAxis().z()) < 0.5;
     if (s.planar && dorsal) {
@@ -329,7 +329,7 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
   }
 }
 
-int SnakeSimulator::apply_commands(const std::vector<hal::RawCommand>& commands) {
+int SnakeSimulator::apply_commands(const std::vector<modules::RawCommand>& commands) {
   int rejected = 0;
   for (const auto& c : commands) {
     const bool valid = c.id >= 1 && c.id <= impl_->modules.size() && std::isfinite(c.position) &&
@@ -338,7 +338,7 @@ int SnakeSimulator::apply_commands(const std::vector<hal::RawCommand>& commands)
     if (!valid) {
       ++rejected;
       if (c.id >= 1 && c.id <= impl_->modules.size())
-        impl_->modules[c.id - 1].faults |= snake_msgs::msg::ModuleFeedback_Constants::FAULT_COMMAND_REJECTED;
+        impl_->modules[c.id - 1].faults |= modules::kFaultCommandRejected;
       continue;
     }
     impl_->modules[c.id - 1].command = c;
@@ -354,17 +354,17 @@ void SnakeSimulator::step() {
   s.snake->clearExternalForces();
   for (auto& m : s.modules) {
     if (!m.joint) continue;
-    hal::SeaActuatorParams p = params_.actuator;
+    modules::SeaActuatorParams p = params_.actuator;
     p.torque_limit = std::min(p.torque_limit, m.command.torque_limit);
-    const bool limp = m.command.mode == hal::ModuleMode::kLimp;
-    const double velocity = m.command.mode == hal::ModuleMode::kPosition ? m.command.velocity : 0.0;
+    const bool limp = m.command.mode == modules::ModuleMode::kLimp;
+    const double velocity = m.command.mode == modules::ModuleMode::kPosition ? m.command.velocity : 0.0;
     const double q = m.joint->getPosition(0), dq = m.joint->getVelocity(0);
     double motor = 0.0;
-    const double tau = hal::step_actuator(p, m.actuator, m.command.position, velocity, limp, q, dq, dt, &motor);
+    const double tau = modules::step_actuator(p, m.actuator, m.command.position, velocity, limp, q, dq, dt, &motor);
     m.joint->setForce(0, tau);
     // Winding heats with torque squared and cools toward 25 deg C.
     m.temperature += dt * (0.02 * motor * motor - 0.01 * (m.temperature - 25.0));
-    if (std::abs(motor) >= p.torque_limit) m.faults |= snake_msgs::msg::ModuleFeedback_Constants::FAULT_TORQUE_LIMIT;
+    if (std::abs(motor) >= p.torque_limit) m.faults |= modules::kFaultTorqueLimit;
   }
   for (auto& f : s.friction) {
     // Stiction anchor: a spring-damper to a point that only slides when the force exceeds mu N.
@@ -404,7 +404,7 @@ void SnakeSimulator::push(int link, const Eigen::Vector3d& force) {
   impl_->pushes.emplace_back(link, force);
 }
 
-void SnakeSimulator::feedback(hal::FeedbackFrame& out) {
+void SnakeSimulator::feedback(modules::FeedbackFrame& out) {
   Impl& s = *impl_;
   // One sensor sample per physics step: reading again (a lockstep re-send, idle feedback while
   // paused) returns the same sample and draws no noise, so the trajectory does not depend on how
@@ -420,7 +420,7 @@ void SnakeSimulator::feedback(hal::FeedbackFrame& out) {
   std::normal_distribution<double> torque_noise(0.0, params_.torque_noise > 0 ? params_.torque_noise : 1.0);
   for (std::size_t i = 0; i < s.modules.size(); ++i) {
     Module& m = s.modules[i];
-    hal::RawFeedback& f = out.modules[i];
+    modules::RawFeedback& f = out.modules[i];
     f.id = static_cast<std::uint16_t>(i + 1);
     const double q = m.joint ? m.joint->getPosition(0) : 0.0;
     double measured = q;

@@ -124,10 +124,10 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
     const auto n = static_cast<Eigen::Index>(cs.params.module_count);
     Eigen::VectorXd angles(n), torques(n);
     std::vector<double> setpoints(static_cast<std::size_t>(n));
-    hal::FeedbackFrame feedback;
+    modules::FeedbackFrame feedback;
     hal::JointStates states;
-    hal::CommandFrame command;
-    std::optional<hal::CommandFrame> immediate;
+    modules::CommandFrame command;
+    std::optional<modules::CommandFrame> immediate;
     std::string error;
     WindowStatistics modes;
     double next_sample = 0.0, last_time = 0.0, last_report = 0.0;

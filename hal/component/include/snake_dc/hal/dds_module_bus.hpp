@@ -19,7 +19,7 @@ class DdsModuleBus : public ModuleBus {
   ~DdsModuleBus() override;
   bool open(FeedbackHandler handler, std::string& error) override;
   void close() override;
-  bool write(const CommandFrame& frame) override;
+  bool write(const modules::CommandFrame& frame) override;
 
  private:
   struct Endpoints;

@@ -68,9 +68,9 @@ class HalComponent : public runtime::LifecycleNode {
 
  private:
   struct Endpoints;
-  void handle_feedback(const FeedbackFrame& frame);
+  void handle_feedback(const modules::FeedbackFrame& frame);
   void watchdog_loop();
-  void write_outside_lock(std::optional<CommandFrame> frame);
+  void write_outside_lock(std::optional<modules::CommandFrame> frame);
   void release();
 
   BusFactory bus_factory_;
@@ -78,7 +78,7 @@ class HalComponent : public runtime::LifecycleNode {
   std::unique_ptr<HalCore> core_;
   std::unique_ptr<ModuleBus> bus_;
   std::unique_ptr<Endpoints> endpoints_;
-  ModuleMode safe_mode_ = ModuleMode::kHold;
+  modules::ModuleMode safe_mode_ = modules::ModuleMode::kHold;
   double configure_timeout_ = 2.0;
   std::atomic<bool> configured_{false};
   std::atomic<bool> watching_{false};

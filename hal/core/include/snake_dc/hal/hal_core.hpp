@@ -11,14 +11,15 @@
 
 #include "snake_dc/hal/module_bus.hpp"
 #include "snake_dc/hal/module_calibration.hpp"
-#include "snake_dc/hal/sea_module_model.hpp"
+#include "snake_dc/hal/joint_mapping.hpp"
+#include "snake_dc/hal/velocity_filter.hpp"
 
 namespace snake_dc::hal {
 
 struct HalParams {
   double module_timeout = 0.25;     ///< no feedback for this long -> fault, s (wall clock)
   double command_lifetime = 0.1;    ///< a feedback unanswered this long gets a hold, s
-  ModuleMode inactive_mode = ModuleMode::kHold;  ///< what modules do while inactive: hold or limp
+  modules::ModuleMode inactive_mode = modules::ModuleMode::kHold;  ///< what modules do while inactive: hold or limp
   double velocity_cutoff_hz = 20.0; ///< joint velocity low-pass, Hz (0: raw)
 };
 
@@ -52,7 +53,7 @@ class HalCore {
   HalCore(RobotCalibration calibration, HalParams params);
 
   /// Problems with who answered: missing, unexpected or duplicate ids (empty when exact).
-  std::vector<std::string> check_modules(const FeedbackFrame& frame) const;
+  std::vector<std::string> check_modules(const modules::FeedbackFrame& frame) const;
 
   /// Activation switches between forwarding commands and the inactive safe mode; `now` starts the
   /// command lifetime (no command within it after activation is stale too).
@@ -64,8 +65,8 @@ class HalCore {
   /// write at once: the inactive-mode answer when not active (so a lockstep simulator keeps
   /// stepping), or the last answer again when the bus repeats a feedback already answered (the
   /// answer was lost). A repeat keeps its first arrival time for the command lifetime.
-  bool on_feedback(const FeedbackFrame& frame, double now, JointStates& states, std::string& error,
-                   std::optional<CommandFrame>& immediate);
+  bool on_feedback(const modules::FeedbackFrame& frame, double now, JointStates& states, std::string& error,
+                   std::optional<modules::CommandFrame>& immediate);
 
   /// Validates and limits a joint command stamped `stamp_ns` (the joint state it answers). The
   /// velocity slew uses module time (stamps), not `now`: a lockstep simulator runs faster than
@@ -75,21 +76,21 @@ class HalCore {
   /// velocity may be empty. NaN/inf or wrong length are refused whole (the modules keep their
   /// last command) and counted; out-of-limit entries are clamped/slewed and counted.
   CommandResult on_command(std::int64_t stamp_ns, const std::vector<double>& position,
-                           const std::vector<double>& velocity, double now, CommandFrame& out);
+                           const std::vector<double>& velocity, double now, modules::CommandFrame& out);
 
   /// Watchdog. Returns a hold frame for the newest feedback when it is unanswered and either it
   /// or the last command (activation, if none came since) is older than the command lifetime
   /// (active only): a lockstep simulator waits for an answer, streaming modules keep getting
   /// holds until fresh commands arrive. Sets `fault` when no feedback came for module_timeout.
-  std::optional<CommandFrame> on_tick(double now, std::string& fault);
+  std::optional<modules::CommandFrame> on_tick(double now, std::string& fault);
 
   /// Every module in `mode` (hold or limp), answering the newest feedback.
-  CommandFrame safe_frame(ModuleMode mode) const;
+  modules::CommandFrame safe_frame(modules::ModuleMode mode) const;
 
   const HalCounters& counters() const { return counters_; }
   const RobotCalibration& calibration() const { return calibration_; }
   /// The last raw feedback in body order (empty before the first frame).
-  const std::vector<RawFeedback>& last_feedback() const { return last_feedback_; }
+  const std::vector<modules::RawFeedback>& last_feedback() const { return last_feedback_; }
   /// "ok", "holding: stale commands" or "fault: ..." for diagnostics.
   const std::string& status() const { return status_; }
   /// Clears the time base (call on configure): the module timeout starts counting again.
@@ -107,13 +108,13 @@ class HalCore {
   std::int64_t last_command_stamp_ns_ = 0;  // module time of the last command, for slewing
   bool active_ = false;
   HalCounters counters_;
-  std::vector<RawFeedback> last_feedback_;
+  std::vector<modules::RawFeedback> last_feedback_;
   std::int64_t last_stamp_ns_ = 0;
   double last_feedback_time_ = 0.0;
   double last_command_time_ = 0.0;
   std::uint64_t newest_sequence_ = 0;
   bool have_newest_ = false;
-  std::optional<CommandFrame> last_answer_;
+  std::optional<modules::CommandFrame> last_answer_;
   bool newest_answered_ = true;
   double newest_arrival_ = 0.0;
   std::array<std::pair<std::int64_t, std::uint64_t>, 32> recent_{};  // stamp -> sequence

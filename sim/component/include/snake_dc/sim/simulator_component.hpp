@@ -16,7 +16,7 @@
 ///   file to write the loop-latency statistics to on deactivate (they are also logged),
 ///   latency_warmup (s of sim time, 1): cycles before it are not counted,
 ///   actuator.position_gain / actuator.velocity_gain / actuator.spring_stiffness (every module's
-///   motor loop and series spring; defaults hal::SeaActuatorParams)
+///   motor loop and series spring; defaults modules::SeaActuatorParams)
 /// Lifecycle:
 ///   configure   builds the world (a bad world file or a start pose inside a peg is a FAILURE
 ///               naming the problem); the modules then answer: feedback at idle_feedback_rate
@@ -106,7 +106,7 @@ class SimulatorComponent : public runtime::LifecycleNode {
 
   mutable std::mutex mutex_;
   std::condition_variable cv_;
-  std::vector<hal::RawCommand> pending_;  // newest command
+  std::vector<modules::RawCommand> pending_;  // newest command
   std::uint64_t pending_sequence_ = 0;
   bool have_pending_ = false;
   std::atomic<bool> running_{false};

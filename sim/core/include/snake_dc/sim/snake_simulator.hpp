@@ -5,7 +5,7 @@
 /// dorsal joints welded) and model ground friction per link with a stiction anchor at two points
 /// (true static friction: a push below mu m g does not slide), so DART's ODE collision only
 /// handles the sparse peg and self contacts. The rock pile is full 3D with DART contacts on a
-/// ground box and rock boxes. Each module is a series-elastic actuator (hal::step_actuator):
+/// ground box and rock boxes. Each module is a series-elastic actuator (modules::step_actuator):
 /// position loop -> motor -> spring -> output joint torque.
 
 #include <cstdint>
@@ -17,8 +17,8 @@
 
 #include <Eigen/Core>
 
-#include "snake_dc/hal/module_bus.hpp"
-#include "snake_dc/hal/sea_module_model.hpp"
+#include "snake_dc/modules/module_frames.hpp"
+#include "snake_dc/modules/sea_actuator.hpp"
 #include "snake_dc/sim/world_config.hpp"
 
 namespace snake_dc::sim {
@@ -27,7 +27,7 @@ namespace snake_dc::sim {
 struct SimParams {
   std::string robot_urdf;           ///< path of the SEA snake URDF
   double physics_step = 0.001;      ///< s
-  hal::SeaActuatorParams actuator;  ///< every module's actuator
+  modules::SeaActuatorParams actuator;  ///< every module's actuator
   double angle_noise = 0.0;         ///< std of output-angle noise, rad (0: off)
   double torque_noise = 0.0;        ///< std of sensed-torque noise, N·m (0: off)
   double encoder_resolution = 0.0;  ///< output encoder quantum, rad (0: ideal)
@@ -64,11 +64,11 @@ class SnakeSimulator {
   /// Applies module commands (by id). NaN/inf values, unknown ids, bad modes or a non-positive
   /// torque limit are rejected one by one: that module keeps its last valid command. Returns the
   /// number rejected.
-  int apply_commands(const std::vector<hal::RawCommand>& commands);
+  int apply_commands(const std::vector<modules::RawCommand>& commands);
   /// One physics step of physics_step seconds.
   void step();
   /// Module feedback now (with noise and quantisation if configured).
-  void feedback(hal::FeedbackFrame& out);
+  void feedback(modules::FeedbackFrame& out);
   BodyTruth body() const;
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }

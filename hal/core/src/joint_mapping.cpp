@@ -1,10 +1,11 @@
-#include "snake_dc/hal/sea_module_model.hpp"
+#include "snake_dc/hal/joint_mapping.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace snake_dc::hal {
 
-RawCommand limited_command(const ModuleCalibration& c, double joint_position, double joint_velocity,
+modules::RawCommand limited_command(const ModuleCalibration& c, double joint_position, double joint_velocity,
                            double previous_joint_position, double dt, std::uint32_t& limits,
                            double& applied_joint_position) {
   limits = kLimitNone;
@@ -27,24 +28,13 @@ RawCommand limited_command(const ModuleCalibration& c, double joint_position, do
     limits |= kLimitVelocity;
   }
   applied_joint_position = position;
-  RawCommand command;
+  modules::RawCommand command;
   command.id = c.id;
-  command.mode = ModuleMode::kPosition;
+  command.mode = modules::ModuleMode::kPosition;
   command.position = raw_position(c, position);
   command.velocity = c.direction * velocity;
   command.torque_limit = c.torque_limit;
   return command;
-}
-
-double step_actuator(const SeaActuatorParams& p, SeaActuatorState& s, double setpoint,
-                     double setpoint_velocity, bool limp, double output_angle,
-                     double output_velocity, double dt, double* motor_torque) {
-  const double spring = spring_output_torque(p, s, output_angle, output_velocity);
-  const double motor = limp ? 0.0 : position_loop_torque(p, s, setpoint, setpoint_velocity);
-  if (motor_torque != nullptr) *motor_torque = motor;
-  s.motor_velocity += dt * (motor - spring) / p.motor_inertia;
-  s.motor_angle += dt * s.motor_velocity;
-  return spring_output_torque(p, s, output_angle, output_velocity);
 }
 
 }  // namespace snake_dc::hal

@@ -1,0 +1,48 @@
+#pragma once
+/// The module bus contract: what one series-elastic module reports and is told, in its own frame,
+/// and the frames of all modules that cross the bus. The HAL reads and writes these; the
+/// simulator (on the far side of the bus) produces and consumes them. Wire form: module_messages.hpp.
+
+#include <cstdint>
+#include <vector>
+
+namespace snake_dc::modules {
+
+/// What a module reports, in its own frame.
+struct RawFeedback {
+  std::uint16_t id = 0;
+  double output_angle = 0.0;       ///< rad
+  double spring_deflection = 0.0;  ///< motor angle - output angle, rad
+  double motor_angle = 0.0;        ///< rad
+  double velocity = 0.0;           ///< output, rad/s
+  double temperature = 0.0;        ///< deg C
+  std::uint32_t fault_flags = 0;   ///< ModuleFault bits
+};
+
+/// Module command modes (values are snake_msgs ModuleCommand MODE_*; a test checks them).
+enum class ModuleMode : std::uint8_t { kPosition = 0, kHold = 1, kLimp = 2 };
+
+/// What a module is told, in its own frame.
+struct RawCommand {
+  std::uint16_t id = 0;
+  ModuleMode mode = ModuleMode::kHold;
+  double position = 0.0;      ///< rad
+  double velocity = 0.0;      ///< rad/s feed-forward
+  double torque_limit = 0.0;  ///< N·m
+};
+
+/// One sample of every module that answered.
+struct FeedbackFrame {
+  std::uint64_t sequence = 0;  ///< increments per sample
+  std::int64_t stamp_ns = 0;   ///< sample time, ns (sim time under the simulator)
+  std::vector<RawFeedback> modules;
+};
+
+/// Commands for every module, answering feedback `feedback_sequence`.
+struct CommandFrame {
+  std::uint64_t feedback_sequence = 0;
+  std::int64_t stamp_ns = 0;
+  std::vector<RawCommand> modules;
+};
+
+}  // namespace snake_dc::modules
