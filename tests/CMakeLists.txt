@@ -62,7 +62,7 @@ add_test(NAME architecture_layers
 set_tests_properties(architecture_layers PROPERTIES TIMEOUT 120 LABELS architecture)
 
 if(SNAKE_DC_BUILD_SIM)
-  snake_dc_add_test(test_simulator SOURCES sim/test_simulator.cpp
+  snake_dc_add_test(test_simulator SOURCES sim/test_simulator.cpp sim/test_loop_latency_meter.cpp
     LIBS snake_dc::sim snake_dc::control_core LABELS sim TIMEOUT 300)
 endif()
 

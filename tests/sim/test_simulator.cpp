@@ -108,8 +108,8 @@ TEST(Simulator, SameSeedSameCommandsSameTrajectoryBitForBit) {
   EXPECT_EQ(da.y(), db.y());
   EXPECT_EQ(a.joint_positions(), b.joint_positions());
   modules::FeedbackFrame fa, fb;
-  a.feedback(fa);
-  b.feedback(fb);
+  a.sample_feedback(fa);
+  b.sample_feedback(fb);
   for (std::size_t i = 0; i < fa.modules.size(); ++i)
     EXPECT_EQ(fa.modules[i].spring_deflection, fb.modules[i].spring_deflection);
 }
@@ -124,17 +124,17 @@ TEST(Simulator, ReadingFeedbackAgainAtTheSameStepGivesTheSameSampleAndDrawsNoNoi
   sim::SnakeSimulator once(world("flat"), p), often(world("flat"), p);
   modules::FeedbackFrame a, b, c;
   for (int k = 0; k < 20; ++k) {
-    once.feedback(a);
-    often.feedback(b);
-    often.feedback(c);
+    once.sample_feedback(a);
+    often.sample_feedback(b);
+    often.sample_feedback(c);
     ASSERT_EQ(b.modules[3].output_angle, c.modules[3].output_angle);
     ASSERT_EQ(a.modules[3].output_angle, b.modules[3].output_angle);  // the extra read drew nothing
     ASSERT_EQ(a.modules[5].spring_deflection, b.modules[5].spring_deflection);
     once.step();
     often.step();
   }
-  once.feedback(a);
-  often.feedback(b);
+  once.sample_feedback(a);
+  often.sample_feedback(b);
   EXPECT_NE(a.modules[3].output_angle, c.modules[3].output_angle);  // a new step is a new sample
 }
 
@@ -209,7 +209,7 @@ TEST(Simulator, FeedbackTorqueIsStiffnessTimesDeflectionAndFollowsCommands) {
   s.apply_commands(hold_all(16, 0.3));
   for (int k = 0; k < 2000; ++k) s.step();
   modules::FeedbackFrame f;
-  s.feedback(f);
+  s.sample_feedback(f);
   ASSERT_EQ(f.modules.size(), 16u);
   EXPECT_NEAR(f.modules[0].output_angle, 0.3, 0.02);  // lateral joints follow
   EXPECT_EQ(f.modules[1].output_angle, 0.0);          // dorsal joints welded in the planar world

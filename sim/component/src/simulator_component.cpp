@@ -127,10 +127,7 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
   latency_warmup_ = p.get_double("latency_warmup");
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    latency_us_.clear();
-    latency_us_.reserve(1 << 20);
-    missed_ = 0;
-    published_.fill({~0ull, 0.0});
+    latency_.restart(latency_warmup_);
   }
   ground_truth_period_ = p.get_double("ground_truth_period");
   idle_period_ = 1.0 / p.get_double("idle_feedback_rate");
@@ -144,34 +141,39 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
         for (std::size_t i = 0; i < m.modules().size(); ++i) pending_[i] = modules::from_message(m.modules()[i]);
         pending_sequence_ = m.feedback_sequence_number();
         have_pending_ = true;
-        const auto& slot = published_[pending_sequence_ % published_.size()];
-        if (running_ && slot.first == pending_sequence_ && last_answered_ != pending_sequence_) {
-          const double now = steady_seconds();
-          if (sim_time_.load() >= latency_warmup_ && latency_us_.size() < latency_us_.capacity())
-            latency_us_.push_back((now - slot.second) * 1e6);
-          last_answered_ = pending_sequence_;
-        }
+        if (running_) latency_.answered(pending_sequence_, steady_seconds(), sim_time_.load());
         cv_.notify_all();
       });
   endpoints_->reset = std::make_unique<ServiceServer<snake_msgs::srv::ResetSimulation_RequestPubSubType,
                                                      snake_msgs::srv::ResetSimulation_ResponsePubSubType>>(
       participant(), resolve("~/reset"), [this](const snake_msgs::srv::ResetSimulation_Request& r, const RequestId& id) {
-        // Building a world takes a while: not on the DDS listener thread.
-        std::thread([this, r, id] {
+        // Building a world takes a while: not on the DDS listener thread, but on the component's
+        // own reset worker, joined by release() before the endpoints and the world go.
+        std::lock_guard<std::mutex> lock(reset_mutex_);
+        if (!accepting_resets_ || resetting_) {
+          snake_msgs::srv::ResetSimulation_Response busy;
+          busy.success(false);
+          busy.message(accepting_resets_ ? "a reset is already in progress" : "shutting down");
+          endpoints_->reset->reply(id, busy);
+          return;
+        }
+        if (reset_worker_.joinable()) reset_worker_.join();  // the previous one has finished
+        resetting_ = true;
+        reset_worker_ = std::thread([this, r, id] {
           snake_msgs::srv::ResetSimulation_Response reply;
           const std::string error = reset(r.seed(), r.random_start(), r.pose_jitter(), r.noise_seed());
           reply.success(error.empty());
-          reply.message(error.empty() ? "start (" + std::to_string(simulator_->start().x) + ", " +
-                                            std::to_string(simulator_->start().y) + ", heading " +
-                                            std::to_string(simulator_->start().heading) + ")"
-                                      : error);
-          if (endpoints_ && endpoints_->reset) endpoints_->reset->reply(id, reply);
-        }).detach();
+          reply.message(error.empty() ? start_text() : error);
+          endpoints_->reset->reply(id, reply);
+          resetting_ = false;
+        });
       });
+  {
+    std::lock_guard<std::mutex> lock(reset_mutex_);
+    accepting_resets_ = true;
+  }
   log_info("world '" + simulator_->world().name + "' (" + world_file_ + "): " +
-           std::to_string(simulator_->obstacles().size()) + " obstacles, start (" +
-           std::to_string(simulator_->start().x) + ", " + std::to_string(simulator_->start().y) + ", heading " +
-           std::to_string(simulator_->start().heading) + "), " + (lockstep_ ? "lockstep" : "realtime"));
+           std::to_string(simulator_->obstacles().size()) + " obstacles, " + start_text() + ", " + (lockstep_ ? "lockstep" : "realtime"));
   looping_ = true;
   thread_ = std::thread([this] { loop(); });
   return CallbackReturn::kSuccess;
@@ -199,14 +201,13 @@ std::string SimulatorComponent::reset(std::int64_t seed, bool random_start, doub
     std::lock_guard<std::mutex> pending(mutex_);
     have_pending_ = false;
   }
-  log_info("reset: seed " + std::to_string(world.seed) + ", start (" + std::to_string(simulator_->start().x) + ", " +
-           std::to_string(simulator_->start().y) + ", heading " + std::to_string(simulator_->start().heading) + ")");
+  log_info("reset: seed " + std::to_string(world.seed) + ", " + start_text());
   return "";
 }
 
 void SimulatorComponent::publish_feedback() {
   Endpoints& e = *endpoints_;
-  simulator_->feedback(e.frame);
+  simulator_->sample_feedback(e.frame);
   auto& m = e.feedback_msg;
   m.header().stamp(from_ns(e.frame.stamp_ns));
   m.sequence_number(e.frame.sequence);
@@ -221,15 +222,8 @@ void SimulatorComponent::publish_feedback() {
   sim_time_ = simulator_->time();
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    auto& slot = published_[e.frame.sequence % published_.size()];
-    if (slot.first != e.frame.sequence) {  // a re-send keeps the first publish time
-      // Realtime: the previous feedback's period ended; was it answered?
-      if (running_ && !lockstep_ && sim_time_.load() >= latency_warmup_ && e.frame.sequence > 0 && last_answered_ != e.frame.sequence - static_cast<std::uint64_t>(steps_per_period_) &&
-          published_[(e.frame.sequence - static_cast<std::uint64_t>(steps_per_period_)) % published_.size()].first ==
-              e.frame.sequence - static_cast<std::uint64_t>(steps_per_period_))
-        ++missed_;
-      slot = {e.frame.sequence, steady_seconds()};
-    }
+    latency_.published(e.frame.sequence, steady_seconds(), sim_time_.load(), running_ && !lockstep_,
+                       static_cast<std::uint64_t>(steps_per_period_));
   }
   e.feedback.publish(m);
 }
@@ -330,20 +324,14 @@ CallbackReturn SimulatorComponent::on_activate() {
 }
 
 SimulatorComponent::LatencyStats SimulatorComponent::latency() const {
-  std::vector<double> v;
-  LatencyStats s;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    v = latency_us_;
-    s.missed = missed_;
-  }
-  s.cycles = v.size();
-  if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  s.median_us = v[v.size() / 2];
-  s.p99_us = v[std::min(v.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(v.size())))];
-  s.max_us = v.back();
-  return s;
+  std::lock_guard<std::mutex> lock(mutex_);
+  return latency_.stats();
+}
+
+std::string SimulatorComponent::start_text() const {
+  const StartPose& start = simulator_->start();
+  return "start (" + std::to_string(start.x) + ", " + std::to_string(start.y) + ", heading " +
+         std::to_string(start.heading) + ")";
 }
 
 CallbackReturn SimulatorComponent::on_deactivate() {
@@ -363,12 +351,17 @@ CallbackReturn SimulatorComponent::on_deactivate() {
 
 void SimulatorComponent::release() {
   {
+    std::lock_guard<std::mutex> lock(reset_mutex_);
+    accepting_resets_ = false;  // no new worker after this
+  }
+  {
     std::lock_guard<std::mutex> lock(mutex_);
     looping_ = false;
     running_ = false;
   }
   cv_.notify_all();
   if (thread_.joinable()) thread_.join();
+  if (reset_worker_.joinable()) reset_worker_.join();
   endpoints_.reset();
   simulator_.reset();
 }

@@ -140,7 +140,7 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
     while (true) {
       if (simulator.time() + 1e-12 >= next_sample) sample();  // as the simulator component's ground truth
       if (simulator.time() >= config.duration - 1e-9) break;
-      simulator.feedback(feedback);
+      simulator.sample_feedback(feedback);
       if (!hal.on_feedback(feedback, simulator.time(), states, error, immediate))
         throw std::runtime_error("HAL refused the feedback: " + error);
       // As the controller component: the stamp through a message, tau_ext = -effort.

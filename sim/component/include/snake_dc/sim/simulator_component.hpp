@@ -31,6 +31,9 @@
 /// new seed, start pose or jitter without restarting the process; sim time restarts at 0.
 /// NaN, infinite or out-of-range module commands are rejected per module (it keeps its last
 /// valid command) and counted in the feedback's rejected_commands.
+/// Threads: the loop thread (physics, feedback, ground truth; from configure to cleanup), the
+/// reset worker (one ~/reset at a time; a second while one runs is refused), and the DDS
+/// listener threads that deliver module commands and reset requests.
 
 #include <array>
 #include <atomic>
@@ -40,6 +43,7 @@
 #include <thread>
 
 #include "snake_dc/runtime/lifecycle_node.hpp"
+#include "snake_dc/sim/loop_latency_meter.hpp"
 #include "snake_dc/sim/snake_simulator.hpp"
 
 namespace snake_dc::sim {
@@ -69,11 +73,7 @@ class SimulatorComponent : public runtime::LifecycleNode {
 
   /// Loop latency: from publishing a feedback to receiving the module command that answers it
   /// (simulator -> HAL -> controller -> HAL -> simulator), wall clock.
-  struct LatencyStats {
-    std::size_t cycles = 0;
-    double median_us = 0, p99_us = 0, max_us = 0;
-    std::size_t missed = 0;  ///< realtime: feedback periods that ended unanswered
-  };
+  using LatencyStats = LoopLatencyMeter::Stats;
   LatencyStats latency() const;
 
  protected:
@@ -91,6 +91,8 @@ class SimulatorComponent : public runtime::LifecycleNode {
   void release();
   /// Rebuilds the world (see ~/reset); returns "" or the error.
   std::string reset(std::int64_t seed, bool random_start, double pose_jitter, std::int64_t noise_seed);
+  /// "start (x, y, heading h)" of the current world.
+  std::string start_text() const;
 
   std::unique_ptr<SnakeSimulator> simulator_;
   WorldConfig world_;
@@ -114,11 +116,11 @@ class SimulatorComponent : public runtime::LifecycleNode {
   std::atomic<double> sim_time_{0.0};
   std::thread thread_;
   double next_ground_truth_ = 0.0;
-  // Loop latency (guarded by mutex_): publish time of recent feedback sequences, samples in us.
-  std::array<std::pair<std::uint64_t, double>, 64> published_{};
-  std::vector<double> latency_us_;
-  std::size_t missed_ = 0;
-  std::uint64_t last_answered_ = ~0ull;
+  std::mutex reset_mutex_;            // guards the worker's start and accepting_resets_
+  std::thread reset_worker_;          // builds a new world for ~/reset; joined by release()
+  std::atomic<bool> resetting_{false};
+  bool accepting_resets_ = false;
+  LoopLatencyMeter latency_;  // guarded by mutex_
   std::string latency_report_;
   double latency_warmup_ = 1.0;  // s of sim time
 };

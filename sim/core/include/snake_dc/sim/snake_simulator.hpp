@@ -67,8 +67,10 @@ class SnakeSimulator {
   int apply_commands(const std::vector<modules::RawCommand>& commands);
   /// One physics step of physics_step seconds.
   void step();
-  /// Module feedback now (with noise and quantisation if configured).
-  void feedback(modules::FeedbackFrame& out);
+  /// Samples the modules' sensors now into `out`: draws angle and torque noise and quantises
+  /// (if configured) and clears the fault bits latched since the last sample. Sampling again in
+  /// the same physics step returns the same sample and draws nothing.
+  void sample_feedback(modules::FeedbackFrame& out);
   BodyTruth body() const;
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }
