@@ -78,8 +78,9 @@ if(SNAKE_DC_BUILD_SIM)
     add_dependencies(test_e2e sim_rtf control_step)
   endif()
   snake_dc_add_test(test_launch SOURCES launch/test_launch_spec.cpp launch/test_run_summary.cpp
-    LIBS snake_dc::launch nlohmann_json::nlohmann_json LABELS launch)
-  add_dependencies(test_launch snake_sim snake_hal snake_controller)
+    launch/test_run_recorder.cpp launch/test_node_supervisor.cpp
+    LIBS snake_dc::launch snake_dc_test_probe nlohmann_json::nlohmann_json LABELS launch)
+  add_dependencies(test_launch snake_sim snake_hal snake_controller lifecycle_probe)
 endif()
 
 # The installed CMake package works from another project (find_package(snake_dc)).

@@ -23,7 +23,7 @@ ParameterDeclarations LifecycleProbe::declare() {
   return d;
 }
 
-LifecycleProbe::LifecycleProbe(Options options) : LifecycleNode(std::move(options), declare()) {}
+LifecycleProbe::LifecycleProbe(Options options) : LifecycleNode(std::move(options), declare()) { serve(); }
 LifecycleProbe::~LifecycleProbe() { stop(); }
 
 CallbackReturn LifecycleProbe::result(const std::string& what) {

@@ -151,3 +151,43 @@ TEST_F(LifecycleNodeDds, InvalidNamesAreRefused) {
   o.name = "a/b";
   EXPECT_THROW(LifecycleProbe p(o), std::invalid_argument);
 }
+
+namespace {
+/// A node whose constructor has not reached serve() yet (the window a request used to fall into).
+class NotYetServing : public LifecycleNode {
+ public:
+  explicit NotYetServing(Options o) : LifecycleNode(std::move(o), ParameterDeclarations{}) {}
+  ~NotYetServing() override { stop(); }
+  using LifecycleNode::serve;
+  std::atomic<int> configured{0};
+
+ protected:
+  CallbackReturn on_configure(const Parameters&) override {
+    ++configured;
+    return CallbackReturn::kSuccess;
+  }
+};
+}  // namespace
+
+TEST_F(LifecycleNodeDds, RequestsBeforeServeWaitAndRunAfterIt) {
+  LifecycleNode::Options o;
+  o.name = snake_dc::test::fresh("unserved");
+  o.ns = "/snake_test";
+  NotYetServing node(o);
+  ServiceClient<ls::ChangeState_RequestPubSubType, ls::ChangeState_ResponsePubSubType> c(
+      client_participant_, node.fqn() + "/change_state");
+  ASSERT_TRUE(c.wait_for_service(milliseconds(5000)));
+  ls::ChangeState_Request r;
+  r.transition().id(1);  // configure
+  auto pending = std::async(std::launch::async, [&] { return c.call(r, milliseconds(10000)); });
+  // Not served: the request is queued, nothing runs (get_state answers from the DDS thread).
+  EXPECT_EQ(pending.wait_for(milliseconds(300)), std::future_status::timeout);
+  EXPECT_EQ(node.configured.load(), 0);
+  EXPECT_EQ(node.state(), State::kUnconfigured);
+  node.serve();
+  const auto reply = pending.get();
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_TRUE(reply->success());
+  EXPECT_EQ(node.configured.load(), 1);
+  EXPECT_EQ(node.state(), State::kInactive);
+}

@@ -6,38 +6,31 @@
 // physics starts only when everything listens. Ctrl-C or the end of --duration (sim time)
 // deactivates and shuts everything down. A node that fails to configure stops the launch with
 // its error. Output: runs/<timestamp>/ with params/, logs/, *.csv, summary.json and plots.
-#include <signal.h>
-#include <sys/wait.h>
-#include <yaml-cpp/yaml.h>
-
-#include <algorithm>
+// The parts are the launch library's (launch_spec, node_supervisor, lifecycle_driver,
+// run_recorder, run_summary); this file wires them to the command line and DDS.
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <map>
-#include <mutex>
-#include <sstream>
 #include <thread>
 
-#include "lifecycle_msgs/srv/ChangeStatePubSubTypes.h"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/controller/controller_component.hpp"
 #include "snake_dc/hal/hal_component.hpp"
-#include "snake_dc/launch/component_executables.hpp"
 #include "snake_dc/launch/launch_spec.hpp"
+#include "snake_dc/launch/lifecycle_driver.hpp"
+#include "snake_dc/launch/node_supervisor.hpp"
+#include "snake_dc/launch/run_recorder.hpp"
 #include "snake_dc/launch/run_summary.hpp"
 #include "snake_dc/runtime/command_line.hpp"
-#include "snake_dc/runtime/child_process.hpp"
 #include "snake_dc/runtime/component_main.hpp"
 #include "snake_dc/runtime/config_files.hpp"
-#include "snake_dc/runtime/service.hpp"
-#include "snake_dc/runtime/time_conversions.hpp"
+#include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/sim/simulator_component.hpp"
 #include "snake_msgs/msg/BodyStatePubSubTypes.h"
 #include "snake_msgs/msg/ControllerStatePubSubTypes.h"
@@ -69,42 +62,13 @@ LaunchSpec load_launch(const std::string& path) {
   }
 }
 
-using ChangeStateClient =
-    ServiceClient<lifecycle_msgs::srv::ChangeState_RequestPubSubType, lifecycle_msgs::srv::ChangeState_ResponsePubSubType>;
-
-/// A component: a child process, or an in-process node.
-struct RunningNode {
-  NodeSpec spec;
-  pid_t pid = -1;
-  std::string log;
-  std::unique_ptr<LifecycleNode> local;
-  // One client per node for the whole run: endpoints created at shutdown time, under full
-  // traffic, raced discovery and lost a request (seen in CI).
-  std::unique_ptr<ChangeStateClient> change_state;
-};
-
-struct Recorder {
-  std::mutex mutex;
-  std::ofstream joint_states, joint_commands, controller_state, regions, ground_truth;
-  double sim_time = 0.0;
-  bool have_start = false;
-  Eigen::Vector3d start = Eigen::Vector3d::Zero(), last = Eigen::Vector3d::Zero();
-  double path_length = 0.0;
-  double last_controller_time = -1.0;
-  std::map<std::string, double> mode_seconds;  // "lateral.NC" -> window-seconds
-  std::map<std::uint32_t, std::uint8_t> last_mode;         // per window (window frame)
-  std::map<std::uint32_t, std::uint8_t> last_region_mode;  // per region (region frame)
-  int mode_switches = 0;
-  int dc_episodes = 0;  // entries from NC into PDC or NDC (regions or windows, as the frame keeps them)
-  std::string modes_now;
-  std::uint32_t rejected_states = 0;
-  snake_msgs::msg::HalDiagnostics hal;
-  bool have_hal = false;
-  std::uint64_t samples = 0;
-};
-
-const char* kModeNames[] = {"NC", "PDC", "NDC"};
-
+/// In-process nodes for --single-process.
+std::unique_ptr<LifecycleNode> in_process_node(const NodeSpec& n, LifecycleNode::Options options) {
+  if (n.executable == "snake_sim") return std::make_unique<sim::SimulatorComponent>(options);
+  if (n.executable == "snake_hal") return std::make_unique<hal::HalComponent>(options);
+  if (n.executable == "snake_controller") return std::make_unique<controller::ControllerComponent>(options);
+  return nullptr;
+}
 
 }  // namespace
 
@@ -164,193 +128,29 @@ int main(int argc, char** argv) {
   std::cout << "snake_launch: " << spec.name << " -> " << run_dir.string() << " ("
             << (spec.single_process ? "single process" : "one process per component") << ")" << std::endl;
 
-  // Start the components.
-  std::vector<RunningNode> nodes;
-  for (const auto& n : spec.nodes) {
-    RunningNode r;
-    r.spec = n;
-    LifecycleNode::Options options{n.name, spec.ns, n.params, n.overrides};
-    if (spec.single_process) {
-      if (n.executable == "snake_sim") r.local = std::make_unique<sim::SimulatorComponent>(options);
-      else if (n.executable == "snake_hal") r.local = std::make_unique<hal::HalComponent>(options);
-      else if (n.executable == "snake_controller") r.local = std::make_unique<controller::ControllerComponent>(options);
-      else fail("single_process: unknown component executable '" + n.executable + "'");
-    } else {
-      std::vector<std::string> args = {launch::find_component_executable(n.executable), "--name", n.name, "--namespace", spec.ns};
-      for (const auto& p : n.params) args.insert(args.end(), {"--params", p});
-      for (const auto& o : n.overrides) args.insert(args.end(), {"-p", o});
-      r.log = (run_dir / "logs" / (n.name + ".log")).string();
-      r.pid = spawn_process(args, r.log);
-      if (r.pid < 0) fail("cannot start " + args[0]);
-    }
-    nodes.push_back(std::move(r));
+  // Start the components; the run recorder sees every topic from t = 0.
+  std::unique_ptr<launch::NodeSupervisor> supervisor;
+  try {
+    supervisor = std::make_unique<launch::NodeSupervisor>(spec, (run_dir / "logs").string(), in_process_node);
+  } catch (const std::exception& e) {
+    fail(e.what());
   }
-
+  auto& nodes = supervisor->nodes();
   DdsParticipant participant(normalize_namespace(spec.ns) + "/snake_launch");
-  auto shutdown_all = [&](int code) {
-    for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {
-      if (it->local) it->local->stop();
-      else if (it->pid > 0) kill(it->pid, SIGTERM);
-    }
-    for (auto& n : nodes) {
-      if (n.pid <= 0) continue;
-      int status = 0;
-      for (int k = 0; k < 100 && waitpid(n.pid, &status, WNOHANG) == 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      if (waitpid(n.pid, &status, WNOHANG) == 0) {
-        kill(n.pid, SIGKILL);
-        waitpid(n.pid, &status, 0);
-        std::cerr << "snake_launch: " << n.spec.name << " did not stop within 5 s: killed" << std::endl;
-      }
-    }
-    for (auto& n : nodes) {
-      n.change_state.reset();
-      n.local.reset();
-    }
-    return code;
-  };
-  auto node_error = [&](const RunningNode& n) {
-    if (n.local) return n.local->last_error();
-    std::ifstream in(n.log);
-    std::string line, errors;
-    while (std::getline(in, line))
-      if (line.find("[ERROR]") != std::string::npos) errors += line.substr(line.find("]: ") + 3) + "\n";
-    return errors.empty() ? std::string("(see ") + n.log + ")" : errors;
-  };
-  for (auto& n : nodes)
-    if (!n.local) n.change_state = std::make_unique<ChangeStateClient>(participant, node_fqn(spec.ns, n.spec.name) + "/change_state");
-  auto transition = [&](RunningNode& n, Transition t) -> bool {
-    if (n.local) {
-      const auto r = n.local->trigger(t);
-      return r.accepted && r.callback_return == CallbackReturn::kSuccess;
-    }
-    if (!n.change_state->wait_for_service(std::chrono::milliseconds(10000))) return false;
-    lifecycle_msgs::srv::ChangeState_Request request;
-    request.transition().id(static_cast<std::uint8_t>(t));
-    // Configure may load a world; deactivation must not hold up shutdown (SIGTERM follows).
-    const auto timeout = t == Transition::kDeactivate ? std::chrono::milliseconds(5000) : std::chrono::milliseconds(120000);
-    auto reply = n.change_state->call(request, timeout);
-    if (!reply) std::cerr << "snake_launch: no reply from " << n.spec.name << " to " << label(t) << std::endl;
-    return reply && reply->success();
-  };
-
-  // Recording.
-  Recorder rec;
-  rec.joint_states.open(run_dir / "joint_states.csv");
-  rec.joint_commands.open(run_dir / "joint_commands.csv");
-  rec.controller_state.open(run_dir / "controller_state.csv");
-  rec.regions.open(run_dir / "regions.csv");
-  rec.ground_truth.open(run_dir / "ground_truth.csv");
-  rec.ground_truth << std::setprecision(17);  // full precision: trajectories are compared across runs
-  rec.joint_states << "t";
-  rec.joint_commands << "t";
-  for (int i = 0; i < 16; ++i) {
-    rec.joint_states << ",q" << i;
-    rec.joint_commands << ",q" << i;
-  }
-  for (int i = 0; i < 16; ++i) rec.joint_states << ",effort" << i;
-  rec.joint_states << "\n";
-  rec.joint_commands << "\n";
-  rec.controller_state << "t,strategy,holding,plane,window,s_left,s_right,nominal,amplitude,rate,force,absition,mode\n";
-  rec.regions << "t,frame,plane,region,s_begin,s_end,deviation,friction_offset,absition,mode\n";
-  rec.ground_truth << "t,cx,cy,cz,vx,vy,contacts";
-  for (int i = 0; i < 17; ++i) rec.ground_truth << ",x" << i << ",y" << i;
-  rec.ground_truth << "\n";
+  launch::LifecycleDriver driver(participant, spec.ns, nodes);
+  launch::RunRecorder recorder(run_dir.string(), spec.duration);
   const std::string ns = normalize_namespace(spec.ns);
-  Subscription<sensor_msgs::msg::JointStatePubSubType> js_sub(participant, topic_to_dds(ns + "/joint_states"), QosProfile::sensor_data(),
-      [&](const sensor_msgs::msg::JointState& m, const auto&) {
-        std::lock_guard<std::mutex> lock(rec.mutex);
-        rec.joint_states << to_seconds(m.header().stamp());
-        for (double v : m.position()) rec.joint_states << "," << v;
-        for (double v : m.effort()) rec.joint_states << "," << v;
-        rec.joint_states << "\n";
-      });
-  Subscription<snake_msgs::msg::JointCommandPubSubType> jc_sub(participant, topic_to_dds(ns + "/joint_commands"), QosProfile::sensor_data(),
-      [&](const snake_msgs::msg::JointCommand& m, const auto&) {
-        std::lock_guard<std::mutex> lock(rec.mutex);
-        rec.joint_commands << to_seconds(m.header().stamp());
-        for (double v : m.position()) rec.joint_commands << "," << v;
-        rec.joint_commands << "\n";
-      });
-  Subscription<snake_msgs::msg::ControllerStatePubSubType> cs_sub(participant, topic_to_dds(ns + "/controller_state"), QosProfile::sensor_data(),
-      [&](const snake_msgs::msg::ControllerState& m, const auto&) {
-        std::lock_guard<std::mutex> lock(rec.mutex);
-        const double t = to_seconds(m.header().stamp());
-        const double dt = rec.last_controller_time >= 0 ? t - rec.last_controller_time : 0.0;
-        rec.last_controller_time = t;
-        rec.rejected_states = m.rejected_joint_states();
-        std::string modes;
-        for (const auto& [plane, state] : {std::pair{"lateral", &m.lateral()}, std::pair{"dorsal", &m.dorsal()}}) {
-          if (state->windows().empty()) continue;
-          // In the region frame the modes live on the regions: a window crossing into a region of
-          // another mode is no switch.
-          const bool by_region = state->absition_frame() == "region";
-          for (std::size_t r = 0; r < state->regions().size(); ++r) {
-            const auto& g = state->regions()[r];
-            const std::uint8_t mode = g.mode() < 3 ? g.mode() : 0;
-            rec.regions << t << "," << state->absition_frame() << "," << plane << "," << r << "," << g.s_begin() << ","
-                        << g.s_end() << "," << g.deviation() << "," << g.friction_offset() << "," << g.absition() << ","
-                        << kModeNames[mode] << "\n";
-            const std::uint32_t key = static_cast<std::uint32_t>(r) * 2u + (plane == std::string("lateral") ? 0u : 1u);
-            auto it = rec.last_region_mode.find(key);
-            if (by_region && it != rec.last_region_mode.end() && it->second != mode) {
-              ++rec.mode_switches;
-              rec.dc_episodes += it->second == 0 ? 1 : 0;
-            }
-            rec.last_region_mode[key] = mode;
-          }
-          modes += std::string(plane == std::string("lateral") ? " L[" : " D[");
-          for (const auto& w : state->windows()) {
-            const std::uint8_t mode = w.mode() < 3 ? w.mode() : 0;
-            rec.controller_state << t << "," << m.strategy() << "," << m.holding() << "," << plane << "," << w.id() << ","
-                                 << w.s_left() << "," << w.s_right() << "," << w.nominal_amplitude() << "," << w.amplitude()
-                                 << "," << w.amplitude_rate() << "," << w.force() << "," << w.absition() << ","
-                                 << kModeNames[mode] << "\n";
-            // Only windows on the body count toward time in mode.
-            const double on_body = std::clamp(std::min(w.s_right(), 1.0) - std::max(w.s_left(), 0.0), 0.0, 1.0);
-            if (on_body > 0) rec.mode_seconds[std::string(plane) + "." + kModeNames[mode]] += dt;
-            const std::uint32_t key = w.id() * 2u + (plane == std::string("lateral") ? 0u : 1u);
-            auto it = rec.last_mode.find(key);
-            if (!by_region && it != rec.last_mode.end() && it->second != mode) {
-              ++rec.mode_switches;
-              rec.dc_episodes += it->second == 0 ? 1 : 0;
-            }
-            rec.last_mode[key] = mode;
-            if (on_body > 0) modes += std::string(kModeNames[mode]) + " ";
-          }
-          if (modes.back() == ' ') modes.pop_back();
-          modes += "]";
-        }
-        rec.modes_now = modes;
-      });
-  Subscription<snake_msgs::msg::BodyStatePubSubType> gt_sub(participant, topic_to_dds(ns + "/ground_truth"), QosProfile::sensor_data(),
-      [&](const snake_msgs::msg::BodyState& m, const auto&) {
-        std::lock_guard<std::mutex> lock(rec.mutex);
-        const double t = to_seconds(m.header().stamp());
-        if (spec.duration > 0 && t > spec.duration + 1e-9) {  // past the end: not part of the run
-          rec.sim_time = t;
-          return;
-        }
-        const Eigen::Vector3d c(m.geometric_center().x(), m.geometric_center().y(), m.geometric_center().z());
-        if (!rec.have_start) {
-          rec.start = c;
-          rec.last = c;
-          rec.have_start = true;
-        }
-        rec.path_length += (c - rec.last).head<2>().norm();
-        rec.last = c;
-        rec.sim_time = t;
-        ++rec.samples;
-        rec.ground_truth << t << "," << c.x() << "," << c.y() << "," << c.z() << "," << m.center_velocity().x() << ","
-                         << m.center_velocity().y() << "," << m.contact_count();
-        for (const auto& p : m.link_poses()) rec.ground_truth << "," << p.position().x() << "," << p.position().y();
-        rec.ground_truth << "\n";
-      });
-  Subscription<snake_msgs::msg::HalDiagnosticsPubSubType> hal_sub(participant, topic_to_dds(ns + "/hal_diagnostics"), QosProfile::sensor_data(),
-      [&](const snake_msgs::msg::HalDiagnostics& m, const auto&) {
-        std::lock_guard<std::mutex> lock(rec.mutex);
-        rec.hal = m;
-        rec.have_hal = true;
-      });
+  auto topic = [&](const char* name) { return topic_to_dds(ns + "/" + name); };
+  Subscription<sensor_msgs::msg::JointStatePubSubType> js_sub(participant, topic("joint_states"), QosProfile::sensor_data(),
+      [&](const auto& m, const auto&) { recorder.on_joint_states(m); });
+  Subscription<snake_msgs::msg::JointCommandPubSubType> jc_sub(participant, topic("joint_commands"), QosProfile::sensor_data(),
+      [&](const auto& m, const auto&) { recorder.on_joint_commands(m); });
+  Subscription<snake_msgs::msg::ControllerStatePubSubType> cs_sub(participant, topic("controller_state"), QosProfile::sensor_data(),
+      [&](const auto& m, const auto&) { recorder.on_controller_state(m); });
+  Subscription<snake_msgs::msg::BodyStatePubSubType> gt_sub(participant, topic("ground_truth"), QosProfile::sensor_data(),
+      [&](const auto& m, const auto&) { recorder.on_ground_truth(m); });
+  Subscription<snake_msgs::msg::HalDiagnosticsPubSubType> hal_sub(participant, topic("hal_diagnostics"), QosProfile::sensor_data(),
+      [&](const auto& m, const auto&) { recorder.on_hal_diagnostics(m); });
 
   // Signals: a watcher thread turns SIGINT/SIGTERM into a stop request.
   std::thread([] {
@@ -358,70 +158,53 @@ int main(int argc, char** argv) {
     g_stop = true;
   }).detach();
 
-  for (auto& n : nodes) {
-    std::cout << "snake_launch: configure " << n.spec.name << std::flush;
-    if (!transition(n, Transition::kConfigure)) {
-      std::cout << " FAILED" << std::endl;
-      std::cerr << "snake_launch: " << n.spec.name << " failed to configure:\n" << node_error(n) << std::endl;
-      return shutdown_all(1);
-    }
-    std::cout << " ok" << std::endl;
-  }
-  // The recording must see the run from t = 0: wait until it has matched every publisher.
-  const auto match_deadline = Clock::now() + std::chrono::seconds(10);
-  while (Clock::now() < match_deadline &&
-         !(js_sub.matched() > 0 && jc_sub.matched() > 0 && cs_sub.matched() > 0 && gt_sub.matched() > 0))
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  if (!(js_sub.matched() > 0 && jc_sub.matched() > 0 && cs_sub.matched() > 0 && gt_sub.matched() > 0))
-    std::cerr << "snake_launch: warning: the recorder did not discover every topic within 10 s" << std::endl;
-  for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {
-    if (!transition(*it, Transition::kActivate)) {
-      std::cerr << "snake_launch: " << it->spec.name << " failed to activate:\n" << node_error(*it) << std::endl;
-      return shutdown_all(1);
-    }
+  auto shutdown_all = [&](int code) {
+    supervisor->stop_all();
+    return code;
+  };
+  std::size_t failed = 0;
+  std::string what;
+  const bool up = driver.bring_up(failed, what, [&] {
+    // The recording must see the run from t = 0: wait until it has matched every publisher.
+    auto all_matched = [&] { return js_sub.matched() > 0 && jc_sub.matched() > 0 && cs_sub.matched() > 0 && gt_sub.matched() > 0; };
+    const auto deadline = Clock::now() + std::chrono::seconds(10);
+    while (Clock::now() < deadline && !all_matched()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!all_matched()) std::cerr << "snake_launch: warning: the recorder did not discover every topic within 10 s" << std::endl;
+  });
+  if (!up) {
+    std::cerr << "snake_launch: " << nodes[failed].spec.name << " " << what << ":\n"
+              << launch::NodeSupervisor::errors_of(nodes[failed]) << std::endl;
+    return shutdown_all(1);
   }
   std::cout << "snake_launch: all active; running " << (spec.duration > 0 ? std::to_string(spec.duration) + " s of sim time" : std::string("until Ctrl-C")) << std::endl;
 
   const auto wall_start = Clock::now();
   double last_print = 0.0;
   while (!g_stop) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    double t;
-    {
-      std::lock_guard<std::mutex> lock(rec.mutex);
-      t = rec.sim_time;
-      const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
-      if (wall - last_print >= 1.0) {
-        last_print = wall;
-        std::printf("\r  t %7.2f s | RTF %5.2f | displacement %6.3f m | modes%s        ", t, t / wall,
-                    (rec.last - rec.start).head<2>().norm(), rec.modes_now.c_str());
-        std::fflush(stdout);
-      }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the status line's pace
+    const auto progress = recorder.progress();
+    const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+    if (wall - last_print >= 1.0) {
+      last_print = wall;
+      std::printf("\r  t %7.2f s | RTF %5.2f | displacement %6.3f m | modes%s        ", progress.sim_time_s,
+                  progress.sim_time_s / wall, progress.displacement_m, progress.modes.c_str());
+      std::fflush(stdout);
     }
-    if (spec.duration > 0 && t >= spec.duration) break;
-    for (auto& n : nodes) {
-      int status = 0;
-      if (n.pid > 0 && waitpid(n.pid, &status, WNOHANG) == n.pid) {
-        std::cerr << "\nsnake_launch: " << n.spec.name << " exited unexpectedly:\n" << node_error(n) << std::endl;
-        n.pid = -1;
-        return shutdown_all(1);
-      }
+    if (spec.duration > 0 && progress.sim_time_s >= spec.duration) break;
+    if (const auto* gone = supervisor->exited()) {
+      std::cerr << "\nsnake_launch: " << gone->spec.name << " exited unexpectedly:\n"
+                << launch::NodeSupervisor::errors_of(*gone) << std::endl;
+      return shutdown_all(1);
     }
   }
   const double wall_total = std::chrono::duration<double>(Clock::now() - wall_start).count();
   std::cout << "\nsnake_launch: " << (g_stop ? "interrupted" : "done") << ", deactivating" << std::endl;
-  for (auto& n : nodes) transition(n, Transition::kDeactivate);  // simulator first: physics stops
+  driver.deactivate_all();  // simulator first: physics stops
   int code = shutdown_all(0);
 
   // Summary.
-  std::lock_guard<std::mutex> lock(rec.mutex);
-  rec.joint_states.close();
-  rec.joint_commands.close();
-  rec.controller_state.close();
-  rec.regions.close();
-  rec.ground_truth.close();
-  const double sim_time = spec.duration > 0 ? std::min(rec.sim_time, spec.duration) : rec.sim_time;
-  const Eigen::Vector3d displacement = rec.last - rec.start;
+  launch::RunSummary summary;
+  recorder.finish(summary);
   // The summary re-reads the parameter files (they were valid: the nodes configured with them).
   const control::ControllerParams cp = [&] {
     try {
@@ -450,27 +233,12 @@ int main(int argc, char** argv) {
     }
   }
   obstacles.close();  // the plot script reads it
-  launch::RunSummary summary;
   summary.name = spec.name;
   summary.strategy = control::to_string(cp.strategy);
-  summary.sim_time_s = sim_time;
   summary.wall_time_s = wall_total;
-  summary.displacement_xy_m = {displacement.x(), displacement.y()};
-  summary.path_length_m = rec.path_length;
   summary.absition_frame = control::to_string(cp.absition_frame);
-  summary.mode_switches = rec.mode_switches;
-  summary.dc_episodes = rec.dc_episodes;
-  summary.window_seconds_in_mode = rec.mode_seconds;
   summary.lateral_thresholds = {control::threshold_lower(cp.lateral), control::threshold_upper(cp.lateral)};
   summary.dorsal_thresholds = {control::threshold_lower(cp.dorsal), control::threshold_upper(cp.dorsal)};
-  summary.rejected = {{"controller_joint_states", rec.rejected_states}};
-  if (rec.have_hal)
-    summary.rejected.insert(summary.rejected.end(), {{"hal_non_finite", rec.hal.rejected_non_finite()},
-                                                     {"hal_wrong_length", rec.hal.rejected_wrong_length()},
-                                                     {"hal_stale_holds", rec.hal.stale_holds()},
-                                                     {"hal_clamped_position", rec.hal.clamped_position()},
-                                                     {"hal_slewed", rec.hal.slewed()}});
-  summary.ground_truth_samples = rec.samples;
   summary.interrupted = g_stop;
   try {
     launch::write_run_summary((run_dir / "summary.json").string(), summary);
@@ -479,7 +247,7 @@ int main(int argc, char** argv) {
     code = code == 0 ? 1 : code;
   }
   std::printf("snake_launch: displacement %.3f m in %.1f s of sim time (mean velocity %.4f m/s), RTF %.2f\n",
-              summary.displacement_m(), sim_time, summary.mean_velocity_m_s(), summary.real_time_factor());
+              summary.displacement_m(), summary.sim_time_s, summary.mean_velocity_m_s(), summary.real_time_factor());
   if (spec.plots) {
     const std::string script = find_config_file("../tools/plot_run.py");
     const std::string installed = (fs::path(executable_dir()) / ".." / "share" / "snake_dc" / "tools" / "plot_run.py").string();

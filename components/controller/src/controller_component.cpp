@@ -73,7 +73,7 @@ struct ControllerComponent::Endpoints {
 };
 
 ControllerComponent::ControllerComponent(Options options)
-    : LifecycleNode(std::move(options), declare_controller_parameters()) {}
+    : LifecycleNode(std::move(options), declare_controller_parameters()) { serve(); }
 
 ControllerComponent::~ControllerComponent() { stop(); }
 

@@ -163,6 +163,13 @@ LifecycleNode::LifecycleNode(Options options, ParameterDeclarations declarations
         if (endpoints_) endpoints_->publish_event(edge);
       });
   endpoints_ = std::make_unique<LifecycleEndpoints>(*this);
+  // The worker starts in serve(): a change_state request that arrived now would run a callback
+  // of a derived class not yet constructed ("pure virtual method called", seen in the e2e test).
+}
+
+void LifecycleNode::serve() {
+  std::lock_guard<std::mutex> lock(jobs_mutex_);
+  if (stopped_ || worker_.joinable()) return;
   worker_ = std::thread([this] { worker_loop(); });
 }
 
@@ -184,12 +191,12 @@ void LifecycleNode::stop() {
 
 TransitionResult LifecycleNode::trigger(Transition transition) {
   std::lock_guard<std::mutex> lock(transition_mutex_);
-  {
+  if (!force_error_) {  // a raised error keeps its reason through the forced transition
     std::lock_guard<std::mutex> error_lock(error_mutex_);
     last_error_.clear();
   }
   TransitionResult result = machine_->trigger(transition);
-  if (!result.accepted) {
+  if (!result.accepted || !result.error.empty()) {
     set_error(result.error);
   } else if (result.callback_return != CallbackReturn::kSuccess && last_error().empty()) {
     set_error("transition " + label(transition) + " returned " +
@@ -267,7 +274,7 @@ void LifecycleNode::worker_loop() {
         force_error_ = true;
         trigger(now == State::kActive ? Transition::kDeactivate : Transition::kCleanup);
         force_error_ = false;
-        set_error(reason);
+        if (last_error() != reason) set_error(reason);
       }
       job.done(true);
       continue;

@@ -137,11 +137,12 @@ std::optional<Transition> LifecycleStateMachine::resolve(std::uint8_t id,
 }
 
 CallbackReturn LifecycleStateMachine::call(const std::function<CallbackReturn(State)>& callback,
-                                           State previous) {
+                                           State previous, std::string* thrown) {
   if (!callback) return CallbackReturn::kSuccess;  // rclcpp's default callbacks succeed
   try {
     return callback(previous);
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    if (thrown) *thrown = e.what();
     return CallbackReturn::kError;
   }
 }
@@ -175,7 +176,9 @@ TransitionResult LifecycleStateMachine::trigger(Transition transition) {
     default: callback = &callbacks_.on_shutdown; break;
   }
   result.accepted = true;
-  result.callback_return = call(*callback, previous);
+  std::string thrown;
+  result.callback_return = call(*callback, previous, &thrown);
+  if (!thrown.empty()) result.error = "transition " + label(transition) + " threw: " + thrown;
   switch (result.callback_return) {
     case CallbackReturn::kSuccess: take(step.success, step.on_success); break;
     case CallbackReturn::kFailure: take(step.failure, step.on_failure); break;

@@ -63,6 +63,7 @@ HalComponent::HalComponent(Options options, BusFactory bus_factory)
                                             c.resolve("module_commands"));
     };
   }
+  serve();
 }
 
 HalComponent::~HalComponent() { stop(); }

@@ -73,7 +73,7 @@ ParameterDeclarations SimulatorComponent::declare() {
   return d;
 }
 
-SimulatorComponent::SimulatorComponent(Options options) : LifecycleNode(std::move(options), declare()) {}
+SimulatorComponent::SimulatorComponent(Options options) : LifecycleNode(std::move(options), declare()) { serve(); }
 SimulatorComponent::~SimulatorComponent() { stop(); }
 
 SimulationSetup simulation_setup_from(const Parameters& p) {

@@ -90,6 +90,10 @@ class LifecycleNode {
   virtual CallbackReturn on_shutdown(State /*previous*/) { return CallbackReturn::kSuccess; }
   /// Put the hardware in a safe state; SUCCESS -> unconfigured, otherwise finalized.
   virtual CallbackReturn on_error(State /*previous*/) { return CallbackReturn::kSuccess; }
+  /// Starts serving change_state requests (those that came earlier wait). Every concrete
+  /// component calls it last in its constructor, as its destructor calls stop() first: a request
+  /// served earlier would run a callback of a class not yet constructed.
+  void serve();
   /// Records the reason of a FAILURE or ERROR (also logged).
   void set_error(const std::string& message);
   /// A fault found outside a transition (a module stopped answering): on the worker, deactivate

@@ -73,7 +73,7 @@ struct TransitionResult {
   bool accepted = false;   ///< false: not valid from the current state, nothing happened
   State final_state = State::kUnknown;
   CallbackReturn callback_return = CallbackReturn::kSuccess;  ///< of the main callback
-  std::string error;       ///< why it was not accepted
+  std::string error;       ///< why it was not accepted, or what the callback threw
 };
 
 /// The state machine with the node's callbacks.
@@ -100,7 +100,8 @@ class LifecycleStateMachine {
   std::optional<Transition> resolve(std::uint8_t id, const std::string& label) const;
 
  private:
-  CallbackReturn call(const std::function<CallbackReturn(State)>& callback, State previous);
+  CallbackReturn call(const std::function<CallbackReturn(State)>& callback, State previous,
+                      std::string* thrown = nullptr);
   void take(Transition transition, State goal);
 
   Callbacks callbacks_;

@@ -1,0 +1,113 @@
+// The launch's node supervisor and lifecycle driver with the test probe, as processes and in-process.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <filesystem>
+
+#include "../helpers/lifecycle_probe.hpp"
+#include "../helpers/test_support.hpp"
+#include "snake_dc/launch/lifecycle_driver.hpp"
+#include "snake_dc/launch/node_supervisor.hpp"
+
+using namespace snake_dc;
+using launch::LaunchSpec;
+using launch::LifecycleDriver;
+using launch::NodeSupervisor;
+using runtime::Transition;
+using snake_dc::test::unique;
+
+namespace {
+
+LaunchSpec probes(bool single_process, std::vector<std::string> overrides_of_second = {}) {
+  LaunchSpec spec;
+  spec.ns = "/snake";
+  spec.single_process = single_process;
+  for (const char* name : {"first", "second"}) {
+    launch::NodeSpec n;
+    n.name = unique(std::string("sup_") + name + (single_process ? "_local" : "_proc"));
+    n.executable = "lifecycle_probe";
+    spec.nodes.push_back(n);
+  }
+  spec.nodes[1].overrides = std::move(overrides_of_second);
+  return spec;
+}
+
+std::string log_dir() {
+  const auto dir = std::filesystem::temp_directory_path() / unique("supervisor_logs");
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::unique_ptr<runtime::LifecycleNode> probe_factory(const launch::NodeSpec&, runtime::LifecycleNode::Options o) {
+  return std::make_unique<test::LifecycleProbe>(std::move(o));
+}
+
+}  // namespace
+
+TEST(NodeSupervisor, ProcessesAreBroughtUpInOrderAndStopped) {
+  const LaunchSpec spec = probes(false);
+  NodeSupervisor supervisor(spec, log_dir(), nullptr);
+  ASSERT_EQ(supervisor.nodes().size(), 2u);
+  EXPECT_GT(supervisor.nodes()[0].pid, 0);
+  runtime::DdsParticipant participant("/snake/test_supervisor");
+  LifecycleDriver driver(participant, spec.ns, supervisor.nodes());
+  std::size_t failed = 99;
+  std::string what;
+  ASSERT_TRUE(driver.bring_up(failed, what)) << what;
+  EXPECT_EQ(supervisor.exited(), nullptr);
+  EXPECT_FALSE(driver.transition(0, Transition::kActivate));  // already active: refused
+  EXPECT_TRUE(driver.transition(0, Transition::kDeactivate));
+  supervisor.stop_all();
+  EXPECT_EQ(supervisor.nodes()[0].pid, -1);
+  supervisor.stop_all();  // idempotent
+}
+
+TEST(NodeSupervisor, AFailedConfigureNamesTheNodeAndItsError) {
+  const LaunchSpec spec = probes(false, {"configure_result:=throw"});
+  NodeSupervisor supervisor(spec, log_dir(), nullptr);
+  runtime::DdsParticipant participant("/snake/test_supervisor_fail");
+  LifecycleDriver driver(participant, spec.ns, supervisor.nodes());
+  std::size_t failed = 99;
+  std::string what;
+  ASSERT_FALSE(driver.bring_up(failed, what));
+  EXPECT_EQ(failed, 1u);
+  EXPECT_EQ(what, "failed to configure");
+  EXPECT_EQ(NodeSupervisor::errors_of(supervisor.nodes()[1]), "transition configure threw: probe callback threw\n");
+}
+
+TEST(NodeSupervisor, AProcessThatDiesIsReportedOnce) {
+  const LaunchSpec spec = probes(false);
+  NodeSupervisor supervisor(spec, log_dir(), nullptr);
+  const pid_t pid = supervisor.nodes()[1].pid;
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  const launch::RunningNode* gone = nullptr;
+  ASSERT_TRUE(test::wait_until([&] { return (gone = supervisor.exited()) != nullptr; }, std::chrono::seconds(10)));
+  EXPECT_EQ(gone->spec.name, spec.nodes[1].name);
+  EXPECT_EQ(supervisor.exited(), nullptr);
+}
+
+TEST(NodeSupervisor, InProcessNodesComeFromTheFactory) {
+  const LaunchSpec spec = probes(true, {"activate_result:=failure"});
+  NodeSupervisor supervisor(spec, log_dir(), probe_factory);
+  ASSERT_NE(supervisor.nodes()[0].local, nullptr);
+  runtime::DdsParticipant participant("/snake/test_supervisor_local");
+  LifecycleDriver driver(participant, spec.ns, supervisor.nodes());
+  std::size_t failed = 99;
+  std::string what;
+  ASSERT_FALSE(driver.bring_up(failed, what));
+  EXPECT_EQ(failed, 1u);  // activated in reverse: the second node first
+  EXPECT_EQ(what, "failed to activate");
+  EXPECT_EQ(supervisor.nodes()[0].local->state(), runtime::State::kInactive);
+  EXPECT_THROW(NodeSupervisor(spec, log_dir(), nullptr), std::runtime_error);  // no factory
+}
+
+TEST(NodeSupervisor, AnUnknownExecutableIsNamed) {
+  LaunchSpec spec = probes(false);
+  spec.nodes[1].executable = "no_such_component";
+  try {
+    NodeSupervisor supervisor(spec, log_dir(), nullptr);
+    FAIL() << "started a node without an executable";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "node '" + spec.nodes[1].name + "': executable 'no_such_component' not found");
+  }
+}

@@ -1,0 +1,126 @@
+// The run recorder against hand-made messages: columns follow the message sizes, mode switches
+// and DC episodes counted in the frame that keeps the modes, nothing after the run's end.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "snake_dc/launch/run_recorder.hpp"
+
+using snake_dc::launch::RunRecorder;
+using snake_dc::launch::RunSummary;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("run_recorder_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string first_line(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+builtin_interfaces::msg::Time stamp(double t) {
+  builtin_interfaces::msg::Time s;
+  s.sec(static_cast<std::int32_t>(t));
+  s.nanosec(static_cast<std::uint32_t>(std::llround((t - std::floor(t)) * 1e9)));
+  return s;
+}
+
+snake_msgs::msg::ControllerState state(double t, const std::string& frame, std::vector<std::uint8_t> region_modes,
+                                       std::uint8_t window_mode) {
+  snake_msgs::msg::ControllerState m;
+  m.header().stamp(stamp(t));
+  m.lateral().absition_frame(frame);
+  for (auto mode : region_modes) {
+    snake_msgs::msg::RegionState r;
+    r.mode(mode);
+    m.lateral().regions().push_back(r);
+  }
+  snake_msgs::msg::WindowState w;
+  w.id(1);
+  w.s_left(0.2);
+  w.s_right(0.6);
+  w.mode(window_mode);
+  m.lateral().windows().push_back(w);
+  return m;
+}
+
+snake_msgs::msg::BodyState body(double t, double x, int links) {
+  snake_msgs::msg::BodyState m;
+  m.header().stamp(stamp(t));
+  m.geometric_center().x(x);
+  m.link_poses().resize(static_cast<std::size_t>(links));
+  return m;
+}
+
+}  // namespace
+
+TEST(RunRecorder, ColumnsFollowTheModuleCount) {
+  const fs::path dir = fresh_dir("columns");
+  RunRecorder rec(dir.string(), 0.0);
+  sensor_msgs::msg::JointState js;
+  js.position({0.1, 0.2, 0.3, 0.4});
+  js.effort({1, 2, 3, 4});
+  rec.on_joint_states(js);
+  rec.on_ground_truth(body(0.0, 0.0, 5));
+  RunSummary s;
+  rec.finish(s);
+  EXPECT_EQ(first_line(dir / "joint_states.csv"), "t,q0,q1,q2,q3,effort0,effort1,effort2,effort3");
+  EXPECT_EQ(first_line(dir / "ground_truth.csv"), "t,cx,cy,cz,vx,vy,contacts,x0,y0,x1,y1,x2,y2,x3,y3,x4,y4");
+  EXPECT_EQ(first_line(dir / "joint_commands.csv"), "t");  // no command arrived
+}
+
+TEST(RunRecorder, RegionFrameCountsRegionSwitchesAndEpisodesNotWindowOnes) {
+  const fs::path dir = fresh_dir("regions");
+  RunRecorder rec(dir.string(), 10.0);
+  rec.on_controller_state(state(0.0, "region", {0, 0, 0}, 0));
+  rec.on_controller_state(state(1.0, "region", {0, 0, 1}, 1));  // posterior NC -> PDC: an episode
+  rec.on_controller_state(state(2.0, "region", {0, 0, 0}, 0));  // back: a switch, no episode
+  rec.on_controller_state(state(3.0, "region", {2, 0, 0}, 2));  // anterior NC -> NDC: an episode
+  rec.on_controller_state(state(11.0, "region", {0, 0, 0}, 0));  // after the end: ignored
+  RunSummary s;
+  rec.finish(s);
+  EXPECT_EQ(s.mode_switches, 3);
+  EXPECT_EQ(s.dc_episodes, 2);
+  // Each sample's mode gets the time since the previous sample (t = 0 counts nothing).
+  EXPECT_DOUBLE_EQ(s.window_seconds_in_mode["lateral.NC"], 1.0);
+  EXPECT_DOUBLE_EQ(s.window_seconds_in_mode["lateral.PDC"], 1.0);
+  EXPECT_DOUBLE_EQ(s.window_seconds_in_mode["lateral.NDC"], 1.0);
+}
+
+TEST(RunRecorder, WindowFrameCountsWindowSwitches) {
+  const fs::path dir = fresh_dir("windows");
+  RunRecorder rec(dir.string(), 0.0);
+  rec.on_controller_state(state(0.0, "window", {0, 0, 0}, 0));
+  rec.on_controller_state(state(1.0, "window", {1, 1, 1}, 1));
+  rec.on_controller_state(state(2.0, "window", {1, 1, 1}, 0));
+  RunSummary s;
+  rec.finish(s);
+  EXPECT_EQ(s.mode_switches, 2);
+  EXPECT_EQ(s.dc_episodes, 1);
+}
+
+TEST(RunRecorder, PathDisplacementAndTheEndOfTheRun) {
+  const fs::path dir = fresh_dir("path");
+  RunRecorder rec(dir.string(), 2.0);
+  rec.on_ground_truth(body(0.0, 1.0, 17));
+  rec.on_ground_truth(body(1.0, 2.0, 17));
+  rec.on_ground_truth(body(2.0, 1.5, 17));
+  rec.on_ground_truth(body(2.5, 9.0, 17));  // after the end: not part of the run
+  EXPECT_DOUBLE_EQ(rec.progress().displacement_m, 0.5);
+  RunSummary s;
+  rec.finish(s);
+  EXPECT_DOUBLE_EQ(s.path_length_m, 1.5);
+  EXPECT_DOUBLE_EQ(s.displacement_xy_m[0], 0.5);
+  EXPECT_DOUBLE_EQ(s.sim_time_s, 2.0);  // capped at the duration
+  EXPECT_EQ(s.ground_truth_samples, 3u);
+  EXPECT_EQ(s.rejected.size(), 1u);  // no HAL diagnostics arrived
+}

@@ -1,0 +1,38 @@
+#pragma once
+/// Drives the launch's nodes through their lifecycles: in-process nodes directly, process nodes
+/// through their ~/change_state services (one client per node for the whole run: clients created
+/// at shutdown time, under full traffic, raced discovery and lost a request, seen in CI).
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "snake_dc/launch/node_supervisor.hpp"
+#include "snake_dc/runtime/dds_participant.hpp"
+#include "snake_dc/runtime/lifecycle_state_machine.hpp"
+
+namespace snake_dc::launch {
+
+class LifecycleDriver {
+ public:
+  /// Clients for every process node of `nodes` on `participant` (both must outlive the driver).
+  LifecycleDriver(runtime::DdsParticipant& participant, const std::string& ns, std::vector<RunningNode>& nodes);
+  ~LifecycleDriver();
+  /// Requests transition `t` of node `index`; true if it was accepted and succeeded. Waits up to
+  /// 10 s for the service and 120 s for configure (it may load a world), 5 s for deactivate.
+  bool transition(std::size_t index, runtime::Transition t);
+  /// Configures in order, runs `between`, then activates in reverse (controller, HAL, sim: physics
+  /// starts when everybody listens). False at the first failure: `failed` is that node's index,
+  /// `what` says "failed to configure" or "failed to activate".
+  bool bring_up(std::size_t& failed, std::string& what, const std::function<void()>& between = {});
+  /// Deactivates every node in order (simulator first: physics stops), ignoring failures.
+  void deactivate_all();
+
+ private:
+  struct Clients;
+  std::vector<RunningNode>& nodes_;
+  std::unique_ptr<Clients> clients_;
+};
+
+}  // namespace snake_dc::launch

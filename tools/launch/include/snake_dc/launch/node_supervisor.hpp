@@ -1,0 +1,52 @@
+#pragma once
+/// The launch's nodes as running things: one child process per node (its log in the run folder),
+/// or in-process nodes built by a factory (--single-process), and their orderly end: stopped in
+/// reverse order, SIGTERM then SIGKILL after 5 s.
+
+#include <sys/types.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "snake_dc/launch/launch_spec.hpp"
+#include "snake_dc/runtime/lifecycle_node.hpp"
+
+namespace snake_dc::launch {
+
+/// One node of the launch, running.
+struct RunningNode {
+  NodeSpec spec;
+  pid_t pid = -1;                                 ///< child process, or -1
+  std::string log;                                ///< its log file (processes)
+  std::unique_ptr<runtime::LifecycleNode> local;  ///< in-process node, or null
+};
+
+/// Builds an in-process node for a spec (nullptr: this executable cannot run in-process).
+using LocalNodeFactory =
+    std::function<std::unique_ptr<runtime::LifecycleNode>(const NodeSpec&, runtime::LifecycleNode::Options)>;
+
+class NodeSupervisor {
+ public:
+  /// Starts every node of `spec`: in-process with `factory` when spec.single_process, else as
+  /// processes of find_component_executable, logging to `log_dir`/<name>.log. Throws
+  /// std::runtime_error naming the node that could not start (those started are stopped).
+  NodeSupervisor(const LaunchSpec& spec, const std::string& log_dir, const LocalNodeFactory& factory);
+  ~NodeSupervisor();
+  NodeSupervisor(const NodeSupervisor&) = delete;
+  NodeSupervisor& operator=(const NodeSupervisor&) = delete;
+
+  std::vector<RunningNode>& nodes() { return nodes_; }
+  /// A process node that exited on its own, or nullptr (reaps it).
+  const RunningNode* exited();
+  /// The node's errors: its last_error() in-process, the [ERROR] lines of its log otherwise.
+  static std::string errors_of(const RunningNode& node);
+  /// Stops every node in reverse order (idempotent); a process that ignores SIGTERM for 5 s is killed.
+  void stop_all();
+
+ private:
+  std::vector<RunningNode> nodes_;
+};
+
+}  // namespace snake_dc::launch

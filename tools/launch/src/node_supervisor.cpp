@@ -1,0 +1,88 @@
+#include "snake_dc/launch/node_supervisor.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <thread>
+
+#include "snake_dc/launch/component_executables.hpp"
+#include "snake_dc/runtime/child_process.hpp"
+
+namespace snake_dc::launch {
+
+NodeSupervisor::NodeSupervisor(const LaunchSpec& spec, const std::string& log_dir, const LocalNodeFactory& factory) {
+  try {
+    for (const auto& n : spec.nodes) {
+      RunningNode r;
+      r.spec = n;
+      runtime::LifecycleNode::Options options{n.name, spec.ns, n.params, n.overrides};
+      if (spec.single_process) {
+        r.local = factory ? factory(n, options) : nullptr;
+        if (!r.local) throw std::runtime_error("single_process: cannot run '" + n.executable + "' in-process");
+      } else {
+        const std::string exe = find_component_executable(n.executable);
+        if (exe.empty()) throw std::runtime_error("node '" + n.name + "': executable '" + n.executable + "' not found");
+        std::vector<std::string> args = {exe, "--name", n.name, "--namespace", spec.ns};
+        for (const auto& p : n.params) args.insert(args.end(), {"--params-file", p});
+        for (const auto& o : n.overrides) args.insert(args.end(), {"-p", o});
+        r.log = (std::filesystem::path(log_dir) / (n.name + ".log")).string();
+        r.pid = runtime::spawn_process(args, r.log);
+        if (r.pid < 0) throw std::runtime_error("node '" + n.name + "': cannot start " + exe);
+      }
+      nodes_.push_back(std::move(r));
+    }
+  } catch (...) {
+    stop_all();
+    throw;
+  }
+}
+
+NodeSupervisor::~NodeSupervisor() { stop_all(); }
+
+const RunningNode* NodeSupervisor::exited() {
+  for (auto& n : nodes_) {
+    int status = 0;
+    if (n.pid > 0 && waitpid(n.pid, &status, WNOHANG) == n.pid) {
+      n.pid = -1;
+      return &n;
+    }
+  }
+  return nullptr;
+}
+
+std::string NodeSupervisor::errors_of(const RunningNode& n) {
+  if (n.local) return n.local->last_error();
+  std::ifstream in(n.log);
+  std::string line, errors;
+  while (std::getline(in, line))
+    if (line.find("[ERROR]") != std::string::npos) errors += line.substr(line.find("]: ") + 3) + "\n";
+  return errors.empty() ? std::string("(see ") + n.log + ")" : errors;
+}
+
+void NodeSupervisor::stop_all() {
+  for (auto it = nodes_.rbegin(); it != nodes_.rend(); ++it) {
+    if (it->local) it->local->stop();
+    else if (it->pid > 0) kill(it->pid, SIGTERM);
+  }
+  for (auto& n : nodes_) {
+    if (n.pid <= 0) continue;
+    int status = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (waitpid(n.pid, &status, WNOHANG) == 0 && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling a child: no event to wait on
+    if (waitpid(n.pid, &status, WNOHANG) == 0) {
+      kill(n.pid, SIGKILL);
+      waitpid(n.pid, &status, 0);
+      std::cerr << "snake_launch: " << n.spec.name << " did not stop within 5 s: killed" << std::endl;
+    }
+    n.pid = -1;
+  }
+  for (auto& n : nodes_) n.local.reset();
+}
+
+}  // namespace snake_dc::launch
