@@ -16,10 +16,10 @@ using namespace snake_dc::runtime;
 ParameterDeclarations LifecycleProbe::declare() {
   ParameterDeclarations d;
   const std::vector<std::string> results = {"success", "failure", "error", "throw"};
-  d.declare({"configure_result", ParameterType::kString, std::string("success"), "what on_configure returns", {}, {}, results});
-  d.declare({"activate_result", ParameterType::kString, std::string("success"), "what on_activate returns", {}, {}, results});
-  d.declare({"configure_delay", ParameterType::kDouble, 0.0, "time on_configure takes, s", 0.0, 60.0, {}});
-  d.declare({"gain", ParameterType::kDouble, 1.0, "a bounded test value", 0.0, 10.0, {}});
+  d.add_string("configure_result", "success", "what on_configure returns").one_of(results);
+  d.add_string("activate_result", "success", "what on_activate returns").one_of(results);
+  d.add_double("configure_delay", 0.0, "time on_configure takes, s").range(0.0, 60.0);
+  d.add_double("gain", 1.0, "a bounded test value").range(0.0, 10.0);
   return d;
 }
 

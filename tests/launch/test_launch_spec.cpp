@@ -21,7 +21,9 @@ std::string params_file() { return write("launch_params.yaml", "sim:\n  ros__par
 
 /// The error of loading a launch file with `text`, without the launch file's path.
 std::string error_of(const std::string& text) {
-  const std::string path = write("launch.yaml", text);
+  // One file per test: ctest runs the tests of this file in parallel processes.
+  const std::string path = write(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                     "_launch.yaml", text);
   try {
     load_launch_spec(path);
   } catch (const LaunchSpecError& e) {

@@ -34,7 +34,8 @@ Parsed parse(std::vector<std::string> words) {
 }
 
 std::string existing_file() {
-  const std::string path = ::testing::TempDir() + "cli_params.yaml";
+  const std::string path = ::testing::TempDir() +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_params.yaml";
   std::ofstream(path) << "/**:\n  ros__parameters: {}\n";
   return path;
 }

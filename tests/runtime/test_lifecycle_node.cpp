@@ -12,6 +12,8 @@
 #include "lifecycle_msgs/srv/GetAvailableStatesPubSubTypes.h"
 #include "lifecycle_msgs/srv/GetAvailableTransitionsPubSubTypes.h"
 #include "lifecycle_msgs/srv/GetStatePubSubTypes.h"
+#include "sensor_msgs/msg/JointStatePubSubTypes.h"
+#include "snake_dc/runtime/lifecycle_publisher.hpp"
 #include "snake_dc/runtime/service.hpp"
 
 using namespace snake_dc::runtime;
@@ -190,4 +192,46 @@ TEST_F(LifecycleNodeDds, RequestsBeforeServeWaitAndRunAfterIt) {
   EXPECT_TRUE(reply->success());
   EXPECT_EQ(node.configured.load(), 1);
   EXPECT_EQ(node.state(), State::kInactive);
+}
+
+namespace {
+/// A node with one lifecycle publisher.
+class Talker : public LifecycleNode {
+ public:
+  explicit Talker(Options o)
+      : LifecycleNode(std::move(o), ParameterDeclarations{}),
+        out(*this, topic_to_dds(resolve("talk")), QosProfile::reliable_default()) {
+    serve();
+  }
+  ~Talker() override { stop(); }
+  LifecyclePublisher<sensor_msgs::msg::JointStatePubSubType> out;
+
+ protected:
+  CallbackReturn on_configure(const Parameters&) override { return CallbackReturn::kSuccess; }
+};
+}  // namespace
+
+TEST_F(LifecycleNodeDds, LifecyclePublisherWritesOnlyWhileActive) {
+  LifecycleNode::Options o;
+  o.name = snake_dc::test::fresh("talker");
+  o.ns = "/snake_test";
+  Talker node(o);
+  std::atomic<int> received{0};
+  Subscription<sensor_msgs::msg::JointStatePubSubType> sub(
+      client_participant_, topic_to_dds(node.resolve("talk")), QosProfile::reliable_default(),
+      [&](const sensor_msgs::msg::JointState&, const auto&) { ++received; });
+  ASSERT_TRUE(wait_until([&] { return node.out.matched() > 0 && sub.matched() > 0; }, milliseconds(5000)));
+  sensor_msgs::msg::JointState m;
+  EXPECT_FALSE(node.out.publish(m));  // unconfigured
+  node.trigger(Transition::kConfigure);
+  EXPECT_FALSE(node.out.publish(m));  // inactive
+  node.trigger(Transition::kActivate);
+  EXPECT_TRUE(node.out.publish(m));
+  EXPECT_TRUE(node.out.publish(m));
+  ASSERT_TRUE(wait_until([&] { return received.load() == 2; }, milliseconds(5000)));
+  node.trigger(Transition::kDeactivate);
+  EXPECT_FALSE(node.out.publish(m));
+  EXPECT_EQ(node.out.dropped(), 3u);
+  // The reliable writer delivered the two, and only the two: a dropped write never reached DDS.
+  EXPECT_TRUE(wait_until([&] { return received.load() == 2; }, milliseconds(100)));
 }

@@ -12,13 +12,12 @@ namespace {
 
 ParameterDeclarations declarations() {
   ParameterDeclarations d;
-  d.declare({"strategy", ParameterType::kString, std::string("ds"), "strategy", {}, {},
-             {"nc", "pdc", "ndc", "ds"}});
-  d.declare({"lateral.stiffness", ParameterType::kDouble, 5.0, "K, N·m/rad", 0.0, {}, {}});
-  d.declare({"module_count", ParameterType::kInteger, std::int64_t{16}, "modules", 2.0, 256.0, {}});
-  d.declare({"planar", ParameterType::kBool, true, "planar", {}, {}, {}});
-  d.declare({"ids", ParameterType::kDoubleArray, std::vector<double>{}, "ids", {}, {}, {}});
-  d.declare({"world", ParameterType::kString, {}, "world file (required)", {}, {}, {}});
+  d.add_string("strategy", "ds", "strategy").one_of({"nc", "pdc", "ndc", "ds"});
+  d.add_double("lateral.stiffness", 5.0, "K, N·m/rad").at_least(0.0);
+  d.add_int("module_count", 16, "modules").range(2.0, 256.0);
+  d.add_bool("planar", true, "planar");
+  d.add_double_array("ids", std::vector<double>{}, "ids");
+  d.add_string("world", "", "world file (required)").required();
   return d;
 }
 

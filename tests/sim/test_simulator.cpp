@@ -48,7 +48,8 @@ Eigen::Vector3d run_serpenoid(sim::SnakeSimulator& s, double seconds) {
 }
 
 std::string world_error(const std::string& text) {
-  const std::string path = ::testing::TempDir() + "world.yaml";
+  const std::string path = ::testing::TempDir() +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_world.yaml";
   std::ofstream(path) << text;
   try {
     auto w = sim::load_world_config(path);

@@ -8,7 +8,8 @@
 
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/runtime/config_files.hpp"
-#include "snake_dc/runtime/publisher.hpp"
+#include "snake_dc/runtime/lifecycle_publisher.hpp"
+#include "snake_dc/runtime/rate_loop.hpp"
 #include "snake_dc/runtime/steady_clock.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/subscription.hpp"
@@ -61,10 +62,11 @@ void fill_plane(const control::DirectionalComplianceController& core, Plane plan
 
 struct ControllerComponent::Endpoints {
   explicit Endpoints(ControllerComponent& c)
-      : commands(c.participant(), topic_to_dds(c.resolve("joint_commands")), QosProfile::sensor_data()),
-        state(c.participant(), topic_to_dds(c.resolve("controller_state")), QosProfile::sensor_data()) {}
-  Publisher<snake_msgs::msg::JointCommandPubSubType> commands;
-  Publisher<snake_msgs::msg::ControllerStatePubSubType> state;
+      : commands(c, topic_to_dds(c.resolve("joint_commands")), QosProfile::sensor_data()),
+        state(c, topic_to_dds(c.resolve("controller_state")), QosProfile::sensor_data()) {}
+  // Outputs only while active (a deactivated controller commands nothing).
+  LifecyclePublisher<snake_msgs::msg::JointCommandPubSubType> commands;
+  LifecyclePublisher<snake_msgs::msg::ControllerStatePubSubType> state;
   std::unique_ptr<Subscription<sensor_msgs::msg::JointStatePubSubType>> joint_states;
   std::unique_ptr<Subscription<snake_msgs::msg::GaitCommandPubSubType>> gait;
   snake_msgs::msg::JointCommand command_msg;
@@ -177,7 +179,7 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
       participant(), topic_to_dds(resolve("joint_states")), QosProfile::sensor_data(),
       [this](const sensor_msgs::msg::JointState& js, const auto&) {
         std::unique_lock<std::mutex> guard(mutex_);
-        if (!core_ || !active_) return;
+        if (!core_ || state() != State::kActive) return;
         Endpoints& e = *endpoints_;
         const auto n_modules = static_cast<std::size_t>(core_->params().module_count);
         bool ok = js.position().size() == n_modules && js.effort().size() == n_modules;
@@ -260,30 +262,25 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
         if (strategy) core_->set_strategy(*strategy);
         log_info("gait command applied (strategy " + std::string(control::to_string(core_->params().strategy)) + ")");
       });
-  watching_ = true;
-  watchdog_ = std::thread([this] { watchdog_loop(); });
+  watchdog_ = std::make_unique<RateLoop>(0.01, [this](double) { watchdog_tick(); });
   return CallbackReturn::kSuccess;
 }
 
-void ControllerComponent::watchdog_loop() {
-  while (watching_) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    if (!active_ || holding_) continue;
-    if (steady_seconds() - last_state_wall_.load() > state_timeout_) {
-      holding_ = true;
-      log_warn("no valid joint state for " + std::to_string(state_timeout_) + " s: holding (the HAL holds the modules)");
-      std::unique_lock<std::mutex> lock(mutex_);
-      if (!endpoints_) continue;
-      auto st = endpoints_->state_msg;
-      st.holding(true);
-      st.rejected_joint_states(rejected_.load());
-      auto* publisher = &endpoints_->state;
-      lock.unlock();
-      // Outside the lock, as everywhere: an in-process subscriber gets the sample inside publish().
-      // endpoints_ outlives this loop (release() joins the watchdog first).
-      publisher->publish(st);
-    }
-  }
+void ControllerComponent::watchdog_tick() {
+  if (state() != State::kActive || holding_) return;
+  if (steady_seconds() - last_state_wall_.load() <= state_timeout_) return;
+  holding_ = true;
+  log_warn("no valid joint state for " + std::to_string(state_timeout_) + " s: holding (the HAL holds the modules)");
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (!endpoints_) return;
+  auto st = endpoints_->state_msg;
+  st.holding(true);
+  st.rejected_joint_states(rejected_.load());
+  auto* publisher = &endpoints_->state;
+  lock.unlock();
+  // Outside the lock, as everywhere: an in-process subscriber gets the sample inside publish().
+  // endpoints_ outlives this loop (release() stops the watchdog first).
+  publisher->publish(st);
 }
 
 CallbackReturn ControllerComponent::on_activate() {
@@ -291,20 +288,16 @@ CallbackReturn ControllerComponent::on_activate() {
   resync_ = true;
   last_state_wall_ = steady_seconds();
   holding_ = false;
-  active_ = true;
   return CallbackReturn::kSuccess;
 }
 
 CallbackReturn ControllerComponent::on_deactivate() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  active_ = false;
+  std::lock_guard<std::mutex> lock(mutex_);  // a step in progress finishes first
   return CallbackReturn::kSuccess;
 }
 
 void ControllerComponent::release() {
-  watching_ = false;
-  if (watchdog_.joinable()) watchdog_.join();
-  active_ = false;
+  watchdog_.reset();  // stops and joins
   std::unique_ptr<Endpoints> endpoints;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -314,14 +307,5 @@ void ControllerComponent::release() {
   endpoints.reset();  // outside the lock: a running callback may be waiting for it
 }
 
-CallbackReturn ControllerComponent::on_cleanup() {
-  release();
-  return CallbackReturn::kSuccess;
-}
-
-CallbackReturn ControllerComponent::on_shutdown(State) {
-  release();
-  return CallbackReturn::kSuccess;
-}
 
 }  // namespace snake_dc::controller

@@ -12,7 +12,7 @@ namespace {
 
 void declare_plane(ParameterDeclarations& d, const std::string& plane, const PlaneParams& p) {
   auto num = [&](const std::string& key, double value, const std::string& what) {
-    d.declare({plane + "." + key, ParameterType::kDouble, value, what, {}, {}, {}});
+    d.add_double(plane + "." + key, value, what);
   };
   num("amplitude", p.gait.amplitude, "A0, nominal amplitude of new windows, rad");
   num("spatial_frequency", p.gait.spatial_frequency, "eta, rad per body length (> 0)");
@@ -56,33 +56,29 @@ void read_plane(const Parameters& p, const std::string& plane, PlaneParams& out)
 ParameterDeclarations declare_controller_parameters() {
   const ControllerParams defaults;
   ParameterDeclarations d;
-  d.declare({"strategy", ParameterType::kString, std::string("ds"), "compliance strategy", {}, {},
-             {"nc", "pdc", "ndc", "ds", "ds_pdc"}});
-  d.declare({"planar", ParameterType::kBool, defaults.planar, "only the lateral plane moves", {}, {}, {}});
-  d.declare({"module_count", ParameterType::kInteger, std::int64_t{defaults.module_count}, "modules, head to tail", 2.0, 256.0, {}});
-  d.declare({"window_slope", ParameterType::kDouble, defaults.window_slope, "m, sigmoid slope of the windows, 1/body length", {}, {}, {}});
-  d.declare({"window_margin", ParameterType::kDouble, defaults.window_margin, "window life beyond head and tail, body lengths", {}, {}, {}});
-  d.declare({"control_period", ParameterType::kDouble, defaults.control_period, "nominal step, s", {}, {}, {}});
-  d.declare({"absition_frame", ParameterType::kString, std::string(control::to_string(defaults.absition_frame)),
-             "absition and DS mode per travelling window or per body region", {}, {}, {"window", "region"}});
-  d.declare({"region_count", ParameterType::kInteger, std::int64_t{defaults.region_count},
-             "body regions of the region frame, head to tail", 1.0, double(control::kMaxBodyRegions), {}});
-  d.declare({"absition_source", ParameterType::kString, std::string(control::to_string(defaults.absition_source)),
-             "region absition of A_d (the paper) or of the amplitude the joints reached", {}, {}, {"desired", "measured"}});
-  d.declare({"exit_rule", ParameterType::kString, std::string(control::to_string(defaults.exit_rule)),
-             "DS return to NC: absition at zero, back inside the thresholds, or threshold as nominal in eq. 7",
-             {}, {}, {"zero", "threshold", "substituted"}});
+  d.add_string("strategy", "ds", "compliance strategy").one_of({"nc", "pdc", "ndc", "ds", "ds_pdc"});
+  d.add_bool("planar", defaults.planar, "only the lateral plane moves");
+  d.add_int("module_count", defaults.module_count, "modules, head to tail").range(2.0, 256.0);
+  d.add_double("window_slope", defaults.window_slope, "m, sigmoid slope of the windows, 1/body length");
+  d.add_double("window_margin", defaults.window_margin, "window life beyond head and tail, body lengths");
+  d.add_double("control_period", defaults.control_period, "nominal step, s");
+  d.add_string("absition_frame", std::string(control::to_string(defaults.absition_frame)), "absition and DS mode per travelling window or per body region")
+      .one_of({"window", "region"});
+  d.add_int("region_count", defaults.region_count, "body regions of the region frame, head to tail")
+      .range(1.0, double(control::kMaxBodyRegions));
+  d.add_string("absition_source", std::string(control::to_string(defaults.absition_source)), "region absition of A_d (the paper) or of the amplitude the joints reached")
+      .one_of({"desired", "measured"});
+  d.add_string("exit_rule", std::string(control::to_string(defaults.exit_rule)), "DS return to NC: absition at zero, back inside the thresholds, or threshold as nominal in eq. 7")
+      .one_of({"zero", "threshold", "substituted"});
   declare_plane(d, "lateral", defaults.lateral);
   PlaneParams dorsal = defaults.dorsal;
   dorsal.gait.amplitude = 0.0;  // the paper's rock pile: dorsal A0 = 0
   declare_plane(d, "dorsal", dorsal);
-  d.declare({"friction_calibration", ParameterType::kString, std::string("startup"),
-             "friction offset: none, startup (measure on first activation) or file", {}, {},
-             {"none", "startup", "file"}});
-  d.declare({"calibration_cycles", ParameterType::kDouble, 3.0, "gait cycles measured at startup", 0.5, 100.0, {}});
-  d.declare({"calibration_file", ParameterType::kString, std::string(""),
-             "friction offsets YAML: read for 'file', written after 'startup' when set", {}, {}, {}});
-  d.declare({"state_timeout", ParameterType::kDouble, 0.1, "no joint state this long -> holding, s (wall)", 0.001, 60.0, {}});
+  d.add_string("friction_calibration", "startup", "friction offset: none, startup (measure on first activation) or file")
+      .one_of({"none", "startup", "file"});
+  d.add_double("calibration_cycles", 3.0, "gait cycles measured at startup").range(0.5, 100.0);
+  d.add_string("calibration_file", "", "friction offsets YAML: read for 'file', written after 'startup' when set");
+  d.add_double("state_timeout", 0.1, "no joint state this long -> holding, s (wall)").range(0.001, 60.0);
   return d;
 }
 

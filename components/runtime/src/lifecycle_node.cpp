@@ -128,8 +128,7 @@ LifecycleNode::LifecycleNode(Options options, ParameterDeclarations declarations
                                 (why.empty() ? "contains '/'" : why));
   if (auto why = name_error(ns_.empty() ? "/" : ns_); !why.empty())
     throw std::invalid_argument("invalid namespace '" + options_.ns + "': " + why);
-  declarations_.declare({"use_sim_time", ParameterType::kBool, false,
-                         "take time from /clock instead of the system clock", {}, {}, {}});
+  declarations_.add_bool("use_sim_time", false, "take time from /clock instead of the system clock");
   participant_ = std::make_unique<DdsParticipant>(fqn_);
   LifecycleStateMachine::Callbacks callbacks;
   callbacks.on_configure = [this](State) {

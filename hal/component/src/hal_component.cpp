@@ -38,20 +38,13 @@ struct HalComponent::Endpoints {
 
 ParameterDeclarations HalComponent::declare() {
   ParameterDeclarations d;
-  d.declare({"calibration_file", ParameterType::kString, std::string(""),
-             "module calibration YAML; empty: default SEA snake of module_count modules", {}, {}, {}});
-  d.declare({"module_count", ParameterType::kInteger, std::int64_t{16},
-             "modules when no calibration file is given", 2.0, 256.0, {}});
-  d.declare({"module_timeout", ParameterType::kDouble, 0.25,
-             "no module feedback for this long is a fault, s (wall clock)", 0.001, 60.0, {}});
-  d.declare({"command_lifetime", ParameterType::kDouble, 0.1,
-             "feedback unanswered by the controller this long gets a hold, s", 0.001, 60.0, {}});
-  d.declare({"configure_timeout", ParameterType::kDouble, 2.0,
-             "how long configure waits for the modules to answer, s", 0.01, 600.0, {}});
-  d.declare({"safe_mode", ParameterType::kString, std::string("hold"),
-             "what the modules do while inactive and after a fault", {}, {}, {"hold", "limp"}});
-  d.declare({"velocity_cutoff", ParameterType::kDouble, 20.0,
-             "joint velocity low-pass cutoff, Hz (0: unfiltered)", 0.0, 10000.0, {}});
+  d.add_string("calibration_file", "", "module calibration YAML; empty: default SEA snake of module_count modules");
+  d.add_int("module_count", 16, "modules when no calibration file is given").range(2.0, 256.0);
+  d.add_double("module_timeout", 0.25, "no module feedback for this long is a fault, s (wall clock)").range(0.001, 60.0);
+  d.add_double("command_lifetime", 0.1, "feedback unanswered by the controller this long gets a hold, s").range(0.001, 60.0);
+  d.add_double("configure_timeout", 2.0, "how long configure waits for the modules to answer, s").range(0.01, 600.0);
+  d.add_string("safe_mode", "hold", "what the modules do while inactive and after a fault").one_of({"hold", "limp"});
+  d.add_double("velocity_cutoff", 20.0, "joint velocity low-pass cutoff, Hz (0: unfiltered)").range(0.0, 10000.0);
   return d;
 }
 
@@ -159,8 +152,8 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
     }
   }
   configured_ = true;
-  watching_ = true;
-  watchdog_ = std::thread([this] { watchdog_loop(); });
+  faulted_ = false;
+  watchdog_ = std::make_unique<RateLoop>(0.005, [this](double) { watchdog_tick(); });
   log_info("configured: " + std::to_string(calibration.modules.size()) + " modules answered");
   return CallbackReturn::kSuccess;
 }
@@ -213,21 +206,19 @@ void HalComponent::handle_feedback(const modules::FeedbackFrame& frame) {
   if (send_diagnostics) e.diagnostics.publish(e.diag_msg);
 }
 
-void HalComponent::watchdog_loop() {
-  while (watching_) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    std::string fault;
-    std::optional<modules::CommandFrame> hold;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (!core_) continue;
-      hold = core_->on_tick(steady_seconds(), fault);
-    }
-    if (hold) bus_->write(*hold);
-    if (!fault.empty()) {
-      raise_error("module fault: " + fault);
-      return;
-    }
+void HalComponent::watchdog_tick() {
+  if (faulted_) return;  // raised once; the worker's cleanup stops this loop
+  std::string fault;
+  std::optional<modules::CommandFrame> hold;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!core_) return;
+    hold = core_->on_tick(steady_seconds(), fault);
+  }
+  if (hold) bus_->write(*hold);
+  if (!fault.empty()) {
+    faulted_ = true;
+    raise_error("module fault: " + fault);
   }
 }
 
@@ -249,20 +240,13 @@ CallbackReturn HalComponent::on_deactivate() {
 }
 
 void HalComponent::release() {
-  watching_ = false;
-  if (watchdog_.joinable() && watchdog_.get_id() != std::this_thread::get_id()) watchdog_.join();
-  else if (watchdog_.joinable()) watchdog_.detach();
+  watchdog_.reset();  // stops and joins (never called from the watchdog: raise_error queues)
   if (bus_) bus_->close();
   std::lock_guard<std::mutex> lock(mutex_);
   configured_ = false;
   endpoints_.reset();
   bus_.reset();
   core_.reset();
-}
-
-CallbackReturn HalComponent::on_cleanup() {
-  release();
-  return CallbackReturn::kSuccess;
 }
 
 CallbackReturn HalComponent::on_shutdown(State previous) {

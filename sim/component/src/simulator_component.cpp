@@ -42,34 +42,32 @@ struct SimulatorComponent::Endpoints {
 
 ParameterDeclarations SimulatorComponent::declare() {
   ParameterDeclarations d;
-  d.declare({"world_file", ParameterType::kString, std::string("worlds/peg_array.yaml"),
-             "world YAML (config/worlds/*.yaml)", {}, {}, {}});
-  d.declare({"robot_file", ParameterType::kString, std::string("robots/sea_snake.urdf"),
-             "robot URDF", {}, {}, {}});
-  d.declare({"mode", ParameterType::kString, std::string("lockstep"),
-             "lockstep: one control period per command (deterministic); realtime: wall clock pace",
-             {}, {}, {"lockstep", "realtime"}});
-  d.declare({"physics_step", ParameterType::kDouble, 0.001, "DART time step, s", 1e-5, 0.01, {}});
-  d.declare({"control_period", ParameterType::kDouble, 0.005, "module feedback period, s", 1e-4, 1.0, {}});
-  d.declare({"seed", ParameterType::kInteger, std::int64_t{-1}, "world seed (-1: the world file's)", -1.0, 4294967295.0, {}});
-  d.declare({"random_start", ParameterType::kBool, false, "draw the start pose from the seed", {}, {}, {}});
-  d.declare({"start_seed", ParameterType::kInteger, std::int64_t{-1}, "seed of a random start pose (-1: the world file's)", -1.0, 4294967295.0, {}});
-  d.declare({"pose_jitter", ParameterType::kDouble, 0.0, "std of start position jitter, m", 0.0, 1.0, {}});
-  d.declare({"noise_seed", ParameterType::kInteger, std::int64_t{0}, "seed of noise and jitter (0: from the world seed)", 0.0, 4294967295.0, {}});
-  d.declare({"angle_noise", ParameterType::kDouble, 0.0, "std of joint angle noise, rad", 0.0, 1.0, {}});
-  d.declare({"torque_noise", ParameterType::kDouble, 0.0, "std of sensed torque noise, N·m", 0.0, 10.0, {}});
-  d.declare({"encoder_resolution", ParameterType::kDouble, 0.0, "output encoder quantum, rad (0: ideal)", 0.0, 1.0, {}});
+  d.add_string("world_file", "worlds/peg_array.yaml", "world YAML (config/worlds/*.yaml)");
+  d.add_string("robot_file", "robots/sea_snake.urdf", "robot URDF");
+  d.add_string("mode", "lockstep", "lockstep: one control period per command (deterministic); realtime: wall clock pace")
+      .one_of({"lockstep", "realtime"});
+  d.add_double("physics_step", 0.001, "DART time step, s").range(1e-5, 0.01);
+  d.add_double("control_period", 0.005, "module feedback period, s").range(1e-4, 1.0);
+  d.add_int("seed", -1, "world seed (-1: the world file's)").range(-1.0, 4294967295.0);
+  d.add_bool("random_start", false, "draw the start pose from the seed");
+  d.add_int("start_seed", -1, "seed of a random start pose (-1: the world file's)").range(-1.0, 4294967295.0);
+  d.add_double("pose_jitter", 0.0, "std of start position jitter, m").range(0.0, 1.0);
+  d.add_int("noise_seed", 0, "seed of noise and jitter (0: from the world seed)").range(0.0, 4294967295.0);
+  d.add_double("angle_noise", 0.0, "std of joint angle noise, rad").range(0.0, 1.0);
+  d.add_double("torque_noise", 0.0, "std of sensed torque noise, N·m").range(0.0, 10.0);
+  d.add_double("encoder_resolution", 0.0, "output encoder quantum, rad (0: ideal)").range(0.0, 1.0);
   const modules::SeaActuatorParams actuator;
-  d.declare({"actuator.position_gain", ParameterType::kDouble, actuator.position_gain,
-             "Kp of each module's motor position loop, N·m/rad", 0.1, 1e4, {}});
-  d.declare({"actuator.velocity_gain", ParameterType::kDouble, actuator.velocity_gain,
-             "Kd of each module's motor position loop, N·m·s/rad", 0.0, 1e3, {}});
-  d.declare({"actuator.spring_stiffness", ParameterType::kDouble, actuator.spring_stiffness,
-             "series spring of each module, N·m/rad (the HAL's calibration must use the same)", 0.1, 1e4, {}});
-  d.declare({"ground_truth_period", ParameterType::kDouble, 0.02, "ground truth period, s of sim time", 0.001, 10.0, {}});
-  d.declare({"idle_feedback_rate", ParameterType::kDouble, 50.0, "feedback rate while paused, Hz (wall)", 1.0, 1000.0, {}});
-  d.declare({"latency_report", ParameterType::kString, std::string(""), "write loop-latency statistics here on deactivate", {}, {}, {}});
-  d.declare({"latency_warmup", ParameterType::kDouble, 1.0, "sim time before loop latency counts (first cycles wake caches and discovery), s", 0.0, 1e6, {}});
+  d.add_double("actuator.position_gain", actuator.position_gain, "Kp of each module's motor position loop, N·m/rad")
+      .range(0.1, 1e4);
+  d.add_double("actuator.velocity_gain", actuator.velocity_gain, "Kd of each module's motor position loop, N·m·s/rad")
+      .range(0.0, 1e3);
+  d.add_double("actuator.spring_stiffness", actuator.spring_stiffness, "series spring of each module, N·m/rad (the HAL's calibration must use the same)")
+      .range(0.1, 1e4);
+  d.add_double("ground_truth_period", 0.02, "ground truth period, s of sim time").range(0.001, 10.0);
+  d.add_double("idle_feedback_rate", 50.0, "feedback rate while paused, Hz (wall)").range(1.0, 1000.0);
+  d.add_string("latency_report", "", "write loop-latency statistics here on deactivate");
+  d.add_double("latency_warmup", 1.0, "sim time before loop latency counts (first cycles wake caches and discovery), s")
+      .range(0.0, 1e6);
   return d;
 }
 
@@ -366,14 +364,5 @@ void SimulatorComponent::release() {
   simulator_.reset();
 }
 
-CallbackReturn SimulatorComponent::on_cleanup() {
-  release();
-  return CallbackReturn::kSuccess;
-}
-
-CallbackReturn SimulatorComponent::on_shutdown(State) {
-  release();
-  return CallbackReturn::kSuccess;
-}
 
 }  // namespace snake_dc::sim

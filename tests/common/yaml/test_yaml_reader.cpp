@@ -20,7 +20,9 @@ std::string write(const std::string& name, const std::string& text) {
 /// The error text of `read(reader, root)` on a file holding `text`, without the path.
 template <class Read>
 std::string error_of(const std::string& text, Read read) {
-  const std::string path = write("reader.yaml", text);
+  // One file per test: ctest runs the tests of this file in parallel processes.
+  const std::string path = write(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                     "_reader.yaml", text);
   try {
     const YAML::Node root = Reader::load(path, "test file");
     read(Reader{path}, root);

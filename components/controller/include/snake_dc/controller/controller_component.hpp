@@ -78,22 +78,18 @@ class ControllerComponent : public runtime::LifecycleNode {
   runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
   runtime::CallbackReturn on_activate() override;
   runtime::CallbackReturn on_deactivate() override;
-  runtime::CallbackReturn on_cleanup() override;
-  runtime::CallbackReturn on_shutdown(runtime::State previous) override;
+  void release() override;
 
  private:
   struct Endpoints;
-  void release();
-  void watchdog_loop();
+  void watchdog_tick();
 
   std::mutex mutex_;
   std::unique_ptr<control::DirectionalComplianceController> core_;
   std::unique_ptr<Endpoints> endpoints_;
-  std::atomic<bool> active_{false};
   std::atomic<bool> holding_{false};
   std::atomic<std::uint32_t> rejected_{0};
-  std::atomic<bool> watching_{false};
-  std::thread watchdog_;
+  std::unique_ptr<runtime::RateLoop> watchdog_;  // state timeout, every 10 ms of wall time
   std::atomic<double> last_state_wall_{0.0};
   double state_timeout_ = 0.1;
   // Gait clock: state stamp minus the time spent inactive, so a re-activation resumes the phase.

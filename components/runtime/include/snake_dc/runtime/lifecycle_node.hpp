@@ -85,9 +85,17 @@ class LifecycleNode {
   virtual CallbackReturn on_configure(const Parameters& parameters) = 0;
   virtual CallbackReturn on_activate() { return CallbackReturn::kSuccess; }
   virtual CallbackReturn on_deactivate() { return CallbackReturn::kSuccess; }
-  /// Release what on_configure created.
-  virtual CallbackReturn on_cleanup() { return CallbackReturn::kSuccess; }
-  virtual CallbackReturn on_shutdown(State /*previous*/) { return CallbackReturn::kSuccess; }
+  /// Drops what on_configure created (joining its threads first); idempotent. The default
+  /// cleanup and shutdown call it.
+  virtual void release() {}
+  virtual CallbackReturn on_cleanup() {
+    release();
+    return CallbackReturn::kSuccess;
+  }
+  virtual CallbackReturn on_shutdown(State /*previous*/) {
+    release();
+    return CallbackReturn::kSuccess;
+  }
   /// Put the hardware in a safe state; SUCCESS -> unconfigured, otherwise finalized.
   virtual CallbackReturn on_error(State /*previous*/) { return CallbackReturn::kSuccess; }
   /// Starts serving change_state requests (those that came earlier wait). Every concrete

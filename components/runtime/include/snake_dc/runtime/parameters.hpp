@@ -32,6 +32,15 @@ struct ParameterDescriptor {
   std::optional<double> min;                  ///< inclusive, numbers (and array elements)
   std::optional<double> max;
   std::vector<std::string> choices;           ///< allowed strings, when not empty
+
+  /// Bounds: [lo, hi], >= lo, <= hi (numbers, and every element of a double array).
+  ParameterDescriptor& range(double lo, double hi) { min = lo; max = hi; return *this; }
+  ParameterDescriptor& at_least(double lo) { min = lo; return *this; }
+  ParameterDescriptor& at_most(double hi) { max = hi; return *this; }
+  /// The allowed values of a string.
+  ParameterDescriptor& one_of(std::vector<std::string> allowed) { choices = std::move(allowed); return *this; }
+  /// No default: the parameter must be given.
+  ParameterDescriptor& required() { default_value.reset(); return *this; }
 };
 
 /// A component's declared parameters.
@@ -39,6 +48,17 @@ class ParameterDeclarations {
  public:
   /// Declares one parameter (names are unique; a second declaration replaces the first).
   ParameterDeclarations& declare(ParameterDescriptor descriptor);
+  /// Declares a parameter of each type with its default and description (with units); the
+  /// result takes range()/at_least()/one_of()/required():
+  ///   d.add_double("lateral.stiffness", 5.0, "K, N·m/rad").at_least(0.0);
+  ParameterDescriptor& add_bool(const std::string& name, bool value, const std::string& description);
+  ParameterDescriptor& add_int(const std::string& name, std::int64_t value, const std::string& description);
+  ParameterDescriptor& add_double(const std::string& name, double value, const std::string& description);
+  ParameterDescriptor& add_string(const std::string& name, const std::string& value, const std::string& description);
+  ParameterDescriptor& add_double_array(const std::string& name, std::vector<double> value,
+                                        const std::string& description);
+  ParameterDescriptor& add_string_array(const std::string& name, std::vector<std::string> value,
+                                        const std::string& description);
   const ParameterDescriptor* find(const std::string& name) const;
   const std::map<std::string, ParameterDescriptor>& all() const { return declared_; }
 

@@ -62,16 +62,15 @@ class HalComponent : public runtime::LifecycleNode {
   runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
   runtime::CallbackReturn on_activate() override;
   runtime::CallbackReturn on_deactivate() override;
-  runtime::CallbackReturn on_cleanup() override;
   runtime::CallbackReturn on_shutdown(runtime::State previous) override;
   runtime::CallbackReturn on_error(runtime::State previous) override;
+  void release() override;
 
  private:
   struct Endpoints;
   void handle_feedback(const modules::FeedbackFrame& frame);
-  void watchdog_loop();
+  void watchdog_tick();
   void write_outside_lock(std::optional<modules::CommandFrame> frame);
-  void release();
 
   BusFactory bus_factory_;
   mutable std::mutex mutex_;
@@ -81,8 +80,8 @@ class HalComponent : public runtime::LifecycleNode {
   modules::ModuleMode safe_mode_ = modules::ModuleMode::kHold;
   double configure_timeout_ = 2.0;
   std::atomic<bool> configured_{false};
-  std::atomic<bool> watching_{false};
-  std::thread watchdog_;
+  std::unique_ptr<runtime::RateLoop> watchdog_;
+  std::atomic<bool> faulted_{false};  // lifetimes and module timeout, every 5 ms of wall time
   std::uint64_t feedback_count_ = 0;
 };
 

@@ -80,15 +80,13 @@ class SimulatorComponent : public runtime::LifecycleNode {
   runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
   runtime::CallbackReturn on_activate() override;
   runtime::CallbackReturn on_deactivate() override;
-  runtime::CallbackReturn on_cleanup() override;
-  runtime::CallbackReturn on_shutdown(runtime::State previous) override;
+  void release() override;
 
  private:
   struct Endpoints;
   void loop();
   void publish_feedback();
   void publish_ground_truth();
-  void release();
   /// Rebuilds the world (see ~/reset); returns "" or the error.
   std::string reset(std::int64_t seed, bool random_start, double pose_jitter, std::int64_t noise_seed);
   /// "start (x, y, heading h)" of the current world.
