@@ -1,3 +1,3 @@
-add_subdirectory(controller/core)
+add_subdirectory(control)
 add_subdirectory(runtime)
 add_subdirectory(controller)

@@ -62,7 +62,8 @@ add_test(NAME architecture_layers
 set_tests_properties(architecture_layers PROPERTIES TIMEOUT 120 LABELS architecture)
 
 if(SNAKE_DC_BUILD_SIM)
-  snake_dc_add_test(test_simulator SOURCES sim/test_simulator.cpp sim/test_loop_latency_meter.cpp
+  snake_dc_add_test(test_simulator SOURCES sim/test_snake_simulator.cpp sim/test_world_config.cpp
+    sim/test_simulator_component.cpp sim/test_loop_latency_meter.cpp
     LIBS snake_dc::sim snake_dc::control_core LABELS sim TIMEOUT 300)
 endif()
 
@@ -72,6 +73,7 @@ if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_hal_with_simulator SOURCES hal/test_hal_with_simulator.cpp
     LIBS snake_dc::hal snake_dc::sim LABELS hal TIMEOUT 180)
   snake_dc_add_test(test_e2e SOURCES e2e/test_bringup.cpp e2e/test_command_lines.cpp
+    architecture/test_component_headers.cpp
     LIBS snake_dc::runtime LABELS e2e TIMEOUT 400)
   add_dependencies(test_e2e snake_launch snake_sim snake_hal snake_controller snake_experiment snakectl)
   if(SNAKE_DC_BUILD_BENCHMARKS)

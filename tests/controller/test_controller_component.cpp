@@ -2,6 +2,8 @@
 // states, deactivation.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <filesystem>
 #include <mutex>
 
@@ -34,6 +36,7 @@ struct Rig {
   bool saw_holding = false;
   std::size_t windows_seen = 0;
   std::string last_strategy;
+  std::set<std::string> strategies_seen;
   double last_nominal = 0.0;
 
   explicit Rig(std::vector<std::string> overrides = {"friction_calibration:=none"}) {
@@ -50,8 +53,16 @@ struct Rig {
           saw_holding |= s.holding();
           windows_seen = std::max(windows_seen, s.lateral().windows().size());
           last_strategy = s.strategy();
+          strategies_seen.insert(s.strategy());
           if (!s.lateral().windows().empty()) last_nominal = s.lateral().windows()[0].nominal_amplitude();
         });
+  }
+  /// Whether a command answered the joint state stamped `t`.
+  bool answered(double t) {
+    std::lock_guard<std::mutex> lock(m);
+    for (const auto& c : got)
+      if (to_ns(c.header().stamp()) == static_cast<std::int64_t>(t * 1e9)) return true;
+    return false;
   }
   void send(double t, std::vector<double> q, std::vector<double> effort) {
     sensor_msgs::msg::JointState js;
@@ -81,15 +92,13 @@ TEST(ControllerComponent, StepsOnJointStatesRejectsMalformedOnesAndReportsStalen
   ASSERT_EQ(rig.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess);
   ASSERT_TRUE(wait_until([&] { return rig.states->matched() > 0 && rig.commands->matched() > 0; }));
   const std::vector<double> zeros(16, 0.0);
-  rig.send(0.0, zeros, zeros);  // inactive: no command
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_EQ(rig.count(), 0u);
+  // Inactive: no command. The states below come after it on the same reliable writer, so once
+  // they are answered this one was seen and ignored (no waiting for "nothing arrived").
+  rig.send(9.0, zeros, zeros);
   ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
-  for (int k = 0; k < 20; ++k) {
-    rig.send(0.005 * k, zeros, zeros);
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
+  for (int k = 0; k < 20; ++k) rig.send(0.005 * k, zeros, zeros);
   ASSERT_TRUE(wait_until([&] { return rig.count() >= 20; }));
+  EXPECT_FALSE(rig.answered(9.0));
   {
     std::lock_guard<std::mutex> lock(rig.m);
     EXPECT_EQ(to_ns(rig.got.back().header().stamp()), static_cast<std::int64_t>(0.005 * 19 * 1e9));  // answers its state
@@ -106,8 +115,7 @@ TEST(ControllerComponent, StepsOnJointStatesRejectsMalformedOnesAndReportsStalen
   inf[0] = INFINITY;
   rig.send(0.21, zeros, inf);
   ASSERT_TRUE(wait_until([&] { return rig.node->rejected_joint_states() == 3u; }));
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  EXPECT_EQ(rig.count(), before);
+  EXPECT_EQ(rig.count(), before);  // counted in the callback that returned without publishing
   // No states: holding is reported after state_timeout (0.1 s); states back: resumes.
   ASSERT_TRUE(wait_until([&] { return rig.node->holding(); }, std::chrono::milliseconds(2000)));
   ASSERT_TRUE(wait_until([&] {
@@ -119,10 +127,11 @@ TEST(ControllerComponent, StepsOnJointStatesRejectsMalformedOnesAndReportsStalen
   EXPECT_GE(rig.windows_seen, 3u);
   // Deactivated: states are no longer answered.
   ASSERT_EQ(rig.node->trigger(Transition::kDeactivate).callback_return, CallbackReturn::kSuccess);
-  const std::size_t stopped = rig.count();
   rig.send(0.305, zeros, zeros);
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_EQ(rig.count(), stopped);
+  ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
+  rig.send(0.31, zeros, zeros);  // after it on the same writer: its answer means 0.305 was seen
+  ASSERT_TRUE(wait_until([&] { return rig.answered(0.31); }));
+  EXPECT_FALSE(rig.answered(0.305));
 }
 
 TEST(ControllerComponent, GaitCommandsChangeStrategyAndAmplitudeWhileActiveAndBadOnesAreRefused) {
@@ -136,7 +145,6 @@ TEST(ControllerComponent, GaitCommandsChangeStrategyAndAmplitudeWhileActiveAndBa
   auto step_until = [&](const std::function<bool()>& done) {
     return wait_until([&] {
       rig.send(t += 0.005, zeros, zeros);
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
       std::lock_guard<std::mutex> lock(rig.m);
       return done();
     });
@@ -153,11 +161,15 @@ TEST(ControllerComponent, GaitCommandsChangeStrategyAndAmplitudeWhileActiveAndBa
   g.strategy("pdc");
   g.lateral().spatial_frequency(-1.0);  // invalid: the whole command is refused
   gait.publish(g);
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_TRUE(step_until([&] { return true; }));
+  // A valid command after it on the same reliable writer: once it applies, the invalid one was seen.
+  g.strategy("nc");
+  g.lateral().spatial_frequency(2.0 * M_PI);
+  g.lateral().amplitude(0.45);
+  gait.publish(g);
+  ASSERT_TRUE(step_until([&] { return std::abs(rig.last_nominal - 0.45) < 1e-12; }));
   std::lock_guard<std::mutex> lock(rig.m);
   EXPECT_EQ(rig.last_strategy, "nc");
-  EXPECT_DOUBLE_EQ(rig.last_nominal, 0.4);
+  EXPECT_EQ(rig.strategies_seen.count("pdc"), 0u);  // never applied, not even for one step
 }
 
 TEST(ControllerComponent, CalibrationFileRoundTripsPerRegionOffsetsAndRefusesTheWrongCount) {

@@ -146,7 +146,7 @@ TEST_F(Fixture, ModuleTimeoutIsAFault) {
 
 TEST_F(Fixture, LimpSafeModeAndVelocityFilter) {
   HalParams p;
-  p.inactive_mode = ModuleMode::kLimp;
+  p.safe_mode = ModuleMode::kLimp;
   p.velocity_cutoff_hz = 1.0;
   HalCore limp(cal, p);
   auto f = frame_for(cal, 1, 0);

@@ -81,7 +81,7 @@ HalSetup hal_setup_from(const Parameters& p) {
   setup.params.module_timeout = p.get_double("module_timeout");
   setup.params.command_lifetime = p.get_double("command_lifetime");
   setup.params.velocity_cutoff_hz = p.get_double("velocity_cutoff");
-  setup.params.inactive_mode = p.get_string("safe_mode") == "limp" ? modules::ModuleMode::kLimp : modules::ModuleMode::kHold;
+  setup.params.safe_mode = p.get_string("safe_mode") == "limp" ? modules::ModuleMode::kLimp : modules::ModuleMode::kHold;
   return setup;
 }
 
@@ -95,7 +95,7 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
   }
   RobotCalibration calibration = setup.calibration;
   const HalParams params = setup.params;
-  safe_mode_ = params.inactive_mode;
+  safe_mode_ = params.safe_mode;
   configure_timeout_ = p.get_double("configure_timeout");
   {
     auto endpoints = std::make_unique<Endpoints>(*this);

@@ -100,7 +100,7 @@ bool HalCore::on_feedback(const modules::FeedbackFrame& frame, double now, Joint
   }
   if (!have_setpoint_) last_setpoint_ = states.position;
   if (!active_) {
-    immediate = safe_frame(params_.inactive_mode);
+    immediate = safe_frame(params_.safe_mode);
     newest_answered_ = true;
   } else if (repeat && newest_answered_ && last_answer_ && last_answer_->feedback_sequence == frame.sequence) {
     immediate = last_answer_;

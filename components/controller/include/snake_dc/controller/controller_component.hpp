@@ -9,11 +9,16 @@
 /// The controller steps once per joint state (the HAL publishes one per module feedback), with
 /// the state's stamp as time, so a lockstep run is deterministic. External torque = -effort.
 /// Parameters: every field of control::ControllerParams under the same dotted names
-///   (strategy, planar, module_count, window_slope, window_margin, control_period,
-///    absition_frame, region_count, absition_source, exit_rule, lateral.amplitude ... lateral.zero_amplitude_threshold, dorsal.*), and
+///   (--print-parameters gives types, defaults and ranges):
+///   strategy, planar, module_count, window_slope, window_margin, control_period,
+///   absition_frame, region_count, absition_source, exit_rule;
+///   lateral.* and dorsal.* (one set per plane): amplitude, spatial_frequency, temporal_frequency,
+///   offset, phase, mass, damping, stiffness, amplitude_min, amplitude_max, threshold_lower,
+///   threshold_upper, threshold_scale, torque_deadband, zero_amplitude_threshold; and
 ///   friction_calibration ("none" | "startup" | "file"), calibration_cycles (gait cycles, 3),
 ///   calibration_file (YAML with lateral/dorsal offsets and optional per-region lists
-///   lateral_regions/dorsal_regions: read for "file", written after "startup" when set), state_timeout (s, 0.1, wall clock).
+///   lateral_regions/dorsal_regions: read for "file", written after "startup" when set),
+///   state_timeout (s, 0.1, wall clock); use_sim_time (every node).
 /// Lifecycle:
 ///   configure   validate parameters (each violation names its parameter and range: FAILURE,
 ///               stays unconfigured), build the core, create the endpoints.
@@ -23,6 +28,9 @@
 ///               joint state for state_timeout -> holding is reported (the HAL holds the
 ///               modules), and the controller resumes when states return.
 ///   deactivate  command output off: the HAL answers with its safe mode, the snake stops.
+/// Threads: the DDS listener thread steps the core on each joint state (under the component's
+/// mutex, publishing outside it); the watchdog (a RateLoop, every 10 ms of wall time) reports
+/// holding when joint states stop; the lifecycle worker runs the transitions.
 
 #include <atomic>
 #include <memory>

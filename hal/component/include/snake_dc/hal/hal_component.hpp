@@ -11,7 +11,8 @@
 /// Parameters:
 ///   calibration_file (string, ""): module calibration YAML; "" = default SEA snake of module_count
 ///   module_count (int, 16), module_timeout (s, 0.25), command_lifetime (s, 0.1),
-///   configure_timeout (s, 2.0), safe_mode ("hold" | "limp"), velocity_cutoff (Hz, 20)
+///   configure_timeout (s, 2.0), safe_mode ("hold" | "limp"), velocity_cutoff (Hz, 20);
+///   use_sim_time (every node)
 /// Lifecycle (as ros2_control hardware interfaces):
 ///   configure   load calibration, open the bus, wait for feedback: exactly the calibrated ids
 ///               must answer (missing, unexpected or duplicate ids -> FAILURE naming them).
@@ -23,6 +24,9 @@
 ///   deactivate  back to inactive: modules get safe_mode.
 ///   fault       no feedback for module_timeout -> error processing: commands stop, the modules
 ///               get safe_mode once more, the node ends unconfigured with the fault in last_error.
+/// Threads: the bus's receive thread turns each feedback into joint states and answers it; the
+/// DDS listener thread takes joint commands; the watchdog (a RateLoop, every 5 ms of wall time)
+/// enforces command_lifetime and module_timeout; the lifecycle worker runs the transitions.
 
 #include <atomic>
 #include <memory>

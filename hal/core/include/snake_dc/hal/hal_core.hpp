@@ -19,7 +19,7 @@ namespace snake_dc::hal {
 struct HalParams {
   double module_timeout = 0.25;     ///< no feedback for this long -> fault, s (wall clock)
   double command_lifetime = 0.1;    ///< a feedback unanswered this long gets a hold, s
-  modules::ModuleMode inactive_mode = modules::ModuleMode::kHold;  ///< what modules do while inactive: hold or limp
+  modules::ModuleMode safe_mode = modules::ModuleMode::kHold;  ///< what modules do while inactive: hold or limp
   double velocity_cutoff_hz = 20.0; ///< joint velocity low-pass, Hz (0: raw)
 };
 

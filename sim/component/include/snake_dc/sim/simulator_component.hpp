@@ -11,12 +11,13 @@
 ///   mode ("lockstep" | "realtime"), physics_step (s, 0.001), control_period (s, 0.005),
 ///   seed (int, -1: the world file's), random_start (bool, false), start_seed (int, -1: the world
 ///   file's start.seed; draws a random start over the same obstacles), pose_jitter (m, 0),
+///   noise_seed (int, 0: from the world seed; seeds noise and jitter),
 ///   angle_noise (rad, 0), torque_noise (N·m, 0), encoder_resolution (rad, 0),
 ///   ground_truth_period (s, 0.02), idle_feedback_rate (Hz, 50), latency_report (string, ""):
 ///   file to write the loop-latency statistics to on deactivate (they are also logged),
 ///   latency_warmup (s of sim time, 1): cycles before it are not counted,
 ///   actuator.position_gain / actuator.velocity_gain / actuator.spring_stiffness (every module's
-///   motor loop and series spring; defaults modules::SeaActuatorParams)
+///   motor loop and series spring; defaults modules::SeaActuatorParams); use_sim_time (every node)
 /// Lifecycle:
 ///   configure   builds the world (a bad world file or a start pose inside a peg is a FAILURE
 ///               naming the problem); the modules then answer: feedback at idle_feedback_rate

@@ -1,0 +1,64 @@
+// Each component's header follows the template (Topics, Parameters, Lifecycle, Threads) and names
+// every parameter the component declares (its --print-parameters), so the header cannot drift
+// from the code.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "../helpers/test_support.hpp"
+
+using snake_dc::test::built;
+using snake_dc::test::run_command;
+using snake_dc::test::source;
+
+namespace {
+
+/// The leading comment block of a header.
+std::string header_comment(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, text;
+  while (std::getline(in, line)) {
+    if (line.rfind("#pragma", 0) == 0) continue;
+    if (line.rfind("///", 0) != 0) break;
+    text += line.substr(3) + "\n";
+  }
+  return text;
+}
+
+bool names(const std::string& comment, const std::string& parameter) {
+  if (std::regex_search(comment, std::regex("\\b" + std::regex_replace(parameter, std::regex("\\."), "\\.") + "\\b")))
+    return true;
+  // "lateral.* and dorsal.*: amplitude, ..." covers lateral.amplitude.
+  const auto dot = parameter.find('.');
+  if (dot == std::string::npos) return false;
+  return comment.find(parameter.substr(0, dot) + ".*") != std::string::npos &&
+         std::regex_search(comment, std::regex("\\b" + parameter.substr(dot + 1) + "\\b"));
+}
+
+}  // namespace
+
+TEST(ComponentHeaders, FollowTheTemplateAndNameEveryDeclaredParameter) {
+  const std::vector<std::pair<std::string, std::string>> components = {
+      {"components/controller/snake_controller", "components/controller/include/snake_dc/controller/controller_component.hpp"},
+      {"hal/component/snake_hal", "hal/component/include/snake_dc/hal/hal_component.hpp"},
+      {"sim/component/snake_sim", "sim/component/include/snake_dc/sim/simulator_component.hpp"},
+  };
+  for (const auto& [exe, header] : components) {
+    const std::string comment = header_comment(source(header));
+    for (const char* section : {"Topics", "Parameters:", "Lifecycle", "Threads:"})
+      EXPECT_NE(comment.find(section), std::string::npos) << header << " has no '" << section << "' section";
+    std::string out;
+    ASSERT_EQ(run_command({built(exe), "--print-parameters"}, out), 0) << out;
+    std::istringstream lines(out);
+    int declared = 0;
+    for (std::string line; std::getline(lines, line);) {
+      if (line.empty() || line[0] == ' ') continue;  // descriptions are indented
+      const std::string parameter = line.substr(0, line.find(' '));
+      ++declared;
+      EXPECT_TRUE(names(comment, parameter)) << header << " does not name parameter '" << parameter << "'";
+    }
+    EXPECT_GT(declared, 5) << exe;
+  }
+}

@@ -1,0 +1,89 @@
+// World files: each bad one refused with its own message; start poses and peg placement.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "sim_test_support.hpp"
+
+using namespace snake_dc;
+using namespace snake_dc::test;
+
+namespace {
+
+std::string world_error(const std::string& text) {
+  const std::string path = ::testing::TempDir() +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_world.yaml";
+  std::ofstream(path) << text;
+  try {
+    auto w = sim::load_world_config(path);
+    sim::SnakeSimulator s(w, sim_params());
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    return what.rfind(path, 0) == 0 ? what.substr(path.size()) : what;
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(WorldFiles, StartSeedDrawsAnotherPoseOverTheSameObstacles) {
+  auto w = shipped_world("experiment_peg_array");
+  w.start.seed = 11;
+  sim::SnakeSimulator a(w, sim_params());
+  w.start.seed = 12;
+  sim::SnakeSimulator b(w, sim_params());
+  w.start.seed = 11;
+  sim::SnakeSimulator c(w, sim_params());
+  EXPECT_NE(a.start().heading, b.start().heading);
+  EXPECT_EQ(a.start().heading, c.start().heading);
+  ASSERT_EQ(a.obstacles().size(), b.obstacles().size());
+  EXPECT_EQ(a.obstacles()[17].x, b.obstacles()[17].x);
+  EXPECT_GE(a.start().x, -1.0);
+  EXPECT_LE(a.start().x, 1.0);
+}
+
+TEST(WorldFiles, EachBadWorldFileIsRefusedWithItsOwnMessage) {
+  EXPECT_EQ(world_error("world:\n  terrain: lava\n"), ":2: key 'world.terrain': expected one of flat, peg_array, rock_pile, got 'lava'");
+  EXPECT_EQ(world_error("world:\n  terrian: flat\n"),
+            ":2: unknown key 'world.terrian' (expected one of ground_friction, lateral_friction, name, "
+            "obstacle_friction, pegs, rocks, seed, start, terrain)");
+  EXPECT_EQ(world_error("world:\n  ground_friction: -1\n"), ":2: key 'world.ground_friction': expected a number in [0, 5], got '-1'");
+  EXPECT_EQ(world_error("world:\n  pegs: {radius: wide}\n"), ":2: key 'pegs.radius': expected a number in [0.001, 1], got 'wide'");
+  EXPECT_EQ(world_error("world:\n  pegs:\n    region: {x_min: 2, x_max: 1}\n"),
+            ":3: key 'pegs.region': expected x_min < x_max and y_min < y_max");
+  EXPECT_EQ(world_error("world:\n  pegs: {layout: grid, spacing: 0.03, radius: 0.02}\n"),
+            ":2: key 'pegs.spacing': expected more than 2 x radius so pegs do not overlap");
+  EXPECT_EQ(world_error("world: [1, 2\n").rfind(":2: YAML syntax error", 0), 0u);
+  EXPECT_EQ(world_error("terrain: flat\n"), ": expected a top-level 'world:' map");
+  EXPECT_EQ(world_error("world:\n  terrain: flat\n  ground_friction: 0.3\n  ground_friction: 0.6\n"),
+            ":4: duplicate key 'world.ground_friction' (first at line 3)");
+  EXPECT_EQ(world_error("world:\n  terrain: peg_array\n  pegs: {layout: grid, spacing: 0.3, region: {x_min: -0.3, x_max: 0.3, y_min: -0.3, y_max: 0.3}}\n"),
+            "start pose (x 0.000000, y 0.000000, heading 0.000000) intersects the peg at (-0.300000, 0.000000): "
+            "clearance -0.045500 m < 0.030000 m");
+  try {
+    sim::load_world_config("/nonexistent.yaml");
+    FAIL();
+  } catch (const sim::WorldConfigError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent.yaml: cannot open world file");
+  }
+}
+
+#include "snake_dc/runtime/service.hpp"
+#include "snake_dc/sim/simulator_component.hpp"
+#include "snake_msgs/srv/ResetSimulationPubSubTypes.h"
+
+TEST(WorldFiles, RandomPegsKeepTheirClearanceFromTheStartBody) {
+  auto w = shipped_world("peg_array");
+  w.start.clearance = 0.05;
+  const auto pegs = sim::place_obstacles(w);
+  ASSERT_GT(pegs.size(), 200u);
+  for (const auto& p : pegs) {
+    // The start body lies on y = 0 from x = -1.056 to 0 (heading 0).
+    const double cx = std::clamp(p.x, -1.056, 0.0);
+    EXPECT_GE(std::hypot(p.x - cx, p.y) - p.radius - 0.0255, 0.05 - 1e-9) << p.x << " " << p.y;
+  }
+  sim::SnakeSimulator s(w, sim_params());  // and the simulator accepts the start
+  EXPECT_EQ(s.obstacles().size(), pegs.size());
+}
