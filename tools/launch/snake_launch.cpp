@@ -26,6 +26,7 @@
 #include "snake_dc/launch/node_supervisor.hpp"
 #include "snake_dc/launch/run_recorder.hpp"
 #include "snake_dc/launch/run_summary.hpp"
+#include "snake_dc/runtime/child_process.hpp"
 #include "snake_dc/runtime/command_line.hpp"
 #include "snake_dc/runtime/component_main.hpp"
 #include "snake_dc/runtime/config_files.hpp"
@@ -253,8 +254,10 @@ int main(int argc, char** argv) {
     const std::string installed = (fs::path(executable_dir()) / ".." / "share" / "snake_dc" / "tools" / "plot_run.py").string();
     const std::string plot = fs::exists(installed) ? installed : script;
     if (!plot.empty() && fs::exists(plot)) {
-      const std::string cmd = "/usr/bin/python3 '" + plot + "' '" + run_dir.string() + "'";
-      if (std::system(cmd.c_str()) != 0) std::cerr << "snake_launch: plotting failed (" << cmd << ")" << std::endl;
+      // No shell: the run folder's name goes to the script as one argument, whatever it holds.
+      const std::string log = (run_dir / "logs" / "plot_run.log").string();
+      const pid_t pid = spawn_process({"/usr/bin/python3", plot, run_dir.string()}, log);
+      if (pid < 0 || wait_process(pid) != 0) std::cerr << "snake_launch: plotting failed (see " << log << ")" << std::endl;
     } else {
       std::cerr << "snake_launch: plot_run.py not found; skipping plots" << std::endl;
     }
