@@ -40,7 +40,7 @@ TEST(LaunchSpec, ReadsNodesInOrderWithResolvedParameterFiles) {
   const auto spec = load_launch_spec(write("good.yaml",
       "launch:\n  name: t\n  namespace: /x\n  duration: 5\n  single_process: true\n  plots: false\n  nodes:\n"
       "    - {name: sim, executable: snake_sim, params: [" + p + "]}\n"
-      "    - {name: hal, executable: snake_hal}\n"));
+      "    - {name: hal, executable: snake_hal, respawn: true, respawn_delay: 0.5}\n"));
   EXPECT_EQ(spec.name, "t");
   EXPECT_EQ(spec.ns, "/x");
   EXPECT_EQ(spec.duration, 5.0);
@@ -52,6 +52,9 @@ TEST(LaunchSpec, ReadsNodesInOrderWithResolvedParameterFiles) {
   EXPECT_EQ(spec.nodes[0].params, std::vector<std::string>{p});
   EXPECT_EQ(spec.nodes[1].executable, "snake_hal");
   EXPECT_TRUE(spec.nodes[1].params.empty());
+  EXPECT_FALSE(spec.nodes[0].respawn);
+  EXPECT_TRUE(spec.nodes[1].respawn);
+  EXPECT_EQ(spec.nodes[1].respawn_delay, 0.5);
 }
 
 TEST(LaunchSpec, NodeNamesMustBeUnique) {
@@ -79,7 +82,7 @@ TEST(LaunchSpec, ParameterFilesMustExistAndParse) {
 
 TEST(LaunchSpec, UnknownKeysAndBadValuesAreRefused) {
   EXPECT_EQ(error_of("launch:\n  nodes:\n    - {name: sim, executable: snake_sim, parms: []}\n"),
-            ":3: unknown key 'launch.nodes[0].parms' (expected one of executable, name, params)");
+            ":3: unknown key 'launch.nodes[0].parms' (expected one of executable, name, params, respawn, respawn_delay)");
   EXPECT_EQ(error_of("launch:\n  durration: 3\n  nodes:\n    - {name: sim, executable: snake_sim}\n"),
             ":2: unknown key 'launch.durration' (expected one of duration, name, namespace, nodes, output_dir, "
             "plots, single_process)");

@@ -181,6 +181,7 @@ int main(int argc, char** argv) {
 
   const auto wall_start = Clock::now();
   double last_print = 0.0;
+  std::map<std::size_t, Clock::time_point> respawn_due;  // node index -> when to start it again
   while (!g_stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the status line's pace
     const auto progress = recorder.progress();
@@ -195,7 +196,23 @@ int main(int argc, char** argv) {
     if (const auto* gone = supervisor->exited()) {
       std::cerr << "\nsnake_launch: " << gone->spec.name << " exited unexpectedly:\n"
                 << launch::NodeSupervisor::errors_of(*gone) << std::endl;
-      return shutdown_all(1);
+      if (!gone->spec.respawn) return shutdown_all(1);
+      const auto index = static_cast<std::size_t>(gone - nodes.data());
+      respawn_due[index] = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(gone->spec.respawn_delay));
+    }
+    for (auto it = respawn_due.begin(); it != respawn_due.end();) {
+      if (Clock::now() < it->second) {
+        ++it;
+        continue;
+      }
+      if (!supervisor->respawn(it->first)) {
+        std::cerr << "snake_launch: cannot respawn " << nodes[it->first].spec.name << std::endl;
+        return shutdown_all(1);
+      }
+      std::cout << "\nsnake_launch: respawned " << nodes[it->first].spec.name << " (" << nodes[it->first].respawns
+                << "), autostart" << std::endl;
+      it = respawn_due.erase(it);
     }
   }
   const double wall_total = std::chrono::duration<double>(Clock::now() - wall_start).count();

@@ -15,7 +15,19 @@
 
 namespace snake_dc::launch {
 
-NodeSupervisor::NodeSupervisor(const LaunchSpec& spec, const std::string& log_dir, const LocalNodeFactory& factory) {
+namespace {
+
+std::vector<std::string> process_arguments(const std::string& exe, const NodeSpec& n, const std::string& ns) {
+  std::vector<std::string> args = {exe, "--name", n.name, "--namespace", ns};
+  for (const auto& p : n.params) args.insert(args.end(), {"--params-file", p});
+  for (const auto& o : n.overrides) args.insert(args.end(), {"-p", o});
+  return args;
+}
+
+}  // namespace
+
+NodeSupervisor::NodeSupervisor(const LaunchSpec& spec, const std::string& log_dir, const LocalNodeFactory& factory)
+    : ns_(spec.ns), log_dir_(log_dir) {
   try {
     for (const auto& n : spec.nodes) {
       RunningNode r;
@@ -27,9 +39,7 @@ NodeSupervisor::NodeSupervisor(const LaunchSpec& spec, const std::string& log_di
       } else {
         const std::string exe = find_component_executable(n.executable);
         if (exe.empty()) throw std::runtime_error("node '" + n.name + "': executable '" + n.executable + "' not found");
-        std::vector<std::string> args = {exe, "--name", n.name, "--namespace", spec.ns};
-        for (const auto& p : n.params) args.insert(args.end(), {"--params-file", p});
-        for (const auto& o : n.overrides) args.insert(args.end(), {"-p", o});
+        const auto args = process_arguments(exe, n, spec.ns);
         r.log = (std::filesystem::path(log_dir) / (n.name + ".log")).string();
         r.pid = runtime::spawn_process(args, r.log);
         if (r.pid < 0) throw std::runtime_error("node '" + n.name + "': cannot start " + exe);
@@ -53,6 +63,18 @@ const RunningNode* NodeSupervisor::exited() {
     }
   }
   return nullptr;
+}
+
+bool NodeSupervisor::respawn(std::size_t index) {
+  RunningNode& n = nodes_.at(index);
+  if (n.local || n.pid > 0) return false;
+  const std::string exe = find_component_executable(n.spec.executable);
+  auto args = process_arguments(exe, n.spec, ns_);
+  args.push_back("--autostart");
+  ++n.respawns;
+  n.log = (std::filesystem::path(log_dir_) / (n.spec.name + ".respawn" + std::to_string(n.respawns) + ".log")).string();
+  n.pid = runtime::spawn_process(args, n.log);
+  return n.pid > 0;
 }
 
 std::string NodeSupervisor::errors_of(const RunningNode& n) {

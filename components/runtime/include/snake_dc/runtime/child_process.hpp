@@ -10,8 +10,10 @@
 namespace snake_dc::runtime {
 
 /// Starts argv[0] (a path) with stdout and stderr written to `log_path` (truncated), and
-/// SIGINT/SIGTERM unblocked (component mains block them in their own threads). Returns the pid, or
-/// -1 when the program cannot be started.
+/// SIGINT/SIGTERM unblocked (component mains block them in their own threads). The child gets
+/// SIGTERM when the calling thread ends (PR_SET_PDEATHSIG), so no child outlives its launcher:
+/// call it from a thread that lives as long as the child should (the main thread). Returns the
+/// pid, or -1 when fork() failed; a program that cannot be executed exits with 127.
 pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log_path);
 
 /// Waits for `pid`; its exit code, 128 + signal when a signal ended it, -1 on error.

@@ -21,6 +21,7 @@ struct RunningNode {
   pid_t pid = -1;                                 ///< child process, or -1
   std::string log;                                ///< its log file (processes)
   std::unique_ptr<runtime::LifecycleNode> local;  ///< in-process node, or null
+  int respawns = 0;                               ///< times started again
 };
 
 /// Builds an in-process node for a spec (nullptr: this executable cannot run in-process).
@@ -42,11 +43,16 @@ class NodeSupervisor {
   const RunningNode* exited();
   /// The node's errors: its last_error() in-process, the [ERROR] lines of its log otherwise.
   static std::string errors_of(const RunningNode& node);
+  /// Starts process node `index` (which exited) again, with --autostart: it configures and
+  /// activates itself, as ROS 2 launch's respawn with a lifecycle autostart. Its log goes to
+  /// <name>.respawn<k>.log. False if it could not be started.
+  bool respawn(std::size_t index);
   /// Stops every node in reverse order (idempotent); a process that ignores SIGTERM for 5 s is killed.
   void stop_all();
 
  private:
   std::vector<RunningNode> nodes_;
+  std::string ns_, log_dir_;
 };
 
 }  // namespace snake_dc::launch
