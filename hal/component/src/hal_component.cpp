@@ -195,6 +195,7 @@ void HalComponent::handle_feedback(const modules::FeedbackFrame& frame) {
     e.diag_msg.slewed(c.slewed);
     e.diag_msg.clamped_velocity(c.clamped_velocity);
     e.diag_msg.stale_holds(c.stale_holds);
+    e.diag_msg.rejected_feedback(c.rejected_feedback);
     e.diag_msg.modules().resize(core_->last_feedback().size());
     for (std::size_t i = 0; i < core_->last_feedback().size(); ++i)
       modules::to_message(core_->last_feedback()[i], e.diag_msg.modules()[i]);

@@ -64,7 +64,17 @@ bool HalCore::on_feedback(const modules::FeedbackFrame& frame, double now, Joint
   if (!problems.empty()) {
     error = problems.front();
     for (std::size_t i = 1; i < problems.size(); ++i) error += "; " + problems[i];
+    ++counters_.rejected_feedback;
     return false;
+  }
+  // A non-finite reading would become a joint state (and a controller input): refused whole.
+  for (const auto& raw : frame.modules) {
+    if (!(std::isfinite(raw.output_angle) && std::isfinite(raw.spring_deflection) && std::isfinite(raw.motor_angle) &&
+          std::isfinite(raw.velocity) && std::isfinite(raw.temperature))) {
+      error = "non-finite feedback from module id " + std::to_string(raw.id);
+      ++counters_.rejected_feedback;
+      return false;
+    }
   }
   const std::size_t n = calibration_.modules.size();
   last_feedback_.resize(n);

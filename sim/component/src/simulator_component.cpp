@@ -113,6 +113,8 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
     control_period_ = setup.control_period;
     steps_per_period_ = setup.steps_per_period;
     simulator_ = std::make_unique<SnakeSimulator>(setup.world, setup.params);
+    module_count_ = static_cast<std::size_t>(simulator_->module_count());
+    rejected_on_arrival_ = 0;
     world_ = setup.world;
     sim_params_ = setup.params;
     world_file_ = setup.world_file;
@@ -135,8 +137,15 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
       participant(), topic_to_dds(resolve("module_commands")), QosProfile::sensor_data(),
       [this](const snake_msgs::msg::ModuleCommandArray& m, const auto&) {
         std::lock_guard<std::mutex> lock(mutex_);
-        pending_.resize(m.modules().size());
-        for (std::size_t i = 0; i < m.modules().size(); ++i) pending_[i] = modules::from_message(m.modules()[i]);
+        // Checked on arrival, as a module checks what reaches it: an invalid entry is counted and
+        // dropped (that module keeps its last valid command), whether or not this array is the one
+        // applied (realtime applies the newest; lockstep only the answer to its feedback).
+        pending_.clear();
+        for (const auto& entry : m.modules()) {
+          const modules::RawCommand c = modules::from_message(entry);
+          if (valid_module_command(c, module_count_)) pending_.push_back(c);
+          else ++rejected_on_arrival_;
+        }
         pending_sequence_ = m.feedback_sequence_number();
         have_pending_ = true;
         if (running_) latency_.answered(pending_sequence_, steady_seconds(), sim_time_.load());
@@ -212,7 +221,8 @@ void SimulatorComponent::publish_feedback() {
   m.modules().resize(e.frame.modules.size());
   for (std::size_t i = 0; i < e.frame.modules.size(); ++i) {
     modules::to_message(e.frame.modules[i], m.modules()[i]);
-    m.modules()[i].rejected_commands(static_cast<std::uint32_t>(simulator_->rejected_commands()));
+    m.modules()[i].rejected_commands(
+        static_cast<std::uint32_t>(simulator_->rejected_commands() + rejected_on_arrival_.load()));
   }
   rosgraph_msgs::msg::Clock clock;
   clock.clock(from_ns(e.frame.stamp_ns));
@@ -324,6 +334,16 @@ CallbackReturn SimulatorComponent::on_activate() {
 SimulatorComponent::LatencyStats SimulatorComponent::latency() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return latency_.stats();
+}
+
+std::uint64_t SimulatorComponent::rejected_commands() const {
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  return (simulator_ ? simulator_->rejected_commands() : 0) + rejected_on_arrival_.load();
+}
+
+std::vector<double> SimulatorComponent::joint_positions() const {
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  return simulator_ ? simulator_->joint_positions() : std::vector<double>{};
 }
 
 std::string SimulatorComponent::start_text() const {

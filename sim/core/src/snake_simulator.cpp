@@ -95,14 +95,16 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
   }
 }
 
+bool valid_module_command(const modules::RawCommand& c, std::size_t module_count) {
+  return c.id >= 1 && c.id <= module_count && std::isfinite(c.position) && std::isfinite(c.velocity) &&
+         std::isfinite(c.torque_limit) && c.torque_limit > 0 && static_cast<int>(c.mode) <= 2;
+}
+
 int SnakeSimulator::apply_commands(const std::vector<modules::RawCommand>& commands) {
   auto& modules = impl_->robot.modules;
   int rejected = 0;
   for (const auto& c : commands) {
-    const bool valid = c.id >= 1 && c.id <= modules.size() && std::isfinite(c.position) &&
-                       std::isfinite(c.velocity) && std::isfinite(c.torque_limit) && c.torque_limit > 0 &&
-                       static_cast<int>(c.mode) <= 2;
-    if (!valid) {
+    if (!valid_module_command(c, modules.size())) {
       ++rejected;
       if (c.id >= 1 && c.id <= modules.size()) modules[c.id - 1].faults |= modules::kFaultCommandRejected;
       continue;

@@ -179,7 +179,8 @@ void RunRecorder::finish(RunSummary& s) {
                                          {"hal_wrong_length", hal_.rejected_wrong_length()},
                                          {"hal_stale_holds", hal_.stale_holds()},
                                          {"hal_clamped_position", hal_.clamped_position()},
-                                         {"hal_slewed", hal_.slewed()}});
+                                         {"hal_slewed", hal_.slewed()},
+                                         {"hal_rejected_feedback", hal_.rejected_feedback()}});
   s.ground_truth_samples = samples_;
 }
 

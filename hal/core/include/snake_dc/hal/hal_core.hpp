@@ -33,6 +33,7 @@ struct HalCounters {
   std::uint64_t slewed = 0;
   std::uint64_t clamped_velocity = 0;
   std::uint64_t stale_holds = 0;
+  std::uint64_t rejected_feedback = 0;  ///< frames refused whole: ids missing/unexpected/duplicated, NaN/inf
 };
 
 /// Joint states in body order, ready for sensor_msgs/JointState.

@@ -71,6 +71,10 @@ class SimulatorComponent : public runtime::LifecycleNode {
 
   /// Sim time of the last published feedback, s.
   double sim_time() const { return sim_time_.load(); }
+  /// Module commands rejected so far in this world (NaN/inf, unknown id, bad mode, torque limit <= 0).
+  std::uint64_t rejected_commands() const;
+  /// The modules' joint angles now, rad (0 for welded ones; empty when not configured).
+  std::vector<double> joint_positions() const;
 
   /// Loop latency: from publishing a feedback to receiving the module command that answers it
   /// (simulator -> HAL -> controller -> HAL -> simulator), wall clock.
@@ -97,7 +101,7 @@ class SimulatorComponent : public runtime::LifecycleNode {
   WorldConfig world_;
   SimParams sim_params_;
   std::string world_file_;
-  std::mutex sim_mutex_;  // the loop thread vs. reset
+  mutable std::mutex sim_mutex_;  // the loop thread vs. reset and the readers above
   std::unique_ptr<Endpoints> endpoints_;
   bool lockstep_ = true;
   double control_period_ = 0.005;
@@ -107,7 +111,9 @@ class SimulatorComponent : public runtime::LifecycleNode {
 
   mutable std::mutex mutex_;
   std::condition_variable cv_;
-  std::vector<modules::RawCommand> pending_;  // newest command
+  std::vector<modules::RawCommand> pending_;  // newest command (its valid entries)
+  std::size_t module_count_ = 0;
+  std::atomic<std::uint64_t> rejected_on_arrival_{0};
   std::uint64_t pending_sequence_ = 0;
   bool have_pending_ = false;
   std::atomic<bool> running_{false};

@@ -43,6 +43,10 @@ class SimulatorError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Whether a module command can be applied: a module id 1..module_count, finite position and
+/// velocity, a known mode and a finite torque limit > 0.
+bool valid_module_command(const modules::RawCommand& command, std::size_t module_count);
+
 /// Where the body really is.
 struct BodyTruth {
   std::vector<Eigen::Vector3d> link_positions;   ///< body origins, world, m (head first)

@@ -1,0 +1,142 @@
+// Hostile DDS input: a participant publishes malformed samples on every topic the components
+// subscribe to while the real chain (simulator, HAL, controller, in one process) runs. Each is
+// refused and counted, none is applied, nothing crashes, and the legitimate stream keeps going.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../helpers/test_support.hpp"
+#include "sensor_msgs/msg/JointStatePubSubTypes.h"
+#include "snake_dc/controller/controller_component.hpp"
+#include "snake_dc/hal/hal_component.hpp"
+#include "snake_dc/runtime/publisher.hpp"
+#include "snake_dc/runtime/time_conversions.hpp"
+#include "snake_dc/sim/simulator_component.hpp"
+#include "snake_msgs/msg/JointCommandPubSubTypes.h"
+#include "snake_msgs/msg/ModuleCommandArrayPubSubTypes.h"
+#include "snake_msgs/msg/ModuleFeedbackArrayPubSubTypes.h"
+
+using namespace snake_dc;
+using namespace snake_dc::runtime;
+using snake_dc::test::fresh;
+using snake_dc::test::wait_until;
+using std::chrono::milliseconds;
+
+namespace {
+
+struct Chain {
+  std::string ns = "/" + fresh("hostile");
+  sim::SimulatorComponent simulator{{"sim", ns, {}, {"world_file:=worlds/flat.yaml", "mode:=realtime"}}};
+  hal::HalComponent hal{{"hal", ns, {}, {"configure_timeout:=5.0"}}};
+  controller::ControllerComponent controller{{"controller", ns, {}, {"friction_calibration:=none"}}};
+  bool up() {
+    for (LifecycleNode* n : std::initializer_list<LifecycleNode*>{&simulator, &hal, &controller})
+      if (n->trigger(Transition::kConfigure).callback_return != CallbackReturn::kSuccess) return false;
+    for (LifecycleNode* n : std::initializer_list<LifecycleNode*>{&controller, &hal, &simulator})
+      if (n->trigger(Transition::kActivate).callback_return != CallbackReturn::kSuccess) return false;
+    return true;
+  }
+};
+
+sensor_msgs::msg::JointState joint_state(std::size_t n, double t, double value = 0.0) {
+  sensor_msgs::msg::JointState s;
+  s.header().stamp(from_ns(static_cast<std::int64_t>(t * 1e9)));
+  s.position(std::vector<double>(n, value));
+  s.effort(std::vector<double>(n, 0.0));
+  return s;
+}
+
+snake_msgs::msg::JointCommand joint_command(std::size_t n, double value) {
+  snake_msgs::msg::JointCommand c;
+  c.position(std::vector<double>(n, value));
+  return c;
+}
+
+}  // namespace
+
+TEST(HostileInput, EveryMalformedSampleIsRefusedAndCountedAndTheGaitGoesOn) {
+  Chain chain;
+  ASSERT_TRUE(chain.up()) << chain.simulator.last_error() << chain.hal.last_error() << chain.controller.last_error();
+  ASSERT_TRUE(wait_until([&] { return chain.simulator.sim_time() > 0.5; }, milliseconds(20000)));
+  DdsParticipant attacker(fresh("attacker"));
+  const auto reliable = QosProfile::reliable_default();
+  Publisher<sensor_msgs::msg::JointStatePubSubType> states(attacker, topic_to_dds(chain.ns + "/joint_states"), reliable);
+  Publisher<snake_msgs::msg::JointCommandPubSubType> commands(attacker, topic_to_dds(chain.ns + "/joint_commands"), reliable);
+  Publisher<snake_msgs::msg::ModuleCommandArrayPubSubType> module_commands(
+      attacker, topic_to_dds(chain.ns + "/module_commands"), reliable);
+  Publisher<snake_msgs::msg::ModuleFeedbackArrayPubSubType> feedback(attacker, topic_to_dds(chain.ns + "/module_feedback"),
+                                                                     reliable);
+  ASSERT_TRUE(wait_until([&] {
+    return states.matched() > 0 && commands.matched() > 0 && module_commands.matched() > 0 && feedback.matched() > 0;
+  }));
+  const auto controller_before = chain.controller.rejected_joint_states();
+  const auto hal_before = chain.hal.counters();
+  const std::uint64_t forwarded_before = hal_before.commands_forwarded;
+
+  // Controller input: wrong lengths (0, 15, 17, a million), NaN, inf, a stamp from the past.
+  for (std::size_t n : {0u, 15u, 17u, 1000000u}) states.publish(joint_state(n, 1e3));
+  states.publish(joint_state(16, 1e3, std::nan("")));
+  states.publish(joint_state(16, 1e3, INFINITY));
+  states.publish(joint_state(16, 0.0));  // earlier than the controller's last step
+  ASSERT_TRUE(wait_until([&] { return chain.controller.rejected_joint_states() == controller_before + 7; },
+                         milliseconds(10000)))
+      << chain.controller.rejected_joint_states() - controller_before;
+
+  // HAL input: joint commands of wrong lengths and NaN/inf, then a 10 kHz flood of NaN for 0.3 s.
+  for (std::size_t n : {0u, 15u, 17u, 1000000u}) commands.publish(joint_command(n, 0.1));
+  commands.publish(joint_command(16, std::nan("")));
+  commands.publish(joint_command(16, -INFINITY));
+  int flood = 0;
+  for (const auto end = std::chrono::steady_clock::now() + milliseconds(300); std::chrono::steady_clock::now() < end;) {
+    commands.publish(joint_command(16, std::nan("")));
+    ++flood;
+    std::this_thread::sleep_for(std::chrono::microseconds(100));  // the flood's pace (10 kHz), not a wait
+  }
+  ASSERT_TRUE(wait_until([&] {
+    const auto c = chain.hal.counters();
+    return c.rejected_wrong_length == hal_before.rejected_wrong_length + 4 &&
+           c.rejected_non_finite == hal_before.rejected_non_finite + 2 + static_cast<std::uint64_t>(flood);
+  }, milliseconds(10000)));
+
+  // HAL input from the bus side: feedback with unknown, duplicated and NaN modules.
+  snake_msgs::msg::ModuleFeedbackArray bad;
+  bad.modules().resize(16);
+  for (std::uint16_t i = 0; i < 16; ++i) bad.modules()[i].id(static_cast<std::uint16_t>(i + 1));
+  bad.modules()[3].id(99);  // unknown id (and id 4 missing)
+  feedback.publish(bad);
+  bad.modules()[3].id(3);  // id 3 twice
+  feedback.publish(bad);
+  bad.modules()[3].id(4);
+  bad.modules()[5].output_angle(std::nan(""));
+  feedback.publish(bad);
+  ASSERT_TRUE(wait_until([&] { return chain.hal.counters().rejected_feedback == hal_before.rejected_feedback + 3; },
+                         milliseconds(10000)))
+      << chain.hal.counters().rejected_feedback - hal_before.rejected_feedback;
+
+  // Simulator input: module commands with NaN, an unknown id, a bad mode, a zero torque limit.
+  const auto sim_before = chain.simulator.rejected_commands();
+  snake_msgs::msg::ModuleCommandArray mc;
+  mc.modules().resize(4);
+  mc.modules()[0].id(1);
+  mc.modules()[0].position(std::nan(""));
+  mc.modules()[0].torque_limit(5.0);
+  mc.modules()[1].id(99);
+  mc.modules()[1].torque_limit(5.0);
+  mc.modules()[2].id(2);
+  mc.modules()[2].mode(7);
+  mc.modules()[2].torque_limit(5.0);
+  mc.modules()[3].id(3);
+  mc.modules()[3].torque_limit(0.0);
+  module_commands.publish(mc);
+  ASSERT_TRUE(wait_until([&] { return chain.simulator.rejected_commands() >= sim_before + 4; }, milliseconds(10000)));
+
+  // Nothing of it was applied and the legitimate stream kept going: commands still reach the
+  // modules, the controller is not holding, the HAL is not faulted, every joint is finite.
+  const double t = chain.simulator.sim_time();
+  ASSERT_TRUE(wait_until([&] { return chain.simulator.sim_time() > t + 0.5; }, milliseconds(20000)));
+  EXPECT_GT(chain.hal.counters().commands_forwarded, forwarded_before + 50);
+  EXPECT_FALSE(chain.controller.holding());
+  EXPECT_EQ(chain.hal.state(), State::kActive);
+  EXPECT_EQ(chain.controller.state(), State::kActive);
+  for (double q : chain.simulator.joint_positions()) EXPECT_TRUE(std::isfinite(q));
+}
