@@ -92,9 +92,9 @@ TEST(ControllerComponent, StepsOnJointStatesRejectsMalformedOnesAndReportsStalen
   ASSERT_EQ(rig.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess);
   ASSERT_TRUE(wait_until([&] { return rig.states->matched() > 0 && rig.commands->matched() > 0; }));
   const std::vector<double> zeros(16, 0.0);
-  // Inactive: no command. The states below come after it on the same reliable writer, so once
-  // they are answered this one was seen and ignored (no waiting for "nothing arrived").
+  // Inactive: seen, ignored, no command.
   rig.send(9.0, zeros, zeros);
+  ASSERT_TRUE(wait_until([&] { return rig.node->ignored_joint_states() == 1u; }));
   ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
   for (int k = 0; k < 20; ++k) rig.send(0.005 * k, zeros, zeros);
   ASSERT_TRUE(wait_until([&] { return rig.count() >= 20; }));
@@ -128,9 +128,7 @@ TEST(ControllerComponent, StepsOnJointStatesRejectsMalformedOnesAndReportsStalen
   // Deactivated: states are no longer answered.
   ASSERT_EQ(rig.node->trigger(Transition::kDeactivate).callback_return, CallbackReturn::kSuccess);
   rig.send(0.305, zeros, zeros);
-  ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
-  rig.send(0.31, zeros, zeros);  // after it on the same writer: its answer means 0.305 was seen
-  ASSERT_TRUE(wait_until([&] { return rig.answered(0.31); }));
+  ASSERT_TRUE(wait_until([&] { return rig.node->ignored_joint_states() == 2u; }));
   EXPECT_FALSE(rig.answered(0.305));
 }
 

@@ -73,12 +73,13 @@ TEST(HostileInput, EveryMalformedSampleIsRefusedAndCountedAndTheGaitGoesOn) {
   const auto hal_before = chain.hal.counters();
   const std::uint64_t forwarded_before = hal_before.commands_forwarded;
 
-  // Controller input: wrong lengths (0, 15, 17, a million), NaN, inf, a stamp from the past.
+  // Controller input: wrong lengths (0, 15, 17, a million), NaN, inf, stamps from the past and the future.
   for (std::size_t n : {0u, 15u, 17u, 1000000u}) states.publish(joint_state(n, 1e3));
   states.publish(joint_state(16, 1e3, std::nan("")));
   states.publish(joint_state(16, 1e3, INFINITY));
   states.publish(joint_state(16, 0.0));  // earlier than the controller's last step
-  ASSERT_TRUE(wait_until([&] { return chain.controller.rejected_joint_states() == controller_before + 7; },
+  states.publish(joint_state(16, 1e6));  // far ahead: taken, it would make every real state "past"
+  ASSERT_TRUE(wait_until([&] { return chain.controller.rejected_joint_states() == controller_before + 8; },
                          milliseconds(10000)))
       << chain.controller.rejected_joint_states() - controller_before;
 

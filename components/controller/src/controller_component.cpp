@@ -160,6 +160,7 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
   const control::ControllerParams& params = setup.params;
   calibration_file_ = setup.calibration_mode == "startup" ? setup.calibration_file : "";
   state_timeout_ = p.get_double("state_timeout");
+  max_stamp_step_ = p.get_double("max_stamp_step");
   auto endpoints = std::make_unique<Endpoints>(*this);
   const auto n = static_cast<Eigen::Index>(params.module_count);
   endpoints->angles = Eigen::VectorXd::Zero(n);
@@ -179,18 +180,28 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
       participant(), topic_to_dds(resolve("joint_states")), QosProfile::sensor_data(),
       [this](const sensor_msgs::msg::JointState& js, const auto&) {
         std::unique_lock<std::mutex> guard(mutex_);
-        if (!core_ || state() != State::kActive) return;
+        if (!core_ || state() != State::kActive) {
+          ++ignored_;
+          return;
+        }
         Endpoints& e = *endpoints_;
         const auto n_modules = static_cast<std::size_t>(core_->params().module_count);
         bool ok = js.position().size() == n_modules && js.effort().size() == n_modules;
         for (std::size_t i = 0; ok && i < n_modules; ++i) ok = std::isfinite(js.position()[i]) && std::isfinite(js.effort()[i]);
+        const double stamp = to_seconds(js.header().stamp());
+        // A stamp earlier than the last step, or far ahead of it, is refused (and does not count
+        // as a live state): one hostile future stamp would otherwise move the gait clock and make
+        // every real state "from the past". After activation or a hold any jump is taken.
+        if (ok && !resync_ && !holding_) {
+          const double ahead = stamp - gait_offset_ - last_gait_time_;
+          ok = std::isfinite(stamp) && ahead >= 0.0 && ahead <= max_stamp_step_;
+        }
         if (!ok) {
           ++rejected_;
           return;
         }
         last_state_wall_ = steady_seconds();
         if (holding_.exchange(false)) log_info("joint states are back: resuming");
-        const double stamp = to_seconds(js.header().stamp());
         if (resync_) {  // resume the gait clock where it stopped
           gait_offset_ = stamp - last_gait_time_;
           resync_ = false;

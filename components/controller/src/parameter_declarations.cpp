@@ -79,6 +79,8 @@ ParameterDeclarations declare_controller_parameters() {
   d.add_double("calibration_cycles", 3.0, "gait cycles measured at startup").range(0.5, 100.0);
   d.add_string("calibration_file", "", "friction offsets YAML: read for 'file', written after 'startup' when set");
   d.add_double("state_timeout", 0.1, "no joint state this long -> holding, s (wall)").range(0.001, 60.0);
+  d.add_double("max_stamp_step", 1.0, "largest forward jump of joint-state stamps taken while stepping, s")
+      .range(0.001, 3600.0);
   return d;
 }
 

@@ -18,7 +18,9 @@
 ///   friction_calibration ("none" | "startup" | "file"), calibration_cycles (gait cycles, 3),
 ///   calibration_file (YAML with lateral/dorsal offsets and optional per-region lists
 ///   lateral_regions/dorsal_regions: read for "file", written after "startup" when set),
-///   state_timeout (s, 0.1, wall clock); use_sim_time (every node).
+///   state_timeout (s, 0.1, wall clock), max_stamp_step (s, 1: a joint state stamped earlier than
+///   the last step or further ahead is refused and counted; any jump is taken after activation
+///   or a hold); use_sim_time (every node).
 /// Lifecycle:
 ///   configure   validate parameters (each violation names its parameter and range: FAILURE,
 ///               stays unconfigured), build the core, create the endpoints.
@@ -81,6 +83,8 @@ class ControllerComponent : public runtime::LifecycleNode {
 
   std::uint32_t rejected_joint_states() const { return rejected_.load(); }
   bool holding() const { return holding_.load(); }
+  /// Joint states that arrived while not active (not stepped, not answered).
+  std::uint64_t ignored_joint_states() const { return ignored_.load(); }
 
  protected:
   runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
@@ -97,9 +101,11 @@ class ControllerComponent : public runtime::LifecycleNode {
   std::unique_ptr<Endpoints> endpoints_;
   std::atomic<bool> holding_{false};
   std::atomic<std::uint32_t> rejected_{0};
+  std::atomic<std::uint64_t> ignored_{0};
   std::unique_ptr<runtime::RateLoop> watchdog_;  // state timeout, every 10 ms of wall time
   std::atomic<double> last_state_wall_{0.0};
   double state_timeout_ = 0.1;
+  double max_stamp_step_ = 1.0;
   // Gait clock: state stamp minus the time spent inactive, so a re-activation resumes the phase.
   double gait_offset_ = 0.0;
   double last_gait_time_ = 0.0;
