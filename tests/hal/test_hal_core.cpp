@@ -137,11 +137,25 @@ TEST_F(Fixture, ModuleTimeoutIsAFault) {
   core.reset(0.0);
   ASSERT_TRUE(core.on_feedback(frame_for(cal, 1, 1), 0.1, states, error, safe));
   std::string fault;
-  core.on_tick(0.3, fault);
+  for (double t : {0.1, 0.2, 0.3}) core.on_tick(t, fault);  // the watchdog ticks far more often than the timeout
   EXPECT_TRUE(fault.empty());
   core.on_tick(0.36, fault);  // 0.26 s > 0.25 s timeout
   EXPECT_NE(fault.find("no module feedback for 0.26"), std::string::npos) << fault;
   EXPECT_EQ(core.status().rfind("fault: ", 0), 0u);
+}
+
+TEST_F(Fixture, AStalledHalGivesTheModulesAFreshTimeoutBeforeJudgingThem) {
+  core.reset(0.0);
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 1, 1), 0.1, states, error, safe));
+  std::string fault;
+  core.on_tick(0.105, fault);
+  core.on_tick(1.2, fault);  // the HAL slept 1.1 s: its own stall, not the modules' silence
+  EXPECT_TRUE(fault.empty()) << fault;
+  EXPECT_EQ(core.counters().own_stalls, 1u);
+  core.on_tick(1.3, fault);
+  EXPECT_TRUE(fault.empty());
+  core.on_tick(1.46, fault);  // 0.26 s after the stall with no feedback: now it is a fault
+  EXPECT_NE(fault.find("no module feedback for 0.26"), std::string::npos) << fault;
 }
 
 TEST_F(Fixture, LimpSafeModeAndVelocityFilter) {

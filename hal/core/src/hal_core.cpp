@@ -24,6 +24,7 @@ HalCore::HalCore(RobotCalibration calibration, HalParams params)
 
 void HalCore::reset(double now) {
   last_feedback_time_ = now;
+  last_tick_time_ = now;
   last_command_time_ = now;
   newest_answered_ = true;
   have_setpoint_ = false;
@@ -181,6 +182,14 @@ CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<doubl
 
 std::optional<modules::CommandFrame> HalCore::on_tick(double now, std::string& fault) {
   fault.clear();
+  // A tick later than a module timeout after the previous one: the HAL itself was stalled
+  // (SIGSTOP, a swapped-out machine), and the feedback that came meanwhile waits in the bus
+  // queue. The modules get a fresh module timeout from now before they are judged.
+  if (now - last_tick_time_ > params_.module_timeout) {
+    last_feedback_time_ = std::max(last_feedback_time_, now);
+    ++counters_.own_stalls;
+  }
+  last_tick_time_ = now;
   if (now - last_feedback_time_ > params_.module_timeout) {
     fault = "no module feedback for " + std::to_string(now - last_feedback_time_) + " s (timeout " +
             std::to_string(params_.module_timeout) + " s)";

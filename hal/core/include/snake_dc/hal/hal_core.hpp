@@ -34,6 +34,7 @@ struct HalCounters {
   std::uint64_t clamped_velocity = 0;
   std::uint64_t stale_holds = 0;
   std::uint64_t rejected_feedback = 0;  ///< frames refused whole: ids missing/unexpected/duplicated, NaN/inf
+  std::uint64_t own_stalls = 0;         ///< ticks that came a module timeout late (the HAL itself stalled)
 };
 
 /// Joint states in body order, ready for sensor_msgs/JointState.
@@ -82,7 +83,9 @@ class HalCore {
   /// Watchdog. Returns a hold frame for the newest feedback when it is unanswered and either it
   /// or the last command (activation, if none came since) is older than the command lifetime
   /// (active only): a lockstep simulator waits for an answer, streaming modules keep getting
-  /// holds until fresh commands arrive. Sets `fault` when no feedback came for module_timeout.
+  /// holds until fresh commands arrive. Sets `fault` when no feedback came for module_timeout;
+  /// a tick more than module_timeout after the previous one (the HAL itself stalled) first
+  /// gives the modules a fresh module_timeout (counted in own_stalls). Call it every few ms.
   std::optional<modules::CommandFrame> on_tick(double now, std::string& fault);
 
   /// Every module in `mode` (hold or limp), answering the newest feedback.
@@ -112,6 +115,7 @@ class HalCore {
   std::vector<modules::RawFeedback> last_feedback_;
   std::int64_t last_stamp_ns_ = 0;
   double last_feedback_time_ = 0.0;
+  double last_tick_time_ = 0.0;
   double last_command_time_ = 0.0;
   std::uint64_t newest_sequence_ = 0;
   bool have_newest_ = false;
