@@ -11,6 +11,8 @@
 #include <sstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "../helpers/test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -80,6 +82,12 @@ std::pair<double, double> largest_gap(const std::vector<double>& t) {
   return {gap, end};
 }
 
+/// summary.json, read by an independent JSON reader.
+nlohmann::json summary_of(const fs::path& run) {
+  std::ifstream in(run / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
 /// A realtime launch of the three components under namespace `ns`; the controller may respawn.
 std::string write_launch(const std::string& ns, bool respawn_controller) {
   const fs::path file = fs::path(::testing::TempDir()) / (fresh("faults_launch") + ".yaml");
@@ -126,9 +134,7 @@ TEST(ProcessLifetimes, SigtermEndsTheRunWithItsSummaryAndNothingLeft) {
   launch.process->signal(SIGTERM);
   EXPECT_EQ(launch.process->wait(milliseconds(30000)), 0) << launch.process->output();
   EXPECT_TRUE(processes_with(launch.ns).empty());
-  std::ifstream summary(launch.run_dir() / "summary.json");
-  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("\"interrupted\": true"), std::string::npos) << text;
+  EXPECT_EQ(summary_of(launch.run_dir())["interrupted"], true);
 }
 
 TEST(ProcessLifetimes, AFailedConfigureLeavesNothingRunning) {
@@ -181,7 +187,10 @@ fs::path stopped_for(const std::string& executable, double stop_s) {
   Launch launch;
   EXPECT_TRUE(launch.active()) << launch.process->output();
   pid_t pid = -1;
-  EXPECT_TRUE(wait_until([&] { return (pid = pid_of(launch.ns, executable)) > 0; }, milliseconds(5000)));
+  if (!wait_until([&] { return (pid = pid_of(launch.ns, executable)) > 0; }, milliseconds(5000))) {
+    ADD_FAILURE() << "no process runs " << executable;
+    return {};  // never signal pid -1: that is every process
+  }
   EXPECT_TRUE(wait_until([&] { return launch.process->output().find("t    2.") != std::string::npos; }, milliseconds(20000)));
   ::kill(pid, SIGSTOP);
   std::this_thread::sleep_for(std::chrono::duration<double>(stop_s));  // the fault's length, not a wait
@@ -194,12 +203,6 @@ fs::path stopped_for(const std::string& executable, double stop_s) {
   return launch.run_dir();
 }
 
-double json_number(const fs::path& file, const std::string& key) {
-  std::ifstream in(file);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto pos = text.find("\"" + key + "\": ");
-  return pos == std::string::npos ? NAN : std::stod(text.substr(pos + key.size() + 4));
-}
 
 }  // namespace
 
@@ -207,7 +210,7 @@ TEST(ProcessLifetimes, AStoppedControllerGetsHoldsThenTheGaitResumes) {
   const fs::path run = stopped_for("snake_controller", 1.0);
   // The modules' view: the HAL answered the feedback it got no command for with hold
   // (command_lifetime 0.1 s), about one hold per 5 ms feedback of the 1 s stop.
-  const double holds = json_number(run / "summary.json", "hal_stale_holds");
+  const double holds = summary_of(run)["rejected"]["hal_stale_holds"].get<double>();
   EXPECT_GT(holds, 100.0);
   EXPECT_LT(holds, 400.0);
   // Commands resumed: the controller answers states stamped well after the stop (it was stopped

@@ -96,6 +96,17 @@ TEST(LaunchSpec, UnknownKeysAndBadValuesAreRefused) {
             ":4: duplicate key 'launch.nodes' (first at line 2)");
 }
 
+TEST(LaunchSpec, NodeOverridesSplitAtTheNodesColon) {
+  using snake_dc::launch::split_node_override;
+  const auto ok = split_node_override("controller:lateral.stiffness:=2.0");
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(ok->first, "controller");
+  EXPECT_EQ(ok->second, "lateral.stiffness:=2.0");
+  EXPECT_FALSE(split_node_override("lateral.stiffness:=2.0"));  // no node: the first colon is ":="'s
+  EXPECT_FALSE(split_node_override("controller:strategy"));     // no ":="
+  EXPECT_FALSE(split_node_override("controller"));
+}
+
 TEST(LaunchSpec, EveryShippedLaunchFileIsValid) {
   for (const char* file : {"launch/peg_array_demo.yaml", "launch/experiment_peg_array.yaml",
                            "launch/experiment_rock_pile.yaml", "launch/loop_latency.yaml"}) {

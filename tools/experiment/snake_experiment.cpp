@@ -130,12 +130,11 @@ int main(int argc, char** argv) {
     fail(e.what());
   }
   for (const auto& o : overrides) {
-    const auto colon = o.find(':');
-    if (colon == std::string::npos || o.find(":=") == std::string::npos || o.find(":=") <= colon)
-      fail("-p: expected NODE:key:=value, got '" + o + "'");
-    const std::string node = o.substr(0, colon);
+    const auto split = launch::split_node_override(o);
+    if (!split) fail("-p: expected NODE:key:=value, got '" + o + "'");
+    const auto& [node, setting] = *split;
     if (!config.launch.node_named(node)) fail("-p: no node '" + node + "' in " + config.launch_file);
-    config.overrides[node].push_back(o.substr(colon + 1));
+    config.overrides[node].push_back(setting);
   }
   if (!calibrate_on.empty() && no_calibration) fail("--calibrate-on and --no-calibration exclude each other");
   if (!calibrate_on.empty()) {

@@ -96,12 +96,12 @@ int main(int argc, char** argv) {
   if (auto code = parse_command_line(app, argc, argv)) return *code;
   std::map<std::string, std::vector<std::string>> overrides;
   for (const auto& v : node_overrides) {
-    const auto colon = v.find(':');
-    if (colon == std::string::npos || v.find(":=") == colon || v.find(":=") == std::string::npos) {
+    const auto split = launch::split_node_override(v);
+    if (!split) {
       std::cerr << "snake_launch: -p: expected NODE:key:=value, got '" << v << "'\n" << usage_line(app) << "\n";
       return kUsageExitCode;
     }
-    overrides[v.substr(0, colon)].push_back(v.substr(colon + 1));
+    overrides[split->first].push_back(split->second);
   }
   const std::string found = find_config_file(launch_file);
   if (found.empty()) fail("launch file '" + launch_file + "' not found");

@@ -59,14 +59,6 @@ struct Options {
   int count = 0;  // hz: reports before exiting (0: until Ctrl-C)
 };
 
-int usage() {
-  std::cerr << "usage: snakectl lifecycle get|set|list NODE [TRANSITION] | lifecycle nodes |\n"
-               "                node list | topic list [-t] | topic echo TOPIC [--once] |\n"
-               "                topic hz TOPIC [--count N]\n"
-               "       options: --timeout SECONDS (default 5), --namespace NS (default /snake)\n";
-  return 2;
-}
-
 struct AnySubscription {
   virtual ~AnySubscription() = default;
 };
@@ -326,7 +318,9 @@ class Ctl {
       if (w[1] == "echo" && w.size() == 3) return topic_echo(topic_name(w[2]));
       if (w[1] == "hz" && w.size() == 3) return topic_hz(topic_name(w[2]));
     }
-    return usage();
+    // The command line's subcommands allow nothing else; a new one must be handled above.
+    std::cerr << "snakectl: unhandled command (see --help)\n";
+    return kUsageExitCode;
   }
 
  private:

@@ -123,9 +123,8 @@ LifecycleNode::LifecycleNode(Options options, ParameterDeclarations declarations
       ns_(normalize_namespace(options_.ns)),
       fqn_(node_fqn(ns_, options_.name)),
       declarations_(std::move(declarations)) {
-  if (auto why = name_error(options_.name); !why.empty() || options_.name.find('/') != std::string::npos)
-    throw std::invalid_argument("invalid node name '" + options_.name + "': " +
-                                (why.empty() ? "contains '/'" : why));
+  if (auto why = node_name_error(options_.name); !why.empty())
+    throw std::invalid_argument("invalid node name '" + options_.name + "': " + why);
   if (auto why = name_error(ns_.empty() ? "/" : ns_); !why.empty())
     throw std::invalid_argument("invalid namespace '" + options_.ns + "': " + why);
   declarations_.add_bool("use_sim_time", false, "take time from /clock instead of the system clock");

@@ -47,4 +47,10 @@ std::string name_error(std::string_view name) {
   return {};
 }
 
+std::string node_name_error(std::string_view name) {
+  if (auto why = name_error(name); !why.empty()) return why;
+  if (name.find('/') != std::string_view::npos) return "contains '/'";
+  return {};
+}
+
 }  // namespace snake_dc::runtime

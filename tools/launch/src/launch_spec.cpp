@@ -23,6 +23,14 @@ const NodeSpec* LaunchSpec::node_named(const std::string& node_name) const {
   return nullptr;
 }
 
+std::optional<std::pair<std::string, std::string>> split_node_override(const std::string& text) {
+  const auto colon = text.find(':');
+  const auto assign = text.find(":=");
+  // The first colon must end the node name, not be the one of ":=".
+  if (colon == std::string::npos || assign == std::string::npos || assign == colon) return std::nullopt;
+  return std::pair{text.substr(0, colon), text.substr(colon + 1)};
+}
+
 namespace {
 
 using Reader = yaml::YamlReader<LaunchSpecError>;
@@ -34,7 +42,7 @@ NodeSpec read_node(const Reader& r, const YAML::Node& n, const std::string& key)
   node.line = n.Mark().line + 1;
   if (!n["name"]) r.fail(n, key + ".name", "required (the node name)");
   node.name = r.string(n["name"], key + ".name");
-  if (node.name.empty() || node.name.find('/') != std::string::npos || !runtime::name_error(node.name).empty())
+  if (!runtime::node_name_error(node.name).empty())
     r.fail(n["name"], key + ".name", "expected a ROS node name ([A-Za-z0-9_], no '/'), got '" + node.name + "'");
   if (!n["executable"]) r.fail(n, key + ".executable", "required (snake_sim, snake_hal or snake_controller)");
   node.executable = r.string(n["executable"], key + ".executable");

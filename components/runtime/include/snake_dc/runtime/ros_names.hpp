@@ -27,5 +27,7 @@ std::string dds_to_topic(std::string_view dds_topic);
 
 /// Checks a ROS name's characters ([A-Za-z0-9_/~], no "//"); empty string when valid.
 std::string name_error(std::string_view name);
+/// Checks a node's own name: a valid ROS name without '/' (it is not a path); empty when valid.
+std::string node_name_error(std::string_view name);
 
 }  // namespace snake_dc::runtime

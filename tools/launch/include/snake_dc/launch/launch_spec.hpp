@@ -2,8 +2,10 @@
 /// A launch file (config/launch/*.yaml): which components run, with which parameter files.
 /// Read by snake_launch and by snake_experiment, which runs the same nodes in-process.
 
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace snake_dc::launch {
@@ -35,6 +37,10 @@ class LaunchSpecError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// "NODE:key:=value" (a command line's -p for one node of a launch) as {NODE, "key:=value"};
+/// nullopt when it is not of that form (snake_launch and snake_experiment read -p the same way).
+std::optional<std::pair<std::string, std::string>> split_node_override(const std::string& text);
 
 /// Reads and validates a launch file before anything starts: known keys only, node names unique
 /// and valid, executables found (find_component_executable), parameter files found (with
