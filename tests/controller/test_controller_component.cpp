@@ -92,9 +92,14 @@ TEST(ControllerComponent, StepsOnJointStatesRejectsMalformedOnesAndReportsStalen
   ASSERT_EQ(rig.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess);
   ASSERT_TRUE(wait_until([&] { return rig.states->matched() > 0 && rig.commands->matched() > 0; }));
   const std::vector<double> zeros(16, 0.0);
-  // Inactive: seen, ignored, no command.
-  rig.send(9.0, zeros, zeros);
-  ASSERT_TRUE(wait_until([&] { return rig.node->ignored_joint_states() == 1u; }));
+  // Inactive: seen, ignored, no command. Sent until one arrives: right after matching, the
+  // controller's reader may not have discovered this writer yet (a fresh root lost the first).
+  // Same-process delivery is synchronous, so none is still in flight once the count moved.
+  ASSERT_TRUE(wait_until([&] {
+    if (rig.node->ignored_joint_states() >= 1u) return true;
+    rig.send(9.0, zeros, zeros);
+    return false;
+  }));
   ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
   for (int k = 0; k < 20; ++k) rig.send(0.005 * k, zeros, zeros);
   ASSERT_TRUE(wait_until([&] { return rig.count() >= 20; }));
@@ -127,8 +132,12 @@ TEST(ControllerComponent, StepsOnJointStatesRejectsMalformedOnesAndReportsStalen
   EXPECT_GE(rig.windows_seen, 3u);
   // Deactivated: states are no longer answered.
   ASSERT_EQ(rig.node->trigger(Transition::kDeactivate).callback_return, CallbackReturn::kSuccess);
-  rig.send(0.305, zeros, zeros);
-  ASSERT_TRUE(wait_until([&] { return rig.node->ignored_joint_states() == 2u; }));
+  const auto ignored = rig.node->ignored_joint_states();
+  ASSERT_TRUE(wait_until([&] {
+    if (rig.node->ignored_joint_states() > ignored) return true;
+    rig.send(0.305, zeros, zeros);
+    return false;
+  }));
   EXPECT_FALSE(rig.answered(0.305));
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "../helpers/test_support.hpp"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
@@ -69,6 +70,29 @@ TEST(HostileInput, EveryMalformedSampleIsRefusedAndCountedAndTheGaitGoesOn) {
   ASSERT_TRUE(wait_until([&] {
     return states.matched() > 0 && commands.matched() > 0 && module_commands.matched() > 0 && feedback.matched() > 0;
   }));
+  // A writer can see its reader before the reader sees it, and a best-effort reader drops what
+  // came earlier: send one bad sample per topic until it is counted, then count exactly.
+  auto until_counted = [](const std::function<void()>& send, const std::function<std::uint64_t()>& count) {
+    const auto before = count();
+    return wait_until([&] {
+      if (count() > before) return true;
+      send();
+      return false;
+    }, milliseconds(10000));
+  };
+  ASSERT_TRUE(until_counted([&] { states.publish(joint_state(16, 1e3, std::nan(""))); },
+                            [&] { return std::uint64_t{chain.controller.rejected_joint_states()}; }));
+  ASSERT_TRUE(until_counted([&] { commands.publish(joint_command(16, std::nan(""))); },
+                            [&] { return chain.hal.counters().rejected_non_finite; }));
+  snake_msgs::msg::ModuleFeedbackArray unknown_ids;
+  unknown_ids.modules().resize(1);
+  unknown_ids.modules()[0].id(99);
+  ASSERT_TRUE(until_counted([&] { feedback.publish(unknown_ids); }, [&] { return chain.hal.counters().rejected_feedback; }));
+  snake_msgs::msg::ModuleCommandArray unknown_module;
+  unknown_module.modules().resize(1);
+  unknown_module.modules()[0].id(99);
+  ASSERT_TRUE(until_counted([&] { module_commands.publish(unknown_module); },
+                            [&] { return chain.simulator.rejected_commands(); }));
   const auto controller_before = chain.controller.rejected_joint_states();
   const auto hal_before = chain.hal.counters();
   const std::uint64_t forwarded_before = hal_before.commands_forwarded;
