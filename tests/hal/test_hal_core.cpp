@@ -111,9 +111,32 @@ TEST_F(Fixture, ARepeatedStampKeepsTheSetPointHoweverLongTheWallClockTook) {
   ASSERT_TRUE(core.on_feedback(frame_for(cal, 0, 0), 5.0, states, error, safe));
   ASSERT_EQ(core.on_command(0, {-0.5, 0.0, 0.0, 0.0}, {}, 5.0, out), CommandResult::kForwarded);
   EXPECT_DOUBLE_EQ(out.modules[0].position, 0.5);  // stamp 0 again: no module time passed
-  // A stamp no feedback had (a command without one) slews by wall time: 3 rad/s x 0.1 s.
-  ASSERT_EQ(core.on_command(-7, {-0.5, 0.0, 0.0, 0.0}, {}, 5.1, out), CommandResult::kForwarded);
-  EXPECT_NEAR(out.modules[0].position, 0.5 - 0.3, 1e-12);
+}
+
+TEST_F(Fixture, ACommandOlderThanTheLastForwardedIsRefusedUnlessModuleTimeRestarted) {
+  core.set_active(true);
+  const std::vector<double> q = {0.1, 0.0, 0.0, 0.0};
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 1, 1000), 0.0, states, error, safe));
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 2, 2000), 0.005, states, error, safe));
+  ASSERT_EQ(core.on_command(2000, q, {}, 0.006, out), CommandResult::kForwarded);
+  // The answer to feedback 1 arrives after the answer to feedback 2 (the network reordered them).
+  out.modules.clear();
+  EXPECT_EQ(core.on_command(1000, q, {}, 0.007, out), CommandResult::kRejectedOutOfOrder);
+  EXPECT_TRUE(out.modules.empty());
+  EXPECT_EQ(core.counters().rejected_out_of_order, 1u);
+  EXPECT_EQ(core.counters().commands_forwarded, 1u);
+  // The same answer again is not out of order (a repeated answer keeps the set point).
+  EXPECT_EQ(core.on_command(2000, q, {}, 0.008, out), CommandResult::kForwarded);
+  // Module time went back (a simulator reset restarts it at 0): an earlier stamp is the new
+  // time base, and with no feedback stamp to measure it by, it slews by wall time (3 rad/s x 0.1 s).
+  ASSERT_TRUE(core.on_feedback(frame_for(cal, 3, 0), 0.01, states, error, safe));
+  ASSERT_EQ(core.on_command(-7, {-0.5, 0.0, 0.0, 0.0}, {}, 0.108, out), CommandResult::kForwarded);
+  EXPECT_NEAR(out.modules[0].position, 0.1 - 0.3, 1e-12);
+  EXPECT_EQ(core.counters().rejected_out_of_order, 1u);
+  // Activation starts the order afresh.
+  core.set_active(false);
+  core.set_active(true);
+  EXPECT_EQ(core.on_command(-9, q, {}, 0.2, out), CommandResult::kForwarded);
 }
 
 TEST_F(Fixture, StaleCommandsGetHoldThenFreshCommandsResume) {

@@ -21,6 +21,7 @@ TEST(ModuleMessages, ModesAndFaultsAreTheIdlConstants) {
   EXPECT_EQ(kFaultTorqueLimit, fault::FAULT_TORQUE_LIMIT);
   EXPECT_EQ(kFaultEncoder, fault::FAULT_ENCODER);
   EXPECT_EQ(kFaultCommandRejected, fault::FAULT_COMMAND_REJECTED);
+  EXPECT_EQ(kFaultCommandExpired, fault::FAULT_COMMAND_EXPIRED);
 }
 
 TEST(ModuleMessages, FramesRoundTripThroughTheirMessages) {

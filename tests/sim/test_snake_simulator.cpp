@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "sim_test_support.hpp"
+#include "snake_dc/modules/module_faults.hpp"
 #include "snake_dc/control/directional_compliance_controller.hpp"
 
 using namespace snake_dc;
@@ -193,4 +194,32 @@ TEST(Simulator, RockPileIsThreeDimensional) {
   EXPECT_FALSE(s.planar());
   for (int k = 0; k < 500; ++k) s.step();
   EXPECT_GT(s.contact_count(), 0u);  // resting on ground and rocks
+}
+
+TEST(Simulator, AModuleWithoutCommandsForItsLifetimeHoldsWhereItIsUntilOneComes) {
+  sim::SimParams params = sim_params();
+  params.command_lifetime = 0.05;
+  sim::SnakeSimulator s(shipped_world("flat"), params);
+  s.apply_commands(hold_all(16, 0.3));
+  for (int k = 0; k < 50; ++k) s.step();  // exactly the lifetime: still following
+  modules::FeedbackFrame f;
+  s.sample_feedback(f);
+  EXPECT_EQ(f.modules[0].fault_flags & modules::kFaultCommandExpired, 0u);
+  EXPECT_EQ(s.expired_commands(), 0u);
+  s.step();  // past it: every module (lateral joints; dorsal ones are welded) holds where it is
+  const double held = s.joint_positions()[0];
+  EXPECT_LT(held, 0.29);  // it had not reached its set point: holding is not following
+  s.sample_feedback(f);
+  EXPECT_NE(f.modules[0].fault_flags & modules::kFaultCommandExpired, 0u);
+  EXPECT_EQ(s.expired_commands(), 8u);  // once per module per expiry, not per step
+  for (int k = 0; k < 1000; ++k) s.step();
+  EXPECT_NEAR(s.joint_positions()[0], held, 0.03);
+  EXPECT_EQ(s.expired_commands(), 8u);
+  s.sample_feedback(f);
+  EXPECT_NE(f.modules[0].fault_flags & modules::kFaultCommandExpired, 0u);  // reported while it lasts
+  // A new command ends it.
+  s.apply_commands(hold_all(16, 0.3));
+  s.step();
+  s.sample_feedback(f);
+  EXPECT_EQ(f.modules[0].fault_flags & modules::kFaultCommandExpired, 0u);
 }

@@ -191,6 +191,7 @@ void HalComponent::handle_feedback(const modules::FeedbackFrame& frame) {
     e.diag_msg.commands_forwarded(c.commands_forwarded);
     e.diag_msg.rejected_non_finite(c.rejected_non_finite);
     e.diag_msg.rejected_wrong_length(c.rejected_wrong_length);
+    e.diag_msg.rejected_out_of_order(c.rejected_out_of_order);
     e.diag_msg.clamped_position(c.clamped_position);
     e.diag_msg.slewed(c.slewed);
     e.diag_msg.clamped_velocity(c.clamped_velocity);

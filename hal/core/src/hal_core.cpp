@@ -28,6 +28,7 @@ void HalCore::reset(double now) {
   last_command_time_ = now;
   newest_answered_ = true;
   have_setpoint_ = false;
+  have_command_stamp_ = false;
   for (auto& f : filters_) f.reset();
   status_ = "ok";
 }
@@ -55,6 +56,7 @@ void HalCore::set_active(bool active, double now) {
   active_ = active;
   if (active) last_command_time_ = now;
   have_setpoint_ = false;  // the first command after activation slews from the measured angle
+  have_command_stamp_ = false;
   newest_answered_ = true;
 }
 
@@ -146,6 +148,12 @@ CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<doubl
     }
   }
   if (!active_) return CommandResult::kNotActive;
+  // Older than the last forwarded command while module time has reached that one: a stale
+  // command after a fresher one. (Module time behind it means the modules' clock restarted.)
+  if (have_command_stamp_ && stamp_ns < last_command_stamp_ns_ && last_stamp_ns_ >= last_command_stamp_ns_) {
+    ++counters_.rejected_out_of_order;
+    return CommandResult::kRejectedOutOfOrder;
+  }
   // Module time since the previous command. A stamp that does not advance but answers a feedback
   // we saw (a repeated answer; a paused simulator's frames) means no module time passed: the set
   // point stays, however long the wall clock took. A stamp we never saw (a command without one) slews by the
@@ -173,6 +181,7 @@ CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<doubl
   have_setpoint_ = true;
   last_command_time_ = now;
   last_command_stamp_ns_ = stamp_ns;
+  have_command_stamp_ = true;
   if (out.feedback_sequence == newest_sequence_) newest_answered_ = true;
   last_answer_ = out;
   ++counters_.commands_forwarded;

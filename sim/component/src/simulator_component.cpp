@@ -56,6 +56,9 @@ ParameterDeclarations SimulatorComponent::declare() {
   d.add_double("angle_noise", 0.0, "std of joint angle noise, rad").range(0.0, 1.0);
   d.add_double("torque_noise", 0.0, "std of sensed torque noise, N·m").range(0.0, 10.0);
   d.add_double("encoder_resolution", 0.0, "output encoder quantum, rad (0: ideal)").range(0.0, 1.0);
+  d.add_double("module_command_lifetime", SimParams{}.command_lifetime,
+               "s of sim time a module keeps its last command, then holds where it is (0: forever)")
+      .range(0.0, 1e6);
   const modules::SeaActuatorParams actuator;
   d.add_double("actuator.position_gain", actuator.position_gain, "Kp of each module's motor position loop, N·m/rad")
       .range(0.1, 1e4);
@@ -101,6 +104,7 @@ SimulationSetup simulation_setup_from(const Parameters& p) {
   params.angle_noise = p.get_double("angle_noise");
   params.torque_noise = p.get_double("torque_noise");
   params.encoder_resolution = p.get_double("encoder_resolution");
+  params.command_lifetime = p.get_double("module_command_lifetime");
   params.actuator.position_gain = p.get_double("actuator.position_gain");
   params.actuator.velocity_gain = p.get_double("actuator.velocity_gain");
   params.actuator.spring_stiffness = p.get_double("actuator.spring_stiffness");

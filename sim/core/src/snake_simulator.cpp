@@ -109,7 +109,10 @@ int SnakeSimulator::apply_commands(const std::vector<modules::RawCommand>& comma
       if (c.id >= 1 && c.id <= modules.size()) modules[c.id - 1].faults |= modules::kFaultCommandRejected;
       continue;
     }
-    modules[c.id - 1].command = c;
+    auto& m = modules[c.id - 1];
+    m.command = c;
+    m.command_age = 0.0;
+    m.command_expired = false;
   }
   rejected_ += static_cast<std::uint64_t>(rejected);
   return rejected;
@@ -122,6 +125,19 @@ void SnakeSimulator::step() {
   s.robot.snake->clearExternalForces();
   for (auto& m : s.robot.modules) {
     if (!m.joint) continue;
+    m.command_age += dt;
+    if (params_.command_lifetime > 0 && m.command_age > params_.command_lifetime + 1e-9) {  // not rounding
+      // A module whose controller went quiet holds where it is, as a real module's command
+      // lifetime makes it stop following a set point nobody renews.
+      if (!m.command_expired) {
+        m.command_expired = true;
+        m.command.mode = modules::ModuleMode::kHold;
+        m.command.position = m.joint->getPosition(0);
+        m.command.velocity = 0.0;
+        ++expired_;
+      }
+      m.faults |= modules::kFaultCommandExpired;
+    }
     modules::SeaActuatorParams p = params_.actuator;
     p.torque_limit = std::min(p.torque_limit, m.command.torque_limit);
     const bool limp = m.command.mode == modules::ModuleMode::kLimp;

@@ -177,6 +177,7 @@ void RunRecorder::finish(RunSummary& s) {
   if (have_hal_)
     s.rejected.insert(s.rejected.end(), {{"hal_non_finite", hal_.rejected_non_finite()},
                                          {"hal_wrong_length", hal_.rejected_wrong_length()},
+                                         {"hal_out_of_order", hal_.rejected_out_of_order()},
                                          {"hal_stale_holds", hal_.stale_holds()},
                                          {"hal_clamped_position", hal_.clamped_position()},
                                          {"hal_slewed", hal_.slewed()},

@@ -35,6 +35,7 @@ struct HalCounters {
   std::uint64_t stale_holds = 0;
   std::uint64_t rejected_feedback = 0;  ///< frames refused whole: ids missing/unexpected/duplicated, NaN/inf
   std::uint64_t own_stalls = 0;         ///< ticks that came a module timeout late (the HAL itself stalled)
+  std::uint64_t rejected_out_of_order = 0;  ///< commands stamped before the last one forwarded (reordered or late)
 };
 
 /// Joint states in body order, ready for sensor_msgs/JointState.
@@ -48,6 +49,7 @@ enum class CommandResult {
   kNotActive,           ///< valid, but the HAL is not active: nothing written
   kRejectedNonFinite,   ///< a NaN or infinite entry: nothing written, counted
   kRejectedWrongLength, ///< not one entry per joint: nothing written, counted
+  kRejectedOutOfOrder,  ///< stamped before the last command forwarded: nothing written, counted
 };
 
 class HalCore {
@@ -77,6 +79,8 @@ class HalCore {
   /// last set point (no module time passed); an unknown one slews by the wall time since the previous command.
   /// velocity may be empty. NaN/inf or wrong length are refused whole (the modules keep their
   /// last command) and counted; out-of-limit entries are clamped/slewed and counted.
+  /// A command stamped before the last one forwarded (the network reordered or delayed it) is
+  /// refused and counted, unless module time itself went back (a simulator reset restarts it).
   CommandResult on_command(std::int64_t stamp_ns, const std::vector<double>& position,
                            const std::vector<double>& velocity, double now, modules::CommandFrame& out);
 
@@ -109,7 +113,8 @@ class HalCore {
   std::vector<VelocityFilter> filters_;
   std::vector<double> last_setpoint_;  // joint frame, for slewing
   bool have_setpoint_ = false;
-  std::int64_t last_command_stamp_ns_ = 0;  // module time of the last command, for slewing
+  std::int64_t last_command_stamp_ns_ = 0;  // module time of the last command, for slewing and order
+  bool have_command_stamp_ = false;          // a command was forwarded since activation
   bool active_ = false;
   HalCounters counters_;
   std::vector<modules::RawFeedback> last_feedback_;

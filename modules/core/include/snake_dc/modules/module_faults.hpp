@@ -13,6 +13,7 @@ enum ModuleFault : std::uint32_t {
   kFaultTorqueLimit = 4,      ///< motor torque at its clamp
   kFaultEncoder = 8,          ///< encoder reading implausible
   kFaultCommandRejected = 16, ///< the last command was refused (not finite, unknown mode)
+  kFaultCommandExpired = 32,  ///< no command within the command lifetime: the module holds where it is
 };
 
 }  // namespace snake_dc::modules

@@ -16,6 +16,8 @@
 ///   ground_truth_period (s, 0.02), idle_feedback_rate (Hz, 50), latency_report (string, ""):
 ///   file to write the loop-latency statistics to on deactivate (they are also logged),
 ///   latency_warmup (s of sim time, 1): cycles before it are not counted,
+///   module_command_lifetime (s of sim time, 0.25; 0: forever): a module with no command for
+///   that long holds where it is and reports FAULT_COMMAND_EXPIRED until a command comes,
 ///   actuator.position_gain / actuator.velocity_gain / actuator.spring_stiffness (every module's
 ///   motor loop and series spring; defaults modules::SeaActuatorParams); use_sim_time (every node)
 /// Lifecycle:

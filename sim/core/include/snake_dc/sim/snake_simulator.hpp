@@ -35,6 +35,9 @@ struct SimParams {
   std::uint64_t noise_seed = 0;     ///< seeds noise and jitter (0: the world seed)
   double anchor_stiffness = 2000.0; ///< planar friction anchor spring, N/m
   double anchor_damping = 8.0;      ///< planar friction anchor damper, N·s/m
+  /// s of sim time a module keeps its last command; then it holds where it is and reports
+  /// kFaultCommandExpired until a new one comes (0: forever). 0.25 s: HEBI's kits set 250 ms.
+  double command_lifetime = 0.25;
 };
 
 /// Thrown when a world cannot be built (start pose in an obstacle, bad robot file, ...).
@@ -79,6 +82,8 @@ class SnakeSimulator {
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }
   std::uint64_t rejected_commands() const { return rejected_; }
+  /// Module commands that outlived params.command_lifetime (each module once per expiry).
+  std::uint64_t expired_commands() const { return expired_; }
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
   const WorldConfig& world() const { return world_; }
   bool planar() const;
@@ -107,6 +112,7 @@ class SnakeSimulator {
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   std::uint64_t rejected_ = 0;
+  std::uint64_t expired_ = 0;
 };
 
 }  // namespace snake_dc::sim
