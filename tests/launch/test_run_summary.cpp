@@ -25,13 +25,17 @@ TEST(RunSummary, KeysInOrderNumbersToSixDigitsAndStringsEscaped) {
   s.dorsal_thresholds = {-0.5, NAN};
   s.rejected = {{"controller_joint_states", 2}, {"hal_non_finite", 0}};
   s.ground_truth_samples = 1200;
+  s.nodes = {{"sim", 0, 0, 0}, {"hal", 2, 0, 1}};
   const auto j = nlohmann::ordered_json::parse(snake_dc::launch::run_summary_json(s));
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
   EXPECT_EQ(keys, (std::vector<std::string>{"name", "strategy", "sim_time_s", "wall_time_s", "real_time_factor",
                                             "displacement_m", "displacement_xy_m", "mean_velocity_m_s", "path_length_m",
                                             "absition_frame", "mode_switches", "dc_episodes", "window_seconds_in_mode",
-                                            "thresholds", "rejected", "ground_truth_samples", "interrupted"}));
+                                            "thresholds", "rejected", "ground_truth_samples", "interrupted", "nodes"}));
+  EXPECT_EQ(j["nodes"]["hal"]["faults"], 2);
+  EXPECT_EQ(j["nodes"]["hal"]["reactivations"], 1);
+  EXPECT_EQ(j["nodes"]["sim"]["respawns"], 0);
   EXPECT_EQ(j["name"], "demo \"quoted\"\n");
   EXPECT_EQ(j["displacement_m"].get<double>(), 5.0);
   EXPECT_EQ(j["mean_velocity_m_s"].get<double>(), 0.0416667);

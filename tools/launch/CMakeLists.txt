@@ -1,6 +1,6 @@
 # snake_launch and the launch-file reader it shares with snake_experiment.
 snake_dc_add_library(launch SOURCES src/launch_spec.cpp src/component_executables.cpp src/run_summary.cpp src/run_recorder.cpp
-          src/node_supervisor.cpp src/lifecycle_driver.cpp
+          src/node_supervisor.cpp src/lifecycle_driver.cpp src/node_state_monitor.cpp
   PUBLIC_LIBS snake_dc::runtime Eigen3::Eigen
   PRIVATE_LIBS snake_dc::yaml nlohmann_json::nlohmann_json)
 add_executable(snake_launch snake_launch.cpp)

@@ -5,9 +5,13 @@
 // Nodes are configured in file order and activated in reverse (controller, HAL, simulator), so
 // physics starts only when everything listens. Ctrl-C or the end of --duration (sim time)
 // deactivates and shuts everything down. A node that fails to configure stops the launch with
-// its error. Output: runs/<timestamp>/ with params/, logs/, *.csv, summary.json and plots.
+// its error. A node whose process dies, or that faults while running (enters error processing),
+// ends the run with exit 1 unless it has respawn: true (a new process with --autostart; a
+// faulted node driven back through configure and activate after respawn_delay, retried).
+// Output: runs/<timestamp>/ with params/, logs/, *.csv (transitions.csv: every lifecycle
+// event heard, with its wall time), summary.json and plots.
 // The parts are the launch library's (launch_spec, node_supervisor, lifecycle_driver,
-// run_recorder, run_summary); this file wires them to the command line and DDS.
+// node_state_monitor, run_recorder, run_summary); this file wires them to the command line and DDS.
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -23,6 +27,7 @@
 #include "snake_dc/hal/hal_component.hpp"
 #include "snake_dc/launch/launch_spec.hpp"
 #include "snake_dc/launch/lifecycle_driver.hpp"
+#include "snake_dc/launch/node_state_monitor.hpp"
 #include "snake_dc/launch/node_supervisor.hpp"
 #include "snake_dc/launch/run_recorder.hpp"
 #include "snake_dc/launch/run_summary.hpp"
@@ -140,6 +145,7 @@ int main(int argc, char** argv) {
   DdsParticipant participant(normalize_namespace(spec.ns) + "/snake_launch");
   launch::LifecycleDriver driver(participant, spec.ns, nodes);
   launch::RunRecorder recorder(run_dir.string(), spec.duration);
+  launch::NodeStateMonitor monitor(participant, spec.ns, nodes, (run_dir / "transitions.csv").string());
   const std::string ns = normalize_namespace(spec.ns);
   auto topic = [&](const char* name) { return topic_to_dds(ns + "/" + name); };
   Subscription<sensor_msgs::msg::JointStatePubSubType> js_sub(participant, topic("joint_states"), QosProfile::sensor_data(),
@@ -182,6 +188,7 @@ int main(int argc, char** argv) {
   const auto wall_start = Clock::now();
   double last_print = 0.0;
   std::map<std::size_t, Clock::time_point> respawn_due;  // node index -> when to start it again
+  std::map<std::size_t, Clock::time_point> reactivate_due;  // node index -> when to drive it back to active
   while (!g_stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the status line's pace
     const auto progress = recorder.progress();
@@ -200,6 +207,36 @@ int main(int argc, char** argv) {
       const auto index = static_cast<std::size_t>(gone - nodes.data());
       respawn_due[index] = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                               std::chrono::duration<double>(gone->spec.respawn_delay));
+    }
+    // A node that raised an error (the HAL when its modules go quiet) ends unconfigured; with
+    // respawn it is driven back through configure and activate, else the run ends.
+    while (const auto fault = monitor.next_fault()) {
+      launch::RunningNode& n = nodes[*fault];
+      ++n.faults;
+      std::cerr << "\nsnake_launch: " << n.spec.name << " faulted (error processing):\n"
+                << launch::NodeSupervisor::errors_of(n) << std::endl;
+      if (!n.spec.respawn) return shutdown_all(1);
+      reactivate_due[*fault] = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                  std::chrono::duration<double>(n.spec.respawn_delay));
+    }
+    for (auto it = reactivate_due.begin(); it != reactivate_due.end();) {
+      if (Clock::now() < it->second) {
+        ++it;
+        continue;
+      }
+      launch::RunningNode& n = nodes[it->first];
+      driver.transition(it->first, Transition::kConfigure);  // fails if it stayed inactive: activate then
+      if (!driver.transition(it->first, Transition::kActivate)) {
+        std::cerr << "\nsnake_launch: " << n.spec.name << " did not come back; again in " << n.spec.respawn_delay
+                  << " s" << std::endl;
+        it->second = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(n.spec.respawn_delay));
+        ++it;
+        continue;
+      }
+      ++n.reactivations;
+      std::cout << "\nsnake_launch: re-activated " << n.spec.name << " (" << n.reactivations << ")" << std::endl;
+      it = reactivate_due.erase(it);
     }
     for (auto it = respawn_due.begin(); it != respawn_due.end();) {
       if (Clock::now() < it->second) {
@@ -258,6 +295,7 @@ int main(int argc, char** argv) {
   summary.lateral_thresholds = {control::threshold_lower(cp.lateral), control::threshold_upper(cp.lateral)};
   summary.dorsal_thresholds = {control::threshold_lower(cp.dorsal), control::threshold_upper(cp.dorsal)};
   summary.interrupted = g_stop;
+  for (const auto& n : nodes) summary.nodes.push_back({n.spec.name, n.faults, n.respawns, n.reactivations});
   try {
     launch::write_run_summary((run_dir / "summary.json").string(), summary);
   } catch (const std::exception& e) {

@@ -47,6 +47,9 @@ std::string run_summary_json(const RunSummary& s) {
   for (const auto& [counter, count] : s.rejected) j["rejected"][counter] = count;
   j["ground_truth_samples"] = s.ground_truth_samples;
   j["interrupted"] = s.interrupted;
+  j["nodes"] = nlohmann::ordered_json::object();
+  for (const auto& n : s.nodes)
+    j["nodes"][n.name] = {{"faults", n.faults}, {"respawns", n.respawns}, {"reactivations", n.reactivations}};
   return j.dump(2) + "\n";
 }
 

@@ -16,7 +16,7 @@ struct NodeSpec {
   std::vector<std::string> params;     ///< resolved absolute paths, in order
   std::vector<std::string> overrides;  ///< key:=value, applied after the files
   int line = 0;                        ///< where the launch file declares it (1-based)
-  bool respawn = false;                ///< a process that exits is started again (with --autostart)
+  bool respawn = false;                ///< a process that exits is started again (--autostart); a fault re-activates it
   double respawn_delay = 0.0;          ///< s to wait before starting it again
 };
 

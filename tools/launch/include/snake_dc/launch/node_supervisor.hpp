@@ -22,6 +22,8 @@ struct RunningNode {
   std::string log;                                ///< its log file (processes)
   std::unique_ptr<runtime::LifecycleNode> local;  ///< in-process node, or null
   int respawns = 0;                               ///< times started again
+  int faults = 0;                                 ///< times it entered error processing while running
+  int reactivations = 0;                          ///< times driven back to active after a fault
 };
 
 /// Builds an in-process node for a spec (nullptr: this executable cannot run in-process).

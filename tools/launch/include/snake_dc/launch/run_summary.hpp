@@ -11,6 +11,14 @@
 
 namespace snake_dc::launch {
 
+/// What happened to one node during the run.
+struct NodeRecord {
+  std::string name;
+  int faults = 0;         ///< entered error processing while running
+  int respawns = 0;       ///< its process started again
+  int reactivations = 0;  ///< driven back to active after a fault
+};
+
 struct RunSummary {
   std::string name;                    ///< the launch's name
   std::string strategy;                ///< the controller's strategy ("ds", "pdc", ...)
@@ -27,6 +35,7 @@ struct RunSummary {
   std::vector<std::pair<std::string, std::uint64_t>> rejected;  ///< counter name -> count, in order
   std::uint64_t ground_truth_samples = 0;
   bool interrupted = false;            ///< stopped by a signal before the end
+  std::vector<NodeRecord> nodes;       ///< in launch order
 
   double displacement_m() const;       ///< |displacement_xy_m| (m)
   double real_time_factor() const;     ///< sim time / wall time (0 without wall time)

@@ -1,0 +1,146 @@
+#pragma once
+// What the fault tests share: finding the components a launch started, reading its recording,
+// and a realtime launch of the three components under a namespace of its own.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "../helpers/test_support.hpp"
+
+namespace snake_dc::test::faults {
+
+namespace fs = std::filesystem;
+using std::chrono::milliseconds;
+
+/// Live (not zombie) processes with `argument` as one whole argument of their command line.
+inline std::vector<pid_t> processes_with(const std::string& argument) {
+  const std::string needle = std::string(1, '\0') + argument + std::string(1, '\0');
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream cmd(e.path() / "cmdline");
+    const std::string line = std::string(1, '\0') +
+                             std::string((std::istreambuf_iterator<char>(cmd)), std::istreambuf_iterator<char>());
+    if (line.find(needle) == std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const auto close = text.rfind(')');
+    if (close != std::string::npos && close + 2 < text.size() && text[close + 2] == 'Z') continue;
+    out.push_back(static_cast<pid_t>(std::stol(name)));
+  }
+  return out;
+}
+
+/// The pid of the live process running `executable` under namespace `ns`, or -1.
+inline pid_t pid_of(const std::string& ns, const std::string& executable) {
+  for (pid_t pid : processes_with(ns)) {
+    std::ifstream cmd("/proc/" + std::to_string(pid) + "/cmdline");
+    std::string line((std::istreambuf_iterator<char>(cmd)), std::istreambuf_iterator<char>());
+    if (line.find(executable) != std::string::npos) return pid;
+  }
+  return -1;
+}
+
+/// Column `column` (0-based) of every row of a CSV file, as numbers.
+inline std::vector<double> csv_column(const fs::path& file, std::size_t column) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<double> out;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (std::size_t i = 0; i <= column && std::getline(row, cell, ','); ++i) {
+    }
+    out.push_back(std::stod(cell));
+  }
+  return out;
+}
+
+/// The largest gap between consecutive values, and where it ends.
+inline std::pair<double, double> largest_gap(const std::vector<double>& t) {
+  double gap = 0, end = 0;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (t[i] - t[i - 1] > gap) {
+      gap = t[i] - t[i - 1];
+      end = t[i];
+    }
+  return {gap, end};
+}
+
+/// The sim time of snake_launch's last status line ("  t    1.98 s | RTF ..."), or -1.
+inline double last_sim_time(const std::string& output) {
+  const auto at = output.rfind("  t ");
+  if (at == std::string::npos) return -1.0;
+  try {
+    return std::stod(output.substr(at + 4, 12));
+  } catch (const std::exception&) {
+    return -1.0;
+  }
+}
+
+/// Waits until the run's status line shows at least `t` s of sim time (the line comes once a
+/// second of wall time, so a given value may be skipped).
+inline bool reached(ChildProcess& launch, double t, milliseconds timeout = milliseconds(20000)) {
+  return wait_until([&] { return last_sim_time(launch.output()) >= t; }, timeout);
+}
+
+/// summary.json, read by an independent JSON reader.
+inline nlohmann::json summary_of(const fs::path& run) {
+  std::ifstream in(run / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+/// A realtime launch of the three components under namespace `ns`; the nodes named in `respawn`
+/// respawn (and are re-activated after a fault) after `respawn_delay` s.
+inline std::string write_launch(const std::string& ns, const std::set<std::string>& respawn, double respawn_delay) {
+  const fs::path file = fs::path(::testing::TempDir()) / (fresh("faults_launch") + ".yaml");
+  const std::string p = source("config/params/");
+  auto policy = [&](const std::string& node) {
+    return respawn.count(node) ? ", respawn: true, respawn_delay: " + std::to_string(respawn_delay) : std::string();
+  };
+  std::ofstream(file) << "launch:\n  name: faults\n  namespace: " << ns << "\n  duration: 60\n  plots: false\n  nodes:\n"
+                      << "    - {name: sim, executable: snake_sim, params: [" << p << "sim_realtime.yaml, " << p
+                      << "sim_sea_snake_actuator.yaml]" << policy("sim") << "}\n"
+                      << "    - {name: hal, executable: snake_hal, params: [" << p << "hal.yaml]" << policy("hal") << "}\n"
+                      << "    - {name: controller, executable: snake_controller, params: [" << p << "controller.yaml]"
+                      << policy("controller") << "}\n";
+  return file.string();
+}
+
+struct Launch {
+  std::string ns = "/" + fresh("faults");
+  fs::path out = fs::path(::testing::TempDir()) / fresh("faults_runs");
+  std::unique_ptr<ChildProcess> process;
+  explicit Launch(const std::set<std::string>& respawn = {}, std::vector<std::string> extra = {},
+                  double respawn_delay = 0.2) {
+    std::vector<std::string> argv = {built("tools/snake_launch"), write_launch(ns, respawn, respawn_delay), "--output",
+                                     out.string()};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    process = std::make_unique<ChildProcess>(argv);
+  }
+  bool active() {
+    return wait_until([&] { return process->output().find("all active") != std::string::npos; }, milliseconds(60000));
+  }
+  fs::path run_dir() const { return fs::directory_iterator(out)->path(); }
+};
+
+/// Seconds since the Unix epoch (the clock of transitions.csv).
+inline double unix_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace snake_dc::test::faults

@@ -1,0 +1,258 @@
+// A component killed or stopped in a realtime run: who notices, after how long, what the modules
+// get meanwhile, and how the run recovers (respawn, re-activation) without restarting the others.
+// Realtime runs through snake_launch and the real component processes, on loopback.
+#include <functional>
+#include <optional>
+#include <thread>
+
+#include <yaml-cpp/yaml.h>
+
+#include "fault_test_support.hpp"
+
+using namespace snake_dc::test;
+using namespace snake_dc::test::faults;
+
+TEST(ComponentFaults, ARespawnedControllerComesBackActiveAndTheGaitResumes) {
+  Launch launch({"controller"});
+  ASSERT_TRUE(launch.active()) << launch.process->output();
+  pid_t controller = -1;
+  ASSERT_TRUE(wait_until([&] { return (controller = pid_of(launch.ns, "snake_controller")) > 0; }, milliseconds(5000)));
+  // Let the gait run, then kill the controller outright.
+  ASSERT_TRUE(reached(*launch.process, 2.0)) << launch.process->output();
+  ASSERT_EQ(::kill(controller, SIGKILL), 0);
+  ASSERT_TRUE(wait_until([&] { return launch.process->output().find("respawned controller (1)") != std::string::npos; },
+                         milliseconds(10000)))
+      << launch.process->output();
+  const fs::path respawn_log = launch.run_dir() / "logs" / "controller.respawn1.log";
+  ASSERT_TRUE(wait_until([&] {
+    std::ifstream in(respawn_log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return text.find("autostart: active") != std::string::npos;
+  }, milliseconds(20000)));
+  // Commands flow again: wait two more seconds of run, then end it.
+  const auto progress = launch.process->output().size();
+  ASSERT_TRUE(wait_until([&] { return launch.process->output().size() > progress + 200; }, milliseconds(20000)));
+  launch.process->signal(SIGTERM);
+  ASSERT_EQ(launch.process->wait(milliseconds(30000)), 0) << launch.process->output();
+  EXPECT_TRUE(processes_with(launch.ns).empty());
+  // The recording shows the outage and the recovery: the largest gap between joint commands is
+  // the time without a controller, and commands follow it.
+  const auto stamps = csv_column(launch.run_dir() / "joint_commands.csv", 0);
+  ASSERT_FALSE(stamps.empty());
+  const auto [gap, gap_end] = largest_gap(stamps);
+  const double last = stamps.back();
+  EXPECT_GT(gap, 0.2);   // the respawn delay at least
+  EXPECT_LT(gap, 10.0);  // bounded recovery (sim time ~ wall time in realtime)
+  EXPECT_GT(last, gap_end + 0.5) << "commands did not resume";
+  std::printf("controller outage (kill -9 to the first command of the respawned one): %.3f s of sim time\n", gap);
+}
+
+namespace {
+
+/// A run in which one component was stopped: its folder and when (Unix time) it was stopped and continued.
+struct StoppedRun {
+  fs::path dir;
+  double stopped_at = 0.0, continued_at = 0.0;
+  std::string output;
+};
+
+/// Runs a realtime launch, stops `executable` with SIGSTOP for `stop_s` seconds of wall time
+/// after the gait has run 2 s, continues it, lets the run go on to 6 s of sim time (and then
+/// `after` more, when given) and ends it.
+StoppedRun stopped_for(const std::string& executable, double stop_s, const std::set<std::string>& respawn = {},
+                       const std::function<bool(ChildProcess&)>& after = {}) {
+  Launch launch(respawn);
+  StoppedRun run;
+  EXPECT_TRUE(launch.active()) << launch.process->output();
+  pid_t pid = -1;
+  if (!wait_until([&] { return (pid = pid_of(launch.ns, executable)) > 0; }, milliseconds(5000))) {
+    ADD_FAILURE() << "no process runs " << executable;
+    return run;  // never signal pid -1: that is every process
+  }
+  EXPECT_TRUE(reached(*launch.process, 2.0)) << launch.process->output();
+  run.stopped_at = unix_now();
+  ::kill(pid, SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::duration<double>(stop_s));  // the fault's length, not a wait
+  run.continued_at = unix_now();
+  ::kill(pid, SIGCONT);
+  EXPECT_TRUE(reached(*launch.process, 6.0)) << launch.process->output();
+  if (after) {
+    EXPECT_TRUE(after(*launch.process)) << launch.process->output();
+  }
+  launch.process->signal(SIGTERM);
+  EXPECT_EQ(launch.process->wait(milliseconds(30000)), 0) << launch.process->output();
+  EXPECT_TRUE(processes_with(launch.ns).empty());
+  run.dir = launch.run_dir();
+  run.output = launch.process->output();
+  return run;
+}
+
+/// One row of transitions.csv.
+struct TransitionRow {
+  double unix_time_s = 0.0;
+  std::string node, transition, start, goal;
+};
+
+std::vector<TransitionRow> transitions_of(const fs::path& run) {
+  std::ifstream in(run / "transitions.csv");
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<TransitionRow> rows;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    TransitionRow r;
+    std::string t;
+    std::getline(cells, t, ',');
+    r.unix_time_s = std::stod(t);
+    std::getline(cells, r.node, ',');
+    std::getline(cells, r.transition, ',');
+    std::getline(cells, r.start, ',');
+    std::getline(cells, r.goal, ',');
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+/// The first row of `node` reaching `goal` at or after `since` (Unix time), if any.
+std::optional<TransitionRow> first_reaching(const std::vector<TransitionRow>& rows, const std::string& node,
+                                            const std::string& goal, double since) {
+  for (const auto& r : rows)
+    if (r.node == node && r.goal == goal && r.unix_time_s >= since) return r;
+  return std::nullopt;
+}
+
+}  // namespace
+
+TEST(ComponentFaults, AStoppedControllerGetsHoldsThenTheGaitResumes) {
+  const fs::path run = stopped_for("snake_controller", 1.0).dir;
+  // The modules' view: the HAL answered the feedback it got no command for with hold
+  // (command_lifetime 0.1 s), about one hold per 5 ms feedback of the 1 s stop.
+  const double holds = summary_of(run)["rejected"]["hal_stale_holds"].get<double>();
+  EXPECT_GT(holds, 100.0);
+  EXPECT_LT(holds, 400.0);
+  // Commands resumed: the controller answers states stamped well after the stop (it was stopped
+  // at t ~ 2 s of sim time and the run went on past 6 s). Command stamps are those of the states
+  // they answer, and the controller catches up on queued states, so stamp gaps do not show the
+  // outage; the holds do.
+  const auto stamps = csv_column(run / "joint_commands.csv", 0);
+  ASSERT_FALSE(stamps.empty());
+  EXPECT_GT(stamps.back(), 5.0) << "commands did not resume";
+  // Whatever reached the modules stayed finite and within the joint limits.
+  for (std::size_t q = 1; q <= 16; ++q)
+    for (double v : csv_column(run / "joint_states.csv", q)) ASSERT_TRUE(std::isfinite(v) && std::abs(v) <= 1.6) << v;
+  std::printf("controller stopped 1.0 s: %g feedbacks answered with hold\n", holds);
+}
+
+TEST(ComponentFaults, AStoppedHalMakesTheControllerHoldThenItResumes) {
+  const fs::path run = stopped_for("snake_hal", 1.0).dir;
+  // The controller saw no joint state for state_timeout and reported holding (column "holding").
+  const auto holding = csv_column(run / "controller_state.csv", 2);
+  EXPECT_NE(std::find(holding.begin(), holding.end(), 1.0), holding.end()) << "no holding report";
+  const auto stamps = csv_column(run / "joint_states.csv", 0);
+  ASSERT_FALSE(stamps.empty());
+  EXPECT_GT(stamps.back(), 5.0) << "joint states did not resume";
+  const auto commands = csv_column(run / "joint_commands.csv", 0);
+  ASSERT_FALSE(commands.empty());
+  EXPECT_GT(commands.back(), 5.0) << "commands did not resume";
+  // The controller's stepping resumed: the last controller state is not a holding one.
+  EXPECT_EQ(holding.back(), 0.0);
+}
+
+TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModulesAnswerAgain) {
+  // The simulator stands for the modules: stopped, it sends no feedback. The HAL notices after
+  // module_timeout (0.5 s in the shipped hal.yaml), sends the modules its safe mode and ends unconfigured; the
+  // controller, without joint states, holds. With respawn the launch drives the HAL back through
+  // configure (which waits for the modules) and activate, and the gait resumes.
+  const StoppedRun run = stopped_for("snake_sim", 1.0, {"hal"}, [](ChildProcess& launch) {
+    return wait_until([&] { return launch.output().find("re-activated hal (1)") != std::string::npos; },
+                      milliseconds(20000)) &&
+           reached(launch, last_sim_time(launch.output()) + 2.0);
+  });
+  const auto rows = transitions_of(run.dir);
+  const auto fault = first_reaching(rows, "hal", "errorprocessing", run.stopped_at);
+  ASSERT_TRUE(fault) << "the HAL did not fault\n" << run.output;
+  const double module_timeout =
+      YAML::LoadFile(source("config/params/hal.yaml"))["hal"]["ros__parameters"]["module_timeout"].as<double>();
+  const double detection = fault->unix_time_s - run.stopped_at;
+  EXPECT_GT(detection, module_timeout - 0.01);  // the last feedback may have left up to a period before the stop
+  EXPECT_LT(detection, module_timeout + 0.1);  // + the HAL's 5 ms watchdog tick and delivery
+  const auto back = first_reaching(rows, "hal", "active", run.continued_at);
+  ASSERT_TRUE(back) << "the HAL was not re-activated\n" << run.output;
+  const double recovery = back->unix_time_s - run.continued_at;
+  EXPECT_LT(recovery, 3.0);
+  const auto summary = summary_of(run.dir);
+  EXPECT_EQ(summary["nodes"]["hal"]["faults"], 1);
+  EXPECT_EQ(summary["nodes"]["hal"]["reactivations"], 1);
+  EXPECT_EQ(summary["nodes"]["sim"]["faults"], 0);
+  EXPECT_EQ(summary["nodes"]["controller"]["faults"], 0);  // the others were not restarted
+  // The controller held while states were missing, and stepped again after.
+  const auto holding = csv_column(run.dir / "controller_state.csv", 2);
+  EXPECT_NE(std::find(holding.begin(), holding.end(), 1.0), holding.end()) << "no holding report";
+  EXPECT_EQ(holding.back(), 0.0);
+  // Whatever reached the modules stayed finite and within the joint limits.
+  for (std::size_t q = 1; q <= 16; ++q)
+    for (double v : csv_column(run.dir / "joint_states.csv", q)) ASSERT_TRUE(std::isfinite(v) && std::abs(v) <= 1.6) << v;
+  std::printf("simulator stopped 1.0 s: HAL fault after %.3f s, HAL active again %.3f s after the simulator continued\n",
+              detection, recovery);
+}
+
+TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResumes) {
+  Launch launch({"hal"}, {}, 1.0);  // long enough an outage to see the modules' command lifetime end
+  ASSERT_TRUE(launch.active()) << launch.process->output();
+  pid_t hal = -1;
+  ASSERT_TRUE(wait_until([&] { return (hal = pid_of(launch.ns, "snake_hal")) > 0; }, milliseconds(5000)));
+  ASSERT_TRUE(reached(*launch.process, 2.0)) << launch.process->output();
+  ASSERT_EQ(::kill(hal, SIGKILL), 0);
+  ASSERT_TRUE(wait_until([&] { return launch.process->output().find("respawned hal (1)") != std::string::npos; },
+                         milliseconds(10000)))
+      << launch.process->output();
+  const double respawned_at = last_sim_time(launch.process->output());
+  ASSERT_TRUE(reached(*launch.process, respawned_at + 3.0)) << launch.process->output();
+  launch.process->signal(SIGTERM);
+  ASSERT_EQ(launch.process->wait(milliseconds(30000)), 0) << launch.process->output();
+  EXPECT_TRUE(processes_with(launch.ns).empty());
+  const fs::path run = launch.run_dir();
+  // The outage: the largest gap between joint states (sim time runs on: realtime).
+  const auto stamps = csv_column(run / "joint_states.csv", 0);
+  ASSERT_FALSE(stamps.empty());
+  const auto [gap, gap_end] = largest_gap(stamps);
+  EXPECT_GT(gap, 1.0);  // respawn_delay at least
+  EXPECT_LT(gap, 10.0);
+  EXPECT_GT(stamps.back(), gap_end + 1.0) << "joint states did not resume";
+  // Meanwhile the modules' commands expired (0.25 s) and they held: the body came to rest.
+  const double gap_start = gap_end - gap;
+  const auto t = csv_column(run / "ground_truth.csv", 0);
+  const auto vx = csv_column(run / "ground_truth.csv", 4), vy = csv_column(run / "ground_truth.csv", 5);
+  double fastest = 0.0;
+  int rows = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] > gap_start + 0.5 && t[i] < gap_end - 0.05) {  // lifetime 0.25 s, then the body settles
+      fastest = std::max(fastest, std::hypot(vx[i], vy[i]));
+      ++rows;
+    }
+  EXPECT_GT(rows, 0);
+  EXPECT_LT(fastest, 0.002) << "the body kept moving without a HAL (m/s)";
+  // The controller held without states and stepped again after; nobody else was restarted.
+  const auto holding = csv_column(run / "controller_state.csv", 2);
+  EXPECT_NE(std::find(holding.begin(), holding.end(), 1.0), holding.end()) << "no holding report";
+  EXPECT_EQ(holding.back(), 0.0);
+  const auto summary = summary_of(run);
+  EXPECT_EQ(summary["nodes"]["hal"]["respawns"], 1);
+  EXPECT_EQ(summary["nodes"]["controller"]["respawns"], 0);
+  EXPECT_EQ(summary["nodes"]["sim"]["respawns"], 0);
+  std::printf("HAL killed: joint states back after %.3f s of sim time; body speed meanwhile <= %.4f m/s\n", gap,
+              fastest);
+}
+
+TEST(ComponentFaults, AKilledSimulatorWithoutRespawnEndsTheRunNamingIt) {
+  Launch launch;
+  ASSERT_TRUE(launch.active()) << launch.process->output();
+  pid_t sim = -1;
+  ASSERT_TRUE(wait_until([&] { return (sim = pid_of(launch.ns, "snake_sim")) > 0; }, milliseconds(5000)));
+  ASSERT_TRUE(reached(*launch.process, 1.0)) << launch.process->output();
+  ASSERT_EQ(::kill(sim, SIGKILL), 0);
+  EXPECT_EQ(launch.process->wait(milliseconds(30000)), 1) << launch.process->output();
+  EXPECT_NE(launch.process->output().find("snake_launch: sim exited unexpectedly"), std::string::npos)
+      << launch.process->output();
+  EXPECT_TRUE(processes_with(launch.ns).empty());
+}
