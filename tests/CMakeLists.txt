@@ -102,6 +102,23 @@ if(SNAKE_DC_BUILD_SIM)
   # Two network namespaces as two hosts (root and iproute2; skipped otherwise).
   snake_dc_add_test(test_multi_host SOURCES dds/test_multi_host.cpp LIBS snake_dc::runtime LABELS dds TIMEOUT 120)
   add_dependencies(test_multi_host snake_sim snakectl)
+  # The same two hosts over a bad link: link_impairment (an NFQUEUE stand-in for tc netem) needs
+  # libnetfilter-queue; without it the test skips, naming the package.
+  find_path(NETFILTER_QUEUE_INCLUDE_DIR libnetfilter_queue/libnetfilter_queue.h)
+  find_library(NETFILTER_QUEUE_LIBRARY netfilter_queue)
+  find_library(NFNETLINK_LIBRARY nfnetlink)
+  if(NETFILTER_QUEUE_INCLUDE_DIR AND NETFILTER_QUEUE_LIBRARY AND NFNETLINK_LIBRARY)
+    add_executable(link_impairment helpers/link_impairment.cpp)
+    target_include_directories(link_impairment PRIVATE ${NETFILTER_QUEUE_INCLUDE_DIR})
+    target_link_libraries(link_impairment PRIVATE ${NETFILTER_QUEUE_LIBRARY} ${NFNETLINK_LIBRARY} CLI11::CLI11)
+    set_target_properties(link_impairment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  endif()
+  snake_dc_add_test(test_network_faults SOURCES faults/test_network_faults.cpp
+    LIBS snake_dc::runtime nlohmann_json::nlohmann_json LABELS faults TIMEOUT 300)
+  add_dependencies(test_network_faults snake_launch snake_sim snake_hal snake_controller)
+  if(TARGET link_impairment)
+    add_dependencies(test_network_faults link_impairment)
+  endif()
 endif()
 
 # Every colcon option and event handler that ./run's build line passes is known to the installed
