@@ -23,6 +23,9 @@
 
   <test_depend>gtest</test_depend>
   <test_depend>benchmark</test_depend>
+  <test_depend>iproute2</test_depend>
+  <test_depend>iptables</test_depend>
+  <test_depend>libnetfilter-queue-dev</test_depend>
 
   <export>
     <build_type>cmake</build_type>

@@ -2,7 +2,9 @@
 /// The simulator's loop latency: from publishing a module feedback to receiving the module command
 /// that answers it (simulator -> HAL -> controller -> HAL -> simulator), wall clock, and in
 /// realtime the feedback periods that ended unanswered. Pure: times are passed in. Not thread
-/// safe (the component guards it with its mutex).
+/// safe (the component guards it with its mutex). Latencies go into a log histogram of 1 %
+/// wide bins from 1 us to 100 s: constant memory however long the run (a soak showed a vector
+/// of every cycle growing the simulator by 5.5 MiB an hour), median and p99 to 1 %.
 
 #include <array>
 #include <cstddef>
@@ -15,7 +17,8 @@ class LoopLatencyMeter {
  public:
   struct Stats {
     std::size_t cycles = 0;   ///< answered feedbacks counted
-    double median_us = 0, p99_us = 0, max_us = 0;
+    double median_us = 0, p99_us = 0;  ///< upper edges of their 1 % bins (never above max_us)
+    double max_us = 0;                 ///< exact
     std::size_t missed = 0;   ///< realtime: feedback periods that ended unanswered
   };
 
@@ -32,7 +35,10 @@ class LoopLatencyMeter {
  private:
   static constexpr std::size_t kSlots = 64;  // sequences in flight remembered
   std::array<std::pair<std::uint64_t, double>, kSlots> published_{};  // sequence, publish time
-  std::vector<double> latency_us_;
+  static constexpr std::size_t kBins = 2400;  // 1.01^2400 us > 100 s
+  std::vector<std::uint64_t> histogram_ = std::vector<std::uint64_t>(kBins, 0);
+  std::size_t cycles_ = 0;
+  double max_us_ = 0.0;
   std::size_t missed_ = 0;
   std::uint64_t last_answered_ = ~0ull;
   double warmup_s_ = 1.0;
