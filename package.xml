@@ -21,6 +21,7 @@
   <build_depend>nlohmann-json-dev</build_depend>
   <depend>dartsim</depend>
 
+  <exec_depend>openssl</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>benchmark</test_depend>
   <test_depend>iproute2</test_depend>

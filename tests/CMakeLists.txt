@@ -102,6 +102,10 @@ if(SNAKE_DC_BUILD_SIM)
   # Two network namespaces as two hosts (root and iproute2; skipped otherwise).
   snake_dc_add_test(test_multi_host SOURCES dds/test_multi_host.cpp LIBS snake_dc::runtime LABELS dds TIMEOUT 120)
   add_dependencies(test_multi_host snake_sim snakectl)
+  # DDS Security with a keystore made by snakectl (openssl).
+  snake_dc_add_test(test_dds_security SOURCES security/test_dds_security.cpp LIBS snake_dc::runtime
+    LABELS security TIMEOUT 200)
+  add_dependencies(test_dds_security snake_launch snake_sim snake_hal snake_controller snakectl)
   # The same two hosts over a bad link: link_impairment (an NFQUEUE stand-in for tc netem) needs
   # libnetfilter-queue; without it the test skips, naming the package.
   find_path(NETFILTER_QUEUE_INCLUDE_DIR libnetfilter_queue/libnetfilter_queue.h)

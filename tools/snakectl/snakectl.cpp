@@ -7,6 +7,7 @@
 //   snakectl topic list [-t]
 //   snakectl topic echo TOPIC [--once]
 //   snakectl topic hz TOPIC [--count N]
+//   snakectl security create_keystore DIR | create_enclave DIR /ENCLAVE [--read-only]
 // Options: --timeout SECONDS (5), --namespace NS (/snake) for relative node and topic names.
 #include <atomic>
 #include <chrono>
@@ -28,6 +29,7 @@
 #include "lifecycle_msgs/srv/GetStatePubSubTypes.h"
 #include "graph_discovery.hpp"
 #include "message_printers.hpp"
+#include "security_keystore.hpp"
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/runtime/command_line.hpp"
@@ -365,7 +367,29 @@ int main(int argc, char** argv) {
   CLI::App* hz = leaf(topic_cmd, "hz", "Print a topic's rate", {"topic", "hz"});
   hz->add_option("topic", topic, "Topic name")->required();
   hz->add_option("--count", options.count, "Reports before exiting (0: until Ctrl-C)")->check(CLI::NonNegativeNumber);
+  CLI::App* security = app.add_subcommand("security", "DDS Security keystores (SROS2 layout)")->require_subcommand(1);
+  std::string keystore, enclave;
+  bool read_only = false;
+  CLI::App* create_keystore = leaf(security, "create_keystore", "Create a keystore: CA, signed governance",
+                                   {"security", "create_keystore"});
+  create_keystore->add_option("keystore", keystore, "Keystore folder (ROS_SECURITY_KEYSTORE)")->required();
+  CLI::App* create_enclave = leaf(security, "create_enclave", "Create an enclave: identity and permissions",
+                                  {"security", "create_enclave"});
+  create_enclave->add_option("keystore", keystore, "Keystore folder")->required();
+  create_enclave->add_option("enclave", enclave, "Enclave name, e.g. /snake/controller")->required();
+  create_enclave->add_flag("--read-only", read_only, "May subscribe to every topic, publish none");
   if (auto code = parse_command_line(app, argc, argv)) return *code;
+  if (!options.words.empty() && options.words[0] == "security") {
+    const std::string error = options.words[1] == "create_keystore"
+                                  ? snake_dc::snakectl::create_keystore(keystore)
+                                  : snake_dc::snakectl::create_enclave(keystore, enclave, read_only);
+    if (!error.empty()) {
+      std::cerr << "snakectl: " << error << "\n";
+      return 1;
+    }
+    std::cout << (options.words[1] == "create_keystore" ? "keystore " + keystore : "enclave " + enclave) << " created\n";
+    return 0;
+  }
   if (!node.empty()) options.words.push_back(node);
   if (!transition.empty()) options.words.push_back(transition);
   if (!topic.empty()) options.words.push_back(topic);

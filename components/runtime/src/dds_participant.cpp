@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "snake_dc/runtime/dds_security.hpp"
+
 namespace snake_dc::runtime {
 
 namespace dds = eprosima::fastdds::dds;
@@ -69,24 +71,24 @@ DdsParticipant::DdsParticipant(const std::string& name, ParticipantOptions optio
   auto* factory = dds::DomainParticipantFactory::get_instance();
   const char* profiles_file = std::getenv("SNAKE_DC_DDS_PROFILES_FILE");
   const char* profile = std::getenv("SNAKE_DC_DDS_PROFILE");
+  dds::DomainParticipantQos qos;
   if (profiles_file != nullptr && *profiles_file != '\0') {
     if (profile == nullptr || *profile == '\0')
       throw std::runtime_error(
           "SNAKE_DC_DDS_PROFILES_FILE is set but SNAKE_DC_DDS_PROFILE (the participant profile name) is not");
     if (factory->load_XML_profiles_file(profiles_file) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error(std::string("cannot load Fast DDS profiles from '") + profiles_file + "'");
-    participant_ = factory->create_participant_with_profile(static_cast<dds::DomainId_t>(domain_id),
-                                                            profile, listener, dds::StatusMask::all() >> dds::StatusMask::data_on_readers());
-    if (participant_ == nullptr)
+    if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error(std::string("no participant profile '") + profile + "' in '" +
                                profiles_file + "'");
   } else {
-    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id),
-                                               loopback_participant_qos(name, options.shared_memory), listener,
-                                               // Everything but data_on_readers: with it the
-                                               // participant listener would take every reader's data.
-                                               dds::StatusMask::all() >> dds::StatusMask::data_on_readers());
+    qos = loopback_participant_qos(name, options.shared_memory);
   }
+  // DDS Security when ROS_SECURITY_ENABLE=true (dds_security.hpp): on either profile.
+  if (const auto enclave = security_enclave_from_environment(name)) apply_dds_security(qos, *enclave);
+  // Everything but data_on_readers: with it the participant listener would take every reader's data.
+  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id), qos, listener,
+                                             dds::StatusMask::all() >> dds::StatusMask::data_on_readers());
   if (participant_ == nullptr) throw std::runtime_error("Fast DDS refused to create participant " + name);
 }
 

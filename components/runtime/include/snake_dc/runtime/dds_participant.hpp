@@ -5,6 +5,7 @@
 /// multicast locators, unicast initial peers on 127.0.0.1 for participant ids 0..31. Nothing leaves
 /// this machine. Opt-in multi-host: set SNAKE_DC_DDS_PROFILES_FILE to a Fast DDS XML file (for
 /// example config/dds/multi_host.xml) and SNAKE_DC_DDS_PROFILE to the participant profile name.
+/// Either profile is secured (DDS Security) when ROS_SECURITY_ENABLE=true: dds_security.hpp.
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
