@@ -33,8 +33,10 @@ if(SNAKE_DC_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SNAKE_DC_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  # Every project target carries the sanitizers; vptr checks need RTTI of the (gcc-built) libraries.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
+  # Every project target carries the sanitizers and libFuzzer's coverage counters (without them
+  # only the fuzz targets' own files would guide the fuzzer); vptr checks need RTTI of the
+  # (gcc-built) libraries.
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize=vptr -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()

@@ -25,6 +25,7 @@ function(snake_dc_add_fuzzer name)
 endfunction()
 
 snake_dc_add_fuzzer(fuzz_parameters LIBS snake_dc::controller)
+snake_dc_add_fuzzer(fuzz_friction_offsets LIBS snake_dc::controller)
 snake_dc_add_fuzzer(fuzz_launch_spec LIBS snake_dc::launch)
 snake_dc_add_fuzzer(fuzz_module_calibration LIBS snake_dc::hal_core)
 snake_dc_add_fuzzer(fuzz_world_config LIBS snake_dc::sim_core)

@@ -31,7 +31,7 @@ constexpr std::uint64_t kCullPeriod = 50;
 /// ODE's per-thread collision data for the calling thread (the component builds the world in
 /// one thread and steps it in another).
 void ensure_ode_thread_data() {
-  thread_local const bool allocated = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
+  thread_local const bool allocated = dAllocateODEDataForThread(static_cast<unsigned>(dAllocateMaskAll)) != 0;
   if (!allocated) throw SimulatorError("ODE could not allocate its per-thread data");
 }
 
@@ -188,7 +188,6 @@ void SnakeSimulator::sample_feedback(modules::FeedbackFrame& out) {
 BodyTruth SnakeSimulator::body() const {
   const Impl& s = *impl_;
   BodyTruth t;
-  double mass = 0.0;
   for (std::size_t i = 0; i < s.robot.bodies.size(); ++i) {
     const auto& tf = s.robot.bodies[i]->getWorldTransform();
     t.link_positions.push_back(tf.translation());
@@ -197,7 +196,6 @@ BodyTruth SnakeSimulator::body() const {
     // Geometric centre: the mean of the bodies' centres (the paper's measure).
     t.geometric_center += tf * Eigen::Vector3d(s.robot.body_lengths[i] / 2, 0, 0);
     t.center_velocity += s.robot.bodies[i]->getLinearVelocity(Eigen::Vector3d(s.robot.body_lengths[i] / 2, 0, 0));
-    mass += s.robot.bodies[i]->getMass();
   }
   t.geometric_center /= static_cast<double>(s.robot.bodies.size());
   t.center_velocity /= static_cast<double>(s.robot.bodies.size());
