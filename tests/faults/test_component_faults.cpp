@@ -256,3 +256,20 @@ TEST(ComponentFaults, AKilledSimulatorWithoutRespawnEndsTheRunNamingIt) {
       << launch.process->output();
   EXPECT_TRUE(processes_with(launch.ns).empty());
 }
+
+TEST(ComponentFaults, AFaultWithoutRespawnEndsTheRunNamingTheNodeAndItsError) {
+  Launch launch;  // no respawn
+  ASSERT_TRUE(launch.active()) << launch.process->output();
+  pid_t sim = -1;
+  ASSERT_TRUE(wait_until([&] { return (sim = pid_of(launch.ns, "snake_sim")) > 0; }, milliseconds(5000)));
+  ASSERT_TRUE(reached(*launch.process, 1.0)) << launch.process->output();
+  ::kill(sim, SIGSTOP);  // the modules go quiet: the HAL faults after module_timeout
+  const bool heard = wait_until(
+      [&] { return launch.process->output().find("snake_launch: hal faulted (error processing)") != std::string::npos; },
+      milliseconds(10000));
+  ::kill(sim, SIGCONT);  // so it can take the launch's SIGTERM
+  ASSERT_TRUE(heard) << launch.process->output();
+  EXPECT_EQ(launch.process->wait(milliseconds(30000)), 1) << launch.process->output();
+  EXPECT_NE(launch.process->output().find("no module feedback for"), std::string::npos) << launch.process->output();
+  EXPECT_TRUE(processes_with(launch.ns).empty());
+}
