@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <random>
 
 #include "sim_test_support.hpp"
 
@@ -55,6 +56,10 @@ TEST(WorldFiles, EachBadWorldFileIsRefusedWithItsOwnMessage) {
             ":3: key 'pegs.region': expected x_min < x_max and y_min < y_max");
   EXPECT_EQ(world_error("world:\n  pegs: {layout: grid, spacing: 0.03, radius: 0.02}\n"),
             ":2: key 'pegs.spacing': expected more than 2 x radius so pegs do not overlap");
+  EXPECT_EQ(world_error("world:\n  pegs:\n    density: 94.0\n    region: {x_min: -9.0, x_max: 9.0, y_min: -9.0, y_max: 9.0}\n"),
+            ":3: key 'pegs.density': expected at most 20000 pegs over pegs.region, got 30456");
+  EXPECT_EQ(world_error("world:\n  pegs: {layout: grid, spacing: 0.05, region: {x_min: -9, x_max: 9, y_min: -9, y_max: 9}}\n"),
+            ":2: key 'pegs.spacing': expected at most 20000 pegs over pegs.region, got 130321");
   EXPECT_EQ(world_error("world: [1, 2\n").rfind(":2: YAML syntax error", 0), 0u);
   EXPECT_EQ(world_error("terrain: flat\n"), ": expected a top-level 'world:' map");
   EXPECT_EQ(world_error("world:\n  terrain: flat\n  ground_friction: 0.3\n  ground_friction: 0.6\n"),
@@ -86,4 +91,34 @@ TEST(WorldFiles, RandomPegsKeepTheirClearanceFromTheStartBody) {
   }
   sim::SnakeSimulator s(w, sim_params());  // and the simulator accepts the start
   EXPECT_EQ(s.obstacles().size(), pegs.size());
+}
+
+TEST(WorldFiles, RandomPegsThroughTheCellHashAreTheFieldsOfTheQuadraticSearch) {
+  // The reference: every candidate compared with every peg placed (the placement before the
+  // hash; fuzz_world_config found it taking minutes on a large field). Same draws, same test.
+  for (const char* name : {"peg_array", "experiment_peg_array", "experiment_peg_array_dense"}) {
+    const auto w = shipped_world(name);
+    const auto& p = w.pegs;
+    std::mt19937_64 rng(w.seed * 0x9E3779B97F4A7C15ull + 17);
+    const double area = (p.region.x_max - p.region.x_min) * (p.region.y_max - p.region.y_min);
+    const auto wanted = static_cast<std::size_t>(std::lround(p.density * area));
+    std::uniform_real_distribution<double> ux(p.region.x_min, p.region.x_max), uy(p.region.y_min, p.region.y_max);
+    const double min_centre = 2 * p.radius + p.min_gap, hx = w.start.x, hy = w.start.y;
+    const double tx = hx - 1.056 * std::cos(w.start.heading), ty = hy - 1.056 * std::sin(w.start.heading);
+    std::vector<std::pair<double, double>> reference;
+    for (std::size_t tries = 0; reference.size() < wanted && tries < wanted * 200; ++tries) {
+      const double x = ux(rng), y = uy(rng);
+      const double dx = tx - hx, dy = ty - hy;
+      const double t = std::clamp(((x - hx) * dx + (y - hy) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+      bool ok = w.start.random || std::hypot(hx + t * dx - x, hy + t * dy - y) - p.radius - 0.0255 >= w.start.clearance + 1e-9;
+      for (const auto& [ox, oy] : reference) ok &= std::hypot(ox - x, oy - y) >= min_centre;
+      if (ok) reference.emplace_back(x, y);
+    }
+    const auto placed = sim::place_obstacles(w);
+    ASSERT_EQ(placed.size(), reference.size()) << name;
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+      ASSERT_EQ(placed[i].x, reference[i].first) << name << " peg " << i;
+      ASSERT_EQ(placed[i].y, reference[i].second) << name << " peg " << i;
+    }
+  }
 }

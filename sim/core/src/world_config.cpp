@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <random>
+#include <unordered_map>
 #include <algorithm>
 #include <set>
 
@@ -24,6 +25,13 @@ void read_region(const Reader& r, const YAML::Node& n, const std::string& key, R
   if (n["y_max"]) region.y_max = r.number(n["y_max"], key + ".y_max", -1e3, 1e3);
   if (!(region.x_min < region.x_max && region.y_min < region.y_max))
     throw WorldConfigError(r.at(n) + ": key '" + key + "': expected x_min < x_max and y_min < y_max");
+}
+
+/// Pegs a field asks for: density x area (random) or the grid's points.
+double peg_count(const PegArrayConfig& p) {
+  const double w = p.region.x_max - p.region.x_min, h = p.region.y_max - p.region.y_min;
+  if (p.random) return p.density * w * h;
+  return (std::floor(w / p.spacing + 1e-9) + 1) * (std::floor(h / p.spacing + 1e-9) + 1);
 }
 
 }  // namespace
@@ -64,6 +72,13 @@ WorldConfig load_world_config(const std::string& path) {
     if (p["region"]) read_region(r, p["region"], "pegs.region", c.pegs.region);
     if (!c.pegs.random && c.pegs.spacing <= 2 * c.pegs.radius)
       r.fail(p["spacing"] ? p["spacing"] : p, "pegs.spacing", "expected more than 2 x radius so pegs do not overlap");
+    // A field of millions of pegs is a typo, and would take hours to place and build (found by fuzz_world_config).
+    if (const double n = peg_count(c.pegs); n > kMaxPegs) {
+      const char* key = c.pegs.random ? "pegs.density" : "pegs.spacing";
+      r.fail(p[c.pegs.random ? "density" : "spacing"] ? p[c.pegs.random ? "density" : "spacing"] : p, key,
+             "expected at most " + std::to_string(static_cast<int>(kMaxPegs)) + " pegs over pegs.region, got " +
+                 std::to_string(std::llround(n)));
+    }
   }
   if (const auto k = w["rocks"]) {
     r.only(k, "rocks", {"count", "size_min", "size_max", "pile_height", "region"});
@@ -110,11 +125,23 @@ std::vector<Obstacle> place_obstacles(const WorldConfig& w, double body_length, 
         const double t = std::clamp(((x - hx) * dx + (y - hy) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
         return std::hypot(hx + t * dx - x, hy + t * dy - y) - p.radius - body_radius >= w.start.clearance + 1e-9;
       };
+      // Neighbours through a hash of min_centre cells: the same candidates and the same test as
+      // comparing with every peg placed (so the same fields), without the quadratic cost.
+      std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+      auto cell_of = [&](double v, double origin) { return static_cast<std::int64_t>(std::floor((v - origin) / min_centre)); };
+      auto key = [](std::int64_t cx, std::int64_t cy) { return cx * 4000003 + cy; };
       for (std::size_t tries = 0; out.size() < wanted && tries < wanted * 200; ++tries) {
         const double x = ux(rng), y = uy(rng);
         bool ok = clear_of_start(x, y);
-        for (const auto& o : out) ok &= std::hypot(o.x - x, o.y - y) >= min_centre;
-        if (ok) out.push_back({x, y, p.height / 2, 0, 0, 0, p.radius, 0, 0, 0});
+        const std::int64_t cx = cell_of(x, p.region.x_min), cy = cell_of(y, p.region.y_min);
+        for (std::int64_t i = cx - 1; ok && i <= cx + 1; ++i)
+          for (std::int64_t j = cy - 1; ok && j <= cy + 1; ++j)
+            if (const auto it = cells.find(key(i, j)); it != cells.end())
+              for (std::size_t k : it->second) ok &= std::hypot(out[k].x - x, out[k].y - y) >= min_centre;
+        if (ok) {
+          cells[key(cx, cy)].push_back(out.size());
+          out.push_back({x, y, p.height / 2, 0, 0, 0, p.radius, 0, 0, 0});
+        }
       }
     }
   } else if (w.terrain == Terrain::kRockPile) {

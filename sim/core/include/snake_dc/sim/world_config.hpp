@@ -16,6 +16,9 @@ struct Region {
   double x_min = -1.0, x_max = 3.0, y_min = -1.0, y_max = 1.0;
 };
 
+/// Most pegs a world may ask for (the shipped fields have 330-600): more is refused at load.
+constexpr double kMaxPegs = 20000;
+
 struct PegArrayConfig {
   bool random = true;         ///< random field (density) or regular grid (spacing)
   double radius = 0.02;       ///< m
