@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <vector>
 
 #include "snake_dc/runtime/child_process.hpp"
@@ -158,6 +159,18 @@ std::string create_enclave(const std::string& dir_text, const std::string& encla
   if (ec) return "cannot copy into " + e.string() + ": " + ec.message();
   if (!write(e / "permissions.xml", permissions(enclave, read_only))) return "cannot write permissions.xml";
   return sign(dir, e / "permissions.xml", e / "permissions.p7s");
+}
+
+int run_security_command(const std::string& command, const std::string& dir, const std::string& enclave,
+                         bool read_only) {
+  const bool keystore = command == "create_keystore";
+  const std::string error = keystore ? create_keystore(dir) : create_enclave(dir, enclave, read_only);
+  if (!error.empty()) {
+    std::cerr << "snakectl: " << error << "\n";
+    return 1;
+  }
+  std::cout << (keystore ? "keystore " + dir : "enclave " + enclave) << " created\n";
+  return 0;
 }
 
 }  // namespace snake_dc::snakectl

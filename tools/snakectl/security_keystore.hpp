@@ -20,4 +20,9 @@ std::string create_keystore(const std::string& dir);
 /// identity certificate with subject CN=<enclave> and its permissions. Empty on success, else why.
 std::string create_enclave(const std::string& dir, const std::string& enclave, bool read_only);
 
+/// `snakectl security <command>`: runs create_keystore or create_enclave, prints what was
+/// created or "snakectl: <why>"; the exit code (0, or 1 on failure).
+int run_security_command(const std::string& command, const std::string& dir, const std::string& enclave,
+                         bool read_only);
+
 }  // namespace snake_dc::snakectl

@@ -379,17 +379,8 @@ int main(int argc, char** argv) {
   create_enclave->add_option("enclave", enclave, "Enclave name, e.g. /snake/controller")->required();
   create_enclave->add_flag("--read-only", read_only, "May subscribe to every topic, publish none");
   if (auto code = parse_command_line(app, argc, argv)) return *code;
-  if (!options.words.empty() && options.words[0] == "security") {
-    const std::string error = options.words[1] == "create_keystore"
-                                  ? snake_dc::snakectl::create_keystore(keystore)
-                                  : snake_dc::snakectl::create_enclave(keystore, enclave, read_only);
-    if (!error.empty()) {
-      std::cerr << "snakectl: " << error << "\n";
-      return 1;
-    }
-    std::cout << (options.words[1] == "create_keystore" ? "keystore " + keystore : "enclave " + enclave) << " created\n";
-    return 0;
-  }
+  if (!options.words.empty() && options.words[0] == "security")
+    return snake_dc::snakectl::run_security_command(options.words[1], keystore, enclave, read_only);
   if (!node.empty()) options.words.push_back(node);
   if (!transition.empty()) options.words.push_back(transition);
   if (!topic.empty()) options.words.push_back(topic);
