@@ -54,6 +54,14 @@ inline pid_t pid_of(const std::string& ns, const std::string& executable) {
   return -1;
 }
 
+/// Waits up to 5 s for the process running `executable` under namespace `ns`; its pid, or -1
+/// (never signal -1: that is every process).
+inline pid_t wait_for_pid(const std::string& ns, const std::string& executable) {
+  pid_t pid = -1;
+  wait_until([&] { return (pid = pid_of(ns, executable)) > 0; }, milliseconds(5000));
+  return pid;
+}
+
 /// Column `column` (0-based) of every row of a CSV file, as numbers.
 inline std::vector<double> csv_column(const fs::path& file, std::size_t column) {
   std::ifstream in(file);

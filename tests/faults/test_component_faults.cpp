@@ -15,8 +15,8 @@ using namespace snake_dc::test::faults;
 TEST(ComponentFaults, ARespawnedControllerComesBackActiveAndTheGaitResumes) {
   Launch launch({"controller"});
   ASSERT_TRUE(launch.active()) << launch.process->output();
-  pid_t controller = -1;
-  ASSERT_TRUE(wait_until([&] { return (controller = pid_of(launch.ns, "snake_controller")) > 0; }, milliseconds(5000)));
+  const pid_t controller = wait_for_pid(launch.ns, "snake_controller");
+  ASSERT_GT(controller, 0);
   // Let the gait run, then kill the controller outright.
   ASSERT_TRUE(reached(*launch.process, 2.0)) << launch.process->output();
   ASSERT_EQ(::kill(controller, SIGKILL), 0);
@@ -64,8 +64,8 @@ StoppedRun stopped_for(const std::string& executable, double stop_s, const std::
   Launch launch(respawn);
   StoppedRun run;
   EXPECT_TRUE(launch.active()) << launch.process->output();
-  pid_t pid = -1;
-  if (!wait_until([&] { return (pid = pid_of(launch.ns, executable)) > 0; }, milliseconds(5000))) {
+  const pid_t pid = wait_for_pid(launch.ns, executable);
+  if (pid <= 0) {
     ADD_FAILURE() << "no process runs " << executable;
     return run;  // never signal pid -1: that is every process
   }
@@ -199,8 +199,8 @@ TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModu
 TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResumes) {
   Launch launch({"hal"}, {}, 1.0);  // long enough an outage to see the modules' command lifetime end
   ASSERT_TRUE(launch.active()) << launch.process->output();
-  pid_t hal = -1;
-  ASSERT_TRUE(wait_until([&] { return (hal = pid_of(launch.ns, "snake_hal")) > 0; }, milliseconds(5000)));
+  const pid_t hal = wait_for_pid(launch.ns, "snake_hal");
+  ASSERT_GT(hal, 0);
   ASSERT_TRUE(reached(*launch.process, 2.0)) << launch.process->output();
   ASSERT_EQ(::kill(hal, SIGKILL), 0);
   ASSERT_TRUE(wait_until([&] { return launch.process->output().find("respawned hal (1)") != std::string::npos; },
@@ -247,8 +247,8 @@ TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResu
 TEST(ComponentFaults, AKilledSimulatorWithoutRespawnEndsTheRunNamingIt) {
   Launch launch;
   ASSERT_TRUE(launch.active()) << launch.process->output();
-  pid_t sim = -1;
-  ASSERT_TRUE(wait_until([&] { return (sim = pid_of(launch.ns, "snake_sim")) > 0; }, milliseconds(5000)));
+  const pid_t sim = wait_for_pid(launch.ns, "snake_sim");
+  ASSERT_GT(sim, 0);
   ASSERT_TRUE(reached(*launch.process, 1.0)) << launch.process->output();
   ASSERT_EQ(::kill(sim, SIGKILL), 0);
   EXPECT_EQ(launch.process->wait(milliseconds(30000)), 1) << launch.process->output();
@@ -260,8 +260,8 @@ TEST(ComponentFaults, AKilledSimulatorWithoutRespawnEndsTheRunNamingIt) {
 TEST(ComponentFaults, AFaultWithoutRespawnEndsTheRunNamingTheNodeAndItsError) {
   Launch launch;  // no respawn
   ASSERT_TRUE(launch.active()) << launch.process->output();
-  pid_t sim = -1;
-  ASSERT_TRUE(wait_until([&] { return (sim = pid_of(launch.ns, "snake_sim")) > 0; }, milliseconds(5000)));
+  const pid_t sim = wait_for_pid(launch.ns, "snake_sim");
+  ASSERT_GT(sim, 0);
   ASSERT_TRUE(reached(*launch.process, 1.0)) << launch.process->output();
   ::kill(sim, SIGSTOP);  // the modules go quiet: the HAL faults after module_timeout
   const bool heard = wait_until(

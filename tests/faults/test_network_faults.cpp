@@ -33,9 +33,8 @@ struct LinkRun {
 
 /// Runs `argv` inside namespace `ns`; true on exit code 0.
 bool in_namespace(const std::string& ns, std::vector<std::string> argv) {
-  argv.insert(argv.begin(), {"/usr/sbin/ip", "netns", "exec", ns});
   std::string output;
-  return run_command(argv, output, std::chrono::seconds(10)) == 0;
+  return run_command(TwoHosts::in(ns, false, std::move(argv)), output, std::chrono::seconds(10)) == 0;
 }
 
 /// Why the test cannot run here, or empty.

@@ -189,6 +189,9 @@ int main(int argc, char** argv) {
   double last_print = 0.0;
   std::map<std::size_t, Clock::time_point> respawn_due;  // node index -> when to start it again
   std::map<std::size_t, Clock::time_point> reactivate_due;  // node index -> when to drive it back to active
+  auto after_respawn_delay = [](const launch::RunningNode& n) {
+    return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(n.spec.respawn_delay));
+  };
   while (!g_stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the status line's pace
     const auto progress = recorder.progress();
@@ -205,8 +208,7 @@ int main(int argc, char** argv) {
                 << launch::NodeSupervisor::errors_of(*gone) << std::endl;
       if (!gone->spec.respawn) return shutdown_all(1);
       const auto index = static_cast<std::size_t>(gone - nodes.data());
-      respawn_due[index] = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(gone->spec.respawn_delay));
+      respawn_due[index] = after_respawn_delay(*gone);
     }
     // A node that raised an error (the HAL when its modules go quiet) ends unconfigured; with
     // respawn it is driven back through configure and activate, else the run ends.
@@ -216,8 +218,7 @@ int main(int argc, char** argv) {
       std::cerr << "\nsnake_launch: " << n.spec.name << " faulted (error processing):\n"
                 << launch::NodeSupervisor::errors_of(n) << std::endl;
       if (!n.spec.respawn) return shutdown_all(1);
-      reactivate_due[*fault] = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                  std::chrono::duration<double>(n.spec.respawn_delay));
+      reactivate_due[*fault] = after_respawn_delay(n);
     }
     for (auto it = reactivate_due.begin(); it != reactivate_due.end();) {
       if (Clock::now() < it->second) {
@@ -229,8 +230,7 @@ int main(int argc, char** argv) {
       if (!driver.transition(it->first, Transition::kActivate)) {
         std::cerr << "\nsnake_launch: " << n.spec.name << " did not come back; again in " << n.spec.respawn_delay
                   << " s" << std::endl;
-        it->second = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                        std::chrono::duration<double>(n.spec.respawn_delay));
+        it->second = after_respawn_delay(n);
         ++it;
         continue;
       }
