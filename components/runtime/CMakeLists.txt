@@ -3,7 +3,7 @@
 snake_dc_add_library(runtime
   SOURCES src/ros_names.cpp src/dds_participant.cpp src/qos.cpp src/logging.cpp
           src/lifecycle_state_machine.cpp src/lifecycle_node.cpp src/parameters.cpp src/parameter_declarations.cpp
-          src/dds_security.cpp
+          src/dds_security.cpp src/ros_discovery_info.cpp src/parameter_services.cpp
           src/component_main.cpp src/command_line.cpp src/config_files.cpp src/rate_loop.cpp src/child_process.cpp
   PUBLIC_LIBS snake_dc::interfaces fastrtps fastcdr yaml-cpp snake_dc::yaml CLI11::CLI11 Threads::Threads)
 # Build-tree fallback for shipped config files (installed binaries look next to themselves first).

@@ -262,19 +262,60 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
         }
         if (g.planar() != core_->params().planar)
           log_warn("gait command: planar cannot change while configured (reconfigure); ignoring the flag");
-        for (auto [plane, msg] : {std::pair{Plane::kLateral, &g.lateral()}, std::pair{Plane::kDorsal, &g.dorsal()}}) {
-          if (plane == Plane::kDorsal && core_->params().planar) continue;
-          control::GaitParams gait{msg->amplitude(), msg->spatial_frequency(), msg->temporal_frequency(),
-                                   msg->offset(), msg->phase()};
-          const auto refused = core_->set_gait(plane, gait);
-          for (const auto& e : refused) log_error("gait command refused: " + e.parameter + ": " + e.message);
-          if (!refused.empty()) return;
+        auto gait = [](const snake_msgs::msg::PlaneGait& m) {
+          return control::GaitParams{m.amplitude(), m.spatial_frequency(), m.temporal_frequency(), m.offset(),
+                                     m.phase()};
+        };
+        if (const auto why = apply_gait(strategy, gait(g.lateral()), gait(g.dorsal())); !why.empty()) {
+          log_error("gait command refused: " + why);
+          return;
         }
-        if (strategy) core_->set_strategy(*strategy);
         log_info("gait command applied (strategy " + std::string(control::to_string(core_->params().strategy)) + ")");
       });
   watchdog_ = std::make_unique<RateLoop>(0.01, [this](double) { watchdog_tick(); });
   return CallbackReturn::kSuccess;
+}
+
+std::string ControllerComponent::apply_gait(std::optional<control::Strategy> strategy,
+                                            const control::GaitParams& lateral,
+                                            const control::GaitParams& dorsal) {
+  // Check both planes before changing either: a refused command changes nothing.
+  control::ControllerParams trial = core_->params();
+  trial.lateral.gait = lateral;
+  if (!trial.planar) trial.dorsal.gait = dorsal;
+  std::string why;
+  for (const auto& e : control::validate(trial)) why += (why.empty() ? "" : "; ") + e.parameter + ": " + e.message;
+  if (!why.empty()) return why;
+  core_->set_gait(Plane::kLateral, lateral);
+  if (!trial.planar) core_->set_gait(Plane::kDorsal, dorsal);
+  if (strategy) core_->set_strategy(*strategy);
+  return {};
+}
+
+std::string ControllerComponent::on_live_parameters(const std::map<std::string, ParameterValue>& changes) {
+  std::lock_guard<std::mutex> guard(mutex_);
+  if (!core_) return "the controller core is not built";
+  const auto& now = core_->params();
+  control::GaitParams lateral = now.lateral.gait, dorsal = now.dorsal.gait;
+  std::optional<control::Strategy> strategy;
+  for (const auto& [name, value] : changes) {
+    if (name == "strategy") {
+      strategy = control::strategy_from_string(std::get<std::string>(value));
+      continue;
+    }
+    const auto dot = name.find('.');
+    control::GaitParams& g = name.substr(0, dot) == "lateral" ? lateral : dorsal;
+    const std::string key = name.substr(dot + 1);
+    const double x = std::get<double>(value);
+    if (key == "amplitude") g.amplitude = x;
+    else if (key == "spatial_frequency") g.spatial_frequency = x;
+    else if (key == "temporal_frequency") g.temporal_frequency = x;
+    else if (key == "offset") g.offset = x;
+    else if (key == "phase") g.phase = x;
+  }
+  if (const auto why = apply_gait(strategy, lateral, dorsal); !why.empty()) return why;
+  log_info("parameters applied live (strategy " + std::string(control::to_string(core_->params().strategy)) + ")");
+  return {};
 }
 
 void ControllerComponent::watchdog_tick() {

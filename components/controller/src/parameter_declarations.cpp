@@ -11,14 +11,15 @@ using control::PlaneParams;
 namespace {
 
 void declare_plane(ParameterDeclarations& d, const std::string& plane, const PlaneParams& p) {
-  auto num = [&](const std::string& key, double value, const std::string& what) {
-    d.add_double(plane + "." + key, value, what);
+  auto num = [&](const std::string& key, double value, const std::string& what) -> ParameterDescriptor& {
+    return d.add_double(plane + "." + key, value, what);
   };
-  num("amplitude", p.gait.amplitude, "A0, nominal amplitude of new windows, rad");
-  num("spatial_frequency", p.gait.spatial_frequency, "eta, rad per body length (> 0)");
-  num("temporal_frequency", p.gait.temporal_frequency, "omega, rad/s");
-  num("offset", p.gait.offset, "kappa, rad");
-  num("phase", p.gait.phase, "phi, rad");
+  // The gait GaitCommand carries changes live (set_parameters or /snake/gait alike).
+  num("amplitude", p.gait.amplitude, "A0, nominal amplitude of new windows, rad").changes_live();
+  num("spatial_frequency", p.gait.spatial_frequency, "eta, rad per body length (> 0)").changes_live();
+  num("temporal_frequency", p.gait.temporal_frequency, "omega, rad/s").changes_live();
+  num("offset", p.gait.offset, "kappa, rad").changes_live();
+  num("phase", p.gait.phase, "phi, rad").changes_live();
   num("mass", p.mass, "M of the amplitude admittance, N·m·s²/rad (> 0)");
   num("damping", p.damping, "B, N·m·s/rad (> 0)");
   num("stiffness", p.stiffness, "K, N·m/rad (> 0)");
@@ -56,7 +57,9 @@ void read_plane(const Parameters& p, const std::string& plane, PlaneParams& out)
 ParameterDeclarations declare_controller_parameters() {
   const ControllerParams defaults;
   ParameterDeclarations d;
-  d.add_string("strategy", "ds", "compliance strategy").one_of({"nc", "pdc", "ndc", "ds", "ds_pdc"});
+  d.add_string("strategy", "ds", "compliance strategy")
+      .one_of({"nc", "pdc", "ndc", "ds", "ds_pdc"})
+      .changes_live();
   d.add_bool("planar", defaults.planar, "only the lateral plane moves");
   d.add_int("module_count", defaults.module_count, "modules, head to tail").range(2.0, 256.0);
   d.add_double("window_slope", defaults.window_slope, "m, sigmoid slope of the windows, 1/body length");

@@ -1,5 +1,7 @@
 #include "snake_dc/runtime/dds_participant.hpp"
 
+#include "snake_dc/runtime/ros_discovery_info.hpp"
+
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
@@ -94,8 +96,22 @@ DdsParticipant::DdsParticipant(const std::string& name, ParticipantOptions optio
 
 DdsParticipant::~DdsParticipant() {
   if (participant_ == nullptr) return;
+  discovery_info_.reset();
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+void DdsParticipant::announce_node(const std::string& ns, const std::string& name) {
+  if (discovery_info_) throw std::logic_error("participant already announced a node");
+  discovery_info_ = std::make_unique<RosDiscoveryInfo>(*this, ns.empty() ? "/" : ns, name);
+}
+
+void DdsParticipant::add_endpoint(const eprosima::fastrtps::rtps::GUID_t& guid, bool is_writer) {
+  if (discovery_info_) discovery_info_->add(guid, is_writer);
+}
+
+void DdsParticipant::remove_endpoint(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  if (discovery_info_) discovery_info_->remove(guid);
 }
 
 dds::Topic* DdsParticipant::topic(const std::string& dds_name, TypeFactory factory) {

@@ -10,6 +10,7 @@
 #include "lifecycle_msgs/srv/GetStatePubSubTypes.h"
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 #include "snake_dc/runtime/logging.hpp"
+#include "snake_dc/runtime/parameter_services.hpp"
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/service.hpp"
@@ -129,11 +130,17 @@ LifecycleNode::LifecycleNode(Options options, ParameterDeclarations declarations
     throw std::invalid_argument("invalid namespace '" + options_.ns + "': " + why);
   declarations_.add_bool("use_sim_time", false, "take time from /clock instead of the system clock");
   participant_ = std::make_unique<DdsParticipant>(fqn_);
+  participant_->announce_node(ns_, options_.name);
   LifecycleStateMachine::Callbacks callbacks;
   callbacks.on_configure = [this](State) {
     try {
       Parameters loaded = Parameters::load(declarations_, options_.param_files, fqn_, options_.overrides);
       for (const auto& w : loaded.warnings()) log_warn(w.to_string());
+      {
+        std::lock_guard<std::mutex> lock(values_mutex_);
+        for (const auto& [name, value] : set_values_) loaded.set(name, value);
+        values_ = loaded.values();
+      }
       const bool sim = loaded.get_bool("use_sim_time");
       if (sim && !sim_clock_) sim_clock_ = std::make_unique<SimClock>(*participant_);
       use_sim_time_ = sim;
@@ -161,6 +168,13 @@ LifecycleNode::LifecycleNode(Options options, ParameterDeclarations declarations
         if (endpoints_) endpoints_->publish_event(edge);
       });
   endpoints_ = std::make_unique<LifecycleEndpoints>(*this);
+  try {  // what configure would read; a broken file is reported by configure, not here
+    values_ = Parameters::load(declarations_, options_.param_files, fqn_, options_.overrides).values();
+  } catch (const ParameterError&) {
+    for (const auto& [name, d] : declarations_.all())
+      if (d.default_value) values_[name] = *d.default_value;
+  }
+  parameter_services_ = std::make_unique<ParameterServices>(*this);
   // The worker starts in serve(): a change_state request that arrived now would run a callback
   // of a derived class not yet constructed ("pure virtual method called", seen in the e2e test).
 }
@@ -183,6 +197,7 @@ void LifecycleNode::stop() {
   jobs_cv_.notify_all();
   if (worker_.joinable()) worker_.join();
   shutdown();  // transition events still go out
+  parameter_services_.reset();
   endpoints_.reset();
   sim_clock_.reset();
 }
@@ -246,11 +261,48 @@ void LifecycleNode::raise_error(const std::string& message) {
   enqueue_change_state(0, "<error>", [this](bool) { error_queued_ = false; });
 }
 
+std::map<std::string, ParameterValue> LifecycleNode::parameter_values() const {
+  std::lock_guard<std::mutex> lock(values_mutex_);
+  return values_;
+}
+
+LifecycleNode::SetParametersResult LifecycleNode::set_parameters(
+    const std::vector<rcl_interfaces::msg::Parameter>& changes) {
+  std::lock_guard<std::mutex> lock(transition_mutex_);
+  const State now = state();
+  std::map<std::string, ParameterValue> accepted;
+  for (const auto& change : changes) {
+    std::string why;
+    auto value = accept_parameter_change(declarations_, change, now, why);
+    if (!value) return {false, why};
+    accepted[change.name()] = std::move(*value);
+  }
+  if (now == State::kInactive || now == State::kActive) {
+    if (auto why = on_live_parameters(accepted); !why.empty()) return {false, why};
+    for (const auto& [name, value] : accepted) parameters_.set(name, value);
+  }
+  std::lock_guard<std::mutex> values_lock(values_mutex_);
+  for (const auto& [name, value] : accepted) {
+    set_values_[name] = value;
+    values_[name] = value;
+  }
+  return {true, ""};
+}
+
+void LifecycleNode::post(std::function<void()> work) {
+  {
+    std::lock_guard<std::mutex> lock(jobs_mutex_);
+    if (stopped_) return;
+    jobs_.push_back({0, "", nullptr, std::move(work)});
+  }
+  jobs_cv_.notify_one();
+}
+
 void LifecycleNode::enqueue_change_state(std::uint8_t id, std::string text,
                                          std::function<void(bool)> done) {
   {
     std::lock_guard<std::mutex> lock(jobs_mutex_);
-    jobs_.push_back({id, std::move(text), std::move(done)});
+    jobs_.push_back({id, std::move(text), std::move(done), nullptr});
   }
   jobs_cv_.notify_one();
 }
@@ -264,6 +316,10 @@ void LifecycleNode::worker_loop() {
       if (stopping_) return;
       job = std::move(jobs_.front());
       jobs_.pop_front();
+    }
+    if (job.work) {
+      job.work();
+      continue;
     }
     if (job.label == "<error>") {
       const State now = state();

@@ -1,5 +1,6 @@
 #include "snake_dc/runtime/parameters.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -192,6 +193,41 @@ std::optional<ParameterValue> convert(const ParameterDescriptor& d, const YAML::
   why = expectation(d) + ", got " + got();
   return std::nullopt;
 }
+
+}  // namespace
+
+std::string value_error(const ParameterDescriptor& d, const ParameterValue& value) {
+  auto in_range = [&](double v) {
+    return std::isfinite(v) && !(d.min && !(v >= *d.min)) && !(d.max && !(v <= *d.max));
+  };
+  const std::string got = to_string(value);
+  const bool type_ok = std::visit(
+      [&](const auto& v) {
+        using V = std::decay_t<decltype(v)>;
+        switch (d.type) {
+          case ParameterType::kBool: return std::is_same_v<V, bool>;
+          case ParameterType::kInteger: return std::is_same_v<V, std::int64_t>;
+          case ParameterType::kDouble: return std::is_same_v<V, double> || std::is_same_v<V, std::int64_t>;
+          case ParameterType::kString: return std::is_same_v<V, std::string>;
+          case ParameterType::kDoubleArray: return std::is_same_v<V, std::vector<double>>;
+          case ParameterType::kStringArray: return std::is_same_v<V, std::vector<std::string>>;
+        }
+        return false;
+      },
+      value);
+  bool ok = type_ok;
+  if (ok) {
+    if (const auto* i = std::get_if<std::int64_t>(&value)) ok = in_range(static_cast<double>(*i));
+    if (const auto* x = std::get_if<double>(&value)) ok = in_range(*x);
+    if (const auto* a = std::get_if<std::vector<double>>(&value))
+      for (double x : *a) ok = ok && in_range(x);
+    if (const auto* str = std::get_if<std::string>(&value); str && !d.choices.empty())
+      ok = std::find(d.choices.begin(), d.choices.end(), *str) != d.choices.end();
+  }
+  return ok ? std::string() : expectation(d) + ", got " + got;
+}
+
+namespace {
 
 void apply(Context& ctx, const std::string& source, const std::string& key, const YAML::Node& node,
            bool has_lines = true) {

@@ -36,7 +36,9 @@
 
 #include <atomic>
 #include <memory>
+#include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -91,10 +93,14 @@ class ControllerComponent : public runtime::LifecycleNode {
   runtime::CallbackReturn on_activate() override;
   runtime::CallbackReturn on_deactivate() override;
   void release() override;
+  std::string on_live_parameters(const std::map<std::string, runtime::ParameterValue>& changes) override;
 
  private:
   struct Endpoints;
   void watchdog_tick();
+  /// Applies a gait (and strategy) after checking it whole; why not, or empty. Holds mutex_.
+  std::string apply_gait(std::optional<control::Strategy> strategy, const control::GaitParams& lateral,
+                         const control::GaitParams& dorsal);
 
   std::mutex mutex_;
   std::unique_ptr<control::DirectionalComplianceController> core_;

@@ -21,6 +21,8 @@
 
 namespace snake_dc::runtime {
 
+class RosDiscoveryInfo;
+
 /// DDS domain id: ROS_DOMAIN_ID when set (0..232), else 0.
 int domain_id_from_environment();
 
@@ -50,6 +52,15 @@ class DdsParticipant {
 
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
 
+  /// Makes this participant ROS 2 node `ns`/`name` in the graph: publishes ros_discovery_info
+  /// with every endpoint made afterwards (ros_discovery_info.hpp). Once, before any endpoint.
+  void announce_node(const std::string& ns, const std::string& name);
+  /// The node layer, when announced (nullptr otherwise).
+  const RosDiscoveryInfo* discovery_info() const { return discovery_info_.get(); }
+  /// Publisher and Subscription report their endpoints here (listed when a node is announced).
+  void add_endpoint(const eprosima::fastrtps::rtps::GUID_t& guid, bool is_writer);
+  void remove_endpoint(const eprosima::fastrtps::rtps::GUID_t& guid);
+
   /// The topic `dds_name` of the type behind `PubSubType` (registered once, shared).
   template <class PubSubType>
   eprosima::fastdds::dds::Topic* topic(const std::string& dds_name) {
@@ -61,6 +72,7 @@ class DdsParticipant {
   eprosima::fastdds::dds::Topic* topic(const std::string& dds_name, TypeFactory factory);
 
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  std::unique_ptr<RosDiscoveryInfo> discovery_info_;
   std::mutex mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::TypeSupport> types_;

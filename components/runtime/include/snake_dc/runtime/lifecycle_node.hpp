@@ -5,20 +5,27 @@
 ///   publishes  <node>/transition_event   lifecycle_msgs/msg/TransitionEvent (reliable)
 ///   services   <node>/change_state, <node>/get_state, <node>/get_available_states,
 ///              <node>/get_available_transitions (lifecycle_msgs/srv/*)
+///   services   <node>/list_parameters, ... and /parameter_events (parameter_services.hpp)
+///   publishes  ros_discovery_info: the node, its namespace and endpoints (ros_discovery_info.hpp)
 /// Parameters: `use_sim_time` (bool, false) plus what the component declares, loaded from the
 /// parameter files and overrides at every configure; a validation error is a FAILURE: the node
-/// stays unconfigured and last_error() says why.
+/// stays unconfigured and last_error() says why. Values set through the parameter services are
+/// applied on top (live ones at once, the others at the next configure).
 /// Threads: service requests arrive on DDS listener threads; change_state runs on the node's own
 /// worker so get_state keeps answering during a long configure. Transitions are serialised.
 
 #include <atomic>
 #include <condition_variable>
 #include <deque>
+#include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
+#include "rcl_interfaces/msg/Parameter.h"
 #include "snake_dc/runtime/dds_participant.hpp"
 #include "snake_dc/runtime/lifecycle_state_machine.hpp"
 #include "snake_dc/runtime/parameters.hpp"
@@ -27,6 +34,7 @@
 namespace snake_dc::runtime {
 
 class LifecycleEndpoints;  // DDS side: services and transition events (lifecycle_node.cpp)
+class ParameterServices;  // DDS side of the parameters (parameter_services.hpp)
 class SimClock;
 
 class LifecycleNode {
@@ -61,8 +69,20 @@ class LifecycleNode {
   std::string resolve(const std::string& ros_name) const;
   DdsParticipant& participant() { return *participant_; }
   const ParameterDeclarations& declarations() const { return declarations_; }
-  /// Parameters of the last successful configure.
+  /// Parameters of the last successful configure (with live changes since).
   const Parameters& parameters() const { return parameters_; }
+  /// Current values: the last configure's with later sets; before the first configure, what it
+  /// would read (defaults only where the files do not load).
+  std::map<std::string, ParameterValue> parameter_values() const;
+  /// Outcome of set_parameters, as rcl_interfaces/msg/SetParametersResult.
+  struct SetParametersResult {
+    bool successful = false;
+    std::string reason;
+  };
+  /// Applies every change or none (rules: parameter_services.hpp), serialised with transitions.
+  SetParametersResult set_parameters(const std::vector<rcl_interfaces::msg::Parameter>& changes);
+  /// Runs `work` on the node's worker between transitions (after serve(); dropped at stop()).
+  void post(std::function<void()> work);
 
   /// Node time, ns: /clock when use_sim_time is true (0 until the first /clock), else system time.
   std::int64_t now_ns() const;
@@ -95,6 +115,11 @@ class LifecycleNode {
   virtual CallbackReturn on_shutdown(State /*previous*/) {
     release();
     return CallbackReturn::kSuccess;
+  }
+  /// Changes of changes_live() parameters while inactive or active (already checked against
+  /// their declarations): apply them now, or return why not (then nothing is applied).
+  virtual std::string on_live_parameters(const std::map<std::string, ParameterValue>& /*changes*/) {
+    return {};
   }
   /// Put the hardware in a safe state; SUCCESS -> unconfigured, otherwise finalized.
   virtual CallbackReturn on_error(State /*previous*/) { return CallbackReturn::kSuccess; }
@@ -129,11 +154,16 @@ class LifecycleNode {
   mutable std::mutex error_mutex_;
   std::string last_error_;
   std::unique_ptr<LifecycleEndpoints> endpoints_;
+  mutable std::mutex values_mutex_;
+  std::map<std::string, ParameterValue> values_;      // parameter_values()
+  std::map<std::string, ParameterValue> set_values_;  // set through the services, kept
+  std::unique_ptr<ParameterServices> parameter_services_;
 
   struct Job {
     std::uint8_t id;
     std::string label;
     std::function<void(bool)> done;
+    std::function<void()> work;  // post(): run instead of a transition
   };
   std::mutex jobs_mutex_;
   std::condition_variable jobs_cv_;

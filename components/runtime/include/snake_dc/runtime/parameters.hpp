@@ -32,6 +32,7 @@ struct ParameterDescriptor {
   std::optional<double> min;                  ///< inclusive, numbers (and array elements)
   std::optional<double> max;
   std::vector<std::string> choices;           ///< allowed strings, when not empty
+  bool live = false;  ///< may change while configured (set_parameters); otherwise read at configure
 
   /// Bounds: [lo, hi], >= lo, <= hi (numbers, and every element of a double array).
   ParameterDescriptor& range(double lo, double hi) { min = lo; max = hi; return *this; }
@@ -39,6 +40,8 @@ struct ParameterDescriptor {
   ParameterDescriptor& at_most(double hi) { max = hi; return *this; }
   /// The allowed values of a string.
   ParameterDescriptor& one_of(std::vector<std::string> allowed) { choices = std::move(allowed); return *this; }
+  /// May change while the node is inactive or active (the component applies it at once).
+  ParameterDescriptor& changes_live() { live = true; return *this; }
   /// No default: the parameter must be given.
   ParameterDescriptor& required() { default_value.reset(); return *this; }
 };
@@ -65,6 +68,10 @@ class ParameterDeclarations {
  private:
   std::map<std::string, ParameterDescriptor> declared_;
 };
+
+/// Why `value` does not fit declaration `d` ("expected a double in [0, 1], got 3"); empty when it
+/// does. An integer fits a double declaration (as in the files); other types must match.
+std::string value_error(const ParameterDescriptor& d, const ParameterValue& value);
 
 /// One problem in the parameters: where, which key, what was expected.
 struct ParameterIssue {
@@ -111,6 +118,11 @@ class Parameters {
   }
   const std::vector<std::string>& get_string_array(const std::string& name) const {
     return get<std::vector<std::string>>(name);
+  }
+  /// Replaces a value (already checked with value_error) and marks it given.
+  void set(const std::string& name, ParameterValue value) {
+    values_[name] = std::move(value);
+    given_[name] = true;
   }
   /// Whether a value was given (file or override) rather than defaulted.
   bool is_set(const std::string& name) const { return given_.count(name) > 0; }

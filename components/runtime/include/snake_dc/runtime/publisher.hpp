@@ -24,8 +24,10 @@ class Publisher {
     publisher_ = participant.get()->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
     writer_ = publisher_ ? publisher_->create_datawriter(topic, writer_qos(qos)) : nullptr;
     if (writer_ == nullptr) throw std::runtime_error("cannot create DDS writer on " + dds_topic);
+    participant_.add_endpoint(writer_->guid(), true);
   }
   ~Publisher() {
+    participant_.remove_endpoint(writer_->guid());
     publisher_->delete_datawriter(writer_);
     participant_.get()->delete_publisher(publisher_);
   }

@@ -1,9 +1,14 @@
 #pragma once
-/// ROS 2 services over DDS request/reply topics, correlated as rmw_fastrtps (Humble, Jazzy) does:
-/// the client writes a request whose related_sample_identity carries its reply reader's GUID; the
-/// server answers with related_sample_identity = {that GUID (or the request writer's), request
-/// sequence number}; the client keeps replies that match its GUIDs and its sequence number.
+/// ROS 2 services over DDS request/reply topics, answering both ROS 2 wire formats:
+/// - rmw_fastrtps (Humble, Jazzy): the client writes a request whose related_sample_identity
+///   carries its reply reader's GUID; the reply has related_sample_identity = {that GUID (or the
+///   request writer's), request sequence number}; the client keeps replies that match.
+/// - rmw_cyclonedds: no related_sample_identity; the request starts with {client id, sequence}
+///   (service_wire.hpp), which the reply repeats; the client keeps replies with its id.
+/// A server tells them apart by the related_sample_identity: rmw_fastrtps always sets it,
+/// rmw_cyclonedds never does. A client speaks the format it is given.
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -12,17 +17,24 @@
 #include <mutex>
 #include <optional>
 #include <set>
-#include <thread>
 #include <string>
+#include <thread>
 
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/service_wire.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 
 namespace snake_dc::runtime {
 
+/// Which rmw's service wire format a client speaks.
+enum class ServiceFormat { kFastrtps, kCyclonedds };
+
 /// Identity of one request, kept by a server to send its reply later.
-using RequestId = eprosima::fastrtps::rtps::SampleIdentity;
+struct RequestId {
+  eprosima::fastrtps::rtps::SampleIdentity identity;  ///< rmw_fastrtps: what the reply relates to
+  std::optional<CycloneRequestHeader> cyclone;        ///< rmw_cyclonedds: the header to echo
+};
 
 template <class RequestPST, class ReplyPST>
 class ServiceServer {
@@ -36,27 +48,46 @@ class ServiceServer {
       : handler_(std::move(handler)),
         replies_(participant, service_reply_to_dds(ros_service), QosProfile::services()),
         requests_(participant, service_request_to_dds(ros_service), QosProfile::services(),
-                  [this](const Request& request, const eprosima::fastdds::dds::SampleInfo& info) {
-                    RequestId id = info.sample_identity;
-                    if (info.related_sample_identity.writer_guid() !=
-                        eprosima::fastrtps::rtps::GUID_t::unknown())
-                      id.writer_guid(info.related_sample_identity.writer_guid());
-                    handler_(request, id);
+                  [this](const ServiceWireSample& sample, const eprosima::fastdds::dds::SampleInfo& info) {
+                    on_request(sample, info);
                   }) {}
 
-  /// Sends the reply to request `id`.
+  /// Sends the reply to request `id`, in the format the request came in.
   bool reply(const RequestId& id, const Reply& reply) {
+    ServiceWireSample sample{encode_service_sample(reply, id.cyclone)};
     eprosima::fastrtps::rtps::WriteParams params;
-    params.related_sample_identity(id);
+    if (!id.cyclone) params.related_sample_identity(id.identity);
     std::lock_guard<std::mutex> lock(write_mutex_);
-    return replies_.publish(reply, params);
+    return replies_.publish(sample, params);
   }
+  /// Requests that could not be read (malformed CDR), dropped unanswered.
+  std::uint64_t malformed_requests() const { return malformed_.load(); }
 
  private:
+  void on_request(const ServiceWireSample& sample, const eprosima::fastdds::dds::SampleInfo& info) {
+    RequestId id;
+    const auto& related = info.related_sample_identity;
+    const bool fastrtps = related.writer_guid() != eprosima::fastrtps::rtps::GUID_t::unknown();
+    CycloneRequestHeader header;
+    if (!decode_service_sample(sample.cdr, request_, fastrtps ? nullptr : &header)) {
+      ++malformed_;
+      return;
+    }
+    if (fastrtps) {
+      id.identity = info.sample_identity;
+      id.identity.writer_guid(related.writer_guid());
+    } else {
+      id.cyclone = header;
+    }
+    handler_(request_, id);
+  }
+
   Handler handler_;
+  Request request_;  // listener thread only
+  std::atomic<std::uint64_t> malformed_{0};
   std::mutex write_mutex_;
-  Publisher<ReplyPST> replies_;
-  Subscription<RequestPST> requests_;
+  Publisher<ServiceWireType<ReplyPST>> replies_;
+  Subscription<ServiceWireType<RequestPST>> requests_;
 };
 
 template <class RequestPST, class ReplyPST>
@@ -65,12 +96,19 @@ class ServiceClient {
   using Request = typename RequestPST::type;
   using Reply = typename ReplyPST::type;
 
-  ServiceClient(DdsParticipant& participant, const std::string& ros_service)
-      : requests_(participant, service_request_to_dds(ros_service), QosProfile::services()),
+  ServiceClient(DdsParticipant& participant, const std::string& ros_service,
+                ServiceFormat format = ServiceFormat::kFastrtps)
+      : format_(format),
+        requests_(participant, service_request_to_dds(ros_service), QosProfile::services()),
         replies_(participant, service_reply_to_dds(ros_service), QosProfile::services(),
-                 [this](const Reply& reply, const eprosima::fastdds::dds::SampleInfo& info) {
+                 [this](const ServiceWireSample& reply, const eprosima::fastdds::dds::SampleInfo& info) {
                    on_reply(reply, info);
-                 }) {}
+                 }) {
+    // rmw_cyclonedds takes the writer's 64-bit instance handle; the GUID's last 8 bytes are as unique.
+    const auto guid = requests_.guid();
+    std::memcpy(&client_id_, guid.guidPrefix.value + 8, 4);
+    std::memcpy(reinterpret_cast<char*>(&client_id_) + 4, guid.entityId.value, 4);
+  }
 
   /// True once a server's request reader and reply writer are both matched. The first time, it
   /// then waits kSettle more: matching is seen here before the server has matched us, and a
@@ -91,13 +129,22 @@ class ServiceClient {
   /// Sends `request` and waits for its reply; nullopt on timeout. Not holding the lock while
   /// writing matters: Fast DDS delivers to a server in this process synchronously, inside write().
   std::optional<Reply> call(const Request& request, std::chrono::milliseconds timeout) {
-    eprosima::fastrtps::rtps::WriteParams params;
-    params.related_sample_identity().writer_guid(replies_.guid());
+    std::int64_t sequence = 0;
     {
       std::lock_guard<std::mutex> write_lock(write_mutex_);
-      if (!requests_.publish(request, params)) return std::nullopt;
+      eprosima::fastrtps::rtps::WriteParams params;
+      std::optional<CycloneRequestHeader> header;
+      if (format_ == ServiceFormat::kCyclonedds) {
+        header = CycloneRequestHeader{client_id_, ++next_sequence_};
+      } else {
+        params.related_sample_identity().writer_guid(replies_.guid());
+      }
+      ServiceWireSample sample{encode_service_sample(request, header)};
+      // A reply delivered inside publish() must find the sequence expected (cyclone: known now).
+      if (header) sequence = header->sequence;
+      if (!requests_.publish(sample, params)) return std::nullopt;
+      if (!header) sequence = params.sample_identity().sequence_number().to64long();
     }
-    const auto sequence = params.sample_identity().sequence_number();
     std::unique_lock<std::mutex> lock(mutex_);
     const bool done = cv_.wait_for(lock, timeout, [&] { return arrived_.count(sequence) > 0; });
     if (!done) {
@@ -110,24 +157,39 @@ class ServiceClient {
   }
 
  private:
-  void on_reply(const Reply& reply, const eprosima::fastdds::dds::SampleInfo& info) {
-    const auto& related = info.related_sample_identity;
-    if (related.writer_guid() != replies_.guid() && related.writer_guid() != requests_.guid()) return;
+  void on_reply(const ServiceWireSample& sample, const eprosima::fastdds::dds::SampleInfo& info) {
+    Reply reply;
+    std::int64_t sequence = 0;
+    if (format_ == ServiceFormat::kCyclonedds) {
+      CycloneRequestHeader header;
+      if (info.related_sample_identity.writer_guid() != eprosima::fastrtps::rtps::GUID_t::unknown())
+        return;  // an rmw_fastrtps-style reply, for someone else
+      if (!decode_service_sample(sample.cdr, reply, &header) || header.client_id != client_id_) return;
+      sequence = header.sequence;
+    } else {
+      const auto& related = info.related_sample_identity;
+      if (related.writer_guid() != replies_.guid() && related.writer_guid() != requests_.guid()) return;
+      if (!decode_service_sample(sample.cdr, reply, nullptr)) return;
+      sequence = related.sequence_number().to64long();
+    }
     std::lock_guard<std::mutex> lock(mutex_);
-    if (abandoned_.erase(related.sequence_number()) > 0) return;
-    arrived_[related.sequence_number()] = reply;
+    if (abandoned_.erase(sequence) > 0) return;
+    arrived_[sequence] = std::move(reply);
     cv_.notify_all();
   }
 
   static constexpr std::chrono::milliseconds kSettle{100};
+  ServiceFormat format_;
+  std::uint64_t client_id_ = 0;
+  std::int64_t next_sequence_ = 0;
   bool settled_ = false;
   std::mutex write_mutex_;
   std::mutex mutex_;
   std::condition_variable cv_;
-  std::map<eprosima::fastrtps::rtps::SequenceNumber_t, Reply> arrived_;
-  std::set<eprosima::fastrtps::rtps::SequenceNumber_t> abandoned_;
-  Publisher<RequestPST> requests_;
-  Subscription<ReplyPST> replies_;
+  std::map<std::int64_t, Reply> arrived_;
+  std::set<std::int64_t> abandoned_;
+  Publisher<ServiceWireType<RequestPST>> requests_;
+  Subscription<ServiceWireType<ReplyPST>> replies_;
 };
 
 }  // namespace snake_dc::runtime

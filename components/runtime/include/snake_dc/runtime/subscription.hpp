@@ -28,8 +28,10 @@ class Subscription : private eprosima::fastdds::dds::DataReaderListener {
     subscriber_ = participant.get()->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
     reader_ = subscriber_ ? subscriber_->create_datareader(topic, reader_qos(qos), this) : nullptr;
     if (reader_ == nullptr) throw std::runtime_error("cannot create DDS reader on " + dds_topic);
+    participant_.add_endpoint(reader_->guid(), false);
   }
   ~Subscription() override {
+    participant_.remove_endpoint(reader_->guid());
     reader_->set_listener(nullptr);
     subscriber_->delete_datareader(reader_);
     participant_.get()->delete_subscriber(subscriber_);
