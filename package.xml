@@ -27,6 +27,7 @@
   <test_depend>iproute2</test_depend>
   <test_depend>iptables</test_depend>
   <test_depend>libnetfilter-queue-dev</test_depend>
+  <test_depend>cyclonedds</test_depend>
 
   <export>
     <build_type>cmake</build_type>

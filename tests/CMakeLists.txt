@@ -129,3 +129,15 @@ endif()
 # colcon (a missing extension package fails here by name, not as colcon's usage dump).
 add_test(NAME setup_colcon_options COMMAND ${PROJECT_SOURCE_DIR}/run check-colcon)
 set_tests_properties(setup_colcon_options PROPERTIES TIMEOUT 60 LABELS setup)
+
+# ROS 2 interoperability, read by an independent DDS stack: a Cyclone DDS client (Debian
+# cyclonedds-dev, idlc from cyclonedds-tools) with its own IDL of the ROS 2 wire types.
+enable_language(C)
+find_package(CycloneDDS REQUIRED)
+idlc_generate(TARGET ros2_wire_cyclonedds_sources FILES interop/ros2_wire_cyclonedds.idl
+              DEFAULT_EXTENSIBILITY final)
+add_library(ros2_wire_cyclonedds STATIC)  # generated C, compiled without the project's warnings
+target_link_libraries(ros2_wire_cyclonedds PUBLIC ros2_wire_cyclonedds_sources CycloneDDS::ddsc)
+snake_dc_add_test(test_interop_cyclonedds SOURCES interop/test_cyclonedds_client.cpp
+  LIBS snake_dc::runtime ros2_wire_cyclonedds LABELS interop TIMEOUT 120)
+add_dependencies(test_interop_cyclonedds snake_controller)

@@ -1,0 +1,249 @@
+// A Cyclone DDS client, as a Cyclone-based ROS 2 node sees snake_dc: it finds the controller in
+// ros_discovery_info with the GUIDs of its endpoints (checked against Cyclone's own discovery of
+// them), lists, gets and sets parameters, hears /parameter_events, and drives the lifecycle, all
+// with rmw_cyclonedds' request header. The controller is the real snake_controller process.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include "../helpers/test_support.hpp"
+#include "cyclonedds_client.hpp"
+#include "snake_dc/runtime/dds_participant.hpp"
+
+using namespace snake_dc::test;
+using std::chrono::milliseconds;
+
+namespace {
+
+// The writer and reader GUIDs Cyclone discovered, by DDS topic name.
+struct DiscoveredEndpoints {
+  std::multimap<std::string, Guid> writers, readers;
+  std::map<Guid, Guid> participant_of;  // endpoint GUID -> participant GUID
+
+  void update(dds_entity_t publications, dds_entity_t subscriptions) {
+    auto take = [&](dds_entity_t reader, std::multimap<std::string, Guid>& into) {
+      take_all<dds_builtintopic_endpoint_t>(reader, [&](const dds_builtintopic_endpoint_t& e) {
+        const Guid g = to_guid(e.key.v);
+        into.emplace(e.topic_name, g);
+        participant_of[g] = to_guid(e.participant_key.v);
+      });
+    };
+    take(publications, writers);
+    take(subscriptions, readers);
+  }
+  std::vector<Guid> of(const std::multimap<std::string, Guid>& m, const std::string& topic) const {
+    std::vector<Guid> out;
+    for (auto [it, end] = m.equal_range(topic); it != end; ++it) out.push_back(it->second);
+    return out;
+  }
+};
+
+// The latest ros_discovery_info entry of one node.
+struct NodeInfo {
+  Guid participant{};
+  std::set<Guid> readers, writers;
+};
+
+std::optional<NodeInfo> find_node(const rmw_dds_common_msg_dds__ParticipantEntitiesInfo_& info,
+                                  const std::string& ns, const std::string& name) {
+  for (std::uint32_t i = 0; i < info.node_entities_info_seq._length; ++i) {
+    const auto& node = info.node_entities_info_seq._buffer[i];
+    if (ns != node.node_namespace || name != node.node_name) continue;
+    NodeInfo out;
+    out.participant = to_guid(info.gid.data);
+    for (std::uint32_t k = 0; k < node.reader_gid_seq._length; ++k) out.readers.insert(to_guid(node.reader_gid_seq._buffer[k].data));
+    for (std::uint32_t k = 0; k < node.writer_gid_seq._length; ++k) out.writers.insert(to_guid(node.writer_gid_seq._buffer[k].data));
+    return out;
+  }
+  return std::nullopt;
+}
+
+char* c_string(const std::string& s) { return dds_string_dup(s.c_str()); }
+
+}  // namespace
+
+class CycloneddsClient : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    controller_ = std::make_unique<ChildProcess>(std::vector<std::string>{
+        built("components/controller/snake_controller"), "--namespace", ns_, "-p", "friction_calibration:=none"});
+    ASSERT_TRUE(controller_->started());
+  }
+  void TearDown() override {
+    controller_->signal(SIGTERM);
+    EXPECT_EQ(controller_->wait(milliseconds(10000)), 0) << controller_->output();
+  }
+
+  // Reads ros_discovery_info and Cyclone's builtin topics until `ready` holds for the node.
+  std::optional<NodeInfo> wait_for_node(const std::function<bool(const NodeInfo&)>& ready,
+                                        milliseconds timeout = milliseconds(15000)) {
+    std::optional<NodeInfo> latest;
+    const bool ok = wait_until(
+        [&] {
+          take_all<rmw_dds_common_msg_dds__ParticipantEntitiesInfo_>(
+              discovery_info_, [&](const rmw_dds_common_msg_dds__ParticipantEntitiesInfo_& info) {
+                if (auto n = find_node(info, ns_, "controller")) latest = n;
+              });
+          endpoints_.update(publications_, subscriptions_);
+          return latest && ready(*latest);
+        },
+        timeout);
+    return ok ? latest : std::nullopt;
+  }
+
+  // Whether every endpoint Cyclone discovered on `topic` is listed by the node, and there is one.
+  bool lists(const NodeInfo& node, const std::string& topic, bool writer) const {
+    const auto guids = endpoints_.of(writer ? endpoints_.writers : endpoints_.readers, topic);
+    if (guids.empty()) return false;
+    for (const auto& g : guids)
+      if (!(writer ? node.writers : node.readers).count(g) || endpoints_.participant_of.at(g) != node.participant)
+        return false;
+    return true;
+  }
+
+  const std::string ns_ = unique("/cyclone");
+  const std::string fqn_ = ns_ + "/controller";
+  std::unique_ptr<ChildProcess> controller_;
+  CycloneParticipant participant_{static_cast<dds_domainid_t>(snake_dc::runtime::domain_id_from_environment())};
+  dds_entity_t discovery_info_ = [this] {
+    dds_qos_t* q = reliable_qos(true);
+    const dds_entity_t topic = dds_create_topic(participant_.get(), &rmw_dds_common_msg_dds__ParticipantEntitiesInfo__desc,
+                                                "ros_discovery_info", nullptr, nullptr);
+    const dds_entity_t r = dds_create_reader(participant_.get(), topic, q, nullptr);
+    dds_delete_qos(q);
+    return r;
+  }();
+  dds_entity_t publications_ = dds_create_reader(participant_.get(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
+  dds_entity_t subscriptions_ = dds_create_reader(participant_.get(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr);
+  DiscoveredEndpoints endpoints_;
+};
+
+TEST_F(CycloneddsClient, FindsTheNodeWithItsEndpointsSetsParametersAndDrivesTheLifecycle) {
+  ASSERT_GE(discovery_info_, 0);
+  // 1. The node and its endpoints, before configure: lifecycle and parameter services, events.
+  const std::string rq = "rq" + fqn_, rr = "rr" + fqn_;
+  auto node = wait_for_node([&](const NodeInfo& n) {
+    return lists(n, "rt" + fqn_ + "/transition_event", true) && lists(n, rq + "/get_stateRequest", false) &&
+           lists(n, rr + "/get_stateReply", true) && lists(n, rq + "/set_parametersRequest", false) &&
+           lists(n, rr + "/list_parametersReply", true) && lists(n, "rt/parameter_events", true);
+  });
+  ASSERT_TRUE(node) << controller_->output();
+  EXPECT_TRUE(endpoints_.of(endpoints_.writers, "rt" + ns_ + "/joint_commands").empty());  // made at configure
+
+  // Hears /parameter_events from now on.
+  dds_qos_t* q = reliable_qos();
+  const dds_entity_t events_topic = dds_create_topic(participant_.get(), &rcl_interfaces_msg_dds__ParameterEvent__desc,
+                                                     "rt/parameter_events", nullptr, nullptr);
+  const dds_entity_t events = dds_create_reader(participant_.get(), events_topic, q, nullptr);
+  dds_delete_qos(q);
+
+  // 2. Parameters: list, set while unconfigured, get back.
+  CycloneServiceClient<rcl_interfaces_srv_dds__ListParameters_Request_, rcl_interfaces_srv_dds__ListParameters_Response_>
+      list(participant_.get(), fqn_ + "/list_parameters", &rcl_interfaces_srv_dds__ListParameters_Request__desc,
+           &rcl_interfaces_srv_dds__ListParameters_Response__desc, 0x1111);
+  ASSERT_TRUE(list.wait_for_service(milliseconds(10000)));
+  rcl_interfaces_srv_dds__ListParameters_Request_ list_request{};
+  std::set<std::string> names;
+  ASSERT_TRUE(list.call(list_request, [&](const auto& r) {
+    for (std::uint32_t i = 0; i < r.result.names._length; ++i) names.insert(r.result.names._buffer[i]);
+  }));
+  EXPECT_TRUE(names.count("lateral.amplitude") && names.count("strategy") && names.count("use_sim_time"));
+  EXPECT_GT(names.size(), 30u);
+
+  CycloneServiceClient<rcl_interfaces_srv_dds__SetParameters_Request_, rcl_interfaces_srv_dds__SetParameters_Response_>
+      set(participant_.get(), fqn_ + "/set_parameters", &rcl_interfaces_srv_dds__SetParameters_Request__desc,
+          &rcl_interfaces_srv_dds__SetParameters_Response__desc, 0x2222);
+  ASSERT_TRUE(set.wait_for_service(milliseconds(10000)));
+  auto set_double = [&](const std::string& name, double value) {
+    rcl_interfaces_msg_dds__Parameter_ p{};
+    p.name = c_string(name);
+    p.value.type = 3;  // PARAMETER_DOUBLE
+    p.value.double_value = value;
+    rcl_interfaces_srv_dds__SetParameters_Request_ request{};
+    request.parameters._length = request.parameters._maximum = 1;
+    request.parameters._buffer = &p;
+    std::optional<std::pair<bool, std::string>> result;
+    const bool answered = set.call(request, [&](const auto& r) {
+      if (r.results._length == 1) result = {r.results._buffer[0].successful, r.results._buffer[0].reason};
+    });
+    dds_free(p.name);
+    EXPECT_TRUE(answered) << name;
+    return result.value_or(std::pair{false, std::string("no reply")});
+  };
+  EXPECT_EQ(set_double("lateral.mass", 2.5), (std::pair{true, std::string()}));
+  EXPECT_EQ(set_double("module_count", 8.0).second,
+            "Wrong parameter type, parameter {module_count} is of type {integer}, setting it to {double} is not allowed.");
+
+  CycloneServiceClient<rcl_interfaces_srv_dds__GetParameters_Request_, rcl_interfaces_srv_dds__GetParameters_Response_>
+      get(participant_.get(), fqn_ + "/get_parameters", &rcl_interfaces_srv_dds__GetParameters_Request__desc,
+          &rcl_interfaces_srv_dds__GetParameters_Response__desc, 0x3333);
+  ASSERT_TRUE(get.wait_for_service(milliseconds(10000)));
+  auto get_double = [&](const std::string& name) {
+    char* n = c_string(name);
+    rcl_interfaces_srv_dds__GetParameters_Request_ request{};
+    request.names._length = request.names._maximum = 1;
+    request.names._buffer = &n;
+    std::optional<double> value;
+    EXPECT_TRUE(get.call(request, [&](const auto& r) {
+      if (r.values._length == 1 && r.values._buffer[0].type == 3) value = r.values._buffer[0].double_value;
+    }));
+    dds_free(n);
+    return value;
+  };
+  EXPECT_EQ(get_double("lateral.mass"), 2.5);
+
+  // 3. Lifecycle with the request header: configure, activate, get_state.
+  CycloneServiceClient<lifecycle_msgs_srv_dds__ChangeState_Request_, lifecycle_msgs_srv_dds__ChangeState_Response_>
+      change(participant_.get(), fqn_ + "/change_state", &lifecycle_msgs_srv_dds__ChangeState_Request__desc,
+             &lifecycle_msgs_srv_dds__ChangeState_Response__desc, 0x4444);
+  CycloneServiceClient<lifecycle_msgs_srv_dds__GetState_Request_, lifecycle_msgs_srv_dds__GetState_Response_> state(
+      participant_.get(), fqn_ + "/get_state", &lifecycle_msgs_srv_dds__GetState_Request__desc,
+      &lifecycle_msgs_srv_dds__GetState_Response__desc, 0x5555);
+  ASSERT_TRUE(change.wait_for_service(milliseconds(10000)) && state.wait_for_service(milliseconds(10000)));
+  auto transition = [&](std::uint8_t id) {
+    lifecycle_msgs_srv_dds__ChangeState_Request_ request{};
+    request.transition.id = id;
+    request.transition.label = c_string("");
+    bool success = false;
+    EXPECT_TRUE(change.call(request, [&](const auto& r) { success = r.success; }, milliseconds(15000)));
+    dds_free(request.transition.label);
+    return success;
+  };
+  auto current = [&] {
+    lifecycle_msgs_srv_dds__GetState_Request_ request{};
+    std::pair<int, std::string> s{-1, ""};
+    EXPECT_TRUE(state.call(request, [&](const auto& r) { s = {r.current_state.id, r.current_state.label}; }));
+    return s;
+  };
+  EXPECT_EQ(current(), (std::pair{1, std::string("unconfigured")}));
+  ASSERT_TRUE(transition(1));  // configure
+  EXPECT_EQ(current(), (std::pair{2, std::string("inactive")}));
+  ASSERT_TRUE(transition(3));  // activate
+  EXPECT_EQ(current(), (std::pair{3, std::string("active")}));
+
+  // 4. ros_discovery_info follows: the endpoints configure made are listed, with the node's.
+  node = wait_for_node([&](const NodeInfo& n) {
+    return lists(n, "rt" + ns_ + "/joint_commands", true) && lists(n, "rt" + ns_ + "/joint_states", false);
+  });
+  ASSERT_TRUE(node);
+
+  // 5. While active: the configured value held; a read-at-configure parameter is refused with the
+  // reason, a live one is taken, and /parameter_events says so.
+  EXPECT_EQ(get_double("lateral.mass"), 2.5);
+  EXPECT_EQ(set_double("lateral.mass", 3.0),
+            (std::pair{false, std::string("parameter 'lateral.mass' is read-only while the node is active: it is "
+                                          "read at configure (set it while unconfigured)")}));
+  EXPECT_EQ(set_double("lateral.amplitude", 0.6), (std::pair{true, std::string()}));
+  EXPECT_EQ(get_double("lateral.amplitude"), 0.6);
+  std::vector<std::pair<std::string, double>> changed;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        take_all<rcl_interfaces_msg_dds__ParameterEvent_>(events, [&](const rcl_interfaces_msg_dds__ParameterEvent_& e) {
+          if (fqn_ != e.node) return;
+          for (std::uint32_t i = 0; i < e.changed_parameters._length; ++i)
+            changed.emplace_back(e.changed_parameters._buffer[i].name, e.changed_parameters._buffer[i].value.double_value);
+        });
+        return changed.size() >= 2;
+      },
+      milliseconds(5000)));
+  EXPECT_EQ(changed, (std::vector<std::pair<std::string, double>>{{"lateral.mass", 2.5}, {"lateral.amplitude", 0.6}}));
+}
