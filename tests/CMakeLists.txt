@@ -141,3 +141,6 @@ target_link_libraries(ros2_wire_cyclonedds PUBLIC ros2_wire_cyclonedds_sources C
 snake_dc_add_test(test_interop_cyclonedds SOURCES interop/test_cyclonedds_client.cpp
   LIBS snake_dc::runtime ros2_wire_cyclonedds LABELS interop TIMEOUT 120)
 add_dependencies(test_interop_cyclonedds snake_controller)
+snake_dc_add_test(test_interop_fastrtps SOURCES interop/test_fastrtps_client.cpp
+  LIBS snake_dc::runtime LABELS interop TIMEOUT 120)
+add_dependencies(test_interop_fastrtps snake_controller snake_hal snake_sim)

@@ -1,7 +1,10 @@
 #pragma once
-// snakectl's view of the DDS graph, filled by Fast DDS discovery callbacks (thread safe).
+// snakectl's view of the ROS 2 graph (thread safe): participants and endpoints from Fast DDS
+// discovery, nodes from ros_discovery_info, as an rmw's graph cache holds them.
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+
+#include <optional>
 
 #include <map>
 #include <mutex>
@@ -9,6 +12,9 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "rmw_dds_common/msg/ParticipantEntitiesInfo.h"
+#include "snake_dc/runtime/ros_discovery_info.hpp"
 
 namespace snake_dc::tools {
 
@@ -24,6 +30,15 @@ class GraphDiscovery : public fdds::DomainParticipantListener {
     bool reliable;
     bool transient_local;
   };
+  /// A node's endpoint: DDS topic and type.
+  struct NodeEndpoint {
+    std::string topic, type;
+  };
+  /// A ROS 2 node as ros_discovery_info announces it, with its endpoints resolved.
+  struct Node {
+    std::string fqn;
+    std::vector<NodeEndpoint> readers, writers;
+  };
   void on_participant_discovery(fdds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
     std::lock_guard<std::mutex> lock(mutex_);
     std::ostringstream key;
@@ -31,12 +46,40 @@ class GraphDiscovery : public fdds::DomainParticipantListener {
     if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT)
       participants_[key.str()] = info.info.m_participantName.to_string();
     else if (info.status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
-             info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT)
+             info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT) {
       participants_.erase(key.str());
+      nodes_.erase(info.info.m_guid.guidPrefix);
+    }
+  }
+  /// One ros_discovery_info sample: the participant's nodes, replacing what it said before.
+  void on_discovery_info(const rmw_dds_common::msg::ParticipantEntitiesInfo& info) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    nodes_[runtime::to_guid(info.gid()).guidPrefix] = info.node_entities_info_seq();
+  }
+  /// The nodes announced, by fully qualified name, endpoints resolved through discovery.
+  std::map<std::string, Node> nodes() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::map<std::string, Node> out;
+    for (const auto& [prefix, list] : nodes_) {
+      for (const auto& n : list) {
+        Node node;
+        const std::string ns = n.node_namespace().to_string();
+        node.fqn = (ns == "/" ? "" : ns) + "/" + n.node_name().to_string();
+        auto resolve = [&](const auto& gids, std::vector<NodeEndpoint>& into) {
+          for (const auto& g : gids)
+            if (auto it = endpoints_.find(runtime::to_guid(g)); it != endpoints_.end()) into.push_back(it->second);
+        };
+        resolve(n.reader_gid_seq(), node.readers);
+        resolve(n.writer_gid_seq(), node.writers);
+        out[node.fqn] = std::move(node);
+      }
+    }
+    return out;
   }
   void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
     if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
     std::lock_guard<std::mutex> lock(mutex_);
+    endpoints_[info.info.guid()] = {info.info.topicName().to_string(), info.info.typeName().to_string()};
     writers_[info.info.topicName().to_string()].push_back(
         {info.info.typeName().to_string(),
          info.info.m_qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS,
@@ -45,6 +88,7 @@ class GraphDiscovery : public fdds::DomainParticipantListener {
   void on_subscriber_discovery(fdds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
     if (info.status != rtps::ReaderDiscoveryInfo::DISCOVERED_READER) return;
     std::lock_guard<std::mutex> lock(mutex_);
+    endpoints_[info.info.guid()] = {info.info.topicName().to_string(), info.info.typeName().to_string()};
     readers_[info.info.topicName().to_string()] = info.info.typeName().to_string();
   }
   std::set<std::string> participant_names() {
@@ -70,6 +114,8 @@ class GraphDiscovery : public fdds::DomainParticipantListener {
   std::map<std::string, std::string> participants_;
   std::map<std::string, std::vector<Endpoint>> writers_;
   std::map<std::string, std::string> readers_;
+  std::map<rtps::GUID_t, NodeEndpoint> endpoints_;
+  std::map<rtps::GuidPrefix_t, std::vector<rmw_dds_common::msg::NodeEntitiesInfo>> nodes_;
 };
 
 }  // namespace snake_dc::tools

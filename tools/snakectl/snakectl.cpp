@@ -3,13 +3,17 @@
 //   snakectl lifecycle set NODE TRANSITION -> "Transitioning successful" (exit 1 otherwise)
 //   snakectl lifecycle list NODE           -> available transitions
 //   snakectl lifecycle nodes               -> nodes with lifecycle services
-//   snakectl node list
+//   snakectl node list | info NODE         -> nodes from ros_discovery_info, as `ros2 node`
+//   snakectl param list|dump NODE, get|describe NODE NAME, set NODE NAME VALUE  (as `ros2 param`)
 //   snakectl topic list [-t]
 //   snakectl topic echo TOPIC [--once]
 //   snakectl topic hz TOPIC [--count N]
 //   snakectl security create_keystore DIR | create_enclave DIR /ENCLAVE [--read-only]
-// Options: --timeout SECONDS (5), --namespace NS (/snake) for relative node and topic names.
+// Options: --timeout SECONDS (5), --namespace NS (/snake) for relative node and topic names,
+// --rmw fastrtps|cyclonedds: the service wire format to call with (service.hpp).
+#include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -29,6 +33,8 @@
 #include "lifecycle_msgs/srv/GetStatePubSubTypes.h"
 #include "graph_discovery.hpp"
 #include "message_printers.hpp"
+#include "param_commands.hpp"
+#include "rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h"
 #include "security_keystore.hpp"
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
@@ -59,6 +65,7 @@ struct Options {
   bool once = false;
   bool types = false;
   int count = 0;  // hz: reports before exiting (0: until Ctrl-C)
+  ServiceFormat format = ServiceFormat::kFastrtps;
 };
 
 struct AnySubscription {
@@ -117,7 +124,14 @@ class Ctl {
  public:
   explicit Ctl(Options options)
       : options_(std::move(options)),
-        participant_("snakectl", ParticipantOptions{domain_id_from_environment(), false, &discovery_}) {}
+        participant_("snakectl", ParticipantOptions{domain_id_from_environment(), false, &discovery_}),
+        discovery_info_(participant_, kRosDiscoveryInfoTopic, QosProfile{true, true, 100},
+                        [this](const rmw_dds_common::msg::ParticipantEntitiesInfo& info, const fdds::SampleInfo&) {
+                          discovery_.on_discovery_info(info);
+                        }) {}
+  snake_dc::snakectl::ServiceTarget services() {
+    return {participant_, timeout(), options_.format};
+  }
 
   std::chrono::milliseconds timeout() const {
     return std::chrono::milliseconds(static_cast<long>(options_.timeout * 1000));
@@ -138,7 +152,7 @@ class Ctl {
   int lifecycle_get(const std::string& node) {
     ServiceClient<lifecycle_msgs::srv::GetState_RequestPubSubType,
                   lifecycle_msgs::srv::GetState_ResponsePubSubType>
-        client(participant_, node + "/get_state");
+        client(participant_, node + "/get_state", options_.format);
     if (!client.wait_for_service(timeout())) return not_found(node);
     auto reply = client.call({}, timeout());
     if (!reply) return not_found(node);
@@ -149,7 +163,7 @@ class Ctl {
   std::optional<lifecycle_msgs::srv::GetAvailableTransitions_Response> transitions(const std::string& node) {
     ServiceClient<lifecycle_msgs::srv::GetAvailableTransitions_RequestPubSubType,
                   lifecycle_msgs::srv::GetAvailableTransitions_ResponsePubSubType>
-        client(participant_, node + "/get_available_transitions");
+        client(participant_, node + "/get_available_transitions", options_.format);
     if (!client.wait_for_service(timeout())) return std::nullopt;
     return client.call({}, timeout());
   }
@@ -178,7 +192,7 @@ class Ctl {
     }
     ServiceClient<lifecycle_msgs::srv::ChangeState_RequestPubSubType,
                   lifecycle_msgs::srv::ChangeState_ResponsePubSubType>
-        client(participant_, node + "/change_state");
+        client(participant_, node + "/change_state", options_.format);
     if (!client.wait_for_service(timeout())) return not_found(node);
     lifecycle_msgs::srv::ChangeState_Request request;
     request.transition(*chosen);
@@ -200,14 +214,49 @@ class Ctl {
     std::this_thread::sleep_for(std::min(timeout(), std::chrono::milliseconds(1500)));
   }
 
+  // The nodes ros_discovery_info announces, as `ros2 node list` lists them.
   int node_list(bool lifecycle_only) {
     spin_discovery();
-    const auto topics = discovery_.topics();
-    for (const auto& name : discovery_.participant_names()) {
-      if (name.empty() || name.front() != '/') continue;  // not a snake_dc node (or snakectl)
-      if (lifecycle_only && !topics.count(service_request_to_dds(name + "/get_state"))) continue;
-      std::cout << name << "\n";
+    for (const auto& [fqn, node] : discovery_.nodes()) {
+      const std::string get_state = service_request_to_dds(fqn + "/get_state");
+      const bool lifecycle = std::any_of(node.readers.begin(), node.readers.end(),
+                                         [&](const auto& e) { return e.topic == get_state; });
+      if (!lifecycle_only || lifecycle) std::cout << fqn << "\n";
     }
+    return 0;
+  }
+
+  // `ros2 node info`: the node's topics and services, from its endpoint GIDs.
+  int node_info(const std::string& fqn) {
+    spin_discovery();
+    const auto nodes = discovery_.nodes();
+    auto it = nodes.find(fqn);
+    if (it == nodes.end()) {
+      std::cerr << "Unable to find node '" << fqn << "'\n";
+      return 1;
+    }
+    std::map<std::string, std::string> subscribers, publishers, servers, clients;
+    auto service_type = [](std::string t) {  // Request_/Response_ -> the service's type
+      for (const char* suffix : {"_Request_", "_Response_"})
+        if (t.size() > std::strlen(suffix) && t.compare(t.size() - std::strlen(suffix), std::string::npos, suffix) == 0)
+          return ros_type(t.substr(0, t.size() - std::strlen(suffix)) + "_");
+      return ros_type(t);
+    };
+    for (const auto& e : it->second.readers) {
+      if (auto topic = dds_to_topic(e.topic); !topic.empty()) subscribers[topic] = ros_type(e.type);
+      if (auto service = dds_request_to_service(e.topic); !service.empty()) servers[service] = service_type(e.type);
+    }
+    for (const auto& e : it->second.writers) {
+      if (auto topic = dds_to_topic(e.topic); !topic.empty()) publishers[topic] = ros_type(e.type);
+      if (auto service = dds_request_to_service(e.topic); !service.empty()) clients[service] = service_type(e.type);
+    }
+    std::cout << fqn << "\n";
+    for (const auto& [title, list] : {std::pair{"Subscribers", &subscribers}, std::pair{"Publishers", &publishers},
+                                      std::pair{"Service Servers", &servers}, std::pair{"Service Clients", &clients}}) {
+      std::cout << "  " << title << ":\n";
+      for (const auto& [name, type] : *list) std::cout << "    " << name << ": " << type << "\n";
+    }
+    std::cout << "  Action Servers:\n  Action Clients:\n";
     return 0;
   }
 
@@ -315,6 +364,16 @@ class Ctl {
       }
     } else if (w.size() == 2 && w[0] == "node" && w[1] == "list") {
       return node_list(false);
+    } else if (w.size() == 3 && w[0] == "node" && w[1] == "info") {
+      return node_info(node_name(w[2]));
+    } else if (w.size() >= 3 && w[0] == "param") {
+      namespace sc = snake_dc::snakectl;
+      const std::string node = node_name(w[2]);
+      if (w[1] == "list" && w.size() == 3) return sc::param_list(services(), node);
+      if (w[1] == "dump" && w.size() == 3) return sc::param_dump(services(), node);
+      if (w[1] == "get" && w.size() == 4) return sc::param_get(services(), node, w[3]);
+      if (w[1] == "describe" && w.size() == 4) return sc::param_describe(services(), node, w[3]);
+      if (w[1] == "set" && w.size() == 5) return sc::param_set(services(), node, w[3], w[4]);
     } else if (w.size() >= 2 && w[0] == "topic") {
       if (w[1] == "list" && w.size() == 2) return topic_list();
       if (w[1] == "echo" && w.size() == 3) return topic_echo(topic_name(w[2]));
@@ -329,6 +388,7 @@ class Ctl {
   Options options_;
   snake_dc::tools::GraphDiscovery discovery_;
   DdsParticipant participant_;
+  Subscription<rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType> discovery_info_;
 };
 
 }  // namespace
@@ -341,7 +401,11 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", options.timeout, "Seconds to wait for discovery and replies")
       ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--namespace", options.ns, "Namespace of relative node and topic names")->capture_default_str();
-  std::string node, transition, topic;
+  app.add_option("--rmw", options.format, "Service wire format to call with: fastrtps or cyclonedds")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, ServiceFormat>{
+          {"fastrtps", ServiceFormat::kFastrtps}, {"cyclonedds", ServiceFormat::kCyclonedds}}))
+      ->default_str("fastrtps");
+  std::string node, transition, topic, parameter, value;
   auto leaf = [&](CLI::App* parent, const std::string& name, const std::string& help, std::vector<std::string> words) {
     CLI::App* sub = parent->add_subcommand(name, help);
     sub->callback([&options, words] { options.words = words; });
@@ -357,7 +421,21 @@ int main(int argc, char** argv) {
   list->add_option("node", node, "Node name")->required();
   leaf(lifecycle, "nodes", "List the nodes that have lifecycle services", {"lifecycle", "nodes"});
   CLI::App* node_cmd = app.add_subcommand("node", "Nodes")->require_subcommand(1);
-  leaf(node_cmd, "list", "List the nodes seen", {"node", "list"});
+  leaf(node_cmd, "list", "List the nodes in ros_discovery_info", {"node", "list"});
+  leaf(node_cmd, "info", "A node's publishers, subscribers and services", {"node", "info"})
+      ->add_option("node", node, "Node name")->required();
+  CLI::App* param = app.add_subcommand("param", "A node's parameters (rcl_interfaces services)")->require_subcommand(1);
+  leaf(param, "list", "List the node's parameters", {"param", "list"})->add_option("node", node, "Node name")->required();
+  leaf(param, "dump", "Print the node's parameters as a ROS 2 parameter file", {"param", "dump"})
+      ->add_option("node", node, "Node name")->required();
+  for (const auto& [verb, help] : {std::pair{"get", "Print a parameter's value"},
+                                   std::pair{"describe", "Print a parameter's type, description and constraints"},
+                                   std::pair{"set", "Set a parameter (YAML value: 0.5, 3, true, nc, [1.0, 2.0])"}}) {
+    CLI::App* sub = leaf(param, verb, help, {"param", verb});
+    sub->add_option("node", node, "Node name")->required();
+    sub->add_option("parameter", parameter, "Parameter name, e.g. lateral.amplitude")->required();
+    if (std::string(verb) == "set") sub->add_option("value", value, "The new value")->required();
+  }
   CLI::App* topic_cmd = app.add_subcommand("topic", "Topics")->require_subcommand(1);
   CLI::App* topic_list = leaf(topic_cmd, "list", "List the topics seen", {"topic", "list"});
   topic_list->add_flag("-t,--show-types", options.types, "Show each topic's type");
@@ -384,6 +462,8 @@ int main(int argc, char** argv) {
   if (!node.empty()) options.words.push_back(node);
   if (!transition.empty()) options.words.push_back(transition);
   if (!topic.empty()) options.words.push_back(topic);
+  if (!parameter.empty()) options.words.push_back(parameter);
+  if (!value.empty()) options.words.push_back(value);
   std::signal(SIGINT, [](int) { g_interrupted = true; });
   std::signal(SIGTERM, [](int) { g_interrupted = true; });
   try {

@@ -37,6 +37,14 @@ std::string dds_to_topic(std::string_view dds_topic) {
   return {};
 }
 
+std::string dds_request_to_service(std::string_view dds_topic) {
+  constexpr std::string_view kSuffix = "Request";
+  if (dds_topic.size() <= 3 + kSuffix.size() || dds_topic.substr(0, 3) != "rq/" ||
+      dds_topic.substr(dds_topic.size() - kSuffix.size()) != kSuffix)
+    return {};
+  return std::string(dds_topic.substr(2, dds_topic.size() - 2 - kSuffix.size()));
+}
+
 std::string name_error(std::string_view name) {
   if (name.empty()) return "name is empty";
   for (char c : name) {

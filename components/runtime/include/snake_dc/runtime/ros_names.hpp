@@ -24,6 +24,8 @@ std::string service_request_to_dds(std::string_view ros_service);
 std::string service_reply_to_dds(std::string_view ros_service);
 /// Back from a DDS topic name to the ROS name ("rt/a/b" -> "/a/b"); empty if not a ROS topic.
 std::string dds_to_topic(std::string_view dds_topic);
+/// Back from a service's request topic to its name ("rq/a/bRequest" -> "/a/b"); empty otherwise.
+std::string dds_request_to_service(std::string_view dds_topic);
 
 /// Checks a ROS name's characters ([A-Za-z0-9_/~], no "//"); empty string when valid.
 std::string name_error(std::string_view name);
