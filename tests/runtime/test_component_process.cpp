@@ -96,3 +96,47 @@ TEST(ComponentProcess, UnknownArgumentIsRefused) {
                      "usage: lifecycle_probe [OPTIONS]\nRun with --help for more information.\n"),
             std::string::npos) << out;
 }
+
+// snakectl's node and param verbs print what ros2 prints, and work with either rmw's service format.
+TEST(ComponentProcess, SnakectlNodeAndParamVerbsWithEitherRmw) {
+  const std::string name = unique("probe_param");
+  const std::string fqn = "/snake/" + name;
+  ChildProcess component({probe(), "--name", name});
+  ASSERT_TRUE(component.started());
+  std::string out;
+  ASSERT_EQ(run_command({snakectl(), "node", "info", fqn}, out), 0) << out;
+  EXPECT_NE(out.find(fqn + "\n  Subscribers:\n  Publishers:\n    /parameter_events: rcl_interfaces/msg/ParameterEvent\n"),
+            std::string::npos) << out;
+  EXPECT_NE(out.find("  Service Servers:\n    " + fqn + "/change_state: lifecycle_msgs/srv/ChangeState\n"),
+            std::string::npos) << out;
+  EXPECT_NE(out.find("    " + fqn + "/set_parameters_atomically: rcl_interfaces/srv/SetParametersAtomically\n"),
+            std::string::npos) << out;
+  for (const std::string rmw : {"fastrtps", "cyclonedds"}) {
+    SCOPED_TRACE(rmw);
+    ASSERT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "list", fqn}, out), 0) << out;
+    EXPECT_EQ(out, "  activate_result\n  configure_delay\n  configure_result\n  gain\n  use_sim_time\n");
+    ASSERT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "get", fqn, "gain"}, out), 0) << out;
+    EXPECT_EQ(out, rmw == "fastrtps" ? "Double value is: 1.0\n" : "Double value is: 2.5\n");
+    ASSERT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "set", fqn, "gain", "2.5"}, out), 0) << out;
+    EXPECT_EQ(out, "Set parameter successful\n");
+    EXPECT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "set", fqn, "gain", "11"}, out), 1) << out;
+    EXPECT_EQ(out, "Setting parameter failed: parameter 'gain': expected a double in [0.0, 10.0], got 11.0\n");
+    EXPECT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "set", fqn, "gain", "high"}, out), 1) << out;
+    EXPECT_EQ(out, "Setting parameter failed: Wrong parameter type, parameter {gain} is of type {double}, "
+                   "setting it to {string} is not allowed.\n");
+    ASSERT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "describe", fqn, "gain"}, out), 0) << out;
+    EXPECT_EQ(out, "Parameter name: gain\n  Type: double\n  Description: a bounded test value\n  Constraints:\n"
+                   "    Min value: 0.0\n    Max value: 10.0\n    read at configure: set it while unconfigured\n");
+    ASSERT_EQ(run_command({snakectl(), "--rmw", rmw, "lifecycle", "get", fqn}, out), 0) << out;
+    EXPECT_EQ(out, "unconfigured [1]\n");
+  }
+  ASSERT_EQ(run_command({snakectl(), "param", "dump", fqn}, out), 0) << out;
+  EXPECT_EQ(out, fqn + ":\n  ros__parameters:\n    activate_result: \"success\"\n    configure_delay: 0\n"
+                       "    configure_result: \"success\"\n    gain: 2.5\n    use_sim_time: false\n");
+  EXPECT_EQ(run_command({snakectl(), "param", "get", fqn, "nope"}, out), 1);
+  EXPECT_EQ(out, "Parameter not set.\n");
+  EXPECT_EQ(run_command({snakectl(), "node", "info", "/snake/" + unique("nobody"), "--timeout", "1"}, out), 1);
+  EXPECT_EQ(out, "Unable to find node '/snake/" + unique("nobody") + "'\n");
+  component.signal(SIGTERM);
+  EXPECT_EQ(component.wait(milliseconds(10000)), 0) << component.output();
+}
