@@ -21,6 +21,9 @@
 ///   state_timeout (s, 0.1, wall clock), max_stamp_step (s, 1: a joint state stamped earlier than
 ///   the last step or further ahead is refused and counted; any jump is taken after activation
 ///   or a hold); use_sim_time (every node).
+///   Live (set_parameters while inactive or active, applied at once as a GaitCommand would be):
+///   strategy and each plane's amplitude, spatial_frequency, temporal_frequency, offset, phase;
+///   the others are read at configure (parameter_services.hpp).
 /// Lifecycle:
 ///   configure   validate parameters (each violation names its parameter and range: FAILURE,
 ///               stays unconfigured), build the core, create the endpoints.
