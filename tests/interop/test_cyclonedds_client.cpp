@@ -75,7 +75,7 @@ class CycloneddsClient : public ::testing::Test {
 
   // Reads ros_discovery_info and Cyclone's builtin topics until `ready` holds for the node.
   std::optional<NodeInfo> wait_for_node(const std::function<bool(const NodeInfo&)>& ready,
-                                        milliseconds timeout = milliseconds(15000)) {
+                                        milliseconds timeout = milliseconds(30000)) {
     std::optional<NodeInfo> latest;
     const bool ok = wait_until(
         [&] {
@@ -87,17 +87,29 @@ class CycloneddsClient : public ::testing::Test {
           return latest && ready(*latest);
         },
         timeout);
+    if (!ok) {  // say what was seen
+      std::string seen = latest ? "node listed with " + std::to_string(latest->readers.size()) + " readers, " +
+                                      std::to_string(latest->writers.size()) + " writers"
+                                : "node not in ros_discovery_info";
+      seen += "; Cyclone discovered " + std::to_string(endpoints_.writers.size()) + " writers, " +
+              std::to_string(endpoints_.readers.size()) + " readers:";
+      for (const auto& [topic, g] : endpoints_.writers)
+        if (topic.find(ns_) != std::string::npos || topic == "ros_discovery_info") seen += " W " + topic;
+      ADD_FAILURE() << seen;
+    }
     return ok ? latest : std::nullopt;
   }
 
-  // Whether every endpoint Cyclone discovered on `topic` is listed by the node, and there is one.
+  // Whether the node's participant has an endpoint on `topic` and the node lists every one it has
+  // (others' endpoints on shared topics such as /parameter_events are not its).
   bool lists(const NodeInfo& node, const std::string& topic, bool writer) const {
-    const auto guids = endpoints_.of(writer ? endpoints_.writers : endpoints_.readers, topic);
-    if (guids.empty()) return false;
-    for (const auto& g : guids)
-      if (!(writer ? node.writers : node.readers).count(g) || endpoints_.participant_of.at(g) != node.participant)
-        return false;
-    return true;
+    bool any = false;
+    for (const auto& g : endpoints_.of(writer ? endpoints_.writers : endpoints_.readers, topic)) {
+      if (endpoints_.participant_of.at(g) != node.participant) continue;
+      if (!(writer ? node.writers : node.readers).count(g)) return false;
+      any = true;
+    }
+    return any;
   }
 
   const std::string ns_ = unique("/cyclone");

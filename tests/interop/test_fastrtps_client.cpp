@@ -82,17 +82,19 @@ class FastrtpsClient : public ::testing::Test {
     for (auto& p : processes_) p->signal(SIGTERM);
     for (auto& p : processes_) EXPECT_EQ(p->wait(milliseconds(10000)), 0) << p->output();
   }
-  // Whether ros_discovery_info lists `name` with every endpoint discovered on each topic.
+  // Whether ros_discovery_info lists `name` with every endpoint its participant has on each topic.
   bool lists(const std::string& name, const std::vector<std::pair<std::string, bool>>& topics) {
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = nodes_.find(name);
     if (it == nodes_.end()) return false;
-    for (const auto& [topic, writer] : topics) {
-      const auto guids = discovery_.of(topic, writer);
-      if (guids.empty()) return false;
-      for (const auto& g : guids)
-        if (!(writer ? it->second.writers : it->second.readers).count(g) || g.guidPrefix != it->second.participant)
-          return false;
+    for (const auto& [topic, writer] : topics) {  // the node's participant's endpoints, all listed
+      bool any = false;
+      for (const auto& g : discovery_.of(topic, writer)) {
+        if (g.guidPrefix != it->second.participant) continue;
+        if (!(writer ? it->second.writers : it->second.readers).count(g)) return false;
+        any = true;
+      }
+      if (!any) return false;
     }
     return true;
   }
@@ -151,7 +153,8 @@ TEST_F(FastrtpsClient, FindsEveryComponentNodeWithItsEndpoints) {
                               {"rq" + fqn + "/get_stateRequest", false},
                               {"rr" + fqn + "/get_stateReply", true},
                               {"rq" + fqn + "/set_parametersRequest", false},
-                              {"rr" + fqn + "/describe_parametersReply", true}});
+                              {"rr" + fqn + "/describe_parametersReply", true},
+                              {"rt/parameter_events", true}});
         },
         milliseconds(15000)))
         << name;
