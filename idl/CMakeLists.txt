@@ -47,6 +47,19 @@ foreach(dir IN LISTS idl_dirs)
   endforeach()
 endforeach()
 
+# Message definitions for recordings (MCAP `ros2msg` schemas), from the same IDL files.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(definitions_cpp ${gen_root}/snake_dc/interfaces/message_definitions.cpp)
+add_custom_command(
+  OUTPUT ${definitions_cpp}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_root}/snake_dc/interfaces
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/ros2_message_definitions.py ${definitions_cpp}
+          ${CMAKE_CURRENT_SOURCE_DIR} ${all_idl_abs}
+  DEPENDS ${all_idl_abs} ${CMAKE_CURRENT_SOURCE_DIR}/ros2_message_definitions.py
+  COMMENT "ROS 2 message definitions from the IDL"
+  VERBATIM)
+list(APPEND all_sources ${definitions_cpp})
+
 add_library(snake_dc_interfaces SHARED ${all_sources})
 add_library(snake_dc::interfaces ALIAS snake_dc_interfaces)
 set_target_properties(snake_dc_interfaces PROPERTIES
@@ -55,6 +68,7 @@ set_target_properties(snake_dc_interfaces PROPERTIES
   POSITION_INDEPENDENT_CODE ON)
 target_include_directories(snake_dc_interfaces PUBLIC
   $<BUILD_INTERFACE:${gen_root}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/snake_dc/interfaces>)
 target_link_libraries(snake_dc_interfaces PUBLIC fastrtps fastcdr)
 # Generated code is not ours to fix: no project warnings on it.
@@ -67,5 +81,7 @@ foreach(dir IN LISTS idl_dirs)
   install(DIRECTORY ${gen_root}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/snake_dc/interfaces/${dir}
           FILES_MATCHING PATTERN "*.h")
 endforeach()
+install(FILES include/snake_dc/interfaces/message_definitions.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/snake_dc/interfaces/snake_dc/interfaces)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/snake_dc/idl
         FILES_MATCHING PATTERN "*.idl")

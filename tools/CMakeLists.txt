@@ -1,3 +1,4 @@
+add_subdirectory(bag)
 add_executable(snakectl snakectl/snakectl.cpp snakectl/message_printers.cpp snakectl/security_keystore.cpp snakectl/param_commands.cpp)
 target_link_libraries(snakectl PRIVATE snake_dc::runtime snake_dc::warnings)
 install(TARGETS snakectl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

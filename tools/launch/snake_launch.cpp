@@ -29,6 +29,7 @@
 #include "snake_dc/launch/lifecycle_driver.hpp"
 #include "snake_dc/launch/node_state_monitor.hpp"
 #include "snake_dc/launch/node_supervisor.hpp"
+#include "snake_dc/launch/bag_recorder.hpp"
 #include "snake_dc/launch/run_recorder.hpp"
 #include "snake_dc/launch/run_summary.hpp"
 #include "snake_dc/runtime/child_process.hpp"
@@ -84,7 +85,8 @@ int main(int argc, char** argv) {
   double duration_override = -1.0;
   bool single = false, no_plots = false;
   std::string output_override, namespace_override;
-  std::vector<std::string> node_overrides;
+  std::vector<std::string> node_overrides, record_topics;
+  bool no_bag = false;
   CLI::App app("Brings up the launch file's components, drives their lifecycles, records the run "
                "(CSV, summary.json, plots) and shuts them down at the end of --duration or on Ctrl-C.",
                "snake_launch");
@@ -96,6 +98,9 @@ int main(int argc, char** argv) {
   app.add_option("--output", output_override, "Folder for the run folder (default: the file's output_dir)");
   app.add_flag("--no-plots", no_plots, "Skip plot_run.py");
   app.add_option("--namespace", namespace_override, "Namespace of every node (default: the file's)");
+  app.add_option("--record", record_topics, "Topics to record into run.mcap (default: every topic)")
+      ->allow_extra_args(false);
+  app.add_flag("--no-bag", no_bag, "Do not write run.mcap");
   app.add_option("-p,--param", node_overrides, "Parameter override NODE:key:=value (repeatable)")
       ->allow_extra_args(false);
   if (auto code = parse_command_line(app, argc, argv)) return *code;
@@ -145,6 +150,8 @@ int main(int argc, char** argv) {
   DdsParticipant participant(normalize_namespace(spec.ns) + "/snake_launch");
   launch::LifecycleDriver driver(participant, spec.ns, nodes);
   launch::RunRecorder recorder(run_dir.string(), spec.duration);
+  std::unique_ptr<launch::BagRecorder> bag;
+  if (!no_bag) bag = std::make_unique<launch::BagRecorder>((run_dir / "run.mcap").string(), record_topics);
   launch::NodeStateMonitor monitor(participant, spec.ns, nodes, (run_dir / "transitions.csv").string());
   const std::string ns = normalize_namespace(spec.ns);
   auto topic = [&](const char* name) { return topic_to_dds(ns + "/" + name); };
@@ -177,6 +184,13 @@ int main(int argc, char** argv) {
     const auto deadline = Clock::now() + std::chrono::seconds(10);
     while (Clock::now() < deadline && !all_matched()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     if (!all_matched()) std::cerr << "snake_launch: warning: the recorder did not discover every topic within 10 s" << std::endl;
+    if (bag) {  // run.mcap from t = 0 too: the topics asked for, or the loop's when all are
+      std::vector<std::string> essential = record_topics;
+      if (essential.empty())
+        for (const char* t : {"joint_states", "joint_commands", "controller_state", "ground_truth"}) essential.push_back(ns + "/" + t);
+      if (!bag->wait_for(essential, std::max(1.0, std::chrono::duration<double>(deadline - Clock::now()).count())))
+        std::cerr << "snake_launch: warning: run.mcap did not subscribe to every topic within 10 s" << std::endl;
+    }
   });
   if (!up) {
     std::cerr << "snake_launch: " << nodes[failed].spec.name << " " << what << ":\n"
@@ -260,6 +274,13 @@ int main(int argc, char** argv) {
   // Summary.
   launch::RunSummary summary;
   recorder.finish(summary);
+  if (bag) {
+    bag->finish();
+    const auto types = bag->types();
+    for (const auto& [topic, count] : bag->counts()) summary.files["run.mcap"][topic] = {types.at(topic), count};
+    for (const auto& [topic, why] : bag->unrecorded())
+      std::cerr << "snake_launch: run.mcap: " << topic << " not recorded: " << why << std::endl;
+  }
   // The summary re-reads the parameter files (they were valid: the nodes configured with them).
   const control::ControllerParams cp = [&] {
     try {
@@ -296,12 +317,20 @@ int main(int argc, char** argv) {
   summary.dorsal_thresholds = {control::threshold_lower(cp.dorsal), control::threshold_upper(cp.dorsal)};
   summary.interrupted = g_stop;
   for (const auto& n : nodes) summary.nodes.push_back({n.spec.name, n.faults, n.respawns, n.reactivations});
-  try {
-    launch::write_run_summary((run_dir / "summary.json").string(), summary);
-  } catch (const std::exception& e) {
-    std::cerr << "snake_launch: " << e.what() << std::endl;
-    code = code == 0 ? 1 : code;
-  }
+  // summary.json lists the folder's files (written again after the plots, which read it).
+  auto write_summary = [&] {
+    for (const auto& entry : fs::directory_iterator(run_dir))
+      if (entry.is_regular_file() && !summary.files.count(entry.path().filename().string()))
+        summary.files[entry.path().filename().string()] = {};
+    summary.files["summary.json"] = {};
+    try {
+      launch::write_run_summary((run_dir / "summary.json").string(), summary);
+    } catch (const std::exception& e) {
+      std::cerr << "snake_launch: " << e.what() << std::endl;
+      code = code == 0 ? 1 : code;
+    }
+  };
+  write_summary();
   std::printf("snake_launch: displacement %.3f m in %.1f s of sim time (mean velocity %.4f m/s), RTF %.2f\n",
               summary.displacement_m(), summary.sim_time_s, summary.mean_velocity_m_s(), summary.real_time_factor());
   if (spec.plots) {
@@ -316,9 +345,10 @@ int main(int argc, char** argv) {
     } else {
       std::cerr << "snake_launch: plot_run.py not found; skipping plots" << std::endl;
     }
+    write_summary();
   }
   std::cout << "snake_launch: results in " << fs::absolute(run_dir).string() << "\n";
-  for (const auto& f : {"summary.json", "absition.png", "regions.png", "amplitude.png", "path.png"})
+  for (const auto& f : {"summary.json", "run.mcap", "absition.png", "regions.png", "amplitude.png", "path.png"})
     if (fs::exists(run_dir / f)) std::cout << "  " << (run_dir / f).string() << "\n";
   return code;
 }

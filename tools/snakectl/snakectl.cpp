@@ -109,14 +109,7 @@ const std::map<std::string, SubscriptionFactory>& registry() {
 }
 
 /// "TypeName_" in the ROS form "pkg/msg/Name".
-std::string ros_type(const std::string& dds_type) {
-  std::string t = dds_type;
-  const auto pos = t.find("::dds_::");
-  if (pos != std::string::npos) t.erase(pos, 6);
-  if (!t.empty() && t.back() == '_') t.pop_back();
-  for (std::size_t p; (p = t.find("::")) != std::string::npos;) t.replace(p, 2, "/");
-  return t;
-}
+std::string ros_type(const std::string& dds_type) { return dds_type_to_ros(dds_type); }
 
 std::atomic<bool> g_interrupted{false};
 

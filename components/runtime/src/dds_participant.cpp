@@ -114,7 +114,7 @@ void DdsParticipant::remove_endpoint(const eprosima::fastrtps::rtps::GUID_t& gui
   if (discovery_info_) discovery_info_->remove(guid);
 }
 
-dds::Topic* DdsParticipant::topic(const std::string& dds_name, TypeFactory factory) {
+dds::Topic* DdsParticipant::topic(const std::string& dds_name, const TypeFactory& factory) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (auto it = topics_.find(dds_name); it != topics_.end()) return it->second;
   dds::TypeSupport type(factory());

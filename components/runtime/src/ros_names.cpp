@@ -45,6 +45,23 @@ std::string dds_request_to_service(std::string_view dds_topic) {
   return std::string(dds_topic.substr(2, dds_topic.size() - 2 - kSuffix.size()));
 }
 
+std::string dds_type_to_ros(std::string_view dds_type) {
+  std::string t(dds_type);
+  if (const auto pos = t.find("::dds_::"); pos != std::string::npos) t.erase(pos, 6);
+  if (!t.empty() && t.back() == '_') t.pop_back();
+  for (std::size_t p; (p = t.find("::")) != std::string::npos;) t.replace(p, 2, "/");
+  return t;
+}
+
+std::string ros_type_to_dds(std::string_view ros_type) {
+  std::string t(ros_type);
+  const auto last = t.rfind('/');
+  if (last == std::string::npos) return t;
+  t.insert(last + 1, "dds_/");
+  for (std::size_t p; (p = t.find('/')) != std::string::npos;) t.replace(p, 1, "::");
+  return t + "_";
+}
+
 std::string name_error(std::string_view name) {
   if (name.empty()) return "name is empty";
   for (char c : name) {

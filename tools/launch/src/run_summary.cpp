@@ -50,6 +50,11 @@ std::string run_summary_json(const RunSummary& s) {
   j["nodes"] = nlohmann::ordered_json::object();
   for (const auto& n : s.nodes)
     j["nodes"][n.name] = {{"faults", n.faults}, {"respawns", n.respawns}, {"reactivations", n.reactivations}};
+  j["files"] = nlohmann::ordered_json::object();
+  for (const auto& [file, topics] : s.files) {
+    j["files"][file] = nlohmann::ordered_json::object();
+    for (const auto& [topic, t] : topics) j["files"][file][topic] = {{"type", t.type}, {"messages", t.messages}};
+  }
   return j.dump(2) + "\n";
 }
 

@@ -14,6 +14,7 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -66,10 +67,12 @@ class DdsParticipant {
   eprosima::fastdds::dds::Topic* topic(const std::string& dds_name) {
     return topic(dds_name, []() -> eprosima::fastdds::dds::TopicDataType* { return new PubSubType(); });
   }
+  /// Makes the type (when no type of its name is registered yet).
+  using TypeFactory = std::function<eprosima::fastdds::dds::TopicDataType*()>;
+  /// The topic `dds_name` of the type `factory` makes (types known only at run time: a recorder's).
+  eprosima::fastdds::dds::Topic* topic(const std::string& dds_name, const TypeFactory& factory);
 
  private:
-  using TypeFactory = eprosima::fastdds::dds::TopicDataType* (*)();
-  eprosima::fastdds::dds::Topic* topic(const std::string& dds_name, TypeFactory factory);
 
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   std::unique_ptr<RosDiscoveryInfo> discovery_info_;

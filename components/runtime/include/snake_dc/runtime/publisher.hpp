@@ -19,8 +19,11 @@ class Publisher {
   using Message = typename PubSubType::type;
 
   Publisher(DdsParticipant& participant, const std::string& dds_topic, const QosProfile& qos)
-      : participant_(participant), topic_name_(dds_topic) {
-    auto* topic = participant.topic<PubSubType>(dds_topic);
+      : Publisher(participant, participant.topic<PubSubType>(dds_topic), qos) {}
+  /// On a topic already made (participant.topic(name, factory): a type named at run time).
+  Publisher(DdsParticipant& participant, eprosima::fastdds::dds::Topic* topic, const QosProfile& qos)
+      : participant_(participant), topic_name_(topic->get_name()) {
+    const std::string& dds_topic = topic_name_;
     publisher_ = participant.get()->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
     writer_ = publisher_ ? publisher_->create_datawriter(topic, writer_qos(qos)) : nullptr;
     if (writer_ == nullptr) throw std::runtime_error("cannot create DDS writer on " + dds_topic);

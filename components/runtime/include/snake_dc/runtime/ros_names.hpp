@@ -27,6 +27,11 @@ std::string dds_to_topic(std::string_view dds_topic);
 /// Back from a service's request topic to its name ("rq/a/bRequest" -> "/a/b"); empty otherwise.
 std::string dds_request_to_service(std::string_view dds_topic);
 
+/// ROS type of a DDS type name: "sensor_msgs::msg::dds_::JointState_" -> "sensor_msgs/msg/JointState".
+std::string dds_type_to_ros(std::string_view dds_type);
+/// DDS type name of a ROS type: "sensor_msgs/msg/JointState" -> "sensor_msgs::msg::dds_::JointState_".
+std::string ros_type_to_dds(std::string_view ros_type);
+
 /// Checks a ROS name's characters ([A-Za-z0-9_/~], no "//"); empty string when valid.
 std::string name_error(std::string_view name);
 /// Checks a node's own name: a valid ROS name without '/' (it is not a path); empty when valid.

@@ -22,6 +22,7 @@
 
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/serialized_type.hpp"
 #include "snake_dc/runtime/service_wire.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 
@@ -48,13 +49,13 @@ class ServiceServer {
       : handler_(std::move(handler)),
         replies_(participant, service_reply_to_dds(ros_service), QosProfile::services()),
         requests_(participant, service_request_to_dds(ros_service), QosProfile::services(),
-                  [this](const ServiceWireSample& sample, const eprosima::fastdds::dds::SampleInfo& info) {
+                  [this](const SerializedSample& sample, const eprosima::fastdds::dds::SampleInfo& info) {
                     on_request(sample, info);
                   }) {}
 
   /// Sends the reply to request `id`, in the format the request came in.
   bool reply(const RequestId& id, const Reply& reply) {
-    ServiceWireSample sample{encode_service_sample(reply, id.cyclone)};
+    SerializedSample sample{encode_service_sample(reply, id.cyclone)};
     eprosima::fastrtps::rtps::WriteParams params;
     if (!id.cyclone) params.related_sample_identity(id.identity);
     std::lock_guard<std::mutex> lock(write_mutex_);
@@ -64,7 +65,7 @@ class ServiceServer {
   std::uint64_t malformed_requests() const { return malformed_.load(); }
 
  private:
-  void on_request(const ServiceWireSample& sample, const eprosima::fastdds::dds::SampleInfo& info) {
+  void on_request(const SerializedSample& sample, const eprosima::fastdds::dds::SampleInfo& info) {
     RequestId id;
     const auto& related = info.related_sample_identity;
     const bool fastrtps = related.writer_guid() != eprosima::fastrtps::rtps::GUID_t::unknown();
@@ -86,8 +87,8 @@ class ServiceServer {
   Request request_;  // listener thread only
   std::atomic<std::uint64_t> malformed_{0};
   std::mutex write_mutex_;
-  Publisher<ServiceWireType<ReplyPST>> replies_;
-  Subscription<ServiceWireType<RequestPST>> requests_;
+  Publisher<SerializedTypeOf<ReplyPST>> replies_;
+  Subscription<SerializedTypeOf<RequestPST>> requests_;
 };
 
 template <class RequestPST, class ReplyPST>
@@ -101,7 +102,7 @@ class ServiceClient {
       : format_(format),
         requests_(participant, service_request_to_dds(ros_service), QosProfile::services()),
         replies_(participant, service_reply_to_dds(ros_service), QosProfile::services(),
-                 [this](const ServiceWireSample& reply, const eprosima::fastdds::dds::SampleInfo& info) {
+                 [this](const SerializedSample& reply, const eprosima::fastdds::dds::SampleInfo& info) {
                    on_reply(reply, info);
                  }) {
     // rmw_cyclonedds takes the writer's 64-bit instance handle; the GUID's last 8 bytes are as unique.
@@ -139,7 +140,7 @@ class ServiceClient {
       } else {
         params.related_sample_identity().writer_guid(replies_.guid());
       }
-      ServiceWireSample sample{encode_service_sample(request, header)};
+      SerializedSample sample{encode_service_sample(request, header)};
       // A reply delivered inside publish() must find the sequence expected (cyclone: known now).
       if (header) sequence = header->sequence;
       if (!requests_.publish(sample, params)) return std::nullopt;
@@ -157,7 +158,7 @@ class ServiceClient {
   }
 
  private:
-  void on_reply(const ServiceWireSample& sample, const eprosima::fastdds::dds::SampleInfo& info) {
+  void on_reply(const SerializedSample& sample, const eprosima::fastdds::dds::SampleInfo& info) {
     Reply reply;
     std::int64_t sequence = 0;
     if (format_ == ServiceFormat::kCyclonedds) {
@@ -188,8 +189,8 @@ class ServiceClient {
   std::condition_variable cv_;
   std::map<std::int64_t, Reply> arrived_;
   std::set<std::int64_t> abandoned_;
-  Publisher<ServiceWireType<RequestPST>> requests_;
-  Subscription<ServiceWireType<ReplyPST>> replies_;
+  Publisher<SerializedTypeOf<RequestPST>> requests_;
+  Subscription<SerializedTypeOf<ReplyPST>> replies_;
 };
 
 }  // namespace snake_dc::runtime

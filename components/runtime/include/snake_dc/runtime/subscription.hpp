@@ -23,8 +23,12 @@ class Subscription : private eprosima::fastdds::dds::DataReaderListener {
   /// Calls `callback` for every valid sample, in arrival order, from the DDS listener thread.
   Subscription(DdsParticipant& participant, const std::string& dds_topic, const QosProfile& qos,
                Callback callback)
+      : Subscription(participant, participant.topic<PubSubType>(dds_topic), qos, std::move(callback)) {}
+  /// On a topic already made (participant.topic(name, factory): a type named at run time).
+  Subscription(DdsParticipant& participant, eprosima::fastdds::dds::Topic* topic, const QosProfile& qos,
+               Callback callback)
       : participant_(participant), callback_(std::move(callback)) {
-    auto* topic = participant.topic<PubSubType>(dds_topic);
+    const std::string dds_topic = topic->get_name();
     subscriber_ = participant.get()->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
     reader_ = subscriber_ ? subscriber_->create_datareader(topic, reader_qos(qos), this) : nullptr;
     if (reader_ == nullptr) throw std::runtime_error("cannot create DDS reader on " + dds_topic);

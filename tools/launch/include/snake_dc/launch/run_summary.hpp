@@ -19,6 +19,12 @@ struct NodeRecord {
   int reactivations = 0;  ///< driven back to active after a fault
 };
 
+/// One topic of a recording: its ROS type and the messages recorded.
+struct RecordedTopic {
+  std::string type;
+  std::uint64_t messages = 0;
+};
+
 struct RunSummary {
   std::string name;                    ///< the launch's name
   std::string strategy;                ///< the controller's strategy ("ds", "pdc", ...)
@@ -36,6 +42,9 @@ struct RunSummary {
   std::uint64_t ground_truth_samples = 0;
   bool interrupted = false;            ///< stopped by a signal before the end
   std::vector<NodeRecord> nodes;       ///< in launch order
+  /// The run folder's files (name -> the topics it records, empty for files that are not a
+  /// recording of topics), so the folder describes itself.
+  std::map<std::string, std::map<std::string, RecordedTopic>> files;
 
   double displacement_m() const;       ///< |displacement_xy_m| (m)
   double real_time_factor() const;     ///< sim time / wall time (0 without wall time)
