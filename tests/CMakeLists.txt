@@ -72,9 +72,9 @@ snake_dc_add_test(test_controller_component SOURCES controller/test_controller_c
 if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_hal_with_simulator SOURCES hal/test_hal_with_simulator.cpp
     LIBS snake_dc::hal snake_dc::sim LABELS hal TIMEOUT 180)
-  snake_dc_add_test(test_e2e SOURCES e2e/test_bringup.cpp e2e/test_command_lines.cpp
+  snake_dc_add_test(test_e2e SOURCES e2e/test_bringup.cpp e2e/test_command_lines.cpp e2e/test_run_recording.cpp
     architecture/test_component_headers.cpp
-    LIBS snake_dc::runtime LABELS e2e TIMEOUT 400)
+    LIBS snake_dc::runtime nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 400)
   add_dependencies(test_e2e snake_launch snake_sim snake_hal snake_controller snake_experiment snakectl)
   if(SNAKE_DC_BUILD_BENCHMARKS)
     add_dependencies(test_e2e sim_rtf control_step)
@@ -144,3 +144,7 @@ add_dependencies(test_interop_cyclonedds snake_controller)
 snake_dc_add_test(test_interop_fastrtps SOURCES interop/test_fastrtps_client.cpp
   LIBS snake_dc::runtime LABELS interop TIMEOUT 120)
 add_dependencies(test_interop_fastrtps snake_controller snake_hal snake_sim)
+
+# Recordings: the MCAP writer against the specification, its own reader and npm's @mcap/core.
+snake_dc_add_test(test_bag SOURCES bag/test_mcap_writer.cpp
+  LIBS snake_dc::bag snake_dc::runtime nlohmann_json::nlohmann_json LABELS bag)

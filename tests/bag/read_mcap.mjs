@@ -1,7 +1,8 @@
 // Independent reader of an MCAP recording: npm's @mcap/core (indexed: footer, summary, chunk
 // indexes, CRCs) and Foxglove's ROS 2 CDR decoder with each channel's ros2msg schema.
-// Prints JSON: header, statistics, and per topic its schema, count, and first and last message.
-// usage: node read_mcap.mjs FILE.mcap
+// Prints JSON: header, statistics, and per topic its schema, count, and first and last message;
+// with --dump TOPIC, also every message of TOPIC (log time and the decoded message) in "dump".
+// usage: node read_mcap.mjs FILE.mcap [--dump TOPIC]
 import { open } from "node:fs/promises";
 import { McapIndexedReader } from "@mcap/core";
 import { parse } from "@foxglove/rosmsg";
@@ -9,6 +10,8 @@ import { MessageReader } from "@foxglove/rosmsg2-serialization";
 import { decompress } from "fzstd";
 
 const path = process.argv[2];
+const dumpTopic = process.argv[3] === "--dump" ? process.argv[4] : undefined;
+const dump = [];
 const handle = await open(path, "r");
 const readable = {
   size: async () => BigInt((await handle.stat()).size),
@@ -38,6 +41,7 @@ for await (const message of reader.readMessages()) {
   if (t.count === 0) t.first = { log_time: message.logTime, message: decoded };
   t.last = { log_time: message.logTime, message: decoded };
   t.count += 1;
+  if (channel.topic === dumpTopic) dump.push({ log_time: message.logTime, message: decoded });
 }
 const stats = reader.statistics;
 const out = {
@@ -47,6 +51,7 @@ const out = {
   compression: [...new Set(reader.chunkIndexes.map((c) => c.compression))],
   message_count: stats.messageCount,
   topics,
+  ...(dumpTopic ? { dump } : {}),
 };
 console.log(JSON.stringify(out, (k, v) => (typeof v === "bigint" ? Number(v) : ArrayBuffer.isView(v) ? Array.from(v) : v), 1));
 await handle.close();

@@ -73,8 +73,18 @@ BagRecorder::~BagRecorder() { finish(); }
 void BagRecorder::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
-    cv_.wait(lock, [&] { return stopping_ || !pending_.empty(); });
+    cv_.wait(lock, [&] { return stopping_ || !pending_.empty() || !samples_.empty(); });
+    if (!samples_.empty()) {  // written outside the lock: a listener never waits for zstd
+      std::deque<Sample> batch;
+      batch.swap(samples_);
+      lock.unlock();
+      for (auto& s : batch) writer_->write(s.channel->id, s.channel->sequence++, s.time, s.time, s.cdr);
+      lock.lock();
+      for (auto& s : batch) ++s.channel->count;
+      continue;  // more may have come meanwhile; stopping writes them first
+    }
     if (stopping_) return;
+    if (pending_.empty()) continue;
     auto [topic, type, reliable, transient_local] = pending_.front();
     pending_.pop_front();
     lock.unlock();
@@ -114,11 +124,13 @@ void BagRecorder::subscribe(const std::string& dds_topic, const std::string& dds
       *participant_, topic, qos, [this, channel, is_clock](const SerializedSample& s, const fdds::SampleInfo&) {
         if (rosgraph_msgs::msg::Clock c; is_clock && decode_service_sample(s.cdr, c, nullptr))
           clock_ns_.store(to_ns(c.clock()));  // the recording's time, its own sample included
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (stopping_) return;
         const auto t = static_cast<std::uint64_t>(std::max<std::int64_t>(0, clock_ns_.load()));
-        writer_->write(channel->id, channel->sequence++, t, t, s.cdr);
-        ++channel->count;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (stopping_) return;
+          samples_.push_back({channel, t, s.cdr});  // the writer thread compresses, not this one
+        }
+        cv_.notify_all();
       });
   std::lock_guard<std::mutex> lock(mutex_);
   channel->subscription = std::move(subscription);
@@ -148,7 +160,7 @@ void BagRecorder::finish() {
     stopping_ = true;
   }
   cv_.notify_all();
-  if (thread_.joinable()) thread_.join();
+  if (thread_.joinable()) thread_.join();  // it writes what was queued first
   for (auto& [topic, channel] : channels_) {  // outside the lock: a callback may be waiting for it
     channel->subscription.reset();
   }

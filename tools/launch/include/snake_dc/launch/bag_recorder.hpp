@@ -6,9 +6,10 @@
 /// stored as received (CDR), log and publish time = the latest /clock (sim time). Topics of types
 /// without a definition here are left out and named in unrecorded(). Service topics and
 /// ros_discovery_info are not recorded (rosbag2 does not either).
-/// Threads: discovery arrives on Fast DDS threads, which queue; the recorder's own thread makes
-/// the subscriptions (a reader made inside a discovery callback can deadlock Fast DDS); samples
-/// are written under one mutex from the listener threads.
+/// Threads: discovery and samples arrive on Fast DDS threads, which only queue them; the
+/// recorder's own thread makes the subscriptions (a reader made inside a discovery callback can
+/// deadlock Fast DDS) and writes the samples (compressing a chunk on a listener thread stalled
+/// delivery long enough for best-effort samples to be lost: 4 % of the joint states once).
 
 #include <atomic>
 #include <condition_variable>
@@ -59,6 +60,12 @@ class BagRecorder {
   mutable std::mutex mutex_;      // writer_, channels_, unrecorded_, clock_ns_
   std::condition_variable cv_;
   std::deque<std::tuple<std::string, std::string, bool, bool>> pending_;  // discovered writers
+  struct Sample {
+    Channel* channel;
+    std::uint64_t time;
+    std::vector<std::uint8_t> cdr;
+  };
+  std::deque<Sample> samples_;  // received, not yet written
   std::unique_ptr<bag::McapWriter> writer_;
   std::map<std::string, std::unique_ptr<Channel>> channels_;  // by DDS topic
   std::map<std::string, std::string> unrecorded_;

@@ -1,0 +1,97 @@
+// run.mcap of a real snake_launch run, read by an independent reader (npm's @mcap/core and
+// Foxglove's ROS 2 decoder): every topic of the loop is there with its schema, the counts are
+// those summary.json lists, and the joint states hold the values of the CSV recording.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "../helpers/test_support.hpp"
+
+namespace fs = std::filesystem;
+using snake_dc::test::built;
+using snake_dc::test::fresh;
+using snake_dc::test::run_command;
+using snake_dc::test::source;
+
+TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
+  const fs::path out = fs::path(::testing::TempDir()) / ("mcap_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string ns = "/" + fresh("mcap");
+  std::string log;
+  ASSERT_EQ(run_command({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "4",
+                         "--no-plots", "--output", out.string(), "--namespace", ns},
+                        log, std::chrono::milliseconds(120000)),
+            0)
+      << log;
+  fs::path run;
+  for (const auto& e : fs::directory_iterator(out)) run = e.path();
+  ASSERT_TRUE(fs::exists(run / "run.mcap")) << log;
+  std::ifstream summary_file(run / "summary.json");
+  const auto summary = nlohmann::json::parse(summary_file);
+  const auto& listed = summary["files"]["run.mcap"];
+
+  std::string text;
+  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/bag/read_mcap.mjs"), (run / "run.mcap").string(), "--dump",
+                         ns + "/joint_states"},
+                        text, std::chrono::milliseconds(60000)),
+            0)
+      << text;
+  const auto bag = nlohmann::json::parse(text);
+  EXPECT_EQ(bag["profile"], "ros2");
+  EXPECT_EQ(bag["compression"], nlohmann::json::array({"zstd"}));
+  const std::map<std::string, std::string> expected = {
+      {"/clock", "rosgraph_msgs/msg/Clock"},
+      {ns + "/joint_states", "sensor_msgs/msg/JointState"},
+      {ns + "/joint_commands", "snake_msgs/msg/JointCommand"},
+      {ns + "/controller_state", "snake_msgs/msg/ControllerState"},
+      {ns + "/ground_truth", "snake_msgs/msg/BodyState"},
+      {ns + "/module_feedback", "snake_msgs/msg/ModuleFeedbackArray"},
+      {ns + "/module_commands", "snake_msgs/msg/ModuleCommandArray"},
+      {ns + "/hal_diagnostics", "snake_msgs/msg/HalDiagnostics"},
+      {ns + "/controller/transition_event", "lifecycle_msgs/msg/TransitionEvent"}};
+  for (const auto& [topic, type] : expected) {
+    ASSERT_TRUE(bag["topics"].contains(topic)) << topic;
+    EXPECT_EQ(bag["topics"][topic]["schema"], type) << topic;
+    EXPECT_EQ(bag["topics"][topic]["schema_encoding"], "ros2msg");
+    EXPECT_GT(bag["topics"][topic]["count"].get<int>(), 0) << topic;
+    EXPECT_EQ(listed[topic]["messages"], bag["topics"][topic]["count"]) << topic;  // summary.json says the same
+    EXPECT_EQ(listed[topic]["type"], type);
+  }
+  // Lifecycle: 4 transitions (configure, activate, deactivate, shutdown...) with start and goal events.
+  EXPECT_GE(bag["topics"][ns + "/controller/transition_event"]["count"].get<int>(), 4);
+
+  // The joint states against joint_states.csv (6 significant digits), matched by stamp.
+  std::map<long long, std::vector<double>> bag_positions;  // stamp in µs -> positions
+  for (const auto& m : bag["dump"]) {
+    const auto& stamp = m["message"]["header"]["stamp"];
+    const long long us = stamp["sec"].get<long long>() * 1000000 + stamp["nsec"].get<long long>() / 1000;
+    bag_positions[us] = m["message"]["position"].get<std::vector<double>>();
+  }
+  std::ifstream csv(run / "joint_states.csv");
+  std::string line;
+  std::getline(csv, line);
+  int rows = 0, matched = 0;
+  while (std::getline(csv, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
+    ++rows;
+    auto it = bag_positions.find(std::llround(v[0] * 1e6));
+    if (it == bag_positions.end()) continue;
+    ++matched;
+    ASSERT_EQ(it->second.size(), 16u);
+    for (std::size_t i = 0; i < 16; ++i) EXPECT_NEAR(it->second[i], v[1 + i], 1e-5 * std::abs(v[1 + i]) + 1e-9) << line;
+  }
+  ASSERT_GT(rows, 700);  // 4 s at 200 Hz
+  const int bag_count = bag["topics"][ns + "/joint_states"]["count"].get<int>();
+  // Two best-effort subscribers of one topic (CSV and MCAP): a sample may reach one and not the
+  // other under load; at most 1 % may differ, and every sample both have must agree.
+  EXPECT_NEAR(bag_count, rows, 0.01 * rows);
+  EXPECT_GE(matched, 0.99 * rows);
+}
