@@ -20,6 +20,8 @@
   <depend>cli11</depend>
   <build_depend>nlohmann-json-dev</build_depend>
   <depend>dartsim</depend>
+  <depend>libzstd-dev</depend>
+  <depend>zlib</depend>
 
   <exec_depend>openssl</exec_depend>
   <test_depend>gtest</test_depend>
@@ -28,6 +30,8 @@
   <test_depend>iptables</test_depend>
   <test_depend>libnetfilter-queue-dev</test_depend>
   <test_depend>cyclonedds</test_depend>
+  <test_depend>nodejs</test_depend>
+  <test_depend>npm</test_depend>
 
   <export>
     <build_type>cmake</build_type>
