@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -53,7 +55,10 @@ TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
       {ns + "/module_feedback", "snake_msgs/msg/ModuleFeedbackArray"},
       {ns + "/module_commands", "snake_msgs/msg/ModuleCommandArray"},
       {ns + "/hal_diagnostics", "snake_msgs/msg/HalDiagnostics"},
-      {ns + "/controller/transition_event", "lifecycle_msgs/msg/TransitionEvent"}};
+      {ns + "/controller/transition_event", "lifecycle_msgs/msg/TransitionEvent"},
+      {"/tf", "tf2_msgs/msg/TFMessage"},
+      {ns + "/robot_description", "std_msgs/msg/String"},
+      {ns + "/obstacles", "visualization_msgs/msg/MarkerArray"}};
   for (const auto& [topic, type] : expected) {
     ASSERT_TRUE(bag["topics"].contains(topic)) << topic;
     EXPECT_EQ(bag["topics"][topic]["schema"], type) << topic;
@@ -62,6 +67,21 @@ TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
     EXPECT_EQ(listed[topic]["messages"], bag["topics"][topic]["count"]) << topic;  // summary.json says the same
     EXPECT_EQ(listed[topic]["type"], type);
   }
+  // The robot on screen: /tf has world -> link_00..link_16 with every ground truth, the URDF is
+  // latched once, and the field has one marker per obstacle of obstacles.csv.
+  EXPECT_EQ(bag["topics"]["/tf"]["count"], bag["topics"][ns + "/ground_truth"]["count"]);
+  const auto& transforms = bag["topics"]["/tf"]["last"]["message"]["transforms"];
+  ASSERT_EQ(transforms.size(), 17u);
+  EXPECT_EQ(transforms[0]["header"]["frame_id"], "world");
+  EXPECT_EQ(transforms[16]["child_frame_id"], "link_16");
+  EXPECT_EQ(bag["topics"][ns + "/robot_description"]["count"], 1);
+  EXPECT_NE(bag["topics"][ns + "/robot_description"]["first"]["message"]["data"].get<std::string>().find("<robot"),
+            std::string::npos);
+  std::ifstream obstacles(run / "obstacles.csv");
+  const long obstacle_rows = std::count(std::istreambuf_iterator<char>(obstacles), std::istreambuf_iterator<char>(), '\n') - 1;
+  EXPECT_EQ(static_cast<long>(bag["topics"][ns + "/obstacles"]["first"]["message"]["markers"].size()), obstacle_rows);
+  EXPECT_EQ(bag["topics"][ns + "/obstacles"]["first"]["message"]["markers"][0]["type"], 3);  // CYLINDER
+
   // Lifecycle: 4 transitions (configure, activate, deactivate, shutdown...) with start and goal events.
   EXPECT_GE(bag["topics"][ns + "/controller/transition_event"]["count"].get<int>(), 4);
 

@@ -1,10 +1,13 @@
 #include "snake_dc/sim/simulator_component.hpp"
 
-#include <chrono>
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 #include "snake_dc/modules/module_messages.hpp"
@@ -18,6 +21,9 @@
 #include "snake_msgs/msg/ModuleCommandArrayPubSubTypes.h"
 #include "snake_msgs/msg/ModuleFeedbackArrayPubSubTypes.h"
 #include "snake_msgs/srv/ResetSimulationPubSubTypes.h"
+#include "std_msgs/msg/StringPubSubTypes.h"
+#include "tf2_msgs/msg/TFMessagePubSubTypes.h"
+#include "visualization_msgs/msg/MarkerArrayPubSubTypes.h"
 #include "snake_dc/runtime/service.hpp"
 
 namespace snake_dc::sim {
@@ -28,10 +34,16 @@ struct SimulatorComponent::Endpoints {
   explicit Endpoints(SimulatorComponent& c)
       : feedback(c.participant(), topic_to_dds(c.resolve("module_feedback")), QosProfile::sensor_data()),
         ground_truth(c.participant(), topic_to_dds(c.resolve("ground_truth")), QosProfile::sensor_data()),
-        clock(c.participant(), topic_to_dds("/clock"), QosProfile::sensor_data()) {}
+        clock(c.participant(), topic_to_dds("/clock"), QosProfile::sensor_data()),
+        tf(c.participant(), topic_to_dds("/tf"), QosProfile{true, false, 100}),
+        robot_description(c.participant(), topic_to_dds(c.resolve("robot_description")), QosProfile::latched()),
+        obstacles(c.participant(), topic_to_dds(c.resolve("obstacles")), QosProfile::latched()) {}
   Publisher<snake_msgs::msg::ModuleFeedbackArrayPubSubType> feedback;
   Publisher<snake_msgs::msg::BodyStatePubSubType> ground_truth;
   Publisher<rosgraph_msgs::msg::ClockPubSubType> clock;
+  Publisher<tf2_msgs::msg::TFMessagePubSubType> tf;  // world -> link_00.. from ground truth
+  Publisher<std_msgs::msg::StringPubSubType> robot_description;
+  Publisher<visualization_msgs::msg::MarkerArrayPubSubType> obstacles;
   std::unique_ptr<Subscription<snake_msgs::msg::ModuleCommandArrayPubSubType>> commands;
   std::unique_ptr<ServiceServer<snake_msgs::srv::ResetSimulation_RequestPubSubType,
                                 snake_msgs::srv::ResetSimulation_ResponsePubSubType>>
@@ -185,6 +197,7 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
   }
   log_info("world '" + simulator_->world().name + "' (" + world_file_ + "): " +
            std::to_string(simulator_->obstacles().size()) + " obstacles, " + start_text() + ", " + (lockstep_ ? "lockstep" : "realtime"));
+  publish_scene();
   looping_ = true;
   thread_ = std::thread([this] { loop(); });
   return CallbackReturn::kSuccess;
@@ -212,6 +225,7 @@ std::string SimulatorComponent::reset(std::int64_t seed, bool random_start, doub
     std::lock_guard<std::mutex> pending(mutex_);
     have_pending_ = false;
   }
+  publish_scene();  // a new seed: new obstacles
   log_info("reset: seed " + std::to_string(world.seed) + ", " + start_text());
   return "";
 }
@@ -264,6 +278,61 @@ void SimulatorComponent::publish_ground_truth() {
   msg.center_velocity().z(truth.center_velocity.z());
   msg.contact_count(static_cast<std::uint32_t>(truth.contact_count));
   endpoints_->ground_truth.publish(msg);
+  tf2_msgs::msg::TFMessage tf;  // the same poses as world -> link_NN, the URDF's link names
+  for (std::size_t i = 0; i < msg.link_poses().size(); ++i) {
+    geometry_msgs::msg::TransformStamped t;
+    t.header(msg.header());
+    char name[16];
+    std::snprintf(name, sizeof name, "link_%02zu", i);
+    t.child_frame_id(name);
+    const auto& p = msg.link_poses()[i];
+    t.transform().translation().x(p.position().x());
+    t.transform().translation().y(p.position().y());
+    t.transform().translation().z(p.position().z());
+    t.transform().rotation(p.orientation());
+    tf.transforms().push_back(t);
+  }
+  endpoints_->tf.publish(tf);
+}
+
+void SimulatorComponent::publish_scene() {
+  std::ifstream urdf(sim_params_.robot_urdf);
+  std::stringstream text;
+  text << urdf.rdbuf();
+  std_msgs::msg::String description;
+  description.data(text.str());
+  endpoints_->robot_description.publish(description);
+  // The obstacle field as RViz and Foxglove draw it: a cylinder per peg, a box per rock.
+  visualization_msgs::msg::MarkerArray markers;
+  const bool pegs = world_.terrain == Terrain::kPegArray;
+  int id = 0;
+  for (const auto& o : simulator_->obstacles()) {
+    visualization_msgs::msg::Marker m;
+    m.header().frame_id("world");
+    m.ns(pegs ? "pegs" : "rocks");
+    m.id(id++);
+    m.type(pegs ? visualization_msgs::msg::Marker_Constants::CYLINDER : visualization_msgs::msg::Marker_Constants::CUBE);
+    m.action(visualization_msgs::msg::Marker_Constants::ADD);
+    m.pose().position().x(o.x);
+    m.pose().position().y(o.y);
+    m.pose().position().z(pegs ? world_.pegs.height / 2 : o.z);
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(o.pitch, Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(o.roll, Eigen::Vector3d::UnitX());
+    m.pose().orientation().x(q.x());
+    m.pose().orientation().y(q.y());
+    m.pose().orientation().z(q.z());
+    m.pose().orientation().w(q.w());
+    m.scale().x(pegs ? 2 * o.radius : o.sx);
+    m.scale().y(pegs ? 2 * o.radius : o.sy);
+    m.scale().z(pegs ? world_.pegs.height : o.sz);
+    m.color().r(0.55f);
+    m.color().g(0.55f);
+    m.color().b(0.6f);
+    m.color().a(1.0f);
+    markers.markers().push_back(m);
+  }
+  endpoints_->obstacles.publish(markers);
 }
 
 void SimulatorComponent::loop() {

@@ -6,6 +6,10 @@
 ///   publishes   module_feedback  snake_msgs/ModuleFeedbackArray every control_period of sim time
 ///               ground_truth     snake_msgs/BodyState every ground_truth_period of sim time
 ///               /clock           rosgraph_msgs/Clock with every feedback (sim time, starts at 0)
+///               /tf              tf2_msgs/TFMessage with every ground truth: world -> link_00..link_NN
+///               robot_description std_msgs/String, the URDF (transient local, as robot_state_publisher)
+///               obstacles        visualization_msgs/MarkerArray: a cylinder per peg, a box per
+///                                rock, frame world (transient local; at configure and ~/reset)
 /// Parameters:
 ///   world_file (string, "worlds/peg_array.yaml"), robot_file (string, "robots/sea_snake.urdf")
 ///   mode ("lockstep" | "realtime"), physics_step (s, 0.001), control_period (s, 0.005),
@@ -93,7 +97,9 @@ class SimulatorComponent : public runtime::LifecycleNode {
   struct Endpoints;
   void loop();
   void publish_feedback();
-  void publish_ground_truth();
+  void publish_ground_truth();  // and /tf from the same poses
+  /// /robot_description (the URDF) and obstacles (the field's markers), at configure and reset.
+  void publish_scene();
   /// Rebuilds the world (see ~/reset); returns "" or the error.
   std::string reset(std::int64_t seed, bool random_start, double pose_jitter, std::int64_t noise_seed);
   /// "start (x, y, heading h)" of the current world.
