@@ -148,3 +148,7 @@ add_dependencies(test_interop_fastrtps snake_controller snake_hal snake_sim)
 # Recordings: the MCAP writer against the specification, its own reader and npm's @mcap/core.
 snake_dc_add_test(test_bag SOURCES bag/test_mcap_writer.cpp
   LIBS snake_dc::bag snake_dc::runtime nlohmann_json::nlohmann_json LABELS bag)
+if(SNAKE_DC_BUILD_SIM)  # the recorder is snake_launch's
+  snake_dc_add_test(test_bag_play SOURCES bag/test_bag_play.cpp LIBS snake_dc::launch snake_dc::bag LABELS bag)
+  add_dependencies(test_bag_play snakectl)
+endif()

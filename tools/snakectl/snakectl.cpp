@@ -8,6 +8,7 @@
 //   snakectl topic list [-t]
 //   snakectl topic echo TOPIC [--once]
 //   snakectl topic hz TOPIC [--count N]
+//   snakectl bag play FILE.mcap [--rate R] [--topics T...] [--clock]   (as ros2 bag play)
 //   snakectl security create_keystore DIR | create_enclave DIR /ENCLAVE [--read-only]
 // Options: --timeout SECONDS (5), --namespace NS (/snake) for relative node and topic names,
 // --rmw fastrtps|cyclonedds: the service wire format to call with (service.hpp).
@@ -33,6 +34,7 @@
 #include "lifecycle_msgs/srv/GetStatePubSubTypes.h"
 #include "graph_discovery.hpp"
 #include "message_printers.hpp"
+#include "bag_play.hpp"
 #include "param_commands.hpp"
 #include "rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h"
 #include "security_keystore.hpp"
@@ -438,6 +440,16 @@ int main(int argc, char** argv) {
   CLI::App* hz = leaf(topic_cmd, "hz", "Print a topic's rate", {"topic", "hz"});
   hz->add_option("topic", topic, "Topic name")->required();
   hz->add_option("--count", options.count, "Reports before exiting (0: until Ctrl-C)")->check(CLI::NonNegativeNumber);
+  CLI::App* bag_cmd = app.add_subcommand("bag", "Recordings (MCAP)")->require_subcommand(1);
+  snake_dc::snakectl::PlayOptions play;
+  std::string bag_file;
+  CLI::App* play_cmd = leaf(bag_cmd, "play", "Republish a recording over DDS", {"bag", "play"});
+  play_cmd->add_option("file", bag_file, "The .mcap file (a run folder's run.mcap)")->required()->check(CLI::ExistingFile);
+  play_cmd->add_option("-r,--rate", play.rate, "Playback speed")->capture_default_str()->check(CLI::PositiveNumber);
+  play_cmd->add_option("--topics", play.topics, "Only these topics")->allow_extra_args(false);
+  play_cmd->add_flag("--clock", play.clock, "Publish /clock from the recording's time");
+  play_cmd->add_option("--delay", play.delay_s, "Seconds to wait before playing (discovery)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   CLI::App* security = app.add_subcommand("security", "DDS Security keystores (SROS2 layout)")->require_subcommand(1);
   std::string keystore, enclave;
   bool read_only = false;
@@ -450,6 +462,7 @@ int main(int argc, char** argv) {
   create_enclave->add_option("enclave", enclave, "Enclave name, e.g. /snake/controller")->required();
   create_enclave->add_flag("--read-only", read_only, "May subscribe to every topic, publish none");
   if (auto code = parse_command_line(app, argc, argv)) return *code;
+  if (!options.words.empty() && options.words[0] == "bag") return snake_dc::snakectl::play_bag(bag_file, play);
   if (!options.words.empty() && options.words[0] == "security")
     return snake_dc::snakectl::run_security_command(options.words[1], keystore, enclave, read_only);
   if (!node.empty()) options.words.push_back(node);
