@@ -24,6 +24,7 @@
   <depend>zlib</depend>
 
   <exec_depend>openssl</exec_depend>
+  <exec_depend>ffmpeg</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>benchmark</test_depend>
   <test_depend>iproute2</test_depend>

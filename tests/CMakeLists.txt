@@ -152,3 +152,6 @@ if(SNAKE_DC_BUILD_SIM)  # the recorder is snake_launch's
   snake_dc_add_test(test_bag_play SOURCES bag/test_bag_play.cpp LIBS snake_dc::launch snake_dc::bag LABELS bag)
   add_dependencies(test_bag_play snakectl)
 endif()
+
+# run.mp4: frames, size and content checked with ffmpeg's own ffprobe and decoder.
+snake_dc_add_test(test_video SOURCES video/test_run_video.cpp LIBS snake_dc::video snake_dc::runtime LABELS video)

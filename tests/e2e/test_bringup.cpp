@@ -52,7 +52,7 @@ TEST(Bringup, PegArrayRunThroughRealProcesses) {
   EXPECT_NE(log.find("all active"), std::string::npos);
   const fs::path run = only_run(out);
   ASSERT_FALSE(run.empty());
-  for (const char* f : {"summary.json", "joint_states.csv", "joint_commands.csv", "controller_state.csv",
+  for (const char* f : {"summary.json", "run.mcap", "run.mp4", "joint_states.csv", "joint_commands.csv", "controller_state.csv",
                         "ground_truth.csv", "obstacles.csv", "regions.csv", "path.png", "absition.png", "regions.png", "amplitude.png",
                         "params/launch.yaml", "logs/sim.log", "logs/hal.log", "logs/controller.log"})
     EXPECT_TRUE(fs::exists(run / f)) << f;

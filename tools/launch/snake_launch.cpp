@@ -30,6 +30,7 @@
 #include "snake_dc/launch/node_state_monitor.hpp"
 #include "snake_dc/launch/node_supervisor.hpp"
 #include "snake_dc/launch/bag_recorder.hpp"
+#include "snake_dc/video/run_video.hpp"
 #include "snake_dc/launch/run_recorder.hpp"
 #include "snake_dc/launch/run_summary.hpp"
 #include "snake_dc/runtime/child_process.hpp"
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
   bool single = false, no_plots = false;
   std::string output_override, namespace_override;
   std::vector<std::string> node_overrides, record_topics;
-  bool no_bag = false;
+  bool no_bag = false, no_video = false;
   CLI::App app("Brings up the launch file's components, drives their lifecycles, records the run "
                "(CSV, summary.json, plots) and shuts them down at the end of --duration or on Ctrl-C.",
                "snake_launch");
@@ -101,6 +102,7 @@ int main(int argc, char** argv) {
   app.add_option("--record", record_topics, "Topics to record into run.mcap (default: every topic)")
       ->allow_extra_args(false);
   app.add_flag("--no-bag", no_bag, "Do not write run.mcap");
+  app.add_flag("--no-video", no_video, "Do not render run.mp4");
   app.add_option("-p,--param", node_overrides, "Parameter override NODE:key:=value (repeatable)")
       ->allow_extra_args(false);
   if (auto code = parse_command_line(app, argc, argv)) return *code;
@@ -277,9 +279,9 @@ int main(int argc, char** argv) {
   if (bag) {
     bag->finish();
     const auto types = bag->types();
-    for (const auto& [topic, count] : bag->counts()) summary.files["run.mcap"][topic] = {types.at(topic), count};
-    for (const auto& [topic, why] : bag->unrecorded())
-      std::cerr << "snake_launch: run.mcap: " << topic << " not recorded: " << why << std::endl;
+    for (const auto& [name, count] : bag->counts()) summary.files["run.mcap"][name] = {types.at(name), count};
+    for (const auto& [name, why] : bag->unrecorded())
+      std::cerr << "snake_launch: run.mcap: " << name << " not recorded: " << why << std::endl;
   }
   // The summary re-reads the parameter files (they were valid: the nodes configured with them).
   const control::ControllerParams cp = [&] {
@@ -333,6 +335,16 @@ int main(int argc, char** argv) {
   write_summary();
   std::printf("snake_launch: displacement %.3f m in %.1f s of sim time (mean velocity %.4f m/s), RTF %.2f\n",
               summary.displacement_m(), summary.sim_time_s, summary.mean_velocity_m_s(), summary.real_time_factor());
+  if (!no_video) {
+    try {
+      const auto started = Clock::now();
+      const int frames = video::render_run_video(run_dir.string());
+      std::printf("snake_launch: run.mp4: %d frames in %.1f s\n", frames,
+                  std::chrono::duration<double>(Clock::now() - started).count());
+    } catch (const std::exception& e) {
+      std::cerr << "snake_launch: " << e.what() << std::endl;
+    }
+  }
   if (spec.plots) {
     const std::string script = find_config_file("../tools/plot_run.py");
     const std::string installed = (fs::path(executable_dir()) / ".." / "share" / "snake_dc" / "tools" / "plot_run.py").string();
@@ -348,7 +360,7 @@ int main(int argc, char** argv) {
     write_summary();
   }
   std::cout << "snake_launch: results in " << fs::absolute(run_dir).string() << "\n";
-  for (const auto& f : {"summary.json", "run.mcap", "absition.png", "regions.png", "amplitude.png", "path.png"})
+  for (const auto& f : {"summary.json", "run.mcap", "run.mp4", "absition.png", "regions.png", "amplitude.png", "path.png"})
     if (fs::exists(run_dir / f)) std::cout << "  " << (run_dir / f).string() << "\n";
   return code;
 }
