@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
   std::string file, output = "runs/experiments";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   double duration = -1;
-  int poses = -1, trials = -1, only = -1;
+  int poses = -1, trials = -1, only = -1, video = -1;
   std::string strategies;
   std::vector<std::string> overrides;
   long long pose_seed = -1, trial_seed = -1;
@@ -114,6 +114,8 @@ int main(int argc, char** argv) {
   app.add_option("--trial-seed", trial_seed, "Seed of the perturbations (default: the file's)")->check(CLI::PositiveNumber);
   app.add_option("--only", only, "Run only trial INDEX of the plan")->check(CLI::NonNegativeNumber);
   app.add_flag("--dds", dds, "Run each trial through snake_launch (the components over Fast DDS)");
+  app.add_option("--video", video, "Run only trial INDEX, through snake_launch, and keep its run.mp4 and run.mcap")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("!--no-plots", plots, "Skip fig6.png");
   app.add_option("--calibrate-on", calibrate_on, "Open-ground world for the friction calibration before the trials");
   app.add_flag("--no-calibration", no_calibration, "Skip the experiment file's calibration");
@@ -160,6 +162,11 @@ int main(int argc, char** argv) {
     }
   }
   std::vector<TrialSpec> plan = trial_plan(config);
+  if (video >= 0) {  // the same trajectory as in-process (tests/experiment), watched
+    if (only >= 0 && only != video) fail("--video and --only name different trials");
+    only = video;
+    dds = true;
+  }
   if (only >= 0) {
     if (only >= static_cast<int>(plan.size())) fail("--only: the plan has " + std::to_string(plan.size()) + " trials");
     plan = {plan[static_cast<std::size_t>(only)]};
@@ -228,8 +235,12 @@ int main(int argc, char** argv) {
   if (dds) {
     start_printer();
     for (std::size_t k = 0; k < plan.size(); ++k) {
-      results[k] = run_trial_through_dds(config, plan[k], launcher, (dir / "dds" / trial_label(plan[k])).string(),
-                                         "/snake_experiment_" + std::to_string(::getpid()));
+      const fs::path trial_dir = dir / "dds" / trial_label(plan[k]);
+      results[k] = run_trial_through_dds(config, plan[k], launcher, trial_dir.string(),
+                                         "/snake_experiment_" + std::to_string(::getpid()), video >= 0);
+      if (video >= 0)
+        for (const auto& run : fs::directory_iterator(trial_dir))
+          if (fs::exists(run.path() / "run.mp4")) std::printf("snake_experiment: video %s\n", (run.path() / "run.mp4").c_str());
       progress.add_sim(config.duration);
       progress.trial_done();
     }

@@ -229,13 +229,14 @@ void use_calibration_file(ExperimentConfig& config, control::Strategy strategy, 
 
 TrialResult run_trial_through_dds(const ExperimentConfig& config, const TrialSpec& trial,
                                   const std::string& snake_launch, const std::string& output_dir,
-                                  const std::string& ns) {
+                                  const std::string& ns, bool record) {
   const auto t0 = std::chrono::steady_clock::now();
   TrialResult result;
   result.spec = trial;
   fs::create_directories(output_dir);
   std::vector<std::string> args = {snake_launch, config.launch_file, "--duration", std::to_string(config.duration),
                                    "--output", output_dir, "--no-plots", "--namespace", ns};
+  if (!record) args.insert(args.end(), {"--no-bag", "--no-video"});
   for (const auto& [node, overrides] : trial_overrides(config, trial))
     for (const auto& o : overrides) args.insert(args.end(), {"-p", node + ":" + o});
   const std::string log = (fs::path(output_dir) / "snake_launch.log").string();

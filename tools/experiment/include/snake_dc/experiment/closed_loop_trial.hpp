@@ -58,9 +58,10 @@ CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const
 void use_calibration_file(ExperimentConfig& config, control::Strategy strategy, const std::string& file);
 
 /// Runs `trial` through snake_launch (`snake_launch` is its path) in namespace `ns`, writing the
-/// run into `output_dir`. The metrics come from the recorded ground truth.
+/// run into `output_dir`. The metrics come from the recorded ground truth. `record`: the run
+/// folder also gets run.mcap and run.mp4 (otherwise --no-bag --no-video: a study needs neither).
 TrialResult run_trial_through_dds(const ExperimentConfig& config, const TrialSpec& trial,
                                   const std::string& snake_launch, const std::string& output_dir,
-                                  const std::string& ns);
+                                  const std::string& ns, bool record = false);
 
 }  // namespace snake_dc::experiment
