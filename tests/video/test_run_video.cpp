@@ -40,7 +40,7 @@ fs::path make_run() {
 
 int channel_distance(const std::array<std::uint8_t, 3>& a, const std::array<std::uint8_t, 3>& b) {
   int d = 0;
-  for (int i = 0; i < 3; ++i) d = std::max(d, std::abs(int(a[i]) - int(b[i])));
+  for (std::size_t i = 0; i < 3; ++i) d = std::max(d, std::abs(int(a[i]) - int(b[i])));
   return d;
 }
 
@@ -122,4 +122,20 @@ TEST(RunVideo, AMissingFileIsNamed) {
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), "video: cannot read '" + (dir / "controller_state.csv").string() + "'");
   }
+}
+
+TEST(RunVideo, ARockPileIsSeenObliquelyWithTheRocksSides) {
+  const fs::path dir = make_run();
+  std::ofstream ob(dir / "obstacles.csv");
+  ob << "x,y,radius,sx,sy,yaw,z,sz\n0.2,0.3,0,0.1,0.1,0.3,0.05,0.1\n";
+  ob.close();
+  const Image frame = render_run_frame(dir.string(), 1.0);
+  int side = 0, top = 0;
+  for (int y = 0; y < 480; ++y)
+    for (int x = 0; x < 640; ++x) {
+      side += frame.at(x, y) == std::array<std::uint8_t, 3>{90, 90, 98};
+      top += frame.at(x, y) == kObstacle;
+    }
+  EXPECT_GT(side, 50);  // a side face shows only in the oblique view
+  EXPECT_GT(top, 50);
 }

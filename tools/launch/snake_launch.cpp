@@ -297,7 +297,7 @@ int main(int argc, char** argv) {
   }();
   // Obstacles for the top view: rebuilt from the simulator's world file and seed.
   std::ofstream obstacles(run_dir / "obstacles.csv");
-  obstacles << "x,y,radius,sx,sy,yaw\n";
+  obstacles << "x,y,radius,sx,sy,yaw,z,sz\n";
   for (const auto& n : spec.nodes) {
     if (n.executable != "snake_sim") continue;
     try {
@@ -305,7 +305,8 @@ int main(int argc, char** argv) {
       auto world = sim::load_world_config(find_config_file(p.get_string("world_file")));
       if (p.get_int("seed") >= 0) world.seed = static_cast<std::uint64_t>(p.get_int("seed"));
       for (const auto& o : sim::place_obstacles(world))
-        obstacles << o.x << "," << o.y << "," << o.radius << "," << o.sx << "," << o.sy << "," << o.yaw << "\n";
+        obstacles << o.x << "," << o.y << "," << o.radius << "," << o.sx << "," << o.sy << "," << o.yaw << "," << o.z
+                  << "," << o.sz << "\n";
     } catch (const std::exception& e) {
       std::cerr << "snake_launch: obstacles for the plot: " << e.what() << std::endl;
     }

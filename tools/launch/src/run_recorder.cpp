@@ -128,6 +128,7 @@ void RunRecorder::on_ground_truth(const snake_msgs::msg::BodyState& m) {
   if (!ground_truth_header_) {
     ground_truth_ << "t,cx,cy,cz,vx,vy,contacts";
     for (std::size_t i = 0; i < m.link_poses().size(); ++i) ground_truth_ << ",x" << i << ",y" << i;
+    for (std::size_t i = 0; i < m.link_poses().size(); ++i) ground_truth_ << ",z" << i;  // after: readers of x, y keep their columns
     ground_truth_ << "\n";
     ground_truth_header_ = true;
   }
@@ -144,6 +145,7 @@ void RunRecorder::on_ground_truth(const snake_msgs::msg::BodyState& m) {
   ground_truth_ << t << "," << c.x() << "," << c.y() << "," << c.z() << "," << m.center_velocity().x() << ","
                 << m.center_velocity().y() << "," << m.contact_count();
   for (const auto& p : m.link_poses()) ground_truth_ << "," << p.position().x() << "," << p.position().y();
+  for (const auto& p : m.link_poses()) ground_truth_ << "," << p.position().z();
   ground_truth_ << "\n";
 }
 

@@ -49,14 +49,14 @@ std::size_t column(const std::vector<std::string>& header, const std::string& na
 
 struct BodyFrame {
   double t = 0, cx = 0, cy = 0;
-  std::vector<std::array<double, 2>> links;  // head to tail
+  std::vector<std::array<double, 3>> links;  // head to tail, m
 };
 struct Window {
   double s_left, s_right;
   int mode;  // 0 NC, 1 PDC, 2 NDC
 };
 struct Obstacle {
-  double x, y, radius, sx, sy, yaw;
+  double x, y, radius, sx, sy, yaw, z, sz;  // z, sz: rocks' centre height and size (0 when absent)
 };
 
 struct RunData {
@@ -72,12 +72,15 @@ RunData load_run(const std::string& dir) {
   const auto gt = read_csv(gt_path, h);
   const std::size_t t = column(h, "t", gt_path), cx = column(h, "cx", gt_path), cy = column(h, "cy", gt_path);
   const std::size_t x0 = column(h, "x0", gt_path);
-  const std::size_t links = (h.size() - x0) / 2;
+  const auto z_at = std::find(h.begin(), h.end(), "z0");  // newer runs: link heights after the x, y
+  const std::size_t z0 = z_at == h.end() ? 0 : static_cast<std::size_t>(z_at - h.begin());
+  const std::size_t links = ((z0 ? z0 : h.size()) - x0) / 2;
   for (const auto& r : gt) {
     if (r.size() != h.size()) throw std::runtime_error("video: '" + gt_path + "': a row of " + std::to_string(r.size()) +
                                                        " cells, header has " + std::to_string(h.size()));
     BodyFrame f{std::stod(r[t]), std::stod(r[cx]), std::stod(r[cy]), {}};
-    for (std::size_t i = 0; i < links; ++i) f.links.push_back({std::stod(r[x0 + 2 * i]), std::stod(r[x0 + 2 * i + 1])});
+    for (std::size_t i = 0; i < links; ++i)
+      f.links.push_back({std::stod(r[x0 + 2 * i]), std::stod(r[x0 + 2 * i + 1]), z0 ? std::stod(r[z0 + i]) : 0.0});
     run.body.push_back(std::move(f));
   }
   if (run.body.empty()) throw std::runtime_error("video: '" + gt_path + "' has no rows");
@@ -96,37 +99,46 @@ RunData load_run(const std::string& dir) {
   const auto ob = read_csv(ob_path, h);
   const std::size_t ox = column(h, "x", ob_path), oy = column(h, "y", ob_path), rad = column(h, "radius", ob_path),
                     osx = column(h, "sx", ob_path), osy = column(h, "sy", ob_path), yaw = column(h, "yaw", ob_path);
+  const auto zc = std::find(h.begin(), h.end(), "z"), szc = std::find(h.begin(), h.end(), "sz");
   for (const auto& r : ob)
     if (r.size() == h.size())
       run.obstacles.push_back({std::stod(r[ox]), std::stod(r[oy]), std::stod(r[rad]), std::stod(r[osx]),
-                               std::stod(r[osy]), std::stod(r[yaw])});
+                               std::stod(r[osy]), std::stod(r[yaw]),
+                               zc == h.end() ? 0.0 : std::stod(r[static_cast<std::size_t>(zc - h.begin())]),
+                               szc == h.end() ? 0.0 : std::stod(r[static_cast<std::size_t>(szc - h.begin())])});
   return run;
 }
 
 // ---- Drawing ---------------------------------------------------------------------------------
 
-// World (m) to pixels: the whole path with a margin, same scale on both axes, y up.
+// World (m) to pixels: the whole path with a margin, same scale on both axes, y up. Top view for
+// planar runs; for the rock pile an oblique one, the ground seen from the -y side at kElevation
+// (screen up = y sin e + z cos e), so the rocks' heights and the body over them show.
+constexpr double kElevation = 0.96;  // rad, 55 degrees above the ground
 struct View {
-  double x0 = 0, y0 = 0, scale = 1;  // pixel = (x - x0) * scale, H - (y - y0) * scale
+  double x0 = 0, y0 = 0, scale = 1;
   int height = 0;
+  bool oblique = false;
+  double up(double y, double z) const { return oblique ? y * std::sin(kElevation) + z * std::cos(kElevation) : y; }
   double px(double x) const { return (x - x0) * scale; }
-  double py(double y) const { return height - (y - y0) * scale; }
+  double py(double y, double z = 0) const { return height - (up(y, z) - y0) * scale; }
 };
 
 View fit(const RunData& run, int width, int height) {
+  View v;
+  v.oblique = std::any_of(run.obstacles.begin(), run.obstacles.end(), [](const Obstacle& o) { return o.sz > 0; });
   double lo_x = 1e9, hi_x = -1e9, lo_y = 1e9, hi_y = -1e9;
   for (const auto& f : run.body)
     for (const auto& p : f.links) {
       lo_x = std::min(lo_x, p[0]);
       hi_x = std::max(hi_x, p[0]);
-      lo_y = std::min(lo_y, p[1]);
-      hi_y = std::max(hi_y, p[1]);
+      lo_y = std::min(lo_y, v.up(p[1], p[2]));
+      hi_y = std::max(hi_y, v.up(p[1], p[2]));
     }
   const double margin = 0.3, min_size = 1.2;
   double w = std::max(hi_x - lo_x + 2 * margin, min_size), h = std::max(hi_y - lo_y + 2 * margin, min_size);
   const double aspect = static_cast<double>(width) / height;
   if (w / h < aspect) w = h * aspect; else h = w / aspect;
-  View v;
   v.scale = width / w;
   v.x0 = 0.5 * (lo_x + hi_x) - w / 2;
   v.y0 = 0.5 * (lo_y + hi_y) - h / 2;
@@ -163,6 +175,26 @@ struct Canvas {
         if (std::abs(dx * cs + dy * sn) <= a && std::abs(-dx * sn + dy * cs) <= b) put(x, y, c);
       }
   }
+  // A convex polygon (screen points in order).
+  void polygon(const std::vector<std::array<double, 2>>& p, const Rgb& c) {
+    double lo_x = 1e9, hi_x = -1e9, lo_y = 1e9, hi_y = -1e9;
+    for (const auto& q : p) {
+      lo_x = std::min(lo_x, q[0]), hi_x = std::max(hi_x, q[0]);
+      lo_y = std::min(lo_y, q[1]), hi_y = std::max(hi_y, q[1]);
+    }
+    for (int y = static_cast<int>(lo_y); y <= static_cast<int>(hi_y) + 1; ++y)
+      for (int x = static_cast<int>(lo_x); x <= static_cast<int>(hi_x) + 1; ++x) {
+        bool pos = false, neg = false;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+          const auto& a = p[i];
+          const auto& b = p[(i + 1) % p.size()];
+          const double cross = (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]);
+          pos = pos || cross > 0;
+          neg = neg || cross < 0;
+        }
+        if (!(pos && neg)) put(x, y, c);
+      }
+  }
   // Text in a 3x5 pixel font scaled by `s` (digits, '.', ' ', ':', and t d m s).
   void text(int x, int y, const std::string& t, int s, const Rgb& c) {
     static const std::map<char, const char*> glyphs = {
@@ -170,7 +202,7 @@ struct Canvas {
         {'4', "101101111001001"}, {'5', "111100111001111"}, {'6', "111100111101111"}, {'7', "111001001001001"},
         {'8', "111101111101111"}, {'9', "111101111001111"}, {'.', "000000000000010"}, {' ', "000000000000000"},
         {':', "000010000010000"}, {'t', "010111010010011"}, {'d', "001001111101111"}, {'m', "000111111101101"},
-        {'s', "000011110001110"}, {'-', "000000111000000"}};
+        {'s', "111100111001111"}, {'-', "000000111000000"}};
     for (char ch : t) {
       auto it = glyphs.find(ch);
       if (it != glyphs.end())
@@ -191,9 +223,29 @@ Image background(const RunData& run, const View& v, const VideoOptions& o) {
   img.rgb.resize(img.index(0, o.height));
   for (std::size_t i = 0; i < img.rgb.size(); i += 3) std::memcpy(img.rgb.data() + i, kBackground.data(), 3);
   Canvas c{img};
-  for (const auto& ob : run.obstacles) {
-    if (ob.radius > 0) c.disc(v.px(ob.x), v.py(ob.y), ob.radius * v.scale, kObstacle);
-    else c.box(v.px(ob.x), v.py(ob.y), ob.sx / 2 * v.scale, ob.sy / 2 * v.scale, ob.yaw, kObstacle);
+  std::vector<Obstacle> far_first = run.obstacles;  // oblique: the far ones first, the near ones over them
+  std::sort(far_first.begin(), far_first.end(), [](const Obstacle& a, const Obstacle& b) { return a.y > b.y; });
+  for (const auto& ob : far_first) {
+    if (ob.radius > 0) {
+      c.disc(v.px(ob.x), v.py(ob.y), ob.radius * v.scale, kObstacle);
+    } else if (!v.oblique) {
+      c.box(v.px(ob.x), v.py(ob.y), ob.sx / 2 * v.scale, ob.sy / 2 * v.scale, ob.yaw, kObstacle);
+    } else {  // a rock: its near side, then its top face (yaw only: the video does not tilt them)
+      const double cs = std::cos(ob.yaw), sn = std::sin(ob.yaw);
+      auto corner = [&](double a, double b, double z) {
+        const double x = ob.x + a * cs - b * sn, y = ob.y + a * sn + b * cs;
+        return std::array<double, 2>{v.px(x), v.py(y, z)};
+      };
+      const double a = ob.sx / 2, b = ob.sy / 2, top = ob.z + ob.sz / 2, bottom = std::max(0.0, ob.z - ob.sz / 2);
+      const std::array<std::array<double, 2>, 4> ab = {{{-a, -b}, {a, -b}, {a, b}, {-a, b}}};
+      for (std::size_t i = 0; i < 4; ++i) {  // the side faces, darker
+        const auto& p = ab[i];
+        const auto& q = ab[(i + 1) % 4];
+        c.polygon({corner(p[0], p[1], bottom), corner(q[0], q[1], bottom), corner(q[0], q[1], top), corner(p[0], p[1], top)},
+                  {90, 90, 98});
+      }
+      c.polygon({corner(-a, -b, top), corner(a, -b, top), corner(a, b, top), corner(-a, b, top)}, kObstacle);
+    }
   }
   return img;
 }
@@ -214,10 +266,10 @@ void draw_frame(const RunData& run, const View& v, const Image& still, double t,
     if (windows)
       for (const auto& w : *windows)
         if (s >= w.s_left && s < w.s_right) mode = w.mode;
-    c.line(v.px(f.links[i][0]), v.py(f.links[i][1]), v.px(f.links[i + 1][0]), v.py(f.links[i + 1][1]), width,
-           mode_colour(mode));
+    c.line(v.px(f.links[i][0]), v.py(f.links[i][1], f.links[i][2]), v.px(f.links[i + 1][0]),
+           v.py(f.links[i + 1][1], f.links[i + 1][2]), width, mode_colour(mode));
   }
-  if (n > 0) c.disc(v.px(f.links[0][0]), v.py(f.links[0][1]), width * 0.75, {20, 20, 20});  // the head
+  if (n > 0) c.disc(v.px(f.links[0][0]), v.py(f.links[0][1], f.links[0][2]), width * 0.75, {20, 20, 20});  // the head
   const double d = std::hypot(f.cx - run.body.front().cx, f.cy - run.body.front().cy);
   char label[64];
   std::snprintf(label, sizeof label, "t %.1f s  d %.3f m", t, d);

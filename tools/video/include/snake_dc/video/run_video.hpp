@@ -1,5 +1,6 @@
 #pragma once
-/// A run's video (run.mp4): the body from ground truth seen from above, each link coloured by the
+/// A run's video (run.mp4): the body from ground truth seen from above (planar runs) or obliquely
+/// (the rock pile: the ground from 55 degrees, rocks as boxes), each link coloured by the
 /// mode of the lateral activation window over it (NC grey-blue, PDC green, NDC red), the pegs or
 /// rocks, and sim time and displacement written on each frame. Rendered in software from the run
 /// folder's CSV files (ground_truth, controller_state, obstacles) and encoded by ffmpeg (H.264,
