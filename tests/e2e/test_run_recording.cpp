@@ -1,6 +1,6 @@
 // run.mcap of a real snake_launch run, read by an independent reader (npm's @mcap/core and
 // Foxglove's ROS 2 decoder): every topic of the loop is there with its schema, the counts are
-// those summary.json lists, and the joint states hold the values of the CSV recording.
+// those summary.json lists, and the joint states are the CSV recording's, every one.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "../helpers/test_support.hpp"
@@ -25,8 +26,11 @@ TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
   fs::remove_all(out);
   const std::string ns = "/" + fresh("mcap");
   std::string log;
-  ASSERT_EQ(run_command({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "4",
-                         "--no-plots", "--output", out.string(), "--namespace", ns},
+  // A DDS domain of its own (/clock and /tf are global topics: parallel tests publish them too),
+  // and one process: samples reach both recorders synchronously, so none is lost to either.
+  const std::string domain = "ROS_DOMAIN_ID=" + std::to_string(150 + ::getpid() % 80);
+  ASSERT_EQ(run_command({"/usr/bin/env", domain, built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"),
+                         "--duration", "4", "--single-process", "--no-plots", "--output", out.string(), "--namespace", ns},
                         log, std::chrono::milliseconds(120000)),
             0)
       << log;
@@ -109,9 +113,13 @@ TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
     for (std::size_t i = 0; i < 16; ++i) EXPECT_NEAR(it->second[i], v[1 + i], 1e-5 * std::abs(v[1 + i]) + 1e-9) << line;
   }
   ASSERT_GT(rows, 700);  // 4 s at 200 Hz
-  const int bag_count = bag["topics"][ns + "/joint_states"]["count"].get<int>();
-  // Two best-effort subscribers of one topic (CSV and MCAP): a sample may reach one and not the
-  // other under load; at most 1 % may differ, and every sample both have must agree.
-  EXPECT_NEAR(bag_count, rows, 0.01 * rows);
-  EXPECT_GE(matched, 0.99 * rows);
+  // Every joint state the CSV has, the bag has, with the same values; and no other stamp. (Counts
+  // of samples differ by a few: before activation the HAL repeats the stamp-0 state at its idle
+  // rate, and the two recorders start hearing it at slightly different moments.)
+  EXPECT_EQ(matched, rows);
+  std::set<long long> csv_stamps;
+  std::ifstream again(run / "joint_states.csv");
+  std::getline(again, line);
+  while (std::getline(again, line)) csv_stamps.insert(std::llround(std::stod(line.substr(0, line.find(','))) * 1e6));
+  EXPECT_EQ(csv_stamps.size(), bag_positions.size());
 }

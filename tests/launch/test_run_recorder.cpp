@@ -74,7 +74,7 @@ TEST(RunRecorder, ColumnsFollowTheModuleCount) {
   RunSummary s;
   rec.finish(s);
   EXPECT_EQ(first_line(dir / "joint_states.csv"), "t,q0,q1,q2,q3,effort0,effort1,effort2,effort3");
-  EXPECT_EQ(first_line(dir / "ground_truth.csv"), "t,cx,cy,cz,vx,vy,contacts,x0,y0,x1,y1,x2,y2,x3,y3,x4,y4");
+  EXPECT_EQ(first_line(dir / "ground_truth.csv"), "t,cx,cy,cz,vx,vy,contacts,x0,y0,x1,y1,x2,y2,x3,y3,x4,y4,z0,z1,z2,z3,z4");
   EXPECT_EQ(first_line(dir / "joint_commands.csv"), "t");  // no command arrived
 }
 

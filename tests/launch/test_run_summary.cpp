@@ -26,13 +26,14 @@ TEST(RunSummary, KeysInOrderNumbersToSixDigitsAndStringsEscaped) {
   s.rejected = {{"controller_joint_states", 2}, {"hal_non_finite", 0}};
   s.ground_truth_samples = 1200;
   s.nodes = {{"sim", 0, 0, 0}, {"hal", 2, 0, 1}};
+  s.files = {{"run.mcap", {{"/clock", {"rosgraph_msgs/msg/Clock", 24000}}}}, {"joint_states.csv", {}}};
   const auto j = nlohmann::ordered_json::parse(snake_dc::launch::run_summary_json(s));
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
   EXPECT_EQ(keys, (std::vector<std::string>{"name", "strategy", "sim_time_s", "wall_time_s", "real_time_factor",
                                             "displacement_m", "displacement_xy_m", "mean_velocity_m_s", "path_length_m",
                                             "absition_frame", "mode_switches", "dc_episodes", "window_seconds_in_mode",
-                                            "thresholds", "rejected", "ground_truth_samples", "interrupted", "nodes"}));
+                                            "thresholds", "rejected", "ground_truth_samples", "interrupted", "nodes", "files"}));
   EXPECT_EQ(j["nodes"]["hal"]["faults"], 2);
   EXPECT_EQ(j["nodes"]["hal"]["reactivations"], 1);
   EXPECT_EQ(j["nodes"]["sim"]["respawns"], 0);
@@ -47,4 +48,7 @@ TEST(RunSummary, KeysInOrderNumbersToSixDigitsAndStringsEscaped) {
   EXPECT_EQ(j["rejected"]["controller_joint_states"].get<int>(), 2);
   EXPECT_EQ(j["ground_truth_samples"].get<int>(), 1200);
   EXPECT_FALSE(j["interrupted"].get<bool>());
+  EXPECT_EQ(j["files"]["run.mcap"]["/clock"]["type"], "rosgraph_msgs/msg/Clock");
+  EXPECT_EQ(j["files"]["run.mcap"]["/clock"]["messages"], 24000);
+  EXPECT_TRUE(j["files"]["joint_states.csv"].empty());
 }

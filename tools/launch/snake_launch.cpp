@@ -153,7 +153,10 @@ int main(int argc, char** argv) {
   launch::LifecycleDriver driver(participant, spec.ns, nodes);
   launch::RunRecorder recorder(run_dir.string(), spec.duration);
   std::unique_ptr<launch::BagRecorder> bag;
-  if (!no_bag) bag = std::make_unique<launch::BagRecorder>((run_dir / "run.mcap").string(), record_topics);
+  // The launch's own enclave under DDS Security: the recorder is part of snake_launch.
+  if (!no_bag)
+    bag = std::make_unique<launch::BagRecorder>((run_dir / "run.mcap").string(), record_topics,
+                                                normalize_namespace(spec.ns) + "/snake_launch");
   launch::NodeStateMonitor monitor(participant, spec.ns, nodes, (run_dir / "transitions.csv").string());
   const std::string ns = normalize_namespace(spec.ns);
   auto topic = [&](const char* name) { return topic_to_dds(ns + "/" + name); };
@@ -188,8 +191,10 @@ int main(int argc, char** argv) {
     if (!all_matched()) std::cerr << "snake_launch: warning: the recorder did not discover every topic within 10 s" << std::endl;
     if (bag) {  // run.mcap from t = 0 too: the topics asked for, or the loop's when all are
       std::vector<std::string> essential = record_topics;
-      if (essential.empty())
+      if (essential.empty()) {
         for (const char* t : {"joint_states", "joint_commands", "controller_state", "ground_truth"}) essential.push_back(ns + "/" + t);
+        essential.insert(essential.end(), {"/clock", "/tf"});
+      }
       if (!bag->wait_for(essential, std::max(1.0, std::chrono::duration<double>(deadline - Clock::now()).count())))
         std::cerr << "snake_launch: warning: run.mcap did not subscribe to every topic within 10 s" << std::endl;
     }

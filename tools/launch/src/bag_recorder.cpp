@@ -60,11 +60,11 @@ std::string offered_qos(bool reliable, bool transient_local) {
 }
 }  // namespace
 
-BagRecorder::BagRecorder(const std::string& path, std::vector<std::string> topics)
+BagRecorder::BagRecorder(const std::string& path, std::vector<std::string> topics, const std::string& participant_name)
     : discovery_(std::make_unique<Discovery>(*this)), wanted_(topics.begin(), topics.end()),
       writer_(std::make_unique<bag::McapWriter>(path)) {
   participant_ = std::make_unique<DdsParticipant>(
-      "snake_bag_recorder", ParticipantOptions{domain_id_from_environment(), true, discovery_.get()});
+      participant_name, ParticipantOptions{domain_id_from_environment(), true, discovery_.get()});
   thread_ = std::thread([this] { run(); });
 }
 

@@ -32,8 +32,10 @@ namespace snake_dc::launch {
 
 class BagRecorder {
  public:
-  /// Records into `path` the ROS topics in `topics` (all when empty).
-  BagRecorder(const std::string& path, std::vector<std::string> topics);
+  /// Records into `path` the ROS topics in `topics` (all when empty), on a participant named
+  /// `participant_name` (its DDS Security enclave unless ROS_SECURITY_ENCLAVE_OVERRIDE).
+  BagRecorder(const std::string& path, std::vector<std::string> topics,
+              const std::string& participant_name = "/snake_bag_recorder");
   ~BagRecorder();
   BagRecorder(const BagRecorder&) = delete;
   BagRecorder& operator=(const BagRecorder&) = delete;
