@@ -36,11 +36,11 @@ TEST(BagPlay, ReplayRecordedAgainGivesTheSameSamplesAtTheRecordedTimes) {
       const std::uint64_t t = 1000000000ull + static_cast<std::uint64_t>(i) * 10000000ull;
       sensor_msgs::msg::JointState m;
       m.position({0.01 * i, -0.02 * i});
-      w.write(js, static_cast<std::uint32_t>(i), t, t, runtime::encode_service_sample(m, std::nullopt));
+      w.write(js, static_cast<std::uint32_t>(i), t, t, runtime::encode_cdr(m, std::nullopt));
       if (i % 20 == 0) {
         std_msgs::msg::String s;
         s.data("note " + std::to_string(i));
-        w.write(note, static_cast<std::uint32_t>(i / 20), t, t, runtime::encode_service_sample(s, std::nullopt));
+        w.write(note, static_cast<std::uint32_t>(i / 20), t, t, runtime::encode_cdr(s, std::nullopt));
       }
     }
   }

@@ -47,7 +47,7 @@ std::string write_sample_file(int n) {
   const auto js = w.add_channel(js_schema, "/js", "cdr", {{"offered_qos_profiles", ""}});
   for (int i = 0; i < n; ++i) {
     const auto t = static_cast<std::uint64_t>(i) * 10000000ull;
-    w.write(js, static_cast<std::uint32_t>(i), t, t, snake_dc::runtime::encode_service_sample(joint_state(i), std::nullopt));
+    w.write(js, static_cast<std::uint32_t>(i), t, t, snake_dc::runtime::encode_cdr(joint_state(i), std::nullopt));
   }
   w.close();
   return path;
@@ -85,7 +85,7 @@ TEST(McapWriter, ReadsBackEveryMessageInOrderAcrossChunks) {
     EXPECT_EQ(m.sequence, static_cast<std::uint32_t>(i));
     EXPECT_EQ(m.log_time, static_cast<std::uint64_t>(i) * 10000000ull);
     sensor_msgs::msg::JointState back;
-    ASSERT_TRUE(snake_dc::runtime::decode_service_sample(m.data, back, nullptr));
+    ASSERT_TRUE(snake_dc::runtime::decode_cdr(m.data, back, nullptr));
     EXPECT_EQ(back, joint_state(i));
   }
 }

@@ -122,7 +122,7 @@ void BagRecorder::subscribe(const std::string& dds_topic, const std::string& dds
   const bool is_clock = ros_topic == "/clock";
   auto subscription = std::make_unique<Subscription<SerializedType>>(
       *participant_, topic, qos, [this, channel, is_clock](const SerializedSample& s, const fdds::SampleInfo&) {
-        if (rosgraph_msgs::msg::Clock c; is_clock && decode_service_sample(s.cdr, c, nullptr))
+        if (rosgraph_msgs::msg::Clock c; is_clock && decode_cdr(s.cdr, c, nullptr))
           clock_ns_.store(to_ns(c.clock()));  // the recording's time, its own sample included
         const auto t = static_cast<std::uint64_t>(std::max<std::int64_t>(0, clock_ns_.load()));
         {

@@ -55,7 +55,7 @@ class ServiceServer {
 
   /// Sends the reply to request `id`, in the format the request came in.
   bool reply(const RequestId& id, const Reply& reply) {
-    SerializedSample sample{encode_service_sample(reply, id.cyclone)};
+    SerializedSample sample{encode_cdr(reply, id.cyclone)};
     eprosima::fastrtps::rtps::WriteParams params;
     if (!id.cyclone) params.related_sample_identity(id.identity);
     std::lock_guard<std::mutex> lock(write_mutex_);
@@ -70,7 +70,7 @@ class ServiceServer {
     const auto& related = info.related_sample_identity;
     const bool fastrtps = related.writer_guid() != eprosima::fastrtps::rtps::GUID_t::unknown();
     CycloneRequestHeader header;
-    if (!decode_service_sample(sample.cdr, request_, fastrtps ? nullptr : &header)) {
+    if (!decode_cdr(sample.cdr, request_, fastrtps ? nullptr : &header)) {
       ++malformed_;
       return;
     }
@@ -140,7 +140,7 @@ class ServiceClient {
       } else {
         params.related_sample_identity().writer_guid(replies_.guid());
       }
-      SerializedSample sample{encode_service_sample(request, header)};
+      SerializedSample sample{encode_cdr(request, header)};
       // A reply delivered inside publish() must find the sequence expected (cyclone: known now).
       if (header) sequence = header->sequence;
       if (!requests_.publish(sample, params)) return std::nullopt;
@@ -165,12 +165,12 @@ class ServiceClient {
       CycloneRequestHeader header;
       if (info.related_sample_identity.writer_guid() != eprosima::fastrtps::rtps::GUID_t::unknown())
         return;  // an rmw_fastrtps-style reply, for someone else
-      if (!decode_service_sample(sample.cdr, reply, &header) || header.client_id != client_id_) return;
+      if (!decode_cdr(sample.cdr, reply, &header) || header.client_id != client_id_) return;
       sequence = header.sequence;
     } else {
       const auto& related = info.related_sample_identity;
       if (related.writer_guid() != replies_.guid() && related.writer_guid() != requests_.guid()) return;
-      if (!decode_service_sample(sample.cdr, reply, nullptr)) return;
+      if (!decode_cdr(sample.cdr, reply, nullptr)) return;
       sequence = related.sequence_number().to64long();
     }
     std::lock_guard<std::mutex> lock(mutex_);

@@ -29,7 +29,7 @@ struct CycloneRequestHeader {
 
 /// CDR of `value` (with rmw_cyclonedds' header first when given), little endian XCDR1.
 template <class T>
-std::vector<std::uint8_t> encode_service_sample(const T& value,
+std::vector<std::uint8_t> encode_cdr(const T& value,
                                                 const std::optional<CycloneRequestHeader>& header) {
   const std::size_t size = 4 + (header ? 16 : 0) + T::getCdrSerializedSize(value) + 8;
   std::vector<std::uint8_t> bytes(size);
@@ -46,7 +46,7 @@ std::vector<std::uint8_t> encode_service_sample(const T& value,
 /// Reads `value` (after rmw_cyclonedds' header when `header` is given); false when the bytes do
 /// not hold one.
 template <class T>
-bool decode_service_sample(const std::vector<std::uint8_t>& bytes, T& value,
+bool decode_cdr(const std::vector<std::uint8_t>& bytes, T& value,
                            CycloneRequestHeader* header) {
   if (bytes.size() < 4) return false;
   std::vector<std::uint8_t> copy(bytes);  // FastBuffer wants a mutable buffer
