@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -139,15 +140,19 @@ void BagRecorder::subscribe(const std::string& dds_topic, const std::string& dds
 bool BagRecorder::wait_for(const std::vector<std::string>& topics, double timeout_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   for (;;) {
+    std::vector<Subscription<SerializedType>*> subscriptions;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      bool all = true;
       for (const auto& t : topics) {
         auto it = channels_.find(topic_to_dds(t));
-        all = all && it != channels_.end() && it->second->subscription && it->second->subscription->matched() > 0;
+        subscriptions.push_back(it != channels_.end() ? it->second->subscription.get() : nullptr);
       }
-      if (all) return true;
     }
+    // matched() takes the reader's lock, under which Fast DDS delivers samples to the callback,
+    // which takes mutex_: asked under mutex_ it deadlocked (seen in a fresh-root run, in one process).
+    // The subscriptions live until finish(), which nobody calls meanwhile.
+    if (std::all_of(subscriptions.begin(), subscriptions.end(), [](auto* s) { return s && s->matched() > 0; }))
+      return true;
     if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
