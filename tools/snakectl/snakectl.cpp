@@ -110,9 +110,6 @@ const std::map<std::string, SubscriptionFactory>& registry() {
   return r;
 }
 
-/// "TypeName_" in the ROS form "pkg/msg/Name".
-std::string ros_type(const std::string& dds_type) { return dds_type_to_ros(dds_type); }
-
 std::atomic<bool> g_interrupted{false};
 
 class Ctl {
@@ -234,15 +231,15 @@ class Ctl {
     auto service_type = [](std::string t) {  // Request_/Response_ -> the service's type
       for (const char* suffix : {"_Request_", "_Response_"})
         if (t.size() > std::strlen(suffix) && t.compare(t.size() - std::strlen(suffix), std::string::npos, suffix) == 0)
-          return ros_type(t.substr(0, t.size() - std::strlen(suffix)) + "_");
-      return ros_type(t);
+          return dds_type_to_ros(t.substr(0, t.size() - std::strlen(suffix)) + "_");
+      return dds_type_to_ros(t);
     };
     for (const auto& e : it->second.readers) {
-      if (auto topic = dds_to_topic(e.topic); !topic.empty()) subscribers[topic] = ros_type(e.type);
+      if (auto topic = dds_to_topic(e.topic); !topic.empty()) subscribers[topic] = dds_type_to_ros(e.type);
       if (auto service = dds_request_to_service(e.topic); !service.empty()) servers[service] = service_type(e.type);
     }
     for (const auto& e : it->second.writers) {
-      if (auto topic = dds_to_topic(e.topic); !topic.empty()) publishers[topic] = ros_type(e.type);
+      if (auto topic = dds_to_topic(e.topic); !topic.empty()) publishers[topic] = dds_type_to_ros(e.type);
       if (auto service = dds_request_to_service(e.topic); !service.empty()) clients[service] = service_type(e.type);
     }
     std::cout << fqn << "\n";
@@ -261,7 +258,7 @@ class Ctl {
       const std::string ros = dds_to_topic(dds_topic);
       if (ros.empty()) continue;
       std::cout << ros;
-      if (options_.types) std::cout << " [" << ros_type(type) << "]";
+      if (options_.types) std::cout << " [" << dds_type_to_ros(type) << "]";
       std::cout << "\n";
     }
     return 0;
@@ -283,7 +280,7 @@ class Ctl {
     }
     auto it = registry().find(writers.front().type);
     if (it == registry().end()) {
-      std::cerr << "Cannot echo type " << ros_type(writers.front().type) << " (not known to snakectl)\n";
+      std::cerr << "Cannot echo type " << dds_type_to_ros(writers.front().type) << " (not known to snakectl)\n";
       error = 1;
       return nullptr;
     }

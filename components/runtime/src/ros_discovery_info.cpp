@@ -54,11 +54,6 @@ void RosDiscoveryInfo::remove(const rtps::GUID_t& guid) {
   if (writers_.erase(guid) + readers_.erase(guid) > 0) publish();
 }
 
-rmw_dds_common::msg::ParticipantEntitiesInfo RosDiscoveryInfo::sample() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return make_sample();
-}
-
 rmw_dds_common::msg::ParticipantEntitiesInfo RosDiscoveryInfo::make_sample() const {
   rmw_dds_common::msg::ParticipantEntitiesInfo info;
   info.gid(to_gid(participant_.get()->guid()));

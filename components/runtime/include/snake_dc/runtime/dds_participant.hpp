@@ -56,8 +56,6 @@ class DdsParticipant {
   /// Makes this participant ROS 2 node `ns`/`name` in the graph: publishes ros_discovery_info
   /// with every endpoint made afterwards (ros_discovery_info.hpp). Once, before any endpoint.
   void announce_node(const std::string& ns, const std::string& name);
-  /// The node layer, when announced (nullptr otherwise).
-  const RosDiscoveryInfo* discovery_info() const { return discovery_info_.get(); }
   /// Publisher and Subscription report their endpoints here (listed when a node is announced).
   void add_endpoint(const eprosima::fastrtps::rtps::GUID_t& guid, bool is_writer);
   void remove_endpoint(const eprosima::fastrtps::rtps::GUID_t& guid);

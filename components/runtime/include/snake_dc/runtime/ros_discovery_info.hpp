@@ -42,8 +42,6 @@ class RosDiscoveryInfo {
   void add(const eprosima::fastrtps::rtps::GUID_t& guid, bool is_writer);
   /// Forgets an endpoint of the node (and republishes).
   void remove(const eprosima::fastrtps::rtps::GUID_t& guid);
-  /// The sample as last published.
-  rmw_dds_common::msg::ParticipantEntitiesInfo sample() const;
 
  private:
   rmw_dds_common::msg::ParticipantEntitiesInfo make_sample() const;  // caller holds mutex_
@@ -51,7 +49,7 @@ class RosDiscoveryInfo {
 
   DdsParticipant& participant_;
   std::string namespace_, name_;
-  mutable std::mutex mutex_;
+  std::mutex mutex_;
   std::set<eprosima::fastrtps::rtps::GUID_t> readers_, writers_;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
