@@ -134,7 +134,7 @@ TEST(Simulator, SerpenoidDirectionFollowsFrictionAnisotropy) {
 }
 
 TEST(Simulator, ThreeDimensionalGroundHasTheSameAnisotropy) {
-  // The rock-pile physics (DART contacts, free root) on open ground: the skin's anisotropic
+  // The rock-pile physics (3D contacts, free root) on open ground: the skin's anisotropic
   // friction makes the same wave go head first, isotropic friction takes it backward, as in the
   // planar model above.
   auto open_ground = shipped_world("rock_pile");
@@ -147,6 +147,86 @@ TEST(Simulator, ThreeDimensionalGroundHasTheSameAnisotropy) {
   open_ground.lateral_friction = open_ground.ground_friction = 0.3;
   sim::SnakeSimulator isotropic(open_ground, sim_params());
   EXPECT_LT(run_serpenoid(isotropic, 10.0).x(), -0.05);
+}
+
+namespace {
+
+/// The rock-pile physics (free root, 3D contacts) on open ground.
+sim::WorldConfig open_ground_3d() {
+  auto w = shipped_world("rock_pile");
+  w.rocks.count = 0;
+  return w;
+}
+
+}  // namespace
+
+TEST(Simulator, ThreeDimensionalBodyRestsOnTheGroundAtItsWeightOverTheContactStiffness) {
+  // A straight body at rest: each 6.4 cm body on its two end spheres, each carrying half its
+  // weight, sunk by m g / (2 k); nothing moves. The experiments' robot (published body, 8 N·m/rad
+  // springs): with the stiff default actuator the head's lateral joint flutters at 500 Hz in 3D
+  // (1.5 mrad, with either contact model: docs/performance.md).
+  auto params = sim_params();
+  params.robot_urdf = source("config/robots/sea_snake_published.urdf");
+  params.actuator.spring_stiffness = 8.0;
+  params.actuator.position_gain = 5.0 * 8.0 / 3.0;
+  sim::SnakeSimulator s(open_ground_3d(), params);
+  s.apply_commands(hold_all(16));
+  for (int k = 0; k < 3000; ++k) s.step();
+  EXPECT_LT(s.kinetic_energy(), 1e-8);
+  EXPECT_EQ(s.contact_count(), 2u * 17u);
+  const auto truth = s.body();
+  const double sink = 0.205 * 9.81 / (2 * params.contact_stiffness);
+  for (std::size_t i = 2; i + 2 < truth.link_positions.size(); ++i)
+    EXPECT_NEAR(truth.link_positions[i].z(), 0.0255 - sink, 0.1 * sink) << "body " << i;
+}
+
+TEST(Simulator, ThreeDimensionalPushBelowStaticFrictionDoesNotSlideAboveDoes) {
+  // As in the planar world: along the body, alpha * mu * m g on every body slides only for alpha > 1.
+  const auto world = open_ground_3d();
+  const double mu = world.ground_friction, g = 9.81;
+  for (double alpha : {0.8, 1.2}) {
+    sim::SnakeSimulator s(world, sim_params());
+    s.apply_commands(hold_all(16));
+    for (int k = 0; k < 1000; ++k) s.step();  // settle from the drop
+    const auto start = s.body().geometric_center;
+    const double heading = s.start().heading;
+    const Eigen::Vector3d along(std::cos(heading), std::sin(heading), 0);
+    for (int k = 0; k < 1000; ++k) {
+      for (int i = 0; i < 17; ++i) s.push(i, alpha * mu * (i == 0 ? 0.10 : 0.205) * g * along);
+      s.step();
+    }
+    const double moved = (s.body().geometric_center - start).head<2>().norm();
+    if (alpha < 1.0) {
+      EXPECT_LT(moved, 1e-3) << "below mu m g: only the stiction anchors stretch";
+    } else {
+      EXPECT_NEAR(moved, 0.5 * (alpha - 1.0) * mu * g, 0.1 * 0.5 * (alpha - 1.0) * mu * g);
+    }
+  }
+}
+
+TEST(Simulator, ThreeDimensionalSelfContactsAreCountedWhenTheBodyCoils) {
+  sim::SnakeSimulator s(open_ground_3d(), sim_params());
+  auto coil = hold_all(16);
+  for (std::size_t i = 0; i < coil.size(); i += 2) coil[i].position = 1.5;  // the lateral joints
+  s.apply_commands(coil);
+  std::size_t most = 0;
+  for (int k = 0; k < 3000; ++k) {
+    s.step();
+    ASSERT_LE(s.self_contact_count(), s.contact_count());
+    most = std::max(most, s.self_contact_count());
+  }
+  EXPECT_GT(most, 0u);
+  EXPECT_LT(s.kinetic_energy(), 1e-3);  // coiled and resting, not pushed apart or through
+}
+
+TEST(Simulator, SameSeedSameCommandsSameRockPileTrajectoryBitForBit) {
+  sim::SnakeSimulator a(shipped_world("rock_pile"), sim_params()), b(shipped_world("rock_pile"), sim_params());
+  const auto da = run_serpenoid(a, 3.0);
+  const auto db = run_serpenoid(b, 3.0);
+  EXPECT_EQ(da.x(), db.x());
+  EXPECT_EQ(da.z(), db.z());
+  EXPECT_EQ(a.joint_positions(), b.joint_positions());
+  EXPECT_EQ(a.contact_pairs(), b.contact_pairs());
 }
 
 TEST(Simulator, SelfContactsAreCountedWhenTheBodyCoils) {

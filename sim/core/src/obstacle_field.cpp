@@ -13,14 +13,12 @@ namespace {
 
 namespace dd = dart::dynamics;
 
-/// A coefficient above any skin's: with DART's min() rule the snake's own coefficients apply.
-constexpr double kUnboundedFriction = 100.0;
 /// Culling margin around the body's bounding box, m: far more than the body moves between culls.
 constexpr double kCullMargin = 0.3;
 
 }  // namespace
 
-ObstacleField::ObstacleField(const std::vector<Obstacle>& obstacles, double obstacle_friction, bool with_ground)
+ObstacleField::ObstacleField(const std::vector<Obstacle>& obstacles, double obstacle_friction)
     : skeleton_(dd::Skeleton::create("obstacles")) {
   for (const auto& o : obstacles) {
     const std::string name = (o.radius > 0 ? "peg_" : "rock_") + std::to_string(nodes_.size());
@@ -47,18 +45,6 @@ ObstacleField::ObstacleField(const std::vector<Obstacle>& obstacles, double obst
     reach_.push_back(o.radius > 0 ? o.radius : 0.5 * Eigen::Vector3d(o.sx, o.sy, o.sz).norm());
   }
   active_.assign(nodes_.size(), 0);
-  if (with_ground) {
-    dd::WeldJoint::Properties joint;
-    joint.mName = "ground_joint";
-    auto pair = skeleton_->createJointAndBodyNodePair<dd::WeldJoint>(nullptr, joint, dd::BodyNode::AspectProperties("ground"));
-    Eigen::Isometry3d tf = Eigen::Isometry3d::Identity();
-    tf.translation().z() = -0.05;
-    pair.first->setTransformFromParentBodyNode(tf);
-    auto* node = pair.second->createShapeNodeWith<dd::VisualAspect, dd::CollisionAspect, dd::DynamicsAspect>(
-        std::make_shared<dd::BoxShape>(Eigen::Vector3d(40, 40, 0.1)));
-    node->getDynamicsAspect()->setFrictionCoeff(kUnboundedFriction);  // the skin's coefficients apply
-    ground_ = node;
-  }
   skeleton_->setMobile(false);
 }
 

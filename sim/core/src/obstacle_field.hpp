@@ -1,6 +1,6 @@
 #pragma once
-// The obstacles as one immobile DART skeleton (pegs as capsules, rocks as boxes, and the 3D
-// worlds' ground box), and the culling that keeps only those near the body in the collision
+// The planar worlds' obstacles as one immobile DART skeleton (pegs as capsules, rocks as boxes),
+// and the culling that keeps only those near the body in the collision
 // group: DART updates every collision object each step, and a 100-peg field otherwise costs
 // ~0.3 us per peg per step. Internal to the simulator core.
 
@@ -18,18 +18,14 @@ namespace snake_dc::sim::detail {
 
 class ObstacleField {
  public:
-  /// Builds the skeleton; `with_ground` adds the 3D worlds' ground box (always collided).
-  ObstacleField(const std::vector<Obstacle>& obstacles, double obstacle_friction, bool with_ground);
+  ObstacleField(const std::vector<Obstacle>& obstacles, double obstacle_friction);
 
   dart::dynamics::SkeletonPtr skeleton() const { return skeleton_; }
-  /// The ground box's shape (nullptr without one).
-  const dart::dynamics::ShapeNode* ground() const { return ground_; }
   /// Puts the obstacles within reach of the body's bounding box into `group` and takes the rest out.
   void cull(const std::vector<dart::dynamics::BodyNode*>& bodies, dart::collision::CollisionGroup& group);
 
  private:
   dart::dynamics::SkeletonPtr skeleton_;
-  const dart::dynamics::ShapeNode* ground_ = nullptr;
   std::vector<const dart::dynamics::ShapeNode*> nodes_;
   std::vector<char> active_;
   std::vector<Eigen::Vector3d> centres_;

@@ -1,8 +1,10 @@
 #include "snake_dc/sim/snake_simulator.hpp"
 
 // The world and robot assembly and the step; each part's own file: robot_assembly (URDF ->
-// chain and modules), start_pose, obstacle_field (skeleton + culling), ground_friction (planar
-// stiction anchors), module_sensor_model (noise, quantisation, thermal model, faults).
+// chain and modules), start_pose, obstacle_field (planar worlds' pegs for DART's contacts, with
+// culling), ground_friction (planar stiction anchors), compliant_contact (the 3D worlds' ground,
+// rock and self contacts, outside DART's constraint solver), module_sensor_model (noise,
+// quantisation, thermal model, faults).
 #include <dart/collision/ode/ode.hpp>
 #include <dart/dart.hpp>
 #include <ode/odeinit.h>
@@ -10,7 +12,9 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <optional>
 
+#include "compliant_contact.hpp"
 #include "ground_friction.hpp"
 #include "module_sensor_model.hpp"
 #include "obstacle_field.hpp"
@@ -38,9 +42,10 @@ void ensure_ode_thread_data() {
 }  // namespace
 
 struct SnakeSimulator::Impl {
-  Impl(RobotAssembly r, ObstacleField o) : robot(std::move(r)), obstacles(std::move(o)) {}
+  explicit Impl(RobotAssembly r) : robot(std::move(r)) {}
   RobotAssembly robot;
-  ObstacleField obstacles;
+  std::optional<ObstacleField> obstacles;   // planar worlds: pegs in DART's collision
+  std::optional<CompliantContacts> contacts;  // 3D worlds: everything the body touches
   dart::simulation::WorldPtr world;
   std::vector<FrictionPoint> friction;  // planar worlds only
   std::mt19937_64 noise;
@@ -63,13 +68,28 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
   std::mt19937_64 noise(params.noise_seed != 0 ? params.noise_seed : world.seed * 7919 + 3);
   start_ = choose_start_pose(world, obstacles_, robot.length(), params.pose_jitter, noise);
   place_root(robot.bodies[0], planar, start_, world.rocks.size_max + kBodyRadius + 0.01);
-  robot.snake->enableSelfCollisionCheck();
-  robot.snake->disableAdjacentBodyCheck();
-  impl_ = std::make_unique<Impl>(std::move(robot), ObstacleField(obstacles_, world.obstacle_friction, !planar));
+  if (planar) {
+    robot.snake->enableSelfCollisionCheck();
+    robot.snake->disableAdjacentBodyCheck();
+  }
+  impl_ = std::make_unique<Impl>(std::move(robot));
   Impl& s = *impl_;
   s.planar = planar;
   s.noise = noise;
-  if (planar) s.friction = make_friction_points(s.robot.bodies, s.robot.body_lengths);
+  if (planar) {
+    s.obstacles.emplace(obstacles_, world.obstacle_friction);
+    s.friction = make_friction_points(s.robot.bodies, s.robot.body_lengths);
+  } else {
+    CompliantContactParams c;
+    c.stiffness = params.contact_stiffness;
+    c.damping = params.contact_damping;
+    c.anchor_stiffness = params.anchor_stiffness;
+    c.anchor_damping = params.anchor_damping;
+    c.mu_axial = world.ground_friction;
+    c.mu_lateral = world.lateral_friction;
+    c.mu_obstacle = world.obstacle_friction;
+    s.contacts.emplace(s.robot.bodies, s.robot.body_lengths, obstacles_, c);
+  }
 
   s.world = dart::simulation::World::create("snake_dc");
   s.world->setTimeStep(params.physics_step);
@@ -85,7 +105,8 @@ SnakeSimulator::SnakeSimulator(const WorldConfig& world, const SimParams& params
     ensure_ode_thread_data();
   }
   s.world->addSkeleton(s.robot.snake);
-  if (s.obstacles.ground()) s.world->getConstraintSolver()->getCollisionGroup()->addShapeFrame(s.obstacles.ground());
+  // 3D: DART's constraint solver keeps only the joint limits; contacts are CompliantContacts'.
+  if (!planar) s.world->getConstraintSolver()->getCollisionGroup()->removeShapeFramesOf(s.robot.snake.get());
 
   // Motors start where the joints are, holding.
   for (auto& m : s.robot.modules) {
@@ -156,7 +177,9 @@ void SnakeSimulator::step() {
     s.robot.bodies[i]->addExtForce(force, Eigen::Vector3d(s.robot.body_lengths[i] / 2, 0, 0), false, true);
   }
   s.pushes.clear();
-  if (steps_ % kCullPeriod == 0) s.obstacles.cull(s.robot.bodies, *s.world->getConstraintSolver()->getCollisionGroup());
+  if (s.contacts) s.contacts->apply(dt);
+  if (s.obstacles && steps_ % kCullPeriod == 0)
+    s.obstacles->cull(s.robot.bodies, *s.world->getConstraintSolver()->getCollisionGroup());
   s.world->step();
   time_ += dt;
   ++steps_;
@@ -199,13 +222,14 @@ BodyTruth SnakeSimulator::body() const {
   }
   t.geometric_center /= static_cast<double>(s.robot.bodies.size());
   t.center_velocity /= static_cast<double>(s.robot.bodies.size());
-  t.contact_count = s.world->getLastCollisionResult().getNumContacts();
+  t.contact_count = contact_count();
   return t;
 }
 
 double SnakeSimulator::kinetic_energy() const { return impl_->robot.snake->computeKineticEnergy(); }
 
 std::vector<std::string> SnakeSimulator::contact_pairs() const {
+  if (impl_->contacts) return impl_->contacts->pairs();
   std::vector<std::string> out;
   for (const auto& c : impl_->world->getLastCollisionResult().getContacts()) {
     auto name = [](const dart::collision::CollisionObject* o) {
@@ -219,10 +243,12 @@ std::vector<std::string> SnakeSimulator::contact_pairs() const {
 }
 
 std::size_t SnakeSimulator::contact_count() const {
+  if (impl_->contacts) return impl_->contacts->count();
   return impl_->world->getLastCollisionResult().getNumContacts();
 }
 
 std::size_t SnakeSimulator::self_contact_count() const {
+  if (impl_->contacts) return impl_->contacts->self_count();
   std::size_t n = 0;
   const auto* snake = impl_->robot.snake.get();
   auto on_snake = [snake](const dart::collision::CollisionObject* o) {

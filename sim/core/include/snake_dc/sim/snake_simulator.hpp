@@ -33,8 +33,10 @@ struct SimParams {
   double encoder_resolution = 0.0;  ///< output encoder quantum, rad (0: ideal)
   double pose_jitter = 0.0;         ///< std of start position jitter, m (trial perturbation; redrawn until clear of pegs)
   std::uint64_t noise_seed = 0;     ///< seeds noise and jitter (0: the world seed)
-  double anchor_stiffness = 2000.0; ///< planar friction anchor spring, N/m
-  double anchor_damping = 8.0;      ///< planar friction anchor damper, N·s/m
+  double anchor_stiffness = 2000.0; ///< friction anchor (stiction) spring, N/m
+  double anchor_damping = 8.0;      ///< friction anchor damper, N·s/m
+  double contact_stiffness = 2.0e4; ///< 3D contacts' normal spring, N/m per contact
+  double contact_damping = 40.0;    ///< 3D contacts' normal damper, N·s/m per contact
   /// s of sim time a module keeps its last command; then it holds where it is and reports
   /// kFaultCommandExpired until a new one comes (0: forever). 0.25 s: HEBI's kits set 250 ms.
   double command_lifetime = 0.25;
