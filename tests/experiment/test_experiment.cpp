@@ -1,18 +1,21 @@
 // snake_experiment: the experiment file, the trial plan, the metrics against closed forms, the
 // in-process path against the DDS path, threads against one at a time, and the command line.
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "snake_dc/experiment/closed_loop_trial.hpp"
 #include "snake_dc/experiment/experiment_report.hpp"
 #include "snake_dc/experiment/trial_record.hpp"
+#include "snake_dc/runtime/child_process.hpp"
 #include "../helpers/test_support.hpp"
 
 using namespace snake_dc;
@@ -209,30 +212,123 @@ TEST(TrialRecord, RoundTripsEveryBit) {
 }
 
 namespace {
-/// trials.csv of a snake_experiment run into `out`, without the wall-time column.
-std::vector<std::string> run_rows(const std::vector<std::string>& extra, const std::string& out) {
-  std::vector<std::string> args = {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"),
-                                   "--duration", "1", "--poses", "2", "--trials", "1", "--strategies", "nc,pdc",
-                                   "--output", out};
-  args.insert(args.end(), extra.begin(), extra.end());
+
+const std::vector<std::string> kSmallStudy = {"--duration", "1", "--poses", "2", "--trials", "1", "--strategies", "nc,pdc"};
+
+/// Runs snake_experiment on the peg array with `args`; expects exit code `code`.
+void run_experiment(std::vector<std::string> args, int code = 0, std::chrono::seconds timeout = std::chrono::seconds(120)) {
+  args.insert(args.begin(), {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml")});
   std::string output;
-  EXPECT_EQ(run_command(args, output, std::chrono::seconds(120)), 0) << output;
-  std::vector<std::string> rows;
-  if (!fs::exists(out)) return rows;
-  for (const auto& e : fs::directory_iterator(out)) {
-    std::ifstream trials(e.path() / "trials.csv");
-    // Without the last two columns (wall_seconds, error: the error is "" in every row here).
-    for (std::string line; std::getline(trials, line);) rows.push_back(line.substr(0, line.rfind(',', line.rfind(',') - 1)));
-  }
-  return rows;
+  EXPECT_EQ(run_command(args, output, timeout), code) << output;
 }
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The files that must be the same bits however the study ran.
+void expect_same_results(const fs::path& a, const fs::path& b, bool figure = true) {
+  for (const char* name : {"trials.csv", "summary.json", "open_ground.csv", "trajectories/pdc_p1_t0.csv"}) {
+    ASSERT_TRUE(fs::exists(a / name)) << a / name;
+    EXPECT_EQ(file_text(a / name), file_text(b / name)) << name;
+  }
+  if (figure) {
+    EXPECT_EQ(file_text(a / "fig6.png"), file_text(b / "fig6.png"));
+  }
+}
+
+std::string temp(const std::string& name) { return (fs::temp_directory_path() / fresh(name)).string(); }
+
 }  // namespace
 
 TEST(SnakeExperiment, WorkerProcessesGiveTheResultsOfOne) {
-  const auto one = run_rows({"--jobs", "1", "--no-plots"}, (fs::temp_directory_path() / fresh("experiment_j1")).string());
-  const auto two = run_rows({"--jobs", "2", "--no-plots"}, (fs::temp_directory_path() / fresh("experiment_j2")).string());
-  ASSERT_EQ(one.size(), 5u);
-  EXPECT_EQ(one, two);  // every column but the wall time, to the 9 digits written
+  const std::string one = temp("experiment_j1"), two = temp("experiment_j2");
+  auto args = kSmallStudy;
+  args.insert(args.end(), {"--no-plots", "--jobs", "1", "--dir", one});
+  run_experiment(args);
+  args = kSmallStudy;
+  args.insert(args.end(), {"--no-plots", "--jobs", "2", "--dir", two});
+  run_experiment(args);
+  const std::string rows = file_text(fs::path(one) / "trials.csv");
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 5);  // header + 2 strategies x 2 poses
+  expect_same_results(one, two, false);  // every bit: the wall times are in timing.csv
+}
+
+TEST(SnakeExperiment, ShardsMergedAreTheOneMachineStudyBitForBit) {
+  const std::string whole = temp("experiment_whole");
+  auto args = kSmallStudy;
+  args.insert(args.end(), {"--dir", whole});
+  run_experiment(args);
+  std::vector<std::string> merge = {built("tools/snake_experiment"), "merge"};
+  for (int k = 1; k <= 3; ++k) {  // 4 trials in 3 shards: 2, 1, 1
+    const std::string shard = temp("experiment_shard" + std::to_string(k));
+    args = kSmallStudy;
+    args.insert(args.end(), {"--shard", std::to_string(k) + "/3", "--dir", shard, "--jobs", "1"});
+    run_experiment(args);
+    EXPECT_EQ(std::distance(fs::directory_iterator(fs::path(shard) / "records"), fs::directory_iterator()), k == 1 ? 2 : 1);
+    merge.push_back(shard);
+  }
+  const std::string merged = temp("experiment_merged");
+  std::string output;
+  auto partial = merge;
+  partial.pop_back();
+  partial.insert(partial.end(), {"--dir", merged + "_partial"});
+  EXPECT_EQ(run_command(partial, output), 2);
+  EXPECT_NE(output.find("snake_experiment: 1 of 4 trials have no record in these folders (2): run them with --resume"),
+            std::string::npos)
+      << output;
+  merge.insert(merge.end(), {"--dir", merged});
+  ASSERT_EQ(run_command(merge, output, std::chrono::seconds(60)), 0) << output;
+  expect_same_results(whole, merged);
+}
+
+TEST(SnakeExperiment, AStudyWhoseWorkerWasKilledResumesWithoutRedoingItsTrials) {
+  const std::string whole = temp("experiment_uninterrupted"), cut = temp("experiment_interrupted");
+  std::vector<std::string> study = {"--duration", "8", "--poses", "2", "--trials", "2", "--strategies", "nc,pdc",
+                                    "--no-plots"};
+  auto args = study;
+  args.insert(args.end(), {"--dir", whole});
+  run_experiment(args);
+  // The same study; one worker is killed once it has delivered a trial.
+  std::vector<std::string> argv = {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml")};
+  argv.insert(argv.end(), study.begin(), study.end());
+  argv.insert(argv.end(), {"--dir", cut, "--jobs", "2"});
+  const pid_t parent = runtime::spawn_process(argv, cut + ".log");
+  ASSERT_GT(parent, 0);
+  auto records = [&] {
+    if (!fs::exists(fs::path(cut) / "records")) return 0L;
+    return static_cast<long>(std::distance(fs::directory_iterator(fs::path(cut) / "records"), fs::directory_iterator()));
+  };
+  ASSERT_TRUE(wait_until([&] { return records() >= 1; }, std::chrono::seconds(60)));
+  std::ifstream children("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) + "/children");
+  pid_t worker = 0;
+  ASSERT_TRUE(children >> worker) << "no worker process";
+  ::kill(worker, SIGKILL);
+  EXPECT_EQ(runtime::wait_process(parent), 1);  // the killed worker's trials: "no result"
+  const long kept = records();
+  EXPECT_GE(kept, 1);
+  EXPECT_LT(kept, 8);
+  EXPECT_NE(file_text(cut + ".log").find("its worker process died"), std::string::npos);
+  std::map<std::string, fs::file_time_type> before;
+  for (const auto& e : fs::directory_iterator(fs::path(cut) / "records")) before[e.path().string()] = e.last_write_time();
+  std::string output;
+  argv = {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml")};
+  argv.insert(argv.end(), study.begin(), study.end());
+  argv.insert(argv.end(), {"--resume", cut});
+  ASSERT_EQ(run_command(argv, output, std::chrono::seconds(120)), 0) << output;
+  EXPECT_NE(output.find("resuming: " + std::to_string(kept) + " of them already in"), std::string::npos) << output;
+  for (const auto& [path, time] : before) EXPECT_EQ(fs::last_write_time(path), time) << path << " was run again";
+  expect_same_results(whole, cut, false);
+  // A resume with another study's command line is refused, and changes nothing.
+  argv = {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"), "--duration", "9",
+          "--poses", "2", "--trials", "2", "--strategies", "nc,pdc", "--resume", cut};
+  EXPECT_EQ(run_command(argv, output), 2);
+  EXPECT_NE(output.find(cut + "/study.json: another study (key /study/duration: this run has 9.0, the folder 8.0)"),
+            std::string::npos)
+      << output;
 }
 
 TEST(SnakeExperiment, WritesOneRowPerTrialTheSummaryAndTheFigure) {

@@ -15,6 +15,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// `path` from the config folder it is in ("experiments/rock_pile.yaml"), else absolute: the same
+/// wherever the study ran (a clone elsewhere, a cluster node).
+std::string config_relative(const std::string& path) {
+  const fs::path p = fs::absolute(path).lexically_normal();
+  for (fs::path up = p.parent_path(); !up.empty() && up != up.parent_path(); up = up.parent_path())
+    if (up.filename() == "config") return p.lexically_relative(up).string();
+  return p.string();
+}
+
 }  // namespace
 
 std::vector<StrategySummary> summarize(const ExperimentConfig& config, const std::vector<TrialResult>& results) {
@@ -73,14 +82,13 @@ std::vector<StrategySummary> summarize(const ExperimentConfig& config, const std
   return out;
 }
 
-void write_report(const std::string& dir, const ExperimentConfig& config, const std::vector<TrialResult>& results,
-                  double wall_seconds, int jobs) {
+void write_report(const std::string& dir, const ExperimentConfig& config, const std::vector<TrialResult>& results) {
   fs::create_directories(fs::path(dir) / "trajectories");
   std::ofstream csv(fs::path(dir) / "trials.csv");
   csv << "index,strategy,pose,trial,start_seed,noise_seed,start_x,start_y,start_heading,displacement,mean_velocity,"
          "path_length,jams,jammed_time,mode_switches,time_nc,time_pdc,time_ndc,lateral_offset,dorsal_offset,"
          "absition_peak_lateral,absition_peak_dorsal,mean_amplitude_lateral,mean_amplitude_dorsal,"
-         "self_contact_time,rejected_commands,sim_seconds,wall_seconds,error\n";
+         "self_contact_time,rejected_commands,sim_seconds,error\n";
   csv << std::setprecision(9);
   for (const auto& r : results) {
     csv << r.spec.index << "," << control::to_string(r.spec.strategy) << "," << r.spec.pose << "," << r.spec.trial << ","
@@ -90,32 +98,26 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
         << r.mode_time[1] << "," << r.mode_time[2] << "," << r.lateral_offset << "," << r.dorsal_offset << ","
         << r.absition_peak[0] << "," << r.absition_peak[1] << "," << r.mean_amplitude[0] << "," << r.mean_amplitude[1] << ","
         << r.self_contact_time << ","
-        << r.rejected_commands << "," << r.sim_seconds << "," << r.wall_seconds << "," << nlohmann::json(r.error).dump() << "\n";  // JSON-quoted, as before
+        << r.rejected_commands << "," << r.sim_seconds << "," << nlohmann::json(r.error).dump() << "\n";  // JSON-quoted
     std::ofstream traj(fs::path(dir) / "trajectories" / (trial_label(r.spec) + ".csv"));
     traj << std::setprecision(17) << "t,cx,cy,cz\n";
     for (const auto& s : r.trajectory) traj << s.t << "," << s.x << "," << s.y << "," << s.z << "\n";
   }
   const auto summaries = summarize(config, results);
   std::ofstream json(fs::path(dir) / "summary.json");
-  double sim_total = 0, wall_total = 0;
-  for (const auto& r : results) {
-    sim_total += r.sim_seconds;
-    wall_total += r.wall_seconds;
-  }
+  double sim_total = 0;
+  for (const auto& r : results) sim_total += r.sim_seconds;
   // nlohmann-json: full round-trip precision, NaN (a strategy with no finished trial) as null.
   nlohmann::ordered_json j;
   j["name"] = config.name;
-  j["file"] = config.file;
+  j["file"] = config_relative(config.file);
   j["duration"] = config.duration;
   j["poses"] = config.poses;
   j["trials_per_pose"] = config.trials;
   j["pose_seed"] = config.pose_seed;
   j["trial_seed"] = config.trial_seed;
   j["trials"] = results.size();
-  j["jobs"] = jobs;
-  j["wall_seconds"] = wall_seconds;
   j["sim_seconds"] = sim_total;
-  j["trial_wall_seconds"] = wall_total;
   j["jam"] = {{"window", config.jam.window}, {"distance", config.jam.distance}};
   j["overrides"] = nlohmann::ordered_json::object();
   for (const auto& [node, list] : config.overrides) j["overrides"][node] = list;
@@ -140,6 +142,25 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
   }
   json << j.dump(2) << "\n";
   if (!json) throw std::runtime_error("cannot write " + (fs::path(dir) / "summary.json").string());
+}
+
+void write_timing(const std::string& dir, const std::vector<TrialResult>& results, double wall_seconds, int jobs) {
+  std::ofstream csv(fs::path(dir) / "timing.csv");
+  csv << "index,sim_seconds,wall_seconds\n" << std::setprecision(9);
+  double wall_total = 0, sim_total = 0;
+  for (const auto& r : results) {
+    csv << r.spec.index << "," << r.sim_seconds << "," << r.wall_seconds << "\n";
+    wall_total += r.wall_seconds;
+    sim_total += r.sim_seconds;
+  }
+  nlohmann::ordered_json j;
+  j["wall_seconds"] = wall_seconds;  // this run's, start to end (a resumed run: only its part)
+  j["jobs"] = jobs;
+  j["trials"] = results.size();
+  j["sim_seconds"] = sim_total;
+  j["trial_wall_seconds"] = wall_total;  // every trial's, whenever it ran
+  std::ofstream(fs::path(dir) / "timing.json") << j.dump(2) << "\n";
+  if (!csv) throw std::runtime_error("cannot write " + (fs::path(dir) / "timing.csv").string());
 }
 
 std::string summary_table(const std::vector<StrategySummary>& summaries) {

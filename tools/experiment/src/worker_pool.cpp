@@ -60,11 +60,11 @@ void read_worker(FILE* in, const ExperimentConfig& config, const std::vector<Tri
         if (it != plan.end()) {
           r.spec = *it;
           r.metrics = trial_metrics(r.trajectory, config.jam, config.duration);
+          if (callbacks.trial_done) callbacks.trial_done(r);
           std::lock_guard<std::mutex> lock(results_mutex);
           results[static_cast<std::size_t>(it - plan.begin())] = std::move(r);
         }
       }
-      if (callbacks.trial_done) callbacks.trial_done();
     }
     line.clear();
   }

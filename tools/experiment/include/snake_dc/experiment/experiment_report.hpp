@@ -26,9 +26,13 @@ struct StrategySummary {
 
 std::vector<StrategySummary> summarize(const ExperimentConfig& config, const std::vector<TrialResult>& results);
 
-/// Writes trials.csv, trajectories/ and summary.json into `dir` (created).
-void write_report(const std::string& dir, const ExperimentConfig& config, const std::vector<TrialResult>& results,
-                  double wall_seconds, int jobs);
+/// Writes trials.csv, trajectories/ and summary.json into `dir` (created): the results alone, the
+/// same bits for the same trials wherever and however they ran (no wall time, no job count).
+void write_report(const std::string& dir, const ExperimentConfig& config, const std::vector<TrialResult>& results);
+
+/// Writes timing.csv (wall seconds per trial) and timing.json (this run's wall time and jobs,
+/// the trials' total) into `dir`: what the machine did, kept apart from the results.
+void write_timing(const std::string& dir, const std::vector<TrialResult>& results, double wall_seconds, int jobs);
 
 /// A table of the summaries for the terminal.
 std::string summary_table(const std::vector<StrategySummary>& summaries);
