@@ -161,10 +161,12 @@ sim::WorldConfig open_ground_3d() {
 }  // namespace
 
 TEST(Simulator, ThreeDimensionalBodyRestsOnTheGroundAtItsWeightOverTheContactStiffness) {
-  // A straight body at rest: each 6.4 cm body on its two end spheres, each carrying half its
-  // weight, sunk by m g / (2 k); nothing moves. The experiments' robot (published body, 8 N·m/rad
-  // springs): with the stiff default actuator the head's lateral joint flutters at 500 Hz in 3D
-  // (1.5 mrad, with either contact model: docs/performance.md).
+  // A straight body at rest on its 2 x 17 end spheres: together they carry its weight, so the
+  // mean depth is M g / (34 k), and the geometric centre (the mean of the body centres, each
+  // midway between its end spheres) is that far below the radius. Nothing moves. The
+  // experiments' robot (published body, 8 N·m/rad springs): with the stiff default actuator
+  // the head's lateral joint flutters at 500 Hz in 3D (1.5 mrad, with either contact model:
+  // docs/performance.md).
   auto params = sim_params();
   params.robot_urdf = source("config/robots/sea_snake_published.urdf");
   params.actuator.spring_stiffness = 8.0;
@@ -174,10 +176,35 @@ TEST(Simulator, ThreeDimensionalBodyRestsOnTheGroundAtItsWeightOverTheContactSti
   for (int k = 0; k < 3000; ++k) s.step();
   EXPECT_LT(s.kinetic_energy(), 1e-8);
   EXPECT_EQ(s.contact_count(), 2u * 17u);
-  const auto truth = s.body();
-  const double sink = 0.205 * 9.81 / (2 * params.contact_stiffness);
-  for (std::size_t i = 2; i + 2 < truth.link_positions.size(); ++i)
-    EXPECT_NEAR(truth.link_positions[i].z(), 0.0255 - sink, 0.1 * sink) << "body " << i;
+  const double mass = 3.657;  // robots/sea_snake_published.urdf: the published total
+  const double sink = mass * 9.81 / (34 * params.contact_stiffness);
+  EXPECT_NEAR(s.body().geometric_center.z(), 0.0255 - sink, 0.02 * sink);
+}
+
+TEST(Simulator, ThreeDimensionalBodyComesToRestOnTheRockPile) {
+  // The contacts' spring and damper are explicit: outside their stable window a body lying on
+  // rocks chatters (kinetic energy ~1e-3 J at 1.5e5 N/m with 150 N·s/m, or 1e5 with 50) instead
+  // of resting (1e-7 J with the defaults). Four jittered drops onto the experiments' pile, the
+  // experiments' robot holding a bent shape.
+  auto params = sim_params();
+  params.robot_urdf = source("config/robots/sea_snake_published.urdf");
+  params.actuator.spring_stiffness = 8.0;
+  params.actuator.position_gain = 5.0 * 8.0 / 3.0;
+  params.pose_jitter = 0.05;
+  auto hold = hold_all(16);
+  for (std::size_t i = 0; i < hold.size(); ++i) hold[i].position = 0.3 * std::sin(static_cast<double>(i));
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    params.noise_seed = seed;
+    sim::SnakeSimulator s(shipped_world("experiment_rock_pile"), params);
+    double most = 0.0;
+    for (int k = 0; k < 4000; ++k) {
+      if (k % 100 == 0) s.apply_commands(hold);  // within the command lifetime
+      s.step();
+      if (k >= 3000) most = std::max(most, s.kinetic_energy());
+    }
+    EXPECT_LT(most, 1e-5) << "drop " << seed;
+    EXPECT_GT(s.contact_count(), 0u);
+  }
 }
 
 TEST(Simulator, ThreeDimensionalPushBelowStaticFrictionDoesNotSlideAboveDoes) {

@@ -78,6 +78,10 @@ ParameterDeclarations SimulatorComponent::declare() {
       .range(0.0, 1e3);
   d.add_double("actuator.spring_stiffness", actuator.spring_stiffness, "series spring of each module, N·m/rad (the HAL's calibration must use the same)")
       .range(0.1, 1e4);
+  d.add_double("contact.stiffness", SimParams{}.contact_stiffness, "3D worlds: normal spring per contact, N/m")
+      .range(1e3, 1e7);
+  d.add_double("contact.damping", SimParams{}.contact_damping, "3D worlds: normal damper per contact, N·s/m")
+      .range(0.0, 1e4);
   d.add_double("ground_truth_period", 0.02, "ground truth period, s of sim time").range(0.001, 10.0);
   d.add_double("idle_feedback_rate", 50.0, "feedback rate while paused, Hz (wall)").range(1.0, 1000.0);
   d.add_string("latency_report", "", "write loop-latency statistics here on deactivate");
@@ -120,6 +124,8 @@ SimulationSetup simulation_setup_from(const Parameters& p) {
   params.actuator.position_gain = p.get_double("actuator.position_gain");
   params.actuator.velocity_gain = p.get_double("actuator.velocity_gain");
   params.actuator.spring_stiffness = p.get_double("actuator.spring_stiffness");
+  params.contact_stiffness = p.get_double("contact.stiffness");
+  params.contact_damping = p.get_double("contact.damping");
   return setup;
 }
 

@@ -23,7 +23,8 @@
 ///   module_command_lifetime (s of sim time, 0.25; 0: forever): a module with no command for
 ///   that long holds where it is and reports FAULT_COMMAND_EXPIRED until a command comes,
 ///   actuator.position_gain / actuator.velocity_gain / actuator.spring_stiffness (every module's
-///   motor loop and series spring; defaults modules::SeaActuatorParams); use_sim_time (every node)
+///   motor loop and series spring; defaults modules::SeaActuatorParams), contact.stiffness (N/m,
+///   1e5) / contact.damping (N·s/m, 100): the 3D worlds' compliant contacts; use_sim_time (every node)
 /// Lifecycle:
 ///   configure   builds the world (a bad world file or a start pose inside a peg is a FAILURE
 ///               naming the problem); the modules then answer: feedback at idle_feedback_rate

@@ -4,8 +4,9 @@
 /// Planar worlds (flat, peg_array) constrain the chain to the ground plane (planar root joint,
 /// dorsal joints welded) and model ground friction per link with a stiction anchor at two points
 /// (true static friction: a push below mu m g does not slide), so DART's ODE collision only
-/// handles the sparse peg and self contacts. The rock pile is full 3D with DART contacts on a
-/// ground box and rock boxes. Each module is a series-elastic actuator (modules::step_actuator):
+/// handles the sparse peg and self contacts. The rock pile is full 3D; its contacts (ground plane,
+/// rock boxes, self) are compliant point contacts with stiction anchors, outside DART's
+/// constraint solver (compliant_contact.hpp). Each module is a series-elastic actuator (modules::step_actuator):
 /// position loop -> motor -> spring -> output joint torque.
 
 #include <cstdint>
@@ -35,8 +36,11 @@ struct SimParams {
   std::uint64_t noise_seed = 0;     ///< seeds noise and jitter (0: the world seed)
   double anchor_stiffness = 2000.0; ///< friction anchor (stiction) spring, N/m
   double anchor_damping = 8.0;      ///< friction anchor damper, N·s/m
-  double contact_stiffness = 2.0e4; ///< 3D contacts' normal spring, N/m per contact
-  double contact_damping = 40.0;    ///< 3D contacts' normal damper, N·s/m per contact
+  /// 3D contacts' normal spring, N/m per contact: as rigid as the 1 ms explicit step allows with
+  /// margin (a body resting on rocks stays still for damping 60-130; at 1.5e5 the window closes:
+  /// docs/performance.md "3D contact model").
+  double contact_stiffness = 1.0e5;
+  double contact_damping = 100.0;   ///< 3D contacts' normal damper, N·s/m per contact
   /// s of sim time a module keeps its last command; then it holds where it is and reports
   /// kFaultCommandExpired until a new one comes (0: forever). 0.25 s: HEBI's kits set 250 ms.
   double command_lifetime = 0.25;
