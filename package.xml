@@ -33,6 +33,9 @@
   <test_depend>cyclonedds</test_depend>
   <test_depend>nodejs</test_depend>
   <test_depend>npm</test_depend>
+  <test_depend>mujoco</test_depend>
+  <test_depend>slurm-wlm</test_depend>
+  <test_depend>munge</test_depend>
 
   <export>
     <build_type>cmake</build_type>
