@@ -99,6 +99,12 @@ if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_experiment SOURCES experiment/test_experiment.cpp experiment/test_study_folder.cpp
     LIBS snake_dc::experiment snake_dc::runtime nlohmann_json::nlohmann_json LABELS experiment TIMEOUT 300)
   add_dependencies(test_experiment snake_experiment snake_launch snake_sim snake_hal snake_controller)
+  # The 3D contact model's outcome against the LCP model it replaced (40 rock-pile trials).
+  snake_dc_add_test(test_rock_pile_outcome SOURCES experiment/test_rock_pile_outcome.cpp LIBS snake_dc::runtime LABELS experiment TIMEOUT 900)
+  add_dependencies(test_rock_pile_outcome snake_experiment snake_launch snake_sim snake_hal snake_controller)
+  # tools/slurm on a single-node Slurm the test starts (root; skipped otherwise).
+  snake_dc_add_test(test_slurm_study SOURCES slurm/test_slurm_study.cpp LIBS snake_dc::runtime LABELS slurm TIMEOUT 600)
+  add_dependencies(test_slurm_study snake_experiment snake_launch snake_sim snake_hal snake_controller)
   # Two network namespaces as two hosts (root and iproute2; skipped otherwise).
   snake_dc_add_test(test_multi_host SOURCES dds/test_multi_host.cpp LIBS snake_dc::runtime LABELS dds TIMEOUT 120)
   add_dependencies(test_multi_host snake_sim snakectl)
