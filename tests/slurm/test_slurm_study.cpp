@@ -56,7 +56,8 @@ class SlurmCluster : public ::testing::Test {
         "--socket=" + socket, "--pid-file=" + (dir_ / "munged.pid").string(),
         "--log-file=" + (dir_ / "munged.log").string(), "--seed-file=" + (dir_ / "munge.seed").string()});
     ASSERT_TRUE(wait_until([&] { return fs::exists(socket); }, std::chrono::seconds(10))) << munged_->output();
-    const int port = 20000 + ::getpid() % 20000;  // this test's, off Slurm's default 6817/6818
+    // This test's ports: off Slurm's defaults (6817/6818) and below DDS's (7400 and up).
+    const int port = 6830 + 2 * (::getpid() % 250);
     std::ofstream conf(dir_ / "slurm.conf");
     conf << "ClusterName=snake_dc_test\n"
          << "SlurmctldHost=" << hostname() << "(127.0.0.1)\n"
