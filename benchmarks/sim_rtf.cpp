@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "snake_dc/control/directional_compliance_controller.hpp"
+#include "open_loop_serpenoid.hpp"
 #include "snake_dc/runtime/command_line.hpp"
 #include "snake_dc/sim/snake_simulator.hpp"
 
@@ -35,26 +35,12 @@ int main(int argc, char** argv) {
       sim::SimParams params;
       params.robot_urdf = urdf ? urdf : "config/robots/sea_snake.urdf";
       sim::SnakeSimulator simulator(world, params);
-      control::ControllerParams cp;
-      cp.planar = simulator.planar();
-      cp.strategy = control::Strategy::kNominal;
-      control::DirectionalComplianceController controller(cp);
-      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(16);
-      std::vector<modules::RawCommand> commands(16);
+      benchmarks::OpenLoopSerpenoid drive(simulator);
       const auto start = simulator.body().geometric_center;
-      const int control_every = 5;
       const auto steps = static_cast<long>(seconds / params.physics_step);
       const auto t0 = std::chrono::steady_clock::now();
       for (long k = 0; k < steps; ++k) {
-        if (k % control_every == 0) {
-          controller.step(simulator.time(), zero, zero);
-          for (int i = 0; i < 16; ++i) {
-            commands[static_cast<std::size_t>(i)] = {static_cast<std::uint16_t>(i + 1), modules::ModuleMode::kPosition,
-                                                     controller.setpoints()[i], 0.0, 7.0};
-          }
-          simulator.apply_commands(commands);
-        }
-        simulator.step();
+        drive.step();
         contacts = std::max(contacts, simulator.contact_count());
       }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -22,7 +22,7 @@
 
 #include <Eigen/Geometry>
 
-#include "snake_dc/control/directional_compliance_controller.hpp"
+#include "open_loop_serpenoid.hpp"
 #include "snake_dc/runtime/command_line.hpp"
 #include "snake_dc/sim/snake_simulator.hpp"
 
@@ -114,12 +114,7 @@ Timing time_mujoco(const std::string& xml_file, bool planar_wave, double seconds
 
 Timing time_ours(const sim::WorldConfig& world, const sim::SimParams& params, double seconds) {
   sim::SnakeSimulator simulator(world, params);
-  control::ControllerParams cp;
-  cp.planar = simulator.planar();
-  cp.strategy = control::Strategy::kNominal;
-  control::DirectionalComplianceController controller(cp);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(16);
-  std::vector<modules::RawCommand> commands(16);
+  benchmarks::OpenLoopSerpenoid drive(simulator);
   Timing t;
   const long steps = std::lround(seconds / kStep);
   t.steps_us.reserve(static_cast<std::size_t>(steps));
@@ -127,14 +122,7 @@ Timing time_ours(const sim::WorldConfig& world, const sim::SimParams& params, do
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) {
     const auto a = std::chrono::steady_clock::now();
-    if (k % 5 == 0) {
-      controller.step(simulator.time(), zero, zero);
-      for (int i = 0; i < 16; ++i)
-        commands[static_cast<std::size_t>(i)] = {static_cast<std::uint16_t>(i + 1), modules::ModuleMode::kPosition,
-                                                 controller.setpoints()[i], 0.0, 7.0};
-      simulator.apply_commands(commands);
-    }
-    simulator.step();
+    drive.step();
     contacts += static_cast<double>(simulator.contact_count());
     t.steps_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a).count());
   }
