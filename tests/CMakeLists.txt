@@ -4,7 +4,9 @@ include(GoogleTest)
 # snake_dc_add_test(NAME SOURCES... LIBS ...): one gtest executable; every TEST becomes a ctest
 # entry (discovered before the test run, so a crash names its test).
 function(snake_dc_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  # RUN_SERIAL: a test that takes both cores (worker processes) runs alone, not next to the
+  # timing-sensitive DDS tests.
+  cmake_parse_arguments(ARG "RUN_SERIAL" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main snake_dc::warnings)
   # Where tests find the project's files and executables (compiled in: ctest's ENVIRONMENT list
@@ -14,8 +16,12 @@ function(snake_dc_add_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
+  set(serial FALSE)
+  if(ARG_RUN_SERIAL)
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" RUN_SERIAL ${serial})
 endfunction()
 
 snake_dc_add_test(test_control_core
@@ -100,10 +106,12 @@ if(SNAKE_DC_BUILD_SIM)
     LIBS snake_dc::experiment snake_dc::runtime nlohmann_json::nlohmann_json LABELS experiment TIMEOUT 300)
   add_dependencies(test_experiment snake_experiment snake_launch snake_sim snake_hal snake_controller)
   # The 3D contact model's outcome against the LCP model it replaced (40 rock-pile trials).
-  snake_dc_add_test(test_rock_pile_outcome SOURCES experiment/test_rock_pile_outcome.cpp LIBS snake_dc::runtime LABELS experiment TIMEOUT 900)
+  snake_dc_add_test(test_rock_pile_outcome SOURCES experiment/test_rock_pile_outcome.cpp LIBS snake_dc::runtime LABELS experiment
+    TIMEOUT 900 RUN_SERIAL)
   add_dependencies(test_rock_pile_outcome snake_experiment snake_launch snake_sim snake_hal snake_controller)
   # tools/slurm on a single-node Slurm the test starts (root; skipped otherwise).
-  snake_dc_add_test(test_slurm_study SOURCES slurm/test_slurm_study.cpp LIBS snake_dc::runtime LABELS slurm TIMEOUT 600)
+  snake_dc_add_test(test_slurm_study SOURCES slurm/test_slurm_study.cpp LIBS snake_dc::runtime LABELS slurm TIMEOUT 600
+    RUN_SERIAL)
   add_dependencies(test_slurm_study snake_experiment snake_launch snake_sim snake_hal snake_controller)
   # Two network namespaces as two hosts (root and iproute2; skipped otherwise).
   snake_dc_add_test(test_multi_host SOURCES dds/test_multi_host.cpp LIBS snake_dc::runtime LABELS dds TIMEOUT 120)

@@ -287,7 +287,9 @@ TEST(SnakeExperiment, ShardsMergedAreTheOneMachineStudyBitForBit) {
 
 TEST(SnakeExperiment, AStudyWhoseWorkerWasKilledResumesWithoutRedoingItsTrials) {
   const std::string whole = temp("experiment_uninterrupted"), cut = temp("experiment_interrupted");
-  std::vector<std::string> study = {"--duration", "8", "--poses", "2", "--trials", "2", "--strategies", "nc,pdc",
+  // Trials of 60 s (about 1.5 s each here): long enough that the kill lands while a worker has
+  // trials left, on a fast machine too.
+  std::vector<std::string> study = {"--duration", "60", "--poses", "2", "--trials", "2", "--strategies", "nc,pdc",
                                     "--no-plots"};
   auto args = study;
   args.insert(args.end(), {"--dir", whole});
@@ -323,10 +325,10 @@ TEST(SnakeExperiment, AStudyWhoseWorkerWasKilledResumesWithoutRedoingItsTrials) 
   for (const auto& [path, time] : before) EXPECT_EQ(fs::last_write_time(path), time) << path << " was run again";
   expect_same_results(whole, cut, false);
   // A resume with another study's command line is refused, and changes nothing.
-  argv = {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"), "--duration", "9",
+  argv = {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"), "--duration", "61",
           "--poses", "2", "--trials", "2", "--strategies", "nc,pdc", "--resume", cut};
   EXPECT_EQ(run_command(argv, output), 2);
-  EXPECT_NE(output.find(cut + "/study.json: another study (key /study/duration: this run has 9.0, the folder 8.0)"),
+  EXPECT_NE(output.find(cut + "/study.json: another study (key /study/duration: this run has 61.0, the folder 60.0)"),
             std::string::npos)
       << output;
 }

@@ -72,6 +72,10 @@ class SlurmCluster : public ::testing::Test {
          << "NodeName=snake_dc_node NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN\n"
          << "PartitionName=snake_dc Nodes=snake_dc_node Default=YES MaxTime=INFINITE State=UP\n";
     conf.close();
+    // Slurm 22.05's slurmd loads a cgroup plugin whatever the other plugins, and autodetecting
+    // one fails where /sys/fs/cgroup is not mounted (a chroot): cgroup/v1 initialises lazily, and
+    // nothing here (proctrack/linuxproc, task/none) ever asks it for a controller.
+    std::ofstream(dir_ / "cgroup.conf") << "CgroupPlugin=cgroup/v1\n";
     ::setenv("SLURM_CONF", (dir_ / "slurm.conf").c_str(), 1);  // for the daemons, sbatch and the jobs
     ::setenv("SNAKE_EXPERIMENT", built("tools/snake_experiment").c_str(), 1);
     slurmctld_ = std::make_unique<ChildProcess>(std::vector<std::string>{"/usr/sbin/slurmctld", "-D", "-i"});
