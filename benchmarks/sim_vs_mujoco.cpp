@@ -82,18 +82,30 @@ std::string mujoco_scene(const sim::WorldConfig& world, const std::vector<sim::O
   return x.str();
 }
 
-Timing time_mujoco(const std::string& xml_file, bool planar_wave, double seconds) {
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(xml_file.c_str(), nullptr, error, sizeof(error));
-  if (!m) throw std::runtime_error(xml_file + ": " + error);
-  mjData* d = mj_makeData(m);
+/// Times `seconds` of 1 ms steps, each one `step(k)`, which returns that step's contact count.
+template <class Step>
+Timing time_steps(double seconds, Step step) {
   Timing t;
   const long steps = std::lround(seconds / kStep);
   t.steps_us.reserve(static_cast<std::size_t>(steps));
   double contacts = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  for (long s = 0; s < steps; ++s) {
+  for (long k = 0; k < steps; ++k) {
     const auto a = std::chrono::steady_clock::now();
+    contacts += step(k);
+    t.steps_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a).count());
+  }
+  t.rtf = seconds / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.contacts = contacts / static_cast<double>(steps);
+  return t;
+}
+
+Timing time_mujoco(const std::string& xml_file, bool planar_wave, double seconds) {
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(xml_file.c_str(), nullptr, error, sizeof(error));
+  if (!m) throw std::runtime_error(xml_file + ": " + error);
+  mjData* d = mj_makeData(m);
+  const Timing t = time_steps(seconds, [&](long s) {
     const double time = static_cast<double>(s) * kStep;
     for (int i = 1; i <= 16; ++i) {  // the anchors' drive: a serpenoid through a saturated PD
       const double phase = 2 * M_PI * i / 15.0 - 1.5 * time;
@@ -102,11 +114,8 @@ Timing time_mujoco(const std::string& xml_file, bool planar_wave, double seconds
       d->ctrl[i - 1] = std::clamp(f, -7.0, 7.0);
     }
     mj_step(m, d);
-    contacts += d->ncon;
-    t.steps_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a).count());
-  }
-  t.rtf = seconds / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  t.contacts = contacts / static_cast<double>(steps);
+    return static_cast<double>(d->ncon);
+  });
   mj_deleteData(d);
   mj_deleteModel(m);
   return t;
@@ -115,20 +124,10 @@ Timing time_mujoco(const std::string& xml_file, bool planar_wave, double seconds
 Timing time_ours(const sim::WorldConfig& world, const sim::SimParams& params, double seconds) {
   sim::SnakeSimulator simulator(world, params);
   benchmarks::OpenLoopSerpenoid drive(simulator);
-  Timing t;
-  const long steps = std::lround(seconds / kStep);
-  t.steps_us.reserve(static_cast<std::size_t>(steps));
-  double contacts = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (long k = 0; k < steps; ++k) {
-    const auto a = std::chrono::steady_clock::now();
+  return time_steps(seconds, [&](long) {
     drive.step();
-    contacts += static_cast<double>(simulator.contact_count());
-    t.steps_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a).count());
-  }
-  t.rtf = seconds / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  t.contacts = contacts / static_cast<double>(steps);
-  return t;
+    return static_cast<double>(simulator.contact_count());
+  });
 }
 
 double quantile(std::vector<double> v, double q) {
