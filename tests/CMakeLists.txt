@@ -36,7 +36,8 @@ snake_dc_add_test(test_control_step_allocation
 snake_dc_add_test(test_yaml SOURCES common/yaml/test_yaml_reader.cpp LIBS snake_dc::yaml LABELS common)
 
 snake_dc_add_test(test_runtime_pure
-  SOURCES runtime/test_lifecycle_state_machine.cpp runtime/test_parameters.cpp runtime/test_rate_loop.cpp
+  SOURCES runtime/test_lifecycle_state_machine.cpp runtime/test_parameters.cpp runtime/test_parameter_table.cpp
+          runtime/test_rate_loop.cpp
           runtime/test_command_line.cpp runtime/test_parameter_services.cpp runtime/test_service_wire.cpp
   LIBS snake_dc::runtime LABELS runtime)
 

@@ -82,18 +82,21 @@ ControllerComponent::ControllerComponent(Options options)
 ControllerComponent::~ControllerComponent() { stop(); }
 
 ControllerSetup controller_setup_from(const Parameters& p) {
+  const ControllerSettings settings = controller_settings_from(p);
   ControllerSetup setup;
-  setup.params = controller_params_from(p);
+  setup.params = settings.core;
   const auto errors = control::validate(setup.params);
   if (!errors.empty()) {
     std::string text;
     for (const auto& e : errors) text += (text.empty() ? "" : "\n") + ("parameter '" + e.parameter + "': " + e.message);
     throw std::runtime_error(text);
   }
-  setup.calibration_mode = p.get_string("friction_calibration");
-  setup.calibration_file = p.get_string("calibration_file");
+  setup.calibration_mode = settings.friction_calibration;
+  setup.calibration_file = settings.calibration_file;
+  setup.state_timeout = settings.state_timeout;
+  setup.max_stamp_step = settings.max_stamp_step;
   if (setup.calibration_mode == "startup")
-    setup.calibration_duration = p.get_double("calibration_cycles") * 2.0 * M_PI /
+    setup.calibration_duration = settings.calibration_cycles * 2.0 * M_PI /
                                  std::max(1e-6, std::abs(setup.params.lateral.gait.temporal_frequency));
   if (setup.calibration_mode == "file") {
     const std::string path = find_config_file(setup.calibration_file);
@@ -161,8 +164,8 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
   }
   const control::ControllerParams& params = setup.params;
   calibration_file_ = setup.calibration_mode == "startup" ? setup.calibration_file : "";
-  state_timeout_ = p.get_double("state_timeout");
-  max_stamp_step_ = p.get_double("max_stamp_step");
+  state_timeout_ = setup.state_timeout;
+  max_stamp_step_ = setup.max_stamp_step;
   auto endpoints = std::make_unique<Endpoints>(*this);
   const auto n = static_cast<Eigen::Index>(params.module_count);
   endpoints->angles = Eigen::VectorXd::Zero(n);
@@ -295,24 +298,18 @@ std::string ControllerComponent::apply_gait(std::optional<control::Strategy> str
 std::string ControllerComponent::on_live_parameters(const std::map<std::string, ParameterValue>& changes) {
   std::lock_guard<std::mutex> guard(mutex_);
   if (!core_) return "the controller core is not built";
-  const auto& now = core_->params();
-  control::GaitParams lateral = now.lateral.gait, dorsal = now.dorsal.gait;
-  std::optional<control::Strategy> strategy;
-  for (const auto& [name, value] : changes) {
-    if (name == "strategy") {
-      strategy = control::strategy_from_string(std::get<std::string>(value));
-      continue;
-    }
-    const auto dot = name.find('.');
-    control::GaitParams& g = name.substr(0, dot) == "lateral" ? lateral : dorsal;
-    const std::string key = name.substr(dot + 1);
-    const double x = std::get<double>(value);
-    if (key == "amplitude") g.amplitude = x;
-    else if (key == "spatial_frequency") g.spatial_frequency = x;
-    else if (key == "temporal_frequency") g.temporal_frequency = x;
-    else if (key == "offset") g.offset = x;
-    else if (key == "phase") g.phase = x;
+  ControllerSettings settings;
+  settings.core = core_->params();
+  try {
+    controller_parameter_table().apply_live(changes, settings);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
   }
+  // Only a changed strategy resets the windows' modes (as a GaitCommand naming one does).
+  std::optional<control::Strategy> strategy;
+  if (settings.core.strategy != core_->params().strategy) strategy = settings.core.strategy;
+  const control::GaitParams& lateral = settings.core.lateral.gait;
+  const control::GaitParams& dorsal = settings.core.dorsal.gait;
   if (const auto why = apply_gait(strategy, lateral, dorsal); !why.empty()) return why;
   log_info("parameters applied live (strategy " + std::string(control::to_string(core_->params().strategy)) + ")");
   return {};

@@ -1,5 +1,7 @@
 #include "snake_dc/hal/hal_component.hpp"
 
+#include "snake_dc/hal/hal_settings.hpp"
+
 #include <chrono>
 #include <condition_variable>
 
@@ -36,17 +38,7 @@ struct HalComponent::Endpoints {
         diagnostics(c.participant(), topic_to_dds(c.resolve("hal_diagnostics")), QosProfile::sensor_data()) {}
 };
 
-ParameterDeclarations HalComponent::declare() {
-  ParameterDeclarations d;
-  d.add_string("calibration_file", "", "module calibration YAML; empty: default SEA snake of module_count modules");
-  d.add_int("module_count", 16, "modules when no calibration file is given").range(2.0, 256.0);
-  d.add_double("module_timeout", 0.25, "no module feedback for this long is a fault, s (wall clock)").range(0.001, 60.0);
-  d.add_double("command_lifetime", 0.1, "feedback unanswered by the controller this long gets a hold, s").range(0.001, 60.0);
-  d.add_double("configure_timeout", 2.0, "how long configure waits for the modules to answer, s").range(0.01, 600.0);
-  d.add_string("safe_mode", "hold", "what the modules do while inactive and after a fault").one_of({"hold", "limp"});
-  d.add_double("velocity_cutoff", 20.0, "joint velocity low-pass cutoff, Hz (0: unfiltered)").range(0.0, 10000.0);
-  return d;
-}
+ParameterDeclarations HalComponent::declare() { return hal_parameter_table().declarations(); }
 
 HalComponent::HalComponent(Options options, BusFactory bus_factory)
     : LifecycleNode(std::move(options), declare()), bus_factory_(std::move(bus_factory)) {
@@ -72,16 +64,15 @@ std::string HalComponent::status() const {
 }
 
 HalSetup hal_setup_from(const Parameters& p) {
+  const HalSettings settings = hal_parameter_table().read(p);
   HalSetup setup;
-  const std::string& file = p.get_string("calibration_file");
+  const std::string& file = settings.calibration_file;
   // Found like every other config file (the run folder, then the installed config/).
   const std::string found = file.empty() ? "" : runtime::find_config_file(file);
-  setup.calibration = file.empty() ? default_calibration(static_cast<int>(p.get_int("module_count")))
+  setup.calibration = file.empty() ? default_calibration(settings.module_count)
                                    : load_calibration(found.empty() ? file : found);
-  setup.params.module_timeout = p.get_double("module_timeout");
-  setup.params.command_lifetime = p.get_double("command_lifetime");
-  setup.params.velocity_cutoff_hz = p.get_double("velocity_cutoff");
-  setup.params.safe_mode = p.get_string("safe_mode") == "limp" ? modules::ModuleMode::kLimp : modules::ModuleMode::kHold;
+  setup.params = settings.core;
+  setup.configure_timeout = settings.configure_timeout;
   return setup;
 }
 
@@ -96,7 +87,7 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
   RobotCalibration calibration = setup.calibration;
   const HalParams params = setup.params;
   safe_mode_ = params.safe_mode;
-  configure_timeout_ = p.get_double("configure_timeout");
+  configure_timeout_ = setup.configure_timeout;
   {
     auto endpoints = std::make_unique<Endpoints>(*this);
     auto& names = endpoints->state_msg.name();

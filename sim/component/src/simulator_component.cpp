@@ -1,5 +1,7 @@
 #include "snake_dc/sim/simulator_component.hpp"
 
+#include "snake_dc/sim/simulator_settings.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -52,111 +54,44 @@ struct SimulatorComponent::Endpoints {
   snake_msgs::msg::ModuleFeedbackArray feedback_msg;
 };
 
-ParameterDeclarations SimulatorComponent::declare() {
-  ParameterDeclarations d;
-  d.add_string("world_file", "worlds/peg_array.yaml", "world YAML (config/worlds/*.yaml)");
-  d.add_string("robot_file", "robots/sea_snake.urdf", "robot URDF");
-  d.add_string("mode", "lockstep", "lockstep: one control period per command (deterministic); realtime: wall clock pace")
-      .one_of({"lockstep", "realtime"});
-  d.add_double("physics_step", 0.001, "DART time step, s").range(1e-5, 0.01);
-  d.add_double("control_period", 0.005, "module feedback period, s").range(1e-4, 1.0);
-  d.add_int("seed", -1, "world seed (-1: the world file's)").range(-1.0, 4294967295.0);
-  d.add_bool("random_start", false, "draw the start pose from the seed");
-  d.add_int("start_seed", -1, "seed of a random start pose (-1: the world file's)").range(-1.0, 4294967295.0);
-  d.add_double("pose_jitter", 0.0, "std of start position jitter, m").range(0.0, 1.0);
-  d.add_int("noise_seed", 0, "seed of noise and jitter (0: from the world seed)").range(0.0, 4294967295.0);
-  d.add_double("angle_noise", 0.0, "std of joint angle noise, rad").range(0.0, 1.0);
-  d.add_double("torque_noise", 0.0, "std of sensed torque noise, N·m").range(0.0, 10.0);
-  d.add_double("encoder_resolution", 0.0, "output encoder quantum, rad (0: ideal)").range(0.0, 1.0);
-  d.add_double("module_command_lifetime", SimParams{}.command_lifetime,
-               "s of sim time a module keeps its last command, then holds where it is (0: forever)")
-      .range(0.0, 1e6);
-  const modules::SeaActuatorParams actuator;
-  d.add_double("actuator.position_gain", actuator.position_gain, "Kp of each module's motor position loop, N·m/rad")
-      .range(0.1, 1e4);
-  d.add_double("actuator.velocity_gain", actuator.velocity_gain, "Kd of each module's motor position loop, N·m·s/rad")
-      .range(0.0, 1e3);
-  d.add_double("actuator.spring_stiffness", actuator.spring_stiffness, "series spring of each module, N·m/rad (the HAL's calibration must use the same)")
-      .range(0.1, 1e4);
-  d.add_double("actuator.max_velocity", actuator.max_velocity,
-               "each module's motor speed limit at the output, rad/s (0: none; the SEA Snake: 2.2089)")
-      .range(0.0, 100.0);
-  d.add_double("joint.damping", SimParams{}.joint_damping, "viscous friction at each output joint, N·m·s/rad")
-      .range(0.0, 100.0);
-  d.add_double("joint.friction", SimParams{}.joint_friction, "Coulomb friction at each output joint, N·m")
-      .range(0.0, 100.0);
-  d.add_double("torque_sensing.resolution", SimParams{}.torque_resolution, "quantum of the sensed torque, N·m (0: ideal)")
-      .range(0.0, 10.0);
-  d.add_double("torque_sensing.offset", SimParams{}.torque_offset,
-               "std of each module's constant torque zero offset, N·m (drawn once per module from the noise seed)")
-      .range(0.0, 10.0);
-  d.add_double("torque_sensing.thermal_drift", SimParams{}.torque_thermal_drift,
-               "torque offset per K of winding temperature above 25 deg C, N·m/K")
-      .range(-1.0, 1.0);
-  d.add_double("torque_sensing.hysteresis", SimParams{}.torque_hysteresis,
-               "play band of the sensed torque, N·m (it follows the true torque only beyond it)")
-      .range(0.0, 10.0);
-  d.add_double("contact.stiffness", SimParams{}.contact_stiffness, "3D worlds: normal spring per contact, N/m")
-      .range(1e3, 1e7);
-  d.add_double("contact.damping", SimParams{}.contact_damping, "3D worlds: normal damper per contact, N·s/m")
-      .range(0.0, 1e4);
-  d.add_double("ground_truth_period", 0.02, "ground truth period, s of sim time").range(0.001, 10.0);
-  d.add_double("idle_feedback_rate", 50.0, "feedback rate while paused, Hz (wall)").range(1.0, 1000.0);
-  d.add_string("latency_report", "", "write loop-latency statistics here on deactivate");
-  d.add_double("latency_warmup", 1.0, "sim time before loop latency counts (first cycles wake caches and discovery), s")
-      .range(0.0, 1e6);
-  return d;
-}
+ParameterDeclarations SimulatorComponent::declare() { return simulator_parameter_table().declarations(); }
 
 SimulatorComponent::SimulatorComponent(Options options) : LifecycleNode(std::move(options), declare()) { serve(); }
 SimulatorComponent::~SimulatorComponent() { stop(); }
 
 SimulationSetup simulation_setup_from(const Parameters& p) {
+  const SimulatorSettings settings = simulator_parameter_table().read(p);
   SimulationSetup setup;
-  const std::string world_file = find_config_file(p.get_string("world_file"));
-  const std::string robot_file = find_config_file(p.get_string("robot_file"));
-  if (world_file.empty()) throw std::runtime_error("parameter 'world_file': no such file '" + p.get_string("world_file") + "'");
-  if (robot_file.empty()) throw std::runtime_error("parameter 'robot_file': no such file '" + p.get_string("robot_file") + "'");
+  const std::string world_file = find_config_file(settings.world_file);
+  const std::string robot_file = find_config_file(settings.robot_file);
+  if (world_file.empty()) throw std::runtime_error("parameter 'world_file': no such file '" + settings.world_file + "'");
+  if (robot_file.empty()) throw std::runtime_error("parameter 'robot_file': no such file '" + settings.robot_file + "'");
   setup.world_file = world_file;
-  setup.control_period = p.get_double("control_period");
-  const double physics_step = p.get_double("physics_step");
+  setup.control_period = settings.control_period;
+  const double physics_step = settings.sim.physics_step;
   const double ratio = setup.control_period / physics_step;
   if (std::abs(ratio - std::round(ratio)) > 1e-6)
     throw std::runtime_error("parameter 'control_period': expected a whole multiple of physics_step (" +
                              std::to_string(physics_step) + " s), got " + std::to_string(setup.control_period) + " s");
   setup.steps_per_period = static_cast<int>(std::lround(ratio));
-  setup.ground_truth_period = p.get_double("ground_truth_period");
+  setup.ground_truth_period = settings.ground_truth_period;
   setup.world = load_world_config(world_file);
-  if (p.get_int("seed") >= 0) setup.world.seed = static_cast<std::uint64_t>(p.get_int("seed"));
-  if (p.get_bool("random_start")) setup.world.start.random = true;
-  if (p.get_int("start_seed") >= 0) setup.world.start.seed = static_cast<std::uint64_t>(p.get_int("start_seed"));
-  SimParams& params = setup.params;
-  params.robot_urdf = robot_file;
-  params.physics_step = physics_step;
-  params.pose_jitter = p.get_double("pose_jitter");
-  params.noise_seed = static_cast<std::uint64_t>(p.get_int("noise_seed"));
-  params.angle_noise = p.get_double("angle_noise");
-  params.torque_noise = p.get_double("torque_noise");
-  params.encoder_resolution = p.get_double("encoder_resolution");
-  params.command_lifetime = p.get_double("module_command_lifetime");
-  params.actuator.position_gain = p.get_double("actuator.position_gain");
-  params.actuator.velocity_gain = p.get_double("actuator.velocity_gain");
-  params.actuator.spring_stiffness = p.get_double("actuator.spring_stiffness");
-  params.actuator.max_velocity = p.get_double("actuator.max_velocity");
-  params.joint_damping = p.get_double("joint.damping");
-  params.joint_friction = p.get_double("joint.friction");
-  params.torque_resolution = p.get_double("torque_sensing.resolution");
-  params.torque_offset = p.get_double("torque_sensing.offset");
-  params.torque_thermal_drift = p.get_double("torque_sensing.thermal_drift");
-  params.torque_hysteresis = p.get_double("torque_sensing.hysteresis");
-  params.contact_stiffness = p.get_double("contact.stiffness");
-  params.contact_damping = p.get_double("contact.damping");
+  if (settings.seed >= 0) setup.world.seed = static_cast<std::uint64_t>(settings.seed);
+  if (settings.random_start) setup.world.start.random = true;
+  if (settings.start_seed >= 0) setup.world.start.seed = static_cast<std::uint64_t>(settings.start_seed);
+  setup.params = settings.sim;
+  setup.params.robot_urdf = robot_file;
+  setup.lockstep = settings.mode == "lockstep";
+  setup.idle_feedback_period = 1.0 / settings.idle_feedback_rate;
+  setup.latency_report = settings.latency_report;
+  setup.latency_warmup = settings.latency_warmup;
   return setup;
 }
 
 CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
+  SimulationSetup setup;
   try {
-    SimulationSetup setup = simulation_setup_from(p);
+    setup = simulation_setup_from(p);
     control_period_ = setup.control_period;
     steps_per_period_ = setup.steps_per_period;
     simulator_ = std::make_unique<SnakeSimulator>(setup.world, setup.params);
@@ -169,15 +104,15 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
     set_error(e.what());
     return CallbackReturn::kFailure;
   }
-  lockstep_ = p.get_string("mode") == "lockstep";
-  latency_report_ = p.get_string("latency_report");
-  latency_warmup_ = p.get_double("latency_warmup");
+  lockstep_ = setup.lockstep;
+  latency_report_ = setup.latency_report;
+  latency_warmup_ = setup.latency_warmup;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     latency_.restart(latency_warmup_);
   }
-  ground_truth_period_ = p.get_double("ground_truth_period");
-  idle_period_ = 1.0 / p.get_double("idle_feedback_rate");
+  ground_truth_period_ = setup.ground_truth_period;
+  idle_period_ = setup.idle_feedback_period;
   next_ground_truth_ = 0.0;
   endpoints_ = std::make_unique<Endpoints>(*this);
   endpoints_->commands = std::make_unique<Subscription<snake_msgs::msg::ModuleCommandArrayPubSubType>>(

@@ -47,14 +47,10 @@
 #include <vector>
 
 #include "snake_dc/control/directional_compliance_controller.hpp"
+#include "snake_dc/controller/controller_settings.hpp"
 #include "snake_dc/runtime/lifecycle_node.hpp"
 
 namespace snake_dc::controller {
-
-/// The controller's parameter declarations (defaults = control::ControllerParams defaults).
-runtime::ParameterDeclarations declare_controller_parameters();
-/// ControllerParams from validated runtime parameters (control::validate() still applies).
-control::ControllerParams controller_params_from(const runtime::Parameters& p);
 
 /// Everything the controller's parameters describe: the core's parameters, validated, and the
 /// friction calibration (a "file" calibration is read here).
@@ -63,6 +59,8 @@ struct ControllerSetup {
   std::string calibration_mode = "none";  ///< none | startup | file
   std::string calibration_file;           ///< as given (written after "startup" when set)
   double calibration_duration = 0.0;      ///< startup calibration, s of gait time
+  double state_timeout = 0.1;             ///< no joint state this long -> holding, s (wall clock)
+  double max_stamp_step = 1.0;            ///< largest forward jump of joint-state stamps taken, s
   double lateral_offset = 0.0, dorsal_offset = 0.0;  ///< read from the file for "file", rad
   /// Per-region offsets from the file (empty: the plane's offset for every region), rad.
   std::vector<double> lateral_region_offsets, dorsal_region_offsets;

@@ -43,6 +43,7 @@ namespace snake_dc::hal {
 struct HalSetup {
   RobotCalibration calibration;
   HalParams params;
+  double configure_timeout = 2.0;  ///< how long configure waits for the modules, s
 };
 
 /// Builds the setup from validated parameters (the component's and snake_experiment's one way).

@@ -4,6 +4,7 @@
 /// simulator (on the far side of the bus) produces and consumes them. Wire form: module_messages.hpp.
 
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 namespace snake_dc::modules {
@@ -21,6 +22,10 @@ struct RawFeedback {
 
 /// Module command modes (values are snake_msgs ModuleCommand MODE_*; a test checks them).
 enum class ModuleMode : std::uint8_t { kPosition = 0, kHold = 1, kLimp = 2 };
+/// "position", "hold" or "limp" (the HAL's safe_mode parameter names the last two).
+inline std::string_view to_string(ModuleMode mode) {
+  return mode == ModuleMode::kPosition ? "position" : mode == ModuleMode::kHold ? "hold" : "limp";
+}
 
 /// What a module is told, in its own frame.
 struct RawCommand {

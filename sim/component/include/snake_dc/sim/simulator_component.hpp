@@ -68,6 +68,10 @@ struct SimulationSetup {
   double control_period = 0.005;  ///< s between module feedbacks
   int steps_per_period = 5;     ///< physics steps per control period
   double ground_truth_period = 0.02;  ///< s of sim time
+  bool lockstep = true;               ///< one control period per answered feedback
+  double idle_feedback_period = 0.02;  ///< s (wall clock) between feedbacks while paused
+  std::string latency_report;         ///< file for loop-latency statistics ("" none)
+  double latency_warmup = 1.0;        ///< s of sim time before latency counts
 };
 
 /// Builds the setup from validated parameters (the component's and snake_experiment's one way).

@@ -1,0 +1,34 @@
+#pragma once
+/// The controller's settings and the one table that declares them as ROS 2 parameters.
+
+#include <string>
+
+#include "snake_dc/control/controller_params.hpp"
+#include "snake_dc/runtime/parameter_table.hpp"
+
+namespace snake_dc::controller {
+
+/// Everything the controller's parameters set: the core's parameters and the component's own.
+struct ControllerSettings {
+  control::ControllerParams core;
+  std::string friction_calibration = "startup";  ///< none | startup | file
+  double calibration_cycles = 3.0;               ///< gait cycles measured at startup
+  std::string calibration_file;  ///< friction offsets YAML: read for "file", written after "startup"
+  double state_timeout = 0.1;    ///< no joint state this long -> holding, s (wall clock)
+  double max_stamp_step = 1.0;   ///< largest forward jump of joint-state stamps taken, s
+};
+
+/// The parameters' defaults: the core's, with the dorsal plane still (the paper's rock pile: A0 = 0).
+ControllerSettings controller_defaults();
+
+/// Name, member, description (units), range and liveness of every controller parameter.
+const runtime::ParameterTable<ControllerSettings>& controller_parameter_table();
+
+/// The controller's parameter declarations (the table's, with controller_defaults()).
+runtime::ParameterDeclarations declare_controller_parameters();
+/// Settings from loaded parameters (control::validate() still applies to the core's).
+ControllerSettings controller_settings_from(const runtime::Parameters& p);
+/// The core's part of controller_settings_from().
+control::ControllerParams controller_params_from(const runtime::Parameters& p);
+
+}  // namespace snake_dc::controller

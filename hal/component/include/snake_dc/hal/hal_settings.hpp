@@ -1,0 +1,22 @@
+#pragma once
+/// The HAL's settings and the one table that declares them as ROS 2 parameters.
+
+#include <string>
+
+#include "snake_dc/hal/hal_core.hpp"
+#include "snake_dc/runtime/parameter_table.hpp"
+
+namespace snake_dc::hal {
+
+/// Everything the HAL's parameters set.
+struct HalSettings {
+  std::string calibration_file;  ///< module calibration YAML (empty: default SEA snake)
+  int module_count = 16;         ///< modules when no calibration file is given
+  HalParams core;                ///< timeouts, safe mode, velocity filter
+  double configure_timeout = 2.0;  ///< how long configure waits for the modules, s
+};
+
+/// Name, member, description (units), range and liveness of every HAL parameter.
+const runtime::ParameterTable<HalSettings>& hal_parameter_table();
+
+}  // namespace snake_dc::hal
