@@ -27,7 +27,8 @@ endfunction()
 snake_dc_add_test(test_control_core
   SOURCES control/test_activation_windows.cpp control/test_shape_admittance.cpp
           control/test_controller.cpp control/test_controller_params.cpp
-          control/test_body_regions.cpp control/test_joint_state_step.cpp
+          control/test_body_regions.cpp control/test_joint_state_step.cpp control/test_gait_transitions.cpp
+          control/test_teleop.cpp
   LIBS snake_dc::control_core LABELS core)
 # Own executable: it replaces the global operator new.
 snake_dc_add_test(test_control_step_allocation
@@ -106,6 +107,10 @@ if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_experiment SOURCES experiment/test_experiment.cpp experiment/test_study_folder.cpp
     LIBS snake_dc::experiment snake_dc::runtime nlohmann_json::nlohmann_json LABELS experiment TIMEOUT 300)
   add_dependencies(test_experiment snake_experiment snake_launch snake_sim snake_hal snake_controller)
+  # The gait library's signature motions on open 3D ground.
+  snake_dc_add_test(test_gait_signatures SOURCES experiment/test_gait_signatures.cpp LIBS snake_dc::runtime
+    LABELS experiment TIMEOUT 300)
+  add_dependencies(test_gait_signatures snake_experiment snake_launch snake_sim snake_hal snake_controller)
   # The 3D contact model's outcome against the LCP model it replaced (40 rock-pile trials).
   snake_dc_add_test(test_rock_pile_outcome SOURCES experiment/test_rock_pile_outcome.cpp LIBS snake_dc::runtime LABELS experiment
     TIMEOUT 900 RUN_SERIAL)

@@ -2,7 +2,7 @@
 snake_dc_add_library(launch SOURCES src/launch_spec.cpp src/component_executables.cpp src/run_summary.cpp src/run_recorder.cpp
           src/node_supervisor.cpp src/lifecycle_driver.cpp src/node_state_monitor.cpp src/bag_recorder.cpp
   PUBLIC_LIBS snake_dc::runtime Eigen3::Eigen
-  PRIVATE_LIBS snake_dc::yaml snake_dc::bag nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS snake_dc::yaml snake_dc::bag snake_dc::geometry nlohmann_json::nlohmann_json)
 add_executable(snake_launch snake_launch.cpp)
 target_link_libraries(snake_launch PRIVATE snake_dc::launch snake_dc::video snake_dc::sim snake_dc::hal snake_dc::controller snake_dc::warnings)
 # In build/tools, where it finds the component executables (../sim/component, ...) and plot_run.py.

@@ -129,6 +129,7 @@ std::vector<ParameterError> validate(const ControllerParams& params) {
     check.fail("window_slope", "expected a number in (0, 200] (1/body length), got " + format(params.window_slope));
   check.non_negative("window_margin", params.window_margin);
   check.positive("control_period", params.control_period);
+  check.positive("transition_rate", params.transition_rate);
   if (params.region_count < 1 || params.region_count > kMaxBodyRegions)
     check.fail("region_count", "expected an integer in [1, " + std::to_string(kMaxBodyRegions) + "], got " +
                                    std::to_string(params.region_count));

@@ -30,6 +30,7 @@ DirectionalComplianceController::DirectionalComplianceController(const Controlle
   if (auto errors = validate(params_); !errors.empty()) throw std::invalid_argument(describe(errors));
   const auto n = static_cast<Eigen::Index>(params_.module_count);
   setpoints_ = Eigen::VectorXd::Zero(n);
+  previous_setpoints_ = Eigen::VectorXd::Zero(n);
   used_torque_ = Eigen::VectorXd::Zero(n);
   configure_plane(Plane::kLateral);
   configure_plane(Plane::kDorsal);
@@ -92,6 +93,7 @@ void DirectionalComplianceController::reset() {
   }
   started_ = false;
   calibrating_ = false;
+  transitioning_ = false;
   last_time_ = 0.0;
   max_tracking_error_ = 0.0;
   used_torque_.setZero();
@@ -116,7 +118,19 @@ StepStatus DirectionalComplianceController::step(
     for (Eigen::Index joint : planes_[index(plane)].joints)
       used_torque_[joint] = soft_deadband(external_torque[joint], band);
   }
+  if (transitioning_) previous_setpoints_ = setpoints_;  // same size: no allocation
   for (Plane plane : {Plane::kLateral, Plane::kDorsal}) step_plane(plane, dt, dt_integrate, &joint_angles);
+  if (transitioning_) {
+    const double limit = params_.transition_rate * dt;
+    double behind = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double wanted = setpoints_[i] - previous_setpoints_[i];
+      const double taken = std::clamp(wanted, -limit, limit);
+      behind = std::max(behind, std::abs(wanted - taken));
+      setpoints_[i] = previous_setpoints_[i] + taken;
+    }
+    transitioning_ = behind > 0.0;
+  }
   started_ = true;
   last_time_ = time;
   return StepStatus::kOk;
@@ -273,6 +287,9 @@ std::vector<ParameterError> DirectionalComplianceController::set_gait(Plane plan
   if (!errors.empty()) return errors;
   const GaitParams old = params_.plane(plane).gait;
   params_ = candidate;
+  transitioning_ = transitioning_ || gait.amplitude != old.amplitude || gait.offset != old.offset ||
+                   gait.spatial_frequency != old.spatial_frequency || gait.phase != old.phase ||
+                   gait.temporal_frequency != old.temporal_frequency;
   if (gait.spatial_frequency != old.spatial_frequency || gait.phase != old.phase) {
     PlaneData& data = planes_[index(plane)];
     data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope,

@@ -16,6 +16,7 @@
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
+#include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "snake_msgs/msg/ControllerStatePubSubTypes.h"
 #include "snake_msgs/msg/GaitCommandPubSubTypes.h"
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
@@ -71,6 +72,7 @@ struct ControllerComponent::Endpoints {
   LifecyclePublisher<snake_msgs::msg::ControllerStatePubSubType> state;
   std::unique_ptr<Subscription<sensor_msgs::msg::JointStatePubSubType>> joint_states;
   std::unique_ptr<Subscription<snake_msgs::msg::GaitCommandPubSubType>> gait;
+  std::unique_ptr<Subscription<geometry_msgs::msg::TwistPubSubType>> cmd_vel;
   snake_msgs::msg::JointCommand command_msg;
   snake_msgs::msg::ControllerState state_msg;
   Eigen::VectorXd angles, torques;
@@ -85,6 +87,30 @@ ControllerSetup controller_setup_from(const Parameters& p) {
   const ControllerSettings settings = controller_settings_from(p);
   ControllerSetup setup;
   setup.params = settings.core;
+  setup.gaits = load_gait_library(settings.gait_file);
+  setup.gait = settings.gait;
+  setup.teleop = settings.teleop;
+  if (!setup.gait.empty()) {
+    const control::NamedGait* gait = setup.gaits.find(setup.gait);
+    if (!gait)
+      throw std::runtime_error("parameter 'gait': unknown gait '" + setup.gait + "' (known: " + setup.gaits.names() + ")");
+    if (const std::string why = control::why_not_runnable(*gait, setup.params); !why.empty())
+      throw std::runtime_error("parameter 'gait': " + why);
+    setup.params = control::with_gait(setup.params, *gait);
+  }
+  if (!setup.params.planar) {
+    const auto teleop_gait = [&](const std::string& name, const char* parameter) {
+      const control::NamedGait* gait = setup.gaits.find(name);
+      if (!gait)
+        throw std::runtime_error(std::string("parameter '") + parameter + "': unknown gait '" + name + "' (known: " +
+                                 setup.gaits.names() + ")");
+      if (const std::string why = control::why_not_runnable(*gait, setup.params); !why.empty())
+        throw std::runtime_error(std::string("parameter '") + parameter + "': " + why);
+      return *gait;
+    };
+    setup.sidewind_gait = teleop_gait(settings.sidewind_gait, "teleop.sidewind_gait");
+    setup.turn_gait = teleop_gait(settings.turn_gait, "teleop.turn_gait");
+  }
   const auto errors = control::validate(setup.params);
   if (!errors.empty()) {
     std::string text;
@@ -176,6 +202,13 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
     std::lock_guard<std::mutex> lock(mutex_);
     core_ = make_controller_core(setup);
     calibration_ = control::StartupCalibration(setup.calibration_duration);
+    gaits_ = setup.gaits;
+    gait_name_ = setup.gait;
+    teleop_params_ = setup.teleop;
+    sidewind_gait_ = setup.sidewind_gait;
+    turn_gait_ = setup.turn_gait;
+    teleop_.reset();
+    rejected_cmd_vel_ = 0;
     endpoints_ = std::move(endpoints);
   }
   // Readers are created outside mutex_: creating one matches the writers of this process, and a
@@ -212,6 +245,7 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
           resync_ = false;
         }
         const double gait_time = stamp - gait_offset_;
+        if (teleop_) drive_teleop(gait_time);
         const control::JointStateStepResult step = control::step_from_joint_state(
             *core_, calibration_, gait_time, js.position().data(), js.effort().data(), e.angles, e.torques);
         if (step.calibration_began)
@@ -242,6 +276,9 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
         st.gait_time(gait_time);
         st.holding(false);
         st.rejected_joint_states(rejected_.load());
+        st.gait(gait_name_);
+        st.teleop_motion(teleop_ ? control::to_string(teleop_->motion()) : "");
+        st.rejected_cmd_vel(rejected_cmd_vel_.load());
         fill_plane(*core_, Plane::kLateral, st.lateral());
         fill_plane(*core_, Plane::kDorsal, st.dorsal());
         for (std::size_t i = 0; i < n_modules; ++i) {
@@ -273,8 +310,13 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
           log_error("gait command refused: " + why);
           return;
         }
+        end_teleop("a gait command");
+        gait_name_.clear();
         log_info("gait command applied (strategy " + std::string(control::to_string(core_->params().strategy)) + ")");
       });
+  endpoints_->cmd_vel = std::make_unique<Subscription<geometry_msgs::msg::TwistPubSubType>>(
+      participant(), topic_to_dds(resolve("cmd_vel")), QosProfile::sensor_data(),
+      [this](const geometry_msgs::msg::Twist& t, const auto&) { on_cmd_vel(t.linear().x(), t.linear().y(), t.angular().z()); });
   watchdog_ = std::make_unique<RateLoop>(0.01, [this](double) { watchdog_tick(); });
   return CallbackReturn::kSuccess;
 }
@@ -305,14 +347,66 @@ std::string ControllerComponent::on_live_parameters(const std::map<std::string, 
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
+  const bool gait_named = settings.gait != gait_name_;
+  if (gait_named && !settings.gait.empty()) {
+    const control::NamedGait* gait = gaits_.find(settings.gait);
+    if (!gait) return "unknown gait '" + settings.gait + "' (known: " + gaits_.names() + ")";
+    if (const std::string why = control::why_not_runnable(*gait, settings.core); !why.empty()) return why;
+    settings.core = control::with_gait(settings.core, *gait);
+  }
   // Only a changed strategy resets the windows' modes (as a GaitCommand naming one does).
   std::optional<control::Strategy> strategy;
   if (settings.core.strategy != core_->params().strategy) strategy = settings.core.strategy;
   const control::GaitParams& lateral = settings.core.lateral.gait;
   const control::GaitParams& dorsal = settings.core.dorsal.gait;
   if (const auto why = apply_gait(strategy, lateral, dorsal); !why.empty()) return why;
+  end_teleop("a parameter change");
+  gait_name_ = settings.gait;
   log_info("parameters applied live (strategy " + std::string(control::to_string(core_->params().strategy)) + ")");
   return {};
+}
+
+void ControllerComponent::on_cmd_vel(double linear_x, double linear_y, double angular_z) {
+  std::lock_guard<std::mutex> guard(mutex_);
+  if (!core_ || state() != State::kActive) {
+    ++ignored_;
+    return;
+  }
+  if (!teleop_) {
+    control::NamedGait forward;
+    forward.name = gait_name_;
+    forward.lateral = core_->params().lateral.gait;
+    forward.dorsal = core_->params().dorsal.gait;
+    teleop_ = std::make_unique<control::Teleop>(teleop_params_, forward, sidewind_gait_, turn_gait_);
+  }
+  const std::string why = teleop_->command(last_gait_time_, {linear_x, linear_y, angular_z});
+  if (!why.empty()) {
+    if (rejected_cmd_vel_++ == 0 || !started_teleop_) log_warn("cmd_vel refused: " + why);
+    return;
+  }
+  if (!started_teleop_) log_info("cmd_vel: teleoperation drives the gait (a GaitCommand or gait parameter ends it)");
+  started_teleop_ = true;
+}
+
+void ControllerComponent::drive_teleop(double gait_time) {
+  const control::Teleop::Output out = teleop_->update(gait_time, gait_time - last_gait_time_);
+  const auto& now = core_->params();
+  auto same = [](const control::GaitParams& a, const control::GaitParams& b) {
+    return a.amplitude == b.amplitude && a.spatial_frequency == b.spatial_frequency &&
+           a.temporal_frequency == b.temporal_frequency && a.offset == b.offset && a.phase == b.phase;
+  };
+  if (same(out.lateral, now.lateral.gait) && (now.planar || same(out.dorsal, now.dorsal.gait))) return;
+  if (const std::string why = apply_gait(std::nullopt, out.lateral, out.dorsal); !why.empty()) {
+    log_error("teleop gait refused: " + why + "; teleoperation ends");
+    teleop_.reset();
+  }
+}
+
+void ControllerComponent::end_teleop(const std::string& by) {
+  if (!teleop_) return;
+  teleop_.reset();
+  started_teleop_ = false;
+  log_info(by + " ends teleoperation");
 }
 
 void ControllerComponent::watchdog_tick() {

@@ -69,6 +69,9 @@ Table make_table() {
   t.add_enum("exit_rule", [](auto& s) -> auto& { return s.core.exit_rule; },
              "DS return to NC: absition at zero, back inside the thresholds, or threshold as nominal in eq. 7",
              std::vector<ExitRule>{ExitRule::kZero, ExitRule::kThreshold, ExitRule::kSubstituted});
+  t.add("transition_rate", [](auto& s) -> auto& { return s.core.transition_rate; },
+        "largest set-point speed while a gait change blends in, rad/s (the SEA Snake's motor limit)")
+      .range(0.01, 100.0);
   add_plane(t, "lateral", &ControllerParams::lateral);
   add_plane(t, "dorsal", &ControllerParams::dorsal);
   t.add("friction_calibration", [](auto& s) -> auto& { return s.friction_calibration; },
@@ -82,6 +85,29 @@ Table make_table() {
   t.add("state_timeout", [](auto& s) -> auto& { return s.state_timeout; },
         "no joint state this long -> holding, s (wall)")
       .range(0.001, 60.0);
+  t.add("gait", [](auto& s) -> auto& { return s.gait; },
+        "a gait of gait_file by name; '' runs the lateral.* and dorsal.* parameters as given")
+      .changes_live();
+  t.add("gait_file", [](auto& s) -> auto& { return s.gait_file; }, "gait library YAML (config/gaits/*.yaml)");
+  t.add("cmd_vel_timeout", [](auto& s) -> auto& { return s.teleop.timeout; },
+        "no cmd_vel this long: the gait slows to a stop and the body straightens, s (gait clock)")
+      .range(0.01, 60.0);
+  t.add("teleop.max_linear", [](auto& s) -> auto& { return s.teleop.max_linear; },
+        "cmd_vel linear.x / linear.y that runs the gait at its full temporal frequency, m/s (beyond: refused)")
+      .range(1e-4, 10.0);
+  t.add("teleop.max_angular", [](auto& s) -> auto& { return s.teleop.max_angular; },
+        "cmd_vel angular.z of the full steering offset or turn-in-place speed, rad/s (beyond: refused)")
+      .range(1e-4, 10.0);
+  t.add("teleop.max_offset", [](auto& s) -> auto& { return s.teleop.max_offset; },
+        "lateral steering offset at full angular.z, rad")
+      .range(0.0, 1.0);
+  t.add("teleop.ramp_time", [](auto& s) -> auto& { return s.teleop.ramp_time; },
+        "time from a standstill to full speed and back, s")
+      .range(0.01, 60.0);
+  t.add("teleop.sidewind_gait", [](auto& s) -> auto& { return s.sidewind_gait; },
+        "the gait cmd_vel linear.y runs (needs planar: false)");
+  t.add("teleop.turn_gait", [](auto& s) -> auto& { return s.turn_gait; },
+        "the gait cmd_vel angular.z runs at linear.x = 0 (needs planar: false)");
   t.add("max_stamp_step", [](auto& s) -> auto& { return s.max_stamp_step; },
         "largest forward jump of joint-state stamps taken while stepping, s")
       .range(0.001, 3600.0);

@@ -19,7 +19,8 @@ std::string encode_trial_record(const TrialResult& r) {
     << r.mean_amplitude[0] << " " << r.mean_amplitude[1] << " " << r.rejected_commands << " " << r.sim_seconds << " "
     << r.wall_seconds << " " << r.self_contact_time << "\n";
   s << "body " << r.body.self_contact_episodes << " " << r.body.lift_time << " " << r.body.roll_peak << " "
-    << r.body.roll_mean << " " << r.body.amplitude_peak << "\n";
+    << r.body.roll_mean << " " << r.body.amplitude_peak << " " << r.body.heading_change << " " << r.body.roll_travel
+    << "\n";
   s << "trajectory " << r.trajectory.size() << "\n";
   for (const auto& p : r.trajectory) s << p.t << " " << p.x << " " << p.y << " " << p.z << "\n";
   s << "amplitude " << r.amplitude_trace.size() << "\n";
@@ -42,7 +43,7 @@ bool decode_trial_record(const std::string& first_line, std::istream& in, TrialR
       tag != "stats")
     return false;
   if (!(in >> tag >> r.body.self_contact_episodes >> r.body.lift_time >> r.body.roll_peak >> r.body.roll_mean >>
-        r.body.amplitude_peak) ||
+        r.body.amplitude_peak >> r.body.heading_change >> r.body.roll_travel) ||
       tag != "body")
     return false;
   std::size_t n = 0;

@@ -1,5 +1,7 @@
 #include "snake_dc/launch/run_recorder.hpp"
 
+#include "snake_dc/geometry/body_attitude.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -149,9 +151,8 @@ void RunRecorder::on_ground_truth(const snake_msgs::msg::BodyState& m) {
   for (const auto& p : m.link_poses()) ground_truth_ << "," << p.position().x() << "," << p.position().y();
   for (const auto& p : m.link_poses()) ground_truth_ << "," << p.position().z();
   for (const auto& p : m.link_poses()) {
-    // The link's roll: its lateral (y) axis' rise out of the ground plane, asin(R21), rad.
     const auto& q = p.orientation();
-    ground_truth_ << "," << std::asin(std::clamp(2.0 * (q.y() * q.z() + q.w() * q.x()), -1.0, 1.0));
+    ground_truth_ << "," << geometry::link_roll({q.x(), q.y(), q.z(), q.w()});
   }
   ground_truth_ << "\n";
 }

@@ -61,6 +61,10 @@ struct ControllerParams {
   AbsitionSource absition_source = AbsitionSource::kDesired;
   /// When a window in PDC/NDC returns to NC (Sec. III-C).
   ExitRule exit_rule = ExitRule::kZero;
+  /// Largest set-point speed while a gait change is blended in (set_gait), rad/s (> 0): the SEA
+  /// Snake's motor speed limit (params/sim_sea_snake_actuator.yaml), so no transition asks for a
+  /// step the joints cannot make. Outside transitions the set points pass unchanged.
+  double transition_rate = 2.2089;
   PlaneParams lateral;
   PlaneParams dorsal;
 

@@ -54,8 +54,13 @@ class DirectionalComplianceController {
   /// Switches strategy; windows keep their amplitudes, modes restart from NC under "ds".
   void set_strategy(Strategy strategy);
   /// Changes a plane's gait; returns the violations and changes nothing if there are any.
-  /// A0 and omega apply at once (phase-continuous); a new eta or phi re-creates the windows.
+  /// A0 and omega apply at once (phase-continuous); a new eta or phi re-creates the windows (their
+  /// compliance state restarts: the windows of one wave do not map onto another's). The set
+  /// points then move to the new gait's at most transition_rate per second each, until they
+  /// have caught up with it (in_transition()).
   std::vector<ParameterError> set_gait(Plane plane, const GaitParams& gait);
+  /// Whether set points are still being brought to the gait set by set_gait().
+  bool in_transition() const { return transitioning_; }
 
   /// Starts collecting the friction offset (windows run the strategy's resting mode, initial_mode():
   /// NC for nc and ds, PDC for pdc and ds_pdc; absitions stay zero).
@@ -102,10 +107,12 @@ class DirectionalComplianceController {
   ControllerParams params_;
   PlaneData planes_[kPlaneCount];
   Eigen::VectorXd setpoints_;
+  Eigen::VectorXd previous_setpoints_;  // the last step's, while transitioning_
   Eigen::VectorXd used_torque_;
   double last_time_ = 0.0;
   bool started_ = false;
   bool calibrating_ = false;
+  bool transitioning_ = false;
   double max_tracking_error_ = 0.0;
 };
 

@@ -48,6 +48,7 @@
 
 #include "snake_dc/control/directional_compliance_controller.hpp"
 #include "snake_dc/controller/controller_settings.hpp"
+#include "snake_dc/controller/gait_library_file.hpp"
 #include "snake_dc/runtime/lifecycle_node.hpp"
 
 namespace snake_dc::controller {
@@ -61,6 +62,11 @@ struct ControllerSetup {
   double calibration_duration = 0.0;      ///< startup calibration, s of gait time
   double state_timeout = 0.1;             ///< no joint state this long -> holding, s (wall clock)
   double max_stamp_step = 1.0;            ///< largest forward jump of joint-state stamps taken, s
+  control::GaitLibrary gaits;             ///< gait_file's gaits
+  std::string gait;                       ///< the named gait in params ("" none)
+  control::TeleopParams teleop;
+  /// The gaits cmd_vel's linear.y and turn in place run (absent when planar).
+  std::optional<control::NamedGait> sidewind_gait, turn_gait;
   double lateral_offset = 0.0, dorsal_offset = 0.0;  ///< read from the file for "file", rad
   /// Per-region offsets from the file (empty: the plane's offset for every region), rad.
   std::vector<double> lateral_region_offsets, dorsal_region_offsets;
@@ -88,6 +94,8 @@ class ControllerComponent : public runtime::LifecycleNode {
   bool holding() const { return holding_.load(); }
   /// Joint states that arrived while not active (not stepped, not answered).
   std::uint64_t ignored_joint_states() const { return ignored_.load(); }
+  /// cmd_vel messages refused (non-finite, beyond limits, a motion without a gait).
+  std::uint32_t rejected_cmd_vel() const { return rejected_cmd_vel_.load(); }
 
  protected:
   runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
@@ -102,6 +110,12 @@ class ControllerComponent : public runtime::LifecycleNode {
   /// Applies a gait (and strategy) after checking it whole; why not, or empty. Holds mutex_.
   std::string apply_gait(std::optional<control::Strategy> strategy, const control::GaitParams& lateral,
                          const control::GaitParams& dorsal);
+  /// A cmd_vel: checked and taken by the teleop (created on the first one), or refused and counted.
+  void on_cmd_vel(double linear_x, double linear_y, double angular_z);
+  /// Sets the teleop's gait for this step. Holds mutex_.
+  void drive_teleop(double gait_time);
+  /// Hands the gait back from teleop (a GaitCommand or a gait parameter); `by` is logged. Holds mutex_.
+  void end_teleop(const std::string& by);
 
   std::mutex mutex_;
   std::unique_ptr<control::DirectionalComplianceController> core_;
@@ -117,6 +131,14 @@ class ControllerComponent : public runtime::LifecycleNode {
   double gait_offset_ = 0.0;
   double last_gait_time_ = 0.0;
   bool resync_ = true;
+  // Gaits and teleoperation.
+  control::GaitLibrary gaits_;
+  std::string gait_name_;
+  control::TeleopParams teleop_params_;
+  std::optional<control::NamedGait> sidewind_gait_, turn_gait_;
+  std::unique_ptr<control::Teleop> teleop_;  // from the first cmd_vel taken
+  bool started_teleop_ = false;
+  std::atomic<std::uint32_t> rejected_cmd_vel_{0};
   // Friction calibration.
   std::string calibration_file_;
   control::StartupCalibration calibration_;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "snake_dc/control/controller_params.hpp"
+#include "snake_dc/control/teleop.hpp"
 #include "snake_dc/runtime/parameter_table.hpp"
 
 namespace snake_dc::controller {
@@ -16,6 +17,11 @@ struct ControllerSettings {
   std::string calibration_file;  ///< friction offsets YAML: read for "file", written after "startup"
   double state_timeout = 0.1;    ///< no joint state this long -> holding, s (wall clock)
   double max_stamp_step = 1.0;   ///< largest forward jump of joint-state stamps taken, s
+  std::string gait;              ///< a gait of gait_file by name ("": the plane parameters as given)
+  std::string gait_file = "gaits/sea_snake.yaml";  ///< the gait library
+  control::TeleopParams teleop;  ///< cmd_vel limits, deadman and ramps
+  std::string sidewind_gait = "sidewinding";        ///< what linear.y runs
+  std::string turn_gait = "differential_turning";   ///< what angular.z runs at linear.x = 0
 };
 
 /// The parameters' defaults: the core's, with the dorsal plane still (the paper's rock pile: A0 = 0).

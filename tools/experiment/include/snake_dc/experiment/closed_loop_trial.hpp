@@ -46,6 +46,8 @@ struct TrialResult {
     double roll_peak = 0;           ///< largest |roll| of any link, rad (a link's lateral axis out of the ground plane)
     double roll_mean = 0;           ///< |roll| averaged over links and time, rad
     double amplitude_peak = 0;      ///< largest lateral window amplitude on the body, rad
+    double heading_change = 0;      ///< the body's heading (geometry::body_heading), unwrapped end - start, rad (> 0: counter-clockwise)
+    double roll_travel = 0;         ///< the links' rotation about their long axes, unwrapped, mean of links, rad
   } body;
   double sim_seconds = 0;                   ///< simulated
   double wall_seconds = 0;
