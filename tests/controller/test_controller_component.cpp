@@ -13,6 +13,7 @@
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
+#include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "snake_msgs/msg/ControllerStatePubSubTypes.h"
 #include "snake_msgs/msg/GaitCommandPubSubTypes.h"
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
@@ -38,6 +39,9 @@ struct Rig {
   std::string last_strategy;
   std::set<std::string> strategies_seen;
   double last_nominal = 0.0;
+  std::string teleop_motion, gait;
+  std::uint32_t rejected_cmd_vel = 0;
+  double lateral_offset_setpoint_mean = 0.0;
 
   explicit Rig(std::vector<std::string> overrides = {"friction_calibration:=none"}) {
     node = std::make_unique<controller::ControllerComponent>(LifecycleNode::Options{"controller", ns, {}, overrides});
@@ -55,6 +59,9 @@ struct Rig {
           last_strategy = s.strategy();
           strategies_seen.insert(s.strategy());
           if (!s.lateral().windows().empty()) last_nominal = s.lateral().windows()[0].nominal_amplitude();
+          teleop_motion = s.teleop_motion();
+          gait = s.gait();
+          rejected_cmd_vel = s.rejected_cmd_vel();
         });
   }
   /// Whether a command answered the joint state stamped `t`.
@@ -205,4 +212,55 @@ TEST(ControllerComponent, CalibrationFileRoundTripsPerRegionOffsetsAndRefusesThe
     EXPECT_NE(std::string(e.what()).find("key 'lateral_regions': expected 2 offsets (region_count), got 3"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(ControllerComponent, CmdVelDrivesTheGaitRefusesBadTwistsAndTheDeadmanStops) {
+  Rig rig({"friction_calibration:=none", "gait:=paper_undulation"});
+  ASSERT_EQ(rig.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess);
+  ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
+  Publisher<geometry_msgs::msg::TwistPubSubType> cmd_vel(rig.peer, topic_to_dds(rig.ns + "/cmd_vel"),
+                                                         QosProfile::reliable_default());
+  ASSERT_TRUE(wait_until([&] { return cmd_vel.matched() > 0 && rig.states->matched() > 0; }));
+  const std::vector<double> zeros(16, 0.0);
+  double t = 0.0;
+  auto twist = [](double x, double z) {
+    geometry_msgs::msg::Twist m;
+    m.linear().x(x);
+    m.angular().z(z);
+    return m;
+  };
+  auto step_until = [&](const std::function<bool()>& done, const geometry_msgs::msg::Twist* send = nullptr) {
+    return wait_until([&] {
+      if (send) cmd_vel.publish(*send);
+      rig.send(t += 0.005, zeros, zeros);
+      std::lock_guard<std::mutex> lock(rig.m);
+      return done();
+    });
+  };
+  ASSERT_TRUE(step_until([&] { return rig.gait == "paper_undulation" && rig.teleop_motion.empty(); }));
+  const auto ahead = twist(0.025, 0.0);
+  ASSERT_TRUE(step_until([&] { return rig.teleop_motion == "forward"; }, &ahead));
+  // Refused and counted, never applied: NaN, beyond max_linear, turning in place on a planar robot.
+  const auto bad = twist(std::nan(""), 0.0), fast = twist(1.0, 0.0), spin = twist(0.0, 0.2);
+  cmd_vel.publish(bad);
+  cmd_vel.publish(fast);
+  cmd_vel.publish(spin);
+  ASSERT_TRUE(step_until([&] { return rig.rejected_cmd_vel >= 3u; }));
+  EXPECT_EQ(rig.node->rejected_cmd_vel(), 3u);
+  // No more cmd_vel: after cmd_vel_timeout (0.5 s of gait time) and the 1 s ramp the motion stops.
+  const double silent_from = t;
+  ASSERT_TRUE(step_until([&] { return rig.teleop_motion == "stopped"; }));
+  EXPECT_GE(t - silent_from, 0.5);
+  EXPECT_LT(t - silent_from, 0.5 + 1.0 + 0.1);
+}
+
+TEST(ControllerComponent, AnUnknownOrUnrunnableGaitIsRefusedWithTheKnownOnes) {
+  Rig unknown({"friction_calibration:=none", "gait:=moonwalk"});
+  EXPECT_EQ(unknown.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kFailure);
+  EXPECT_EQ(unknown.node->last_error(),
+            "parameter 'gait': unknown gait 'moonwalk' (known: paper_undulation, lateral_undulation, linear_progression, "
+            "sidewinding, rolling, rolling_helix, differential_turning, reversal_turning, slithering)");
+  Rig planar({"friction_calibration:=none", "gait:=sidewinding"});
+  EXPECT_EQ(planar.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kFailure);
+  EXPECT_EQ(planar.node->last_error(), "parameter 'gait': gait 'sidewinding' bends the dorsal plane: it needs planar: false");
 }

@@ -35,6 +35,7 @@
 #include "graph_discovery.hpp"
 #include "message_printers.hpp"
 #include "bag_play.hpp"
+#include "teleop_keyboard.hpp"
 #include "param_commands.hpp"
 #include "rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h"
 #include "security_keystore.hpp"
@@ -458,7 +459,18 @@ int main(int argc, char** argv) {
   create_enclave->add_option("keystore", keystore, "Keystore folder")->required();
   create_enclave->add_option("enclave", enclave, "Enclave name, e.g. /snake/controller")->required();
   create_enclave->add_flag("--read-only", read_only, "May subscribe to every topic, publish none");
+  snake_dc::snakectl::TeleopOptions teleop;
+  CLI::App* teleop_cmd = leaf(&app, "teleop", "Drive the snake from the keyboard (teleop_twist_keyboard's keys) on cmd_vel",
+                              {"teleop"});
+  teleop_cmd->add_option("--speed", teleop.speed, "Linear speed, m/s")->capture_default_str()->check(CLI::PositiveNumber);
+  teleop_cmd->add_option("--turn", teleop.turn, "Turn rate, rad/s")->capture_default_str()->check(CLI::PositiveNumber);
+  teleop_cmd->add_option("--rate", teleop.rate, "Twists per second")->capture_default_str()->check(CLI::Range(1.0, 1000.0));
+  teleop_cmd->add_option("--script", teleop.script, "Publish a steps file instead (teleop/figure_eight.yaml)");
   if (auto code = parse_command_line(app, argc, argv)) return *code;
+  if (!options.words.empty() && options.words[0] == "teleop") {
+    teleop.ns = options.ns;
+    return snake_dc::snakectl::run_teleop(teleop);
+  }
   if (!options.words.empty() && options.words[0] == "bag") return snake_dc::snakectl::play_bag(bag_file, play);
   if (!options.words.empty() && options.words[0] == "security")
     return snake_dc::snakectl::run_security_command(options.words[1], keystore, enclave, read_only);
