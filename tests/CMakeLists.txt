@@ -161,8 +161,8 @@ idlc_generate(TARGET ros2_wire_cyclonedds_sources FILES interop/ros2_wire_cyclon
 add_library(ros2_wire_cyclonedds STATIC)  # generated C, compiled without the project's warnings
 target_link_libraries(ros2_wire_cyclonedds PUBLIC ros2_wire_cyclonedds_sources CycloneDDS::ddsc)
 snake_dc_add_test(test_interop_cyclonedds SOURCES interop/test_cyclonedds_client.cpp
-  LIBS snake_dc::runtime ros2_wire_cyclonedds LABELS interop TIMEOUT 120)
-add_dependencies(test_interop_cyclonedds snake_controller)
+  LIBS snake_dc::runtime snake_dc::geometry ros2_wire_cyclonedds LABELS interop TIMEOUT 120)
+add_dependencies(test_interop_cyclonedds snake_controller snake_launch snake_sim snake_hal)
 snake_dc_add_test(test_interop_fastrtps SOURCES interop/test_fastrtps_client.cpp
   LIBS snake_dc::runtime LABELS interop TIMEOUT 120)
 add_dependencies(test_interop_fastrtps snake_controller snake_hal snake_sim)

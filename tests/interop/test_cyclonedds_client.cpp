@@ -7,6 +7,7 @@
 
 #include "../helpers/test_support.hpp"
 #include "cyclonedds_client.hpp"
+#include "../helpers/ground_truth_series.hpp"
 #include "snake_dc/runtime/dds_participant.hpp"
 
 using namespace snake_dc::test;
@@ -258,4 +259,33 @@ TEST_F(CycloneddsClient, FindsTheNodeWithItsEndpointsSetsParametersAndDrivesTheL
       },
       milliseconds(5000)));
   EXPECT_EQ(changed, (std::vector<std::pair<std::string, double>>{{"lateral.mass", 2.5}, {"lateral.amplitude", 0.6}}));
+}
+
+// A cmd_vel from Cyclone DDS (geometry_msgs/Twist as rmw_cyclonedds writes it, best effort as
+// teleop_twist_joy's default QoS allows) steers the simulated snake: ahead and left for 8 s of a
+// realtime run turns the body counter-clockwise.
+TEST(CycloneddsCmdVel, ATwistFromCycloneSteersTheSimulatedSnake) {
+  const std::string ns = unique("/cyclone_drive");
+  const fs::path out = fs::temp_directory_path() / fresh("cyclone_drive");
+  ChildProcess launch({built("tools/snake_launch"), source("config/launch/teleop_demo.yaml"), "--duration", "11",
+                       "--no-plots", "--no-video", "--no-bag", "--output", out.string(), "--namespace", ns});
+  CycloneParticipant participant(static_cast<dds_domainid_t>(snake_dc::runtime::domain_id_from_environment()));
+  const dds_entity_t topic = dds_create_topic(participant.get(), &geometry_msgs_msg_dds__Twist__desc,
+                                              ("rt" + ns + "/cmd_vel").c_str(), nullptr, nullptr);
+  const dds_entity_t writer = dds_create_writer(participant.get(), topic, nullptr, nullptr);
+  ASSERT_GE(writer, 0);
+  ASSERT_TRUE(wait_until([&] { return last_ground_truth_time(out) > 1.0; }, milliseconds(60000))) << launch.output();
+  const double from = last_ground_truth_time(out);
+  geometry_msgs_msg_dds__Twist_ twist{};
+  twist.linear.x = 0.05;
+  twist.angular.z = 0.5;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        dds_write(writer, &twist);
+        return last_ground_truth_time(out) > from + 8.0;
+      },
+      milliseconds(60000)));
+  ASSERT_EQ(launch.wait(milliseconds(60000)), 0) << launch.output();
+  EXPECT_GT(turned(headings(out), from + 1.0, from + 8.0), 0.5);  // measured ~1.2 rad
+  fs::remove_all(out);
 }
