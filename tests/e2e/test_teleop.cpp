@@ -58,7 +58,9 @@ TEST(Teleop, SnakectlTeleopInATerminalTurnsTheSnakeTheWayTheKeysSay) {
   ASSERT_EQ(launch.wait(std::chrono::seconds(60)), 0) << launch.output();
   const auto series = headings(out);
   // After the 1 s ramp the turn rate at full angular.z (offset 0.3 rad) is ~0.24 rad/s.
-  EXPECT_GT(turned(series, left_from, right_from), 0.5);
-  EXPECT_LT(turned(series, right_from + 0.5, series.back().first), -0.5);
+  const double left = turned(series, left_from, right_from), right = turned(series, right_from + 0.5, series.back().first);
+  std::printf("'u': %+.3f rad, 'o': %+.3f rad\n", left, right);
+  EXPECT_GT(left, 0.5);
+  EXPECT_LT(right, -0.5);
   fs::remove_all(out);
 }

@@ -286,6 +286,8 @@ TEST(CycloneddsCmdVel, ATwistFromCycloneSteersTheSimulatedSnake) {
       },
       milliseconds(60000)));
   ASSERT_EQ(launch.wait(milliseconds(60000)), 0) << launch.output();
-  EXPECT_GT(turned(headings(out), from + 1.0, from + 8.0), 0.5);  // measured ~1.2 rad
+  const double turn = turned(headings(out), from + 1.0, from + 8.0);
+  std::printf("turned %.3f rad counter-clockwise in 7 s\n", turn);
+  EXPECT_GT(turn, 0.5);
   fs::remove_all(out);
 }

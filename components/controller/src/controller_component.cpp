@@ -368,10 +368,7 @@ std::string ControllerComponent::on_live_parameters(const std::map<std::string, 
 
 void ControllerComponent::on_cmd_vel(double linear_x, double linear_y, double angular_z) {
   std::lock_guard<std::mutex> guard(mutex_);
-  if (!core_ || state() != State::kActive) {
-    ++ignored_;
-    return;
-  }
+  if (!core_ || state() != State::kActive) return;  // taken only while active
   if (!teleop_) {
     control::NamedGait forward;
     forward.name = gait_name_;

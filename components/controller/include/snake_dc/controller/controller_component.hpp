@@ -4,6 +4,8 @@
 /// Topics (relative names, resolved in the node's namespace, default /snake):
 ///   subscribes  joint_states      sensor_msgs/JointState (effort = SEA torque, N·m)
 ///               gait              snake_msgs/GaitCommand (reliable, transient local)
+///               cmd_vel           geometry_msgs/Twist (best effort: any writer matches): teleop
+///                                 (control/teleop.hpp; docs/gaits.md), from the first one taken
 ///   publishes   joint_commands    snake_msgs/JointCommand, stamped with the joint state it answers
 ///               controller_state  snake_msgs/ControllerState, every step
 /// The controller steps once per joint state (the HAL publishes one per module feedback), with
@@ -11,7 +13,8 @@
 /// Parameters: every field of control::ControllerParams under the same dotted names
 ///   (--print-parameters gives types, defaults and ranges):
 ///   strategy, planar, module_count, window_slope, window_margin, centralised, control_period,
-///   absition_frame, region_count, absition_source, exit_rule;
+///   absition_frame, region_count, absition_source, exit_rule, transition_rate (rad/s, 2.2089:
+///   the set points' speed while a gait change blends in);
 ///   lateral.* and dorsal.* (one set per plane): amplitude, spatial_frequency, temporal_frequency,
 ///   offset, phase, mass, damping, stiffness, amplitude_min, amplitude_max, threshold_lower,
 ///   threshold_upper, threshold_scale, torque_deadband, zero_amplitude_threshold; and
@@ -20,9 +23,13 @@
 ///   lateral_regions/dorsal_regions: read for "file", written after "startup" when set),
 ///   state_timeout (s, 0.1, wall clock), max_stamp_step (s, 1: a joint state stamped earlier than
 ///   the last step or further ahead is refused and counted; any jump is taken after activation
-///   or a hold); use_sim_time (every node).
+///   or a hold); gait (a gait of gait_file by name, "": the plane parameters as given),
+///   gait_file ("gaits/sea_snake.yaml"); cmd_vel_timeout (s of gait time, 0.5: the deadman),
+///   teleop.max_linear (m/s), teleop.max_angular (rad/s), teleop.max_offset (rad),
+///   teleop.ramp_time (s), teleop.sidewind_gait, teleop.turn_gait; use_sim_time (every node).
 ///   Live (set_parameters while inactive or active, applied at once as a GaitCommand would be):
-///   strategy and each plane's amplitude, spatial_frequency, temporal_frequency, offset, phase;
+///   strategy, gait and each plane's amplitude, spatial_frequency, temporal_frequency, offset, phase
+///   (each ends teleop, as a GaitCommand does);
 ///   the others are read at configure (parameter_services.hpp).
 /// Lifecycle:
 ///   configure   validate parameters (each violation names its parameter and range: FAILURE,
@@ -31,7 +38,8 @@
 ///               first activation runs the friction calibration when asked.
 ///   active      malformed joint states (wrong length, NaN, inf) are dropped and counted; no
 ///               joint state for state_timeout -> holding is reported (the HAL holds the
-///               modules), and the controller resumes when states return.
+///               modules), and the controller resumes when states return. cmd_vel is taken only
+///               here; refused ones (NaN, beyond limits, no gait for the motion) are counted.
 ///   deactivate  command output off: the HAL answers with its safe mode, the snake stops.
 /// Threads: the DDS listener thread steps the core on each joint state (under the component's
 /// mutex, publishing outside it); the watchdog (a RateLoop, every 10 ms of wall time) reports
