@@ -76,7 +76,7 @@ if(SNAKE_DC_BUILD_SIM)
 endif()
 
 snake_dc_add_test(test_controller_component SOURCES controller/test_controller_component.cpp
-  controller/test_gait_library_file.cpp
+  controller/test_gait_library_file.cpp controller/test_joy_mapping_file.cpp
   LIBS snake_dc::controller LABELS controller)
 if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_hal_with_simulator SOURCES hal/test_hal_with_simulator.cpp

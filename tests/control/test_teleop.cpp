@@ -113,3 +113,28 @@ TEST(Teleop, RefusesBadCommandsAndKeepsTheLastGoodOne) {
             "turning in place needs the dorsal plane (planar: false) and a turn-in-place gait");
   EXPECT_EQ(planar.command(0.0, {0.01, 0, 0.1}), "");  // steering while moving needs no dorsal plane
 }
+
+TEST(Teleop, AJoystickDrivesOnlyWhileItsEnableButtonIsHeld) {
+  const JoyMapping m;  // enable 4, linear_x axis 1, linear_y axis 2, angular_z axis 0
+  const TeleopParams limits = params();
+  const float axes[4] = {0.5f, 1.0f, -0.25f, 0.9f};
+  std::int32_t buttons[6] = {0, 0, 0, 0, 1, 0};
+  const auto c = joy_command(m, limits, axes, 4, buttons, 6);
+  ASSERT_TRUE(c);
+  EXPECT_DOUBLE_EQ(c->linear_x, 0.05);
+  EXPECT_DOUBLE_EQ(c->angular_z, 0.25);
+  EXPECT_DOUBLE_EQ(c->linear_y, -0.0125);
+  buttons[4] = 0;
+  EXPECT_FALSE(joy_command(m, limits, axes, 4, buttons, 6));  // released: nothing feeds the deadman
+  EXPECT_FALSE(joy_command(m, limits, axes, 4, buttons, 4));  // no such button in the message
+  buttons[4] = 1;
+  JoyMapping scaled = m;
+  scaled.scale_linear_x = 3.0;  // clamped to the limit, never beyond: the teleop would refuse it
+  EXPECT_DOUBLE_EQ(joy_command(scaled, limits, axes, 4, buttons, 6)->linear_x, 0.05);
+  const float nan_axes[2] = {0.0f, std::numeric_limits<float>::quiet_NaN()};
+  const auto bad = joy_command(m, limits, nan_axes, 2, buttons, 6);
+  ASSERT_TRUE(bad);
+  Teleop t(limits, kForward, kSide, kTurn);
+  EXPECT_EQ(t.command(0.0, *bad), "a non-finite velocity");  // refused downstream, as a Twist's NaN
+  EXPECT_EQ(joy_command(m, limits, nan_axes, 2, buttons, 6)->linear_y, 0.0);  // axis 2 absent: unused
+}

@@ -9,6 +9,7 @@
 
 #include "../helpers/test_support.hpp"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
+#include "sensor_msgs/msg/JoyPubSubTypes.h"
 #include "snake_dc/controller/controller_component.hpp"
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/subscription.hpp"
@@ -263,4 +264,39 @@ TEST(ControllerComponent, AnUnknownOrUnrunnableGaitIsRefusedWithTheKnownOnes) {
   Rig planar({"friction_calibration:=none", "gait:=sidewinding"});
   EXPECT_EQ(planar.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kFailure);
   EXPECT_EQ(planar.node->last_error(), "parameter 'gait': gait 'sidewinding' bends the dorsal plane: it needs planar: false");
+}
+
+TEST(ControllerComponent, AJoystickDrivesWhileTheEnableButtonIsHeld) {
+  Rig rig({"friction_calibration:=none", "gait:=paper_undulation"});
+  ASSERT_EQ(rig.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess);
+  ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
+  Publisher<sensor_msgs::msg::JoyPubSubType> joy(rig.peer, topic_to_dds(rig.ns + "/joy"), QosProfile::sensor_data());
+  ASSERT_TRUE(wait_until([&] { return joy.matched() > 0 && rig.states->matched() > 0; }));
+  const std::vector<double> zeros(16, 0.0);
+  double t = 0.0;
+  sensor_msgs::msg::Joy released;
+  released.axes({0.0f, 1.0f, 0.0f, 0.0f});  // left stick up
+  released.buttons({0, 0, 0, 0, 0, 0});
+  sensor_msgs::msg::Joy held = released;
+  held.buttons()[4] = 1;  // l_bumper
+  // Released: a stick pushed moves nothing (teleop never starts).
+  for (int k = 0; k < 50; ++k) {
+    joy.publish(released);
+    rig.send(t += 0.005, zeros, zeros);
+  }
+  ASSERT_TRUE(wait_until([&] {
+    rig.send(t += 0.005, zeros, zeros);
+    std::lock_guard<std::mutex> lock(rig.m);
+    return rig.gait == "paper_undulation";
+  }));
+  {
+    std::lock_guard<std::mutex> lock(rig.m);
+    EXPECT_EQ(rig.teleop_motion, "");
+  }
+  ASSERT_TRUE(wait_until([&] {
+    joy.publish(held);
+    rig.send(t += 0.005, zeros, zeros);
+    std::lock_guard<std::mutex> lock(rig.m);
+    return rig.teleop_motion == "forward";
+  }));
 }

@@ -19,6 +19,21 @@ std::string number(double x) {
 
 }  // namespace
 
+std::optional<TeleopCommand> joy_command(const JoyMapping& mapping, const TeleopParams& limits, const float* axes,
+                                         std::size_t axis_count, const std::int32_t* buttons, std::size_t button_count) {
+  const auto held = mapping.enable_button >= 0 && static_cast<std::size_t>(mapping.enable_button) < button_count &&
+                    buttons[mapping.enable_button] != 0;
+  if (!held) return std::nullopt;
+  auto axis = [&](int index, double scale, double limit) {
+    if (index < 0 || static_cast<std::size_t>(index) >= axis_count) return 0.0;
+    const double a = static_cast<double>(axes[index]);
+    return std::isfinite(a) ? std::clamp(a * scale, -1.0, 1.0) * limit : a;  // a NaN stays NaN: refused
+  };
+  return TeleopCommand{axis(mapping.axis_linear_x, mapping.scale_linear_x, limits.max_linear),
+                       axis(mapping.axis_linear_y, mapping.scale_linear_y, limits.max_linear),
+                       axis(mapping.axis_angular_z, mapping.scale_angular_z, limits.max_angular)};
+}
+
 const char* to_string(TeleopMotion motion) {
   switch (motion) {
     case TeleopMotion::kStopped: return "stopped";

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
+#include "sensor_msgs/msg/JoyPubSubTypes.h"
 #include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/lifecycle_publisher.hpp"
 #include "snake_dc/runtime/rate_loop.hpp"
@@ -73,6 +74,7 @@ struct ControllerComponent::Endpoints {
   std::unique_ptr<Subscription<sensor_msgs::msg::JointStatePubSubType>> joint_states;
   std::unique_ptr<Subscription<snake_msgs::msg::GaitCommandPubSubType>> gait;
   std::unique_ptr<Subscription<geometry_msgs::msg::TwistPubSubType>> cmd_vel;
+  std::unique_ptr<Subscription<sensor_msgs::msg::JoyPubSubType>> joy;
   snake_msgs::msg::JointCommand command_msg;
   snake_msgs::msg::ControllerState state_msg;
   Eigen::VectorXd angles, torques;
@@ -111,6 +113,7 @@ ControllerSetup controller_setup_from(const Parameters& p) {
     setup.sidewind_gait = teleop_gait(settings.sidewind_gait, "teleop.sidewind_gait");
     setup.turn_gait = teleop_gait(settings.turn_gait, "teleop.turn_gait");
   }
+  setup.joy = load_joy_mapping(settings.joy_file);
   const auto errors = control::validate(setup.params);
   if (!errors.empty()) {
     std::string text;
@@ -205,6 +208,7 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
     gaits_ = setup.gaits;
     gait_name_ = setup.gait;
     teleop_params_ = setup.teleop;
+    joy_mapping_ = setup.joy;
     sidewind_gait_ = setup.sidewind_gait;
     turn_gait_ = setup.turn_gait;
     teleop_.reset();
@@ -316,7 +320,16 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
       });
   endpoints_->cmd_vel = std::make_unique<Subscription<geometry_msgs::msg::TwistPubSubType>>(
       participant(), topic_to_dds(resolve("cmd_vel")), QosProfile::sensor_data(),
-      [this](const geometry_msgs::msg::Twist& t, const auto&) { on_cmd_vel(t.linear().x(), t.linear().y(), t.angular().z()); });
+      [this](const geometry_msgs::msg::Twist& t, const auto&) {
+        on_teleop_command({t.linear().x(), t.linear().y(), t.angular().z()});
+      });
+  endpoints_->joy = std::make_unique<Subscription<sensor_msgs::msg::JoyPubSubType>>(
+      participant(), topic_to_dds(resolve("joy")), QosProfile::sensor_data(),
+      [this](const sensor_msgs::msg::Joy& j, const auto&) {
+        const auto c = control::joy_command(joy_mapping_, teleop_params_, j.axes().data(), j.axes().size(),
+                                            j.buttons().data(), j.buttons().size());
+        if (c) on_teleop_command(*c);
+      });
   watchdog_ = std::make_unique<RateLoop>(0.01, [this](double) { watchdog_tick(); });
   return CallbackReturn::kSuccess;
 }
@@ -366,7 +379,7 @@ std::string ControllerComponent::on_live_parameters(const std::map<std::string, 
   return {};
 }
 
-void ControllerComponent::on_cmd_vel(double linear_x, double linear_y, double angular_z) {
+void ControllerComponent::on_teleop_command(const control::TeleopCommand& command) {
   std::lock_guard<std::mutex> guard(mutex_);
   if (!core_ || state() != State::kActive) return;  // taken only while active
   if (!teleop_) {
@@ -376,7 +389,7 @@ void ControllerComponent::on_cmd_vel(double linear_x, double linear_y, double an
     forward.dorsal = core_->params().dorsal.gait;
     teleop_ = std::make_unique<control::Teleop>(teleop_params_, forward, sidewind_gait_, turn_gait_);
   }
-  const std::string why = teleop_->command(last_gait_time_, {linear_x, linear_y, angular_z});
+  const std::string why = teleop_->command(last_gait_time_, command);
   if (!why.empty()) {
     if (rejected_cmd_vel_++ == 0 || !started_teleop_) log_warn("cmd_vel refused: " + why);
     return;

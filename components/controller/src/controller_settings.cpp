@@ -108,6 +108,8 @@ Table make_table() {
         "the gait cmd_vel linear.y runs (needs planar: false)");
   t.add("teleop.turn_gait", [](auto& s) -> auto& { return s.turn_gait; },
         "the gait cmd_vel angular.z runs at linear.x = 0 (needs planar: false)");
+  t.add("joy_file", [](auto& s) -> auto& { return s.joy_file; },
+        "joystick mapping YAML for joy (config/teleop/joy_*.yaml): axes -> cmd_vel, the enable button");
   t.add("max_stamp_step", [](auto& s) -> auto& { return s.max_stamp_step; },
         "largest forward jump of joint-state stamps taken while stepping, s")
       .range(0.001, 3600.0);

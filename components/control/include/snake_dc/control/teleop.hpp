@@ -15,6 +15,8 @@
 /// body together: no freeze in a bent shape. A change of motion (forward, sidewind, turn) ramps
 /// to a straight standstill first and grows the new gait from there, so no gait change jumps.
 
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -36,6 +38,19 @@ struct TeleopCommand {
   double linear_y = 0.0;
   double angular_z = 0.0;
 };
+
+/// Which joystick axes drive which velocity, and the button that must be held (teleop_twist_joy's
+/// enable_button). An axis index < 0 is unused. Scales multiply max_linear / max_angular.
+struct JoyMapping {
+  int enable_button = 4;
+  int axis_linear_x = 1, axis_linear_y = 2, axis_angular_z = 0;
+  double scale_linear_x = 1.0, scale_linear_y = 1.0, scale_angular_z = 1.0;
+};
+
+/// The command a Joy message asks for: axes (-1..1, clamped) x scale x the limits; nullopt while the
+/// enable button is not held (or the message lacks it): then nothing feeds the deadman.
+std::optional<TeleopCommand> joy_command(const JoyMapping& mapping, const TeleopParams& limits, const float* axes,
+                                         std::size_t axis_count, const std::int32_t* buttons, std::size_t button_count);
 
 enum class TeleopMotion { kStopped, kForward, kSidewind, kTurnInPlace };
 /// "stopped", "forward", "sidewind", "turn_in_place".

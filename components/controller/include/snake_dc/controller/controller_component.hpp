@@ -6,6 +6,8 @@
 ///               gait              snake_msgs/GaitCommand (reliable, transient local)
 ///               cmd_vel           geometry_msgs/Twist (best effort: any writer matches): teleop
 ///                                 (control/teleop.hpp; docs/gaits.md), from the first one taken
+///               joy               sensor_msgs/Joy: the same through joy_file's mapping while
+///                                 its enable button is held
 ///   publishes   joint_commands    snake_msgs/JointCommand, stamped with the joint state it answers
 ///               controller_state  snake_msgs/ControllerState, every step
 /// The controller steps once per joint state (the HAL publishes one per module feedback), with
@@ -26,7 +28,8 @@
 ///   or a hold); gait (a gait of gait_file by name, "": the plane parameters as given),
 ///   gait_file ("gaits/sea_snake.yaml"); cmd_vel_timeout (s of gait time, 0.5: the deadman),
 ///   teleop.max_linear (m/s), teleop.max_angular (rad/s), teleop.max_offset (rad),
-///   teleop.ramp_time (s), teleop.sidewind_gait, teleop.turn_gait; use_sim_time (every node).
+///   teleop.ramp_time (s), teleop.sidewind_gait, teleop.turn_gait, joy_file
+///   ("teleop/joy_logitech_dual_action.yaml"); use_sim_time (every node).
 ///   Live (set_parameters while inactive or active, applied at once as a GaitCommand would be):
 ///   strategy, gait and each plane's amplitude, spatial_frequency, temporal_frequency, offset, phase
 ///   (each ends teleop, as a GaitCommand does);
@@ -57,6 +60,7 @@
 #include "snake_dc/control/directional_compliance_controller.hpp"
 #include "snake_dc/controller/controller_settings.hpp"
 #include "snake_dc/controller/gait_library_file.hpp"
+#include "snake_dc/controller/joy_mapping_file.hpp"
 #include "snake_dc/runtime/lifecycle_node.hpp"
 
 namespace snake_dc::controller {
@@ -75,6 +79,7 @@ struct ControllerSetup {
   control::TeleopParams teleop;
   /// The gaits cmd_vel's linear.y and turn in place run (absent when planar).
   std::optional<control::NamedGait> sidewind_gait, turn_gait;
+  control::JoyMapping joy;                ///< joy_file's mapping
   double lateral_offset = 0.0, dorsal_offset = 0.0;  ///< read from the file for "file", rad
   /// Per-region offsets from the file (empty: the plane's offset for every region), rad.
   std::vector<double> lateral_region_offsets, dorsal_region_offsets;
@@ -118,8 +123,9 @@ class ControllerComponent : public runtime::LifecycleNode {
   /// Applies a gait (and strategy) after checking it whole; why not, or empty. Holds mutex_.
   std::string apply_gait(std::optional<control::Strategy> strategy, const control::GaitParams& lateral,
                          const control::GaitParams& dorsal);
-  /// A cmd_vel: checked and taken by the teleop (created on the first one), or refused and counted.
-  void on_cmd_vel(double linear_x, double linear_y, double angular_z);
+  /// A cmd_vel (or a joystick's): checked and taken by the teleop (created on the first one), or
+  /// refused and counted.
+  void on_teleop_command(const control::TeleopCommand& command);
   /// Sets the teleop's gait for this step. Holds mutex_.
   void drive_teleop(double gait_time);
   /// Hands the gait back from teleop (a GaitCommand or a gait parameter); `by` is logged. Holds mutex_.
@@ -143,6 +149,7 @@ class ControllerComponent : public runtime::LifecycleNode {
   control::GaitLibrary gaits_;
   std::string gait_name_;
   control::TeleopParams teleop_params_;
+  control::JoyMapping joy_mapping_;
   std::optional<control::NamedGait> sidewind_gait_, turn_gait_;
   std::unique_ptr<control::Teleop> teleop_;  // from the first cmd_vel taken
   bool started_teleop_ = false;

@@ -22,6 +22,7 @@ struct ControllerSettings {
   control::TeleopParams teleop;  ///< cmd_vel limits, deadman and ramps
   std::string sidewind_gait = "sidewinding";        ///< what linear.y runs
   std::string turn_gait = "differential_turning";   ///< what angular.z runs at linear.x = 0
+  std::string joy_file = "teleop/joy_logitech_dual_action.yaml";  ///< joystick axes -> cmd_vel
 };
 
 /// The parameters' defaults: the core's, with the dorsal plane still (the paper's rock pile: A0 = 0).
