@@ -61,9 +61,10 @@ void percentile_harness() {
     std::sort(v.begin(), v.end());
     return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
   };
-  std::printf("control step (16 modules, both planes, ds), %d steps: median %.0f ns, p99 %.0f ns, max %.0f ns "
-              "(clock overhead median %.0f ns, included)\n",
-              kSteps, pct(ns, 0.5), pct(ns, 0.99), pct(ns, 1.0), pct(overhead, 0.5));
+  std::printf(
+      "control step (16 modules, both planes, ds), %d steps: median %.0f ns, p99 %.0f ns, max %.0f ns "
+      "(clock overhead median %.0f ns, included)\n",
+      kSteps, pct(ns, 0.5), pct(ns, 0.99), pct(ns, 1.0), pct(overhead, 0.5));
 }
 
 }  // namespace

@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
   app.add_option("worlds", worlds, "World files")->required()->check(CLI::ExistingFile);
   if (auto code = runtime::parse_command_line(app, argc, argv)) return *code;
   const char* urdf = std::getenv("SNAKE_DC_URDF");
-  std::printf("%-14s %8s %8s %8s %10s %10s %9s\n", "world", "RTF med", "RTF min", "RTF max", "steps/s",
-              "moved [m]", "contacts");
+  std::printf("%-14s %8s %8s %8s %10s %10s %9s\n", "world", "RTF med", "RTF min", "RTF max", "steps/s", "moved [m]",
+              "contacts");
   for (const auto& path : worlds) {
     const auto world = sim::load_world_config(path);
     std::vector<double> rtf;
@@ -48,8 +48,8 @@ int main(int argc, char** argv) {
       moved = (simulator.body().geometric_center - start).head<2>().norm();
     }
     std::sort(rtf.begin(), rtf.end());
-    std::printf("%-14s %8.1f %8.1f %8.1f %10.0f %10.3f %9zu\n", world.name.c_str(), rtf[rtf.size() / 2],
-                rtf.front(), rtf.back(), rtf[rtf.size() / 2] / 0.001, moved, contacts);
+    std::printf("%-14s %8.1f %8.1f %8.1f %10.0f %10.3f %9zu\n", world.name.c_str(), rtf[rtf.size() / 2], rtf.front(),
+                rtf.back(), rtf[rtf.size() / 2] / 0.001, moved, contacts);
   }
   return 0;
 }

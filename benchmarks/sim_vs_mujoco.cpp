@@ -54,8 +54,8 @@ std::string mujoco_scene(const sim::WorldConfig& world, const std::vector<sim::O
     if (o.radius > 0) {
       // Pegs: cylinders standing on the floor in 3D (as ../shared/anchors/mujoco/make_peg_array_3d.py),
       // capsules for the planar field (the body cannot reach a top there).
-      x << "<geom type=\"" << (world.physics == sim::Physics::k3d ? "cylinder" : "capsule") << "\" size=\"" << o.radius << " " << o.z << "\" pos=\"" << o.x << " " << o.y << " " << o.z
-        << "\"/>";
+      x << "<geom type=\"" << (world.physics == sim::Physics::k3d ? "cylinder" : "capsule") << "\" size=\"" << o.radius
+        << " " << o.z << "\" pos=\"" << o.x << " " << o.y << " " << o.z << "\"/>";
     } else {
       const Eigen::Quaterniond q(Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()) *
                                  Eigen::AngleAxisd(o.pitch, Eigen::Vector3d::UnitY()) *
@@ -150,8 +150,8 @@ int main(int argc, char** argv) {
   app.add_option("--robot", robot, "Our robot model")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("worlds", worlds, "World files")->required()->check(CLI::ExistingFile);
   if (auto code = runtime::parse_command_line(app, argc, argv)) return *code;
-  std::printf("%-22s %-8s %8s %8s %8s %10s %10s %9s\n", "world", "engine", "RTF med", "RTF min", "RTF max",
-              "step med", "step p99", "contacts");
+  std::printf("%-22s %-8s %8s %8s %8s %10s %10s %9s\n", "world", "engine", "RTF med", "RTF min", "RTF max", "step med",
+              "step p99", "contacts");
   for (const auto& path : worlds) {
     const auto world = sim::load_world_config(path);
     sim::SimParams params;
@@ -160,7 +160,8 @@ int main(int argc, char** argv) {
     std::string xml_file;
     {
       sim::SnakeSimulator placed(world, params);  // the start pose our simulator draws
-      const double height = world.terrain != sim::Terrain::kRockPile ? kRadius + 0.001 : world.rocks.size_max + kRadius + 0.01;
+      const double height =
+          world.terrain != sim::Terrain::kRockPile ? kRadius + 0.001 : world.rocks.size_max + kRadius + 0.01;
       xml_file = (fs::temp_directory_path() / ("sim_vs_mujoco_" + world.name + ".xml")).string();
       std::ofstream(xml_file) << mujoco_scene(world, placed.obstacles(), placed.start(), height);
     }
@@ -181,10 +182,12 @@ int main(int argc, char** argv) {
       }
       std::sort(rtf.begin(), rtf.end());
       median_rtf[e] = rtf[rtf.size() / 2];
-      std::printf("%-22s %-8s %8.1f %8.1f %8.1f %8.1f us %7.1f us %9.1f\n", world.name.c_str(), e == 0 ? "snake_dc" : "mujoco",
-                  median_rtf[e], rtf.front(), rtf.back(), quantile(steps, 0.5), quantile(steps, 0.99), contacts);
+      std::printf("%-22s %-8s %8.1f %8.1f %8.1f %8.1f us %7.1f us %9.1f\n", world.name.c_str(),
+                  e == 0 ? "snake_dc" : "mujoco", median_rtf[e], rtf.front(), rtf.back(), quantile(steps, 0.5),
+                  quantile(steps, 0.99), contacts);
     }
-    std::printf("%-22s ratio of median RTFs (snake_dc / mujoco): %.2fx\n", world.name.c_str(), median_rtf[0] / median_rtf[1]);
+    std::printf("%-22s ratio of median RTFs (snake_dc / mujoco): %.2fx\n", world.name.c_str(),
+                median_rtf[0] / median_rtf[1]);
     std::fflush(stdout);
   }
   return 0;

@@ -41,7 +41,8 @@ bool names(const std::string& comment, const std::string& parameter) {
 
 TEST(ComponentHeaders, FollowTheTemplateAndNameEveryDeclaredParameter) {
   const std::vector<std::pair<std::string, std::string>> components = {
-      {"components/controller/snake_controller", "components/controller/include/snake_dc/controller/controller_component.hpp"},
+      {"components/controller/snake_controller",
+       "components/controller/include/snake_dc/controller/controller_component.hpp"},
       {"hal/component/snake_hal", "hal/component/include/snake_dc/hal/hal_component.hpp"},
       {"sim/component/snake_sim", "sim/component/include/snake_dc/sim/simulator_component.hpp"},
   };

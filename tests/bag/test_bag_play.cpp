@@ -29,7 +29,8 @@ TEST(BagPlay, ReplayRecordedAgainGivesTheSameSamplesAtTheRecordedTimes) {
     bag::McapWriter w(original);
     const auto js_schema = w.add_schema("sensor_msgs/msg/JointState", "ros2msg",
                                         *interfaces::ros2_message_definition("sensor_msgs/msg/JointState"));
-    const auto note_schema = w.add_schema("std_msgs/msg/String", "ros2msg", *interfaces::ros2_message_definition("std_msgs/msg/String"));
+    const auto note_schema =
+        w.add_schema("std_msgs/msg/String", "ros2msg", *interfaces::ros2_message_definition("std_msgs/msg/String"));
     const auto js = w.add_channel(js_schema, ns + "/joint_states", "cdr", {{"offered_qos_profiles", reliable}});
     const auto note = w.add_channel(note_schema, ns + "/note", "cdr", {{"offered_qos_profiles", reliable}});
     for (int i = 0; i < 100; ++i) {
@@ -48,8 +49,8 @@ TEST(BagPlay, ReplayRecordedAgainGivesTheSameSamplesAtTheRecordedTimes) {
   {
     launch::BagRecorder recorder(replay, {ns + "/joint_states", ns + "/note", "/clock"});
     std::string out;
-    ASSERT_EQ(run_command({built("tools/snakectl"), "bag", "play", original, "--rate", "4", "--clock", "--delay", "2"}, out,
-                          std::chrono::milliseconds(30000)),
+    ASSERT_EQ(run_command({built("tools/snakectl"), "bag", "play", original, "--rate", "4", "--clock", "--delay", "2"},
+                          out, std::chrono::milliseconds(30000)),
               0)
         << out;
     EXPECT_NE(out.find("playing " + ns + "/joint_states [sensor_msgs/msg/JointState]"), std::string::npos) << out;

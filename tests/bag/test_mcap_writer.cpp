@@ -110,7 +110,8 @@ TEST(McapWriter, AnUnfinishedOrDamagedFileIsRefusedNamingIt) {
   ASSERT_EQ(bytes[49], 0x06);
   bytes[49 + 9 + 44 + 20] ^= 0xFF;
   const std::string damaged = path + ".damaged";
-  std::ofstream(damaged, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(damaged, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   EXPECT_THROW(read_mcap(damaged), std::runtime_error);
 }
 

@@ -13,7 +13,7 @@ using Eigen::VectorXd;
 namespace {
 
 constexpr double kPhase = M_PI - 2.0 * M_PI * 7.0 / 15.0;  // node 1 at s = 7/15
-constexpr double kLeak = 2e-3;                              // relative, see below
+constexpr double kLeak = 2e-3;                             // relative, see below
 
 // Two regions of half a body; standing windows (omega 0, eta 2 pi) with sharp edges (slope 200)
 // and a phase that puts the wave nodes at s = 7/15 and 29/30, midway between lateral joints
@@ -125,7 +125,8 @@ TEST(BodyRegions, DynamicalSystemSwitchesOnlyTheWindowsOfTheObstructedRegion) {
   // Released: NDC lets the amplitude fall back to A0, so the absition returns to zero and the
   // region to NC (exit rule "zero").
   run_for(c, t, 60.0, VectorXd::Zero(p.module_count));
-  EXPECT_EQ(c.region(Plane::kLateral, 1).mode, ComplianceMode::kNegative) << "NDC holds while the absition stays above 0";
+  EXPECT_EQ(c.region(Plane::kLateral, 1).mode, ComplianceMode::kNegative)
+      << "NDC holds while the absition stays above 0";
   EXPECT_GT(c.region(Plane::kLateral, 1).absition, 0.0);
 }
 
@@ -215,7 +216,8 @@ TEST(BodyRegions, MeasuredSourceFitsTheAmplitudeTheJointsReached) {
     DirectionalComplianceController c(p);
     const double a0 = p.lateral.gait.amplitude, d = -0.2;
     VectorXd q = VectorXd::Zero(p.module_count);
-    for (int i = 0; i < p.module_count; i += 2) q[i] = (a0 + d) * sin_psi(static_cast<double>(i) / (p.module_count - 1));
+    for (int i = 0; i < p.module_count; i += 2)
+      q[i] = (a0 + d) * sin_psi(static_cast<double>(i) / (p.module_count - 1));
     const VectorXd tau = VectorXd::Zero(p.module_count);
     double t = 0.0;
     for (int k = 0; k < 2000; ++k) {  // 10 s
@@ -237,5 +239,6 @@ TEST(BodyRegions, MeasuredSourceFitsTheAmplitudeTheJointsReached) {
   const auto errors = validate(window);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].parameter, "absition_source");
-  EXPECT_EQ(errors[0].message, "expected 'desired' with absition_frame 'window' ('measured' is kept per body region), got 'measured'");
+  EXPECT_EQ(errors[0].message,
+            "expected 'desired' with absition_frame 'window' ('measured' is kept per body region), got 'measured'");
 }

@@ -57,8 +57,7 @@ TEST(Controller, ZeroTorqueGivesExactSerpenoidAndNominalAmplitude) {
         const GaitParams& g = params.plane(plane).gait;
         const double expected =
             moving ? serpenoid_angle(g.offset, g.amplitude,
-                                     wave_phase(g.spatial_frequency, body_s(i, n),
-                                                g.temporal_frequency * t, g.phase))
+                                     wave_phase(g.spatial_frequency, body_s(i, n), g.temporal_frequency * t, g.phase))
                    : 0.0;
         ASSERT_NEAR(c.setpoints()[i], expected, 1e-12) << "joint " << i << " t " << t;
       }
@@ -99,8 +98,7 @@ TEST(Controller, JacobianMatchesFiniteDifferenceOfShape) {
       windows[j].amplitude = a - h;
       const double minus = theta(s);
       windows[j].amplitude = a;
-      EXPECT_NEAR((plus - minus) / (2.0 * h), amplitude_jacobian(w[j], wave_phase(eta, s, 0.8, phi)),
-                  1e-8);
+      EXPECT_NEAR((plus - minus) / (2.0 * h), amplitude_jacobian(w[j], wave_phase(eta, s, 0.8, phi)), 1e-8);
     }
   }
 }
@@ -110,12 +108,8 @@ TEST(Controller, TorquePushingJointsOutwardAlongTheWaveRaisesAmplitude) {
   auto params = planar_params();
   params.strategy = Strategy::kNominal;
   DirectionalComplianceController outward(params), inward(params);
-  run(outward, 0.0, 2.0, [&](double, int i) {
-    return 0.5 * std::copysign(1.0, outward.setpoints()[i]);
-  });
-  run(inward, 0.0, 2.0, [&](double, int i) {
-    return -0.5 * std::copysign(1.0, inward.setpoints()[i]);
-  });
+  run(outward, 0.0, 2.0, [&](double, int i) { return 0.5 * std::copysign(1.0, outward.setpoints()[i]); });
+  run(inward, 0.0, 2.0, [&](double, int i) { return -0.5 * std::copysign(1.0, inward.setpoints()[i]); });
   for (std::size_t j = 0; j < outward.windows(Plane::kLateral).size(); ++j) {
     const auto& w = outward.windows(Plane::kLateral)[j];
     if (w.coverage < 0.2) continue;  // windows just entering or leaving carry little of the body
@@ -218,9 +212,7 @@ TEST(Controller, PlanesSwitchIndependently) {
   params.dorsal.gait.amplitude = 0.3;
   DirectionalComplianceController c(params);
   // Push only the dorsal joints outward: dorsal windows go to NDC, lateral stay NC.
-  run(c, 0.0, 20.0, [&](double, int i) {
-    return (i % 2 == 1) ? 1.0 * std::copysign(1.0, c.setpoints()[i]) : 0.0;
-  });
+  run(c, 0.0, 20.0, [&](double, int i) { return (i % 2 == 1) ? 1.0 * std::copysign(1.0, c.setpoints()[i]) : 0.0; });
   bool dorsal_ndc = false;
   for (const auto& w : c.windows(Plane::kDorsal)) dorsal_ndc |= w.mode == ComplianceMode::kNegative;
   EXPECT_TRUE(dorsal_ndc);
@@ -237,8 +229,7 @@ TEST(Controller, FrictionCalibrationRemovesConstantOffset) {
   };
   DirectionalComplianceController raw(params), calibrated(params);
   calibrated.begin_friction_calibration();
-  run(calibrated, 0.0, 3.0 * 2.0 * M_PI / params.lateral.gait.temporal_frequency,
-      friction(calibrated));
+  run(calibrated, 0.0, 3.0 * 2.0 * M_PI / params.lateral.gait.temporal_frequency, friction(calibrated));
   ASSERT_TRUE(calibrated.end_friction_calibration());
   EXPECT_LT(calibrated.friction_offset(Plane::kLateral), -0.005);
   const double t0 = calibrated.time();
@@ -287,8 +278,7 @@ TEST(Controller, DeterministicBitForBit) {
   auto torque = [](double t, int i) { return 0.8 * std::sin(3.1 * t + 0.7 * i) * std::cos(0.3 * t * i); };
   run(a, 0.0, 30.0, torque);
   run(b, 0.0, 30.0, torque);
-  for (int i = 0; i < params.module_count; ++i)
-    EXPECT_EQ(a.setpoints()[i], b.setpoints()[i]);  // exact, not near
+  for (int i = 0; i < params.module_count; ++i) EXPECT_EQ(a.setpoints()[i], b.setpoints()[i]);  // exact, not near
   for (Plane p : {Plane::kLateral, Plane::kDorsal}) {
     ASSERT_EQ(a.windows(p).size(), b.windows(p).size());
     for (std::size_t j = 0; j < a.windows(p).size(); ++j) {
@@ -353,8 +343,7 @@ TEST(Controller, ConstructorRefusesInvalidParameters) {
     DirectionalComplianceController c(params);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("lateral.stiffness: expected a finite number > 0, got 0"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("lateral.stiffness: expected a finite number > 0, got 0"), std::string::npos)
         << e.what();
   }
 }

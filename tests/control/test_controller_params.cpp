@@ -45,8 +45,7 @@ TEST_P(InvalidParams, EachViolationNamesItsParameter) {
   const auto errors = validate(p);
   ASSERT_EQ(errors.size(), 1u) << GetParam().name;
   EXPECT_EQ(errors[0].parameter, GetParam().parameter);
-  EXPECT_NE(errors[0].message.find(GetParam().message_part), std::string::npos)
-      << errors[0].message;
+  EXPECT_NE(errors[0].message.find(GetParam().message_part), std::string::npos) << errors[0].message;
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -58,33 +57,32 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"damping", [](auto& p) { p.dorsal.damping = 0; }, "dorsal.damping", "> 0, got 0"},
         BadCase{"stiffness", [](auto& p) { p.lateral.stiffness = NAN; }, "lateral.stiffness",
                 "finite number > 0, got nan"},
-        BadCase{"eta", [](auto& p) { p.lateral.gait.spatial_frequency = 0; },
-                "lateral.spatial_frequency", "> 0"},
+        BadCase{"eta", [](auto& p) { p.lateral.gait.spatial_frequency = 0; }, "lateral.spatial_frequency", "> 0"},
         BadCase{"eta too many windows", [](auto& p) { p.lateral.gait.spatial_frequency = 100; },
                 "lateral.spatial_frequency", "windows alive"},
-        BadCase{"omega", [](auto& p) { p.lateral.gait.temporal_frequency = INFINITY; },
-                "lateral.temporal_frequency", "finite"},
+        BadCase{"omega", [](auto& p) { p.lateral.gait.temporal_frequency = INFINITY; }, "lateral.temporal_frequency",
+                "finite"},
         BadCase{"slope", [](auto& p) { p.window_slope = 0; }, "window_slope", "in (0, 200]"},
         BadCase{"slope too steep", [](auto& p) { p.window_slope = 500; }, "window_slope", "got 500"},
         BadCase{"margin", [](auto& p) { p.window_margin = -0.1; }, "window_margin", ">= 0"},
         BadCase{"period", [](auto& p) { p.control_period = 0; }, "control_period", "> 0"},
-        BadCase{"deadband", [](auto& p) { p.lateral.torque_deadband = -1; },
-                "lateral.torque_deadband", ">= 0"},
-        BadCase{"amplitude order", [](auto& p) { p.lateral.amplitude_min = 2; },
-                "lateral.amplitude_min", "amplitude_min < amplitude_max"},
-        BadCase{"A0 in range", [](auto& p) { p.lateral.gait.amplitude = 2.0; },
-                "lateral.amplitude", "[amplitude_min, amplitude_max]"},
-        BadCase{"threshold upper", [](auto& p) { p.lateral.threshold_upper = -1.0; },
-                "lateral.threshold_upper", "> 0"},
-        BadCase{"threshold lower", [](auto& p) { p.dorsal.threshold_lower = 0.5; },
-                "dorsal.threshold_lower", "< 0"},
-        BadCase{"threshold scale", [](auto& p) { p.dorsal.threshold_scale = 0; },
-                "dorsal.threshold_scale", "> 0"},
-        BadCase{"unstable", [](auto& p) { p.lateral.mass = 0.001; }, "lateral.mass",
-                "unstable"},
+        BadCase{"deadband", [](auto& p) { p.lateral.torque_deadband = -1; }, "lateral.torque_deadband", ">= 0"},
+        BadCase{"amplitude order", [](auto& p) { p.lateral.amplitude_min = 2; }, "lateral.amplitude_min",
+                "amplitude_min < amplitude_max"},
+        BadCase{"A0 in range", [](auto& p) { p.lateral.gait.amplitude = 2.0; }, "lateral.amplitude",
+                "[amplitude_min, amplitude_max]"},
+        BadCase{"threshold upper", [](auto& p) { p.lateral.threshold_upper = -1.0; }, "lateral.threshold_upper", "> 0"},
+        BadCase{"threshold lower", [](auto& p) { p.dorsal.threshold_lower = 0.5; }, "dorsal.threshold_lower", "< 0"},
+        BadCase{"threshold scale", [](auto& p) { p.dorsal.threshold_scale = 0; }, "dorsal.threshold_scale", "> 0"},
+        BadCase{"unstable", [](auto& p) { p.lateral.mass = 0.001; }, "lateral.mass", "unstable"},
         BadCase{"no regions", [](auto& p) { p.region_count = 0; }, "region_count",
                 "expected an integer in [1, 8], got 0"},
-        BadCase{"regions without joints", [](auto& p) { p.module_count = 6; p.region_count = 4; }, "region_count",
+        BadCase{"regions without joints",
+                [](auto& p) {
+                  p.module_count = 6;
+                  p.region_count = 4;
+                },
+                "region_count",
                 "expected at most module_count / 2 = 3 (a joint of each plane in every region), got 4"}),
     [](const ::testing::TestParamInfo<BadCase>& case_info) {
       std::string n = case_info.param.name;

@@ -15,8 +15,8 @@ namespace {
 constexpr double kDt = 0.005;
 
 struct Transition {
-  double largest_step = 0;   ///< largest |set point change| in one step after the switch, rad
-  double settled_at = -1;    ///< s after the switch when in_transition() turned false
+  double largest_step = 0;  ///< largest |set point change| in one step after the switch, rad
+  double settled_at = -1;   ///< s after the switch when in_transition() turned false
 };
 
 /// Runs the paper's gait for 1.3 s (a bent shape), switches to `next`, runs 4 s more.
@@ -78,7 +78,8 @@ TEST(GaitLibrary, RunnableChecksThePlaneAndTheMotorLimit) {
   p.planar = false;
   EXPECT_EQ(why_not_runnable(side, p), "");
   side.lateral.temporal_frequency = 5.0;
-  EXPECT_EQ(why_not_runnable(side, p), "gait 'sidewinding' asks 3 rad/s of the joints, beyond transition_rate = 2.209 rad/s");
+  EXPECT_EQ(why_not_runnable(side, p),
+            "gait 'sidewinding' asks 3 rad/s of the joints, beyond transition_rate = 2.209 rad/s");
   const ControllerParams with = with_gait(p, side);
   EXPECT_EQ(with.lateral.gait.temporal_frequency, 5.0);
   EXPECT_EQ(with.dorsal.gait.amplitude, 0.6);

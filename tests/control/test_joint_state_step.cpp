@@ -26,7 +26,8 @@ TEST(JointStateStep, IsTheCoresStepWithTheEnvironmentsTorqueMinusTheEffort) {
       torques[i] = -effort[static_cast<std::size_t>(i)];
     }
     ASSERT_EQ(by_hand.step(t, angles, torques), StepStatus::kOk);
-    const auto r = step_from_joint_state(through, none, t, position.data(), effort.data(), scratch_angles, scratch_torques);
+    const auto r =
+        step_from_joint_state(through, none, t, position.data(), effort.data(), scratch_angles, scratch_torques);
     ASSERT_EQ(r.status, StepStatus::kOk);
     EXPECT_FALSE(r.calibration_began);
     for (int i = 0; i < n; ++i) ASSERT_EQ(through.setpoints()[i], by_hand.setpoints()[i]) << "step " << k;

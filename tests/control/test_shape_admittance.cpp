@@ -16,8 +16,7 @@ double underdamped_response(double m, double b, double k, double f, double t) {
   const double zeta = b / (2.0 * std::sqrt(k * m));
   const double wd = wn * std::sqrt(1.0 - zeta * zeta);
   return f / k *
-         (1.0 - std::exp(-zeta * wn * t) *
-                    (std::cos(wd * t) + zeta / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * t)));
+         (1.0 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * t)));
 }
 
 }  // namespace
@@ -35,8 +34,7 @@ TEST(ShapeAdmittance, ConstantForceMatchesClosedFormSecondOrderResponse) {
   for (int i = 1; i <= 300000; ++i) {
     s = admittance_step(g, a0, force, dt, ComplianceMode::kNominal, s, -10.0, 10.0);
     const double t = i * dt;
-    max_error = std::max(max_error, std::abs(s.amplitude - a0 -
-                                             underdamped_response(0.5, 1.0, 8.0, force, t)));
+    max_error = std::max(max_error, std::abs(s.amplitude - a0 - underdamped_response(0.5, 1.0, 8.0, force, t)));
     peak = std::max(peak, s.amplitude);
     if (std::abs(s.amplitude - steady) > 0.02 * (force / g.stiffness)) last_outside = t;
   }
@@ -77,8 +75,7 @@ TEST(ShapeAdmittance, PdcNeverLetsAmplitudeFallAndNdcNeverRise) {
 TEST(ShapeAdmittance, ClampsAmplitudeAndHoldsRate) {
   const AdmittanceGains g{0.5, 1.0, 8.0};
   AmplitudeState s{0.6, 0.0};
-  for (int i = 0; i < 10000; ++i)
-    s = admittance_step(g, 0.6, 100.0, 1e-3, ComplianceMode::kNominal, s, -1.0, 1.0);
+  for (int i = 0; i < 10000; ++i) s = admittance_step(g, 0.6, 100.0, 1e-3, ComplianceMode::kNominal, s, -1.0, 1.0);
   EXPECT_DOUBLE_EQ(s.amplitude, 1.0);
   EXPECT_DOUBLE_EQ(s.rate, 0.0);
 }
@@ -95,19 +92,20 @@ TEST(DirectionalCompliance, FilterTable) {
 TEST(DirectionalCompliance, DynamicalSystemTransitionTable) {
   const double lo = -1.0, hi = 2.0;
   using M = ComplianceMode;
-  struct Row { M from; double absition; M to; };
+  struct Row {
+    M from;
+    double absition;
+    M to;
+  };
   const Row rows[] = {
-      {M::kNominal, 0.0, M::kNominal},   {M::kNominal, -0.99, M::kNominal},
-      {M::kNominal, 1.99, M::kNominal},  {M::kNominal, -1.01, M::kPositive},
-      {M::kNominal, 2.01, M::kNegative}, {M::kPositive, -5.0, M::kPositive},
-      {M::kPositive, -1e-9, M::kPositive}, {M::kPositive, 0.0, M::kNominal},
-      {M::kPositive, 3.0, M::kNominal},  {M::kNegative, 5.0, M::kNegative},
-      {M::kNegative, 1e-9, M::kNegative}, {M::kNegative, 0.0, M::kNominal},
+      {M::kNominal, 0.0, M::kNominal},     {M::kNominal, -0.99, M::kNominal},  {M::kNominal, 1.99, M::kNominal},
+      {M::kNominal, -1.01, M::kPositive},  {M::kNominal, 2.01, M::kNegative},  {M::kPositive, -5.0, M::kPositive},
+      {M::kPositive, -1e-9, M::kPositive}, {M::kPositive, 0.0, M::kNominal},   {M::kPositive, 3.0, M::kNominal},
+      {M::kNegative, 5.0, M::kNegative},   {M::kNegative, 1e-9, M::kNegative}, {M::kNegative, 0.0, M::kNominal},
       {M::kNegative, -3.0, M::kNominal},
   };
   for (const auto& r : rows)
-    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi), r.to)
-        << to_string(r.from) << " at " << r.absition;
+    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi), r.to) << to_string(r.from) << " at " << r.absition;
   for (double a : {-5.0, 0.0, 5.0}) {
     EXPECT_EQ(mode_for(Strategy::kNominal, M::kNegative, a, lo, hi), M::kNominal);
     EXPECT_EQ(mode_for(Strategy::kPositive, M::kNominal, a, lo, hi), M::kPositive);
@@ -118,7 +116,11 @@ TEST(DirectionalCompliance, DynamicalSystemTransitionTable) {
 TEST(DirectionalCompliance, ExitRuleTransitionTables) {
   const double lo = -1.0, hi = 2.0;
   using M = ComplianceMode;
-  struct Row { M from; double absition; M zero, threshold, substituted; };
+  struct Row {
+    M from;
+    double absition;
+    M zero, threshold, substituted;
+  };
   // Entry is the same under every rule; the way back differs only for "threshold".
   const Row rows[] = {
       {M::kNominal, -1.01, M::kPositive, M::kPositive, M::kPositive},
@@ -134,9 +136,12 @@ TEST(DirectionalCompliance, ExitRuleTransitionTables) {
       {M::kNegative, 0.0, M::kNominal, M::kNominal, M::kNominal},
   };
   for (const auto& r : rows) {
-    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi, ExitRule::kZero), r.zero) << to_string(r.from) << " at " << r.absition;
-    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi, ExitRule::kThreshold), r.threshold) << to_string(r.from) << " at " << r.absition;
-    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi, ExitRule::kSubstituted), r.substituted) << to_string(r.from) << " at " << r.absition;
+    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi, ExitRule::kZero), r.zero)
+        << to_string(r.from) << " at " << r.absition;
+    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi, ExitRule::kThreshold), r.threshold)
+        << to_string(r.from) << " at " << r.absition;
+    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi, ExitRule::kSubstituted), r.substituted)
+        << to_string(r.from) << " at " << r.absition;
   }
 }
 
@@ -154,8 +159,10 @@ TEST(DirectionalCompliance, AbsitionRateSubstitutesTheThresholdOnlyInDirectional
 }
 
 TEST(DirectionalCompliance, NamesParseBack) {
-  for (AbsitionFrame f : {AbsitionFrame::kWindow, AbsitionFrame::kRegion}) EXPECT_EQ(absition_frame_from_string(to_string(f)), f);
-  for (ExitRule r : {ExitRule::kZero, ExitRule::kThreshold, ExitRule::kSubstituted}) EXPECT_EQ(exit_rule_from_string(to_string(r)), r);
+  for (AbsitionFrame f : {AbsitionFrame::kWindow, AbsitionFrame::kRegion})
+    EXPECT_EQ(absition_frame_from_string(to_string(f)), f);
+  for (ExitRule r : {ExitRule::kZero, ExitRule::kThreshold, ExitRule::kSubstituted})
+    EXPECT_EQ(exit_rule_from_string(to_string(r)), r);
   EXPECT_FALSE(absition_frame_from_string("rank"));
   EXPECT_FALSE(exit_rule_from_string("never"));
 }
@@ -163,16 +170,22 @@ TEST(DirectionalCompliance, NamesParseBack) {
 TEST(DirectionalCompliance, DsPdcRestsInPdcAndRelaxesThroughNdc) {
   const double lo = -1.0, hi = 2.0;
   using M = ComplianceMode;
-  struct Row { M from; double absition; ExitRule rule; M to; };
+  struct Row {
+    M from;
+    double absition;
+    ExitRule rule;
+    M to;
+  };
   const Row rows[] = {
-      {M::kPositive, 0.0, ExitRule::kZero, M::kPositive},    {M::kPositive, -5.0, ExitRule::kZero, M::kPositive},
-      {M::kPositive, 2.01, ExitRule::kZero, M::kNegative},   {M::kPositive, 1.99, ExitRule::kZero, M::kPositive},
-      {M::kNegative, 0.5, ExitRule::kZero, M::kNegative},    {M::kNegative, 0.0, ExitRule::kZero, M::kPositive},
+      {M::kPositive, 0.0, ExitRule::kZero, M::kPositive},      {M::kPositive, -5.0, ExitRule::kZero, M::kPositive},
+      {M::kPositive, 2.01, ExitRule::kZero, M::kNegative},     {M::kPositive, 1.99, ExitRule::kZero, M::kPositive},
+      {M::kNegative, 0.5, ExitRule::kZero, M::kNegative},      {M::kNegative, 0.0, ExitRule::kZero, M::kPositive},
       {M::kNegative, 2.0, ExitRule::kThreshold, M::kPositive}, {M::kNegative, 2.01, ExitRule::kThreshold, M::kNegative},
-      {M::kNominal, 0.0, ExitRule::kZero, M::kPositive},     // NC is no mode of ds_pdc: back to rest
+      {M::kNominal, 0.0, ExitRule::kZero, M::kPositive},  // NC is no mode of ds_pdc: back to rest
   };
   for (const auto& r : rows)
-    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi, r.rule, M::kPositive), r.to) << to_string(r.from) << " at " << r.absition;
+    EXPECT_EQ(next_mode(r.from, r.absition, lo, hi, r.rule, M::kPositive), r.to)
+        << to_string(r.from) << " at " << r.absition;
   EXPECT_EQ(initial_mode(Strategy::kDynamicalSystemPdc), M::kPositive);
   EXPECT_EQ(mode_for(Strategy::kDynamicalSystemPdc, M::kPositive, 2.5, lo, hi), M::kNegative);
   EXPECT_EQ(mode_for(Strategy::kDynamicalSystem, M::kNominal, 2.5, lo, hi), M::kNegative);

@@ -108,7 +108,8 @@ TEST(Teleop, RefusesBadCommandsAndKeepsTheLastGoodOne) {
   EXPECT_NE(t.command(0.3, {1.0, 0, 0}), "");
   EXPECT_TRUE(t.timed_out(0.51));  // the refused command did not feed the deadman
   Teleop planar(params(), kForward, std::nullopt, std::nullopt);
-  EXPECT_EQ(planar.command(0.0, {0, 0.01, 0}), "sidewinding needs the dorsal plane (planar: false) and a sidewinding gait");
+  EXPECT_EQ(planar.command(0.0, {0, 0.01, 0}),
+            "sidewinding needs the dorsal plane (planar: false) and a sidewinding gait");
   EXPECT_EQ(planar.command(0.0, {0, 0, 0.1}),
             "turning in place needs the dorsal plane (planar: false) and a turn-in-place gait");
   EXPECT_EQ(planar.command(0.0, {0.01, 0, 0.1}), "");  // steering while moving needs no dorsal plane
@@ -135,6 +136,6 @@ TEST(Teleop, AJoystickDrivesOnlyWhileItsEnableButtonIsHeld) {
   const auto bad = joy_command(m, limits, nan_axes, 2, buttons, 6);
   ASSERT_TRUE(bad);
   Teleop t(limits, kForward, kSide, kTurn);
-  EXPECT_EQ(t.command(0.0, *bad), "a non-finite velocity");  // refused downstream, as a Twist's NaN
+  EXPECT_EQ(t.command(0.0, *bad), "a non-finite velocity");                   // refused downstream, as a Twist's NaN
   EXPECT_EQ(joy_command(m, limits, nan_axes, 2, buttons, 6)->linear_y, 0.0);  // axis 2 absent: unused
 }

@@ -8,13 +8,13 @@
 #include <mutex>
 
 #include "../helpers/test_support.hpp"
+#include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "sensor_msgs/msg/JoyPubSubTypes.h"
 #include "snake_dc/controller/controller_component.hpp"
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
-#include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "snake_msgs/msg/ControllerStatePubSubTypes.h"
 #include "snake_msgs/msg/GaitCommandPubSubTypes.h"
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
@@ -46,7 +46,8 @@ struct Rig {
 
   explicit Rig(std::vector<std::string> overrides = {"friction_calibration:=none"}) {
     node = std::make_unique<controller::ControllerComponent>(LifecycleNode::Options{"controller", ns, {}, overrides});
-    states = std::make_unique<Publisher<sensor_msgs::msg::JointStatePubSubType>>(peer, topic_to_dds(ns + "/joint_states"), QosProfile::reliable_default());
+    states = std::make_unique<Publisher<sensor_msgs::msg::JointStatePubSubType>>(
+        peer, topic_to_dds(ns + "/joint_states"), QosProfile::reliable_default());
     commands = std::make_unique<Subscription<snake_msgs::msg::JointCommandPubSubType>>(
         peer, topic_to_dds(ns + "/joint_commands"), QosProfile::sensor_data(), [this](const auto& c, const auto&) {
           std::lock_guard<std::mutex> lock(m);
@@ -114,7 +115,8 @@ TEST(ControllerComponent, StepsOnJointStatesRejectsMalformedOnesAndReportsStalen
   EXPECT_FALSE(rig.answered(9.0));
   {
     std::lock_guard<std::mutex> lock(rig.m);
-    EXPECT_EQ(to_ns(rig.got.back().header().stamp()), static_cast<std::int64_t>(0.005 * 19 * 1e9));  // answers its state
+    EXPECT_EQ(to_ns(rig.got.back().header().stamp()),
+              static_cast<std::int64_t>(0.005 * 19 * 1e9));  // answers its state
     ASSERT_EQ(rig.got.back().position().size(), 16u);
     EXPECT_NE(rig.got.back().position()[0], 0.0);  // the serpenoid, not zeros
   }
@@ -153,7 +155,8 @@ TEST(ControllerComponent, GaitCommandsChangeStrategyAndAmplitudeWhileActiveAndBa
   Rig rig;
   ASSERT_EQ(rig.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess);
   ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
-  Publisher<snake_msgs::msg::GaitCommandPubSubType> gait(rig.peer, topic_to_dds(rig.ns + "/gait"), QosProfile::latched());
+  Publisher<snake_msgs::msg::GaitCommandPubSubType> gait(rig.peer, topic_to_dds(rig.ns + "/gait"),
+                                                         QosProfile::latched());
   ASSERT_TRUE(wait_until([&] { return gait.matched() > 0 && rig.states->matched() > 0; }));
   const std::vector<double> zeros(16, 0.0);
   double t = 0.0;
@@ -196,8 +199,9 @@ TEST(ControllerComponent, CalibrationFileRoundTripsPerRegionOffsetsAndRefusesThe
   const std::string file = (std::filesystem::temp_directory_path() / (fresh("offsets") + ".yaml")).string();
   controller::write_friction_offsets(file, core, "a test");
   const auto declarations = controller::declare_controller_parameters();
-  const auto setup = controller::controller_setup_from(Parameters::load(
-      declarations, {}, "/snake/controller", {"friction_calibration:=file", "calibration_file:=" + file, "absition_frame:=region"}));
+  const auto setup = controller::controller_setup_from(
+      Parameters::load(declarations, {}, "/snake/controller",
+                       {"friction_calibration:=file", "calibration_file:=" + file, "absition_frame:=region"}));
   EXPECT_EQ(setup.lateral_offset, -0.03);
   ASSERT_EQ(setup.lateral_region_offsets.size(), 3u);
   EXPECT_EQ(setup.lateral_region_offsets[0], -0.03);
@@ -206,11 +210,13 @@ TEST(ControllerComponent, CalibrationFileRoundTripsPerRegionOffsetsAndRefusesThe
   EXPECT_EQ(rebuilt->region(control::Plane::kLateral, 1).friction_offset, -0.0625);
   EXPECT_EQ(rebuilt->region(control::Plane::kLateral, 2).friction_offset, -0.03);
   try {
-    controller::controller_setup_from(Parameters::load(
-        declarations, {}, "/snake/controller", {"friction_calibration:=file", "calibration_file:=" + file, "region_count:=2"}));
+    controller::controller_setup_from(
+        Parameters::load(declarations, {}, "/snake/controller",
+                         {"friction_calibration:=file", "calibration_file:=" + file, "region_count:=2"}));
     FAIL() << "accepted 3 region offsets for 2 regions";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'lateral_regions': expected 2 offsets (region_count), got 3"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("key 'lateral_regions': expected 2 offsets (region_count), got 3"),
+              std::string::npos)
         << e.what();
   }
 }
@@ -258,12 +264,14 @@ TEST(ControllerComponent, CmdVelDrivesTheGaitRefusesBadTwistsAndTheDeadmanStops)
 TEST(ControllerComponent, AnUnknownOrUnrunnableGaitIsRefusedWithTheKnownOnes) {
   Rig unknown({"friction_calibration:=none", "gait:=moonwalk"});
   EXPECT_EQ(unknown.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kFailure);
-  EXPECT_EQ(unknown.node->last_error(),
-            "parameter 'gait': unknown gait 'moonwalk' (known: paper_undulation, lateral_undulation, linear_progression, "
-            "sidewinding, rolling, rolling_helix, differential_turning, reversal_turning, slithering)");
+  EXPECT_EQ(
+      unknown.node->last_error(),
+      "parameter 'gait': unknown gait 'moonwalk' (known: paper_undulation, lateral_undulation, linear_progression, "
+      "sidewinding, rolling, rolling_helix, differential_turning, reversal_turning, slithering)");
   Rig planar({"friction_calibration:=none", "gait:=sidewinding"});
   EXPECT_EQ(planar.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kFailure);
-  EXPECT_EQ(planar.node->last_error(), "parameter 'gait': gait 'sidewinding' bends the dorsal plane: it needs planar: false");
+  EXPECT_EQ(planar.node->last_error(),
+            "parameter 'gait': gait 'sidewinding' bends the dorsal plane: it needs planar: false");
 }
 
 TEST(ControllerComponent, AJoystickDrivesWhileTheEnableButtonIsHeld) {

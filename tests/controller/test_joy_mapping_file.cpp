@@ -36,7 +36,8 @@ TEST(JoyMappingFile, TheShippedMappingIsTheDualActionsLeftStickAndBumper) {
 }
 
 TEST(JoyMappingFile, AMalformedFileNamesFileLineAndKey) {
-  EXPECT_EQ(error_of("joy:\n  linear_x: {axis: 1}\n"), ":2: key 'joy.enable_button': is required (the button held to drive)");
+  EXPECT_EQ(error_of("joy:\n  linear_x: {axis: 1}\n"),
+            ":2: key 'joy.enable_button': is required (the button held to drive)");
   EXPECT_EQ(error_of("joy:\n  enable_button: 4\n  linear_x: {axis: -1}\n"),
             ":3: key 'joy.linear_x.axis': expected a whole number in [0, 63], got '-1'");
   EXPECT_EQ(error_of("joy:\n  enable_button: 4\n  yaw: {axis: 1}\n"),

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <vector>
 #include <sstream>
+#include <vector>
 
 #include "../helpers/test_support.hpp"
 
@@ -53,9 +53,10 @@ TEST(Bringup, PegArrayRunThroughRealProcesses) {
   EXPECT_NE(log.find("all active"), std::string::npos);
   const fs::path run = only_run(out);
   ASSERT_FALSE(run.empty());
-  for (const char* f : {"summary.json", "run.mcap", "run.mp4", "joint_states.csv", "joint_commands.csv", "controller_state.csv",
-                        "ground_truth.csv", "obstacles.csv", "regions.csv", "path.png", "absition.png", "regions.png", "amplitude.png",
-                        "params/launch.yaml", "logs/sim.log", "logs/hal.log", "logs/controller.log"})
+  for (const char* f :
+       {"summary.json", "run.mcap", "run.mp4", "joint_states.csv", "joint_commands.csv", "controller_state.csv",
+        "ground_truth.csv", "obstacles.csv", "regions.csv", "path.png", "absition.png", "regions.png", "amplitude.png",
+        "params/launch.yaml", "logs/sim.log", "logs/hal.log", "logs/controller.log"})
     EXPECT_TRUE(fs::exists(run / f)) << f;
   const std::string summary = slurp(run / "summary.json");
   EXPECT_NEAR(json_number(summary, "sim_time_s"), 10.0, 0.05);
@@ -89,7 +90,9 @@ TEST(Bringup, PegArrayRunThroughRealProcesses) {
   EXPECT_GE(windows.size(), 5u);
   // Clean shutdown: every component went through its lifecycle shutdown.
   for (const char* n : {"sim", "hal", "controller"})
-    EXPECT_NE(slurp(run / "logs" / (std::string(n) + ".log")).find("received SIGTERM, shutting down"), std::string::npos) << n;
+    EXPECT_NE(slurp(run / "logs" / (std::string(n) + ".log")).find("received SIGTERM, shutting down"),
+              std::string::npos)
+        << n;
 }
 
 TEST(Bringup, FailedConfigureStopsTheLaunchWithItsError) {
@@ -100,7 +103,9 @@ TEST(Bringup, FailedConfigureStopsTheLaunchWithItsError) {
                          "sim:world_file:=worlds/missing.yaml"},
                         log, std::chrono::milliseconds(60000)),
             1);
-  EXPECT_NE(log.find("sim failed to configure:\nparameter 'world_file': no such file 'worlds/missing.yaml'"), std::string::npos) << log;
+  EXPECT_NE(log.find("sim failed to configure:\nparameter 'world_file': no such file 'worlds/missing.yaml'"),
+            std::string::npos)
+      << log;
 }
 
 TEST(Bringup, SingleProcessCompositionRuns) {

@@ -6,9 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -29,10 +29,11 @@ TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
   // A DDS domain of its own (/clock and /tf are global topics: parallel tests publish them too),
   // and one process: samples reach both recorders synchronously, so none is lost to either.
   const std::string domain = "ROS_DOMAIN_ID=" + std::to_string(150 + ::getpid() % 80);
-  ASSERT_EQ(run_command({"/usr/bin/env", domain, built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"),
-                         "--duration", "4", "--single-process", "--no-plots", "--output", out.string(), "--namespace", ns},
-                        log, std::chrono::milliseconds(120000)),
-            0)
+  ASSERT_EQ(
+      run_command({"/usr/bin/env", domain, built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"),
+                   "--duration", "4", "--single-process", "--no-plots", "--output", out.string(), "--namespace", ns},
+                  log, std::chrono::milliseconds(120000)),
+      0)
       << log;
   fs::path run;
   for (const auto& e : fs::directory_iterator(out)) run = e.path();
@@ -42,8 +43,8 @@ TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
   const auto& listed = summary["files"]["run.mcap"];
 
   std::string text;
-  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/bag/read_mcap.mjs"), (run / "run.mcap").string(), "--dump",
-                         ns + "/joint_states"},
+  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/bag/read_mcap.mjs"), (run / "run.mcap").string(),
+                         "--dump", ns + "/joint_states"},
                         text, std::chrono::milliseconds(60000)),
             0)
       << text;
@@ -82,7 +83,8 @@ TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
   EXPECT_NE(bag["topics"][ns + "/robot_description"]["first"]["message"]["data"].get<std::string>().find("<robot"),
             std::string::npos);
   std::ifstream obstacles(run / "obstacles.csv");
-  const long obstacle_rows = std::count(std::istreambuf_iterator<char>(obstacles), std::istreambuf_iterator<char>(), '\n') - 1;
+  const long obstacle_rows =
+      std::count(std::istreambuf_iterator<char>(obstacles), std::istreambuf_iterator<char>(), '\n') - 1;
   EXPECT_EQ(static_cast<long>(bag["topics"][ns + "/obstacles"]["first"]["message"]["markers"].size()), obstacle_rows);
   EXPECT_EQ(bag["topics"][ns + "/obstacles"]["first"]["message"]["markers"][0]["type"], 3);  // CYLINDER
 

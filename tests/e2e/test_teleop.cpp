@@ -11,9 +11,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <iterator>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "../helpers/ground_truth_series.hpp"
@@ -21,7 +21,6 @@
 
 using namespace snake_dc::test;
 namespace fs = std::filesystem;
-
 
 TEST(Teleop, SnakectlTeleopInATerminalTurnsTheSnakeTheWayTheKeysSay) {
   const std::string ns = unique("/teleop");
@@ -37,7 +36,9 @@ TEST(Teleop, SnakectlTeleopInATerminalTurnsTheSnakeTheWayTheKeysSay) {
     _exit(127);
   }
   auto now = [&] { return last_ground_truth_time(out); };
-  auto type = [&](const char* keys) { ASSERT_EQ(write(terminal, keys, std::strlen(keys)), static_cast<ssize_t>(std::strlen(keys))); };
+  auto type = [&](const char* keys) {
+    ASSERT_EQ(write(terminal, keys, std::strlen(keys)), static_cast<ssize_t>(std::strlen(keys)));
+  };
   ASSERT_TRUE(wait_until([&] { return now() > 1.0; }, std::chrono::seconds(60))) << launch.output();
   type("u");
   const double left_from = now();
@@ -58,7 +59,8 @@ TEST(Teleop, SnakectlTeleopInATerminalTurnsTheSnakeTheWayTheKeysSay) {
   ASSERT_EQ(launch.wait(std::chrono::seconds(60)), 0) << launch.output();
   const auto series = headings(out);
   // After the 1 s ramp the turn rate at full angular.z (offset 0.3 rad) is ~0.24 rad/s.
-  const double left = turned(series, left_from, right_from), right = turned(series, right_from + 0.5, series.back().first);
+  const double left = turned(series, left_from, right_from),
+               right = turned(series, right_from + 0.5, series.back().first);
   std::printf("'u': %+.3f rad, 'o': %+.3f rad\n", left, right);
   EXPECT_GT(left, 0.5);
   EXPECT_LT(right, -0.5);

@@ -13,11 +13,11 @@
 #include <set>
 #include <sstream>
 
+#include "../helpers/test_support.hpp"
 #include "snake_dc/experiment/closed_loop_trial.hpp"
 #include "snake_dc/experiment/experiment_report.hpp"
 #include "snake_dc/experiment/trial_record.hpp"
 #include "snake_dc/runtime/child_process.hpp"
-#include "../helpers/test_support.hpp"
 
 using namespace snake_dc;
 using namespace snake_dc::experiment;
@@ -47,8 +47,7 @@ ExperimentConfig peg_array(double duration) {
   return c;
 }
 
-const char* kGood =
-    "experiment:\n  name: t\n  launch: launch/experiment_peg_array.yaml\n  strategies: [nc, ds]\n";
+const char* kGood = "experiment:\n  name: t\n  launch: launch/experiment_peg_array.yaml\n  strategies: [nc, ds]\n";
 
 }  // namespace
 
@@ -99,9 +98,9 @@ TEST(ExperimentConfig, EachErrorNamesFileLineAndKey) {
   EXPECT_NE(load_error(std::string(kGood) + "  trials: many\n")
                 .find("_bad.yaml:5: key 'experiment.trials': expected a whole number in [1, 1000], got 'many'"),
             std::string::npos);
-  EXPECT_NE(load_error(std::string(kGood) + "  colour: red\n")
-                .find(":5: unknown key 'experiment.colour' (expected one of"),
-            std::string::npos);
+  EXPECT_NE(
+      load_error(std::string(kGood) + "  colour: red\n").find(":5: unknown key 'experiment.colour' (expected one of"),
+      std::string::npos);
   EXPECT_NE(load_error("experiment:\n  name: t\n  launch: launch/experiment_peg_array.yaml\n  strategies: [nc, fast]\n")
                 .find(":4: key 'experiment.strategies': expected nc, pdc, ndc, ds or ds_pdc, got 'fast'"),
             std::string::npos);
@@ -129,8 +128,8 @@ TEST(ExperimentConfig, EachErrorNamesFileLineAndKey) {
 }
 
 TEST(OpenGroundCalibration, WritesTheOffsetsTheTrialsLoadAndMeasuresTheDrift) {
-  ExperimentConfig config = load_experiment_config(
-      write_file("cal.yaml", std::string(kGood) + "  calibration: {world: worlds/flat.yaml, cycles: 2.0, drift: 10.0}\n"));
+  ExperimentConfig config = load_experiment_config(write_file(
+      "cal.yaml", std::string(kGood) + "  calibration: {world: worlds/flat.yaml, cycles: 2.0, drift: 10.0}\n"));
   ASSERT_TRUE(config.calibration.enabled);
   config.overrides["controller"].push_back("absition_frame:=region");
   const std::string file = (fs::temp_directory_path() / (fresh("offsets") + ".yaml")).string();
@@ -259,10 +258,12 @@ TEST(TrialRecord, RoundTripsEveryBit) {
 
 namespace {
 
-const std::vector<std::string> kSmallStudy = {"--duration", "1", "--poses", "2", "--trials", "1", "--strategies", "nc,pdc"};
+const std::vector<std::string> kSmallStudy = {"--duration", "1", "--poses",      "2",
+                                              "--trials",   "1", "--strategies", "nc,pdc"};
 
 /// Runs snake_experiment on the peg array with `args`; expects exit code `code`.
-void run_experiment(std::vector<std::string> args, int code = 0, std::chrono::seconds timeout = std::chrono::seconds(120)) {
+void run_experiment(std::vector<std::string> args, int code = 0,
+                    std::chrono::seconds timeout = std::chrono::seconds(120)) {
   args.insert(args.begin(), {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml")});
   std::string output;
   EXPECT_EQ(run_command(args, output, timeout), code) << output;
@@ -300,7 +301,7 @@ TEST(SnakeExperiment, WorkerProcessesGiveTheResultsOfOne) {
   run_experiment(args);
   const std::string rows = file_text(fs::path(one) / "trials.csv");
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 5);  // header + 2 strategies x 2 poses
-  expect_same_results(one, two, false);  // every bit: the wall times are in timing.csv
+  expect_same_results(one, two, false);                      // every bit: the wall times are in timing.csv
 }
 
 TEST(SnakeExperiment, ShardsMergedAreTheOneMachineStudyBitForBit) {
@@ -314,7 +315,8 @@ TEST(SnakeExperiment, ShardsMergedAreTheOneMachineStudyBitForBit) {
     args = kSmallStudy;
     args.insert(args.end(), {"--shard", std::to_string(k) + "/3", "--dir", shard, "--jobs", "1"});
     run_experiment(args);
-    EXPECT_EQ(std::distance(fs::directory_iterator(fs::path(shard) / "records"), fs::directory_iterator()), k == 1 ? 2 : 1);
+    EXPECT_EQ(std::distance(fs::directory_iterator(fs::path(shard) / "records"), fs::directory_iterator()),
+              k == 1 ? 2 : 1);
     merge.push_back(shard);
   }
   const std::string merged = temp("experiment_merged");
@@ -335,8 +337,8 @@ TEST(SnakeExperiment, AStudyWhoseWorkerWasKilledResumesWithoutRedoingItsTrials) 
   const std::string whole = temp("experiment_uninterrupted"), cut = temp("experiment_interrupted");
   // Trials of 60 s (about 1.5 s each here): long enough that the kill lands while a worker has
   // trials left, on a fast machine too.
-  std::vector<std::string> study = {"--duration", "60", "--poses", "2", "--trials", "2", "--strategies", "nc,pdc",
-                                    "--no-plots"};
+  std::vector<std::string> study = {"--duration", "60",           "--poses", "2",         "--trials",
+                                    "2",          "--strategies", "nc,pdc",  "--no-plots"};
   auto args = study;
   args.insert(args.end(), {"--dir", whole});
   run_experiment(args);
@@ -348,7 +350,8 @@ TEST(SnakeExperiment, AStudyWhoseWorkerWasKilledResumesWithoutRedoingItsTrials) 
   ASSERT_GT(parent, 0);
   auto records = [&] {
     if (!fs::exists(fs::path(cut) / "records")) return 0L;
-    return static_cast<long>(std::distance(fs::directory_iterator(fs::path(cut) / "records"), fs::directory_iterator()));
+    return static_cast<long>(
+        std::distance(fs::directory_iterator(fs::path(cut) / "records"), fs::directory_iterator()));
   };
   ASSERT_TRUE(wait_until([&] { return records() >= 1; }, std::chrono::seconds(60)));
   std::ifstream children("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) + "/children");
@@ -361,7 +364,8 @@ TEST(SnakeExperiment, AStudyWhoseWorkerWasKilledResumesWithoutRedoingItsTrials) 
   EXPECT_LT(kept, 8);
   EXPECT_NE(file_text(cut + ".log").find("its worker process died"), std::string::npos);
   std::map<std::string, fs::file_time_type> before;
-  for (const auto& e : fs::directory_iterator(fs::path(cut) / "records")) before[e.path().string()] = e.last_write_time();
+  for (const auto& e : fs::directory_iterator(fs::path(cut) / "records"))
+    before[e.path().string()] = e.last_write_time();
   std::string output;
   argv = {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml")};
   argv.insert(argv.end(), study.begin(), study.end());
@@ -371,8 +375,18 @@ TEST(SnakeExperiment, AStudyWhoseWorkerWasKilledResumesWithoutRedoingItsTrials) 
   for (const auto& [path, time] : before) EXPECT_EQ(fs::last_write_time(path), time) << path << " was run again";
   expect_same_results(whole, cut, false);
   // A resume with another study's command line is refused, and changes nothing.
-  argv = {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"), "--duration", "61",
-          "--poses", "2", "--trials", "2", "--strategies", "nc,pdc", "--resume", cut};
+  argv = {built("tools/snake_experiment"),
+          source("config/experiments/peg_array.yaml"),
+          "--duration",
+          "61",
+          "--poses",
+          "2",
+          "--trials",
+          "2",
+          "--strategies",
+          "nc,pdc",
+          "--resume",
+          cut};
   EXPECT_EQ(run_command(argv, output), 2);
   EXPECT_NE(output.find(cut + "/study.json: another study (key /study/duration: this run has 61.0, the folder 60.0)"),
             std::string::npos)
@@ -382,10 +396,10 @@ TEST(SnakeExperiment, AStudyWhoseWorkerWasKilledResumesWithoutRedoingItsTrials) 
 TEST(SnakeExperiment, WritesOneRowPerTrialTheSummaryAndTheFigure) {
   const std::string out = (fs::temp_directory_path() / fresh("experiment_cli")).string();
   std::string output;
-  const int code = run_command({built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"),
-                                "--duration", "1", "--poses", "2", "--trials", "1", "--strategies", "nc,pdc",
-                                "--output", out, "--jobs", "2"},
-                               output, std::chrono::seconds(120));
+  const int code =
+      run_command({built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"), "--duration", "1",
+                   "--poses", "2", "--trials", "1", "--strategies", "nc,pdc", "--output", out, "--jobs", "2"},
+                  output, std::chrono::seconds(120));
   ASSERT_EQ(code, 0) << output;
   ASSERT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
   const fs::path dir = fs::directory_iterator(out)->path();
@@ -409,9 +423,10 @@ TEST(SnakeExperiment, WritesOneRowPerTrialTheSummaryAndTheFigure) {
   EXPECT_TRUE(fs::exists(dir / "fig6.png")) << output;
   EXPECT_NE(output.find("strategy  trials v mean[cm/s]"), std::string::npos) << output;
 
-  EXPECT_EQ(run_command({built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"), "--strategies",
-                         "fast"},
-                        output),
+  EXPECT_EQ(run_command(
+                {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"), "--strategies", "fast"},
+                output),
             2);
-  EXPECT_NE(output.find("snake_experiment: --strategies: expected nc, pdc, ndc, ds or ds_pdc, got 'fast'"), std::string::npos);
+  EXPECT_NE(output.find("snake_experiment: --strategies: expected nc, pdc, ndc, ds or ds_pdc, got 'fast'"),
+            std::string::npos);
 }

@@ -85,7 +85,7 @@ TEST(GaitSignatures, SidewindingMovesAcrossTheBody) {
 
 TEST(GaitSignatures, RollingRollsAtTheCommandedRateAndTranslatesSideways) {
   const Motion m = run_gait({"controller:gait:=rolling"});  // omega = 2 rad/s: one roll per cycle
-  EXPECT_NEAR(m.roll_travel / 10.0, -2.0, 0.2);  // measured -1.94 rad/s
+  EXPECT_NEAR(m.roll_travel / 10.0, -2.0, 0.2);             // measured -1.94 rad/s
   EXPECT_GT(std::abs(m.across), 0.3);
   EXPECT_LT(std::abs(m.along), 0.3 * std::abs(m.across));
 }

@@ -88,7 +88,8 @@ TEST(StudyFolder, RecordsAreWholeOrAbsentAndReadBackExactly) {
   TrialResult r = result_of(plan[4], 0.1 + 1e-17);
   save_trial_record(dir, r);
   // A record cut short by a killed writer never has the final name; one put there by hand is refused.
-  std::ofstream(fs::path(dir) / "records" / ".5.123.part") << encode_trial_record(result_of(plan[5], 0.2)).substr(0, 40);
+  std::ofstream(fs::path(dir) / "records" / ".5.123.part")
+      << encode_trial_record(result_of(plan[5], 0.2)).substr(0, 40);
   auto back = load_trial_records(dir);
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(encode_trial_record(back.at(4)), encode_trial_record(r));
@@ -112,14 +113,17 @@ TEST(StudyFolder, MergeNeedsEveryTrialOnceAndTheSameStudy) {
     EXPECT_EQ(merged[i].start_x, plan[i].index);
     EXPECT_NEAR(merged[i].metrics.displacement, 0.05, 1e-12);  // computed from the trajectory
   }
-  EXPECT_EQ(error_of([&] { merge_trial_records({a}, c, plan); }),
-            "10 of 20 trials have no record in these folders (1, 3, 5, 7, 9, 11, 13, 15, 17, 19): run them with --resume");
+  EXPECT_EQ(
+      error_of([&] { merge_trial_records({a}, c, plan); }),
+      "10 of 20 trials have no record in these folders (1, 3, 5, 7, 9, 11, 13, 15, 17, 19): run them with --resume");
   save_trial_record(b, result_of(plan[2], 99));
   EXPECT_EQ(error_of([&] { merge_trial_records({a, b}, c, plan); }), "trial 2 differs between " + a + " and " + b);
   const std::string other = folder("merge_other");
   ExperimentConfig longer = c;
   longer.duration = 2.0;
   claim_study_folder(other, study_identity(longer, false));
-  EXPECT_EQ(error_of([&] { merge_trial_records({a, other}, c, plan); }),
+  EXPECT_EQ(error_of([&] {
+              merge_trial_records({a, other}, c, plan);
+            }),
             other + ": another study than " + a + " (study.json key /duration)");
 }

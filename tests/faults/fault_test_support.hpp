@@ -32,8 +32,8 @@ inline std::vector<pid_t> processes_with(const std::string& argument) {
     const std::string name = e.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
     std::ifstream cmd(e.path() / "cmdline");
-    const std::string line = std::string(1, '\0') +
-                             std::string((std::istreambuf_iterator<char>(cmd)), std::istreambuf_iterator<char>());
+    const std::string line =
+        std::string(1, '\0') + std::string((std::istreambuf_iterator<char>(cmd)), std::istreambuf_iterator<char>());
     if (line.find(needle) == std::string::npos) continue;
     std::ifstream stat(e.path() / "stat");
     std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
@@ -120,10 +120,12 @@ inline std::string write_launch(const std::string& ns, const std::set<std::strin
   auto policy = [&](const std::string& node) {
     return respawn.count(node) ? ", respawn: true, respawn_delay: " + std::to_string(respawn_delay) : std::string();
   };
-  std::ofstream(file) << "launch:\n  name: faults\n  namespace: " << ns << "\n  duration: 60\n  plots: false\n  nodes:\n"
+  std::ofstream(file) << "launch:\n  name: faults\n  namespace: " << ns
+                      << "\n  duration: 60\n  plots: false\n  nodes:\n"
                       << "    - {name: sim, executable: snake_sim, params: [" << p << "sim_realtime.yaml, " << p
                       << "sim_sea_snake_actuator.yaml]" << policy("sim") << "}\n"
-                      << "    - {name: hal, executable: snake_hal, params: [" << p << "hal.yaml]" << policy("hal") << "}\n"
+                      << "    - {name: hal, executable: snake_hal, params: [" << p << "hal.yaml]" << policy("hal")
+                      << "}\n"
                       << "    - {name: controller, executable: snake_controller, params: [" << p << "controller.yaml]"
                       << policy("controller") << "}\n";
   return file.string();

@@ -24,11 +24,13 @@ TEST(ComponentFaults, ARespawnedControllerComesBackActiveAndTheGaitResumes) {
                          milliseconds(10000)))
       << launch.process->output();
   const fs::path respawn_log = launch.run_dir() / "logs" / "controller.respawn1.log";
-  ASSERT_TRUE(wait_until([&] {
-    std::ifstream in(respawn_log);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return text.find("autostart: active") != std::string::npos;
-  }, milliseconds(20000)));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        std::ifstream in(respawn_log);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        return text.find("autostart: active") != std::string::npos;
+      },
+      milliseconds(20000)));
   // Commands flow again: wait two more seconds of run, then end it.
   const auto progress = launch.process->output().size();
   ASSERT_TRUE(wait_until([&] { return launch.process->output().size() > progress + 200; }, milliseconds(20000)));
@@ -175,7 +177,7 @@ TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModu
       YAML::LoadFile(source("config/params/hal.yaml"))["hal"]["ros__parameters"]["module_timeout"].as<double>();
   const double detection = fault->unix_time_s - run.stopped_at;
   EXPECT_GT(detection, module_timeout - 0.01);  // the last feedback may have left up to a period before the stop
-  EXPECT_LT(detection, module_timeout + 0.1);  // + the HAL's 5 ms watchdog tick and delivery
+  EXPECT_LT(detection, module_timeout + 0.1);   // + the HAL's 5 ms watchdog tick and delivery
   const auto back = first_reaching(rows, "hal", "active", run.continued_at);
   ASSERT_TRUE(back) << "the HAL was not re-activated\n" << run.output;
   const double recovery = back->unix_time_s - run.continued_at;
@@ -191,9 +193,11 @@ TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModu
   EXPECT_EQ(holding.back(), 0.0);
   // Whatever reached the modules stayed finite and within the joint limits.
   for (std::size_t q = 1; q <= 16; ++q)
-    for (double v : csv_column(run.dir / "joint_states.csv", q)) ASSERT_TRUE(std::isfinite(v) && std::abs(v) <= 1.6) << v;
-  std::printf("simulator stopped 1.0 s: HAL fault after %.3f s, HAL active again %.3f s after the simulator continued\n",
-              detection, recovery);
+    for (double v : csv_column(run.dir / "joint_states.csv", q))
+      ASSERT_TRUE(std::isfinite(v) && std::abs(v) <= 1.6) << v;
+  std::printf(
+      "simulator stopped 1.0 s: HAL fault after %.3f s, HAL active again %.3f s after the simulator continued\n",
+      detection, recovery);
 }
 
 TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResumes) {
@@ -265,7 +269,9 @@ TEST(ComponentFaults, AFaultWithoutRespawnEndsTheRunNamingTheNodeAndItsError) {
   ASSERT_TRUE(reached(*launch.process, 1.0)) << launch.process->output();
   ::kill(sim, SIGSTOP);  // the modules go quiet: the HAL faults after module_timeout
   const bool heard = wait_until(
-      [&] { return launch.process->output().find("snake_launch: hal faulted (error processing)") != std::string::npos; },
+      [&] {
+        return launch.process->output().find("snake_launch: hal faulted (error processing)") != std::string::npos;
+      },
       milliseconds(10000));
   ::kill(sim, SIGCONT);  // so it can take the launch's SIGTERM
   ASSERT_TRUE(heard) << launch.process->output();

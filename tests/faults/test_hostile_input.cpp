@@ -61,12 +61,14 @@ TEST(HostileInput, EveryMalformedSampleIsRefusedAndCountedAndTheGaitGoesOn) {
   ASSERT_TRUE(wait_until([&] { return chain.simulator.sim_time() > 0.5; }, milliseconds(20000)));
   DdsParticipant attacker(fresh("attacker"));
   const auto reliable = QosProfile::reliable_default();
-  Publisher<sensor_msgs::msg::JointStatePubSubType> states(attacker, topic_to_dds(chain.ns + "/joint_states"), reliable);
-  Publisher<snake_msgs::msg::JointCommandPubSubType> commands(attacker, topic_to_dds(chain.ns + "/joint_commands"), reliable);
+  Publisher<sensor_msgs::msg::JointStatePubSubType> states(attacker, topic_to_dds(chain.ns + "/joint_states"),
+                                                           reliable);
+  Publisher<snake_msgs::msg::JointCommandPubSubType> commands(attacker, topic_to_dds(chain.ns + "/joint_commands"),
+                                                              reliable);
   Publisher<snake_msgs::msg::ModuleCommandArrayPubSubType> module_commands(
       attacker, topic_to_dds(chain.ns + "/module_commands"), reliable);
-  Publisher<snake_msgs::msg::ModuleFeedbackArrayPubSubType> feedback(attacker, topic_to_dds(chain.ns + "/module_feedback"),
-                                                                     reliable);
+  Publisher<snake_msgs::msg::ModuleFeedbackArrayPubSubType> feedback(
+      attacker, topic_to_dds(chain.ns + "/module_feedback"), reliable);
   ASSERT_TRUE(wait_until([&] {
     return states.matched() > 0 && commands.matched() > 0 && module_commands.matched() > 0 && feedback.matched() > 0;
   }));
@@ -74,11 +76,13 @@ TEST(HostileInput, EveryMalformedSampleIsRefusedAndCountedAndTheGaitGoesOn) {
   // came earlier: send one bad sample per topic until it is counted, then count exactly.
   auto until_counted = [](const std::function<void()>& send, const std::function<std::uint64_t()>& count) {
     const auto before = count();
-    return wait_until([&] {
-      if (count() > before) return true;
-      send();
-      return false;
-    }, milliseconds(10000));
+    return wait_until(
+        [&] {
+          if (count() > before) return true;
+          send();
+          return false;
+        },
+        milliseconds(10000));
   };
   ASSERT_TRUE(until_counted([&] { states.publish(joint_state(16, 1e3, std::nan(""))); },
                             [&] { return std::uint64_t{chain.controller.rejected_joint_states()}; }));
@@ -87,7 +91,8 @@ TEST(HostileInput, EveryMalformedSampleIsRefusedAndCountedAndTheGaitGoesOn) {
   snake_msgs::msg::ModuleFeedbackArray unknown_ids;
   unknown_ids.modules().resize(1);
   unknown_ids.modules()[0].id(99);
-  ASSERT_TRUE(until_counted([&] { feedback.publish(unknown_ids); }, [&] { return chain.hal.counters().rejected_feedback; }));
+  ASSERT_TRUE(
+      until_counted([&] { feedback.publish(unknown_ids); }, [&] { return chain.hal.counters().rejected_feedback; }));
   snake_msgs::msg::ModuleCommandArray unknown_module;
   unknown_module.modules().resize(1);
   unknown_module.modules()[0].id(99);
@@ -117,11 +122,13 @@ TEST(HostileInput, EveryMalformedSampleIsRefusedAndCountedAndTheGaitGoesOn) {
     ++flood;
     std::this_thread::sleep_for(std::chrono::microseconds(100));  // the flood's pace (10 kHz), not a wait
   }
-  ASSERT_TRUE(wait_until([&] {
-    const auto c = chain.hal.counters();
-    return c.rejected_wrong_length == hal_before.rejected_wrong_length + 4 &&
-           c.rejected_non_finite == hal_before.rejected_non_finite + 2 + static_cast<std::uint64_t>(flood);
-  }, milliseconds(10000)));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        const auto c = chain.hal.counters();
+        return c.rejected_wrong_length == hal_before.rejected_wrong_length + 4 &&
+               c.rejected_non_finite == hal_before.rejected_non_finite + 2 + static_cast<std::uint64_t>(flood);
+      },
+      milliseconds(10000)));
 
   // HAL input from the bus side: feedback with unknown, duplicated and NaN modules.
   snake_msgs::msg::ModuleFeedbackArray bad;

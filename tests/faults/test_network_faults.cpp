@@ -59,14 +59,14 @@ LinkRun run_across(const TwoHosts& hosts, bool impaired) {
   if (impaired) {
     std::uint64_t seed = 1;
     for (const auto& [host, veth] : {std::pair{hosts.a, hosts.veth_a}, std::pair{hosts.b, hosts.veth_b}}) {
-      EXPECT_TRUE(in_namespace(host, {kIptables, "-A", "OUTPUT", "-o", veth, "-p", "udp", "-j", "NFQUEUE",
-                                      "--queue-num", "1"}));
-      impairers.push_back(std::make_unique<ChildProcess>(TwoHosts::in(
-          host, false,
-          {built("tests/link_impairment"), "--queue", "1", "--loss", "0.10", "--delay", "0.020", "--jitter", "0.010",
-           "--corrupt", "0.01", "--seed", std::to_string(seed++)})));
-      EXPECT_TRUE(wait_until([&] { return impairers.back()->output().find("ready") != std::string::npos; },
-                             milliseconds(5000)))
+      EXPECT_TRUE(in_namespace(
+          host, {kIptables, "-A", "OUTPUT", "-o", veth, "-p", "udp", "-j", "NFQUEUE", "--queue-num", "1"}));
+      impairers.push_back(std::make_unique<ChildProcess>(
+          TwoHosts::in(host, false,
+                       {built("tests/link_impairment"), "--queue", "1", "--loss", "0.10", "--delay", "0.020",
+                        "--jitter", "0.010", "--corrupt", "0.01", "--seed", std::to_string(seed++)})));
+      EXPECT_TRUE(
+          wait_until([&] { return impairers.back()->output().find("ready") != std::string::npos; }, milliseconds(5000)))
           << impairers.back()->output();
     }
   }
@@ -81,7 +81,8 @@ LinkRun run_across(const TwoHosts& hosts, bool impaired) {
                       << "    - {name: sim, executable: snake_sim, params: [" << p << "sim_realtime.yaml, " << p
                       << "sim_sea_snake_actuator.yaml]}\n"
                       << "    - {name: hal, executable: snake_hal, params: [" << p << "hal.yaml]}\n";
-  ChildProcess launch(TwoHosts::in(hosts.b, true, {built("tools/snake_launch"), file.string(), "--output", out.string()}));
+  ChildProcess launch(
+      TwoHosts::in(hosts.b, true, {built("tools/snake_launch"), file.string(), "--output", out.string()}));
   const int code = launch.wait(milliseconds(static_cast<int>(kDuration * 1000) + 90000));
   result.launch_output = launch.output();
   EXPECT_EQ(code, 0) << result.launch_output;
@@ -132,11 +133,12 @@ TEST(NetworkFaults, TheGaitGoesOnOverALossyDelayedReorderingCorruptingLink) {
   const double clean_m = clean.summary["displacement_m"].get<double>();
   const double bad_m = bad.summary["displacement_m"].get<double>();
   const auto& rejected = bad.summary["rejected"];
-  std::printf("clean link: %.3f m; bad link: %.3f m (%.0f %%); HAL stale holds %g, out-of-order commands "
-              "refused %g; controller refused joint states %g; link a->b %s, b->a %s\n",
-              clean_m, bad_m, 100.0 * bad_m / clean_m, rejected["hal_stale_holds"].get<double>(),
-              rejected["hal_out_of_order"].get<double>(), rejected["controller_joint_states"].get<double>(),
-              bad.impairment[0].c_str(), bad.impairment[1].c_str());
+  std::printf(
+      "clean link: %.3f m; bad link: %.3f m (%.0f %%); HAL stale holds %g, out-of-order commands "
+      "refused %g; controller refused joint states %g; link a->b %s, b->a %s\n",
+      clean_m, bad_m, 100.0 * bad_m / clean_m, rejected["hal_stale_holds"].get<double>(),
+      rejected["hal_out_of_order"].get<double>(), rejected["controller_joint_states"].get<double>(),
+      bad.impairment[0].c_str(), bad.impairment[1].c_str());
   EXPECT_GT(clean_m, 0.3) << clean.launch_output;
   // The gait keeps going: at least 70 % of the clean run's displacement.
   EXPECT_GT(bad_m, 0.7 * clean_m) << bad.launch_output;

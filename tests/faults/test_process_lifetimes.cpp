@@ -29,4 +29,3 @@ TEST(ProcessLifetimes, AFailedConfigureLeavesNothingRunning) {
   EXPECT_NE(launch.process->output().find("controller failed to configure"), std::string::npos);
   EXPECT_TRUE(processes_with(launch.ns).empty());
 }
-

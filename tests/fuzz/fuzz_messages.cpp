@@ -84,7 +84,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size > 1) std::copy(data + 1, data + size, payload.data);
   payload.length = static_cast<std::uint32_t>(size - 1);
   switch (data[0] % 17) {
-    case 0: decode<sensor_msgs::msg::JointStatePubSubType>(payload); break;
+    case 0:
+      decode<sensor_msgs::msg::JointStatePubSubType>(payload);
+      break;
     case 1:
       if (auto m = decode<snake_msgs::msg::JointCommandPubSubType>(payload)) check_joint_command(*m);
       break;
@@ -94,19 +96,45 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case 3:
       if (auto m = decode<snake_msgs::msg::ModuleCommandArrayPubSubType>(payload)) check_module_commands(*m);
       break;
-    case 4: decode<snake_msgs::msg::GaitCommandPubSubType>(payload); break;
-    case 5: decode<rosgraph_msgs::msg::ClockPubSubType>(payload); break;
-    case 6: decode<lifecycle_msgs::msg::TransitionEventPubSubType>(payload); break;
-    case 7: decode<lifecycle_msgs::srv::ChangeState_RequestPubSubType>(payload); break;
-    case 8: decode<lifecycle_msgs::srv::GetState_RequestPubSubType>(payload); break;
-    case 9: decode<lifecycle_msgs::srv::GetAvailableStates_RequestPubSubType>(payload); break;
-    case 10: decode<lifecycle_msgs::srv::GetAvailableTransitions_RequestPubSubType>(payload); break;
-    case 11: decode<snake_msgs::srv::ResetSimulation_RequestPubSubType>(payload); break;
-    case 12: decode<lifecycle_msgs::srv::ChangeState_ResponsePubSubType>(payload); break;
-    case 13: decode<lifecycle_msgs::srv::GetAvailableTransitions_ResponsePubSubType>(payload); break;
-    case 14: decode<snake_msgs::msg::BodyStatePubSubType>(payload); break;
-    case 15: decode<snake_msgs::msg::ControllerStatePubSubType>(payload); break;
-    case 16: decode<snake_msgs::msg::HalDiagnosticsPubSubType>(payload); break;
+    case 4:
+      decode<snake_msgs::msg::GaitCommandPubSubType>(payload);
+      break;
+    case 5:
+      decode<rosgraph_msgs::msg::ClockPubSubType>(payload);
+      break;
+    case 6:
+      decode<lifecycle_msgs::msg::TransitionEventPubSubType>(payload);
+      break;
+    case 7:
+      decode<lifecycle_msgs::srv::ChangeState_RequestPubSubType>(payload);
+      break;
+    case 8:
+      decode<lifecycle_msgs::srv::GetState_RequestPubSubType>(payload);
+      break;
+    case 9:
+      decode<lifecycle_msgs::srv::GetAvailableStates_RequestPubSubType>(payload);
+      break;
+    case 10:
+      decode<lifecycle_msgs::srv::GetAvailableTransitions_RequestPubSubType>(payload);
+      break;
+    case 11:
+      decode<snake_msgs::srv::ResetSimulation_RequestPubSubType>(payload);
+      break;
+    case 12:
+      decode<lifecycle_msgs::srv::ChangeState_ResponsePubSubType>(payload);
+      break;
+    case 13:
+      decode<lifecycle_msgs::srv::GetAvailableTransitions_ResponsePubSubType>(payload);
+      break;
+    case 14:
+      decode<snake_msgs::msg::BodyStatePubSubType>(payload);
+      break;
+    case 15:
+      decode<snake_msgs::msg::ControllerStatePubSubType>(payload);
+      break;
+    case 16:
+      decode<snake_msgs::msg::HalDiagnosticsPubSubType>(payload);
+      break;
   }
   return 0;
 }

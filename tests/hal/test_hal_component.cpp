@@ -43,8 +43,9 @@ struct Rig {
 
   explicit Rig(std::vector<std::string> overrides = {}) {
     overrides.push_back("configure_timeout:=2.0");
-    hal = std::make_unique<hal::HalComponent>(LifecycleNode::Options{"hal", ns, {}, overrides},
-                                              [this](hal::HalComponent&) { return std::make_unique<FakeModuleBus>(wire); });
+    hal = std::make_unique<hal::HalComponent>(
+        LifecycleNode::Options{"hal", ns, {}, overrides},
+        [this](hal::HalComponent&) { return std::make_unique<FakeModuleBus>(wire); });
   }
   ~Rig() { stop_feeding(); }
   void feed(int modules = 16) {  // modules answering at 200 Hz (wall)
@@ -75,7 +76,8 @@ struct Rig {
 TEST(HalComponent, InactiveAnswersEveryFeedbackWithSafeModeAndActiveForwards) {
   Rig rig({"safe_mode:=limp"});
   rig.feed();
-  ASSERT_EQ(rig.hal->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess) << rig.hal->last_error();
+  ASSERT_EQ(rig.hal->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess)
+      << rig.hal->last_error();
   ASSERT_TRUE(wait_until([&] { return rig.written().size() > 5; }));
   for (const auto& f : rig.written())
     for (const auto& m : f.modules) ASSERT_EQ(m.mode, modules::ModuleMode::kLimp);  // inactive: limp
@@ -122,7 +124,8 @@ TEST(HalComponent, ModuleTimeoutGoesThroughErrorProcessingToUnconfigured) {
   ASSERT_EQ(rig.hal->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
   rig.stop_feeding();  // the modules stop answering
   ASSERT_TRUE(wait_until([&] { return rig.hal->state() == State::kUnconfigured; }));
-  EXPECT_NE(rig.hal->last_error().find("module fault: no module feedback for"), std::string::npos) << rig.hal->last_error();
+  EXPECT_NE(rig.hal->last_error().find("module fault: no module feedback for"), std::string::npos)
+      << rig.hal->last_error();
   // on_error left the modules safe once more before closing the bus.
   EXPECT_EQ(rig.written().back().modules[0].mode, modules::ModuleMode::kHold);
 }

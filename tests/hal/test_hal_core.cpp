@@ -46,7 +46,7 @@ TEST_F(Fixture, FeedbackBecomesJointStatesInBodyOrder) {
 
 TEST_F(Fixture, MissingExtraAndDuplicateModules) {
   auto f = frame_for(cal, 1, 1);
-  f.modules.pop_back();  // id 1 missing
+  f.modules.pop_back();                    // id 1 missing
   f.modules.push_back(f.modules.front());  // id 4 twice
   RawFeedback stranger;
   stranger.id = 99;

@@ -29,28 +29,31 @@ TEST(HalWithSimulator, StatesFlowAndCommandsArrive) {
   const std::string ns = "/" + fresh("halsim");
   sim::SimulatorComponent simulator(sim_options(ns));
   hal::HalComponent hal(LifecycleNode::Options{"hal", ns, {}, {"configure_timeout:=5.0"}});
-  ASSERT_EQ(simulator.trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess) << simulator.last_error();
+  ASSERT_EQ(simulator.trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess)
+      << simulator.last_error();
   ASSERT_EQ(hal.trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess) << hal.last_error();
   // A minimal controller: answer every joint state with joint 0 at 0.4 rad.
   DdsParticipant peer(fresh("halsim_peer"));
-  Publisher<snake_msgs::msg::JointCommandPubSubType> commands(peer, topic_to_dds(ns + "/joint_commands"), QosProfile::sensor_data());
+  Publisher<snake_msgs::msg::JointCommandPubSubType> commands(peer, topic_to_dds(ns + "/joint_commands"),
+                                                              QosProfile::sensor_data());
   std::mutex m;
   double q0 = 0.0;
   std::size_t states = 0;
-  Subscription<sensor_msgs::msg::JointStatePubSubType> js(
-      peer, topic_to_dds(ns + "/joint_states"), QosProfile::sensor_data(), [&](const sensor_msgs::msg::JointState& s, const auto&) {
-        {
-          std::lock_guard<std::mutex> lock(m);
-          q0 = s.position()[0];
-          ++states;
-        }
-        snake_msgs::msg::JointCommand c;
-        c.header(s.header());
-        std::vector<double> q(16, 0.0);
-        q[0] = 0.4;
-        c.position(q);
-        commands.publish(c);
-      });
+  Subscription<sensor_msgs::msg::JointStatePubSubType> js(peer, topic_to_dds(ns + "/joint_states"),
+                                                          QosProfile::sensor_data(),
+                                                          [&](const sensor_msgs::msg::JointState& s, const auto&) {
+                                                            {
+                                                              std::lock_guard<std::mutex> lock(m);
+                                                              q0 = s.position()[0];
+                                                              ++states;
+                                                            }
+                                                            snake_msgs::msg::JointCommand c;
+                                                            c.header(s.header());
+                                                            std::vector<double> q(16, 0.0);
+                                                            q[0] = 0.4;
+                                                            c.position(q);
+                                                            commands.publish(c);
+                                                          });
   ASSERT_TRUE(wait_until([&] { return commands.matched() > 0; }));
   ASSERT_EQ(hal.trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
   ASSERT_EQ(simulator.trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
@@ -93,7 +96,8 @@ TEST(HalWithSimulator, ThePublishedRobotPresetHasTheRealJointStiffnessAndOneSpri
   EXPECT_EQ(a.spring_stiffness, 8.0);
   modules::SeaActuatorState s;
   double torque = 0.0;
-  for (int k = 0; k < 20000; ++k) torque = modules::step_actuator(a, s, 0.0, 0.0, false, 0.1, 0.0, 0.001);  // output held at 0.1 rad
+  for (int k = 0; k < 20000; ++k)
+    torque = modules::step_actuator(a, s, 0.0, 0.0, false, 0.1, 0.0, 0.001);  // output held at 0.1 rad
   EXPECT_NEAR(torque / -0.1, 5.0, 1e-6);
   // The HAL reads torque with the same spring.
   const auto hal_setup = hal::hal_setup_from(Parameters::load(

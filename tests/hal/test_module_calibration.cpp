@@ -25,9 +25,10 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST(ModuleCalibration, FileLoadsWithDefaults) {
-  const auto path = write("calibration_ok.yaml",
-                          "defaults: {spring_stiffness: 30.0, torque_limit: 5.0}\nmodules:\n"
-                          "  - {id: 11, order: 1, direction: -1}\n  - {id: 10, order: 0, zero_offset: 0.1, name: head}\n");
+  const auto path =
+      write("calibration_ok.yaml",
+            "defaults: {spring_stiffness: 30.0, torque_limit: 5.0}\nmodules:\n"
+            "  - {id: 11, order: 1, direction: -1}\n  - {id: 10, order: 0, zero_offset: 0.1, name: head}\n");
   const auto cal = load_calibration(path);
   ASSERT_EQ(cal.modules.size(), 2u);
   EXPECT_EQ(cal.modules[0].id, 10);  // sorted by order

@@ -16,7 +16,6 @@ namespace snake_dc::test {
 
 namespace fs = std::filesystem;
 
-
 /// (t, heading) of each complete row of the one run under `out` of the run's ground_truth.csv so far.
 inline std::vector<std::pair<double, double>> headings(const fs::path& out) {
   std::vector<std::pair<double, double>> series;

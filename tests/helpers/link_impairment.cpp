@@ -7,8 +7,8 @@
 // "passed P dropped D corrupted C reordered R" and exits 0.
 //   link_impairment --queue N [--loss P] [--corrupt P] [--delay S] [--jitter S] [--seed K]
 #include <arpa/inet.h>
-#include <linux/netfilter.h>
 #include <libnetfilter_queue/libnetfilter_queue.h>
+#include <linux/netfilter.h>
 #include <poll.h>
 #include <signal.h>
 
@@ -28,7 +28,7 @@ using Clock = std::chrono::steady_clock;
 struct Held {
   Clock::time_point due;
   std::uint32_t id = 0;
-  std::uint64_t arrival = 0;  // order of arrival, to count reordering
+  std::uint64_t arrival = 0;            // order of arrival, to count reordering
   std::vector<unsigned char> modified;  // empty: release unchanged
   bool operator>(const Held& o) const { return due > o.due; }
 };

@@ -16,7 +16,6 @@
 
 #include "snake_dc/runtime/child_process.hpp"
 
-
 namespace snake_dc::test {
 
 /// A name unique to this test process ("<base>_<pid>"), so parallel tests never share topics.
@@ -54,14 +53,15 @@ inline bool wait_until(const std::function<bool()>& condition,
 /// Path of a file built by this project (the build tree is compiled into each test).
 inline std::string built(const std::string& relative) { return std::string(SNAKE_DC_TEST_BINARY_DIR) + "/" + relative; }
 /// Path of a file in the source tree.
-inline std::string source(const std::string& relative) { return std::string(SNAKE_DC_TEST_SOURCE_DIR) + "/" + relative; }
+inline std::string source(const std::string& relative) {
+  return std::string(SNAKE_DC_TEST_SOURCE_DIR) + "/" + relative;
+}
 
 /// A child process with stdout+stderr captured to a file.
 class ChildProcess {
  public:
   explicit ChildProcess(std::vector<std::string> argv) {
-    output_path_ = "/tmp/snake_dc_test_" + std::to_string(::getpid()) + "_" +
-                   std::to_string(counter()++) + ".log";
+    output_path_ = "/tmp/snake_dc_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter()++) + ".log";
     pid_ = snake_dc::runtime::spawn_process(argv, output_path_);
   }
   ~ChildProcess() {
@@ -81,7 +81,9 @@ class ChildProcess {
     }
     return true;
   }
-  void signal(int sig) { if (pid_ > 0) ::kill(pid_, sig); }
+  void signal(int sig) {
+    if (pid_ > 0) ::kill(pid_, sig);
+  }
   /// Waits for exit; returns the exit code, or -1 on timeout, -(128 + sig) when killed by a signal.
   int wait(std::chrono::milliseconds timeout) {
     if (!wait_until([&] { return !running(); }, timeout)) return -1;

@@ -9,9 +9,9 @@
 #include <sstream>
 #include <string>
 
+#include <fastrtps/utils/IPLocator.h>
 #include "../helpers/test_support.hpp"
 #include "snake_dc/runtime/dds_participant.hpp"
-#include <fastrtps/utils/IPLocator.h>
 
 using namespace snake_dc::runtime;
 

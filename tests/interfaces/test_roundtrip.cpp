@@ -238,22 +238,20 @@ TEST_F(Roundtrip, ModuleBusAndGroundTruth) {
 TEST(CrossProcess, JointStateEchoedByAnotherProcess) {
   const std::string in = "/" + unique("echo_in");
   const std::string out = "/" + unique("echo_out");
-  snake_dc::test::ChildProcess peer({snake_dc::test::built("tests/dds_echo_peer"), topic_to_dds(in),
-                                     topic_to_dds(out)});
+  snake_dc::test::ChildProcess peer(
+      {snake_dc::test::built("tests/dds_echo_peer"), topic_to_dds(in), topic_to_dds(out)});
   ASSERT_TRUE(peer.started());
   DdsParticipant participant(unique("echo_client"));
   std::mutex m;
   std::optional<sensor_msgs::msg::JointState> got;
-  Subscription<sensor_msgs::msg::JointStatePubSubType> sub(
-      participant, topic_to_dds(out), QosProfile::reliable_default(),
-      [&](const sensor_msgs::msg::JointState& js, const auto&) {
-        std::lock_guard<std::mutex> lock(m);
-        got = js;
-      });
-  Publisher<sensor_msgs::msg::JointStatePubSubType> pub(participant, topic_to_dds(in),
-                                                        QosProfile::reliable_default());
-  ASSERT_TRUE(wait_until([&] { return pub.matched() > 0 && sub.matched() > 0; },
-                         std::chrono::milliseconds(10000)))
+  Subscription<sensor_msgs::msg::JointStatePubSubType> sub(participant, topic_to_dds(out),
+                                                           QosProfile::reliable_default(),
+                                                           [&](const sensor_msgs::msg::JointState& js, const auto&) {
+                                                             std::lock_guard<std::mutex> lock(m);
+                                                             got = js;
+                                                           });
+  Publisher<sensor_msgs::msg::JointStatePubSubType> pub(participant, topic_to_dds(in), QosProfile::reliable_default());
+  ASSERT_TRUE(wait_until([&] { return pub.matched() > 0 && sub.matched() > 0; }, std::chrono::milliseconds(10000)))
       << peer.output();
   sensor_msgs::msg::JointState js;
   js.name({"j0", "j1"});

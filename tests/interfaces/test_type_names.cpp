@@ -33,28 +33,23 @@ TEST(TypeNames, MatchRos2) {
   EXPECT_EQ(name_of<rosgraph_msgs::msg::ClockPubSubType>(), "rosgraph_msgs::msg::dds_::Clock_");
   EXPECT_EQ(name_of<geometry_msgs::msg::PosePubSubType>(), "geometry_msgs::msg::dds_::Pose_");
   EXPECT_EQ(name_of<geometry_msgs::msg::Vector3PubSubType>(), "geometry_msgs::msg::dds_::Vector3_");
-  EXPECT_EQ(name_of<lifecycle_msgs::msg::TransitionEventPubSubType>(),
-            "lifecycle_msgs::msg::dds_::TransitionEvent_");
+  EXPECT_EQ(name_of<lifecycle_msgs::msg::TransitionEventPubSubType>(), "lifecycle_msgs::msg::dds_::TransitionEvent_");
   EXPECT_EQ(name_of<lifecycle_msgs::msg::TransitionDescriptionPubSubType>(),
             "lifecycle_msgs::msg::dds_::TransitionDescription_");
   EXPECT_EQ(name_of<lifecycle_msgs::srv::ChangeState_RequestPubSubType>(),
             "lifecycle_msgs::srv::dds_::ChangeState_Request_");
   EXPECT_EQ(name_of<lifecycle_msgs::srv::ChangeState_ResponsePubSubType>(),
             "lifecycle_msgs::srv::dds_::ChangeState_Response_");
-  EXPECT_EQ(name_of<lifecycle_msgs::srv::GetState_RequestPubSubType>(),
-            "lifecycle_msgs::srv::dds_::GetState_Request_");
+  EXPECT_EQ(name_of<lifecycle_msgs::srv::GetState_RequestPubSubType>(), "lifecycle_msgs::srv::dds_::GetState_Request_");
   EXPECT_EQ(name_of<lifecycle_msgs::srv::GetAvailableStates_ResponsePubSubType>(),
             "lifecycle_msgs::srv::dds_::GetAvailableStates_Response_");
   EXPECT_EQ(name_of<lifecycle_msgs::srv::GetAvailableTransitions_ResponsePubSubType>(),
             "lifecycle_msgs::srv::dds_::GetAvailableTransitions_Response_");
   EXPECT_EQ(name_of<snake_msgs::msg::JointCommandPubSubType>(), "snake_msgs::msg::dds_::JointCommand_");
   EXPECT_EQ(name_of<snake_msgs::msg::GaitCommandPubSubType>(), "snake_msgs::msg::dds_::GaitCommand_");
-  EXPECT_EQ(name_of<snake_msgs::msg::ControllerStatePubSubType>(),
-            "snake_msgs::msg::dds_::ControllerState_");
-  EXPECT_EQ(name_of<snake_msgs::msg::ModuleFeedbackArrayPubSubType>(),
-            "snake_msgs::msg::dds_::ModuleFeedbackArray_");
-  EXPECT_EQ(name_of<snake_msgs::msg::ModuleCommandArrayPubSubType>(),
-            "snake_msgs::msg::dds_::ModuleCommandArray_");
+  EXPECT_EQ(name_of<snake_msgs::msg::ControllerStatePubSubType>(), "snake_msgs::msg::dds_::ControllerState_");
+  EXPECT_EQ(name_of<snake_msgs::msg::ModuleFeedbackArrayPubSubType>(), "snake_msgs::msg::dds_::ModuleFeedbackArray_");
+  EXPECT_EQ(name_of<snake_msgs::msg::ModuleCommandArrayPubSubType>(), "snake_msgs::msg::dds_::ModuleCommandArray_");
   EXPECT_EQ(name_of<snake_msgs::msg::BodyStatePubSubType>(), "snake_msgs::msg::dds_::BodyState_");
 }
 

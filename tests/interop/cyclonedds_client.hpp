@@ -41,7 +41,8 @@ class CycloneParticipant {
     domain_ = dds_create_domain(domain, config.c_str());
     if (domain_ < 0) throw std::runtime_error(std::string("dds_create_domain: ") + dds_strretcode(domain_));
     participant_ = dds_create_participant(domain, nullptr, nullptr);
-    if (participant_ < 0) throw std::runtime_error(std::string("dds_create_participant: ") + dds_strretcode(participant_));
+    if (participant_ < 0)
+      throw std::runtime_error(std::string("dds_create_participant: ") + dds_strretcode(participant_));
   }
   ~CycloneParticipant() { dds_delete(domain_); }
   CycloneParticipant(const CycloneParticipant&) = delete;
@@ -87,8 +88,10 @@ class CycloneServiceClient {
                        const dds_topic_descriptor_t* response, std::uint64_t client_id)
       : client_id_(client_id) {
     dds_qos_t* q = reliable_qos();
-    const dds_entity_t rq = dds_create_topic(participant, request, ("rq" + service + "Request").c_str(), nullptr, nullptr);
-    const dds_entity_t rr = dds_create_topic(participant, response, ("rr" + service + "Reply").c_str(), nullptr, nullptr);
+    const dds_entity_t rq =
+        dds_create_topic(participant, request, ("rq" + service + "Request").c_str(), nullptr, nullptr);
+    const dds_entity_t rr =
+        dds_create_topic(participant, response, ("rr" + service + "Reply").c_str(), nullptr, nullptr);
     writer_ = dds_create_writer(participant, rq, q, nullptr);
     reader_ = dds_create_reader(participant, rr, q, nullptr);
     dds_delete_qos(q);

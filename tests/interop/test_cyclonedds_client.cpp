@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include "../helpers/ground_truth_series.hpp"
 #include "../helpers/test_support.hpp"
 #include "cyclonedds_client.hpp"
-#include "../helpers/ground_truth_series.hpp"
 #include "snake_dc/runtime/dds_participant.hpp"
 
 using namespace snake_dc::test;
@@ -44,15 +44,17 @@ struct NodeInfo {
   std::set<Guid> readers, writers;
 };
 
-std::optional<NodeInfo> find_node(const rmw_dds_common_msg_dds__ParticipantEntitiesInfo_& info,
-                                  const std::string& ns, const std::string& name) {
+std::optional<NodeInfo> find_node(const rmw_dds_common_msg_dds__ParticipantEntitiesInfo_& info, const std::string& ns,
+                                  const std::string& name) {
   for (std::uint32_t i = 0; i < info.node_entities_info_seq._length; ++i) {
     const auto& node = info.node_entities_info_seq._buffer[i];
     if (ns != node.node_namespace || name != node.node_name) continue;
     NodeInfo out;
     out.participant = to_guid(info.gid.data);
-    for (std::uint32_t k = 0; k < node.reader_gid_seq._length; ++k) out.readers.insert(to_guid(node.reader_gid_seq._buffer[k].data));
-    for (std::uint32_t k = 0; k < node.writer_gid_seq._length; ++k) out.writers.insert(to_guid(node.writer_gid_seq._buffer[k].data));
+    for (std::uint32_t k = 0; k < node.reader_gid_seq._length; ++k)
+      out.readers.insert(to_guid(node.reader_gid_seq._buffer[k].data));
+    for (std::uint32_t k = 0; k < node.writer_gid_seq._length; ++k)
+      out.writers.insert(to_guid(node.writer_gid_seq._buffer[k].data));
     return out;
   }
   return std::nullopt;
@@ -119,14 +121,17 @@ class CycloneddsClient : public ::testing::Test {
   CycloneParticipant participant_{static_cast<dds_domainid_t>(snake_dc::runtime::domain_id_from_environment())};
   dds_entity_t discovery_info_ = [this] {
     dds_qos_t* q = reliable_qos(true);
-    const dds_entity_t topic = dds_create_topic(participant_.get(), &rmw_dds_common_msg_dds__ParticipantEntitiesInfo__desc,
-                                                "ros_discovery_info", nullptr, nullptr);
+    const dds_entity_t topic =
+        dds_create_topic(participant_.get(), &rmw_dds_common_msg_dds__ParticipantEntitiesInfo__desc,
+                         "ros_discovery_info", nullptr, nullptr);
     const dds_entity_t r = dds_create_reader(participant_.get(), topic, q, nullptr);
     dds_delete_qos(q);
     return r;
   }();
-  dds_entity_t publications_ = dds_create_reader(participant_.get(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
-  dds_entity_t subscriptions_ = dds_create_reader(participant_.get(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr);
+  dds_entity_t publications_ =
+      dds_create_reader(participant_.get(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
+  dds_entity_t subscriptions_ =
+      dds_create_reader(participant_.get(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr);
   DiscoveredEndpoints endpoints_;
 };
 
@@ -150,7 +155,8 @@ TEST_F(CycloneddsClient, FindsTheNodeWithItsEndpointsSetsParametersAndDrivesTheL
   dds_delete_qos(q);
 
   // 2. Parameters: list, set while unconfigured, get back.
-  CycloneServiceClient<rcl_interfaces_srv_dds__ListParameters_Request_, rcl_interfaces_srv_dds__ListParameters_Response_>
+  CycloneServiceClient<rcl_interfaces_srv_dds__ListParameters_Request_,
+                       rcl_interfaces_srv_dds__ListParameters_Response_>
       list(participant_.get(), fqn_ + "/list_parameters", &rcl_interfaces_srv_dds__ListParameters_Request__desc,
            &rcl_interfaces_srv_dds__ListParameters_Response__desc, 0x1111);
   ASSERT_TRUE(list.wait_for_service(milliseconds(10000)));
@@ -183,8 +189,9 @@ TEST_F(CycloneddsClient, FindsTheNodeWithItsEndpointsSetsParametersAndDrivesTheL
     return result.value_or(std::pair{false, std::string("no reply")});
   };
   EXPECT_EQ(set_double("lateral.mass", 2.5), (std::pair{true, std::string()}));
-  EXPECT_EQ(set_double("module_count", 8.0).second,
-            "Wrong parameter type, parameter {module_count} is of type {integer}, setting it to {double} is not allowed.");
+  EXPECT_EQ(
+      set_double("module_count", 8.0).second,
+      "Wrong parameter type, parameter {module_count} is of type {integer}, setting it to {double} is not allowed.");
 
   CycloneServiceClient<rcl_interfaces_srv_dds__GetParameters_Request_, rcl_interfaces_srv_dds__GetParameters_Response_>
       get(participant_.get(), fqn_ + "/get_parameters", &rcl_interfaces_srv_dds__GetParameters_Request__desc,
@@ -217,7 +224,8 @@ TEST_F(CycloneddsClient, FindsTheNodeWithItsEndpointsSetsParametersAndDrivesTheL
     request.transition.id = id;
     request.transition.label = c_string("");
     bool success = false;
-    EXPECT_TRUE(change.call(request, [&](const auto& r) { success = r.success; }, milliseconds(15000)));
+    EXPECT_TRUE(change.call(
+        request, [&](const auto& r) { success = r.success; }, milliseconds(15000)));
     dds_free(request.transition.label);
     return success;
   };
@@ -250,11 +258,13 @@ TEST_F(CycloneddsClient, FindsTheNodeWithItsEndpointsSetsParametersAndDrivesTheL
   std::vector<std::pair<std::string, double>> changed;
   ASSERT_TRUE(wait_until(
       [&] {
-        take_all<rcl_interfaces_msg_dds__ParameterEvent_>(events, [&](const rcl_interfaces_msg_dds__ParameterEvent_& e) {
-          if (fqn_ != e.node) return;
-          for (std::uint32_t i = 0; i < e.changed_parameters._length; ++i)
-            changed.emplace_back(e.changed_parameters._buffer[i].name, e.changed_parameters._buffer[i].value.double_value);
-        });
+        take_all<rcl_interfaces_msg_dds__ParameterEvent_>(
+            events, [&](const rcl_interfaces_msg_dds__ParameterEvent_& e) {
+              if (fqn_ != e.node) return;
+              for (std::uint32_t i = 0; i < e.changed_parameters._length; ++i)
+                changed.emplace_back(e.changed_parameters._buffer[i].name,
+                                     e.changed_parameters._buffer[i].value.double_value);
+            });
         return changed.size() >= 2;
       },
       milliseconds(5000)));

@@ -107,15 +107,17 @@ class FastrtpsClient : public ::testing::Test {
   std::optional<ParameterValue> get(const std::string& name) {
     rs::GetParameters_Request request;
     request.names({name});
-    auto reply = call<rs::GetParameters_RequestPubSubType, rs::GetParameters_ResponsePubSubType>("get_parameters", request);
+    auto reply =
+        call<rs::GetParameters_RequestPubSubType, rs::GetParameters_ResponsePubSubType>("get_parameters", request);
     if (!reply || reply->values().size() != 1) return std::nullopt;
     return from_msg(reply->values()[0]);
   }
   bool transition(std::uint8_t id) {
     lifecycle_msgs::srv::ChangeState_Request request;
     request.transition().id(id);
-    auto reply = call<lifecycle_msgs::srv::ChangeState_RequestPubSubType, lifecycle_msgs::srv::ChangeState_ResponsePubSubType>(
-        "change_state", request);
+    auto reply =
+        call<lifecycle_msgs::srv::ChangeState_RequestPubSubType, lifecycle_msgs::srv::ChangeState_ResponsePubSubType>(
+            "change_state", request);
     return reply && reply->success();
   }
 
@@ -124,7 +126,8 @@ class FastrtpsClient : public ::testing::Test {
   EndpointDiscovery discovery_;
   // UDP only, as snakectl: a shared-memory port reused right after the previous test's processes
   // exited can stall discovery for seconds (Fast DDS 2.9; dds_participant.hpp).
-  DdsParticipant participant_{unique("fastrtps_client"), ParticipantOptions{domain_id_from_environment(), false, &discovery_}};
+  DdsParticipant participant_{unique("fastrtps_client"),
+                              ParticipantOptions{domain_id_from_environment(), false, &discovery_}};
   std::mutex mutex_;
   std::map<std::string, Node> nodes_;  // by name, in ns_
   Subscription<rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType> discovery_info_{
@@ -170,17 +173,18 @@ TEST_F(FastrtpsClient, ParametersAndLifecycleByRelatedSampleIdentity) {
   start("components/controller/snake_controller", {"-p", "friction_calibration:=none"});
   std::vector<rm::ParameterEvent> events;
   std::mutex events_mutex;
-  Subscription<rm::ParameterEventPubSubType> event_sub(
-      participant_, topic_to_dds("/parameter_events"), QosProfile{true, false, 1000},
-      [&](const rm::ParameterEvent& e, const auto&) {
-        std::lock_guard<std::mutex> lock(events_mutex);
-        if (e.node() == ns_ + "/controller") events.push_back(e);
-      });
+  Subscription<rm::ParameterEventPubSubType> event_sub(participant_, topic_to_dds("/parameter_events"),
+                                                       QosProfile{true, false, 1000},
+                                                       [&](const rm::ParameterEvent& e, const auto&) {
+                                                         std::lock_guard<std::mutex> lock(events_mutex);
+                                                         if (e.node() == ns_ + "/controller") events.push_back(e);
+                                                       });
 
   rs::ListParameters_Request list_request;
   list_request.prefixes({"lateral"});
   list_request.depth(1);
-  auto listed = call<rs::ListParameters_RequestPubSubType, rs::ListParameters_ResponsePubSubType>("list_parameters", list_request);
+  auto listed = call<rs::ListParameters_RequestPubSubType, rs::ListParameters_ResponsePubSubType>("list_parameters",
+                                                                                                  list_request);
   ASSERT_TRUE(listed);
   EXPECT_EQ(listed->result().prefixes(), std::vector<std::string>{"lateral"});
   EXPECT_EQ(listed->result().names().size(), 15u);  // declare_plane's 15, none deeper
@@ -190,7 +194,8 @@ TEST_F(FastrtpsClient, ParametersAndLifecycleByRelatedSampleIdentity) {
   auto types = call<rs::GetParameterTypes_RequestPubSubType, rs::GetParameterTypes_ResponsePubSubType>(
       "get_parameter_types", types_request);
   ASSERT_TRUE(types);
-  EXPECT_EQ(types->types(), (std::vector<std::uint8_t>{pt::PARAMETER_INTEGER, pt::PARAMETER_STRING, pt::PARAMETER_NOT_SET}));
+  EXPECT_EQ(types->types(),
+            (std::vector<std::uint8_t>{pt::PARAMETER_INTEGER, pt::PARAMETER_STRING, pt::PARAMETER_NOT_SET}));
 
   // Atomic: one bad change, nothing applied.
   rs::SetParametersAtomically_Request atomic;
@@ -237,13 +242,16 @@ TEST_F(FastrtpsClient, ParametersAndLifecycleByRelatedSampleIdentity) {
   EXPECT_FALSE(described->descriptors()[1].read_only());
 
   // /parameter_events: the two successful sets, as changed_parameters.
-  ASSERT_TRUE(wait_until([&] {
-    std::lock_guard<std::mutex> lock(events_mutex);
-    return events.size() >= 2;
-  }, milliseconds(5000)));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(events_mutex);
+        return events.size() >= 2;
+      },
+      milliseconds(5000)));
   std::lock_guard<std::mutex> lock(events_mutex);
   std::vector<std::string> changed;
   for (const auto& e : events)
     for (const auto& p : e.changed_parameters()) changed.push_back(p.name());
-  EXPECT_EQ(changed, (std::vector<std::string>{"lateral.mass", "module_count", "lateral.temporal_frequency", "strategy"}));
+  EXPECT_EQ(changed,
+            (std::vector<std::string>{"lateral.mass", "module_count", "lateral.temporal_frequency", "strategy"}));
 }

@@ -6,8 +6,8 @@
 #include "snake_dc/launch/component_executables.hpp"
 #include "snake_dc/launch/launch_spec.hpp"
 
-using snake_dc::launch::load_launch_spec;
 using snake_dc::launch::LaunchSpecError;
+using snake_dc::launch::load_launch_spec;
 
 namespace {
 
@@ -22,8 +22,8 @@ std::string params_file() { return write("launch_params.yaml", "sim:\n  ros__par
 /// The error of loading a launch file with `text`, without the launch file's path.
 std::string error_of(const std::string& text) {
   // One file per test: ctest runs the tests of this file in parallel processes.
-  const std::string path = write(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                                     "_launch.yaml", text);
+  const std::string path =
+      write(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_launch.yaml", text);
   try {
     load_launch_spec(path);
   } catch (const LaunchSpecError& e) {
@@ -37,10 +37,13 @@ std::string error_of(const std::string& text) {
 
 TEST(LaunchSpec, ReadsNodesInOrderWithResolvedParameterFiles) {
   const std::string p = params_file();
-  const auto spec = load_launch_spec(write("good.yaml",
-      "launch:\n  name: t\n  namespace: /x\n  duration: 5\n  single_process: true\n  plots: false\n  nodes:\n"
-      "    - {name: sim, executable: snake_sim, params: [" + p + "]}\n"
-      "    - {name: hal, executable: snake_hal, respawn: true, respawn_delay: 0.5}\n"));
+  const auto spec = load_launch_spec(
+      write("good.yaml",
+            "launch:\n  name: t\n  namespace: /x\n  duration: 5\n  single_process: true\n  plots: false\n  nodes:\n"
+            "    - {name: sim, executable: snake_sim, params: [" +
+                p +
+                "]}\n"
+                "    - {name: hal, executable: snake_hal, respawn: true, respawn_delay: 0.5}\n"));
   EXPECT_EQ(spec.name, "t");
   EXPECT_EQ(spec.ns, "/x");
   EXPECT_EQ(spec.duration, 5.0);
@@ -65,7 +68,8 @@ TEST(LaunchSpec, NodeNamesMustBeUnique) {
 
 TEST(LaunchSpec, ExecutablesMustExist) {
   const std::string text = error_of("launch:\n  nodes:\n    - {name: sim, executable: snake_simm}\n");
-  EXPECT_EQ(text.rfind(":3: key 'launch.nodes[0].executable': no executable 'snake_simm' next to this program (", 0), 0u)
+  EXPECT_EQ(text.rfind(":3: key 'launch.nodes[0].executable': no executable 'snake_simm' next to this program (", 0),
+            0u)
       << text;
   EXPECT_FALSE(snake_dc::launch::find_component_executable("snake_sim").empty());
   EXPECT_TRUE(snake_dc::launch::find_component_executable("../tools/snakectl").empty());  // names only
@@ -81,8 +85,9 @@ TEST(LaunchSpec, ParameterFilesMustExistAndParse) {
 }
 
 TEST(LaunchSpec, UnknownKeysAndBadValuesAreRefused) {
-  EXPECT_EQ(error_of("launch:\n  nodes:\n    - {name: sim, executable: snake_sim, parms: []}\n"),
-            ":3: unknown key 'launch.nodes[0].parms' (expected one of executable, name, params, respawn, respawn_delay)");
+  EXPECT_EQ(
+      error_of("launch:\n  nodes:\n    - {name: sim, executable: snake_sim, parms: []}\n"),
+      ":3: unknown key 'launch.nodes[0].parms' (expected one of executable, name, params, respawn, respawn_delay)");
   EXPECT_EQ(error_of("launch:\n  durration: 3\n  nodes:\n    - {name: sim, executable: snake_sim}\n"),
             ":2: unknown key 'launch.durration' (expected one of duration, name, namespace, nodes, output_dir, "
             "plots, single_process)");
@@ -92,7 +97,8 @@ TEST(LaunchSpec, UnknownKeysAndBadValuesAreRefused) {
             ":3: key 'launch.nodes[0].name': expected a ROS node name ([A-Za-z0-9_], no '/'), got 'my/sim'");
   EXPECT_EQ(error_of("launch:\n  nodes: []\n"), ":2: key 'launch.nodes': expected a list of at least one node");
   EXPECT_EQ(error_of("nodes: []\n"), ": expected a top-level 'launch:' map");
-  EXPECT_EQ(error_of("launch:\n  nodes:\n    - {name: sim, executable: snake_sim}\n  nodes:\n    - {name: a, executable: snake_sim}\n"),
+  EXPECT_EQ(error_of("launch:\n  nodes:\n    - {name: sim, executable: snake_sim}\n  nodes:\n    - {name: a, "
+                     "executable: snake_sim}\n"),
             ":4: duplicate key 'launch.nodes' (first at line 2)");
 }
 

@@ -19,8 +19,8 @@ namespace {
 
 /// A probe whose error the test raises, as a component's watchdog does.
 struct FaultingProbe : test::LifecycleProbe {
-  using test::LifecycleProbe::LifecycleProbe;
   using runtime::LifecycleNode::raise_error;
+  using test::LifecycleProbe::LifecycleProbe;
 };
 
 }  // namespace
@@ -37,12 +37,14 @@ TEST(NodeStateMonitor, RecordsEveryTransitionAndReportsAnErrorWhileActiveOnce) {
   FaultingProbe node(o);
   // Transition events are reliable but volatile: configure and clean up until the monitor has
   // heard the node, then configure for good.
-  ASSERT_TRUE(test::wait_until([&] {
-    node.trigger(Transition::kConfigure);
-    if (monitor.events_from(0) > 0) return true;
-    node.trigger(Transition::kCleanup);
-    return false;
-  }, milliseconds(10000)));
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        node.trigger(Transition::kConfigure);
+        if (monitor.events_from(0) > 0) return true;
+        node.trigger(Transition::kCleanup);
+        return false;
+      },
+      milliseconds(10000)));
   if (node.state() == State::kUnconfigured) node.trigger(Transition::kConfigure);
   ASSERT_EQ(node.state(), State::kInactive);
   ASSERT_EQ(node.trigger(Transition::kActivate).callback_return, runtime::CallbackReturn::kSuccess);

@@ -97,7 +97,8 @@ TEST(RunRecorder, EachLinksRollIsItsLateralAxisRiseOutOfTheGroundPlane) {
   };
   set(0, Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX())));
   set(1, Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ())));
-  set(2, Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitX())));
+  set(2, Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitX())));
   rec.on_ground_truth(m);
   RunSummary s;
   rec.finish(s);
@@ -112,9 +113,9 @@ TEST(RunRecorder, RegionFrameCountsRegionSwitchesAndEpisodesNotWindowOnes) {
   const fs::path dir = fresh_dir("regions");
   RunRecorder rec(dir.string(), 10.0);
   rec.on_controller_state(state(0.0, "region", {0, 0, 0}, 0));
-  rec.on_controller_state(state(1.0, "region", {0, 0, 1}, 1));  // posterior NC -> PDC: an episode
-  rec.on_controller_state(state(2.0, "region", {0, 0, 0}, 0));  // back: a switch, no episode
-  rec.on_controller_state(state(3.0, "region", {2, 0, 0}, 2));  // anterior NC -> NDC: an episode
+  rec.on_controller_state(state(1.0, "region", {0, 0, 1}, 1));   // posterior NC -> PDC: an episode
+  rec.on_controller_state(state(2.0, "region", {0, 0, 0}, 0));   // back: a switch, no episode
+  rec.on_controller_state(state(3.0, "region", {2, 0, 0}, 2));   // anterior NC -> NDC: an episode
   rec.on_controller_state(state(11.0, "region", {0, 0, 0}, 0));  // after the end: ignored
   RunSummary s;
   rec.finish(s);

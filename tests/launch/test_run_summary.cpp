@@ -33,7 +33,8 @@ TEST(RunSummary, KeysInOrderNumbersToSixDigitsAndStringsEscaped) {
   EXPECT_EQ(keys, (std::vector<std::string>{"name", "strategy", "sim_time_s", "wall_time_s", "real_time_factor",
                                             "displacement_m", "displacement_xy_m", "mean_velocity_m_s", "path_length_m",
                                             "absition_frame", "mode_switches", "dc_episodes", "window_seconds_in_mode",
-                                            "thresholds", "rejected", "ground_truth_samples", "interrupted", "nodes", "files"}));
+                                            "thresholds", "rejected", "ground_truth_samples", "interrupted", "nodes",
+                                            "files"}));
   EXPECT_EQ(j["nodes"]["hal"]["faults"], 2);
   EXPECT_EQ(j["nodes"]["hal"]["reactivations"], 1);
   EXPECT_EQ(j["nodes"]["sim"]["respawns"], 0);

@@ -34,8 +34,8 @@ Parsed parse(std::vector<std::string> words) {
 }
 
 std::string existing_file() {
-  const std::string path = ::testing::TempDir() +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_params.yaml";
+  const std::string path =
+      ::testing::TempDir() + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_params.yaml";
   std::ofstream(path) << "/**:\n  ros__parameters: {}\n";
   return path;
 }
@@ -44,8 +44,8 @@ std::string existing_file() {
 
 TEST(CommandLine, Ros2FormsSetNamespaceNameFilesAndOverrides) {
   const std::string f = existing_file();
-  const auto p = parse({"--ros-args", "-p", "a:=1", "--params-file", f, "-r", "__ns:=/robot", "-r", "__node:=ctl",
-                        "-p", "b.c:=[1, 2]", "--"});
+  const auto p = parse({"--ros-args", "-p", "a:=1", "--params-file", f, "-r", "__ns:=/robot", "-r", "__node:=ctl", "-p",
+                        "b.c:=[1, 2]", "--"});
   ASSERT_FALSE(p.code) << p.err;
   EXPECT_EQ(p.args.options.ns, "/robot");
   EXPECT_EQ(p.args.options.name, "ctl");
@@ -55,7 +55,8 @@ TEST(CommandLine, Ros2FormsSetNamespaceNameFilesAndOverrides) {
 
 TEST(CommandLine, ShortFormsStillWork) {
   const std::string f = existing_file();
-  const auto p = parse({"--params", f, "--params", f, "--namespace", "/n", "--name", "hal", "--autostart", "-p", "k:=v"});
+  const auto p =
+      parse({"--params", f, "--params", f, "--namespace", "/n", "--name", "hal", "--autostart", "-p", "k:=v"});
   ASSERT_FALSE(p.code) << p.err;
   EXPECT_EQ(p.args.options.ns, "/n");
   EXPECT_EQ(p.args.options.name, "hal");
@@ -92,8 +93,9 @@ TEST(CommandLine, BadLinesExitTwoWithTheErrorAndTheUsageLine) {
   const auto remap = parse({"-r", "joint_states:=/js"});
   ASSERT_TRUE(remap.code);
   EXPECT_EQ(*remap.code, 2);
-  EXPECT_EQ(remap.err, "snake_x: remap 'joint_states:=/js': expected __ns:=/namespace or __node:=name "
-                       "(topic remapping is not supported)\nusage: snake_x [OPTIONS]\n");
+  EXPECT_EQ(remap.err,
+            "snake_x: remap 'joint_states:=/js': expected __ns:=/namespace or __node:=name "
+            "(topic remapping is not supported)\nusage: snake_x [OPTIONS]\n");
 }
 
 TEST(CommandLine, RemapsApplyInOrder) {

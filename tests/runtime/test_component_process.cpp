@@ -26,11 +26,13 @@ TEST(ComponentProcess, SnakectlDrivesLifecycleAcrossProcesses) {
   ASSERT_EQ(run_command({snakectl(), "lifecycle", "get", fqn}, out), 0) << out << component.output();
   EXPECT_EQ(out, "unconfigured [1]\n");
   ASSERT_EQ(run_command({snakectl(), "lifecycle", "list", name}, out), 0) << out;  // relative name
-  EXPECT_EQ(out, "- configure [1]\n\tStart: unconfigured\n\tGoal: configuring\n"
-                 "- shutdown [5]\n\tStart: unconfigured\n\tGoal: shuttingdown\n");
+  EXPECT_EQ(out,
+            "- configure [1]\n\tStart: unconfigured\n\tGoal: configuring\n"
+            "- shutdown [5]\n\tStart: unconfigured\n\tGoal: shuttingdown\n");
   EXPECT_EQ(run_command({snakectl(), "lifecycle", "set", fqn, "activate"}, out), 1);
   EXPECT_NE(out.find("Unknown transition requested, available ones are:\n- configure [1]\n- shutdown [5]"),
-            std::string::npos) << out;
+            std::string::npos)
+      << out;
   ASSERT_EQ(run_command({snakectl(), "lifecycle", "set", fqn, "configure"}, out), 0) << out;
   EXPECT_EQ(out, "Transitioning successful\n");
   ASSERT_EQ(run_command({snakectl(), "lifecycle", "get", fqn}, out), 0);
@@ -70,9 +72,9 @@ TEST(ComponentProcess, SnakectlTimesOutOnMissingNode) {
 
 TEST(ComponentProcess, SigintFromActiveExitsCleanly) {
   ChildProcess component({probe(), "--name", unique("probe_int"), "--autostart"});
-  ASSERT_TRUE(snake_dc::test::wait_until([&] {
-    return component.output().find("autostart: active") != std::string::npos;
-  }, milliseconds(10000))) << component.output();
+  ASSERT_TRUE(snake_dc::test::wait_until(
+      [&] { return component.output().find("autostart: active") != std::string::npos; }, milliseconds(10000)))
+      << component.output();
   component.signal(SIGINT);
   EXPECT_EQ(component.wait(milliseconds(10000)), 0) << component.output();
 }
@@ -85,8 +87,8 @@ TEST(ComponentProcess, AutostartWithBadParameterFileExitsWithItsError) {
   }
   std::string out;
   EXPECT_EQ(run_command({probe(), "--name", unique("probe_bad"), "--params", file, "--autostart"}, out), 1);
-  EXPECT_NE(out.find(file + ":3: parameter 'gain': expected a double in [0.0, 10.0], got 'high'"),
-            std::string::npos) << out;
+  EXPECT_NE(out.find(file + ":3: parameter 'gain': expected a double in [0.0, 10.0], got 'high'"), std::string::npos)
+      << out;
 }
 
 TEST(ComponentProcess, UnknownArgumentIsRefused) {
@@ -94,7 +96,8 @@ TEST(ComponentProcess, UnknownArgumentIsRefused) {
   EXPECT_EQ(run_command({probe(), "--frobnicate"}, out), 2);
   EXPECT_NE(out.find("lifecycle_probe: The following argument was not expected: --frobnicate\n"
                      "usage: lifecycle_probe [OPTIONS]\nRun with --help for more information.\n"),
-            std::string::npos) << out;
+            std::string::npos)
+      << out;
 }
 
 // snakectl's node and param verbs print what ros2 prints, and work with either rmw's service format.
@@ -105,12 +108,16 @@ TEST(ComponentProcess, SnakectlNodeAndParamVerbsWithEitherRmw) {
   ASSERT_TRUE(component.started());
   std::string out;
   ASSERT_EQ(run_command({snakectl(), "node", "info", fqn}, out), 0) << out;
-  EXPECT_NE(out.find(fqn + "\n  Subscribers:\n  Publishers:\n    /parameter_events: rcl_interfaces/msg/ParameterEvent\n"),
-            std::string::npos) << out;
+  EXPECT_NE(
+      out.find(fqn + "\n  Subscribers:\n  Publishers:\n    /parameter_events: rcl_interfaces/msg/ParameterEvent\n"),
+      std::string::npos)
+      << out;
   EXPECT_NE(out.find("  Service Servers:\n    " + fqn + "/change_state: lifecycle_msgs/srv/ChangeState\n"),
-            std::string::npos) << out;
+            std::string::npos)
+      << out;
   EXPECT_NE(out.find("    " + fqn + "/set_parameters_atomically: rcl_interfaces/srv/SetParametersAtomically\n"),
-            std::string::npos) << out;
+            std::string::npos)
+      << out;
   for (const std::string rmw : {"fastrtps", "cyclonedds"}) {
     SCOPED_TRACE(rmw);
     ASSERT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "list", fqn}, out), 0) << out;
@@ -122,17 +129,20 @@ TEST(ComponentProcess, SnakectlNodeAndParamVerbsWithEitherRmw) {
     EXPECT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "set", fqn, "gain", "11"}, out), 1) << out;
     EXPECT_EQ(out, "Setting parameter failed: parameter 'gain': expected a double in [0.0, 10.0], got 11.0\n");
     EXPECT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "set", fqn, "gain", "high"}, out), 1) << out;
-    EXPECT_EQ(out, "Setting parameter failed: Wrong parameter type, parameter {gain} is of type {double}, "
-                   "setting it to {string} is not allowed.\n");
+    EXPECT_EQ(out,
+              "Setting parameter failed: Wrong parameter type, parameter {gain} is of type {double}, "
+              "setting it to {string} is not allowed.\n");
     ASSERT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "describe", fqn, "gain"}, out), 0) << out;
-    EXPECT_EQ(out, "Parameter name: gain\n  Type: double\n  Description: a bounded test value\n  Constraints:\n"
-                   "    Min value: 0.0\n    Max value: 10.0\n    read at configure: set it while unconfigured\n");
+    EXPECT_EQ(out,
+              "Parameter name: gain\n  Type: double\n  Description: a bounded test value\n  Constraints:\n"
+              "    Min value: 0.0\n    Max value: 10.0\n    read at configure: set it while unconfigured\n");
     ASSERT_EQ(run_command({snakectl(), "--rmw", rmw, "lifecycle", "get", fqn}, out), 0) << out;
     EXPECT_EQ(out, "unconfigured [1]\n");
   }
   ASSERT_EQ(run_command({snakectl(), "param", "dump", fqn}, out), 0) << out;
-  EXPECT_EQ(out, fqn + ":\n  ros__parameters:\n    activate_result: \"success\"\n    configure_delay: 0\n"
-                       "    configure_result: \"success\"\n    gain: 2.5\n    use_sim_time: false\n");
+  EXPECT_EQ(out, fqn +
+                     ":\n  ros__parameters:\n    activate_result: \"success\"\n    configure_delay: 0\n"
+                     "    configure_result: \"success\"\n    gain: 2.5\n    use_sim_time: false\n");
   EXPECT_EQ(run_command({snakectl(), "param", "get", fqn, "nope"}, out), 1);
   EXPECT_EQ(out, "Parameter not set.\n");
   EXPECT_EQ(run_command({snakectl(), "node", "info", "/snake/" + unique("nobody"), "--timeout", "1"}, out), 1);

@@ -41,8 +41,8 @@ class LifecycleNodeDds : public ::testing::Test {
     return c.call({}, timeout);
   }
   std::optional<bool> change_state(const std::string& node, std::uint8_t id, const std::string& label = "") {
-    ServiceClient<ls::ChangeState_RequestPubSubType, ls::ChangeState_ResponsePubSubType> c(
-        client_participant_, node + "/change_state");
+    ServiceClient<ls::ChangeState_RequestPubSubType, ls::ChangeState_ResponsePubSubType> c(client_participant_,
+                                                                                           node + "/change_state");
     if (!c.wait_for_service(milliseconds(5000))) return std::nullopt;
     ls::ChangeState_Request r;
     r.transition().id(id);
@@ -176,8 +176,8 @@ TEST_F(LifecycleNodeDds, RequestsBeforeServeWaitAndRunAfterIt) {
   o.name = snake_dc::test::fresh("unserved");
   o.ns = "/snake_test";
   NotYetServing node(o);
-  ServiceClient<ls::ChangeState_RequestPubSubType, ls::ChangeState_ResponsePubSubType> c(
-      client_participant_, node.fqn() + "/change_state");
+  ServiceClient<ls::ChangeState_RequestPubSubType, ls::ChangeState_ResponsePubSubType> c(client_participant_,
+                                                                                         node.fqn() + "/change_state");
   ASSERT_TRUE(c.wait_for_service(milliseconds(5000)));
   ls::ChangeState_Request r;
   r.transition().id(1);  // configure

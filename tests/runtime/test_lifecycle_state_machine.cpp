@@ -40,9 +40,9 @@ TEST(LifecycleStateMachine, FullTransitionTable) {
   using S = State;
   using T = Transition;
   using R = CallbackReturn;
-  const std::vector<T> transitions = {T::kConfigure, T::kCleanup, T::kActivate, T::kDeactivate,
-                                      T::kUnconfiguredShutdown, T::kInactiveShutdown,
-                                      T::kActiveShutdown};
+  const std::vector<T> transitions = {
+      T::kConfigure,        T::kCleanup,       T::kActivate, T::kDeactivate, T::kUnconfiguredShutdown,
+      T::kInactiveShutdown, T::kActiveShutdown};
   // (start, transition) -> end state for SUCCESS, FAILURE; ERROR always goes through error
   // processing to unconfigured (on_error succeeds here). Missing entries are refused.
   const std::map<std::pair<S, T>, std::pair<S, S>> table = {
@@ -54,11 +54,13 @@ TEST(LifecycleStateMachine, FullTransitionTable) {
       {{S::kActive, T::kDeactivate}, {S::kInactive, S::kActive}},
       {{S::kActive, T::kActiveShutdown}, {S::kFinalized, S::kFinalized}},
   };
-  const std::map<T, S> transition_state = {
-      {T::kConfigure, S::kConfiguring},           {T::kCleanup, S::kCleaningUp},
-      {T::kActivate, S::kActivating},             {T::kDeactivate, S::kDeactivating},
-      {T::kUnconfiguredShutdown, S::kShuttingDown}, {T::kInactiveShutdown, S::kShuttingDown},
-      {T::kActiveShutdown, S::kShuttingDown}};
+  const std::map<T, S> transition_state = {{T::kConfigure, S::kConfiguring},
+                                           {T::kCleanup, S::kCleaningUp},
+                                           {T::kActivate, S::kActivating},
+                                           {T::kDeactivate, S::kDeactivating},
+                                           {T::kUnconfiguredShutdown, S::kShuttingDown},
+                                           {T::kInactiveShutdown, S::kShuttingDown},
+                                           {T::kActiveShutdown, S::kShuttingDown}};
   int checked = 0;
   for (S start : {S::kUnconfigured, S::kInactive, S::kActive, S::kFinalized}) {
     for (T t : transitions) {
@@ -152,7 +154,7 @@ TEST(LifecycleStateMachine, ResolveByIdOrLabelFromCurrentState) {
   EXPECT_EQ(m.resolve(1, ""), Transition::kConfigure);
   EXPECT_EQ(m.resolve(0, "configure"), Transition::kConfigure);
   EXPECT_EQ(m.resolve(0, "shutdown"), Transition::kUnconfiguredShutdown);
-  EXPECT_FALSE(m.resolve(3, "").has_value());        // activate is not available yet
+  EXPECT_FALSE(m.resolve(3, "").has_value());  // activate is not available yet
   EXPECT_FALSE(m.resolve(0, "activate").has_value());
   m.trigger(Transition::kConfigure);
   EXPECT_EQ(m.resolve(0, "shutdown"), Transition::kInactiveShutdown);

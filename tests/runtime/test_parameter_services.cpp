@@ -67,8 +67,8 @@ TEST(ParameterServices, ListsAsRclcppDoesWithPrefixesAndDepth) {
   const auto d = declarations();
   using V = std::vector<std::string>;
   auto all = list_parameters(d, {}, 0);
-  EXPECT_EQ(all.names(), (V{"gains", "lateral.amplitude", "lateral.deep.x", "lateral.mass", "module_count",
-                            "names", "planar", "strategy"}));
+  EXPECT_EQ(all.names(), (V{"gains", "lateral.amplitude", "lateral.deep.x", "lateral.mass", "module_count", "names",
+                            "planar", "strategy"}));
   EXPECT_EQ(all.prefixes(), (V{"lateral", "lateral.deep"}));
   // depth 1: names with no dot; depth 2: at most one dot.
   EXPECT_EQ(list_parameters(d, {}, 1).names(), (V{"gains", "module_count", "names", "planar", "strategy"}));
@@ -124,8 +124,9 @@ TEST(ParameterServices, RefusesWithTheReasonForEachRule) {
   EXPECT_EQ(refusal(unset, State::kUnconfigured), "parameter 'planar' cannot be undeclared (it is statically typed)");
   EXPECT_EQ(refusal(param("planar", std::string("yes")), State::kUnconfigured),
             "Wrong parameter type, parameter {planar} is of type {bool}, setting it to {string} is not allowed.");
-  EXPECT_EQ(refusal(param("module_count", 3.0), State::kUnconfigured),
-            "Wrong parameter type, parameter {module_count} is of type {integer}, setting it to {double} is not allowed.");
+  EXPECT_EQ(
+      refusal(param("module_count", 3.0), State::kUnconfigured),
+      "Wrong parameter type, parameter {module_count} is of type {integer}, setting it to {double} is not allowed.");
   EXPECT_EQ(refusal(param("lateral.amplitude", 2.0), State::kActive),
             "parameter 'lateral.amplitude': expected a double in [0.0, 1.5], got 2.0");
   EXPECT_EQ(refusal(param("module_count", std::int64_t{1}), State::kUnconfigured),

@@ -30,15 +30,26 @@ struct Settings {
 
 ParameterTable<Settings> table() {
   ParameterTable<Settings> t;
-  t.add("enabled", [](auto& s) -> auto& { return s.enabled; }, "on");
-  t.add("count", [](auto& s) -> auto& { return s.count; }, "modules").range(2.0, 256.0);
-  t.add("seed", [](auto& s) -> auto& { return s.seed; }, "seed").at_least(0.0);
-  t.add("name", [](auto& s) -> auto& { return s.name; }, "name");
-  t.add_enum("colour", [](auto& s) -> auto& { return s.colour; }, "colour", std::vector<Colour>{Colour::kRed, Colour::kBlue})
+  t.add(
+      "enabled", [](auto& s) -> auto& { return s.enabled; }, "on");
+  t.add(
+       "count", [](auto& s) -> auto& { return s.count; }, "modules")
+      .range(2.0, 256.0);
+  t.add(
+       "seed", [](auto& s) -> auto& { return s.seed; }, "seed")
+      .at_least(0.0);
+  t.add(
+      "name", [](auto& s) -> auto& { return s.name; }, "name");
+  t.add_enum(
+       "colour", [](auto& s) -> auto& { return s.colour; }, "colour", std::vector<Colour>{Colour::kRed, Colour::kBlue})
       .changes_live();
-  t.add("inner.gain", [](auto& s) -> auto& { return s.inner.gain; }, "gain, N·m/rad").changes_live();
-  t.add("inner.limit", [](auto& s) -> auto& { return s.inner.limit; }, "limit, rad (.nan: none)");
-  t.add("weights", [](auto& s) -> auto& { return s.weights; }, "weights");
+  t.add(
+       "inner.gain", [](auto& s) -> auto& { return s.inner.gain; }, "gain, N·m/rad")
+      .changes_live();
+  t.add(
+      "inner.limit", [](auto& s) -> auto& { return s.inner.limit; }, "limit, rad (.nan: none)");
+  t.add(
+      "weights", [](auto& s) -> auto& { return s.weights; }, "weights");
   return t;
 }
 
@@ -106,9 +117,11 @@ TEST(ParameterTable, AppliesLiveChangesAndRefusesTheOthers) {
 
 TEST(ParameterTable, RefusesANameTwice) {
   ParameterTable<Settings> t;
-  t.add("count", [](auto& s) -> auto& { return s.count; }, "modules");
+  t.add(
+      "count", [](auto& s) -> auto& { return s.count; }, "modules");
   try {
-    t.add("count", [](auto& s) -> auto& { return s.count; }, "again");
+    t.add(
+        "count", [](auto& s) -> auto& { return s.count; }, "again");
     FAIL();
   } catch (const std::logic_error& e) {
     EXPECT_STREQ(e.what(), "parameter 'count' is in the table twice");

@@ -45,7 +45,7 @@ TEST(Parameters, LoadsNestedMapsWildcardAndOverridesInOrder) {
                           "      stiffness: 7\n    ids: [1, 2.5]\n"
                           "other_node:\n  ros__parameters:\n    unknown_here: 1\n");
   const auto p = Parameters::load(declarations(), {file}, "/snake/controller", {"strategy:=pdc"});
-  EXPECT_EQ(p.get_string("strategy"), "pdc");  // override wins over the file
+  EXPECT_EQ(p.get_string("strategy"), "pdc");                // override wins over the file
   EXPECT_DOUBLE_EQ(p.get_double("lateral.stiffness"), 7.0);  // integer accepted for a double
   EXPECT_FALSE(p.get_bool("planar"));
   EXPECT_EQ(p.get_int("module_count"), 16);  // default
@@ -65,7 +65,8 @@ TEST(Parameters, UnknownKeyNamesFileLineAndKey) {
 }
 
 TEST(Parameters, WrongTypeNamesExpectation) {
-  const auto f = write("type.yaml", "controller:\n  ros__parameters:\n    world: w\n    lateral:\n      stiffness: soft\n");
+  const auto f =
+      write("type.yaml", "controller:\n  ros__parameters:\n    world: w\n    lateral:\n      stiffness: soft\n");
   EXPECT_EQ(issues_of({f}), f + ":5: parameter 'lateral.stiffness': expected a double >= 0.0, got 'soft'");
   const auto g = write("type2.yaml", "controller:\n  ros__parameters:\n    world: w\n    planar: 3\n");
   EXPECT_EQ(issues_of({g}), g + ":4: parameter 'planar': expected a bool, got '3'");
@@ -74,15 +75,16 @@ TEST(Parameters, WrongTypeNamesExpectation) {
 }
 
 TEST(Parameters, OutOfRangeAndNotAChoice) {
-  const auto f = write("range.yaml", "controller:\n  ros__parameters:\n    world: w\n    module_count: 1\n    strategy: fast\n");
-  EXPECT_EQ(issues_of({f}),
-            f + ":4: parameter 'module_count': expected an integer in [2.0, 256.0], got '1'\n" + f +
-                ":5: parameter 'strategy': expected a string in {nc, pdc, ndc, ds}, got 'fast'");
+  const auto f =
+      write("range.yaml", "controller:\n  ros__parameters:\n    world: w\n    module_count: 1\n    strategy: fast\n");
+  EXPECT_EQ(issues_of({f}), f + ":4: parameter 'module_count': expected an integer in [2.0, 256.0], got '1'\n" + f +
+                                ":5: parameter 'strategy': expected a string in {nc, pdc, ndc, ds}, got 'fast'");
 }
 
 TEST(Parameters, MissingRequired) {
-  EXPECT_EQ(issues_of({}), "<parameters>: parameter 'world': required parameter is missing "
-                           "(expected a string: world file (required))");
+  EXPECT_EQ(issues_of({}),
+            "<parameters>: parameter 'world': required parameter is missing "
+            "(expected a string: world file (required))");
 }
 
 TEST(Parameters, FileNotFound) {
@@ -103,8 +105,7 @@ TEST(Parameters, MissingRosParametersKey) {
 }
 
 TEST(Parameters, BadOverride) {
-  EXPECT_EQ(issues_of({}, {"world:=w", "planar=true"}),
-            "<command line>: override 'planar=true': expected key:=value");
+  EXPECT_EQ(issues_of({}, {"world:=w", "planar=true"}), "<command line>: override 'planar=true': expected key:=value");
   EXPECT_EQ(issues_of({}, {"world:=w", "planar:=maybe"}),
             "<command line>: parameter 'planar': expected a bool, got 'maybe'");
 }
@@ -123,12 +124,14 @@ TEST(Parameters, AllIssuesReportedTogether) {
 }
 
 TEST(Parameters, DuplicateKeyIsRefusedWithBothLines) {
-  const auto f = write("dup.yaml", "controller:\n  ros__parameters:\n    world: w\n    lateral:\n      stiffness: 3\n"
-                                   "      stiffness: 4\n");
+  const auto f = write("dup.yaml",
+                       "controller:\n  ros__parameters:\n    world: w\n    lateral:\n      stiffness: 3\n"
+                       "      stiffness: 4\n");
   EXPECT_EQ(issues_of({f}, {"world:=w"}),
             f + ":6: duplicate key 'controller.ros__parameters.lateral.stiffness' (first at line 5)");
-  const auto g = write("dup_section.yaml", "controller:\n  ros__parameters:\n    world: w\n"
-                                           "controller:\n  ros__parameters:\n    world: v\n");
+  const auto g = write("dup_section.yaml",
+                       "controller:\n  ros__parameters:\n    world: w\n"
+                       "controller:\n  ros__parameters:\n    world: v\n");
   EXPECT_EQ(issues_of({g}, {"world:=w"}), g + ":4: duplicate key 'controller' (first at line 1)");
 }
 
@@ -156,7 +159,8 @@ TEST(Parameters, FileWithNoSectionForTheNodeIsAWarningNamingFileAndNode) {
 }
 
 TEST(Parameters, OnlyRosParametersUnderANodeSection) {
-  const auto f = write("extra.yaml", "controller:\n  ros__parameters:\n    world: w\n  parameters:\n    planar: false\n");
+  const auto f =
+      write("extra.yaml", "controller:\n  ros__parameters:\n    world: w\n  parameters:\n    planar: false\n");
   EXPECT_EQ(issues_of({f}), f + ":4: unknown key 'parameters' under 'controller' (expected only 'ros__parameters')");
 }
 

@@ -14,10 +14,13 @@ TEST(RateLoop, FollowsAGivenClockCountsMissedCyclesAndStopsWhenItStops) {
   std::atomic<double> clock{0.0};
   std::mutex m;
   std::vector<double> ticks;
-  RateLoop loop(0.01, [&](double now) {
-    std::lock_guard<std::mutex> lock(m);
-    ticks.push_back(now);
-  }, [&] { return clock.load(); });
+  RateLoop loop(
+      0.01,
+      [&](double now) {
+        std::lock_guard<std::mutex> lock(m);
+        ticks.push_back(now);
+      },
+      [&] { return clock.load(); });
   clock = 0.005;
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   EXPECT_EQ(loop.ticks(), 0u);  // the clock did not reach the first period

@@ -12,8 +12,8 @@ TEST(ServiceWire, PlainSampleIsEncapsulationThenTheFields) {
   request.transition().label("activate");
   const auto bytes = encode_cdr(request, std::nullopt);
   // CDR_LE encapsulation, uint8 id, pad to 4, uint32 length 9, "activate\0".
-  const std::vector<std::uint8_t> expected = {0, 1, 0, 0, 3, 0, 0, 0, 9, 0, 0, 0,
-                                              'a', 'c', 't', 'i', 'v', 'a', 't', 'e', 0};
+  const std::vector<std::uint8_t> expected = {0, 1,   0,   0,   3,   0,   0,   0,   9,   0, 0,
+                                              0, 'a', 'c', 't', 'i', 'v', 'a', 't', 'e', 0};
   EXPECT_EQ(bytes, expected);
   lifecycle_msgs::srv::ChangeState_Request back;
   ASSERT_TRUE(decode_cdr(bytes, back, nullptr));
@@ -43,5 +43,7 @@ TEST(ServiceWire, TruncatedBytesAreRefusedNotRead) {
   lifecycle_msgs::srv::ChangeState_Request back;
   CycloneRequestHeader got;
   for (std::size_t n : {std::size_t{0}, std::size_t{3}, std::size_t{12}, bytes.size() - 3})
-    EXPECT_FALSE(decode_cdr(std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n)), back, &got)) << n;
+    EXPECT_FALSE(decode_cdr(std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n)),
+                            back, &got))
+        << n;
 }

@@ -50,7 +50,8 @@ fs::path keystore_with(const std::vector<std::string>& enclaves, const std::vect
   const fs::path dir = fs::path(::testing::TempDir()) / fresh("keystore");
   std::string out;
   EXPECT_EQ(snakectl_run({}, {"security", "create_keystore", dir.string()}, out), 0) << out;
-  for (const auto& e : enclaves) EXPECT_EQ(snakectl_run({}, {"security", "create_enclave", dir.string(), e}, out), 0) << out;
+  for (const auto& e : enclaves)
+    EXPECT_EQ(snakectl_run({}, {"security", "create_enclave", dir.string(), e}, out), 0) << out;
   for (const auto& e : read_only)
     EXPECT_EQ(snakectl_run({}, {"security", "create_enclave", dir.string(), e, "--read-only"}, out), 0) << out;
   return dir;
@@ -62,12 +63,14 @@ struct SecurityEnvironment {
     ::setenv("ROS_SECURITY_ENABLE", "true", 1);
     ::setenv("ROS_SECURITY_KEYSTORE", keystore.c_str(), 1);
     ::setenv("ROS_SECURITY_STRATEGY", strategy, 1);
-    if (enclave.empty()) ::unsetenv("ROS_SECURITY_ENCLAVE_OVERRIDE");
-    else ::setenv("ROS_SECURITY_ENCLAVE_OVERRIDE", enclave.c_str(), 1);
+    if (enclave.empty())
+      ::unsetenv("ROS_SECURITY_ENCLAVE_OVERRIDE");
+    else
+      ::setenv("ROS_SECURITY_ENCLAVE_OVERRIDE", enclave.c_str(), 1);
   }
   ~SecurityEnvironment() {
-    for (const char* v : {"ROS_SECURITY_ENABLE", "ROS_SECURITY_KEYSTORE", "ROS_SECURITY_STRATEGY",
-                          "ROS_SECURITY_ENCLAVE_OVERRIDE"})
+    for (const char* v :
+         {"ROS_SECURITY_ENABLE", "ROS_SECURITY_KEYSTORE", "ROS_SECURITY_STRATEGY", "ROS_SECURITY_ENCLAVE_OVERRIDE"})
       ::unsetenv(v);
   }
 };
@@ -82,7 +85,8 @@ TEST(SecurityKeystore, EnclavesHaveTheSros2FilesTheirSubjectAndSignedPermissions
   const fs::path hal = ks / "enclaves" / "snake" / "hal";
   for (const char* f : kEnclaveFiles) EXPECT_TRUE(fs::exists(hal / f)) << f;
   std::string out;
-  ASSERT_EQ(run_command({"/usr/bin/openssl", "x509", "-in", (hal / "cert.pem").string(), "-noout", "-subject"}, out), 0);
+  ASSERT_EQ(run_command({"/usr/bin/openssl", "x509", "-in", (hal / "cert.pem").string(), "-noout", "-subject"}, out),
+            0);
   EXPECT_NE(out.find("CN = /snake/hal"), std::string::npos) << out;
   // The permissions CA's signature verifies, and the signed text is the grant for this subject.
   ASSERT_EQ(run_command({"/usr/bin/openssl", "smime", "-verify", "-in", (hal / "permissions.p7s").string(), "-CAfile",
@@ -97,7 +101,8 @@ TEST(SecurityKeystore, EnclavesHaveTheSros2FilesTheirSubjectAndSignedPermissions
   EXPECT_EQ(snakectl_run({}, {"security", "create_keystore", ks.string()}, out), 1);
   EXPECT_NE(out.find("already holds a keystore"), std::string::npos) << out;
   EXPECT_EQ(snakectl_run({}, {"security", "create_enclave", ks.string(), "snake/relative"}, out), 1);
-  EXPECT_NE(out.find("expected an absolute name like /snake/controller, got 'snake/relative'"), std::string::npos) << out;
+  EXPECT_NE(out.find("expected an absolute name like /snake/controller, got 'snake/relative'"), std::string::npos)
+      << out;
 }
 
 TEST(SecurityEnvironment, EnforceRefusesAMissingEnclaveNamingTheFileAndPermissiveRunsOpen) {
@@ -126,16 +131,16 @@ TEST(SecurityEnvironment, EnforceRefusesAMissingEnclaveNamingTheFileAndPermissiv
 
 TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {
   const std::string ns = "/" + fresh("secured");
-  const fs::path ks = keystore_with({ns + "/sim", ns + "/hal", ns + "/controller", ns + "/snake_launch"},
-                                    {ns + "/reader"});
+  const fs::path ks =
+      keystore_with({ns + "/sim", ns + "/hal", ns + "/controller", ns + "/snake_launch"}, {ns + "/reader"});
   const std::vector<std::string> secured = {"ROS_SECURITY_ENABLE=true", "ROS_SECURITY_KEYSTORE=" + ks.string(),
                                             "ROS_SECURITY_STRATEGY=Enforce"};
   const fs::path out = fs::path(::testing::TempDir()) / fresh("secured_runs");
   std::vector<std::string> argv = {"/usr/bin/env"};
   argv.insert(argv.end(), secured.begin(), secured.end());
   argv.insert(argv.end(), {built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--namespace", ns,
-                           "--duration", "60", "--no-plots", "--output", out.string(),
-                           "-p", "sim:mode:=realtime"});  // realtime: the run lasts while the outsiders try
+                           "--duration", "60", "--no-plots", "--output", out.string(), "-p",
+                           "sim:mode:=realtime"});  // realtime: the run lasts while the outsiders try
   ChildProcess launch(argv);
   ASSERT_TRUE(wait_until([&] { return launch.output().find("all active") != std::string::npos; }, milliseconds(60000)))
       << launch.output();
@@ -148,7 +153,8 @@ TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {
   // With the read-only enclave: joint states are read.
   std::vector<std::string> reader = secured;
   reader.push_back("ROS_SECURITY_ENCLAVE_OVERRIDE=" + ns + "/reader");
-  EXPECT_EQ(snakectl_run(reader, {"topic", "echo", ns + "/joint_states", "--once", "--timeout", "15"}, text), 0) << text;
+  EXPECT_EQ(snakectl_run(reader, {"topic", "echo", ns + "/joint_states", "--once", "--timeout", "15"}, text), 0)
+      << text;
   EXPECT_NE(text.find("position"), std::string::npos) << text;
 
   // An outsider without credentials floods joint_commands with NaN: nothing reaches the HAL.

@@ -22,7 +22,8 @@ inline sim::WorldConfig shipped_world(const std::string& name) {
 /// Position commands holding every one of `n` modules at `q` rad.
 inline std::vector<modules::RawCommand> hold_all(int n, double q = 0.0) {
   std::vector<modules::RawCommand> c;
-  for (int i = 0; i < n; ++i) c.push_back({static_cast<std::uint16_t>(i + 1), modules::ModuleMode::kPosition, q, 0.0, 7.0});
+  for (int i = 0; i < n; ++i)
+    c.push_back({static_cast<std::uint16_t>(i + 1), modules::ModuleMode::kPosition, q, 0.0, 7.0});
   return c;
 }
 

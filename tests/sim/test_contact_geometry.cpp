@@ -116,8 +116,8 @@ TEST(ContactGeometry, ClosestSegmentParametersCrossedParallelAndDegenerate) {
 }
 
 TEST(ContactGeometry, CapsulesTouchWhenTheirAxesAreCloserThanTwoRadii) {
-  const auto c = capsule_capsule_contact(Vector3d(-1, 0, 0.05), Vector3d(1, 0, 0.05), Vector3d(0, -1, 0),
-                                         Vector3d(0, 1, 0), 0.03);
+  const auto c =
+      capsule_capsule_contact(Vector3d(-1, 0, 0.05), Vector3d(1, 0, 0.05), Vector3d(0, -1, 0), Vector3d(0, 1, 0), 0.03);
   ASSERT_TRUE(c);
   EXPECT_NEAR(c->depth, 0.01, 1e-12);
   expect_near(c->normal, Vector3d::UnitZ());

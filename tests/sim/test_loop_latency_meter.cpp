@@ -26,11 +26,11 @@ TEST(LoopLatencyMeter, RealtimeCountsUnansweredPeriodsAndWarmupCountsNothing) {
   LoopLatencyMeter m;
   m.restart(1.0);
   m.published(5, 0.0, 0.5, true, 5);
-  m.published(10, 0.1, 0.5, true, 5);  // 5 unanswered, but within the warm-up
-  m.answered(10, 0.101, 0.5);          // within the warm-up: not a cycle
-  m.published(15, 0.2, 1.5, true, 5);  // 10 was answered
-  m.published(20, 0.3, 1.5, true, 5);  // 15 was not: missed
-  m.published(25, 0.4, 1.5, false, 5); // lockstep or paused: never missed
+  m.published(10, 0.1, 0.5, true, 5);   // 5 unanswered, but within the warm-up
+  m.answered(10, 0.101, 0.5);           // within the warm-up: not a cycle
+  m.published(15, 0.2, 1.5, true, 5);   // 10 was answered
+  m.published(20, 0.3, 1.5, true, 5);   // 15 was not: missed
+  m.published(25, 0.4, 1.5, false, 5);  // lockstep or paused: never missed
   const auto s = m.stats();
   EXPECT_EQ(s.cycles, 0u);
   EXPECT_EQ(s.missed, 1u);

@@ -16,8 +16,10 @@ using namespace snake_dc::test;
 TEST(SimulatorComponent, ResetRebuildsTheWorldWithoutRestarting) {
   using namespace snake_dc::runtime;
   const std::string ns = "/" + snake_dc::test::fresh("simreset");
-  sim::SimulatorComponent component(LifecycleNode::Options{"sim", ns, {}, {"world_file:=worlds/peg_array.yaml", "mode:=realtime"}});
-  ASSERT_EQ(component.trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess) << component.last_error();
+  sim::SimulatorComponent component(
+      LifecycleNode::Options{"sim", ns, {}, {"world_file:=worlds/peg_array.yaml", "mode:=realtime"}});
+  ASSERT_EQ(component.trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess)
+      << component.last_error();
   ASSERT_EQ(component.trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
   ASSERT_TRUE(snake_dc::test::wait_until([&] { return component.sim_time() > 0.2; }));
   DdsParticipant client_participant(snake_dc::test::fresh("reset_client"));

@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "sim_test_support.hpp"
-#include "snake_dc/modules/module_faults.hpp"
 #include "snake_dc/control/directional_compliance_controller.hpp"
+#include "snake_dc/modules/module_faults.hpp"
 
 using namespace snake_dc;
 using namespace snake_dc::test;
@@ -54,7 +54,7 @@ TEST(Simulator, StraightSnakeAtRestStaysAtRest) {
 TEST(Simulator, PushBelowStaticFrictionDoesNotSlideAboveDoes) {
   // Push every body along the body axis with alpha * mu * m_i * g: the snake slides only for alpha > 1.
   const double mu = shipped_world("flat").ground_friction, g = 9.81;
-  const double masses[17] = {0.10, 0.205, 0.205, 0.205, 0.205, 0.205, 0.205, 0.205, 0.205,
+  const double masses[17] = {0.10,  0.205, 0.205, 0.205, 0.205, 0.205, 0.205, 0.205, 0.205,
                              0.205, 0.205, 0.205, 0.205, 0.205, 0.205, 0.205, 0.205};
   for (double alpha : {0.8, 1.2}) {
     sim::SnakeSimulator s(shipped_world("flat"), sim_params());
@@ -259,7 +259,7 @@ TEST(Simulator, SameSeedSameCommandsSameRockPileTrajectoryBitForBit) {
 TEST(Simulator, SelfContactsAreCountedWhenTheBodyCoils) {
   sim::SnakeSimulator s(shipped_world("flat"), sim_params());
   std::size_t most = s.self_contact_count();
-  EXPECT_EQ(most, 0u);  // straight
+  EXPECT_EQ(most, 0u);                  // straight
   s.apply_commands(hold_all(16, 1.5));  // every joint to 1.5 rad the same way: the body coils
   for (int k = 0; k < 3000; ++k) {
     s.step();
@@ -372,7 +372,8 @@ double push_all(sim::SnakeSimulator& s, const Eigen::Vector3d& force, int steps,
 
 bool touches(const sim::SnakeSimulator& s, const std::string& what) {
   const auto pairs = s.contact_pairs();
-  return std::any_of(pairs.begin(), pairs.end(), [&](const std::string& p) { return p.find(what) != std::string::npos; });
+  return std::any_of(pairs.begin(), pairs.end(),
+                     [&](const std::string& p) { return p.find(what) != std::string::npos; });
 }
 
 }  // namespace
@@ -421,7 +422,7 @@ TEST(Simulator, ThreeDimensionalBodyPushedOverALowPegRidesUpOnIt) {
   const Eigen::Vector3d push(0, 3 * 0.3 * 0.215 * 9.81, 0);
   sim::SnakeSimulator s(one_peg_3d(0.06, 0.01), robot_params());
   const double highest = push_all(s, push, 1500, 8);
-  EXPECT_GT(highest, 0.005);  // lifted: the trials' kLiftHeight
+  EXPECT_GT(highest, 0.005);                                        // lifted: the trials' kLiftHeight
   EXPECT_GT(s.body().link_positions[8].y(), 0.06 + 0.02 + 0.0255);  // past it
 }
 

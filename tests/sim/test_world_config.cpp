@@ -14,8 +14,8 @@ using namespace snake_dc::test;
 namespace {
 
 std::string world_error(const std::string& text) {
-  const std::string path = ::testing::TempDir() +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_world.yaml";
+  const std::string path =
+      ::testing::TempDir() + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_world.yaml";
   std::ofstream(path) << text;
   try {
     auto w = sim::load_world_config(path);
@@ -63,7 +63,8 @@ TEST(WorldFiles, StartSeedDrawsAnotherPoseOverTheSameObstacles) {
 }
 
 TEST(WorldFiles, EachBadWorldFileIsRefusedWithItsOwnMessage) {
-  EXPECT_EQ(world_error("world:\n  terrain: lava\n"), ":2: key 'world.terrain': expected one of flat, peg_array, rock_pile, got 'lava'");
+  EXPECT_EQ(world_error("world:\n  terrain: lava\n"),
+            ":2: key 'world.terrain': expected one of flat, peg_array, rock_pile, got 'lava'");
   EXPECT_EQ(world_error("world:\n  terrian: flat\n"),
             ":2: unknown key 'world.terrian' (expected one of ground_friction, lateral_friction, name, "
             "obstacle_friction, pegs, physics, rocks, seed, start, terrain)");
@@ -71,21 +72,26 @@ TEST(WorldFiles, EachBadWorldFileIsRefusedWithItsOwnMessage) {
             ":3: key 'world.physics': expected planar or 3d, got '2.5d'");
   EXPECT_EQ(world_error("world:\n  terrain: rock_pile\n  physics: planar\n"),
             ":3: key 'world.physics': expected 3d for terrain rock_pile (a rock pile has no planar model)");
-  EXPECT_EQ(world_error("world:\n  ground_friction: -1\n"), ":2: key 'world.ground_friction': expected a number in [0, 5], got '-1'");
-  EXPECT_EQ(world_error("world:\n  pegs: {radius: wide}\n"), ":2: key 'pegs.radius': expected a number in [0.001, 1], got 'wide'");
+  EXPECT_EQ(world_error("world:\n  ground_friction: -1\n"),
+            ":2: key 'world.ground_friction': expected a number in [0, 5], got '-1'");
+  EXPECT_EQ(world_error("world:\n  pegs: {radius: wide}\n"),
+            ":2: key 'pegs.radius': expected a number in [0.001, 1], got 'wide'");
   EXPECT_EQ(world_error("world:\n  pegs:\n    region: {x_min: 2, x_max: 1}\n"),
             ":3: key 'pegs.region': expected x_min < x_max and y_min < y_max");
   EXPECT_EQ(world_error("world:\n  pegs: {layout: grid, spacing: 0.03, radius: 0.02}\n"),
             ":2: key 'pegs.spacing': expected more than 2 x radius so pegs do not overlap");
-  EXPECT_EQ(world_error("world:\n  pegs:\n    density: 94.0\n    region: {x_min: -9.0, x_max: 9.0, y_min: -9.0, y_max: 9.0}\n"),
+  EXPECT_EQ(world_error(
+                "world:\n  pegs:\n    density: 94.0\n    region: {x_min: -9.0, x_max: 9.0, y_min: -9.0, y_max: 9.0}\n"),
             ":3: key 'pegs.density': expected at most 20000 pegs over pegs.region, got 30456");
-  EXPECT_EQ(world_error("world:\n  pegs: {layout: grid, spacing: 0.05, region: {x_min: -9, x_max: 9, y_min: -9, y_max: 9}}\n"),
+  EXPECT_EQ(world_error(
+                "world:\n  pegs: {layout: grid, spacing: 0.05, region: {x_min: -9, x_max: 9, y_min: -9, y_max: 9}}\n"),
             ":2: key 'pegs.spacing': expected at most 20000 pegs over pegs.region, got 130321");
   EXPECT_EQ(world_error("world: [1, 2\n").rfind(":2: YAML syntax error", 0), 0u);
   EXPECT_EQ(world_error("terrain: flat\n"), ": expected a top-level 'world:' map");
   EXPECT_EQ(world_error("world:\n  terrain: flat\n  ground_friction: 0.3\n  ground_friction: 0.6\n"),
             ":4: duplicate key 'world.ground_friction' (first at line 3)");
-  EXPECT_EQ(world_error("world:\n  terrain: peg_array\n  pegs: {layout: grid, spacing: 0.3, region: {x_min: -0.3, x_max: 0.3, y_min: -0.3, y_max: 0.3}}\n"),
+  EXPECT_EQ(world_error("world:\n  terrain: peg_array\n  pegs: {layout: grid, spacing: 0.3, region: {x_min: -0.3, "
+                        "x_max: 0.3, y_min: -0.3, y_max: 0.3}}\n"),
             "start pose (x 0.000000, y 0.000000, heading 0.000000) intersects the peg at (-0.300000, 0.000000): "
             "clearance -0.045500 m < 0.030000 m");
   try {
@@ -131,7 +137,8 @@ TEST(WorldFiles, RandomPegsThroughTheCellHashAreTheFieldsOfTheQuadraticSearch) {
       const double x = ux(rng), y = uy(rng);
       const double dx = tx - hx, dy = ty - hy;
       const double t = std::clamp(((x - hx) * dx + (y - hy) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-      bool ok = w.start.random || std::hypot(hx + t * dx - x, hy + t * dy - y) - p.radius - 0.0255 >= w.start.clearance + 1e-9;
+      bool ok = w.start.random ||
+                std::hypot(hx + t * dx - x, hy + t * dy - y) - p.radius - 0.0255 >= w.start.clearance + 1e-9;
       for (const auto& [ox, oy] : reference) ok &= std::hypot(ox - x, oy - y) >= min_centre;
       if (ok) reference.emplace_back(x, y);
     }

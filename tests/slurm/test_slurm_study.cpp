@@ -59,18 +59,21 @@ class SlurmCluster : public ::testing::Test {
     // This test's ports: off Slurm's defaults (6817/6818) and below DDS's (7400 and up).
     const int port = 6830 + 2 * (::getpid() % 250);
     std::ofstream conf(dir_ / "slurm.conf");
-    conf << "ClusterName=snake_dc_test\n"
-         << "SlurmctldHost=" << hostname() << "(127.0.0.1)\n"
-         << "SlurmctldPort=" << port << "\nSlurmdPort=" << port + 1 << "\n"
-         << "SlurmUser=root\nAuthType=auth/munge\nCredType=cred/munge\nAuthInfo=socket=" << socket << "\n"
-         << "StateSaveLocation=" << (dir_ / "state").string() << "\nSlurmdSpoolDir=" << (dir_ / "spool").string() << "\n"
-         << "SlurmctldPidFile=" << (dir_ / "slurmctld.pid").string() << "\nSlurmdPidFile=" << (dir_ / "slurmd.pid").string() << "\n"
-         << "SlurmctldLogFile=" << (dir_ / "slurmctld.log").string() << "\nSlurmdLogFile=" << (dir_ / "slurmd.log").string() << "\n"
-         << "ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\nSelectType=select/cons_tres\n"
-         << "SelectTypeParameters=CR_CPU\nJobAcctGatherType=jobacct_gather/none\n"
-         << "AccountingStorageType=accounting_storage/none\nMpiDefault=none\nSwitchType=switch/none\nReturnToService=2\n"
-         << "NodeName=snake_dc_node NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN\n"
-         << "PartitionName=snake_dc Nodes=snake_dc_node Default=YES MaxTime=INFINITE State=UP\n";
+    conf
+        << "ClusterName=snake_dc_test\n"
+        << "SlurmctldHost=" << hostname() << "(127.0.0.1)\n"
+        << "SlurmctldPort=" << port << "\nSlurmdPort=" << port + 1 << "\n"
+        << "SlurmUser=root\nAuthType=auth/munge\nCredType=cred/munge\nAuthInfo=socket=" << socket << "\n"
+        << "StateSaveLocation=" << (dir_ / "state").string() << "\nSlurmdSpoolDir=" << (dir_ / "spool").string() << "\n"
+        << "SlurmctldPidFile=" << (dir_ / "slurmctld.pid").string()
+        << "\nSlurmdPidFile=" << (dir_ / "slurmd.pid").string() << "\n"
+        << "SlurmctldLogFile=" << (dir_ / "slurmctld.log").string()
+        << "\nSlurmdLogFile=" << (dir_ / "slurmd.log").string() << "\n"
+        << "ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\nSelectType=select/cons_tres\n"
+        << "SelectTypeParameters=CR_CPU\nJobAcctGatherType=jobacct_gather/none\n"
+        << "AccountingStorageType=accounting_storage/none\nMpiDefault=none\nSwitchType=switch/none\nReturnToService=2\n"
+        << "NodeName=snake_dc_node NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN\n"
+        << "PartitionName=snake_dc Nodes=snake_dc_node Default=YES MaxTime=INFINITE State=UP\n";
     conf.close();
     // Slurm 22.05's slurmd loads a cgroup plugin whatever the other plugins, and autodetecting
     // one fails where /sys/fs/cgroup is not mounted (a chroot): cgroup/v1 initialises lazily, and
@@ -87,7 +90,8 @@ class SlurmCluster : public ::testing::Test {
           return output.rfind("idle", 0) == 0;
         },
         std::chrono::seconds(30)))
-        << "sinfo: " << output << "\nslurmctld: " << file_text(dir_ / "slurmctld.log") << "\nslurmd: " << file_text(dir_ / "slurmd.log");
+        << "sinfo: " << output << "\nslurmctld: " << file_text(dir_ / "slurmctld.log")
+        << "\nslurmd: " << file_text(dir_ / "slurmd.log");
   }
 
   void TearDown() override {
@@ -101,7 +105,8 @@ class SlurmCluster : public ::testing::Test {
 
   /// Runs tools/slurm/submit_study.sh --wait for the small study into `study`; its exit code.
   int submit(const fs::path& study, std::string& output, std::vector<std::string> extra = {}) {
-    std::vector<std::string> argv = {source("tools/slurm/submit_study.sh"), "--tasks", "3", "--dir", study.string(), "--wait"};
+    std::vector<std::string> argv = {
+        source("tools/slurm/submit_study.sh"), "--tasks", "3", "--dir", study.string(), "--wait"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     argv.insert(argv.end(), {"--", source("config/experiments/peg_array.yaml")});
     argv.insert(argv.end(), kStudy.begin(), kStudy.end());

@@ -97,9 +97,9 @@ TEST(RunVideo, TheBodyIsDrawnWhereItIsInItsWindowsModeColour) {
         break;
       }
   ASSERT_GE(bx, 0) << "no PDC-coloured body in the frame";
-  EXPECT_LT(channel_distance(decoded.at(bx + 2, by + 2), kModePdc), 40);   // the body, in its mode's colour
+  EXPECT_LT(channel_distance(decoded.at(bx + 2, by + 2), kModePdc), 40);     // the body, in its mode's colour
   EXPECT_GT(channel_distance(decoded.at(bx + 2, by + 2), kBackground), 80);  // differs from the empty field
-  EXPECT_LT(channel_distance(decoded.at(600, 400), kBackground), 12);      // and the field is empty elsewhere
+  EXPECT_LT(channel_distance(decoded.at(600, 400), kBackground), 12);        // and the field is empty elsewhere
   // Before 1 s the window is NC: the body in the NC colour, none in PDC's.
   const Image early = render_run_frame(dir.string(), 0.5);
   int nc = 0, pdc = 0;

@@ -23,8 +23,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -59,8 +59,10 @@ namespace {
 
 std::string format_duration(double s) {
   char text[32];
-  if (s >= 60) std::snprintf(text, sizeof(text), "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
-  else std::snprintf(text, sizeof(text), "%.0fs", s);
+  if (s >= 60)
+    std::snprintf(text, sizeof(text), "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  else
+    std::snprintf(text, sizeof(text), "%.0fs", s);
   return text;
 }
 
@@ -86,10 +88,9 @@ class Progress {
     std::string bar(30, '.');
     for (int i = 0; i < static_cast<int>(fraction * 30); ++i) bar[static_cast<std::size_t>(i)] = '#';
     const double eta = ran > 0 ? wall * left / ran : 0;
-    std::fprintf(stderr, "%s[%s] %3.0f%%  %zu/%zu trials  sim %.0f s  RTF %.1f  elapsed %s  ETA %s%s",
-                 tty_ ? "\r" : "", bar.c_str(), 100 * fraction, done_.load(), trials_, sim,
-                 wall > 0 ? ran / wall : 0.0, format_duration(wall).c_str(), format_duration(eta).c_str(),
-                 tty_ && !final ? "   " : "\n");
+    std::fprintf(stderr, "%s[%s] %3.0f%%  %zu/%zu trials  sim %.0f s  RTF %.1f  elapsed %s  ETA %s%s", tty_ ? "\r" : "",
+                 bar.c_str(), 100 * fraction, done_.load(), trials_, sim, wall > 0 ? ran / wall : 0.0,
+                 format_duration(wall).c_str(), format_duration(eta).c_str(), tty_ && !final ? "   " : "\n");
     std::fflush(stderr);
   }
 
@@ -118,14 +119,18 @@ struct StudyOptions {
 };
 
 void add_study_options(CLI::App& app, StudyOptions& o) {
-  app.add_option("experiment_file", o.file, "Experiment file (a path, or one under config/: experiments/peg_array.yaml)")
+  app.add_option("experiment_file", o.file,
+                 "Experiment file (a path, or one under config/: experiments/peg_array.yaml)")
       ->required();
-  app.add_option("--duration", o.duration, "Seconds of sim time per trial (default: the file's)")->check(CLI::PositiveNumber);
+  app.add_option("--duration", o.duration, "Seconds of sim time per trial (default: the file's)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--poses", o.poses, "Initial poses (default: the file's)")->check(CLI::PositiveNumber);
   app.add_option("--trials", o.trials, "Trials per pose (default: the file's)")->check(CLI::PositiveNumber);
   app.add_option("--strategies", o.strategies, "Comma-separated strategies: " + std::string(control::strategy_names()));
-  app.add_option("--pose-seed", o.pose_seed, "Seed of the initial poses (default: the file's)")->check(CLI::PositiveNumber);
-  app.add_option("--trial-seed", o.trial_seed, "Seed of the perturbations (default: the file's)")->check(CLI::PositiveNumber);
+  app.add_option("--pose-seed", o.pose_seed, "Seed of the initial poses (default: the file's)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--trial-seed", o.trial_seed, "Seed of the perturbations (default: the file's)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--dds", o.dds, "Run each trial through snake_launch (the components over Fast DDS)");
   app.add_option("--calibrate-on", o.calibrate_on, "Open-ground world for the friction calibration before the trials");
   app.add_flag("--no-calibration", o.no_calibration, "Skip the experiment file's calibration");
@@ -173,7 +178,8 @@ ExperimentConfig resolve_study(const StudyOptions& o) {
   }
   if (!o.calibrate_on.empty() && o.no_calibration) fail("--calibrate-on and --no-calibration exclude each other");
   if (!o.calibrate_on.empty()) {
-    if (runtime::find_config_file(o.calibrate_on).empty()) fail("--calibrate-on: no such world file '" + o.calibrate_on + "'");
+    if (runtime::find_config_file(o.calibrate_on).empty())
+      fail("--calibrate-on: no such world file '" + o.calibrate_on + "'");
     config.calibration.enabled = true;
     config.calibration.world = o.calibrate_on;
   }
@@ -209,7 +215,8 @@ fs::path stamped_folder(const std::string& parent, const std::string& name) {
   const std::time_t now = std::time(nullptr);
   std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::localtime(&now));
   fs::path dir = fs::path(parent) / (std::string(stamp) + "-" + name);
-  for (int k = 1; fs::exists(dir); ++k) dir = fs::path(parent) / (std::string(stamp) + "-" + name + "-" + std::to_string(k));
+  for (int k = 1; fs::exists(dir); ++k)
+    dir = fs::path(parent) / (std::string(stamp) + "-" + name + "-" + std::to_string(k));
   return dir;
 }
 
@@ -237,9 +244,12 @@ void calibrate(ExperimentConfig& config, const fs::path& dir) {
         for (std::size_t r = 0; r < cal.region_drift[p].size(); ++r)
           drift << mode_name << "," << plane << "," << r << "," << cal.region_drift[p][r] << "\n";
       }
-      std::printf("snake_experiment: open-ground calibration (%s) on %s: lateral offset %.4f rad; drift over %.0f s: peak |absition| %.3f rad·s (lateral), %.3f (dorsal); %.2f cm/s -> %s\n",
-                  mode_name.c_str(), config.calibration.world.c_str(), cal.run.lateral_offset, config.calibration.drift,
-                  cal.run.absition_peak[0], cal.run.absition_peak[1], 100.0 * cal.run.metrics.mean_velocity, offsets_file.c_str());
+      std::printf(
+          "snake_experiment: open-ground calibration (%s) on %s: lateral offset %.4f rad; drift over %.0f s: peak "
+          "|absition| %.3f rad·s (lateral), %.3f (dorsal); %.2f cm/s -> %s\n",
+          mode_name.c_str(), config.calibration.world.c_str(), cal.run.lateral_offset, config.calibration.drift,
+          cal.run.absition_peak[0], cal.run.absition_peak[1], 100.0 * cal.run.metrics.mean_velocity,
+          offsets_file.c_str());
     } catch (const std::exception& e) {
       fail(e.what());
     }
@@ -274,9 +284,10 @@ int merge_main(int argc, char** argv) {
   std::vector<std::string> dirs;
   std::string output = "runs/experiments", exact;
   bool plots = true;
-  CLI::App app("Builds one study (trials.csv, summary.json, fig6.png, records/) from the folders of its shards "
-               "(snake_experiment --shard K/N), equal to a one-machine run of the same study.",
-               "snake_experiment merge");
+  CLI::App app(
+      "Builds one study (trials.csv, summary.json, fig6.png, records/) from the folders of its shards "
+      "(snake_experiment --shard K/N), equal to a one-machine run of the same study.",
+      "snake_experiment merge");
   app.add_option("folders", dirs, "The shards' experiment folders")->required()->check(CLI::ExistingDirectory);
   app.add_option("--output", output, "Folder for the merged experiment folder")->capture_default_str();
   app.add_option("--dir", exact, "The merged experiment folder itself (instead of a new one under --output)");
@@ -331,10 +342,11 @@ int main(int argc, char** argv) {
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int only = -1, video = -1;
   bool plots = true, calibrate_only = false;
-  CLI::App app("The paper's comparison (Fig. 6): strategies x poses x trials of the experiment file, "
-               "in-process in worker processes (or --dds through snake_launch), with a summary table. "
-               "'snake_experiment merge DIR...' builds a study from its shards.",
-               "snake_experiment");
+  CLI::App app(
+      "The paper's comparison (Fig. 6): strategies x poses x trials of the experiment file, "
+      "in-process in worker processes (or --dds through snake_launch), with a summary table. "
+      "'snake_experiment merge DIR...' builds a study from its shards.",
+      "snake_experiment");
   add_study_options(app, o);
   app.add_option("--jobs", jobs, "Worker processes (default: one per core)")->check(CLI::PositiveNumber);
   auto* out_opt = app.add_option("--output", output, "Folder for the experiment folder")->capture_default_str();
@@ -373,7 +385,7 @@ int main(int argc, char** argv) {
   }
   if (o.dds) jobs = 1;  // each DDS trial is three processes already
 
-  fs::path dir = !resume.empty() ? fs::path(resume)
+  fs::path dir = !resume.empty()  ? fs::path(resume)
                  : !exact.empty() ? fs::path(exact)
                                   : stamped_folder(output, config.name + (o.dds ? "-dds" : ""));
   if (!resume.empty() && !fs::exists(dir / "study.json"))
@@ -389,10 +401,11 @@ int main(int argc, char** argv) {
   for (const auto& t : plan)
     if (!done.count(t.index)) todo.push_back(t);
   jobs = std::max(1, std::min<int>(jobs, static_cast<int>(todo.size())));
-  std::printf("snake_experiment: %s: %zu trials of %.0f s (%zu strategies x %d poses x %d trials%s), %s, %d job%s -> %s\n",
-              config.name.c_str(), plan.size(), config.duration, config.strategies.size(), config.poses, config.trials,
-              shard_text.empty() ? "" : (", shard " + shard_text).c_str(),
-              o.dds ? "through DDS (snake_launch)" : "in-process", jobs, jobs == 1 ? "" : "s", dir.string().c_str());
+  std::printf(
+      "snake_experiment: %s: %zu trials of %.0f s (%zu strategies x %d poses x %d trials%s), %s, %d job%s -> %s\n",
+      config.name.c_str(), plan.size(), config.duration, config.strategies.size(), config.poses, config.trials,
+      shard_text.empty() ? "" : (", shard " + shard_text).c_str(), o.dds ? "through DDS (snake_launch)" : "in-process",
+      jobs, jobs == 1 ? "" : "s", dir.string().c_str());
   if (plan.size() != todo.size())
     std::printf("snake_experiment: resuming: %zu of them already in %s, %zu to run\n", plan.size() - todo.size(),
                 (dir / "records").c_str(), todo.size());
@@ -432,7 +445,8 @@ int main(int argc, char** argv) {
                                               "/snake_experiment_" + std::to_string(::getpid()), video >= 0);
         if (video >= 0)
           for (const auto& run : fs::directory_iterator(trial_dir))
-            if (fs::exists(run.path() / "run.mp4")) std::printf("snake_experiment: video %s\n", (run.path() / "run.mp4").c_str());
+            if (fs::exists(run.path() / "run.mp4"))
+              std::printf("snake_experiment: video %s\n", (run.path() / "run.mp4").c_str());
         progress.add_sim(config.duration);
         keep(r);
         ran.push_back(std::move(r));
@@ -457,7 +471,8 @@ int main(int argc, char** argv) {
       r.metrics = trial_metrics(r.trajectory, config.jam, config.duration);
       results.push_back(std::move(r));
     } else {
-      results.push_back(*std::find_if(ran.begin(), ran.end(), [&](const TrialResult& r) { return r.spec.index == t.index; }));
+      results.push_back(
+          *std::find_if(ran.begin(), ran.end(), [&](const TrialResult& r) { return r.spec.index == t.index; }));
     }
   }
   const int failed = report(dir, config, results, plots && shard_text.empty());

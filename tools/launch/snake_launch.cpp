@@ -25,12 +25,11 @@
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/controller/controller_component.hpp"
 #include "snake_dc/hal/hal_component.hpp"
+#include "snake_dc/launch/bag_recorder.hpp"
 #include "snake_dc/launch/launch_spec.hpp"
 #include "snake_dc/launch/lifecycle_driver.hpp"
 #include "snake_dc/launch/node_state_monitor.hpp"
 #include "snake_dc/launch/node_supervisor.hpp"
-#include "snake_dc/launch/bag_recorder.hpp"
-#include "snake_dc/video/run_video.hpp"
 #include "snake_dc/launch/run_recorder.hpp"
 #include "snake_dc/launch/run_summary.hpp"
 #include "snake_dc/runtime/child_process.hpp"
@@ -40,6 +39,7 @@
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/sim/simulator_component.hpp"
+#include "snake_dc/video/run_video.hpp"
 #include "snake_msgs/msg/BodyStatePubSubTypes.h"
 #include "snake_msgs/msg/ControllerStatePubSubTypes.h"
 #include "snake_msgs/msg/HalDiagnosticsPubSubTypes.h"
@@ -88,9 +88,10 @@ int main(int argc, char** argv) {
   std::string output_override, namespace_override;
   std::vector<std::string> node_overrides, record_topics;
   bool no_bag = false, no_video = false;
-  CLI::App app("Brings up the launch file's components, drives their lifecycles, records the run "
-               "(CSV, summary.json, plots) and shuts them down at the end of --duration or on Ctrl-C.",
-               "snake_launch");
+  CLI::App app(
+      "Brings up the launch file's components, drives their lifecycles, records the run "
+      "(CSV, summary.json, plots) and shuts them down at the end of --duration or on Ctrl-C.",
+      "snake_launch");
   app.add_option("launch_file", launch_file, "Launch file (a path, or one under config/: launch/peg_array_demo.yaml)")
       ->required();
   app.add_option("--duration", duration_override, "Seconds of sim time (0: until Ctrl-C); overrides the file's")
@@ -132,12 +133,15 @@ int main(int argc, char** argv) {
   const std::time_t now = std::time(nullptr);
   std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::localtime(&now));
   fs::path run_dir = fs::path(spec.output_dir) / (std::string(stamp) + "-" + spec.name);
-  for (int k = 1; fs::exists(run_dir); ++k) run_dir = fs::path(spec.output_dir) / (std::string(stamp) + "-" + spec.name + "-" + std::to_string(k));
+  for (int k = 1; fs::exists(run_dir); ++k)
+    run_dir = fs::path(spec.output_dir) / (std::string(stamp) + "-" + spec.name + "-" + std::to_string(k));
   fs::create_directories(run_dir / "params");
   fs::create_directories(run_dir / "logs");
   fs::copy_file(found, run_dir / "params" / "launch.yaml");
   for (const auto& n : spec.nodes)
-    for (const auto& p : n.params) fs::copy_file(p, run_dir / "params" / (n.name + "_" + fs::path(p).filename().string()), fs::copy_options::overwrite_existing);
+    for (const auto& p : n.params)
+      fs::copy_file(p, run_dir / "params" / (n.name + "_" + fs::path(p).filename().string()),
+                    fs::copy_options::overwrite_existing);
   std::cout << "snake_launch: " << spec.name << " -> " << run_dir.string() << " ("
             << (spec.single_process ? "single process" : "one process per component") << ")" << std::endl;
 
@@ -160,15 +164,20 @@ int main(int argc, char** argv) {
   launch::NodeStateMonitor monitor(participant, spec.ns, nodes, (run_dir / "transitions.csv").string());
   const std::string ns = normalize_namespace(spec.ns);
   auto topic = [&](const char* name) { return topic_to_dds(ns + "/" + name); };
-  Subscription<sensor_msgs::msg::JointStatePubSubType> js_sub(participant, topic("joint_states"), QosProfile::sensor_data(),
+  Subscription<sensor_msgs::msg::JointStatePubSubType> js_sub(
+      participant, topic("joint_states"), QosProfile::sensor_data(),
       [&](const auto& m, const auto&) { recorder.on_joint_states(m); });
-  Subscription<snake_msgs::msg::JointCommandPubSubType> jc_sub(participant, topic("joint_commands"), QosProfile::sensor_data(),
+  Subscription<snake_msgs::msg::JointCommandPubSubType> jc_sub(
+      participant, topic("joint_commands"), QosProfile::sensor_data(),
       [&](const auto& m, const auto&) { recorder.on_joint_commands(m); });
-  Subscription<snake_msgs::msg::ControllerStatePubSubType> cs_sub(participant, topic("controller_state"), QosProfile::sensor_data(),
+  Subscription<snake_msgs::msg::ControllerStatePubSubType> cs_sub(
+      participant, topic("controller_state"), QosProfile::sensor_data(),
       [&](const auto& m, const auto&) { recorder.on_controller_state(m); });
-  Subscription<snake_msgs::msg::BodyStatePubSubType> gt_sub(participant, topic("ground_truth"), QosProfile::sensor_data(),
+  Subscription<snake_msgs::msg::BodyStatePubSubType> gt_sub(
+      participant, topic("ground_truth"), QosProfile::sensor_data(),
       [&](const auto& m, const auto&) { recorder.on_ground_truth(m); });
-  Subscription<snake_msgs::msg::HalDiagnosticsPubSubType> hal_sub(participant, topic("hal_diagnostics"), QosProfile::sensor_data(),
+  Subscription<snake_msgs::msg::HalDiagnosticsPubSubType> hal_sub(
+      participant, topic("hal_diagnostics"), QosProfile::sensor_data(),
       [&](const auto& m, const auto&) { recorder.on_hal_diagnostics(m); });
 
   // Signals: a watcher thread turns SIGINT/SIGTERM into a stop request.
@@ -185,14 +194,18 @@ int main(int argc, char** argv) {
   std::string what;
   const bool up = driver.bring_up(failed, what, [&] {
     // The recording must see the run from t = 0: wait until it has matched every publisher.
-    auto all_matched = [&] { return js_sub.matched() > 0 && jc_sub.matched() > 0 && cs_sub.matched() > 0 && gt_sub.matched() > 0; };
+    auto all_matched = [&] {
+      return js_sub.matched() > 0 && jc_sub.matched() > 0 && cs_sub.matched() > 0 && gt_sub.matched() > 0;
+    };
     const auto deadline = Clock::now() + std::chrono::seconds(10);
     while (Clock::now() < deadline && !all_matched()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    if (!all_matched()) std::cerr << "snake_launch: warning: the recorder did not discover every topic within 10 s" << std::endl;
+    if (!all_matched())
+      std::cerr << "snake_launch: warning: the recorder did not discover every topic within 10 s" << std::endl;
     if (bag) {  // run.mcap from t = 0 too: the topics asked for, or the loop's when all are
       std::vector<std::string> essential = record_topics;
       if (essential.empty()) {
-        for (const char* t : {"joint_states", "joint_commands", "controller_state", "ground_truth"}) essential.push_back(ns + "/" + t);
+        for (const char* t : {"joint_states", "joint_commands", "controller_state", "ground_truth"})
+          essential.push_back(ns + "/" + t);
         essential.insert(essential.end(), {"/clock", "/tf"});
       }
       if (!bag->wait_for(essential, std::max(1.0, std::chrono::duration<double>(deadline - Clock::now()).count())))
@@ -204,14 +217,17 @@ int main(int argc, char** argv) {
               << launch::NodeSupervisor::errors_of(nodes[failed]) << std::endl;
     return shutdown_all(1);
   }
-  std::cout << "snake_launch: all active; running " << (spec.duration > 0 ? std::to_string(spec.duration) + " s of sim time" : std::string("until Ctrl-C")) << std::endl;
+  std::cout << "snake_launch: all active; running "
+            << (spec.duration > 0 ? std::to_string(spec.duration) + " s of sim time" : std::string("until Ctrl-C"))
+            << std::endl;
 
   const auto wall_start = Clock::now();
   double last_print = 0.0;
-  std::map<std::size_t, Clock::time_point> respawn_due;  // node index -> when to start it again
+  std::map<std::size_t, Clock::time_point> respawn_due;     // node index -> when to start it again
   std::map<std::size_t, Clock::time_point> reactivate_due;  // node index -> when to drive it back to active
   auto after_respawn_delay = [](const launch::RunningNode& n) {
-    return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(n.spec.respawn_delay));
+    return Clock::now() +
+           std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(n.spec.respawn_delay));
   };
   while (!g_stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the status line's pace
@@ -306,7 +322,8 @@ int main(int argc, char** argv) {
   for (const auto& n : spec.nodes) {
     if (n.executable != "snake_sim") continue;
     try {
-      const auto p = Parameters::load(sim::SimulatorComponent::declare(), n.params, node_fqn(spec.ns, n.name), n.overrides);
+      const auto p =
+          Parameters::load(sim::SimulatorComponent::declare(), n.params, node_fqn(spec.ns, n.name), n.overrides);
       auto world = sim::load_world_config(find_config_file(p.get_string("world_file")));
       if (p.get_int("seed") >= 0) world.seed = static_cast<std::uint64_t>(p.get_int("seed"));
       for (const auto& o : sim::place_obstacles(world))
@@ -353,20 +370,23 @@ int main(int argc, char** argv) {
   }
   if (spec.plots) {
     const std::string script = find_config_file("../tools/plot_run.py");
-    const std::string installed = (fs::path(executable_dir()) / ".." / "share" / "snake_dc" / "tools" / "plot_run.py").string();
+    const std::string installed =
+        (fs::path(executable_dir()) / ".." / "share" / "snake_dc" / "tools" / "plot_run.py").string();
     const std::string plot = fs::exists(installed) ? installed : script;
     if (!plot.empty() && fs::exists(plot)) {
       // No shell: the run folder's name goes to the script as one argument, whatever it holds.
       const std::string log = (run_dir / "logs" / "plot_run.log").string();
       const pid_t pid = spawn_process({"/usr/bin/python3", plot, run_dir.string()}, log);
-      if (pid < 0 || wait_process(pid) != 0) std::cerr << "snake_launch: plotting failed (see " << log << ")" << std::endl;
+      if (pid < 0 || wait_process(pid) != 0)
+        std::cerr << "snake_launch: plotting failed (see " << log << ")" << std::endl;
     } else {
       std::cerr << "snake_launch: plot_run.py not found; skipping plots" << std::endl;
     }
     write_summary();
   }
   std::cout << "snake_launch: results in " << fs::absolute(run_dir).string() << "\n";
-  for (const auto& f : {"summary.json", "run.mcap", "run.mp4", "absition.png", "regions.png", "amplitude.png", "path.png"})
+  for (const auto& f :
+       {"summary.json", "run.mcap", "run.mp4", "absition.png", "regions.png", "amplitude.png", "path.png"})
     if (fs::exists(run_dir / f)) std::cout << "  " << (run_dir / f).string() << "\n";
   return code;
 }

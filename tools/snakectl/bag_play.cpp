@@ -39,7 +39,8 @@ int play_bag(const std::string& path, const PlayOptions& options) {
     return 1;
   }
   const std::set<std::string> wanted(options.topics.begin(), options.topics.end());
-  DdsParticipant participant("snakectl_bag_play", ParticipantOptions{domain_id_from_environment(), false});  // UDP only, as snakectl
+  DdsParticipant participant("snakectl_bag_play",
+                             ParticipantOptions{domain_id_from_environment(), false});  // UDP only, as snakectl
   std::map<std::uint16_t, std::unique_ptr<Publisher<SerializedType>>> publishers;
   for (const auto& [id, channel] : bag.channels) {
     if (!wanted.empty() && !wanted.count(channel.topic)) continue;
@@ -52,7 +53,7 @@ int play_bag(const std::string& path, const PlayOptions& options) {
   std::unique_ptr<Publisher<rosgraph_msgs::msg::ClockPubSubType>> clock;
   if (options.clock)
     clock = std::make_unique<Publisher<rosgraph_msgs::msg::ClockPubSubType>>(participant, topic_to_dds("/clock"),
-                                                                           QosProfile::sensor_data());
+                                                                             QosProfile::sensor_data());
   std::cout.flush();
   std::this_thread::sleep_for(std::chrono::duration<double>(options.delay_s));
   const auto start = std::chrono::steady_clock::now();
@@ -64,8 +65,8 @@ int play_bag(const std::string& path, const PlayOptions& options) {
     auto it = publishers.find(m.channel_id);
     if (it == publishers.end()) continue;
     const double at = static_cast<double>(m.log_time - std::min(m.log_time, t0)) * 1e-9 / options.rate;
-    std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                              std::chrono::duration<double>(at)));
+    std::this_thread::sleep_until(
+        start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(at)));
     if (clock && (!clock_sent || m.log_time != last_clock)) {
       rosgraph_msgs::msg::Clock c;
       c.clock(from_ns(static_cast<std::int64_t>(m.log_time)));

@@ -81,8 +81,7 @@ class GraphDiscovery : public fdds::DomainParticipantListener {
     std::lock_guard<std::mutex> lock(mutex_);
     endpoints_[info.info.guid()] = {info.info.topicName().to_string(), info.info.typeName().to_string()};
     writers_[info.info.topicName().to_string()].push_back(
-        {info.info.typeName().to_string(),
-         info.info.m_qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS,
+        {info.info.typeName().to_string(), info.info.m_qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS,
          info.info.m_qos.m_durability.kind == fdds::TRANSIENT_LOCAL_DURABILITY_QOS});
   }
   void on_subscriber_discovery(fdds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {

@@ -36,7 +36,8 @@ void print(YamlWriter& w, const lifecycle_msgs::msg::TransitionEvent& m) {
   w.scalar("id", static_cast<int>(m.transition().id()));
   w.text("label", m.transition().label());
   w.close();
-  for (const auto& [key, state] : {std::pair{"start_state", &m.start_state()}, std::pair{"goal_state", &m.goal_state()}}) {
+  for (const auto& [key, state] :
+       {std::pair{"start_state", &m.start_state()}, std::pair{"goal_state", &m.goal_state()}}) {
     w.open(key);
     w.scalar("id", static_cast<int>(state->id()));
     w.text("label", state->label());
@@ -59,8 +60,10 @@ void print_plane_state(YamlWriter& w, const std::string& key, const snake_msgs::
   static const char* modes[] = {"NC", "PDC", "NDC"};
   w.open(key);
   w.scalar("friction_offset", p.friction_offset());
-  if (p.windows().empty()) w.scalar("windows", "[]");
-  else w.open("windows");
+  if (p.windows().empty())
+    w.scalar("windows", "[]");
+  else
+    w.open("windows");
   for (const auto& win : p.windows()) {
     w.item();
     w.scalar("  id", win.id());

@@ -133,10 +133,18 @@ rm::ParameterValue parse_parameter_value(const std::string& text) {
 std::string describe_value(const rm::ParameterValue& v) {
   std::ostringstream out;
   switch (v.type()) {
-    case pt::PARAMETER_BOOL: out << "Boolean value is: " << (v.bool_value() ? "True" : "False"); break;
-    case pt::PARAMETER_INTEGER: out << "Integer value is: " << v.integer_value(); break;
-    case pt::PARAMETER_DOUBLE: out << "Double value is: " << number(v.double_value()); break;
-    case pt::PARAMETER_STRING: out << "String value is: " << v.string_value(); break;
+    case pt::PARAMETER_BOOL:
+      out << "Boolean value is: " << (v.bool_value() ? "True" : "False");
+      break;
+    case pt::PARAMETER_INTEGER:
+      out << "Integer value is: " << v.integer_value();
+      break;
+    case pt::PARAMETER_DOUBLE:
+      out << "Double value is: " << number(v.double_value());
+      break;
+    case pt::PARAMETER_STRING:
+      out << "String value is: " << v.string_value();
+      break;
     case pt::PARAMETER_DOUBLE_ARRAY: {
       out << "Double values are: array('d', [";
       for (std::size_t i = 0; i < v.double_array_value().size(); ++i)
@@ -151,7 +159,9 @@ std::string describe_value(const rm::ParameterValue& v) {
       out << "]";
       break;
     }
-    default: out << "Parameter not set."; break;
+    default:
+      out << "Parameter not set.";
+      break;
   }
   return out.str();
 }
@@ -172,8 +182,7 @@ int param_get(const ServiceTarget& target, const std::string& node, const std::s
   return reply->values()[0].type() == pt::PARAMETER_NOT_SET ? 1 : 0;
 }
 
-int param_set(const ServiceTarget& target, const std::string& node, const std::string& name,
-              const std::string& value) {
+int param_set(const ServiceTarget& target, const std::string& node, const std::string& name, const std::string& value) {
   rs::SetParameters_Request request;
   rm::Parameter p;
   p.name(name);
@@ -213,8 +222,8 @@ int param_describe(const ServiceTarget& target, const std::string& node, const s
     std::cout << "Parameter not set: " << name << "\n";
     return 1;
   }
-  static const char* kTypes[] = {"not set", "boolean", "integer", "double", "string", "byte array",
-                                 "boolean array", "integer array", "double array", "string array"};
+  static const char* kTypes[] = {"not set",    "boolean",       "integer",       "double",       "string",
+                                 "byte array", "boolean array", "integer array", "double array", "string array"};
   const auto& d = reply->descriptors()[0];
   std::cout << "Parameter name: " << d.name() << "\n  Type: " << (d.type() < 10 ? kTypes[d.type()] : "unknown")
             << "\n  Description: " << d.description() << "\n  Constraints:\n";

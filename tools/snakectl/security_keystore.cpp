@@ -84,12 +84,15 @@ std::string permissions(const std::string& enclave, bool read_only) {
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
   <permissions>
-    <grant name=")" + enclave + R"(">
-      <subject_name>CN=)" + enclave + R"(</subject_name>
+    <grant name=")" +
+         enclave + R"(">
+      <subject_name>CN=)" +
+         enclave + R"(</subject_name>
       <validity><not_before>2020-01-01T00:00:00</not_before><not_after>2035-01-01T00:00:00</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-)" + rules + R"(      </allow_rule>
+)" + rules +
+         R"(      </allow_rule>
       <default>DENY</default>
     </grant>
   </permissions>
@@ -139,8 +142,8 @@ std::string create_enclave(const std::string& dir_text, const std::string& encla
   const fs::path key = e / "key.pem", request = e / "request.pem";
   if (auto r = openssl({"ecparam", "-name", "prime256v1", "-genkey", "-noout", "-out", key.string()}, log); !r.empty())
     return r;
-  if (auto r = openssl({"req", "-new", "-sha256", "-key", key.string(), "-out", request.string(), "-subj", subject(enclave)},
-                       log);
+  if (auto r = openssl(
+          {"req", "-new", "-sha256", "-key", key.string(), "-out", request.string(), "-subj", subject(enclave)}, log);
       !r.empty())
     return r;
   if (auto r = openssl({"x509", "-req", "-sha256", "-in", request.string(), "-CA",

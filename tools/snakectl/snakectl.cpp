@@ -14,10 +14,10 @@
 // --rmw fastrtps|cyclonedds: the service wire format to call with (service.hpp).
 #include <algorithm>
 #include <atomic>
-#include <cstring>
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstring>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -28,18 +28,17 @@
 #include <thread>
 #include <vector>
 
+#include "bag_play.hpp"
+#include "graph_discovery.hpp"
 #include "lifecycle_msgs/msg/TransitionEventPubSubTypes.h"
 #include "lifecycle_msgs/srv/ChangeStatePubSubTypes.h"
 #include "lifecycle_msgs/srv/GetAvailableTransitionsPubSubTypes.h"
 #include "lifecycle_msgs/srv/GetStatePubSubTypes.h"
-#include "graph_discovery.hpp"
 #include "message_printers.hpp"
-#include "bag_play.hpp"
-#include "teleop_keyboard.hpp"
 #include "param_commands.hpp"
 #include "rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h"
-#include "security_keystore.hpp"
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
+#include "security_keystore.hpp"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/runtime/command_line.hpp"
 #include "snake_dc/runtime/component_main.hpp"
@@ -53,6 +52,7 @@
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
 #include "snake_msgs/msg/ModuleCommandArrayPubSubTypes.h"
 #include "snake_msgs/msg/ModuleFeedbackArrayPubSubTypes.h"
+#include "teleop_keyboard.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
@@ -87,8 +87,8 @@ struct TypedSubscription : AnySubscription {
   Subscription<PST> sub;
 };
 
-using SubscriptionFactory = std::unique_ptr<AnySubscription> (*)(
-    DdsParticipant&, const std::string&, const QosProfile&, std::function<void(const std::string&)>);
+using SubscriptionFactory = std::unique_ptr<AnySubscription> (*)(DdsParticipant&, const std::string&, const QosProfile&,
+                                                                 std::function<void(const std::string&)>);
 
 template <class PST>
 std::unique_ptr<AnySubscription> make(DdsParticipant& p, const std::string& t, const QosProfile& q,
@@ -122,9 +122,7 @@ class Ctl {
                         [this](const rmw_dds_common::msg::ParticipantEntitiesInfo& info, const fdds::SampleInfo&) {
                           discovery_.on_discovery_info(info);
                         }) {}
-  snake_dc::snakectl::ServiceTarget services() {
-    return {participant_, timeout(), options_.format};
-  }
+  snake_dc::snakectl::ServiceTarget services() { return {participant_, timeout(), options_.format}; }
 
   std::chrono::milliseconds timeout() const {
     return std::chrono::milliseconds(static_cast<long>(options_.timeout * 1000));
@@ -137,14 +135,13 @@ class Ctl {
   }
 
   int not_found(const std::string& node) {
-    std::cerr << "Node not found: " << node << " (its lifecycle services did not answer within "
-              << options_.timeout << " s)\n";
+    std::cerr << "Node not found: " << node << " (its lifecycle services did not answer within " << options_.timeout
+              << " s)\n";
     return 1;
   }
 
   int lifecycle_get(const std::string& node) {
-    ServiceClient<lifecycle_msgs::srv::GetState_RequestPubSubType,
-                  lifecycle_msgs::srv::GetState_ResponsePubSubType>
+    ServiceClient<lifecycle_msgs::srv::GetState_RequestPubSubType, lifecycle_msgs::srv::GetState_ResponsePubSubType>
         client(participant_, node + "/get_state", options_.format);
     if (!client.wait_for_service(timeout())) return not_found(node);
     auto reply = client.call({}, timeout());
@@ -165,8 +162,8 @@ class Ctl {
     auto reply = transitions(node);
     if (!reply) return not_found(node);
     for (const auto& t : reply->available_transitions())
-      std::cout << "- " << t.transition().label() << " [" << int(t.transition().id()) << "]\n\tStart: "
-                << t.start_state().label() << "\n\tGoal: " << t.goal_state().label() << "\n";
+      std::cout << "- " << t.transition().label() << " [" << int(t.transition().id())
+                << "]\n\tStart: " << t.start_state().label() << "\n\tGoal: " << t.goal_state().label() << "\n";
     return 0;
   }
 
@@ -203,17 +200,15 @@ class Ctl {
     return 1;
   }
 
-  void spin_discovery() {
-    std::this_thread::sleep_for(std::min(timeout(), std::chrono::milliseconds(1500)));
-  }
+  void spin_discovery() { std::this_thread::sleep_for(std::min(timeout(), std::chrono::milliseconds(1500))); }
 
   // The nodes ros_discovery_info announces, as `ros2 node list` lists them.
   int node_list(bool lifecycle_only) {
     spin_discovery();
     for (const auto& [fqn, node] : discovery_.nodes()) {
       const std::string get_state = service_request_to_dds(fqn + "/get_state");
-      const bool lifecycle = std::any_of(node.readers.begin(), node.readers.end(),
-                                         [&](const auto& e) { return e.topic == get_state; });
+      const bool lifecycle =
+          std::any_of(node.readers.begin(), node.readers.end(), [&](const auto& e) { return e.topic == get_state; });
       if (!lifecycle_only || lifecycle) std::cout << fqn << "\n";
     }
     return 0;
@@ -267,8 +262,7 @@ class Ctl {
 
   // Waits for a writer on the topic, picks a compatible reader QoS, subscribes with the printer.
   std::unique_ptr<AnySubscription> subscribe(const std::string& topic,
-                                             std::function<void(const std::string&)> on_sample,
-                                             int& error) {
+                                             std::function<void(const std::string&)> on_sample, int& error) {
     const std::string dds_topic = topic_to_dds(topic);
     const auto deadline = Clock::now() + timeout();
     std::vector<snake_dc::tools::GraphDiscovery::Endpoint> writers;
@@ -297,12 +291,15 @@ class Ctl {
     std::mutex m;
     std::atomic<bool> done{false};
     int error = 0;
-    auto sub = subscribe(topic, [&](const std::string& yaml) {
-      std::lock_guard<std::mutex> lock(m);
-      if (done) return;
-      std::cout << yaml << "---" << std::endl;
-      if (options_.once) done = true;
-    }, error);
+    auto sub = subscribe(
+        topic,
+        [&](const std::string& yaml) {
+          std::lock_guard<std::mutex> lock(m);
+          if (done) return;
+          std::cout << yaml << "---" << std::endl;
+          if (options_.once) done = true;
+        },
+        error);
     if (!sub) return error;
     while (!done && !g_interrupted) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     return 0;
@@ -313,10 +310,13 @@ class Ctl {
     std::vector<double> stamps;  // arrival times of the current window, s
     int error = 0;
     const auto start = Clock::now();
-    auto sub = subscribe(topic, [&](const std::string&) {
-      std::lock_guard<std::mutex> lock(m);
-      stamps.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-    }, error);
+    auto sub = subscribe(
+        topic,
+        [&](const std::string&) {
+          std::lock_guard<std::mutex> lock(m);
+          stamps.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+        },
+        error);
     if (!sub) return error;
     int reports = 0;
     while (!g_interrupted && (options_.count == 0 || reports < options_.count)) {
@@ -336,8 +336,8 @@ class Ctl {
       }
       const double n = static_cast<double>(stamps.size() - 1);
       const double mean = sum / n;
-      std::printf("average rate: %.3f\n\tmin: %.6fs max: %.6fs std dev: %.6fs window: %zu\n", 1.0 / mean,
-                  min, max, std::sqrt(std::max(0.0, sq / n - mean * mean)), stamps.size());
+      std::printf("average rate: %.3f\n\tmin: %.6fs max: %.6fs std dev: %.6fs window: %zu\n", 1.0 / mean, min, max,
+                  std::sqrt(std::max(0.0, sq / n - mean * mean)), stamps.size());
       std::fflush(stdout);
       stamps.erase(stamps.begin(), stamps.end() - 1);
       ++reports;
@@ -392,7 +392,8 @@ int main(int argc, char** argv) {
   app.fallthrough();  // --timeout and --namespace also after the subcommand, as ros2 takes them
   app.require_subcommand(1);
   app.add_option("--timeout", options.timeout, "Seconds to wait for discovery and replies")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_option("--namespace", options.ns, "Namespace of relative node and topic names")->capture_default_str();
   app.add_option("--rmw", options.format, "Service wire format to call with: fastrtps or cyclonedds")
       ->transform(CLI::CheckedTransformer(std::map<std::string, ServiceFormat>{
@@ -416,11 +417,15 @@ int main(int argc, char** argv) {
   CLI::App* node_cmd = app.add_subcommand("node", "Nodes")->require_subcommand(1);
   leaf(node_cmd, "list", "List the nodes in ros_discovery_info", {"node", "list"});
   leaf(node_cmd, "info", "A node's publishers, subscribers and services", {"node", "info"})
-      ->add_option("node", node, "Node name")->required();
+      ->add_option("node", node, "Node name")
+      ->required();
   CLI::App* param = app.add_subcommand("param", "A node's parameters (rcl_interfaces services)")->require_subcommand(1);
-  leaf(param, "list", "List the node's parameters", {"param", "list"})->add_option("node", node, "Node name")->required();
+  leaf(param, "list", "List the node's parameters", {"param", "list"})
+      ->add_option("node", node, "Node name")
+      ->required();
   leaf(param, "dump", "Print the node's parameters as a ROS 2 parameter file", {"param", "dump"})
-      ->add_option("node", node, "Node name")->required();
+      ->add_option("node", node, "Node name")
+      ->required();
   for (const auto& [verb, help] : {std::pair{"get", "Print a parameter's value"},
                                    std::pair{"describe", "Print a parameter's type, description and constraints"},
                                    std::pair{"set", "Set a parameter (YAML value: 0.5, 3, true, nc, [1.0, 2.0])"}}) {
@@ -442,29 +447,36 @@ int main(int argc, char** argv) {
   snake_dc::snakectl::PlayOptions play;
   std::string bag_file;
   CLI::App* play_cmd = leaf(bag_cmd, "play", "Republish a recording over DDS", {"bag", "play"});
-  play_cmd->add_option("file", bag_file, "The .mcap file (a run folder's run.mcap)")->required()->check(CLI::ExistingFile);
+  play_cmd->add_option("file", bag_file, "The .mcap file (a run folder's run.mcap)")
+      ->required()
+      ->check(CLI::ExistingFile);
   play_cmd->add_option("-r,--rate", play.rate, "Playback speed")->capture_default_str()->check(CLI::PositiveNumber);
   play_cmd->add_option("--topics", play.topics, "Only these topics")->allow_extra_args(false);
   play_cmd->add_flag("--clock", play.clock, "Publish /clock from the recording's time");
   play_cmd->add_option("--delay", play.delay_s, "Seconds to wait before playing (discovery)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   CLI::App* security = app.add_subcommand("security", "DDS Security keystores (SROS2 layout)")->require_subcommand(1);
   std::string keystore, enclave;
   bool read_only = false;
-  CLI::App* create_keystore = leaf(security, "create_keystore", "Create a keystore: CA, signed governance",
-                                   {"security", "create_keystore"});
+  CLI::App* create_keystore =
+      leaf(security, "create_keystore", "Create a keystore: CA, signed governance", {"security", "create_keystore"});
   create_keystore->add_option("keystore", keystore, "Keystore folder (ROS_SECURITY_KEYSTORE)")->required();
-  CLI::App* create_enclave = leaf(security, "create_enclave", "Create an enclave: identity and permissions",
-                                  {"security", "create_enclave"});
+  CLI::App* create_enclave =
+      leaf(security, "create_enclave", "Create an enclave: identity and permissions", {"security", "create_enclave"});
   create_enclave->add_option("keystore", keystore, "Keystore folder")->required();
   create_enclave->add_option("enclave", enclave, "Enclave name, e.g. /snake/controller")->required();
   create_enclave->add_flag("--read-only", read_only, "May subscribe to every topic, publish none");
   snake_dc::snakectl::TeleopOptions teleop;
-  CLI::App* teleop_cmd = leaf(&app, "teleop", "Drive the snake from the keyboard (teleop_twist_keyboard's keys) on cmd_vel",
-                              {"teleop"});
-  teleop_cmd->add_option("--speed", teleop.speed, "Linear speed, m/s")->capture_default_str()->check(CLI::PositiveNumber);
+  CLI::App* teleop_cmd =
+      leaf(&app, "teleop", "Drive the snake from the keyboard (teleop_twist_keyboard's keys) on cmd_vel", {"teleop"});
+  teleop_cmd->add_option("--speed", teleop.speed, "Linear speed, m/s")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   teleop_cmd->add_option("--turn", teleop.turn, "Turn rate, rad/s")->capture_default_str()->check(CLI::PositiveNumber);
-  teleop_cmd->add_option("--rate", teleop.rate, "Twists per second")->capture_default_str()->check(CLI::Range(1.0, 1000.0));
+  teleop_cmd->add_option("--rate", teleop.rate, "Twists per second")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1000.0));
   teleop_cmd->add_option("--script", teleop.script, "Publish a steps file instead (teleop/figure_eight.yaml)");
   if (auto code = parse_command_line(app, argc, argv)) return *code;
   if (!options.words.empty() && options.words[0] == "teleop") {

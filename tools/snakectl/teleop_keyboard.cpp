@@ -28,10 +28,9 @@ using runtime::QosProfile;
 
 // teleop_twist_keyboard's moveBindings: key -> (x, y, th).
 const std::map<char, std::tuple<double, double, double>> kMoves = {
-    {'i', {1, 0, 0}},  {'o', {1, 0, -1}}, {'j', {0, 0, 1}},   {'l', {0, 0, -1}}, {'u', {1, 0, 1}},
-    {',', {-1, 0, 0}}, {'.', {-1, 0, 1}}, {'m', {-1, 0, -1}}, {'O', {1, -1, 0}}, {'I', {1, 0, 0}},
-    {'J', {0, 1, 0}},  {'L', {0, -1, 0}}, {'U', {1, 1, 0}},   {'<', {-1, 0, 0}}, {'>', {-1, -1, 0}},
-    {'M', {-1, 1, 0}}};
+    {'i', {1, 0, 0}},  {'o', {1, 0, -1}},  {'j', {0, 0, 1}},   {'l', {0, 0, -1}}, {'u', {1, 0, 1}}, {',', {-1, 0, 0}},
+    {'.', {-1, 0, 1}}, {'m', {-1, 0, -1}}, {'O', {1, -1, 0}},  {'I', {1, 0, 0}},  {'J', {0, 1, 0}}, {'L', {0, -1, 0}},
+    {'U', {1, 1, 0}},  {'<', {-1, 0, 0}},  {'>', {-1, -1, 0}}, {'M', {-1, 1, 0}}};
 // speedBindings: key -> (speed factor, turn factor).
 const std::map<char, std::pair<double, double>> kSpeeds = {{'q', {1.1, 1.1}}, {'z', {0.9, 0.9}}, {'w', {1.1, 1.0}},
                                                            {'x', {0.9, 1.0}}, {'e', {1.0, 1.1}}, {'c', {1.0, 0.9}}};
@@ -46,13 +45,17 @@ std::vector<Step> read_script(const std::string& path) {
   const std::string file = found.empty() ? path : found;
   const YAML::Node root = Reader::load(file, "teleop script");
   const Reader r{file};
-  if (!root["steps"] || !root["steps"].IsSequence()) r.fail(root, "steps", "expected a list of {duration, linear_x, linear_y, angular_z}");
+  if (!root["steps"] || !root["steps"].IsSequence())
+    r.fail(root, "steps", "expected a list of {duration, linear_x, linear_y, angular_z}");
   std::vector<Step> steps;
   for (const auto& s : root["steps"]) {
     r.only(s, "steps[]", {"duration", "linear_x", "linear_y", "angular_z"});
-    auto get = [&](const char* k, double lo, double hi) { return s[k] ? r.number(s[k], std::string("steps[].") + k, lo, hi) : 0.0; };
+    auto get = [&](const char* k, double lo, double hi) {
+      return s[k] ? r.number(s[k], std::string("steps[].") + k, lo, hi) : 0.0;
+    };
     if (!s["duration"]) r.fail(s, "steps[].duration", "is required (s)");
-    steps.push_back({get("duration", 0.0, 3600.0), get("linear_x", -10, 10), get("linear_y", -10, 10), get("angular_z", -10, 10)});
+    steps.push_back(
+        {get("duration", 0.0, 3600.0), get("linear_x", -10, 10), get("linear_y", -10, 10), get("angular_z", -10, 10)});
   }
   return steps;
 }
@@ -140,8 +143,8 @@ int run_teleop(const TeleopOptions& options) {
       char key = 0;
       const ssize_t n = read(STDIN_FILENO, &key, 1);
       running = n > 0 ? keys.press(key) : false;  // end of input quits
-      std::printf("\rspeed %.3g m/s turn %.3g rad/s   linear.x %+.3g linear.y %+.3g angular.z %+.3g   ",
-                  keys.speed(), keys.turn(), keys.linear_x(), keys.linear_y(), keys.angular_z());
+      std::printf("\rspeed %.3g m/s turn %.3g rad/s   linear.x %+.3g linear.y %+.3g angular.z %+.3g   ", keys.speed(),
+                  keys.turn(), keys.linear_x(), keys.linear_y(), keys.angular_z());
       std::fflush(stdout);
     }
     publish(keys.linear_x(), keys.linear_y(), keys.angular_z());

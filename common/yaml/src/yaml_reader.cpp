@@ -7,7 +7,9 @@ namespace snake_dc::yaml {
 
 YamlFileError::YamlFileError(std::string file_, int line_, std::string detail_)
     : std::runtime_error(file_ + (line_ > 0 ? ":" + std::to_string(line_) : "") + ": " + detail_),
-      file(std::move(file_)), line(line_), detail(std::move(detail_)) {}
+      file(std::move(file_)),
+      line(line_),
+      detail(std::move(detail_)) {}
 
 namespace {
 

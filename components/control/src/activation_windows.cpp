@@ -45,8 +45,7 @@ void ActivationWindows::update(double temporal_phase, double nominal_amplitude, 
   // validate() guarantees the range fits; this guard only protects the fixed storage.
   k_hi = std::min<std::int64_t>(k_hi, k_lo + kMaxWindowsPerPlane - 1);
 
-  const bool overlaps = count_ > 0 && windows_[0].node_index <= k_hi &&
-                        windows_[count_ - 1].node_index >= k_lo;
+  const bool overlaps = count_ > 0 && windows_[0].node_index <= k_hi && windows_[count_ - 1].node_index >= k_lo;
   if (!overlaps) {
     count_ = 0;
     for (std::int64_t k = k_lo; k <= k_hi; ++k) windows_[count_++] = make_window(k, nominal_amplitude, initial);

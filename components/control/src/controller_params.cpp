@@ -23,16 +23,12 @@ class Checker {
     if (!std::isfinite(value)) fail(name, "expected a finite number, got " + format(value));
   }
   void positive(const std::string& name, double value) {
-    if (!(std::isfinite(value) && value > 0.0))
-      fail(name, "expected a finite number > 0, got " + format(value));
+    if (!(std::isfinite(value) && value > 0.0)) fail(name, "expected a finite number > 0, got " + format(value));
   }
   void non_negative(const std::string& name, double value) {
-    if (!(std::isfinite(value) && value >= 0.0))
-      fail(name, "expected a finite number >= 0, got " + format(value));
+    if (!(std::isfinite(value) && value >= 0.0)) fail(name, "expected a finite number >= 0, got " + format(value));
   }
-  void fail(const std::string& name, std::string message) {
-    errors_.push_back({name, std::move(message)});
-  }
+  void fail(const std::string& name, std::string message) { errors_.push_back({name, std::move(message)}); }
 
  private:
   std::vector<ParameterError>& errors_;
@@ -54,25 +50,21 @@ void validate_plane(const ControllerParams& params, Plane plane, Checker& check)
   check.finite(prefix + "amplitude_max", p.amplitude_max);
   if (std::isfinite(p.amplitude_min) && std::isfinite(p.amplitude_max)) {
     if (!(p.amplitude_min < p.amplitude_max)) {
-      check.fail(prefix + "amplitude_min", "expected amplitude_min < amplitude_max, got " +
-                                               format(p.amplitude_min) + " >= " +
-                                               format(p.amplitude_max));
+      check.fail(prefix + "amplitude_min", "expected amplitude_min < amplitude_max, got " + format(p.amplitude_min) +
+                                               " >= " + format(p.amplitude_max));
     } else if (std::isfinite(p.gait.amplitude) &&
                (p.gait.amplitude < p.amplitude_min || p.gait.amplitude > p.amplitude_max)) {
       check.fail(prefix + "amplitude", "expected a value in [amplitude_min, amplitude_max] = [" +
-                                           format(p.amplitude_min) + ", " +
-                                           format(p.amplitude_max) + "], got " +
+                                           format(p.amplitude_min) + ", " + format(p.amplitude_max) + "], got " +
                                            format(p.gait.amplitude));
     }
   }
   check.positive(prefix + "threshold_scale", p.threshold_scale);
   check.positive(prefix + "zero_amplitude_threshold", p.zero_amplitude_threshold);
   if (p.threshold_upper && !(std::isfinite(*p.threshold_upper) && *p.threshold_upper > 0.0))
-    check.fail(prefix + "threshold_upper",
-               "expected a finite number > 0 (rad·s), got " + format(*p.threshold_upper));
+    check.fail(prefix + "threshold_upper", "expected a finite number > 0 (rad·s), got " + format(*p.threshold_upper));
   if (p.threshold_lower && !(std::isfinite(*p.threshold_lower) && *p.threshold_lower < 0.0))
-    check.fail(prefix + "threshold_lower",
-               "expected a finite number < 0 (rad·s), got " + format(*p.threshold_lower));
+    check.fail(prefix + "threshold_lower", "expected a finite number < 0 (rad·s), got " + format(*p.threshold_lower));
 
   // Semi-implicit Euler on M a + B v + K x is stable iff dt B/M < 2 and dt^2 K/M + 2 dt B/M < 4;
   // integration steps are capped at 2 control periods, so check there, with a factor-2 margin.
@@ -81,19 +73,19 @@ void validate_plane(const ControllerParams& params, Plane plane, Checker& check)
     const double b = dt * p.damping / p.mass;
     const double k = dt * dt * p.stiffness / p.mass;
     if (!(b < 1.0 && k + 2.0 * b < 2.0)) {
-      check.fail(prefix + "mass",
-                 "admittance (mass " + format(p.mass) + ", damping " + format(p.damping) +
-                     ", stiffness " + format(p.stiffness) + ") is unstable at 2 x control_period = " +
-                     format(dt) + " s: need 2dt*B/M + dt^2*K/M < 2 and dt*B/M < 1; raise mass "
-                                  "or lower damping/stiffness or control_period");
+      check.fail(prefix + "mass", "admittance (mass " + format(p.mass) + ", damping " + format(p.damping) +
+                                      ", stiffness " + format(p.stiffness) +
+                                      ") is unstable at 2 x control_period = " + format(dt) +
+                                      " s: need 2dt*B/M + dt^2*K/M < 2 and dt*B/M < 1; raise mass "
+                                      "or lower damping/stiffness or control_period");
     }
   }
   if (p.gait.spatial_frequency > 0.0 && std::isfinite(p.gait.spatial_frequency) &&
       max_windows_alive(params, plane) > kMaxWindowsPerPlane) {
-    check.fail(prefix + "spatial_frequency",
-               "expected at most " + std::to_string(kMaxWindowsPerPlane) +
-                   " windows alive, got " + std::to_string(max_windows_alive(params, plane)) +
-                   " for spatial_frequency " + format(p.gait.spatial_frequency));
+    check.fail(prefix + "spatial_frequency", "expected at most " + std::to_string(kMaxWindowsPerPlane) +
+                                                 " windows alive, got " +
+                                                 std::to_string(max_windows_alive(params, plane)) +
+                                                 " for spatial_frequency " + format(p.gait.spatial_frequency));
   }
 }
 
@@ -123,8 +115,7 @@ std::vector<ParameterError> validate(const ControllerParams& params) {
   std::vector<ParameterError> errors;
   Checker check(errors);
   if (params.module_count < 2 || params.module_count > 256)
-    check.fail("module_count",
-               "expected an integer in [2, 256], got " + std::to_string(params.module_count));
+    check.fail("module_count", "expected an integer in [2, 256], got " + std::to_string(params.module_count));
   if (!(std::isfinite(params.window_slope) && params.window_slope > 0.0 && params.window_slope <= 200.0))
     check.fail("window_slope", "expected a number in (0, 200] (1/body length), got " + format(params.window_slope));
   check.non_negative("window_margin", params.window_margin);
@@ -138,7 +129,8 @@ std::vector<ParameterError> validate(const ControllerParams& params) {
                                    " (a joint of each plane in every region), got " +
                                    std::to_string(params.region_count));
   if (params.absition_source == AbsitionSource::kMeasured && params.absition_frame != AbsitionFrame::kRegion)
-    check.fail("absition_source", "expected 'desired' with absition_frame 'window' ('measured' is kept per body region), got 'measured'");
+    check.fail("absition_source",
+               "expected 'desired' with absition_frame 'window' ('measured' is kept per body region), got 'measured'");
   validate_plane(params, Plane::kLateral, check);
   if (!params.planar) validate_plane(params, Plane::kDorsal, check);
   return errors;

@@ -25,8 +25,7 @@ double soft_deadband(double value, double band) {
 
 }  // namespace
 
-DirectionalComplianceController::DirectionalComplianceController(const ControllerParams& params)
-    : params_(params) {
+DirectionalComplianceController::DirectionalComplianceController(const ControllerParams& params) : params_(params) {
   if (auto errors = validate(params_); !errors.empty()) throw std::invalid_argument(describe(errors));
   const auto n = static_cast<Eigen::Index>(params_.module_count);
   setpoints_ = Eigen::VectorXd::Zero(n);
@@ -57,8 +56,8 @@ void DirectionalComplianceController::configure_plane(Plane plane) {
   }
   data.weights.assign(data.joints.size() * kMaxWindowsPerPlane, 0.0);
   const GaitParams& gait = params_.plane(plane).gait;
-  data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope,
-                         params_.window_margin, params_.centralised);
+  data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope, params_.window_margin,
+                         params_.centralised);
   update_spatial_terms(plane);
 }
 
@@ -81,8 +80,8 @@ void DirectionalComplianceController::reset() {
     PlaneData& data = planes_[index(plane)];
     const GaitParams& gait = params_.plane(plane).gait;
     data.temporal_phase = 0.0;
-    data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope,
-                           params_.window_margin, params_.centralised);
+    data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope, params_.window_margin,
+                           params_.centralised);
     data.calibration.reset();
     for (BodyRegion& r : data.regions) {
       const double offset = r.friction_offset;
@@ -101,13 +100,11 @@ void DirectionalComplianceController::reset() {
   for (Plane plane : {Plane::kLateral, Plane::kDorsal}) step_plane(plane, 0.0, 0.0, nullptr);
 }
 
-StepStatus DirectionalComplianceController::step(
-    double time, const Eigen::Ref<const Eigen::VectorXd>& joint_angles,
-    const Eigen::Ref<const Eigen::VectorXd>& external_torque) {
+StepStatus DirectionalComplianceController::step(double time, const Eigen::Ref<const Eigen::VectorXd>& joint_angles,
+                                                 const Eigen::Ref<const Eigen::VectorXd>& external_torque) {
   const auto n = static_cast<Eigen::Index>(params_.module_count);
   if (joint_angles.size() != n || external_torque.size() != n) return StepStatus::kRejectedSize;
-  if (!joint_angles.allFinite() || !external_torque.allFinite())
-    return StepStatus::kRejectedNonFinite;
+  if (!joint_angles.allFinite() || !external_torque.allFinite()) return StepStatus::kRejectedNonFinite;
   if (!std::isfinite(time) || (started_ && time < last_time_)) return StepStatus::kRejectedTime;
 
   const double dt = started_ ? time - last_time_ : 0.0;
@@ -156,8 +153,7 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
   for (std::size_t i = 0; i < joint_count; ++i) {
     data.sin_psi[i] = data.sin_spatial[i] * cos_tau - data.cos_spatial[i] * sin_tau;
   }
-  data.windows.weights_batch(data.sigmoid_factor.data(), joint_count, data.weights.data(),
-                             kMaxWindowsPerPlane);
+  data.windows.weights_batch(data.sigmoid_factor.data(), joint_count, data.weights.data(), kMaxWindowsPerPlane);
 
   const AdmittanceGains gains{p.mass, p.damping, p.stiffness};
   const double lower = threshold_lower(p);
@@ -202,9 +198,8 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
     // Calibrating: the strategy's resting mode (NC for ds, PDC for ds_pdc), so the offset is what
     // that mode shows on open ground.
     const ComplianceMode mode = calibrating_ ? initial_mode(params_.strategy) : w.mode;
-    const AmplitudeState next = admittance_step(gains, gait.amplitude, force, dt_integrate, mode,
-                                                {w.amplitude, w.rate}, p.amplitude_min,
-                                                p.amplitude_max);
+    const AmplitudeState next = admittance_step(gains, gait.amplitude, force, dt_integrate, mode, {w.amplitude, w.rate},
+                                                p.amplitude_min, p.amplitude_max);
     w.amplitude = next.amplitude;
     w.rate = next.rate;
     if (calibrating_) {
@@ -213,9 +208,9 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
     }
     if (by_region) continue;
     // Paper eq. 7 for a window on the body (presence 1); see Window::presence.
-    w.absition += dt_integrate * w.presence *
-                  absition_rate(rule, w.mode, w.amplitude - gait.amplitude - data.friction_offset,
-                                gait.amplitude, lower, upper);
+    w.absition +=
+        dt_integrate * w.presence *
+        absition_rate(rule, w.mode, w.amplitude - gait.amplitude - data.friction_offset, gait.amplitude, lower, upper);
     w.mode = mode_for(params_.strategy, w.mode, w.absition, lower, upper, rule);
   }
 
@@ -241,7 +236,8 @@ void DirectionalComplianceController::step_plane(Plane plane, double dt, double 
       // A region whose joints all sit near wave nodes says little about its amplitude: keep the
       // last estimate until the wave has moved on (sum sin^2 >= 0.25, one joint at 30 degrees).
       if (measured_den[static_cast<std::size_t>(r)] >= 0.25)
-        region.deviation = measured_num[static_cast<std::size_t>(r)] / measured_den[static_cast<std::size_t>(r)] - gait.amplitude;
+        region.deviation =
+            measured_num[static_cast<std::size_t>(r)] / measured_den[static_cast<std::size_t>(r)] - gait.amplitude;
     } else {
       region.deviation = joints > 0 ? region_sum[static_cast<std::size_t>(r)] / static_cast<double>(joints) : 0.0;
     }
@@ -279,8 +275,7 @@ void DirectionalComplianceController::set_strategy(Strategy strategy) {
   }
 }
 
-std::vector<ParameterError> DirectionalComplianceController::set_gait(Plane plane,
-                                                                      const GaitParams& gait) {
+std::vector<ParameterError> DirectionalComplianceController::set_gait(Plane plane, const GaitParams& gait) {
   ControllerParams candidate = params_;
   candidate.plane(plane).gait = gait;
   auto errors = validate(candidate);
@@ -292,8 +287,8 @@ std::vector<ParameterError> DirectionalComplianceController::set_gait(Plane plan
                    gait.temporal_frequency != old.temporal_frequency;
   if (gait.spatial_frequency != old.spatial_frequency || gait.phase != old.phase) {
     PlaneData& data = planes_[index(plane)];
-    data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope,
-                           params_.window_margin, params_.centralised);
+    data.windows.configure(gait.spatial_frequency, gait.phase, params_.window_slope, params_.window_margin,
+                           params_.centralised);
     update_spatial_terms(plane);
   }
   return errors;

@@ -4,12 +4,10 @@
 
 namespace snake_dc::control {
 
-AmplitudeState admittance_step(const AdmittanceGains& gains, double nominal_amplitude,
-                               double force, double dt, ComplianceMode mode,
-                               AmplitudeState state, double amplitude_min, double amplitude_max) {
+AmplitudeState admittance_step(const AdmittanceGains& gains, double nominal_amplitude, double force, double dt,
+                               ComplianceMode mode, AmplitudeState state, double amplitude_min, double amplitude_max) {
   const double acceleration =
-      (force - gains.damping * state.rate - gains.stiffness * (state.amplitude - nominal_amplitude)) /
-      gains.mass;
+      (force - gains.damping * state.rate - gains.stiffness * (state.amplitude - nominal_amplitude)) / gains.mass;
   // Semi-implicit Euler: the new rate (filtered) moves the amplitude.
   const double rate = filter_rate(mode, state.rate + dt * acceleration);
   AmplitudeState next{state.amplitude + dt * rate, rate};

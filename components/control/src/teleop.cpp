@@ -7,9 +7,7 @@ namespace snake_dc::control {
 
 namespace {
 
-double approach(double value, double target, double step) {
-  return value + std::clamp(target - value, -step, step);
-}
+double approach(double value, double target, double step) { return value + std::clamp(target - value, -step, step); }
 
 std::string number(double x) {
   char text[32];
@@ -20,7 +18,8 @@ std::string number(double x) {
 }  // namespace
 
 std::optional<TeleopCommand> joy_command(const JoyMapping& mapping, const TeleopParams& limits, const float* axes,
-                                         std::size_t axis_count, const std::int32_t* buttons, std::size_t button_count) {
+                                         std::size_t axis_count, const std::int32_t* buttons,
+                                         std::size_t button_count) {
   const auto held = mapping.enable_button >= 0 && static_cast<std::size_t>(mapping.enable_button) < button_count &&
                     buttons[mapping.enable_button] != 0;
   if (!held) return std::nullopt;
@@ -36,10 +35,14 @@ std::optional<TeleopCommand> joy_command(const JoyMapping& mapping, const Teleop
 
 const char* to_string(TeleopMotion motion) {
   switch (motion) {
-    case TeleopMotion::kStopped: return "stopped";
-    case TeleopMotion::kForward: return "forward";
-    case TeleopMotion::kSidewind: return "sidewind";
-    case TeleopMotion::kTurnInPlace: return "turn_in_place";
+    case TeleopMotion::kStopped:
+      return "stopped";
+    case TeleopMotion::kForward:
+      return "forward";
+    case TeleopMotion::kSidewind:
+      return "sidewind";
+    case TeleopMotion::kTurnInPlace:
+      return "turn_in_place";
   }
   return "?";
 }
@@ -56,9 +59,12 @@ std::string Teleop::command(double time, const TeleopCommand& c) {
   if (std::abs(c.angular_z) > params_.max_angular)
     return "angular.z beyond max_angular = " + number(params_.max_angular) + " rad/s";
   TeleopMotion wanted = TeleopMotion::kStopped;
-  if (c.linear_y != 0.0 && std::abs(c.linear_y) >= std::abs(c.linear_x)) wanted = TeleopMotion::kSidewind;
-  else if (c.linear_x != 0.0) wanted = TeleopMotion::kForward;
-  else if (c.angular_z != 0.0) wanted = TeleopMotion::kTurnInPlace;
+  if (c.linear_y != 0.0 && std::abs(c.linear_y) >= std::abs(c.linear_x))
+    wanted = TeleopMotion::kSidewind;
+  else if (c.linear_x != 0.0)
+    wanted = TeleopMotion::kForward;
+  else if (c.angular_z != 0.0)
+    wanted = TeleopMotion::kTurnInPlace;
   if (wanted == TeleopMotion::kSidewind && !sidewind_)
     return "sidewinding needs the dorsal plane (planar: false) and a sidewinding gait";
   if (wanted == TeleopMotion::kTurnInPlace && !turn_)
@@ -88,7 +94,8 @@ Teleop::Output Teleop::update(double time, double dt) {
     if (motion_ == TeleopMotion::kForward) {
       speed_target = target_.linear_x / params_.max_linear;
       // A positive lateral offset turns a forward crawl clockwise (tests/experiment/test_gait_signatures).
-      offset_target = -params_.max_offset * target_.angular_z / params_.max_angular * (target_.linear_x < 0 ? -1.0 : 1.0);
+      offset_target =
+          -params_.max_offset * target_.angular_z / params_.max_angular * (target_.linear_x < 0 ? -1.0 : 1.0);
     } else if (motion_ == TeleopMotion::kSidewind) {
       speed_target = target_.linear_y / params_.max_linear;
     } else {

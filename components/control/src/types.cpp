@@ -4,11 +4,16 @@ namespace snake_dc::control {
 
 std::string_view to_string(Strategy strategy) {
   switch (strategy) {
-    case Strategy::kNominal: return "nc";
-    case Strategy::kPositive: return "pdc";
-    case Strategy::kNegative: return "ndc";
-    case Strategy::kDynamicalSystem: return "ds";
-    case Strategy::kDynamicalSystemPdc: return "ds_pdc";
+    case Strategy::kNominal:
+      return "nc";
+    case Strategy::kPositive:
+      return "pdc";
+    case Strategy::kNegative:
+      return "ndc";
+    case Strategy::kDynamicalSystem:
+      return "ds";
+    case Strategy::kDynamicalSystemPdc:
+      return "ds_pdc";
   }
   return "?";
 }
@@ -17,9 +22,12 @@ std::string_view strategy_names() { return "nc, pdc, ndc, ds or ds_pdc"; }
 
 std::string_view to_string(ComplianceMode mode) {
   switch (mode) {
-    case ComplianceMode::kNominal: return "NC";
-    case ComplianceMode::kPositive: return "PDC";
-    case ComplianceMode::kNegative: return "NDC";
+    case ComplianceMode::kNominal:
+      return "NC";
+    case ComplianceMode::kPositive:
+      return "PDC";
+    case ComplianceMode::kNegative:
+      return "NDC";
   }
   return "?";
 }
@@ -39,14 +47,19 @@ std::string_view to_string(AbsitionFrame frame) { return frame == AbsitionFrame:
 
 std::string_view to_string(ExitRule rule) {
   switch (rule) {
-    case ExitRule::kZero: return "zero";
-    case ExitRule::kThreshold: return "threshold";
-    case ExitRule::kSubstituted: return "substituted";
+    case ExitRule::kZero:
+      return "zero";
+    case ExitRule::kThreshold:
+      return "threshold";
+    case ExitRule::kSubstituted:
+      return "substituted";
   }
   return "?";
 }
 
-std::string_view to_string(AbsitionSource source) { return source == AbsitionSource::kMeasured ? "measured" : "desired"; }
+std::string_view to_string(AbsitionSource source) {
+  return source == AbsitionSource::kMeasured ? "measured" : "desired";
+}
 
 std::optional<AbsitionSource> absition_source_from_string(std::string_view text) {
   if (text == "desired") return AbsitionSource::kDesired;

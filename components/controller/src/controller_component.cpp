@@ -8,16 +8,16 @@
 #include <cmath>
 #include <fstream>
 
+#include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "sensor_msgs/msg/JoyPubSubTypes.h"
 #include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/lifecycle_publisher.hpp"
 #include "snake_dc/runtime/rate_loop.hpp"
-#include "snake_dc/runtime/steady_clock.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/steady_clock.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
-#include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "snake_msgs/msg/ControllerStatePubSubTypes.h"
 #include "snake_msgs/msg/GaitCommandPubSubTypes.h"
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
@@ -29,8 +29,7 @@ using control::Plane;
 
 namespace {
 
-void fill_plane(const control::DirectionalComplianceController& core, Plane plane,
-                snake_msgs::msg::PlaneState& out) {
+void fill_plane(const control::DirectionalComplianceController& core, Plane plane, snake_msgs::msg::PlaneState& out) {
   const auto& windows = core.windows(plane);
   out.friction_offset(core.friction_offset(plane));
   out.windows().resize(windows.size());
@@ -81,7 +80,9 @@ struct ControllerComponent::Endpoints {
 };
 
 ControllerComponent::ControllerComponent(Options options)
-    : LifecycleNode(std::move(options), declare_controller_parameters()) { serve(); }
+    : LifecycleNode(std::move(options), declare_controller_parameters()) {
+  serve();
+}
 
 ControllerComponent::~ControllerComponent() { stop(); }
 
@@ -95,7 +96,8 @@ ControllerSetup controller_setup_from(const Parameters& p) {
   if (!setup.gait.empty()) {
     const control::NamedGait* gait = setup.gaits.find(setup.gait);
     if (!gait)
-      throw std::runtime_error("parameter 'gait': unknown gait '" + setup.gait + "' (known: " + setup.gaits.names() + ")");
+      throw std::runtime_error("parameter 'gait': unknown gait '" + setup.gait + "' (known: " + setup.gaits.names() +
+                               ")");
     if (const std::string why = control::why_not_runnable(*gait, setup.params); !why.empty())
       throw std::runtime_error("parameter 'gait': " + why);
     setup.params = control::with_gait(setup.params, *gait);
@@ -104,8 +106,8 @@ ControllerSetup controller_setup_from(const Parameters& p) {
     const auto teleop_gait = [&](const std::string& name, const char* parameter) {
       const control::NamedGait* gait = setup.gaits.find(name);
       if (!gait)
-        throw std::runtime_error(std::string("parameter '") + parameter + "': unknown gait '" + name + "' (known: " +
-                                 setup.gaits.names() + ")");
+        throw std::runtime_error(std::string("parameter '") + parameter + "': unknown gait '" + name +
+                                 "' (known: " + setup.gaits.names() + ")");
       if (const std::string why = control::why_not_runnable(*gait, setup.params); !why.empty())
         throw std::runtime_error(std::string("parameter '") + parameter + "': " + why);
       return *gait;
@@ -145,8 +147,9 @@ ControllerSetup controller_setup_from(const Parameters& p) {
       if (!list) return;
       if (!list.IsSequence()) r.fail(list, key, "expected a list of offsets (rad), one per region");
       if (static_cast<int>(list.size()) != setup.params.region_count)
-        r.fail(list, key, "expected " + std::to_string(setup.params.region_count) + " offsets (region_count), got " +
-                              std::to_string(list.size()));
+        r.fail(list, key,
+               "expected " + std::to_string(setup.params.region_count) + " offsets (region_count), got " +
+                   std::to_string(list.size()));
       out.clear();
       for (const auto& v : list) out.push_back(r.number(v, key, -10, 10));
     };
@@ -229,7 +232,8 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
         Endpoints& e = *endpoints_;
         const auto n_modules = static_cast<std::size_t>(core_->params().module_count);
         bool ok = js.position().size() == n_modules && js.effort().size() == n_modules;
-        for (std::size_t i = 0; ok && i < n_modules; ++i) ok = std::isfinite(js.position()[i]) && std::isfinite(js.effort()[i]);
+        for (std::size_t i = 0; ok && i < n_modules; ++i)
+          ok = std::isfinite(js.position()[i]) && std::isfinite(js.effort()[i]);
         const double stamp = to_seconds(js.header().stamp());
         // A stamp earlier than the last step, or far ahead of it, is refused (and does not count
         // as a live state): one hostile future stamp would otherwise move the gait clock and make
@@ -276,7 +280,8 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
         cmd.position().assign(core_->setpoints().data(), core_->setpoints().data() + core_->setpoints().size());
         auto& st = e.state_msg;
         st.header(js.header());
-        st.strategy(std::string(control::to_string(core_->params().strategy)) + (core_->calibrating() ? " (calibrating)" : ""));
+        st.strategy(std::string(control::to_string(core_->params().strategy)) +
+                    (core_->calibrating() ? " (calibrating)" : ""));
         st.gait_time(gait_time);
         st.holding(false);
         st.rejected_joint_states(rejected_.load());
@@ -301,7 +306,8 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
         if (!core_) return;
         const auto strategy = control::strategy_from_string(g.strategy());
         if (!g.strategy().empty() && !strategy) {
-          log_error("gait command refused: strategy '" + g.strategy() + "' is not one of " + std::string(control::strategy_names()));
+          log_error("gait command refused: strategy '" + g.strategy() + "' is not one of " +
+                    std::string(control::strategy_names()));
           return;
         }
         if (g.planar() != core_->params().planar)
@@ -335,8 +341,7 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
 }
 
 std::string ControllerComponent::apply_gait(std::optional<control::Strategy> strategy,
-                                            const control::GaitParams& lateral,
-                                            const control::GaitParams& dorsal) {
+                                            const control::GaitParams& lateral, const control::GaitParams& dorsal) {
   // Check both planes before changing either: a refused command changes nothing.
   control::ControllerParams trial = core_->params();
   trial.lateral.gait = lateral;
@@ -459,6 +464,5 @@ void ControllerComponent::release() {
   }
   endpoints.reset();  // outside the lock: a running callback may be waiting for it
 }
-
 
 }  // namespace snake_dc::controller

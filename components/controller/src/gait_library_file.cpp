@@ -10,7 +10,8 @@ namespace {
 using Reader = yaml::YamlReader<GaitFileError>;
 
 control::GaitParams read_plane(const Reader& r, const YAML::Node& node, const std::string& key) {
-  if (!node.IsMap()) r.fail(node, key, "expected a map of amplitude, spatial_frequency, temporal_frequency, offset, phase");
+  if (!node.IsMap())
+    r.fail(node, key, "expected a map of amplitude, spatial_frequency, temporal_frequency, offset, phase");
   r.only(node, key, {"amplitude", "spatial_frequency", "temporal_frequency", "offset", "phase"});
   auto need = [&](const char* name, double lo, double hi) {
     if (!node[name]) r.fail(node, key + "." + name, "is required");
@@ -38,7 +39,8 @@ control::GaitLibrary load_gait_library(const std::string& path) {
   if (!root.IsMap()) r.fail(root, "gaits", "expected a map with key 'gaits'");
   r.only(root, "", {"gaits"});
   const YAML::Node gaits = root["gaits"];
-  if (!gaits || !gaits.IsMap() || gaits.size() == 0) r.fail(gaits ? gaits : root, "gaits", "expected a map of named gaits");
+  if (!gaits || !gaits.IsMap() || gaits.size() == 0)
+    r.fail(gaits ? gaits : root, "gaits", "expected a map of named gaits");
   std::vector<control::NamedGait> out;
   for (const auto& entry : gaits) {
     const std::string name = entry.first.as<std::string>();

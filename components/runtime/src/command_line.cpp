@@ -40,16 +40,14 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
 }
 
 void add_ros_arguments(CLI::App& app, RosArguments& out) {
-  app.add_flag("--ros-args", out.ros_args,
-               "Accepted for ROS 2 habits: the node options below work with or without it");
+  app.add_flag("--ros-args", out.ros_args, "Accepted for ROS 2 habits: the node options below work with or without it");
   app.add_option("--params-file,--params", out.param_files,
                  "ROS 2 parameter file (repeatable; later files override earlier ones)")
       ->allow_extra_args(false)
       ->check(CLI::ExistingFile);
   app.add_option("-p,--param", out.overrides, "Parameter override key:=value (repeatable, applied last)")
       ->allow_extra_args(false);
-  app.add_option("-r,--remap", out.remaps, "ROS 2 remap: __ns:=/namespace or __node:=name")
-      ->allow_extra_args(false);
+  app.add_option("-r,--remap", out.remaps, "ROS 2 remap: __ns:=/namespace or __node:=name")->allow_extra_args(false);
   app.add_option("--log-level", out.log_level, "Lowest level logged")
       ->check(CLI::IsMember({"debug", "info", "warn", "error"}));
 }
@@ -64,7 +62,8 @@ void apply_remaps(const std::vector<std::string>& remaps, std::string& ns, std::
     } else if ((from == "__node" || from == "__name") && !to.empty()) {
       name = to;
     } else {
-      throw std::invalid_argument("remap '" + r + "': expected __ns:=/namespace or __node:=name "
+      throw std::invalid_argument("remap '" + r +
+                                  "': expected __ns:=/namespace or __node:=name "
                                   "(topic remapping is not supported)");
     }
   }

@@ -61,8 +61,10 @@ std::string describe_parameters(const ParameterDeclarations& declarations) {
   std::ostringstream out;
   for (const auto& [name, d] : declarations.all()) {
     out << name << " (" << to_string(d.type) << ")";
-    if (d.default_value) out << " = " << to_string(*d.default_value);
-    else out << " [required]";
+    if (d.default_value)
+      out << " = " << to_string(*d.default_value);
+    else
+      out << " [required]";
     if (d.min || d.max)
       out << "  range [" << (d.min ? std::to_string(*d.min) : "-inf") << ", "
           << (d.max ? std::to_string(*d.max) : "inf") << "]";
@@ -105,8 +107,7 @@ int run_component(int argc, char** argv, const std::string& default_name, Compon
     node->log_info("autostart: active");
   }
   const int signal_number = wait_for_termination_signal();
-  node->log_info(std::string("received ") + (signal_number == SIGINT ? "SIGINT" : "SIGTERM") +
-                 ", shutting down");
+  node->log_info(std::string("received ") + (signal_number == SIGINT ? "SIGINT" : "SIGTERM") + ", shutting down");
   node->stop();
   node.reset();
   return 0;

@@ -2,11 +2,11 @@
 
 #include "snake_dc/runtime/ros_discovery_info.hpp"
 
-#include <cstdlib>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -36,8 +36,7 @@ int domain_id_from_environment() {
   char* end = nullptr;
   const long id = std::strtol(value, &end, 10);
   if (*end != '\0' || id < 0 || id > 232)
-    throw std::runtime_error(std::string("ROS_DOMAIN_ID: expected an integer in [0, 232], got '") +
-                             value + "'");
+    throw std::runtime_error(std::string("ROS_DOMAIN_ID: expected an integer in [0, 232], got '") + value + "'");
   return static_cast<int>(id);
 }
 
@@ -81,8 +80,7 @@ DdsParticipant::DdsParticipant(const std::string& name, ParticipantOptions optio
     if (factory->load_XML_profiles_file(profiles_file) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error(std::string("cannot load Fast DDS profiles from '") + profiles_file + "'");
     if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
-      throw std::runtime_error(std::string("no participant profile '") + profile + "' in '" +
-                               profiles_file + "'");
+      throw std::runtime_error(std::string("no participant profile '") + profile + "' in '" + profiles_file + "'");
   } else {
     qos = loopback_participant_qos(name, options.shared_memory);
   }
@@ -126,8 +124,7 @@ dds::Topic* DdsParticipant::topic(const std::string& dds_name, const TypeFactory
     known = types_.emplace(type_name, type).first;
   }
   dds::Topic* topic = participant_->create_topic(dds_name, type_name, dds::TOPIC_QOS_DEFAULT);
-  if (topic == nullptr)
-    throw std::runtime_error("cannot create DDS topic " + dds_name + " of type " + type_name);
+  if (topic == nullptr) throw std::runtime_error("cannot create DDS topic " + dds_name + " of type " + type_name);
   topics_.emplace(dds_name, topic);
   return topic;
 }

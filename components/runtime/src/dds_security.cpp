@@ -30,14 +30,14 @@ std::optional<std::string> security_enclave_from_environment(const std::string& 
   const std::string keystore = env("ROS_SECURITY_KEYSTORE");
   if (keystore.empty()) return refuse("ROS_SECURITY_ENABLE=true but ROS_SECURITY_KEYSTORE is not set");
   std::string enclave = env("ROS_SECURITY_ENCLAVE_OVERRIDE");
-  if (enclave.empty()) enclave = participant_name.empty() || participant_name.front() != '/' ? "/" + participant_name
-                                                                                              : participant_name;
+  if (enclave.empty())
+    enclave = participant_name.empty() || participant_name.front() != '/' ? "/" + participant_name : participant_name;
   if (enclave.empty() || enclave.front() != '/') return refuse("enclave '" + enclave + "' is not an absolute name");
   const std::filesystem::path dir = std::filesystem::path(keystore) / "enclaves" / enclave.substr(1);
   for (const char* file : kEnclaveFiles)
     if (!std::filesystem::exists(dir / file))
-      return refuse("enclave " + enclave + ": no " + (dir / file).string() +
-                    " (snakectl security create_enclave " + keystore + " " + enclave + ")");
+      return refuse("enclave " + enclave + ": no " + (dir / file).string() + " (snakectl security create_enclave " +
+                    keystore + " " + enclave + ")");
   return dir.string();
 }
 

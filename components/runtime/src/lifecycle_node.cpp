@@ -45,9 +45,7 @@ class SimClock {
  public:
   SimClock(DdsParticipant& participant)
       : subscription_(participant, topic_to_dds("/clock"), QosProfile::sensor_data(),
-                      [this](const rosgraph_msgs::msg::Clock& m, const auto&) {
-                        now_ns_.store(to_ns(m.clock()));
-                      }) {}
+                      [this](const rosgraph_msgs::msg::Clock& m, const auto&) { now_ns_.store(to_ns(m.clock())); }) {}
   std::int64_t now_ns() const { return now_ns_.load(); }
 
  private:
@@ -59,17 +57,15 @@ class LifecycleEndpoints {
  public:
   explicit LifecycleEndpoints(LifecycleNode& node)
       : node_(node),
-        events_(node.participant(), topic_to_dds(node.fqn() + "/transition_event"),
-                QosProfile::reliable_default()),
+        events_(node.participant(), topic_to_dds(node.fqn() + "/transition_event"), QosProfile::reliable_default()),
         change_state_(node.participant(), node.fqn() + "/change_state",
                       [this](const ls::ChangeState_Request& request, const RequestId& id) {
-                        node_.enqueue_change_state(
-                            request.transition().id(), request.transition().label(),
-                            [this, id](bool success) {
-                              ls::ChangeState_Response reply;
-                              reply.success(success);
-                              change_state_.reply(id, reply);
-                            });
+                        node_.enqueue_change_state(request.transition().id(), request.transition().label(),
+                                                   [this, id](bool success) {
+                                                     ls::ChangeState_Response reply;
+                                                     reply.success(success);
+                                                     change_state_.reply(id, reply);
+                                                   });
                       }),
         get_state_(node.participant(), node.fqn() + "/get_state",
                    [this](const ls::GetState_Request&, const RequestId& id) {
@@ -80,23 +76,21 @@ class LifecycleEndpoints {
         get_available_states_(node.participant(), node.fqn() + "/get_available_states",
                               [this](const ls::GetAvailableStates_Request&, const RequestId& id) {
                                 ls::GetAvailableStates_Response reply;
-                                for (State s : all_states())
-                                  reply.available_states().push_back(to_msg(s));
+                                for (State s : all_states()) reply.available_states().push_back(to_msg(s));
                                 get_available_states_.reply(id, reply);
                               }),
-        get_available_transitions_(
-            node.participant(), node.fqn() + "/get_available_transitions",
-            [this](const ls::GetAvailableTransitions_Request&, const RequestId& id) {
-              ls::GetAvailableTransitions_Response reply;
-              for (const auto& d : available_transitions(node_.state())) {
-                lm::TransitionDescription m;
-                m.transition(to_msg(d.transition));
-                m.start_state(to_msg(d.start));
-                m.goal_state(to_msg(d.goal));
-                reply.available_transitions().push_back(m);
-              }
-              get_available_transitions_.reply(id, reply);
-            }) {}
+        get_available_transitions_(node.participant(), node.fqn() + "/get_available_transitions",
+                                   [this](const ls::GetAvailableTransitions_Request&, const RequestId& id) {
+                                     ls::GetAvailableTransitions_Response reply;
+                                     for (const auto& d : available_transitions(node_.state())) {
+                                       lm::TransitionDescription m;
+                                       m.transition(to_msg(d.transition));
+                                       m.start_state(to_msg(d.start));
+                                       m.goal_state(to_msg(d.goal));
+                                       reply.available_transitions().push_back(m);
+                                     }
+                                     get_available_transitions_.reply(id, reply);
+                                   }) {}
 
   void publish_event(const TransitionDescription& edge) {
     lm::TransitionEvent event;
@@ -114,8 +108,7 @@ class LifecycleEndpoints {
   ServiceServer<ls::GetState_RequestPubSubType, ls::GetState_ResponsePubSubType> get_state_;
   ServiceServer<ls::GetAvailableStates_RequestPubSubType, ls::GetAvailableStates_ResponsePubSubType>
       get_available_states_;
-  ServiceServer<ls::GetAvailableTransitions_RequestPubSubType,
-                ls::GetAvailableTransitions_ResponsePubSubType>
+  ServiceServer<ls::GetAvailableTransitions_RequestPubSubType, ls::GetAvailableTransitions_ResponsePubSubType>
       get_available_transitions_;
 };
 
@@ -162,11 +155,10 @@ LifecycleNode::LifecycleNode(Options options, ParameterDeclarations declarations
   };
   callbacks.on_shutdown = [this](State previous) { return on_shutdown(previous); };
   callbacks.on_error = [this](State previous) { return on_error(previous); };
-  machine_ = std::make_unique<LifecycleStateMachine>(
-      std::move(callbacks), [this](const TransitionDescription& edge) {
-        state_.store(edge.goal);
-        if (endpoints_) endpoints_->publish_event(edge);
-      });
+  machine_ = std::make_unique<LifecycleStateMachine>(std::move(callbacks), [this](const TransitionDescription& edge) {
+    state_.store(edge.goal);
+    if (endpoints_) endpoints_->publish_event(edge);
+  });
   endpoints_ = std::make_unique<LifecycleEndpoints>(*this);
   try {  // what configure would read; a broken file is reported by configure, not here
     values_ = Parameters::load(declarations_, options_.param_files, fqn_, options_.overrides).values();
@@ -220,10 +212,17 @@ TransitionResult LifecycleNode::trigger(Transition transition) {
 
 void LifecycleNode::shutdown() {
   switch (state()) {
-    case State::kUnconfigured: trigger(Transition::kUnconfiguredShutdown); break;
-    case State::kInactive: trigger(Transition::kInactiveShutdown); break;
-    case State::kActive: trigger(Transition::kActiveShutdown); break;
-    default: break;
+    case State::kUnconfigured:
+      trigger(Transition::kUnconfiguredShutdown);
+      break;
+    case State::kInactive:
+      trigger(Transition::kInactiveShutdown);
+      break;
+    case State::kActive:
+      trigger(Transition::kActiveShutdown);
+      break;
+    default:
+      break;
   }
 }
 
@@ -246,8 +245,7 @@ std::string LifecycleNode::resolve(const std::string& ros_name) const {
 
 std::int64_t LifecycleNode::now_ns() const {
   if (use_sim_time_ && sim_clock_) return sim_clock_->now_ns();
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
 
@@ -298,8 +296,7 @@ void LifecycleNode::post(std::function<void()> work) {
   jobs_cv_.notify_one();
 }
 
-void LifecycleNode::enqueue_change_state(std::uint8_t id, std::string text,
-                                         std::function<void(bool)> done) {
+void LifecycleNode::enqueue_change_state(std::uint8_t id, std::string text, std::function<void(bool)> done) {
   {
     std::lock_guard<std::mutex> lock(jobs_mutex_);
     jobs_.push_back({id, std::move(text), std::move(done), nullptr});
@@ -340,8 +337,8 @@ void LifecycleNode::worker_loop() {
     }
     if (!transition) {
       set_error("Unable to start transition " + std::to_string(job.id) +
-                (job.label.empty() ? "" : " (" + job.label + ")") + " from current state " +
-                label(state()) + ": Transition is not registered.");
+                (job.label.empty() ? "" : " (" + job.label + ")") + " from current state " + label(state()) +
+                ": Transition is not registered.");
       job.done(false);
       continue;
     }

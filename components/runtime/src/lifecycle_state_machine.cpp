@@ -6,49 +6,70 @@ namespace snake_dc::runtime {
 
 std::string label(State state) {
   switch (state) {
-    case State::kUnknown: return "unknown";
-    case State::kUnconfigured: return "unconfigured";
-    case State::kInactive: return "inactive";
-    case State::kActive: return "active";
-    case State::kFinalized: return "finalized";
-    case State::kConfiguring: return "configuring";
-    case State::kCleaningUp: return "cleaningup";
-    case State::kShuttingDown: return "shuttingdown";
-    case State::kActivating: return "activating";
-    case State::kDeactivating: return "deactivating";
-    case State::kErrorProcessing: return "errorprocessing";
+    case State::kUnknown:
+      return "unknown";
+    case State::kUnconfigured:
+      return "unconfigured";
+    case State::kInactive:
+      return "inactive";
+    case State::kActive:
+      return "active";
+    case State::kFinalized:
+      return "finalized";
+    case State::kConfiguring:
+      return "configuring";
+    case State::kCleaningUp:
+      return "cleaningup";
+    case State::kShuttingDown:
+      return "shuttingdown";
+    case State::kActivating:
+      return "activating";
+    case State::kDeactivating:
+      return "deactivating";
+    case State::kErrorProcessing:
+      return "errorprocessing";
   }
   return "unknown";
 }
 
 std::string label(Transition transition) {
   switch (transition) {
-    case Transition::kCreate: return "create";
-    case Transition::kConfigure: return "configure";
-    case Transition::kCleanup: return "cleanup";
-    case Transition::kActivate: return "activate";
-    case Transition::kDeactivate: return "deactivate";
+    case Transition::kCreate:
+      return "create";
+    case Transition::kConfigure:
+      return "configure";
+    case Transition::kCleanup:
+      return "cleanup";
+    case Transition::kActivate:
+      return "activate";
+    case Transition::kDeactivate:
+      return "deactivate";
     case Transition::kUnconfiguredShutdown:
     case Transition::kInactiveShutdown:
-    case Transition::kActiveShutdown: return "shutdown";
-    case Transition::kDestroy: return "destroy";
-    default: break;
+    case Transition::kActiveShutdown:
+      return "shutdown";
+    case Transition::kDestroy:
+      return "destroy";
+    default:
+      break;
   }
   switch (static_cast<int>(transition) % 10) {
-    case 0: return "transition_success";
-    case 1: return "transition_failure";
-    default: return "transition_error";
+    case 0:
+      return "transition_success";
+    case 1:
+      return "transition_failure";
+    default:
+      return "transition_error";
   }
 }
 
 bool is_primary(State s) {
-  return s == State::kUnconfigured || s == State::kInactive || s == State::kActive ||
-         s == State::kFinalized;
+  return s == State::kUnconfigured || s == State::kInactive || s == State::kActive || s == State::kFinalized;
 }
 
 std::vector<State> all_states() {
-  return {State::kUnconfigured, State::kInactive,     State::kActive,       State::kFinalized,
-          State::kConfiguring,  State::kCleaningUp,   State::kShuttingDown, State::kActivating,
+  return {State::kUnconfigured, State::kInactive,       State::kActive,       State::kFinalized,
+          State::kConfiguring,  State::kCleaningUp,     State::kShuttingDown, State::kActivating,
           State::kDeactivating, State::kErrorProcessing};
 }
 
@@ -66,24 +87,25 @@ std::optional<Step> step_of(Transition t) {
   using T = Transition;
   switch (t) {
     case T::kConfigure:
-      return Step{S::kConfiguring, S::kInactive, S::kUnconfigured, T::kOnConfigureSuccess,
-                  T::kOnConfigureFailure, T::kOnConfigureError};
+      return Step{S::kConfiguring,        S::kInactive,           S::kUnconfigured,
+                  T::kOnConfigureSuccess, T::kOnConfigureFailure, T::kOnConfigureError};
     case T::kCleanup:
-      return Step{S::kCleaningUp, S::kUnconfigured, S::kInactive, T::kOnCleanupSuccess,
-                  T::kOnCleanupFailure, T::kOnCleanupError};
+      return Step{S::kCleaningUp,       S::kUnconfigured,     S::kInactive,
+                  T::kOnCleanupSuccess, T::kOnCleanupFailure, T::kOnCleanupError};
     case T::kActivate:
-      return Step{S::kActivating, S::kActive, S::kInactive, T::kOnActivateSuccess,
+      return Step{S::kActivating,        S::kActive,         S::kInactive, T::kOnActivateSuccess,
                   T::kOnActivateFailure, T::kOnActivateError};
     case T::kDeactivate:
-      return Step{S::kDeactivating, S::kInactive, S::kActive, T::kOnDeactivateSuccess,
+      return Step{S::kDeactivating,        S::kInactive,         S::kActive, T::kOnDeactivateSuccess,
                   T::kOnDeactivateFailure, T::kOnDeactivateError};
     case T::kUnconfiguredShutdown:
     case T::kInactiveShutdown:
     case T::kActiveShutdown:
       // rcl: shutting down ends in finalized whether on_shutdown succeeds or fails.
-      return Step{S::kShuttingDown, S::kFinalized, S::kFinalized, T::kOnShutdownSuccess,
-                  T::kOnShutdownFailure, T::kOnShutdownError};
-    default: return std::nullopt;
+      return Step{S::kShuttingDown,      S::kFinalized,         S::kFinalized,
+                  T::kOnShutdownSuccess, T::kOnShutdownFailure, T::kOnShutdownError};
+    default:
+      return std::nullopt;
   }
 }
 
@@ -101,9 +123,9 @@ std::vector<TransitionDescription> available_transitions(State state) {
               {T::kActivate, S::kInactive, S::kActivating},
               {T::kInactiveShutdown, S::kInactive, S::kShuttingDown}};
     case S::kActive:
-      return {{T::kDeactivate, S::kActive, S::kDeactivating},
-              {T::kActiveShutdown, S::kActive, S::kShuttingDown}};
-    default: return {};
+      return {{T::kDeactivate, S::kActive, S::kDeactivating}, {T::kActiveShutdown, S::kActive, S::kShuttingDown}};
+    default:
+      return {};
   }
 }
 
@@ -127,8 +149,7 @@ std::vector<TransitionDescription> transition_graph() {
 LifecycleStateMachine::LifecycleStateMachine(Callbacks callbacks, EventSink events)
     : callbacks_(std::move(callbacks)), events_(std::move(events)) {}
 
-std::optional<Transition> LifecycleStateMachine::resolve(std::uint8_t id,
-                                                         const std::string& text) const {
+std::optional<Transition> LifecycleStateMachine::resolve(std::uint8_t id, const std::string& text) const {
   for (const auto& d : available_transitions(state_)) {
     if (id != 0 && static_cast<std::uint8_t>(d.transition) == id) return d.transition;
     if (id == 0 && !text.empty() && label(d.transition) == text) return d.transition;
@@ -136,8 +157,8 @@ std::optional<Transition> LifecycleStateMachine::resolve(std::uint8_t id,
   return std::nullopt;
 }
 
-CallbackReturn LifecycleStateMachine::call(const std::function<CallbackReturn(State)>& callback,
-                                           State previous, std::string* thrown) {
+CallbackReturn LifecycleStateMachine::call(const std::function<CallbackReturn(State)>& callback, State previous,
+                                           std::string* thrown) {
   if (!callback) return CallbackReturn::kSuccess;  // rclcpp's default callbacks succeed
   try {
     return callback(previous);
@@ -159,9 +180,8 @@ TransitionResult LifecycleStateMachine::trigger(Transition transition) {
   for (const auto& d : available_transitions(state_)) valid |= d.transition == transition;
   if (!valid) {
     result.final_state = state_;
-    result.error = "Unable to start transition " + std::to_string(static_cast<int>(transition)) +
-                   " (" + label(transition) + ") from current state " + label(state_) +
-                   ": Transition is not registered.";
+    result.error = "Unable to start transition " + std::to_string(static_cast<int>(transition)) + " (" +
+                   label(transition) + ") from current state " + label(state_) + ": Transition is not registered.";
     return result;
   }
   const auto step = *step_of(transition);
@@ -169,25 +189,45 @@ TransitionResult LifecycleStateMachine::trigger(Transition transition) {
   take(transition, step.transition_state);
   const std::function<CallbackReturn(State)>* callback = nullptr;
   switch (transition) {
-    case Transition::kConfigure: callback = &callbacks_.on_configure; break;
-    case Transition::kCleanup: callback = &callbacks_.on_cleanup; break;
-    case Transition::kActivate: callback = &callbacks_.on_activate; break;
-    case Transition::kDeactivate: callback = &callbacks_.on_deactivate; break;
-    default: callback = &callbacks_.on_shutdown; break;
+    case Transition::kConfigure:
+      callback = &callbacks_.on_configure;
+      break;
+    case Transition::kCleanup:
+      callback = &callbacks_.on_cleanup;
+      break;
+    case Transition::kActivate:
+      callback = &callbacks_.on_activate;
+      break;
+    case Transition::kDeactivate:
+      callback = &callbacks_.on_deactivate;
+      break;
+    default:
+      callback = &callbacks_.on_shutdown;
+      break;
   }
   result.accepted = true;
   std::string thrown;
   result.callback_return = call(*callback, previous, &thrown);
   if (!thrown.empty()) result.error = "transition " + label(transition) + " threw: " + thrown;
   switch (result.callback_return) {
-    case CallbackReturn::kSuccess: take(step.success, step.on_success); break;
-    case CallbackReturn::kFailure: take(step.failure, step.on_failure); break;
+    case CallbackReturn::kSuccess:
+      take(step.success, step.on_success);
+      break;
+    case CallbackReturn::kFailure:
+      take(step.failure, step.on_failure);
+      break;
     case CallbackReturn::kError: {
       take(step.error, State::kErrorProcessing);
       switch (call(callbacks_.on_error, previous)) {
-        case CallbackReturn::kSuccess: take(Transition::kOnErrorSuccess, State::kUnconfigured); break;
-        case CallbackReturn::kFailure: take(Transition::kOnErrorFailure, State::kFinalized); break;
-        case CallbackReturn::kError: take(Transition::kOnErrorError, State::kFinalized); break;
+        case CallbackReturn::kSuccess:
+          take(Transition::kOnErrorSuccess, State::kUnconfigured);
+          break;
+        case CallbackReturn::kFailure:
+          take(Transition::kOnErrorFailure, State::kFinalized);
+          break;
+        case CallbackReturn::kError:
+          take(Transition::kOnErrorError, State::kFinalized);
+          break;
       }
       break;
     }

@@ -35,13 +35,12 @@ void log(LogLevel level, const std::string& logger, const std::string& message) 
   if (static_cast<int>(level) < threshold().load()) return;
   static std::mutex mutex;
   const char* names[] = {"DEBUG", "INFO", "WARN", "ERROR"};
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::system_clock::now().time_since_epoch())
-                      .count();
+  const auto ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
   std::lock_guard<std::mutex> lock(mutex);
   std::fprintf(stderr, "[%s] [%lld.%09lld] [%s]: %s\n", names[static_cast<int>(level)],
-               static_cast<long long>(ns / 1000000000), static_cast<long long>(ns % 1000000000),
-               logger.c_str(), message.c_str());
+               static_cast<long long>(ns / 1000000000), static_cast<long long>(ns % 1000000000), logger.c_str(),
+               message.c_str());
 }
 
 }  // namespace snake_dc::runtime

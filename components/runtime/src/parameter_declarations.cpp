@@ -21,7 +21,8 @@ ParameterDescriptor& put(std::map<std::string, ParameterDescriptor>& declared, c
 }
 }  // namespace
 
-ParameterDescriptor& ParameterDeclarations::add_bool(const std::string& name, bool value, const std::string& description) {
+ParameterDescriptor& ParameterDeclarations::add_bool(const std::string& name, bool value,
+                                                     const std::string& description) {
   return put(declared_, name, ParameterType::kBool, value, description);
 }
 ParameterDescriptor& ParameterDeclarations::add_int(const std::string& name, std::int64_t value,

@@ -25,12 +25,18 @@ namespace pt = rcl_interfaces::msg::ParameterType_Constants;
 
 std::uint8_t to_ros_parameter_type(ParameterType type) {
   switch (type) {
-    case ParameterType::kBool: return pt::PARAMETER_BOOL;
-    case ParameterType::kInteger: return pt::PARAMETER_INTEGER;
-    case ParameterType::kDouble: return pt::PARAMETER_DOUBLE;
-    case ParameterType::kString: return pt::PARAMETER_STRING;
-    case ParameterType::kDoubleArray: return pt::PARAMETER_DOUBLE_ARRAY;
-    case ParameterType::kStringArray: return pt::PARAMETER_STRING_ARRAY;
+    case ParameterType::kBool:
+      return pt::PARAMETER_BOOL;
+    case ParameterType::kInteger:
+      return pt::PARAMETER_INTEGER;
+    case ParameterType::kDouble:
+      return pt::PARAMETER_DOUBLE;
+    case ParameterType::kString:
+      return pt::PARAMETER_STRING;
+    case ParameterType::kDoubleArray:
+      return pt::PARAMETER_DOUBLE_ARRAY;
+    case ParameterType::kStringArray:
+      return pt::PARAMETER_STRING_ARRAY;
   }
   return pt::PARAMETER_NOT_SET;
 }
@@ -66,13 +72,20 @@ rm::ParameterValue to_msg(const ParameterValue& value) {
 
 std::optional<ParameterValue> from_msg(const rm::ParameterValue& m) {
   switch (m.type()) {
-    case pt::PARAMETER_BOOL: return m.bool_value();
-    case pt::PARAMETER_INTEGER: return m.integer_value();
-    case pt::PARAMETER_DOUBLE: return m.double_value();
-    case pt::PARAMETER_STRING: return m.string_value();
-    case pt::PARAMETER_DOUBLE_ARRAY: return m.double_array_value();
-    case pt::PARAMETER_STRING_ARRAY: return m.string_array_value();
-    default: return std::nullopt;  // not set, byte/bool/integer arrays: no parameter here has them
+    case pt::PARAMETER_BOOL:
+      return m.bool_value();
+    case pt::PARAMETER_INTEGER:
+      return m.integer_value();
+    case pt::PARAMETER_DOUBLE:
+      return m.double_value();
+    case pt::PARAMETER_STRING:
+      return m.string_value();
+    case pt::PARAMETER_DOUBLE_ARRAY:
+      return m.double_array_value();
+    case pt::PARAMETER_STRING_ARRAY:
+      return m.string_array_value();
+    default:
+      return std::nullopt;  // not set, byte/bool/integer arrays: no parameter here has them
   }
 }
 
@@ -81,17 +94,28 @@ namespace {
 // rclcpp's type names, for its refusal text.
 std::string ros_type_name(std::uint8_t type) {
   switch (type) {
-    case pt::PARAMETER_NOT_SET: return "not set";
-    case pt::PARAMETER_BOOL: return "bool";
-    case pt::PARAMETER_INTEGER: return "integer";
-    case pt::PARAMETER_DOUBLE: return "double";
-    case pt::PARAMETER_STRING: return "string";
-    case pt::PARAMETER_BYTE_ARRAY: return "byte_array";
-    case pt::PARAMETER_BOOL_ARRAY: return "bool_array";
-    case pt::PARAMETER_INTEGER_ARRAY: return "integer_array";
-    case pt::PARAMETER_DOUBLE_ARRAY: return "double_array";
-    case pt::PARAMETER_STRING_ARRAY: return "string_array";
-    default: return "unknown type " + std::to_string(type);
+    case pt::PARAMETER_NOT_SET:
+      return "not set";
+    case pt::PARAMETER_BOOL:
+      return "bool";
+    case pt::PARAMETER_INTEGER:
+      return "integer";
+    case pt::PARAMETER_DOUBLE:
+      return "double";
+    case pt::PARAMETER_STRING:
+      return "string";
+    case pt::PARAMETER_BYTE_ARRAY:
+      return "byte_array";
+    case pt::PARAMETER_BOOL_ARRAY:
+      return "bool_array";
+    case pt::PARAMETER_INTEGER_ARRAY:
+      return "integer_array";
+    case pt::PARAMETER_DOUBLE_ARRAY:
+      return "double_array";
+    case pt::PARAMETER_STRING_ARRAY:
+      return "string_array";
+    default:
+      return "unknown type " + std::to_string(type);
   }
 }
 
@@ -139,9 +163,7 @@ rm::ListParametersResult list_parameters(const ParameterDeclarations& declaratio
                                          const std::vector<std::string>& prefixes, std::uint64_t depth) {
   // rclcpp NodeParameters::list_parameters, with '.' as the separator.
   constexpr std::uint64_t kRecursive = rcl_interfaces::srv::ListParameters_Request_Constants::DEPTH_RECURSIVE;
-  auto dots = [](const std::string& s) {
-    return static_cast<std::uint64_t>(std::count(s.begin(), s.end(), '.'));
-  };
+  auto dots = [](const std::string& s) { return static_cast<std::uint64_t>(std::count(s.begin(), s.end(), '.')); };
   rm::ListParametersResult result;
   for (const auto& [name, d] : declarations.all()) {
     bool listed = prefixes.empty() && (depth == kRecursive || dots(name) < depth);
@@ -165,8 +187,7 @@ rm::ListParametersResult list_parameters(const ParameterDeclarations& declaratio
 }
 
 std::optional<ParameterValue> accept_parameter_change(const ParameterDeclarations& declarations,
-                                                      const rm::Parameter& change, State state,
-                                                      std::string& why) {
+                                                      const rm::Parameter& change, State state, std::string& why) {
   const ParameterDescriptor* d = declarations.find(change.name());
   if (d == nullptr) {
     why = "parameter '" + change.name() + "' is not declared";

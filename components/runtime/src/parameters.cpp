@@ -4,19 +4,25 @@
 #include <cmath>
 #include <functional>
 
-#include "snake_dc/yaml/yaml_reader.hpp"
 #include <sstream>
+#include "snake_dc/yaml/yaml_reader.hpp"
 
 namespace snake_dc::runtime {
 
 std::string to_string(ParameterType type) {
   switch (type) {
-    case ParameterType::kBool: return "bool";
-    case ParameterType::kInteger: return "integer";
-    case ParameterType::kDouble: return "double";
-    case ParameterType::kString: return "string";
-    case ParameterType::kDoubleArray: return "double array";
-    case ParameterType::kStringArray: return "string array";
+    case ParameterType::kBool:
+      return "bool";
+    case ParameterType::kInteger:
+      return "integer";
+    case ParameterType::kDouble:
+      return "double";
+    case ParameterType::kString:
+      return "string";
+    case ParameterType::kDoubleArray:
+      return "double array";
+    case ParameterType::kStringArray:
+      return "string array";
   }
   return "?";
 }
@@ -79,8 +85,7 @@ struct Context {
 };
 
 std::string expectation(const ParameterDescriptor& d) {
-  std::string text = "expected " + std::string(d.type == ParameterType::kInteger ? "an " : "a ") +
-                     to_string(d.type);
+  std::string text = "expected " + std::string(d.type == ParameterType::kInteger ? "an " : "a ") + to_string(d.type);
   if (!d.choices.empty()) {
     text += " in {";
     for (std::size_t i = 0; i < d.choices.size(); ++i) text += (i ? ", " : "") + d.choices[i];
@@ -128,8 +133,7 @@ std::optional<double> parse_double(const std::string& s) {
 }
 
 // Converts one YAML node to the declared type; nullopt with `why` set when it does not fit.
-std::optional<ParameterValue> convert(const ParameterDescriptor& d, const YAML::Node& node,
-                                      std::string& why) {
+std::optional<ParameterValue> convert(const ParameterDescriptor& d, const YAML::Node& node, std::string& why) {
   auto got = [&]() -> std::string {
     if (node.IsScalar()) return "'" + node.Scalar() + "'";
     if (node.IsSequence()) return "a list";
@@ -137,9 +141,7 @@ std::optional<ParameterValue> convert(const ParameterDescriptor& d, const YAML::
     return "nothing";
   };
   const bool quoted = node.IsScalar() && node.Tag() == "!";
-  auto in_range = [&](double v) {
-    return !(d.min && !(v >= *d.min)) && !(d.max && !(v <= *d.max));
-  };
+  auto in_range = [&](double v) { return !(d.min && !(v >= *d.min)) && !(d.max && !(v <= *d.max)); };
   switch (d.type) {
     case ParameterType::kBool:
       if (node.IsScalar() && !quoted)
@@ -205,12 +207,18 @@ std::string value_error(const ParameterDescriptor& d, const ParameterValue& valu
       [&](const auto& v) {
         using V = std::decay_t<decltype(v)>;
         switch (d.type) {
-          case ParameterType::kBool: return std::is_same_v<V, bool>;
-          case ParameterType::kInteger: return std::is_same_v<V, std::int64_t>;
-          case ParameterType::kDouble: return std::is_same_v<V, double> || std::is_same_v<V, std::int64_t>;
-          case ParameterType::kString: return std::is_same_v<V, std::string>;
-          case ParameterType::kDoubleArray: return std::is_same_v<V, std::vector<double>>;
-          case ParameterType::kStringArray: return std::is_same_v<V, std::vector<std::string>>;
+          case ParameterType::kBool:
+            return std::is_same_v<V, bool>;
+          case ParameterType::kInteger:
+            return std::is_same_v<V, std::int64_t>;
+          case ParameterType::kDouble:
+            return std::is_same_v<V, double> || std::is_same_v<V, std::int64_t>;
+          case ParameterType::kString:
+            return std::is_same_v<V, std::string>;
+          case ParameterType::kDoubleArray:
+            return std::is_same_v<V, std::vector<double>>;
+          case ParameterType::kStringArray:
+            return std::is_same_v<V, std::vector<std::string>>;
         }
         return false;
       },
@@ -246,8 +254,7 @@ void apply(Context& ctx, const std::string& source, const std::string& key, cons
   }
 }
 
-void apply_map(Context& ctx, const std::string& source, const std::string& prefix,
-               const YAML::Node& map) {
+void apply_map(Context& ctx, const std::string& source, const std::string& prefix, const YAML::Node& map) {
   for (const auto& entry : map) {
     const std::string key = prefix.empty() ? entry.first.Scalar() : prefix + "." + entry.first.Scalar();
     if (entry.second.IsMap()) {
@@ -293,8 +300,9 @@ void for_each_section(const std::string& path, std::vector<ParameterIssue>& issu
     }
     for (const auto& key : entry.second)
       if (key.first.Scalar() != "ros__parameters")
-        issues.push_back({path, key.first.Mark().line + 1, "", "unknown key '" + key.first.Scalar() + "' under '" +
-                                                                  section + "' (expected only 'ros__parameters')"});
+        issues.push_back(
+            {path, key.first.Mark().line + 1, "",
+             "unknown key '" + key.first.Scalar() + "' under '" + section + "' (expected only 'ros__parameters')"});
     if (!params.IsMap()) {
       if (!params.IsNull()) issues.push_back({path, params.Mark().line + 1, "", "'ros__parameters' must be a map"});
       continue;
@@ -313,8 +321,9 @@ void read_file(Context& ctx, const std::string& path, const std::string& node_fq
   });
   if (!matched && ctx.issues.size() == issues_before) {
     const std::string name = node_fqn.substr(node_fqn.rfind('/') + 1);
-    ctx.warnings.push_back({path, 0, "", "no section for node '" + node_fqn + "' (expected '/**:', '" + node_fqn +
-                                             ":' or '" + name + ":'), so the file sets nothing for it"});
+    ctx.warnings.push_back({path, 0, "",
+                            "no section for node '" + node_fqn + "' (expected '/**:', '" + node_fqn + ":' or '" + name +
+                                ":'), so the file sets nothing for it"});
   }
 }
 
@@ -342,8 +351,8 @@ void fill_defaults(Context& ctx) {
     if (d.default_value) {
       ctx.values[name] = *d.default_value;
     } else {
-      ctx.issues.push_back({"<parameters>", 0, name, "required parameter is missing (" +
-                                                         expectation(d) + ": " + d.description + ")"});
+      ctx.issues.push_back(
+          {"<parameters>", 0, name, "required parameter is missing (" + expectation(d) + ": " + d.description + ")"});
     }
   }
 }
@@ -359,9 +368,8 @@ std::vector<ParameterIssue> parameter_file_issues(const std::string& path) {
 ParameterError::ParameterError(std::vector<ParameterIssue> issues)
     : std::runtime_error(join_issues(issues)), issues_(std::move(issues)) {}
 
-Parameters Parameters::load(const ParameterDeclarations& declarations,
-                            const std::vector<std::string>& files, const std::string& node_fqn,
-                            const std::vector<std::string>& overrides) {
+Parameters Parameters::load(const ParameterDeclarations& declarations, const std::vector<std::string>& files,
+                            const std::string& node_fqn, const std::vector<std::string>& overrides) {
   Parameters p;
   std::vector<ParameterIssue> issues;
   Context ctx{declarations, issues, p.warnings_, p.values_, p.given_};
@@ -372,9 +380,7 @@ Parameters Parameters::load(const ParameterDeclarations& declarations,
   return p;
 }
 
-Parameters Parameters::defaults(const ParameterDeclarations& declarations) {
-  return load(declarations, {}, "/", {});
-}
+Parameters Parameters::defaults(const ParameterDeclarations& declarations) { return load(declarations, {}, "/", {}); }
 
 namespace {
 
@@ -408,8 +414,10 @@ void emit_tree(YAML::Emitter& out, const Tree& tree) {
   out << YAML::BeginMap;
   for (const auto& [key, child] : tree.children) {
     out << YAML::Key << key << YAML::Value;
-    if (child.value != nullptr) emit_value(out, *child.value);
-    else emit_tree(out, child);
+    if (child.value != nullptr)
+      emit_value(out, *child.value);
+    else
+      emit_tree(out, child);
   }
   out << YAML::EndMap;
 }
@@ -426,8 +434,8 @@ std::string Parameters::to_yaml(const std::string& node_name) const {
     node->value = &value;
   }
   YAML::Emitter out;
-  out << YAML::BeginMap << YAML::Key << node_name << YAML::Value << YAML::BeginMap
-      << YAML::Key << "ros__parameters" << YAML::Value;
+  out << YAML::BeginMap << YAML::Key << node_name << YAML::Value << YAML::BeginMap << YAML::Key << "ros__parameters"
+      << YAML::Value;
   emit_tree(out, root);
   out << YAML::EndMap << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

@@ -28,8 +28,8 @@ void RateLoop::run() {
   double next = first_;
   while (running_) {
     if (wall_) {
-      std::this_thread::sleep_until(Steady::time_point(std::chrono::duration_cast<Steady::duration>(
-          std::chrono::duration<double>(next))));
+      std::this_thread::sleep_until(
+          Steady::time_point(std::chrono::duration_cast<Steady::duration>(std::chrono::duration<double>(next))));
     } else {
       while (running_ && now_of() < next) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }

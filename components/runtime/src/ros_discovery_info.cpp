@@ -27,13 +27,13 @@ rtps::GUID_t to_guid(const rmw_dds_common::msg::Gid& gid) {
   return guid;
 }
 
-RosDiscoveryInfo::RosDiscoveryInfo(DdsParticipant& participant, std::string node_namespace,
-                                   std::string node_name)
+RosDiscoveryInfo::RosDiscoveryInfo(DdsParticipant& participant, std::string node_namespace, std::string node_name)
     : participant_(participant), namespace_(std::move(node_namespace)), name_(std::move(node_name)) {
   auto* topic = participant.topic<rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType>(kRosDiscoveryInfoTopic);
   publisher_ = participant.get()->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   writer_ = publisher_ ? publisher_->create_datawriter(topic, writer_qos(QosProfile::latched())) : nullptr;
-  if (writer_ == nullptr) throw std::runtime_error(std::string("cannot create DDS writer on ") + kRosDiscoveryInfoTopic);
+  if (writer_ == nullptr)
+    throw std::runtime_error(std::string("cannot create DDS writer on ") + kRosDiscoveryInfoTopic);
   std::lock_guard<std::mutex> lock(mutex_);
   publish();
 }

@@ -14,8 +14,7 @@ namespace snake_dc::hal {
 using namespace snake_dc::runtime;
 
 struct DdsModuleBus::Endpoints {
-  Endpoints(DdsParticipant& p, const std::string& feedback, const std::string& command,
-            FeedbackHandler handler)
+  Endpoints(DdsParticipant& p, const std::string& feedback, const std::string& command, FeedbackHandler handler)
       : on_feedback(std::move(handler)),
         commands(p, topic_to_dds(command), QosProfile::sensor_data()),
         feedback_sub(p, topic_to_dds(feedback), QosProfile::sensor_data(),
@@ -34,11 +33,8 @@ struct DdsModuleBus::Endpoints {
   Subscription<snake_msgs::msg::ModuleFeedbackArrayPubSubType> feedback_sub;
 };
 
-DdsModuleBus::DdsModuleBus(DdsParticipant& participant, std::string feedback_topic,
-                           std::string command_topic)
-    : participant_(participant),
-      feedback_topic_(std::move(feedback_topic)),
-      command_topic_(std::move(command_topic)) {}
+DdsModuleBus::DdsModuleBus(DdsParticipant& participant, std::string feedback_topic, std::string command_topic)
+    : participant_(participant), feedback_topic_(std::move(feedback_topic)), command_topic_(std::move(command_topic)) {}
 
 DdsModuleBus::~DdsModuleBus() { close(); }
 

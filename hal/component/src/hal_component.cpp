@@ -10,8 +10,8 @@
 #include "snake_dc/modules/module_messages.hpp"
 #include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/publisher.hpp"
-#include "snake_dc/runtime/steady_clock.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/steady_clock.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
 #include "snake_msgs/msg/HalDiagnosticsPubSubTypes.h"
@@ -25,9 +25,9 @@ struct HalComponent::Endpoints {
   Publisher<sensor_msgs::msg::JointStatePubSubType> joint_states;
   Publisher<snake_msgs::msg::HalDiagnosticsPubSubType> diagnostics;
   std::unique_ptr<Subscription<snake_msgs::msg::JointCommandPubSubType>> commands;
-  sensor_msgs::msg::JointState state_msg;     // touched by the feedback thread only
-  snake_msgs::msg::HalDiagnostics diag_msg;   // idem
-  modules::CommandFrame command_frame;                 // touched by the command thread only
+  sensor_msgs::msg::JointState state_msg;    // touched by the feedback thread only
+  snake_msgs::msg::HalDiagnostics diag_msg;  // idem
+  modules::CommandFrame command_frame;       // touched by the command thread only
   std::mutex first_mutex;
   std::condition_variable first_cv;
   bool first_seen = false;
@@ -69,8 +69,8 @@ HalSetup hal_setup_from(const Parameters& p) {
   const std::string& file = settings.calibration_file;
   // Found like every other config file (the run folder, then the installed config/).
   const std::string found = file.empty() ? "" : runtime::find_config_file(file);
-  setup.calibration = file.empty() ? default_calibration(settings.module_count)
-                                   : load_calibration(found.empty() ? file : found);
+  setup.calibration =
+      file.empty() ? default_calibration(settings.module_count) : load_calibration(found.empty() ? file : found);
   setup.params = settings.core;
   setup.configure_timeout = settings.configure_timeout;
   return setup;
@@ -109,8 +109,8 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
           std::unique_lock<std::mutex> guard(mutex_);
           if (!core_) return;
           modules::CommandFrame& frame = endpoints_->command_frame;
-          const auto result = core_->on_command(to_ns(m.header().stamp()), m.position(), m.velocity(),
-                                                steady_seconds(), frame);
+          const auto result =
+              core_->on_command(to_ns(m.header().stamp()), m.position(), m.velocity(), steady_seconds(), frame);
           guard.unlock();
           if (result == CommandResult::kForwarded) bus_->write(frame);
         });
@@ -127,8 +127,8 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
                                        [&] { return endpoints_->first_seen; })) {
       lock.unlock();
       set_error("no module answered on " + resolve("module_feedback") + " within " +
-                std::to_string(configure_timeout_) + " s (expected " +
-                std::to_string(calibration.modules.size()) + " modules)");
+                std::to_string(configure_timeout_) + " s (expected " + std::to_string(calibration.modules.size()) +
+                " modules)");
       release();
       return CallbackReturn::kFailure;
     }

@@ -60,8 +60,8 @@ void HalCore::set_active(bool active, double now) {
   newest_answered_ = true;
 }
 
-bool HalCore::on_feedback(const modules::FeedbackFrame& frame, double now, JointStates& states,
-                          std::string& error, std::optional<modules::CommandFrame>& immediate) {
+bool HalCore::on_feedback(const modules::FeedbackFrame& frame, double now, JointStates& states, std::string& error,
+                          std::optional<modules::CommandFrame>& immediate) {
   immediate.reset();
   const auto problems = check_modules(frame);
   if (!problems.empty()) {
@@ -134,8 +134,7 @@ bool HalCore::stamp_seen(std::int64_t stamp_ns) const {
 }
 
 CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<double>& position,
-                                  const std::vector<double>& velocity, double now,
-                                  modules::CommandFrame& out) {
+                                  const std::vector<double>& velocity, double now, modules::CommandFrame& out) {
   const std::size_t n = calibration_.modules.size();
   if (position.size() != n || (!velocity.empty() && velocity.size() != n)) {
     ++counters_.rejected_wrong_length;
@@ -160,8 +159,10 @@ CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<doubl
   // wall time since the previous command.
   double dt = 0.0;
   if (have_setpoint_) {
-    if (stamp_ns > last_command_stamp_ns_) dt = static_cast<double>(stamp_ns - last_command_stamp_ns_) * 1e-9;
-    else if (!stamp_seen(stamp_ns)) dt = std::max(0.0, now - last_command_time_);
+    if (stamp_ns > last_command_stamp_ns_)
+      dt = static_cast<double>(stamp_ns - last_command_stamp_ns_) * 1e-9;
+    else if (!stamp_seen(stamp_ns))
+      dt = std::max(0.0, now - last_command_time_);
   }
   out.feedback_sequence = sequence_for(stamp_ns);
   out.stamp_ns = stamp_ns;
@@ -170,9 +171,8 @@ CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<doubl
     std::uint32_t limits = 0;
     double applied = 0.0;
     // Slew from the last set point; before the first command, from the measured angle.
-    out.modules[j] = limited_command(calibration_.modules[j], position[j],
-                                     velocity.empty() ? 0.0 : velocity[j], last_setpoint_[j],
-                                     have_setpoint_ ? dt : -1.0, limits, applied);
+    out.modules[j] = limited_command(calibration_.modules[j], position[j], velocity.empty() ? 0.0 : velocity[j],
+                                     last_setpoint_[j], have_setpoint_ ? dt : -1.0, limits, applied);
     if (limits & kLimitPosition) ++counters_.clamped_position;
     if (limits & kLimitSlew) ++counters_.slewed;
     if (limits & kLimitVelocity) ++counters_.clamped_velocity;
@@ -205,8 +205,8 @@ std::optional<modules::CommandFrame> HalCore::on_tick(double now, std::string& f
     status_ = "fault: " + fault;
     return std::nullopt;
   }
-  const bool stale = now - newest_arrival_ > params_.command_lifetime ||
-                     now - last_command_time_ > params_.command_lifetime;
+  const bool stale =
+      now - newest_arrival_ > params_.command_lifetime || now - last_command_time_ > params_.command_lifetime;
   if (active_ && !newest_answered_ && stale) {
     newest_answered_ = true;
     ++counters_.stale_holds;

@@ -6,8 +6,8 @@
 namespace snake_dc::hal {
 
 modules::RawCommand limited_command(const ModuleCalibration& c, double joint_position, double joint_velocity,
-                           double previous_joint_position, double dt, std::uint32_t& limits,
-                           double& applied_joint_position) {
+                                    double previous_joint_position, double dt, std::uint32_t& limits,
+                                    double& applied_joint_position) {
   limits = kLimitNone;
   double position = joint_position;
   if (position > c.position_max || position < c.position_min) {

@@ -12,25 +12,34 @@ namespace {
 
 using Reader = yaml::YamlReader<CalibrationError>;
 
-void apply(const Reader& r, const YAML::Node& map, const std::string& section, ModuleCalibration& m,
-           bool is_module) {
-  r.only(map, section, {"id", "order", "name", "direction", "zero_offset", "spring_stiffness",
-                        "torque_offset", "position_limits", "velocity_limit", "torque_limit"});
+void apply(const Reader& r, const YAML::Node& map, const std::string& section, ModuleCalibration& m, bool is_module) {
+  r.only(map, section,
+         {"id", "order", "name", "direction", "zero_offset", "spring_stiffness", "torque_offset", "position_limits",
+          "velocity_limit", "torque_limit"});
   for (const auto& entry : map) {
     const std::string key = entry.first.Scalar();
     const std::string full = section + "." + key;
     const YAML::Node& v = entry.second;
     if ((key == "id" || key == "order" || key == "name") && !is_module)
       r.fail(entry.first, full, "belongs to a module, not to defaults");
-    if (key == "id") m.id = static_cast<std::uint16_t>(r.integer(v, full, 0, 65535));
-    else if (key == "order") m.order = static_cast<int>(r.integer(v, full, 0, 65535));
-    else if (key == "name") m.joint_name = r.string(v, full);
-    else if (key == "direction") m.direction = r.number(v, full, -1e3, 1e3);  // validate() says it must be +-1
-    else if (key == "zero_offset") m.zero_offset = r.number(v, full, -10, 10);
-    else if (key == "spring_stiffness") m.spring_stiffness = r.number(v, full, 0, 1e5);
-    else if (key == "torque_offset") m.torque_offset = r.number(v, full, -1e3, 1e3);
-    else if (key == "velocity_limit") m.velocity_limit = r.number(v, full, 0, 1e4);
-    else if (key == "torque_limit") m.torque_limit = r.number(v, full, 0, 1e4);
+    if (key == "id")
+      m.id = static_cast<std::uint16_t>(r.integer(v, full, 0, 65535));
+    else if (key == "order")
+      m.order = static_cast<int>(r.integer(v, full, 0, 65535));
+    else if (key == "name")
+      m.joint_name = r.string(v, full);
+    else if (key == "direction")
+      m.direction = r.number(v, full, -1e3, 1e3);  // validate() says it must be +-1
+    else if (key == "zero_offset")
+      m.zero_offset = r.number(v, full, -10, 10);
+    else if (key == "spring_stiffness")
+      m.spring_stiffness = r.number(v, full, 0, 1e5);
+    else if (key == "torque_offset")
+      m.torque_offset = r.number(v, full, -1e3, 1e3);
+    else if (key == "velocity_limit")
+      m.velocity_limit = r.number(v, full, 0, 1e4);
+    else if (key == "torque_limit")
+      m.torque_limit = r.number(v, full, 0, 1e4);
     else if (key == "position_limits") {
       if (!v.IsSequence() || v.size() != 2) r.fail(v, full, "expected [min, max] in rad");
       m.position_min = r.number(v[0], full, -10, 10);
@@ -60,8 +69,7 @@ std::vector<std::string> validate(const RobotCalibration& cal, const std::string
       errors.push_back(who + ": order " + std::to_string(m.order) + " outside [0, " + std::to_string(n - 1) + "]");
     else if (!orders.insert(m.order).second)
       errors.push_back(who + ": order " + std::to_string(m.order) + " used twice");
-    if (m.direction != 1.0 && m.direction != -1.0)
-      errors.push_back(who + ": direction must be 1 or -1");
+    if (m.direction != 1.0 && m.direction != -1.0) errors.push_back(who + ": direction must be 1 or -1");
     if (!(m.spring_stiffness > 0.0)) errors.push_back(who + ": spring_stiffness must be > 0 N·m/rad");
     if (!(m.position_min < m.position_max)) errors.push_back(who + ": position_limits must have min < max");
     if (!(m.velocity_limit > 0.0)) errors.push_back(who + ": velocity_limit must be > 0 rad/s");
@@ -97,8 +105,7 @@ RobotCalibration load_calibration(const std::string& path) {
     for (const auto& e : errors) text += (text.empty() ? "" : "\n") + e;
     throw CalibrationError(text);
   }
-  std::sort(cal.modules.begin(), cal.modules.end(),
-            [](const auto& a, const auto& b) { return a.order < b.order; });
+  std::sort(cal.modules.begin(), cal.modules.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
   return cal;
 }
 

@@ -2,9 +2,8 @@
 
 namespace snake_dc::modules {
 
-double step_actuator(const SeaActuatorParams& p, SeaActuatorState& s, double setpoint,
-                     double setpoint_velocity, bool limp, double output_angle,
-                     double output_velocity, double dt, double* motor_torque) {
+double step_actuator(const SeaActuatorParams& p, SeaActuatorState& s, double setpoint, double setpoint_velocity,
+                     bool limp, double output_angle, double output_velocity, double dt, double* motor_torque) {
   const double spring = spring_output_torque(p, s, output_angle, output_velocity);
   const double motor = limp ? 0.0 : position_loop_torque(p, s, setpoint, setpoint_velocity);
   if (motor_torque != nullptr) *motor_torque = motor;

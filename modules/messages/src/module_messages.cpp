@@ -13,8 +13,8 @@ void to_message(const RawFeedback& f, snake_msgs::msg::ModuleFeedback& m) {
 }
 
 RawFeedback from_message(const snake_msgs::msg::ModuleFeedback& m) {
-  return {m.id(), m.output_angle(), m.spring_deflection(), m.motor_angle(), m.velocity(), m.temperature(),
-          m.fault_flags()};
+  return {m.id(),       m.output_angle(), m.spring_deflection(), m.motor_angle(),
+          m.velocity(), m.temperature(),  m.fault_flags()};
 }
 
 void to_message(const RawCommand& c, snake_msgs::msg::ModuleCommand& m) {

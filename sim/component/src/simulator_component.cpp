@@ -15,8 +15,9 @@
 #include "snake_dc/modules/module_messages.hpp"
 #include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/publisher.hpp"
-#include "snake_dc/runtime/steady_clock.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
+#include "snake_dc/runtime/service.hpp"
+#include "snake_dc/runtime/steady_clock.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
 #include "snake_msgs/msg/BodyStatePubSubTypes.h"
@@ -26,7 +27,6 @@
 #include "std_msgs/msg/StringPubSubTypes.h"
 #include "tf2_msgs/msg/TFMessagePubSubTypes.h"
 #include "visualization_msgs/msg/MarkerArrayPubSubTypes.h"
-#include "snake_dc/runtime/service.hpp"
 
 namespace snake_dc::sim {
 
@@ -64,8 +64,10 @@ SimulationSetup simulation_setup_from(const Parameters& p) {
   SimulationSetup setup;
   const std::string world_file = find_config_file(settings.world_file);
   const std::string robot_file = find_config_file(settings.robot_file);
-  if (world_file.empty()) throw std::runtime_error("parameter 'world_file': no such file '" + settings.world_file + "'");
-  if (robot_file.empty()) throw std::runtime_error("parameter 'robot_file': no such file '" + settings.robot_file + "'");
+  if (world_file.empty())
+    throw std::runtime_error("parameter 'world_file': no such file '" + settings.world_file + "'");
+  if (robot_file.empty())
+    throw std::runtime_error("parameter 'robot_file': no such file '" + settings.robot_file + "'");
   setup.world_file = world_file;
   setup.control_period = settings.control_period;
   const double physics_step = settings.sim.physics_step;
@@ -125,8 +127,10 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
         pending_.clear();
         for (const auto& entry : m.modules()) {
           const modules::RawCommand c = modules::from_message(entry);
-          if (valid_module_command(c, module_count_)) pending_.push_back(c);
-          else ++rejected_on_arrival_;
+          if (valid_module_command(c, module_count_))
+            pending_.push_back(c);
+          else
+            ++rejected_on_arrival_;
         }
         pending_sequence_ = m.feedback_sequence_number();
         have_pending_ = true;
@@ -135,7 +139,8 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
       });
   endpoints_->reset = std::make_unique<ServiceServer<snake_msgs::srv::ResetSimulation_RequestPubSubType,
                                                      snake_msgs::srv::ResetSimulation_ResponsePubSubType>>(
-      participant(), resolve("~/reset"), [this](const snake_msgs::srv::ResetSimulation_Request& r, const RequestId& id) {
+      participant(), resolve("~/reset"),
+      [this](const snake_msgs::srv::ResetSimulation_Request& r, const RequestId& id) {
         // Building a world takes a while: not on the DDS listener thread, but on the component's
         // own reset worker, joined by release() before the endpoints and the world go.
         std::lock_guard<std::mutex> lock(reset_mutex_);
@@ -161,8 +166,9 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
     std::lock_guard<std::mutex> lock(reset_mutex_);
     accepting_resets_ = true;
   }
-  log_info("world '" + simulator_->world().name + "' (" + world_file_ + "): " +
-           std::to_string(simulator_->obstacles().size()) + " obstacles, " + start_text() + ", " + (lockstep_ ? "lockstep" : "realtime"));
+  log_info("world '" + simulator_->world().name + "' (" + world_file_ +
+           "): " + std::to_string(simulator_->obstacles().size()) + " obstacles, " + start_text() + ", " +
+           (lockstep_ ? "lockstep" : "realtime"));
   publish_scene();
   looping_ = true;
   thread_ = std::thread([this] { loop(); });
@@ -277,7 +283,8 @@ void SimulatorComponent::publish_scene() {
     m.header().frame_id("world");
     m.ns(pegs ? "pegs" : "rocks");
     m.id(id++);
-    m.type(pegs ? visualization_msgs::msg::Marker_Constants::CYLINDER : visualization_msgs::msg::Marker_Constants::CUBE);
+    m.type(pegs ? visualization_msgs::msg::Marker_Constants::CYLINDER
+                : visualization_msgs::msg::Marker_Constants::CUBE);
     m.action(visualization_msgs::msg::Marker_Constants::ADD);
     m.pose().position().x(o.x);
     m.pose().position().y(o.y);
@@ -328,9 +335,8 @@ void SimulatorComponent::loop() {
       sim_lock.unlock();
       std::unique_lock<std::mutex> lock(mutex_);
       while (looping_ && running_ && !(have_pending_ && pending_sequence_ == sequence)) {
-        if (!cv_.wait_for(lock, std::chrono::milliseconds(50), [&] {
-              return (have_pending_ && pending_sequence_ == sequence) || !running_ || !looping_;
-            })) {
+        if (!cv_.wait_for(lock, std::chrono::milliseconds(50),
+                          [&] { return (have_pending_ && pending_sequence_ == sequence) || !running_ || !looping_; })) {
           lock.unlock();
           {
             std::lock_guard<std::mutex> resend(sim_mutex_);
@@ -399,8 +405,9 @@ CallbackReturn SimulatorComponent::on_deactivate() {
   cv_.notify_all();
   const LatencyStats s = latency();
   char text[256];
-  std::snprintf(text, sizeof(text), "loop latency over %zu cycles: median %.1f us, p99 %.1f us, max %.1f us, missed %zu (%s)",
-                s.cycles, s.median_us, s.p99_us, s.max_us, s.missed, lockstep_ ? "lockstep" : "realtime");
+  std::snprintf(text, sizeof(text),
+                "loop latency over %zu cycles: median %.1f us, p99 %.1f us, max %.1f us, missed %zu (%s)", s.cycles,
+                s.median_us, s.p99_us, s.max_us, s.missed, lockstep_ ? "lockstep" : "realtime");
   log_info(text);
   if (!latency_report_.empty()) std::ofstream(latency_report_) << text << "\n";
   return CallbackReturn::kSuccess;
@@ -422,6 +429,5 @@ void SimulatorComponent::release() {
   endpoints_.reset();
   simulator_.reset();
 }
-
 
 }  // namespace snake_dc::sim

@@ -39,8 +39,10 @@ CompliantContacts::CompliantContacts(std::vector<dd::BodyNode*> bodies, std::vec
       s.reach = std::hypot(o.radius, o.z);
     } else {
       s.box.centre = s.centre;
-      s.box.rotation = (Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(o.pitch, Eigen::Vector3d::UnitY()) *
-                        Eigen::AngleAxisd(o.roll, Eigen::Vector3d::UnitX())).toRotationMatrix();
+      s.box.rotation =
+          (Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(o.pitch, Eigen::Vector3d::UnitY()) *
+           Eigen::AngleAxisd(o.roll, Eigen::Vector3d::UnitX()))
+              .toRotationMatrix();
       s.box.half = 0.5 * Eigen::Vector3d(o.sx, o.sy, o.sz);
       s.reach = s.box.half.norm();
     }
@@ -149,8 +151,9 @@ void CompliantContacts::add_self_contact(int body, int other, const ContactPoint
   const Eigen::Vector3d vt = v - vn * c.normal;
   const double speed = vt.norm();
   const double mu = std::min(params_.mu_axial, params_.mu_lateral);
-  const Eigen::Vector3d friction =
-      speed > 1e-12 ? Eigen::Vector3d(-vt * std::min(params_.damping, mu * normal_force / speed)) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d friction = speed > 1e-12
+                                       ? Eigen::Vector3d(-vt * std::min(params_.damping, mu * normal_force / speed))
+                                       : Eigen::Vector3d::Zero();
   const Eigen::Vector3d force = normal_force * c.normal + friction;
   push(a, force, c.point);
   push(b, -force, on_b);
@@ -198,17 +201,21 @@ void CompliantContacts::apply(double dt) {
 }
 
 std::size_t CompliantContacts::self_count() const {
-  return static_cast<std::size_t>(
-      std::count_if(contacts_.begin(), contacts_.end(), [](const Contact& c) { return c.other.kind == Feature::kBody; }));
+  return static_cast<std::size_t>(std::count_if(contacts_.begin(), contacts_.end(),
+                                                [](const Contact& c) { return c.other.kind == Feature::kBody; }));
 }
 
 std::vector<std::string> CompliantContacts::pairs() const {
   std::vector<std::string> out;
   for (const auto& c : contacts_) {
     std::string other;
-    if (c.other.kind == Feature::kGround) other = "ground";
-    else if (c.other.kind == Feature::kBody) other = bodies_[static_cast<std::size_t>(c.other.index)]->getName();
-    else other = (obstacles_[static_cast<std::size_t>(c.other.index / 3)].peg ? "peg_" : "rock_") + std::to_string(c.other.index / 3);
+    if (c.other.kind == Feature::kGround)
+      other = "ground";
+    else if (c.other.kind == Feature::kBody)
+      other = bodies_[static_cast<std::size_t>(c.other.index)]->getName();
+    else
+      other = (obstacles_[static_cast<std::size_t>(c.other.index / 3)].peg ? "peg_" : "rock_") +
+              std::to_string(c.other.index / 3);
     out.push_back(bodies_[static_cast<std::size_t>(c.body)]->getName() + " <-> " + other);
   }
   return out;

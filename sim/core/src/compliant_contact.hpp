@@ -29,7 +29,7 @@ struct CompliantContactParams {
   double anchor_damping = 0;    ///< tangential damper, N·s/m
   double mu_axial = 0;          ///< the skin along the body (ground_friction)
   double mu_lateral = 0;        ///< the skin across the body (lateral_friction)
-  double mu_obstacle = 0;       ///< rocks' and pegs' coefficient: the smaller of it and the skin's applies per direction
+  double mu_obstacle = 0;  ///< rocks' and pegs' coefficient: the smaller of it and the skin's applies per direction
 };
 
 class CompliantContacts {
@@ -62,12 +62,13 @@ class CompliantContacts {
   };
 
   void segment(int body, Eigen::Vector3d& a, Eigen::Vector3d& b) const;
-  void add_static_contact(int body, Feature other, const ContactPoint& c, double mu_axial, double mu_lateral,
-                          double dt, std::vector<Contact>& next);
+  void add_static_contact(int body, Feature other, const ContactPoint& c, double mu_axial, double mu_lateral, double dt,
+                          std::vector<Contact>& next);
   void add_self_contact(int body, int other, const ContactPoint& c, std::vector<Contact>& next);
   void obstacles_near(const Eigen::Vector3d& a, const Eigen::Vector3d& b, std::vector<int>& out);
   /// The capsule a-b against obstacle i (see capsule_box_contacts).
-  int touch_obstacle(int i, const Eigen::Vector3d& a, const Eigen::Vector3d& b, ContactPoint out[2], int feature[2]) const;
+  int touch_obstacle(int i, const Eigen::Vector3d& a, const Eigen::Vector3d& b, ContactPoint out[2],
+                     int feature[2]) const;
 
   /// A rock (box) or a peg (cylinder).
   struct StaticObstacle {

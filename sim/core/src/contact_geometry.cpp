@@ -50,8 +50,8 @@ namespace {
 /// The contacts of capsule a-b with a convex static body given by its signed distance
 /// `sdf(p, gradient*)` (see capsule_box_contacts).
 template <typename SignedDistance>
-int capsule_convex_contacts(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, const SignedDistance& sdf,
-                            ContactPoint out[2], int feature[2]) {
+int capsule_convex_contacts(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius,
+                            const SignedDistance& sdf, ContactPoint out[2], int feature[2]) {
   auto along = [&](double t) { return sdf(a + t * (b - a), nullptr); };
   const double at_a = along(0.0), at_b = along(1.0);
   if (std::min(at_a, at_b) >= radius + 0.5 * (b - a).norm()) return 0;  // nothing of it can reach
@@ -125,15 +125,17 @@ double cylinder_signed_distance(const VerticalCylinder& cylinder, const Eigen::V
     return distance;
   }
   // Inside: the nearer of the side and the cap.
-  if (gradient) *gradient = side > cap ? Eigen::Vector3d(out.x(), out.y(), 0) : Eigen::Vector3d(0, 0, dz < 0 ? -1.0 : 1.0);
+  if (gradient)
+    *gradient = side > cap ? Eigen::Vector3d(out.x(), out.y(), 0) : Eigen::Vector3d(0, 0, dz < 0 ? -1.0 : 1.0);
   return std::max(side, cap);
 }
 
 int capsule_cylinder_contacts(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius,
                               const VerticalCylinder& cylinder, ContactPoint out[2], int feature[2]) {
   return capsule_convex_contacts(
-      a, b, radius, [&](const Eigen::Vector3d& p, Eigen::Vector3d* g) { return cylinder_signed_distance(cylinder, p, g); },
-      out, feature);
+      a, b, radius,
+      [&](const Eigen::Vector3d& p, Eigen::Vector3d* g) { return cylinder_signed_distance(cylinder, p, g); }, out,
+      feature);
 }
 
 void closest_segment_parameters(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,

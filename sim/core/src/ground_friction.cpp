@@ -20,8 +20,8 @@ std::vector<FrictionPoint> make_friction_points(const std::vector<dart::dynamics
   return points;
 }
 
-void apply_ground_friction(std::vector<FrictionPoint>& points, double mu_axial, double mu_lateral,
-                           double stiffness, double damping) {
+void apply_ground_friction(std::vector<FrictionPoint>& points, double mu_axial, double mu_lateral, double stiffness,
+                           double damping) {
   for (auto& f : points) {
     const Eigen::Isometry3d& tf = f.body->getWorldTransform();
     const Eigen::Vector2d p = (tf * f.offset).head<2>();

@@ -27,7 +27,7 @@ std::vector<FrictionPoint> make_friction_points(const std::vector<dart::dynamics
 
 /// Adds each anchor's force for the next step and slides anchors whose force hit its limit
 /// (mu_axial along the body, mu_lateral across it).
-void apply_ground_friction(std::vector<FrictionPoint>& points, double mu_axial, double mu_lateral,
-                           double stiffness, double damping);
+void apply_ground_friction(std::vector<FrictionPoint>& points, double mu_axial, double mu_lateral, double stiffness,
+                           double damping);
 
 }  // namespace snake_dc::sim::detail

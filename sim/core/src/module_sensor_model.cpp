@@ -18,19 +18,23 @@ void sense_modules(const SensorParams& params, std::vector<SimulatedModule>& mod
     const double q = m.joint ? m.joint->getPosition(0) : 0.0;
     double measured = q;
     if (params.angle_noise > 0) measured += angle_noise(rng);
-    if (params.encoder_resolution > 0) measured = std::round(measured / params.encoder_resolution) * params.encoder_resolution;
+    if (params.encoder_resolution > 0)
+      measured = std::round(measured / params.encoder_resolution) * params.encoder_resolution;
     double deflection = m.joint ? m.actuator.motor_angle - q : 0.0;
     const bool modelled = params.torque_hysteresis > 0 || params.torque_resolution > 0 || m.torque_offset != 0 ||
                           params.torque_thermal_drift != 0;
     if (modelled) {
       // What the sensor reads, as a torque: the ideal path below stays bit for bit as it was.
       const double k = params.spring_stiffness;
-      if (params.torque_hysteresis > 0) m.sensed_torque = play(m.sensed_torque, k * deflection, params.torque_hysteresis);
-      else m.sensed_torque = k * deflection;
-      double torque = m.sensed_torque + m.torque_offset +
-                      params.torque_thermal_drift * (m.temperature - kAmbientTemperature);
+      if (params.torque_hysteresis > 0)
+        m.sensed_torque = play(m.sensed_torque, k * deflection, params.torque_hysteresis);
+      else
+        m.sensed_torque = k * deflection;
+      double torque =
+          m.sensed_torque + m.torque_offset + params.torque_thermal_drift * (m.temperature - kAmbientTemperature);
       if (params.torque_noise > 0) torque += torque_noise(rng);
-      if (params.torque_resolution > 0) torque = std::round(torque / params.torque_resolution) * params.torque_resolution;
+      if (params.torque_resolution > 0)
+        torque = std::round(torque / params.torque_resolution) * params.torque_resolution;
       deflection = torque / k;
     } else if (params.torque_noise > 0) {
       deflection += torque_noise(rng) / params.spring_stiffness;

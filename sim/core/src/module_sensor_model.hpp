@@ -20,19 +20,19 @@ constexpr double kCoolingRate = 0.01;
 
 /// The winding's temperature after dt seconds at motor torque `motor_torque` (N·m), deg C.
 inline double next_temperature(double temperature, double motor_torque, double dt) {
-  return temperature +
-         dt * (kHeatingPerTorqueSquared * motor_torque * motor_torque - kCoolingRate * (temperature - kAmbientTemperature));
+  return temperature + dt * (kHeatingPerTorqueSquared * motor_torque * motor_torque -
+                             kCoolingRate * (temperature - kAmbientTemperature));
 }
 
 /// The sensors' imperfections (SimParams' noise settings).
 struct SensorParams {
-  double angle_noise = 0.0;         ///< std of output-angle noise, rad (0: off)
-  double torque_noise = 0.0;        ///< std of sensed-torque noise, N·m (0: off)
-  double encoder_resolution = 0.0;  ///< output encoder quantum, rad (0: ideal)
-  double spring_stiffness = 1.0;    ///< turns torque noise into deflection noise, N·m/rad
-  double torque_resolution = 0.0;   ///< quantum of the sensed torque, N·m (0: ideal)
+  double angle_noise = 0.0;           ///< std of output-angle noise, rad (0: off)
+  double torque_noise = 0.0;          ///< std of sensed-torque noise, N·m (0: off)
+  double encoder_resolution = 0.0;    ///< output encoder quantum, rad (0: ideal)
+  double spring_stiffness = 1.0;      ///< turns torque noise into deflection noise, N·m/rad
+  double torque_resolution = 0.0;     ///< quantum of the sensed torque, N·m (0: ideal)
   double torque_thermal_drift = 0.0;  ///< N·m per K of winding temperature above kAmbientTemperature
-  double torque_hysteresis = 0.0;   ///< play band, N·m (0: none)
+  double torque_hysteresis = 0.0;     ///< play band, N·m (0: none)
 };
 
 /// The torque sensor's output after a play band of `band` N·m: it stays at `last` until the true

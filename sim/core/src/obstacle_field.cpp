@@ -24,7 +24,8 @@ ObstacleField::ObstacleField(const std::vector<Obstacle>& obstacles, double obst
     const std::string name = (o.radius > 0 ? "peg_" : "rock_") + std::to_string(nodes_.size());
     dd::WeldJoint::Properties joint;
     joint.mName = name + "_joint";
-    auto pair = skeleton_->createJointAndBodyNodePair<dd::WeldJoint>(nullptr, joint, dd::BodyNode::AspectProperties(name));
+    auto pair =
+        skeleton_->createJointAndBodyNodePair<dd::WeldJoint>(nullptr, joint, dd::BodyNode::AspectProperties(name));
     Eigen::Isometry3d tf = Eigen::Isometry3d::Identity();
     tf.translation() = Eigen::Vector3d(o.x, o.y, o.z);
     dd::ShapePtr shape;
@@ -32,9 +33,10 @@ ObstacleField::ObstacleField(const std::vector<Obstacle>& obstacles, double obst
       const double h = 2.0 * o.z;
       shape = std::make_shared<dd::CapsuleShape>(o.radius, std::max(0.0, h));
     } else {
-      tf.linear() = (Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(o.pitch, Eigen::Vector3d::UnitY()) *
-                     Eigen::AngleAxisd(o.roll, Eigen::Vector3d::UnitX())).toRotationMatrix();
+      tf.linear() =
+          (Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(o.pitch, Eigen::Vector3d::UnitY()) *
+           Eigen::AngleAxisd(o.roll, Eigen::Vector3d::UnitX()))
+              .toRotationMatrix();
       shape = std::make_shared<dd::BoxShape>(Eigen::Vector3d(o.sx, o.sy, o.sz));
     }
     pair.first->setTransformFromParentBodyNode(tf);

@@ -39,8 +39,10 @@ RobotAssembly assemble_robot(const std::string& urdf, const WorldConfig& world, 
         length = cyl->getHeight();
     bn->removeAllShapeNodes();
     dd::ShapePtr shape;
-    if (length > 2 * kBodyRadius) shape = std::make_shared<dd::CapsuleShape>(kBodyRadius, length - 2 * kBodyRadius);
-    else shape = std::make_shared<dd::SphereShape>(kBodyRadius);
+    if (length > 2 * kBodyRadius)
+      shape = std::make_shared<dd::CapsuleShape>(kBodyRadius, length - 2 * kBodyRadius);
+    else
+      shape = std::make_shared<dd::SphereShape>(kBodyRadius);
     auto* node = bn->createShapeNodeWith<dd::VisualAspect, dd::CollisionAspect, dd::DynamicsAspect>(shape);
     Eigen::Isometry3d tf = Eigen::Isometry3d::Identity();
     tf.translation() = Eigen::Vector3d(length / 2, 0, 0);

@@ -18,13 +18,13 @@ constexpr double kInitialTemperature = 30.0;
 struct SimulatedModule {
   dart::dynamics::Joint* joint = nullptr;  ///< null when welded (dorsal joints of a planar world)
   modules::SeaActuatorState actuator;
-  modules::RawCommand command;             ///< last valid command
-  double command_age = 0.0;                ///< s of sim time since that command arrived
-  bool command_expired = false;            ///< the command outlived its lifetime: holding
+  modules::RawCommand command;               ///< last valid command
+  double command_age = 0.0;                  ///< s of sim time since that command arrived
+  bool command_expired = false;              ///< the command outlived its lifetime: holding
   double temperature = kInitialTemperature;  ///< deg C
-  std::uint32_t faults = 0;                ///< ModuleFault bits since the last sample
-  double torque_offset = 0.0;              ///< the torque sensor's zero offset, N·m
-  double sensed_torque = 0.0;              ///< the torque sensor's play state (hysteresis), N·m
+  std::uint32_t faults = 0;                  ///< ModuleFault bits since the last sample
+  double torque_offset = 0.0;                ///< the torque sensor's zero offset, N·m
+  double sensed_torque = 0.0;                ///< the torque sensor's play state (hysteresis), N·m
 };
 
 }  // namespace snake_dc::sim::detail

@@ -5,9 +5,9 @@
 // culling), ground_friction (planar stiction anchors), compliant_contact (the 3D worlds' ground,
 // rock and self contacts, outside DART's constraint solver), module_sensor_model (noise,
 // quantisation, thermal model, faults).
+#include <ode/odeinit.h>
 #include <dart/collision/ode/ode.hpp>
 #include <dart/dart.hpp>
-#include <ode/odeinit.h>
 
 #include <algorithm>
 #include <cmath>
@@ -44,7 +44,7 @@ void ensure_ode_thread_data() {
 struct SnakeSimulator::Impl {
   explicit Impl(RobotAssembly r) : robot(std::move(r)) {}
   RobotAssembly robot;
-  std::optional<ObstacleField> obstacles;   // planar worlds: pegs in DART's collision
+  std::optional<ObstacleField> obstacles;     // planar worlds: pegs in DART's collision
   std::optional<CompliantContacts> contacts;  // 3D worlds: everything the body touches
   dart::simulation::WorldPtr world;
   std::vector<FrictionPoint> friction;  // planar worlds only
@@ -214,9 +214,9 @@ void SnakeSimulator::sample_feedback(modules::FeedbackFrame& out) {
   }
   out.sequence = steps_;
   out.stamp_ns = static_cast<std::int64_t>(std::llround(time_ * 1e9));
-  const SensorParams sensors{params_.angle_noise,         params_.torque_noise,
-                             params_.encoder_resolution,  params_.actuator.spring_stiffness,
-                             params_.torque_resolution,   params_.torque_thermal_drift,
+  const SensorParams sensors{params_.angle_noise,        params_.torque_noise,
+                             params_.encoder_resolution, params_.actuator.spring_stiffness,
+                             params_.torque_resolution,  params_.torque_thermal_drift,
                              params_.torque_hysteresis};
   sense_modules(sensors, s.robot.modules, s.noise, out.modules);
   s.feedback_sample = out;
@@ -284,7 +284,8 @@ std::vector<double> SnakeSimulator::link_clearances() const {
     const auto& tf = s.robot.bodies[i]->getWorldTransform();
     const double length = s.robot.body_lengths[i];
     const double from = length > 2 * kBodyRadius ? kBodyRadius : 0.5 * length;
-    const double lowest = std::min((tf * Eigen::Vector3d(from, 0, 0)).z(), (tf * Eigen::Vector3d(length - from, 0, 0)).z());
+    const double lowest =
+        std::min((tf * Eigen::Vector3d(from, 0, 0)).z(), (tf * Eigen::Vector3d(length - from, 0, 0)).z());
     out[i] = lowest - kBodyRadius;
   }
   return out;

@@ -30,10 +30,10 @@ bool clear_of_pegs(const StartPose& p, const std::vector<Obstacle>& obstacles, d
     if (o.radius <= 0) continue;
     const double d = segment_distance(Eigen::Vector2d(o.x, o.y), head, tail) - o.radius - kBodyRadius;
     if (d < p.clearance) {
-      if (why) *why = "start pose (x " + std::to_string(p.x) + ", y " + std::to_string(p.y) + ", heading " +
-                      std::to_string(p.heading) + ") intersects the peg at (" + std::to_string(o.x) + ", " +
-                      std::to_string(o.y) + "): clearance " + std::to_string(d) + " m < " +
-                      std::to_string(p.clearance) + " m";
+      if (why)
+        *why = "start pose (x " + std::to_string(p.x) + ", y " + std::to_string(p.y) + ", heading " +
+               std::to_string(p.heading) + ") intersects the peg at (" + std::to_string(o.x) + ", " +
+               std::to_string(o.y) + "): clearance " + std::to_string(d) + " m < " + std::to_string(p.clearance) + " m";
       return false;
     }
   }
@@ -56,8 +56,9 @@ StartPose choose_start_pose(const WorldConfig& world, const std::vector<Obstacle
       start.heading = uh(pose_rng);
       found = clear_of_pegs(start, obstacles, body_length, nullptr);
     }
-    if (!found) throw SimulatorError("no start pose clear of the pegs in start.region after 2000 draws (seed " +
-                                     std::to_string(world.seed) + ")");
+    if (!found)
+      throw SimulatorError("no start pose clear of the pegs in start.region after 2000 draws (seed " +
+                           std::to_string(world.seed) + ")");
   }
   if (pose_jitter > 0) {
     std::normal_distribution<double> j(0.0, pose_jitter);

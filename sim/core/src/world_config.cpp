@@ -4,12 +4,12 @@
 
 #include "snake_dc/yaml/yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
-#include <unordered_map>
-#include <algorithm>
 #include <set>
+#include <unordered_map>
 
 namespace snake_dc::sim {
 namespace {
@@ -41,23 +41,31 @@ WorldConfig load_world_config(const std::string& path) {
   Reader r{path};
   if (!root.IsMap() || !root["world"]) throw WorldConfigError(path + ": expected a top-level 'world:' map");
   const YAML::Node w = root["world"];
-  r.only(w, "world", {"name", "terrain", "physics", "seed", "ground_friction", "lateral_friction",
-                      "obstacle_friction", "pegs", "rocks", "start"});
+  r.only(w, "world",
+         {"name", "terrain", "physics", "seed", "ground_friction", "lateral_friction", "obstacle_friction", "pegs",
+          "rocks", "start"});
   WorldConfig c;
   if (w["name"]) c.name = w["name"].Scalar();
   if (w["terrain"]) {
     const std::string t = w["terrain"].Scalar();
-    if (t == "flat") c.terrain = Terrain::kFlat;
-    else if (t == "peg_array") c.terrain = Terrain::kPegArray;
-    else if (t == "rock_pile") c.terrain = Terrain::kRockPile;
-    else r.fail(w["terrain"], "world.terrain", "expected one of flat, peg_array, rock_pile, got '" + t + "'");
+    if (t == "flat")
+      c.terrain = Terrain::kFlat;
+    else if (t == "peg_array")
+      c.terrain = Terrain::kPegArray;
+    else if (t == "rock_pile")
+      c.terrain = Terrain::kRockPile;
+    else
+      r.fail(w["terrain"], "world.terrain", "expected one of flat, peg_array, rock_pile, got '" + t + "'");
   }
   c.physics = c.terrain == Terrain::kRockPile ? Physics::k3d : Physics::kPlanar;
   if (w["physics"]) {
     const std::string p = w["physics"].Scalar();
-    if (p == "planar") c.physics = Physics::kPlanar;
-    else if (p == "3d") c.physics = Physics::k3d;
-    else r.fail(w["physics"], "world.physics", "expected planar or 3d, got '" + p + "'");
+    if (p == "planar")
+      c.physics = Physics::kPlanar;
+    else if (p == "3d")
+      c.physics = Physics::k3d;
+    else
+      r.fail(w["physics"], "world.physics", "expected planar or 3d, got '" + p + "'");
     if (c.terrain == Terrain::kRockPile && c.physics == Physics::kPlanar)
       r.fail(w["physics"], "world.physics", "expected 3d for terrain rock_pile (a rock pile has no planar model)");
   }
@@ -137,7 +145,9 @@ std::vector<Obstacle> place_obstacles(const WorldConfig& w, double body_length, 
       // Neighbours through a hash of min_centre cells: the same candidates and the same test as
       // comparing with every peg placed (so the same fields), without the quadratic cost.
       std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
-      auto cell_of = [&](double v, double origin) { return static_cast<std::int64_t>(std::floor((v - origin) / min_centre)); };
+      auto cell_of = [&](double v, double origin) {
+        return static_cast<std::int64_t>(std::floor((v - origin) / min_centre));
+      };
       auto key = [](std::int64_t cx, std::int64_t cy) { return cx * 4000003 + cy; };
       for (std::size_t tries = 0; out.size() < wanted && tries < wanted * 200; ++tries) {
         const double x = ux(rng), y = uy(rng);

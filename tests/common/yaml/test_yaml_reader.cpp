@@ -21,8 +21,8 @@ std::string write(const std::string& name, const std::string& text) {
 template <class Read>
 std::string error_of(const std::string& text, Read read) {
   // One file per test: ctest runs the tests of this file in parallel processes.
-  const std::string path = write(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                                     "_reader.yaml", text);
+  const std::string path =
+      write(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_reader.yaml", text);
   try {
     const YAML::Node root = Reader::load(path, "test file");
     read(Reader{path}, root);
@@ -75,7 +75,9 @@ TEST(YamlReader, TypedReadsNameLineKeyAndExpectation) {
 
 TEST(YamlReader, UnknownKeysAreRefusedWithTheKnownOnes) {
   EXPECT_EQ(error_of("top:\n  radius: 1\n  radios: 2\n",
-                     [](const Reader& r, const YAML::Node& n) { r.only(n["top"], "top", {"radius", "height"}); }),
+                     [](const Reader& r, const YAML::Node& n) {
+                       r.only(n["top"], "top", {"radius", "height"});
+                     }),
             ":3: unknown key 'top.radios' (expected one of height, radius)");
   EXPECT_EQ(error_of("laucnh: {}\n", [](const Reader& r, const YAML::Node& n) { r.only(n, "", {"launch"}); }),
             ":1: unknown key 'laucnh' (expected one of launch)");

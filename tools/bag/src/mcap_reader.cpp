@@ -93,7 +93,8 @@ void read_records(const std::uint8_t* begin, const std::uint8_t* p, const std::u
           break;  // indexes and the rest: a linear reader needs none of them
       }
     } catch (const std::runtime_error& e) {
-      throw std::runtime_error(where + ": record 0x" + std::to_string(op) + " at byte " + std::to_string(at) + ": " + e.what());
+      throw std::runtime_error(where + ": record 0x" + std::to_string(op) + " at byte " + std::to_string(at) + ": " +
+                               e.what());
     }
     p = head.p + length;
   }

@@ -48,7 +48,8 @@ std::uint16_t McapWriter::add_schema(const std::string& name, const std::string&
 std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string& topic,
                                       const std::string& message_encoding,
                                       const std::map<std::string, std::string>& metadata) {
-  if (schema_id == 0 || schema_id > schemas_.size()) throw std::invalid_argument("no schema " + std::to_string(schema_id));
+  if (schema_id == 0 || schema_id > schemas_.size())
+    throw std::invalid_argument("no schema " + std::to_string(schema_id));
   channels_.push_back({schema_id, topic, message_encoding, metadata});
   channel_in_chunk_.push_back(false);
   return static_cast<std::uint16_t>(channels_.size());  // ids start at 1, as other writers' do
@@ -98,7 +99,8 @@ void McapWriter::flush_chunk() {
     return;
   }
   std::vector<std::uint8_t> compressed(ZSTD_compressBound(chunk_.size()));
-  const std::size_t n = ZSTD_compress(compressed.data(), compressed.size(), chunk_.data(), chunk_.size(), options_.zstd_level);
+  const std::size_t n =
+      ZSTD_compress(compressed.data(), compressed.size(), chunk_.data(), chunk_.size(), options_.zstd_level);
   if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
   compressed.resize(n);
   Bytes content;
@@ -164,7 +166,9 @@ void McapWriter::close() {
   }
   group(kChannel, records);
   Bytes stats;
-  stats.u64(message_count_).u16(static_cast<std::uint16_t>(schemas_.size())).u32(static_cast<std::uint32_t>(channels_.size()));
+  stats.u64(message_count_)
+      .u16(static_cast<std::uint16_t>(schemas_.size()))
+      .u32(static_cast<std::uint32_t>(channels_.size()));
   stats.u32(0).u32(0).u32(static_cast<std::uint32_t>(chunk_indexes_.size())).u64(start_time_).u64(end_time_);
   stats.u32(static_cast<std::uint32_t>(channel_counts_.size() * 10));
   for (const auto& [channel, count] : channel_counts_) stats.u16(channel).u64(count);

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -35,14 +35,15 @@ using NodeOverrides = std::map<std::string, std::vector<std::string>>;
 
 /// The parameters node `executable` of the launch gets for this trial, `last` after the trial's.
 runtime::Parameters trial_parameters(const ExperimentConfig& config, const TrialSpec& trial,
-                                     const std::string& executable,
-                                     const runtime::ParameterDeclarations& declarations,
+                                     const std::string& executable, const runtime::ParameterDeclarations& declarations,
                                      const NodeOverrides& last) {
   const launch::NodeSpec& node = *config.launch.node_running(executable);
   std::vector<std::string> overrides = node.overrides;
   for (const NodeOverrides& extra : {trial_overrides(config, trial), last})
-    if (auto it = extra.find(node.name); it != extra.end()) overrides.insert(overrides.end(), it->second.begin(), it->second.end());
-  return runtime::Parameters::load(declarations, node.params, runtime::node_fqn(config.launch.ns, node.name), overrides);
+    if (auto it = extra.find(node.name); it != extra.end())
+      overrides.insert(overrides.end(), it->second.begin(), it->second.end());
+  return runtime::Parameters::load(declarations, node.params, runtime::node_fqn(config.launch.ns, node.name),
+                                   overrides);
 }
 
 /// Window mode changes, time per mode, peak absitions and mean amplitudes; windows followed by id.
@@ -72,7 +73,8 @@ class WindowStatistics {
       slot = {w.id, w.mode};
       out.mode_time[static_cast<int>(w.mode)] += dt * w.presence;
       out.absition_peak[plane] = std::max(out.absition_peak[plane], std::abs(w.absition));
-      if (p == Plane::kLateral && w.presence > 0) out.body.amplitude_peak = std::max(out.body.amplitude_peak, w.amplitude);
+      if (p == Plane::kLateral && w.presence > 0)
+        out.body.amplitude_peak = std::max(out.body.amplitude_peak, w.amplitude);
       amplitude_sum_[plane] += dt * w.presence * w.amplitude;
       weight_[plane] += dt * w.presence;
     }
@@ -89,7 +91,8 @@ class WindowStatistics {
   std::array<std::vector<double>, 2> region_peak_{};
   static constexpr std::size_t kSlots = 64;  // more than ever alive at once
   // Slots start with an id no window has (id 0 is the first window born).
-  static constexpr std::pair<std::uint32_t, control::ComplianceMode> kEmpty{UINT32_MAX, control::ComplianceMode::kNominal};
+  static constexpr std::pair<std::uint32_t, control::ComplianceMode> kEmpty{UINT32_MAX,
+                                                                            control::ComplianceMode::kNominal};
   std::array<std::array<std::pair<std::uint32_t, control::ComplianceMode>, kSlots>, 2> last_ = [] {
     std::array<std::array<std::pair<std::uint32_t, control::ComplianceMode>, kSlots>, 2> slots{};
     for (auto& plane : slots) plane.fill(kEmpty);
@@ -97,7 +100,6 @@ class WindowStatistics {
   }();
   std::array<double, 2> amplitude_sum_{}, weight_{};
 };
-
 
 /// Roll, lift and self-contact of the body, sampled once per control period.
 class BodyMotionStatistics {
@@ -152,9 +154,10 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
   TrialResult result;
   result.spec = trial;
   try {
-    const sim::SimulationSetup ss =
-        sim::simulation_setup_from(trial_parameters(config, trial, "snake_sim", sim::SimulatorComponent::declare(), last));
-    const hal::HalSetup hs = hal::hal_setup_from(trial_parameters(config, trial, "snake_hal", hal::HalComponent::declare(), last));
+    const sim::SimulationSetup ss = sim::simulation_setup_from(
+        trial_parameters(config, trial, "snake_sim", sim::SimulatorComponent::declare(), last));
+    const hal::HalSetup hs =
+        hal::hal_setup_from(trial_parameters(config, trial, "snake_hal", hal::HalComponent::declare(), last));
     const controller::ControllerSetup cs = controller::controller_setup_from(
         trial_parameters(config, trial, "snake_controller", controller::declare_controller_parameters(), last));
 
@@ -253,8 +256,9 @@ CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const
   open.strategy_overrides.clear();
   const NodeOverrides last = {
       {sim, {"world_file:=" + config.calibration.world, "random_start:=false", "pose_jitter:=0.0"}},
-      {controller, {"friction_calibration:=startup", "calibration_cycles:=" + override_number(config.calibration.cycles),
-                    "calibration_file:=\"\""}}};
+      {controller,
+       {"friction_calibration:=startup", "calibration_cycles:=" + override_number(config.calibration.cycles),
+        "calibration_file:=\"\""}}};
   TrialSpec spec;
   spec.strategy = strategy;
   spec.start_seed = 1;
@@ -266,13 +270,14 @@ CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const
                   config.calibration.drift;
   CalibrationRun out;
   out.file = file;
-  out.run = run_closed_loop(open, spec, {}, last,
-                            [&](const control::DirectionalComplianceController& core, const WindowStatistics& stats) {
-                              controller::write_friction_offsets(file, core, "snake_experiment's open-ground calibration on " +
-                                                                                 config.calibration.world);
-                              for (std::size_t p = 0; p < 2; ++p) out.region_drift[p] = stats.region_peak(p);
-                            });
-  if (!out.run.error.empty()) throw std::runtime_error("open-ground calibration on " + config.calibration.world + ": " + out.run.error);
+  out.run = run_closed_loop(
+      open, spec, {}, last, [&](const control::DirectionalComplianceController& core, const WindowStatistics& stats) {
+        controller::write_friction_offsets(file, core,
+                                           "snake_experiment's open-ground calibration on " + config.calibration.world);
+        for (std::size_t p = 0; p < 2; ++p) out.region_drift[p] = stats.region_peak(p);
+      });
+  if (!out.run.error.empty())
+    throw std::runtime_error("open-ground calibration on " + config.calibration.world + ": " + out.run.error);
   return out;
 }
 
@@ -283,8 +288,8 @@ void use_calibration_file(ExperimentConfig& config, control::Strategy strategy, 
 }
 
 TrialResult run_trial_through_dds(const ExperimentConfig& config, const TrialSpec& trial,
-                                  const std::string& snake_launch, const std::string& output_dir,
-                                  const std::string& ns, bool record) {
+                                  const std::string& snake_launch, const std::string& output_dir, const std::string& ns,
+                                  bool record) {
   const auto t0 = std::chrono::steady_clock::now();
   TrialResult result;
   result.spec = trial;
@@ -293,8 +298,15 @@ TrialResult run_trial_through_dds(const ExperimentConfig& config, const TrialSpe
     return result;
   }
   fs::create_directories(output_dir);
-  std::vector<std::string> args = {snake_launch, config.launch_file, "--duration", std::to_string(config.duration),
-                                   "--output", output_dir, "--no-plots", "--namespace", ns};
+  std::vector<std::string> args = {snake_launch,
+                                   config.launch_file,
+                                   "--duration",
+                                   std::to_string(config.duration),
+                                   "--output",
+                                   output_dir,
+                                   "--no-plots",
+                                   "--namespace",
+                                   ns};
   if (!record) args.insert(args.end(), {"--no-bag", "--no-video"});
   for (const auto& [node, overrides] : trial_overrides(config, trial))
     for (const auto& o : overrides) args.insert(args.end(), {"-p", node + ":" + o});
@@ -320,8 +332,10 @@ TrialResult run_trial_through_dds(const ExperimentConfig& config, const TrialSpe
     if (s.t > config.duration + 1e-9) break;  // the launch stops a little after the duration
     result.trajectory.push_back(s);
   }
-  if (result.trajectory.empty()) result.error = "no ground truth in " + (run_dir / "ground_truth.csv").string();
-  else result.sim_seconds = result.trajectory.back().t;
+  if (result.trajectory.empty())
+    result.error = "no ground truth in " + (run_dir / "ground_truth.csv").string();
+  else
+    result.sim_seconds = result.trajectory.back().t;
   result.metrics = trial_metrics(result.trajectory, config.jam, config.duration);
   return result;
 }

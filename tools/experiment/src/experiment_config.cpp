@@ -17,8 +17,9 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   const Reader r{path};
   const YAML::Node x = root["experiment"];
   if (!x || !x.IsMap()) throw ExperimentConfigError(path + ": expected a top-level 'experiment:' map");
-  r.only(x, "experiment", {"name", "launch", "overrides", "duration", "strategies", "poses", "pose_seed", "trials",
-                           "trial_seed", "perturbation", "jam", "sample_period", "calibration", "schedule"});
+  r.only(x, "experiment",
+         {"name", "launch", "overrides", "duration", "strategies", "poses", "pose_seed", "trials", "trial_seed",
+          "perturbation", "jam", "sample_period", "calibration", "schedule"});
   ExperimentConfig c;
   c.file = path;
   if (!x["name"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.name' is required");
@@ -32,7 +33,8 @@ ExperimentConfig load_experiment_config(const std::string& path) {
     if (!o.IsMap()) r.fail(o, "experiment.overrides", "expected a map of node name -> list of 'key:=value'");
     for (const auto& e : o) {
       const std::string node = e.first.Scalar();
-      if (!c.launch.node_named(node)) r.fail(e.first, "experiment.overrides." + node, "no node '" + node + "' in " + c.launch_file);
+      if (!c.launch.node_named(node))
+        r.fail(e.first, "experiment.overrides." + node, "no node '" + node + "' in " + c.launch_file);
       for (const auto& v : r.strings(e.second, "experiment.overrides." + node)) {
         if (v.find(":=") == std::string::npos)
           r.fail(e.second, "experiment.overrides." + node, "expected 'key:=value', got '" + v + "'");
@@ -47,19 +49,26 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   if (!x["strategies"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.strategies' is required");
   for (const auto& s : x["strategies"]) {
     const auto strategy = control::strategy_from_string(r.string(s, "experiment.strategies"));
-    if (!strategy) r.fail(s, "experiment.strategies", "expected " + std::string(control::strategy_names()) + ", got '" + s.Scalar() + "'");
+    if (!strategy)
+      r.fail(s, "experiment.strategies",
+             "expected " + std::string(control::strategy_names()) + ", got '" + s.Scalar() + "'");
     c.strategies.push_back(*strategy);
   }
   if (c.strategies.empty()) r.fail(x["strategies"], "experiment.strategies", "expected at least one strategy");
   if (x["poses"]) c.poses = static_cast<int>(r.integer(x["poses"], "experiment.poses", 1, 1000));
-  if (x["pose_seed"]) c.pose_seed = static_cast<std::uint64_t>(r.integer(x["pose_seed"], "experiment.pose_seed", 1, 4000000000LL));
+  if (x["pose_seed"])
+    c.pose_seed = static_cast<std::uint64_t>(r.integer(x["pose_seed"], "experiment.pose_seed", 1, 4000000000LL));
   if (x["trials"]) c.trials = static_cast<int>(r.integer(x["trials"], "experiment.trials", 1, 1000));
-  if (x["trial_seed"]) c.trial_seed = static_cast<std::uint64_t>(r.integer(x["trial_seed"], "experiment.trial_seed", 1, 4000000000LL));
+  if (x["trial_seed"])
+    c.trial_seed = static_cast<std::uint64_t>(r.integer(x["trial_seed"], "experiment.trial_seed", 1, 4000000000LL));
   if (const auto p = x["perturbation"]) {
     r.only(p, "experiment.perturbation", {"pose_jitter", "angle_noise", "torque_noise"});
-    if (p["pose_jitter"]) c.perturbation.pose_jitter = r.number(p["pose_jitter"], "experiment.perturbation.pose_jitter", 0, 1);
-    if (p["angle_noise"]) c.perturbation.angle_noise = r.number(p["angle_noise"], "experiment.perturbation.angle_noise", 0, 1);
-    if (p["torque_noise"]) c.perturbation.torque_noise = r.number(p["torque_noise"], "experiment.perturbation.torque_noise", 0, 100);
+    if (p["pose_jitter"])
+      c.perturbation.pose_jitter = r.number(p["pose_jitter"], "experiment.perturbation.pose_jitter", 0, 1);
+    if (p["angle_noise"])
+      c.perturbation.angle_noise = r.number(p["angle_noise"], "experiment.perturbation.angle_noise", 0, 1);
+    if (p["torque_noise"])
+      c.perturbation.torque_noise = r.number(p["torque_noise"], "experiment.perturbation.torque_noise", 0, 100);
   }
   if (const auto j = x["jam"]) {
     r.only(j, "experiment.jam", {"window", "distance"});
@@ -110,8 +119,9 @@ std::vector<TrialSpec> trial_plan(const ExperimentConfig& config) {
         t.trial = trial;
         t.start_seed = config.pose_seed + static_cast<std::uint64_t>(pose);
         // Distinct per (pose, trial), shared by the strategies (common random numbers).
-        t.noise_seed = config.trial_seed * std::uint64_t{1000003} + static_cast<std::uint64_t>(pose) * std::uint64_t{1009} +
-                       static_cast<std::uint64_t>(trial) + std::uint64_t{1};
+        t.noise_seed = config.trial_seed * std::uint64_t{1000003} +
+                       static_cast<std::uint64_t>(pose) * std::uint64_t{1009} + static_cast<std::uint64_t>(trial) +
+                       std::uint64_t{1};
         plan.push_back(t);
       }
   return plan;
@@ -133,7 +143,7 @@ std::map<std::string, std::vector<std::string>> trial_overrides(const Experiment
   sim.push_back("ground_truth_period:=" + number(config.sample_period));
   sim.push_back("mode:=lockstep");
   out[config.launch.node_running("snake_controller")->name].push_back("strategy:=" +
-                                                                       std::string(control::to_string(trial.strategy)));
+                                                                      std::string(control::to_string(trial.strategy)));
   return out;
 }
 

@@ -96,20 +96,21 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
   csv << "index,strategy,pose,trial,start_seed,noise_seed,start_x,start_y,start_heading,displacement,mean_velocity,"
          "path_length,jams,jammed_time,mode_switches,time_nc,time_pdc,time_ndc,lateral_offset,dorsal_offset,"
          "absition_peak_lateral,absition_peak_dorsal,mean_amplitude_lateral,mean_amplitude_dorsal,"
-         "self_contact_time,self_contact_episodes,lift_time,roll_peak,roll_mean,amplitude_peak,heading_change,roll_travel,rejected_commands,"
+         "self_contact_time,self_contact_episodes,lift_time,roll_peak,roll_mean,amplitude_peak,heading_change,roll_"
+         "travel,rejected_commands,"
          "sim_seconds,error\n";
   csv << std::setprecision(9);
   for (const auto& r : results) {
-    csv << r.spec.index << "," << control::to_string(r.spec.strategy) << "," << r.spec.pose << "," << r.spec.trial << ","
-        << r.spec.start_seed << "," << r.spec.noise_seed << "," << r.start_x << "," << r.start_y << "," << r.start_heading
-        << "," << r.metrics.displacement << "," << r.metrics.mean_velocity << "," << r.metrics.path_length << ","
-        << r.metrics.jams << "," << r.metrics.jammed_time << "," << r.mode_switches << "," << r.mode_time[0] << ","
-        << r.mode_time[1] << "," << r.mode_time[2] << "," << r.lateral_offset << "," << r.dorsal_offset << ","
-        << r.absition_peak[0] << "," << r.absition_peak[1] << "," << r.mean_amplitude[0] << "," << r.mean_amplitude[1] << ","
-        << r.self_contact_time << "," << r.body.self_contact_episodes << "," << r.body.lift_time << ","
-        << r.body.roll_peak << "," << r.body.roll_mean << "," << r.body.amplitude_peak << "," << r.body.heading_change
-        << "," << r.body.roll_travel << ","
-        << r.rejected_commands << "," << r.sim_seconds << "," << nlohmann::json(r.error).dump() << "\n";  // JSON-quoted
+    csv << r.spec.index << "," << control::to_string(r.spec.strategy) << "," << r.spec.pose << "," << r.spec.trial
+        << "," << r.spec.start_seed << "," << r.spec.noise_seed << "," << r.start_x << "," << r.start_y << ","
+        << r.start_heading << "," << r.metrics.displacement << "," << r.metrics.mean_velocity << ","
+        << r.metrics.path_length << "," << r.metrics.jams << "," << r.metrics.jammed_time << "," << r.mode_switches
+        << "," << r.mode_time[0] << "," << r.mode_time[1] << "," << r.mode_time[2] << "," << r.lateral_offset << ","
+        << r.dorsal_offset << "," << r.absition_peak[0] << "," << r.absition_peak[1] << "," << r.mean_amplitude[0]
+        << "," << r.mean_amplitude[1] << "," << r.self_contact_time << "," << r.body.self_contact_episodes << ","
+        << r.body.lift_time << "," << r.body.roll_peak << "," << r.body.roll_mean << "," << r.body.amplitude_peak << ","
+        << r.body.heading_change << "," << r.body.roll_travel << "," << r.rejected_commands << "," << r.sim_seconds
+        << "," << nlohmann::json(r.error).dump() << "\n";  // JSON-quoted
     std::ofstream traj(fs::path(dir) / "trajectories" / (trial_label(r.spec) + ".csv"));
     const bool amplitude = r.amplitude_trace.size() == r.trajectory.size();
     traj << std::setprecision(17) << (amplitude ? "t,cx,cy,cz,a_lateral\n" : "t,cx,cy,cz\n");
@@ -187,19 +188,21 @@ void write_timing(const std::string& dir, const std::vector<TrialResult>& result
 std::string summary_table(const std::vector<StrategySummary>& summaries) {
   std::ostringstream s;
   char line[256];
-  std::snprintf(line, sizeof(line), "%-9s %6s %12s %12s %9s %6s %7s %6s %6s %6s %8s %6s %6s %7s %6s %7s %6s  per-pose mean velocity [cm/s]\n",
-                "strategy", "trials", "v mean[cm/s]", "v std[cm/s]", "switches", "jams", "jam[s]", "NC", "PDC", "NDC",
-                "|Aint|pk", "A mean", "A pk", "self[s]", "self#", "lift[s]", "roll");
+  std::snprintf(
+      line, sizeof(line),
+      "%-9s %6s %12s %12s %9s %6s %7s %6s %6s %6s %8s %6s %6s %7s %6s %7s %6s  per-pose mean velocity [cm/s]\n",
+      "strategy", "trials", "v mean[cm/s]", "v std[cm/s]", "switches", "jams", "jam[s]", "NC", "PDC", "NDC", "|Aint|pk",
+      "A mean", "A pk", "self[s]", "self#", "lift[s]", "roll");
   s << line;
   for (const auto& x : summaries) {
     if (x.trials == 0 && x.failed == 0) continue;  // not in this run (--only)
-    std::snprintf(line, sizeof(line),
-                  "%-9s %6d %12.2f %12.2f %9.1f %6.1f %7.1f %5.0f%% %5.0f%% %5.0f%% %8.2f %6.2f %6.2f %7.1f %6.1f %7.1f %6.2f ",
-                  std::string(control::to_string(x.strategy)).c_str(), x.trials, 100 * x.mean_velocity,
-                  100 * x.std_velocity, x.mean_mode_switches, x.mean_jams, x.mean_jammed_time, 100 * x.mode_fraction[0],
-                  100 * x.mode_fraction[1], 100 * x.mode_fraction[2], x.mean_absition_peak[0], x.mean_amplitude[0],
-                  x.mean_amplitude_peak, x.mean_self_contact_time, x.mean_self_contact_episodes, x.mean_lift_time,
-                  x.mean_roll_peak);
+    std::snprintf(
+        line, sizeof(line),
+        "%-9s %6d %12.2f %12.2f %9.1f %6.1f %7.1f %5.0f%% %5.0f%% %5.0f%% %8.2f %6.2f %6.2f %7.1f %6.1f %7.1f %6.2f ",
+        std::string(control::to_string(x.strategy)).c_str(), x.trials, 100 * x.mean_velocity, 100 * x.std_velocity,
+        x.mean_mode_switches, x.mean_jams, x.mean_jammed_time, 100 * x.mode_fraction[0], 100 * x.mode_fraction[1],
+        100 * x.mode_fraction[2], x.mean_absition_peak[0], x.mean_amplitude[0], x.mean_amplitude_peak,
+        x.mean_self_contact_time, x.mean_self_contact_episodes, x.mean_lift_time, x.mean_roll_peak);
     s << line;
     for (double v : x.pose_mean_velocity) {
       std::snprintf(line, sizeof(line), " %5.2f", 100 * v);

@@ -87,7 +87,8 @@ std::string study_identity(const ExperimentConfig& c, bool dds) {
   for (const auto& [node, list] : c.overrides) j["overrides"][node] = list;
   if (!c.schedule.empty()) {  // only then: the studies before schedules keep their identity
     j["schedule"] = ordered_json::array();
-    for (const auto& w : c.schedule) j["schedule"].push_back({{"time", w.time}, {"strategy", control::to_string(w.strategy)}});
+    for (const auto& w : c.schedule)
+      j["schedule"].push_back({{"time", w.time}, {"strategy", control::to_string(w.strategy)}});
   }
   return j.dump(2);
 }
@@ -117,7 +118,8 @@ void save_trial_record(const std::string& dir, const TrialResult& result) {
   const fs::path records = fs::path(dir) / "records";
   fs::create_directories(records);
   const fs::path file = records / (std::to_string(result.spec.index) + ".txt");
-  const fs::path part = records / ("." + std::to_string(result.spec.index) + "." + std::to_string(::getpid()) + ".part");
+  const fs::path part =
+      records / ("." + std::to_string(result.spec.index) + "." + std::to_string(::getpid()) + ".part");
   {
     std::ofstream out(part);
     out << encode_trial_record(result);
@@ -154,7 +156,8 @@ std::vector<TrialResult> merge_trial_records(const std::vector<std::string>& dir
     if (mine.empty()) throw StudyFolderError(dir + ": no study.json (not a snake_experiment folder)");
     if (identity.empty()) identity = mine;
     const std::string d = first_difference(ordered_json::parse(identity), ordered_json::parse(mine));
-    if (!d.empty()) throw StudyFolderError(dir + ": another study than " + dirs.front() + " (study.json key " + d + ")");
+    if (!d.empty())
+      throw StudyFolderError(dir + ": another study than " + dirs.front() + " (study.json key " + d + ")");
     for (auto& [index, r] : load_trial_records(dir)) {
       if (all.count(index)) {
         if (encode_trial_record(all[index]) != encode_trial_record(r))

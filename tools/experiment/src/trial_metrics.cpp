@@ -4,11 +4,12 @@
 
 namespace snake_dc::experiment {
 
-TrialMetrics trial_metrics(const std::vector<TrajectorySample>& trajectory, const JamCriterion& jam,
-                           double duration) {
+TrialMetrics trial_metrics(const std::vector<TrajectorySample>& trajectory, const JamCriterion& jam, double duration) {
   TrialMetrics m;
   if (trajectory.empty()) return m;
-  const auto planar = [](const TrajectorySample& a, const TrajectorySample& b) { return std::hypot(b.x - a.x, b.y - a.y); };
+  const auto planar = [](const TrajectorySample& a, const TrajectorySample& b) {
+    return std::hypot(b.x - a.x, b.y - a.y);
+  };
   m.displacement = planar(trajectory.front(), trajectory.back());
   m.mean_velocity = duration > 0 ? m.displacement / duration : 0.0;
   bool jammed = false;

@@ -56,7 +56,8 @@ void read_worker(FILE* in, const ExperimentConfig& config, const std::vector<Tri
       std::istringstream stream(record);
       TrialResult r;
       if (decode_trial_record(line.substr(0, line.size() - 1), stream, r)) {
-        const auto it = std::find_if(plan.begin(), plan.end(), [&](const TrialSpec& t) { return t.index == r.spec.index; });
+        const auto it =
+            std::find_if(plan.begin(), plan.end(), [&](const TrialSpec& t) { return t.index == r.spec.index; });
         if (it != plan.end()) {
           r.spec = *it;
           r.metrics = trial_metrics(r.trajectory, config.jam, config.duration);

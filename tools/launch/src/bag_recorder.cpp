@@ -62,7 +62,8 @@ std::string offered_qos(bool reliable, bool transient_local) {
 }  // namespace
 
 BagRecorder::BagRecorder(const std::string& path, std::vector<std::string> topics, const std::string& participant_name)
-    : discovery_(std::make_unique<Discovery>(*this)), wanted_(topics.begin(), topics.end()),
+    : discovery_(std::make_unique<Discovery>(*this)),
+      wanted_(topics.begin(), topics.end()),
       writer_(std::make_unique<bag::McapWriter>(path)) {
   participant_ = std::make_unique<DdsParticipant>(
       participant_name, ParticipantOptions{domain_id_from_environment(), true, discovery_.get()});
@@ -114,7 +115,8 @@ void BagRecorder::subscribe(const std::string& dds_topic, const std::string& dds
     channel->topic = ros_topic;
     channel->type = ros_type;
     const auto schema = writer_->add_schema(ros_type, "ros2msg", *definition);
-    channel->id = writer_->add_channel(schema, ros_topic, "cdr", {{"offered_qos_profiles", offered_qos(reliable, transient_local)}});
+    channel->id = writer_->add_channel(schema, ros_topic, "cdr",
+                                       {{"offered_qos_profiles", offered_qos(reliable, transient_local)}});
     channels_[dds_topic] = std::move(channel);
   }
   Channel* channel = channels_.at(dds_topic).get();  // stays: channels are never erased before finish()
@@ -165,7 +167,7 @@ void BagRecorder::finish() {
     stopping_ = true;
   }
   cv_.notify_all();
-  if (thread_.joinable()) thread_.join();  // it writes what was queued first
+  if (thread_.joinable()) thread_.join();     // it writes what was queued first
   for (auto& [topic, channel] : channels_) {  // outside the lock: a callback may be waiting for it
     channel->subscription.reset();
   }

@@ -19,9 +19,9 @@ LifecycleDriver::LifecycleDriver(runtime::DdsParticipant& participant, const std
                                  std::vector<RunningNode>& nodes)
     : nodes_(nodes), clients_(std::make_unique<Clients>()) {
   for (const auto& n : nodes_)
-    clients_->change_state.push_back(
-        n.local ? nullptr
-                : std::make_unique<ChangeStateClient>(participant, runtime::node_fqn(ns, n.spec.name) + "/change_state"));
+    clients_->change_state.push_back(n.local ? nullptr
+                                             : std::make_unique<ChangeStateClient>(
+                                                   participant, runtime::node_fqn(ns, n.spec.name) + "/change_state"));
 }
 
 LifecycleDriver::~LifecycleDriver() = default;
@@ -37,8 +37,8 @@ bool LifecycleDriver::transition(std::size_t index, runtime::Transition t) {
   lifecycle_msgs::srv::ChangeState_Request request;
   request.transition().id(static_cast<std::uint8_t>(t));
   // Configure may load a world; deactivation must not hold up shutdown (SIGTERM follows).
-  const auto timeout = t == runtime::Transition::kDeactivate ? std::chrono::milliseconds(5000)
-                                                             : std::chrono::milliseconds(120000);
+  const auto timeout =
+      t == runtime::Transition::kDeactivate ? std::chrono::milliseconds(5000) : std::chrono::milliseconds(120000);
   auto reply = client.call(request, timeout);
   if (!reply) std::cerr << "snake_launch: no reply from " << n.spec.name << " to " << runtime::label(t) << std::endl;
   return reply && reply->success();

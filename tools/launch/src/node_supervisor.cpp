@@ -88,8 +88,10 @@ std::string NodeSupervisor::errors_of(const RunningNode& n) {
 
 void NodeSupervisor::stop_all() {
   for (auto it = nodes_.rbegin(); it != nodes_.rend(); ++it) {
-    if (it->local) it->local->stop();
-    else if (it->pid > 0) kill(it->pid, SIGTERM);
+    if (it->local)
+      it->local->stop();
+    else if (it->pid > 0)
+      kill(it->pid, SIGTERM);
   }
   for (auto& n : nodes_) {
     if (n.pid <= 0) continue;

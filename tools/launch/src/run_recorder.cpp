@@ -131,7 +131,8 @@ void RunRecorder::on_ground_truth(const snake_msgs::msg::BodyState& m) {
   if (!ground_truth_header_) {
     ground_truth_ << "t,cx,cy,cz,vx,vy,contacts";
     for (std::size_t i = 0; i < m.link_poses().size(); ++i) ground_truth_ << ",x" << i << ",y" << i;
-    for (std::size_t i = 0; i < m.link_poses().size(); ++i) ground_truth_ << ",z" << i;  // after: readers of x, y keep their columns
+    for (std::size_t i = 0; i < m.link_poses().size(); ++i)
+      ground_truth_ << ",z" << i;  // after: readers of x, y keep their columns
     for (std::size_t i = 0; i < m.link_poses().size(); ++i) ground_truth_ << ",roll" << i;  // and after the heights
     ground_truth_ << "\n";
     ground_truth_header_ = true;

@@ -76,8 +76,9 @@ RunData load_run(const std::string& dir) {
   const std::size_t z0 = z_at == h.end() ? 0 : static_cast<std::size_t>(z_at - h.begin());
   const std::size_t links = ((z0 ? z0 : h.size()) - x0) / 2;
   for (const auto& r : gt) {
-    if (r.size() != h.size()) throw std::runtime_error("video: '" + gt_path + "': a row of " + std::to_string(r.size()) +
-                                                       " cells, header has " + std::to_string(h.size()));
+    if (r.size() != h.size())
+      throw std::runtime_error("video: '" + gt_path + "': a row of " + std::to_string(r.size()) +
+                               " cells, header has " + std::to_string(h.size()));
     BodyFrame f{std::stod(r[t]), std::stod(r[cx]), std::stod(r[cy]), {}};
     for (std::size_t i = 0; i < links; ++i)
       f.links.push_back({std::stod(r[x0 + 2 * i]), std::stod(r[x0 + 2 * i + 1]), z0 ? std::stod(r[z0 + i]) : 0.0});
@@ -86,8 +87,9 @@ RunData load_run(const std::string& dir) {
   if (run.body.empty()) throw std::runtime_error("video: '" + gt_path + "' has no rows");
   const std::string cs_path = dir + "/controller_state.csv";
   const auto cs = read_csv(cs_path, h);
-  const std::size_t ct = column(h, "t", cs_path), plane = column(h, "plane", cs_path), sl = column(h, "s_left", cs_path),
-                    sr = column(h, "s_right", cs_path), mode = column(h, "mode", cs_path);
+  const std::size_t ct = column(h, "t", cs_path), plane = column(h, "plane", cs_path),
+                    sl = column(h, "s_left", cs_path), sr = column(h, "s_right", cs_path),
+                    mode = column(h, "mode", cs_path);
   for (const auto& r : cs) {
     if (r.size() != h.size() || r[plane] != "lateral") continue;
     const double time = std::stod(r[ct]);
@@ -138,7 +140,10 @@ View fit(const RunData& run, int width, int height) {
   const double margin = 0.3, min_size = 1.2;
   double w = std::max(hi_x - lo_x + 2 * margin, min_size), h = std::max(hi_y - lo_y + 2 * margin, min_size);
   const double aspect = static_cast<double>(width) / height;
-  if (w / h < aspect) w = h * aspect; else h = w / aspect;
+  if (w / h < aspect)
+    w = h * aspect;
+  else
+    h = w / aspect;
   v.scale = width / w;
   v.x0 = 0.5 * (lo_x + hi_x) - w / 2;
   v.y0 = 0.5 * (lo_y + hi_y) - h / 2;
@@ -241,8 +246,9 @@ Image background(const RunData& run, const View& v, const VideoOptions& o) {
       for (std::size_t i = 0; i < 4; ++i) {  // the side faces, darker
         const auto& p = ab[i];
         const auto& q = ab[(i + 1) % 4];
-        c.polygon({corner(p[0], p[1], bottom), corner(q[0], q[1], bottom), corner(q[0], q[1], top), corner(p[0], p[1], top)},
-                  {90, 90, 98});
+        c.polygon(
+            {corner(p[0], p[1], bottom), corner(q[0], q[1], bottom), corner(q[0], q[1], top), corner(p[0], p[1], top)},
+            {90, 90, 98});
       }
       c.polygon({corner(-a, -b, top), corner(a, -b, top), corner(a, b, top), corner(-a, b, top)}, kObstacle);
     }
@@ -253,10 +259,11 @@ Image background(const RunData& run, const View& v, const VideoOptions& o) {
 void draw_frame(const RunData& run, const View& v, const Image& still, double t, Image& out) {
   out = still;
   Canvas c{out};
-  auto body = std::upper_bound(run.body.begin(), run.body.end(), t, [](double x, const BodyFrame& f) { return x < f.t; });
+  auto body =
+      std::upper_bound(run.body.begin(), run.body.end(), t, [](double x, const BodyFrame& f) { return x < f.t; });
   const BodyFrame& f = body == run.body.begin() ? run.body.front() : *(body - 1);
-  auto win = std::upper_bound(run.windows.begin(), run.windows.end(), t,
-                              [](double x, const auto& w) { return x < w.first; });
+  auto win =
+      std::upper_bound(run.windows.begin(), run.windows.end(), t, [](double x, const auto& w) { return x < w.first; });
   const std::vector<Window>* windows = win == run.windows.begin() ? nullptr : &(win - 1)->second;
   const std::size_t n = f.links.size();
   const double width = std::max(4.0, 0.051 * v.scale);  // the modules' diameter
@@ -294,9 +301,11 @@ int render_run_video(const std::string& run_dir, const VideoOptions& options) {
   const Image still = background(run, v, options);
   const std::string out = run_dir + "/run.mp4", log = run_dir + "/logs/ffmpeg.log";
   const std::string size = std::to_string(options.width) + "x" + std::to_string(options.height);
-  std::vector<std::string> argv = {options.ffmpeg, "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24",
-                                   "-s", size, "-r", std::to_string(options.fps), "-i", "-", "-c:v", "libx264",
-                                   "-preset", "veryfast", "-pix_fmt", "yuv420p", "-movflags", "+faststart", out};
+  std::vector<std::string> argv = {
+      options.ffmpeg, "-y",      "-loglevel", "error",      "-f",      "rawvideo",
+      "-pix_fmt",     "rgb24",   "-s",        size,         "-r",      std::to_string(options.fps),
+      "-i",           "-",       "-c:v",      "libx264",    "-preset", "veryfast",
+      "-pix_fmt",     "yuv420p", "-movflags", "+faststart", out};
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error("video: pipe() failed");
   const pid_t pid = ::fork();
@@ -320,7 +329,8 @@ int render_run_video(const std::string& run_dir, const VideoOptions& options) {
     ::close(fds[1]);
     throw std::runtime_error("video: cannot start " + options.ffmpeg);
   }
-  struct sigaction ignore {}, previous {};
+  struct sigaction ignore {
+  }, previous{};
   ignore.sa_handler = SIG_IGN;
   ::sigaction(SIGPIPE, &ignore, &previous);  // a dead ffmpeg is an error below, not a signal
   Image frame;

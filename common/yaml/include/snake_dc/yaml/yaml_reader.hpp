@@ -80,10 +80,14 @@ struct YamlReader {
     try {
       v = n.as<long long>();
     } catch (const YAML::Exception&) {
-      fail(n, key, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + text(n) + "'");
+      fail(
+          n, key,
+          "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + text(n) + "'");
     }
     if (v < lo || v > hi)
-      fail(n, key, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + text(n) + "'");
+      fail(
+          n, key,
+          "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + text(n) + "'");
     return v;
   }
   std::vector<std::string> strings(const YAML::Node& n, const std::string& key) const {

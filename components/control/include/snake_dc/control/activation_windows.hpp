@@ -13,15 +13,15 @@ namespace snake_dc::control {
 
 /// One window and the compliance state it carries along the body.
 struct Window {
-  std::uint32_t id = 0;          ///< unique per plane, increasing with birth order
-  std::int64_t node_index = 0;   ///< k: the head-side boundary is wave node k
-  double s_left = 0.0;           ///< head-side boundary, body lengths
-  double s_right = 0.0;          ///< tail-side boundary, body lengths
-  double amplitude = 0.0;        ///< desired amplitude A_d, rad
-  double rate = 0.0;             ///< dA_d/dt after the directional filter, rad/s
-  double force = 0.0;            ///< generalised force F = J^T tau_ext, N·m
-  double absition = 0.0;         ///< A_int, rad·s
-  double coverage = 0.0;         ///< mean weight over the plane's joints, 0..1
+  std::uint32_t id = 0;         ///< unique per plane, increasing with birth order
+  std::int64_t node_index = 0;  ///< k: the head-side boundary is wave node k
+  double s_left = 0.0;          ///< head-side boundary, body lengths
+  double s_right = 0.0;         ///< tail-side boundary, body lengths
+  double amplitude = 0.0;       ///< desired amplitude A_d, rad
+  double rate = 0.0;            ///< dA_d/dt after the directional filter, rad/s
+  double force = 0.0;           ///< generalised force F = J^T tau_ext, N·m
+  double absition = 0.0;        ///< A_int, rad·s
+  double coverage = 0.0;        ///< mean weight over the plane's joints, 0..1
   /// Fraction of a full window that lies on the body (coverage / window length, clamped to 1):
   /// weights the absition so windows entering or leaving, which carry no joints, do not drift.
   double presence = 0.0;
@@ -43,8 +43,7 @@ class ActivationWindows {
   /// Moves the windows to temporal phase tau (rad): windows that left are discarded, windows that
   /// entered are born with `nominal_amplitude`, zero rate, force and absition, and mode
   /// `initial` (the strategy's: a PDC-only window is PDC from birth). No allocation.
-  void update(double temporal_phase, double nominal_amplitude,
-              ComplianceMode initial = ComplianceMode::kNominal);
+  void update(double temporal_phase, double nominal_amplitude, ComplianceMode initial = ComplianceMode::kNominal);
 
   /// Removes every window (the next update() creates a fresh set).
   void clear() { count_ = 0; }

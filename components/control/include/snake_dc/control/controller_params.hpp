@@ -12,19 +12,19 @@ namespace snake_dc::control {
 
 /// Serpenoid wave of one plane: theta(s, t) = offset + A(s, t) sin(eta s - omega t + phase).
 struct GaitParams {
-  double amplitude = M_PI / 5.0;        ///< A0, nominal amplitude of every new window, rad
+  double amplitude = M_PI / 5.0;          ///< A0, nominal amplitude of every new window, rad
   double spatial_frequency = 2.0 * M_PI;  ///< eta, rad per body length (> 0)
-  double temporal_frequency = 1.5;      ///< omega, rad/s (sign sets the travel direction)
-  double offset = 0.0;                  ///< kappa, rad
-  double phase = 0.0;                   ///< phi, rad
+  double temporal_frequency = 1.5;        ///< omega, rad/s (sign sets the travel direction)
+  double offset = 0.0;                    ///< kappa, rad
+  double phase = 0.0;                     ///< phi, rad
 };
 
 /// Shape-based compliance and directional-compliance settings of one plane.
 struct PlaneParams {
   GaitParams gait;
-  double mass = 0.5;        ///< M of the amplitude admittance, N·m·s²/rad (> 0)
-  double damping = 3.0;     ///< B, N·m·s/rad (> 0)
-  double stiffness = 5.0;   ///< K, N·m/rad (> 0)
+  double mass = 0.5;             ///< M of the amplitude admittance, N·m·s²/rad (> 0)
+  double damping = 3.0;          ///< B, N·m·s/rad (> 0)
+  double stiffness = 5.0;        ///< K, N·m/rad (> 0)
   double torque_deadband = 0.0;  ///< |tau_ext| below this is ignored (soft deadband), N·m (>= 0)
   double amplitude_min = -1.5;   ///< lower clamp of a window's amplitude, rad
   double amplitude_max = 1.5;    ///< upper clamp of a window's amplitude, rad
@@ -39,11 +39,11 @@ struct PlaneParams {
 
 /// Everything the controller needs; validate() before constructing a controller.
 struct ControllerParams {
-  int module_count = 16;          ///< N >= 2, numbered from the head
-  bool planar = true;             ///< true: only the lateral plane moves, dorsal set points are 0
+  int module_count = 16;                      ///< N >= 2, numbered from the head
+  bool planar = true;                         ///< true: only the lateral plane moves, dorsal set points are 0
   Plane head_module_plane = Plane::kLateral;  ///< plane of module 0; planes then alternate
   Strategy strategy = Strategy::kDynamicalSystem;
-  double window_slope = 30.0;     ///< m, sigmoid slope of the activation windows, 1/body length (> 0)
+  double window_slope = 30.0;  ///< m, sigmoid slope of the activation windows, 1/body length (> 0)
   /// How far beyond the head and tail a window lives (so births and deaths are smooth), body lengths.
   double window_margin = 0.2;
   /// One window spanning the whole body for the whole run (the paper's Fig. 3: "control of the

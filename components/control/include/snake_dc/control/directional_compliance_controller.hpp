@@ -18,10 +18,10 @@ namespace snake_dc::control {
 
 /// Why step() did or did not advance the controller.
 enum class StepStatus {
-  kOk,                ///< integrated; set points updated
-  kRejectedSize,      ///< joint_angles or external_torque not of size module_count
-  kRejectedNonFinite, ///< a NaN or infinite angle or torque
-  kRejectedTime,      ///< time not finite, or earlier than the previous step
+  kOk,                 ///< integrated; set points updated
+  kRejectedSize,       ///< joint_angles or external_torque not of size module_count
+  kRejectedNonFinite,  ///< a NaN or infinite angle or torque
+  kRejectedTime,       ///< time not finite, or earlier than the previous step
 };
 
 class DirectionalComplianceController {
@@ -41,7 +41,9 @@ class DirectionalComplianceController {
   const ActivationWindows& windows(Plane plane) const { return planes_[index(plane)].windows; }
   /// The body regions of a plane, head to tail (region_count() of them; kept in both frames, used
   /// for the modes only in the "region" frame).
-  const BodyRegion& region(Plane plane, int r) const { return planes_[index(plane)].regions[static_cast<std::size_t>(r)]; }
+  const BodyRegion& region(Plane plane, int r) const {
+    return planes_[index(plane)].regions[static_cast<std::size_t>(r)];
+  }
   int region_count() const { return params_.region_count; }
   /// External torques after the deadband, as used by the admittance, N·m.
   const Eigen::VectorXd& used_torque() const { return used_torque_; }
@@ -90,12 +92,12 @@ class DirectionalComplianceController {
     std::vector<double> sin_spatial;   // sin(eta s + phi): sin(psi) = this cos(tau) - cos(..) sin(tau)
     std::vector<double> cos_spatial;
     std::vector<double> sigmoid_factor;  // exp(-m s), see ActivationWindows::weights_batch
-    std::vector<double> weights;       // joints x kMaxWindowsPerPlane, row-major
+    std::vector<double> weights;         // joints x kMaxWindowsPerPlane, row-major
     ActivationWindows windows;
     double temporal_phase = 0.0;
     double friction_offset = 0.0;
     FrictionCalibration calibration;
-    std::vector<int> joint_region;     // region of each joint of this plane
+    std::vector<int> joint_region;                     // region of each joint of this plane
     std::array<int, kMaxBodyRegions> region_joints{};  // joints per region
     std::array<BodyRegion, kMaxBodyRegions> regions{};
   };

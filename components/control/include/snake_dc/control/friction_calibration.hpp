@@ -10,7 +10,10 @@ class DirectionalComplianceController;
 /// Weighted running mean of amplitude deviations (rad); weights are window body coverage.
 class FrictionCalibration {
  public:
-  void reset() { weighted_sum_ = 0.0; weight_ = 0.0; }
+  void reset() {
+    weighted_sum_ = 0.0;
+    weight_ = 0.0;
+  }
   /// Adds one window-step sample: deviation A_d - A0 (rad) with weight >= 0.
   void add(double deviation, double weight) {
     weighted_sum_ += weight * deviation;

@@ -12,13 +12,9 @@ inline double wave_phase(double eta, double s, double temporal_phase, double phi
 }
 
 /// Joint angle theta = kappa + A sin(psi), rad.
-inline double serpenoid_angle(double kappa, double amplitude, double psi) {
-  return kappa + amplitude * std::sin(psi);
-}
+inline double serpenoid_angle(double kappa, double amplitude, double psi) { return kappa + amplitude * std::sin(psi); }
 
 /// d theta_i / d A_j = w_j(s_i) sin(psi_i): the shape Jacobian entry of joint i and window j.
-inline double amplitude_jacobian(double window_weight, double psi) {
-  return window_weight * std::sin(psi);
-}
+inline double amplitude_jacobian(double window_weight, double psi) { return window_weight * std::sin(psi); }
 
 }  // namespace snake_dc::control

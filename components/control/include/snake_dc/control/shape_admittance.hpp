@@ -22,8 +22,7 @@ struct AmplitudeState {
 /// directional filter of `mode` on the new rate (a filtered-out rate is held at zero, so the
 /// window does not accumulate acceleration against the filter) and the amplitude clamped to
 /// [amplitude_min, amplitude_max] (the rate is zeroed at a clamp).
-AmplitudeState admittance_step(const AdmittanceGains& gains, double nominal_amplitude,
-                               double force, double dt, ComplianceMode mode,
-                               AmplitudeState state, double amplitude_min, double amplitude_max);
+AmplitudeState admittance_step(const AdmittanceGains& gains, double nominal_amplitude, double force, double dt,
+                               ComplianceMode mode, AmplitudeState state, double amplitude_min, double amplitude_max);
 
 }  // namespace snake_dc::control

@@ -25,11 +25,11 @@
 namespace snake_dc::control {
 
 struct TeleopParams {
-  double max_linear = 0.05;   ///< |linear.x| and |linear.y| that run the gait at its full omega, m/s (> 0)
-  double max_angular = 0.5;   ///< |angular.z| of the full offset or turn-in-place omega, rad/s (> 0)
-  double max_offset = 0.3;    ///< steering offset at full angular.z, rad (>= 0)
-  double timeout = 0.5;       ///< no command this long: slow to a stop, s (> 0)
-  double ramp_time = 1.0;     ///< s from a standstill to full speed and back (> 0)
+  double max_linear = 0.05;  ///< |linear.x| and |linear.y| that run the gait at its full omega, m/s (> 0)
+  double max_angular = 0.5;  ///< |angular.z| of the full offset or turn-in-place omega, rad/s (> 0)
+  double max_offset = 0.3;   ///< steering offset at full angular.z, rad (>= 0)
+  double timeout = 0.5;      ///< no command this long: slow to a stop, s (> 0)
+  double ramp_time = 1.0;    ///< s from a standstill to full speed and back (> 0)
 };
 
 /// The planar part of a Twist that teleop reads, m/s and rad/s.
@@ -78,9 +78,9 @@ class Teleop {
 
   /// The motion running now and the ramps' state (for ControllerState and tests).
   TeleopMotion motion() const { return motion_; }
-  double speed_fraction() const { return speed_; }      ///< signed omega / the gait's, -1..1
+  double speed_fraction() const { return speed_; }       ///< signed omega / the gait's, -1..1
   double amplitude_fraction() const { return engage_; }  ///< amplitude / the gait's, 0..1
-  double offset() const { return offset_; }             ///< steering offset, rad
+  double offset() const { return offset_; }              ///< steering offset, rad
   /// Whether the deadman has stopped the motion (no command for timeout).
   bool timed_out(double time) const { return time - last_command_ > params_.timeout; }
 

@@ -20,10 +20,10 @@ enum class ComplianceMode : std::uint8_t {
 
 /// How windows choose their mode: fixed, or switched by the absition dynamical system.
 enum class Strategy : std::uint8_t {
-  kNominal,           ///< "nc": always NC
-  kPositive,          ///< "pdc": always PDC
-  kNegative,          ///< "ndc": always NDC
-  kDynamicalSystem,   ///< "ds": NC/PDC/NDC per window from the absition, with hysteresis
+  kNominal,          ///< "nc": always NC
+  kPositive,         ///< "pdc": always PDC
+  kNegative,         ///< "ndc": always NDC
+  kDynamicalSystem,  ///< "ds": NC/PDC/NDC per window from the absition, with hysteresis
   /// "ds_pdc" (beyond the paper): the same switch with PDC as the resting mode instead of NC:
   /// PDC until the absition passes the upper threshold, NDC until it is back, then PDC again.
   kDynamicalSystemPdc,

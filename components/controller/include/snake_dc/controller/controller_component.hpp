@@ -49,8 +49,8 @@
 /// holding when joint states stop; the lifecycle worker runs the transitions.
 
 #include <atomic>
-#include <memory>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -79,7 +79,7 @@ struct ControllerSetup {
   control::TeleopParams teleop;
   /// The gaits cmd_vel's linear.y and turn in place run (absent when planar).
   std::optional<control::NamedGait> sidewind_gait, turn_gait;
-  control::JoyMapping joy;                ///< joy_file's mapping
+  control::JoyMapping joy;                           ///< joy_file's mapping
   double lateral_offset = 0.0, dorsal_offset = 0.0;  ///< read from the file for "file", rad
   /// Per-region offsets from the file (empty: the plane's offset for every region), rad.
   std::vector<double> lateral_region_offsets, dorsal_region_offsets;

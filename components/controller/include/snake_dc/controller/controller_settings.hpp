@@ -12,16 +12,16 @@ namespace snake_dc::controller {
 /// Everything the controller's parameters set: the core's parameters and the component's own.
 struct ControllerSettings {
   control::ControllerParams core;
-  std::string friction_calibration = "startup";  ///< none | startup | file
-  double calibration_cycles = 3.0;               ///< gait cycles measured at startup
-  std::string calibration_file;  ///< friction offsets YAML: read for "file", written after "startup"
-  double state_timeout = 0.1;    ///< no joint state this long -> holding, s (wall clock)
-  double max_stamp_step = 1.0;   ///< largest forward jump of joint-state stamps taken, s
-  std::string gait;              ///< a gait of gait_file by name ("": the plane parameters as given)
+  std::string friction_calibration = "startup";    ///< none | startup | file
+  double calibration_cycles = 3.0;                 ///< gait cycles measured at startup
+  std::string calibration_file;                    ///< friction offsets YAML: read for "file", written after "startup"
+  double state_timeout = 0.1;                      ///< no joint state this long -> holding, s (wall clock)
+  double max_stamp_step = 1.0;                     ///< largest forward jump of joint-state stamps taken, s
+  std::string gait;                                ///< a gait of gait_file by name ("": the plane parameters as given)
   std::string gait_file = "gaits/sea_snake.yaml";  ///< the gait library
-  control::TeleopParams teleop;  ///< cmd_vel limits, deadman and ramps
-  std::string sidewind_gait = "sidewinding";        ///< what linear.y runs
-  std::string turn_gait = "differential_turning";   ///< what angular.z runs at linear.x = 0
+  control::TeleopParams teleop;                    ///< cmd_vel limits, deadman and ramps
+  std::string sidewind_gait = "sidewinding";       ///< what linear.y runs
+  std::string turn_gait = "differential_turning";  ///< what angular.z runs at linear.x = 0
   std::string joy_file = "teleop/joy_logitech_dual_action.yaml";  ///< joystick axes -> cmd_vel
 };
 

@@ -40,7 +40,6 @@ struct ParticipantOptions {
   eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;  ///< discovery callbacks
 };
 
-
 /// Owns a DomainParticipant and the topics and types registered on it.
 class DdsParticipant {
  public:
@@ -71,7 +70,6 @@ class DdsParticipant {
   eprosima::fastdds::dds::Topic* topic(const std::string& dds_name, const TypeFactory& factory);
 
  private:
-
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   std::unique_ptr<RosDiscoveryInfo> discovery_info_;
   std::mutex mutex_;

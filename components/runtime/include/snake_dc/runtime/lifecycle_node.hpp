@@ -34,7 +34,7 @@
 namespace snake_dc::runtime {
 
 class LifecycleEndpoints;  // DDS side: services and transition events (lifecycle_node.cpp)
-class ParameterServices;  // DDS side of the parameters (parameter_services.hpp)
+class ParameterServices;   // DDS side of the parameters (parameter_services.hpp)
 class SimClock;
 
 class LifecycleNode {
@@ -118,9 +118,7 @@ class LifecycleNode {
   }
   /// Changes of changes_live() parameters while inactive or active (already checked against
   /// their declarations): apply them now, or return why not (then nothing is applied).
-  virtual std::string on_live_parameters(const std::map<std::string, ParameterValue>& /*changes*/) {
-    return {};
-  }
+  virtual std::string on_live_parameters(const std::map<std::string, ParameterValue>& /*changes*/) { return {}; }
   /// Put the hardware in a safe state; SUCCESS -> unconfigured, otherwise finalized.
   virtual CallbackReturn on_error(State /*previous*/) { return CallbackReturn::kSuccess; }
   /// Starts serving change_state requests (those that came earlier wait). Every concrete
@@ -137,8 +135,7 @@ class LifecycleNode {
  private:
   friend class LifecycleEndpoints;
   void worker_loop();
-  void enqueue_change_state(std::uint8_t id, std::string label,
-                            std::function<void(bool)> done);
+  void enqueue_change_state(std::uint8_t id, std::string label, std::function<void(bool)> done);
 
   Options options_;
   std::string ns_;

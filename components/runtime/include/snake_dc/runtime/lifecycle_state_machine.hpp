@@ -36,12 +36,24 @@ enum class Transition : std::uint8_t {
   kInactiveShutdown = 6,
   kActiveShutdown = 7,
   kDestroy = 8,
-  kOnConfigureSuccess = 10, kOnConfigureFailure = 11, kOnConfigureError = 12,
-  kOnCleanupSuccess = 20, kOnCleanupFailure = 21, kOnCleanupError = 22,
-  kOnActivateSuccess = 30, kOnActivateFailure = 31, kOnActivateError = 32,
-  kOnDeactivateSuccess = 40, kOnDeactivateFailure = 41, kOnDeactivateError = 42,
-  kOnShutdownSuccess = 50, kOnShutdownFailure = 51, kOnShutdownError = 52,
-  kOnErrorSuccess = 60, kOnErrorFailure = 61, kOnErrorError = 62,
+  kOnConfigureSuccess = 10,
+  kOnConfigureFailure = 11,
+  kOnConfigureError = 12,
+  kOnCleanupSuccess = 20,
+  kOnCleanupFailure = 21,
+  kOnCleanupError = 22,
+  kOnActivateSuccess = 30,
+  kOnActivateFailure = 31,
+  kOnActivateError = 32,
+  kOnDeactivateSuccess = 40,
+  kOnDeactivateFailure = 41,
+  kOnDeactivateError = 42,
+  kOnShutdownSuccess = 50,
+  kOnShutdownFailure = 51,
+  kOnShutdownError = 52,
+  kOnErrorSuccess = 60,
+  kOnErrorFailure = 61,
+  kOnErrorError = 62,
 };
 
 /// What a lifecycle callback returns (rclcpp_lifecycle's CallbackReturn).
@@ -70,18 +82,18 @@ std::vector<TransitionDescription> transition_graph();
 
 /// Result of asking for a transition.
 struct TransitionResult {
-  bool accepted = false;   ///< false: not valid from the current state, nothing happened
+  bool accepted = false;  ///< false: not valid from the current state, nothing happened
   State final_state = State::kUnknown;
   CallbackReturn callback_return = CallbackReturn::kSuccess;  ///< of the main callback
-  std::string error;       ///< why it was not accepted, or what the callback threw
+  std::string error;                                          ///< why it was not accepted, or what the callback threw
 };
 
 /// The state machine with the node's callbacks.
 class LifecycleStateMachine {
  public:
   struct Callbacks {
-    std::function<CallbackReturn(State previous)> on_configure, on_cleanup, on_activate,
-        on_deactivate, on_shutdown, on_error;
+    std::function<CallbackReturn(State previous)> on_configure, on_cleanup, on_activate, on_deactivate, on_shutdown,
+        on_error;
   };
   /// Called for each edge taken: the public one into the transition state, then the
   /// callback-result one into the goal.

@@ -50,8 +50,8 @@ rcl_interfaces::msg::ListParametersResult list_parameters(const ParameterDeclara
 /// The value to store for a requested change in state `state`, or nullopt with `why` set to the
 /// reason it is refused (undeclared, wrong type, out of range, read-only now, not settable).
 std::optional<ParameterValue> accept_parameter_change(const ParameterDeclarations& declarations,
-                                                      const rcl_interfaces::msg::Parameter& change,
-                                                      State state, std::string& why);
+                                                      const rcl_interfaces::msg::Parameter& change, State state,
+                                                      std::string& why);
 
 /// The DDS side: the six services and /parameter_events of one node.
 class ParameterServices {

@@ -98,8 +98,7 @@ class ParameterTable {
   void apply_live(const std::map<std::string, ParameterValue>& changes, Settings& settings) const {
     for (const auto& [name, value] : changes) {
       const Entry* e = find(name);
-      if (!e || !e->descriptor.live)
-        throw std::invalid_argument("parameter '" + name + "' does not change live");
+      if (!e || !e->descriptor.live) throw std::invalid_argument("parameter '" + name + "' does not change live");
       e->set(settings, value);
     }
   }
@@ -120,32 +119,45 @@ class ParameterTable {
 
   template <class T>
   static constexpr ParameterType type_of() {
-    if constexpr (std::is_same_v<T, bool>) return ParameterType::kBool;
-    else if constexpr (std::is_integral_v<T>) return ParameterType::kInteger;
+    if constexpr (std::is_same_v<T, bool>)
+      return ParameterType::kBool;
+    else if constexpr (std::is_integral_v<T>)
+      return ParameterType::kInteger;
     else if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::optional<double>>)
       return ParameterType::kDouble;
-    else if constexpr (std::is_same_v<T, std::string>) return ParameterType::kString;
-    else if constexpr (std::is_same_v<T, std::vector<double>>) return ParameterType::kDoubleArray;
-    else if constexpr (std::is_same_v<T, std::vector<std::string>>) return ParameterType::kStringArray;
-    else static_assert(sizeof(T) == 0, "parameter table: unsupported member type (use add_enum for enums)");
+    else if constexpr (std::is_same_v<T, std::string>)
+      return ParameterType::kString;
+    else if constexpr (std::is_same_v<T, std::vector<double>>)
+      return ParameterType::kDoubleArray;
+    else if constexpr (std::is_same_v<T, std::vector<std::string>>)
+      return ParameterType::kStringArray;
+    else
+      static_assert(sizeof(T) == 0, "parameter table: unsupported member type (use add_enum for enums)");
   }
 
   template <class T>
   static ParameterValue to_value(const T& member) {
-    if constexpr (std::is_same_v<T, bool>) return member;
-    else if constexpr (std::is_integral_v<T>) return static_cast<std::int64_t>(member);
-    else if constexpr (std::is_same_v<T, std::optional<double>>) return member ? *member : NAN;
-    else return member;
+    if constexpr (std::is_same_v<T, bool>)
+      return member;
+    else if constexpr (std::is_integral_v<T>)
+      return static_cast<std::int64_t>(member);
+    else if constexpr (std::is_same_v<T, std::optional<double>>)
+      return member ? *member : NAN;
+    else
+      return member;
   }
 
   template <class T>
   static void from_value(const ParameterValue& v, T& member) {
-    if constexpr (std::is_same_v<T, bool>) member = std::get<bool>(v);
-    else if constexpr (std::is_integral_v<T>) member = static_cast<T>(std::get<std::int64_t>(v));
+    if constexpr (std::is_same_v<T, bool>)
+      member = std::get<bool>(v);
+    else if constexpr (std::is_integral_v<T>)
+      member = static_cast<T>(std::get<std::int64_t>(v));
     else if constexpr (std::is_same_v<T, std::optional<double>>) {
       const double x = std::get<double>(v);
       member = std::isnan(x) ? std::nullopt : std::optional<double>(x);
-    } else member = std::get<T>(v);
+    } else
+      member = std::get<T>(v);
   }
 
   std::deque<Entry> entries_;

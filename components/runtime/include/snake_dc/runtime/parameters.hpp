@@ -18,32 +18,51 @@ enum class ParameterType { kBool, kInteger, kDouble, kString, kDoubleArray, kStr
 /// "bool", "integer", "double", "string", "double array", "string array".
 std::string to_string(ParameterType type);
 
-using ParameterValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>,
-                                    std::vector<std::string>>;
+using ParameterValue =
+    std::variant<bool, std::int64_t, double, std::string, std::vector<double>, std::vector<std::string>>;
 /// YAML-like text of a value ("0.5", "[1, 2]", "ds").
 std::string to_string(const ParameterValue& value);
 
 /// What a component accepts for one parameter.
 struct ParameterDescriptor {
-  std::string name;                           ///< dotted: "lateral.stiffness"
+  std::string name;  ///< dotted: "lateral.stiffness"
   ParameterType type = ParameterType::kDouble;
   std::optional<ParameterValue> default_value;  ///< nullopt: required
-  std::string description;                    ///< with units
-  std::optional<double> min;                  ///< inclusive, numbers (and array elements)
+  std::string description;                      ///< with units
+  std::optional<double> min;                    ///< inclusive, numbers (and array elements)
   std::optional<double> max;
-  std::vector<std::string> choices;           ///< allowed strings, when not empty
-  bool live = false;  ///< may change while configured (set_parameters); otherwise read at configure
+  std::vector<std::string> choices;  ///< allowed strings, when not empty
+  bool live = false;                 ///< may change while configured (set_parameters); otherwise read at configure
 
   /// Bounds: [lo, hi], >= lo, <= hi (numbers, and every element of a double array).
-  ParameterDescriptor& range(double lo, double hi) { min = lo; max = hi; return *this; }
-  ParameterDescriptor& at_least(double lo) { min = lo; return *this; }
-  ParameterDescriptor& at_most(double hi) { max = hi; return *this; }
+  ParameterDescriptor& range(double lo, double hi) {
+    min = lo;
+    max = hi;
+    return *this;
+  }
+  ParameterDescriptor& at_least(double lo) {
+    min = lo;
+    return *this;
+  }
+  ParameterDescriptor& at_most(double hi) {
+    max = hi;
+    return *this;
+  }
   /// The allowed values of a string.
-  ParameterDescriptor& one_of(std::vector<std::string> allowed) { choices = std::move(allowed); return *this; }
+  ParameterDescriptor& one_of(std::vector<std::string> allowed) {
+    choices = std::move(allowed);
+    return *this;
+  }
   /// May change while the node is inactive or active (the component applies it at once).
-  ParameterDescriptor& changes_live() { live = true; return *this; }
+  ParameterDescriptor& changes_live() {
+    live = true;
+    return *this;
+  }
   /// No default: the parameter must be given.
-  ParameterDescriptor& required() { default_value.reset(); return *this; }
+  ParameterDescriptor& required() {
+    default_value.reset();
+    return *this;
+  }
 };
 
 /// A component's declared parameters.
@@ -103,9 +122,8 @@ class Parameters {
   /// Reads `files` in order (later files and then overrides win) for node `node_fqn`
   /// ("/snake/controller"; entries "/**", "controller" and "/snake/controller" apply), checks them
   /// against the declarations and fills in defaults. Throws ParameterError with every issue.
-  static Parameters load(const ParameterDeclarations& declarations,
-                         const std::vector<std::string>& files, const std::string& node_fqn,
-                         const std::vector<std::string>& overrides = {});
+  static Parameters load(const ParameterDeclarations& declarations, const std::vector<std::string>& files,
+                         const std::string& node_fqn, const std::vector<std::string>& overrides = {});
   /// Only the defaults (throws ParameterError when a required parameter has none).
   static Parameters defaults(const ParameterDeclarations& declarations);
 
@@ -113,9 +131,7 @@ class Parameters {
   std::int64_t get_int(const std::string& name) const { return get<std::int64_t>(name); }
   double get_double(const std::string& name) const { return get<double>(name); }
   const std::string& get_string(const std::string& name) const { return get<std::string>(name); }
-  const std::vector<double>& get_double_array(const std::string& name) const {
-    return get<std::vector<double>>(name);
-  }
+  const std::vector<double>& get_double_array(const std::string& name) const { return get<std::vector<double>>(name); }
   const std::vector<std::string>& get_string_array(const std::string& name) const {
     return get<std::vector<std::string>>(name);
   }

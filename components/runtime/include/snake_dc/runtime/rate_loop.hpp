@@ -32,7 +32,7 @@ class RateLoop {
   Tick tick_;
   Clock clock_;
   bool wall_ = false;  // no clock given: the steady clock, slept on instead of polled
-  double first_;  // first deadline, taken in the constructor (not racing the thread start)
+  double first_;       // first deadline, taken in the constructor (not racing the thread start)
   std::atomic<bool> running_{true};
   std::atomic<std::uint64_t> ticks_{0};
   std::atomic<std::uint64_t> missed_{0};

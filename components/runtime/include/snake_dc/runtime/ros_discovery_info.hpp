@@ -8,9 +8,9 @@
 /// Reliable, transient local, keep last 1 (rmw_dds_common's QoS), raw topic name (no "rt/").
 /// A GID is the 16-byte RTPS GUID: 12-byte prefix then 4-byte entity id, as rmw_fastrtps copies it.
 
+#include <fastdds/rtps/common/Guid.h>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/rtps/common/Guid.h>
 
 #include <mutex>
 #include <set>
@@ -45,7 +45,7 @@ class RosDiscoveryInfo {
 
  private:
   rmw_dds_common::msg::ParticipantEntitiesInfo make_sample() const;  // caller holds mutex_
-  void publish();                                                     // caller holds mutex_
+  void publish();                                                    // caller holds mutex_
 
   DdsParticipant& participant_;
   std::string namespace_, name_;

@@ -3,8 +3,8 @@
 /// CDR body, as on the wire), under any type name: what a service answering two wire formats
 /// (service.hpp), a recorder that stores what it receives (MCAP) and a replay need.
 
-#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <fastdds/dds/topic/TopicDataType.hpp>
 
 #include <cstdint>
 #include <cstring>

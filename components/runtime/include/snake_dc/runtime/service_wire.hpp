@@ -22,20 +22,16 @@ namespace snake_dc::runtime {
 struct CycloneRequestHeader {
   std::uint64_t client_id = 0;  ///< the client's request writer instance handle
   std::int64_t sequence = 0;    ///< the client's request number
-  bool operator==(const CycloneRequestHeader& o) const {
-    return client_id == o.client_id && sequence == o.sequence;
-  }
+  bool operator==(const CycloneRequestHeader& o) const { return client_id == o.client_id && sequence == o.sequence; }
 };
 
 /// CDR of `value` (with rmw_cyclonedds' header first when given), little endian XCDR1.
 template <class T>
-std::vector<std::uint8_t> encode_cdr(const T& value,
-                                                const std::optional<CycloneRequestHeader>& header) {
+std::vector<std::uint8_t> encode_cdr(const T& value, const std::optional<CycloneRequestHeader>& header) {
   const std::size_t size = 4 + (header ? 16 : 0) + T::getCdrSerializedSize(value) + 8;
   std::vector<std::uint8_t> bytes(size);
   eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(bytes.data()), bytes.size());
-  eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::LITTLE_ENDIANNESS,
-                             eprosima::fastcdr::Cdr::DDS_CDR);
+  eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::LITTLE_ENDIANNESS, eprosima::fastcdr::Cdr::DDS_CDR);
   cdr.serialize_encapsulation();
   if (header) cdr << header->client_id << header->sequence;
   value.serialize(cdr);
@@ -46,13 +42,11 @@ std::vector<std::uint8_t> encode_cdr(const T& value,
 /// Reads `value` (after rmw_cyclonedds' header when `header` is given); false when the bytes do
 /// not hold one.
 template <class T>
-bool decode_cdr(const std::vector<std::uint8_t>& bytes, T& value,
-                           CycloneRequestHeader* header) {
+bool decode_cdr(const std::vector<std::uint8_t>& bytes, T& value, CycloneRequestHeader* header) {
   if (bytes.size() < 4) return false;
   std::vector<std::uint8_t> copy(bytes);  // FastBuffer wants a mutable buffer
   eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(copy.data()), copy.size());
-  eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN,
-                             eprosima::fastcdr::Cdr::DDS_CDR);
+  eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
   try {
     cdr.read_encapsulation();
     if (header) cdr >> header->client_id >> header->sequence;

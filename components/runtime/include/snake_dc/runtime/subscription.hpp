@@ -21,8 +21,7 @@ class Subscription : private eprosima::fastdds::dds::DataReaderListener {
   using Callback = std::function<void(const Message&, const eprosima::fastdds::dds::SampleInfo&)>;
 
   /// Calls `callback` for every valid sample, in arrival order, from the DDS listener thread.
-  Subscription(DdsParticipant& participant, const std::string& dds_topic, const QosProfile& qos,
-               Callback callback)
+  Subscription(DdsParticipant& participant, const std::string& dds_topic, const QosProfile& qos, Callback callback)
       : Subscription(participant, participant.topic<PubSubType>(dds_topic), qos, std::move(callback)) {}
   /// On a topic already made (participant.topic(name, factory): a type named at run time).
   Subscription(DdsParticipant& participant, eprosima::fastdds::dds::Topic* topic, const QosProfile& qos,

@@ -25,8 +25,6 @@ inline builtin_interfaces::msg::Time from_ns(std::int64_t ns) {
   return t;
 }
 /// Seconds of a ROS time.
-inline double to_seconds(const builtin_interfaces::msg::Time& t) {
-  return static_cast<double>(to_ns(t)) * 1e-9;
-}
+inline double to_seconds(const builtin_interfaces::msg::Time& t) { return static_cast<double>(to_ns(t)) * 1e-9; }
 
 }  // namespace snake_dc::runtime

@@ -14,8 +14,7 @@ namespace snake_dc::hal {
 class DdsModuleBus : public ModuleBus {
  public:
   /// `feedback_topic` / `command_topic` are resolved ROS names ("/snake/module_feedback").
-  DdsModuleBus(runtime::DdsParticipant& participant, std::string feedback_topic,
-               std::string command_topic);
+  DdsModuleBus(runtime::DdsParticipant& participant, std::string feedback_topic, std::string command_topic);
   ~DdsModuleBus() override;
   bool open(FeedbackHandler handler, std::string& error) override;
   void close() override;

@@ -10,9 +10,9 @@ namespace snake_dc::hal {
 
 /// Everything the HAL's parameters set.
 struct HalSettings {
-  std::string calibration_file;  ///< module calibration YAML (empty: default SEA snake)
-  int module_count = 16;         ///< modules when no calibration file is given
-  HalParams core;                ///< timeouts, safe mode, velocity filter
+  std::string calibration_file;    ///< module calibration YAML (empty: default SEA snake)
+  int module_count = 16;           ///< modules when no calibration file is given
+  HalParams core;                  ///< timeouts, safe mode, velocity filter
   double configure_timeout = 2.0;  ///< how long configure waits for the modules, s
 };
 

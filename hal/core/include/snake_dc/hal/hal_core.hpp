@@ -9,18 +9,18 @@
 #include <string>
 #include <vector>
 
+#include "snake_dc/hal/joint_mapping.hpp"
 #include "snake_dc/hal/module_bus.hpp"
 #include "snake_dc/hal/module_calibration.hpp"
-#include "snake_dc/hal/joint_mapping.hpp"
 #include "snake_dc/hal/velocity_filter.hpp"
 
 namespace snake_dc::hal {
 
 struct HalParams {
-  double module_timeout = 0.25;     ///< no feedback for this long -> fault, s (wall clock)
-  double command_lifetime = 0.1;    ///< a feedback unanswered this long gets a hold, s
+  double module_timeout = 0.25;                                ///< no feedback for this long -> fault, s (wall clock)
+  double command_lifetime = 0.1;                               ///< a feedback unanswered this long gets a hold, s
   modules::ModuleMode safe_mode = modules::ModuleMode::kHold;  ///< what modules do while inactive: hold or limp
-  double velocity_cutoff_hz = 20.0; ///< joint velocity low-pass, Hz (0: raw)
+  double velocity_cutoff_hz = 20.0;                            ///< joint velocity low-pass, Hz (0: raw)
 };
 
 /// Counters reported in diagnostics.
@@ -33,8 +33,8 @@ struct HalCounters {
   std::uint64_t slewed = 0;
   std::uint64_t clamped_velocity = 0;
   std::uint64_t stale_holds = 0;
-  std::uint64_t rejected_feedback = 0;  ///< frames refused whole: ids missing/unexpected/duplicated, NaN/inf
-  std::uint64_t own_stalls = 0;         ///< ticks that came a module timeout late (the HAL itself stalled)
+  std::uint64_t rejected_feedback = 0;      ///< frames refused whole: ids missing/unexpected/duplicated, NaN/inf
+  std::uint64_t own_stalls = 0;             ///< ticks that came a module timeout late (the HAL itself stalled)
   std::uint64_t rejected_out_of_order = 0;  ///< commands stamped before the last one forwarded (reordered or late)
 };
 
@@ -45,11 +45,11 @@ struct JointStates {
 };
 
 enum class CommandResult {
-  kForwarded,           ///< `out` holds the module commands to write
-  kNotActive,           ///< valid, but the HAL is not active: nothing written
-  kRejectedNonFinite,   ///< a NaN or infinite entry: nothing written, counted
-  kRejectedWrongLength, ///< not one entry per joint: nothing written, counted
-  kRejectedOutOfOrder,  ///< stamped before the last command forwarded: nothing written, counted
+  kForwarded,            ///< `out` holds the module commands to write
+  kNotActive,            ///< valid, but the HAL is not active: nothing written
+  kRejectedNonFinite,    ///< a NaN or infinite entry: nothing written, counted
+  kRejectedWrongLength,  ///< not one entry per joint: nothing written, counted
+  kRejectedOutOfOrder,   ///< stamped before the last command forwarded: nothing written, counted
 };
 
 class HalCore {
@@ -114,7 +114,7 @@ class HalCore {
   std::vector<double> last_setpoint_;  // joint frame, for slewing
   bool have_setpoint_ = false;
   std::int64_t last_command_stamp_ns_ = 0;  // module time of the last command, for slewing and order
-  bool have_command_stamp_ = false;          // a command was forwarded since activation
+  bool have_command_stamp_ = false;         // a command was forwarded since activation
   bool active_ = false;
   HalCounters counters_;
   std::vector<modules::RawFeedback> last_feedback_;

@@ -45,7 +45,7 @@ enum CommandLimit : std::uint32_t {
 /// stays at `previous`), feed-forward velocity clamped. `limits`
 /// receives the CommandLimit bits that applied. Inputs must be finite (checked by the caller).
 modules::RawCommand limited_command(const ModuleCalibration& c, double joint_position, double joint_velocity,
-                           double previous_joint_position, double dt, std::uint32_t& limits,
-                           double& applied_joint_position);
+                                    double previous_joint_position, double dt, std::uint32_t& limits,
+                                    double& applied_joint_position);
 
 }  // namespace snake_dc::hal

@@ -11,17 +11,17 @@ namespace snake_dc::hal {
 
 /// How one module maps to a joint, and its limits (joint frame, SI units).
 struct ModuleCalibration {
-  std::uint16_t id = 0;          ///< bus address
-  int order = 0;                 ///< position along the body, 0 = head
-  std::string joint_name;        ///< JointState name, default "joint_<order+1, two digits>"
-  double direction = 1.0;        ///< +1 or -1: joint angle = direction * (raw - zero_offset)
-  double zero_offset = 0.0;      ///< raw output angle at joint zero, rad
-  double spring_stiffness = 35.0;  ///< torsional spring k, N·m/rad (torque = k * deflection)
-  double torque_offset = 0.0;    ///< spring torque reading at zero load, N·m (module frame)
+  std::uint16_t id = 0;             ///< bus address
+  int order = 0;                    ///< position along the body, 0 = head
+  std::string joint_name;           ///< JointState name, default "joint_<order+1, two digits>"
+  double direction = 1.0;           ///< +1 or -1: joint angle = direction * (raw - zero_offset)
+  double zero_offset = 0.0;         ///< raw output angle at joint zero, rad
+  double spring_stiffness = 35.0;   ///< torsional spring k, N·m/rad (torque = k * deflection)
+  double torque_offset = 0.0;       ///< spring torque reading at zero load, N·m (module frame)
   double position_min = -M_PI / 2;  ///< rad
   double position_max = M_PI / 2;   ///< rad
-  double velocity_limit = 3.0;   ///< rad/s: set points are slewed at most this fast
-  double torque_limit = 7.0;     ///< N·m, sent to the module as its output torque clamp
+  double velocity_limit = 3.0;      ///< rad/s: set points are slewed at most this fast
+  double torque_limit = 7.0;        ///< N·m, sent to the module as its output torque clamp
 };
 
 /// The robot's modules, ordered head to tail.

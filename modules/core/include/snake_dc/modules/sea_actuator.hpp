@@ -30,18 +30,17 @@ struct SeaActuatorState {
 };
 
 /// Motor torque the position loop commands (clamped to +-torque_limit), N·m.
-inline double position_loop_torque(const SeaActuatorParams& p, const SeaActuatorState& s,
-                                   double setpoint, double setpoint_velocity) {
-  const double t = p.position_gain * (setpoint - s.motor_angle) +
-                   p.velocity_gain * (setpoint_velocity - s.motor_velocity);
+inline double position_loop_torque(const SeaActuatorParams& p, const SeaActuatorState& s, double setpoint,
+                                   double setpoint_velocity) {
+  const double t =
+      p.position_gain * (setpoint - s.motor_angle) + p.velocity_gain * (setpoint_velocity - s.motor_velocity);
   return std::fmax(-p.torque_limit, std::fmin(p.torque_limit, t));
 }
 
 /// Torque the spring applies to the output (and minus it to the motor), N·m.
-inline double spring_output_torque(const SeaActuatorParams& p, const SeaActuatorState& s,
-                                   double output_angle, double output_velocity) {
-  return p.spring_stiffness * (s.motor_angle - output_angle) +
-         p.spring_damping * (s.motor_velocity - output_velocity);
+inline double spring_output_torque(const SeaActuatorParams& p, const SeaActuatorState& s, double output_angle,
+                                   double output_velocity) {
+  return p.spring_stiffness * (s.motor_angle - output_angle) + p.spring_damping * (s.motor_velocity - output_velocity);
 }
 
 /// Advances the motor by dt (semi-implicit Euler) under the position loop and the spring, with
@@ -49,8 +48,7 @@ inline double spring_output_torque(const SeaActuatorParams& p, const SeaActuator
 /// `motor_torque`, when given, receives the loop's (clamped) motor torque of this step.
 /// limp: motor torque zero (the joint is back-drivable through the spring). With max_velocity > 0
 /// the motor's speed is clamped to +-max_velocity after the torque step.
-double step_actuator(const SeaActuatorParams& p, SeaActuatorState& s, double setpoint,
-                     double setpoint_velocity, bool limp, double output_angle,
-                     double output_velocity, double dt, double* motor_torque = nullptr);
+double step_actuator(const SeaActuatorParams& p, SeaActuatorState& s, double setpoint, double setpoint_velocity,
+                     bool limp, double output_angle, double output_velocity, double dt, double* motor_torque = nullptr);
 
 }  // namespace snake_dc::modules

@@ -16,10 +16,10 @@ namespace snake_dc::sim {
 class LoopLatencyMeter {
  public:
   struct Stats {
-    std::size_t cycles = 0;   ///< answered feedbacks counted
+    std::size_t cycles = 0;            ///< answered feedbacks counted
     double median_us = 0, p99_us = 0;  ///< upper edges of their 1 % bins (never above max_us)
     double max_us = 0;                 ///< exact
-    std::size_t missed = 0;   ///< realtime: feedback periods that ended unanswered
+    std::size_t missed = 0;            ///< realtime: feedback periods that ended unanswered
   };
 
   /// Forgets everything; cycles before `warmup_s` of sim time will not count.
@@ -33,9 +33,9 @@ class LoopLatencyMeter {
   Stats stats() const;
 
  private:
-  static constexpr std::size_t kSlots = 64;  // sequences in flight remembered
+  static constexpr std::size_t kSlots = 64;                           // sequences in flight remembered
   std::array<std::pair<std::uint64_t, double>, kSlots> published_{};  // sequence, publish time
-  static constexpr std::size_t kBins = 2400;  // 1.01^2400 us > 100 s
+  static constexpr std::size_t kBins = 2400;                          // 1.01^2400 us > 100 s
   std::vector<std::uint64_t> histogram_ = std::vector<std::uint64_t>(kBins, 0);
   std::size_t cycles_ = 0;
   double max_us_ = 0.0;

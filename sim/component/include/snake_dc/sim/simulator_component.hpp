@@ -64,14 +64,14 @@ namespace snake_dc::sim {
 struct SimulationSetup {
   WorldConfig world;
   SimParams params;
-  std::string world_file;       ///< resolved path
-  double control_period = 0.005;  ///< s between module feedbacks
-  int steps_per_period = 5;     ///< physics steps per control period
-  double ground_truth_period = 0.02;  ///< s of sim time
-  bool lockstep = true;               ///< one control period per answered feedback
+  std::string world_file;              ///< resolved path
+  double control_period = 0.005;       ///< s between module feedbacks
+  int steps_per_period = 5;            ///< physics steps per control period
+  double ground_truth_period = 0.02;   ///< s of sim time
+  bool lockstep = true;                ///< one control period per answered feedback
   double idle_feedback_period = 0.02;  ///< s (wall clock) between feedbacks while paused
-  std::string latency_report;         ///< file for loop-latency statistics ("" none)
-  double latency_warmup = 1.0;        ///< s of sim time before latency counts
+  std::string latency_report;          ///< file for loop-latency statistics ("" none)
+  double latency_warmup = 1.0;         ///< s of sim time before latency counts
 };
 
 /// Builds the setup from validated parameters (the component's and snake_experiment's one way).
@@ -138,8 +138,8 @@ class SimulatorComponent : public runtime::LifecycleNode {
   std::atomic<double> sim_time_{0.0};
   std::thread thread_;
   double next_ground_truth_ = 0.0;
-  std::mutex reset_mutex_;            // guards the worker's start and accepting_resets_
-  std::thread reset_worker_;          // builds a new world for ~/reset; joined by release()
+  std::mutex reset_mutex_;    // guards the worker's start and accepting_resets_
+  std::thread reset_worker_;  // builds a new world for ~/reset; joined by release()
   std::atomic<bool> resetting_{false};
   bool accepting_resets_ = false;
   LoopLatencyMeter latency_;  // guarded by mutex_

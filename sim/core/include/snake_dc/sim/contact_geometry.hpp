@@ -1,7 +1,8 @@
 #pragma once
 /// Closest-point geometry of the 3D contact model: a capsule (a segment swept by a radius) against
-/// the ground plane, an oriented box, a vertical cylinder (a peg) and another capsule. Pure Eigen, no DART: a capsule touches a plane or
-/// a box face with its two end spheres, an edge with its deepest point, another capsule at one point.
+/// the ground plane, an oriented box, a vertical cylinder (a peg) and another capsule. Pure Eigen, no DART: a capsule
+/// touches a plane or a box face with its two end spheres, an edge with its deepest point, another capsule at one
+/// point.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -11,16 +12,16 @@ namespace snake_dc::sim {
 
 /// One contact: where the two surfaces touch and how deep they overlap.
 struct ContactPoint {
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< on the capsule's surface, world, m
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< unit, from the other body towards the capsule
-  double depth = 0.0;                                ///< overlap, m (> 0)
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();    ///< on the capsule's surface, world, m
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit, from the other body towards the capsule
+  double depth = 0.0;                                 ///< overlap, m (> 0)
 };
 
 /// A static box: centre, orientation (box frame to world) and half extents.
 struct OrientedBox {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();      ///< m
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< m
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();        ///< half extents, m
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();  ///< half extents, m
 };
 
 /// A static vertical cylinder with flat caps (a peg): axis at (x, y), from z = bottom to top.

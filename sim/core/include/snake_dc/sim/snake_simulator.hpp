@@ -26,29 +26,29 @@ namespace snake_dc::sim {
 
 /// Simulator settings that are not part of the world.
 struct SimParams {
-  std::string robot_urdf;           ///< path of the SEA snake URDF
-  double physics_step = 0.001;      ///< s
+  std::string robot_urdf;               ///< path of the SEA snake URDF
+  double physics_step = 0.001;          ///< s
   modules::SeaActuatorParams actuator;  ///< every module's actuator
-  double angle_noise = 0.0;         ///< std of output-angle noise, rad (0: off)
-  double torque_noise = 0.0;        ///< std of sensed-torque noise, N·m (0: off)
-  double encoder_resolution = 0.0;  ///< output encoder quantum, rad (0: ideal)
+  double angle_noise = 0.0;             ///< std of output-angle noise, rad (0: off)
+  double torque_noise = 0.0;            ///< std of sensed-torque noise, N·m (0: off)
+  double encoder_resolution = 0.0;      ///< output encoder quantum, rad (0: ideal)
   /// How a module senses its spring's torque beyond white noise (all 0: ideal); see
   /// module_sensor_model.hpp for the order they apply in.
-  double torque_resolution = 0.0;   ///< quantum of the sensed torque, N·m (deflection encoder x spring rate)
-  double torque_offset = 0.0;       ///< std of each module's constant zero offset, N·m (drawn once per module)
+  double torque_resolution = 0.0;     ///< quantum of the sensed torque, N·m (deflection encoder x spring rate)
+  double torque_offset = 0.0;         ///< std of each module's constant zero offset, N·m (drawn once per module)
   double torque_thermal_drift = 0.0;  ///< offset drift with the winding's temperature, N·m/K (from 25 deg C)
-  double torque_hysteresis = 0.0;   ///< play band of the sensed torque, N·m (it follows only beyond it)
-  double joint_damping = 0.0;       ///< viscous friction at each output joint, N·m·s/rad
-  double joint_friction = 0.0;      ///< Coulomb friction at each output joint, N·m
-  double pose_jitter = 0.0;         ///< std of start position jitter, m (trial perturbation; redrawn until clear of pegs)
-  std::uint64_t noise_seed = 0;     ///< seeds noise and jitter (0: the world seed)
-  double anchor_stiffness = 2000.0; ///< friction anchor (stiction) spring, N/m
-  double anchor_damping = 8.0;      ///< friction anchor damper, N·s/m
+  double torque_hysteresis = 0.0;     ///< play band of the sensed torque, N·m (it follows only beyond it)
+  double joint_damping = 0.0;         ///< viscous friction at each output joint, N·m·s/rad
+  double joint_friction = 0.0;        ///< Coulomb friction at each output joint, N·m
+  double pose_jitter = 0.0;      ///< std of start position jitter, m (trial perturbation; redrawn until clear of pegs)
+  std::uint64_t noise_seed = 0;  ///< seeds noise and jitter (0: the world seed)
+  double anchor_stiffness = 2000.0;  ///< friction anchor (stiction) spring, N/m
+  double anchor_damping = 8.0;       ///< friction anchor damper, N·s/m
   /// 3D contacts' normal spring, N/m per contact: as rigid as the 1 ms explicit step allows with
   /// margin (a body resting on rocks stays still for damping 60-130; at 1.5e5 the window closes:
   /// docs/performance.md "3D contact model").
   double contact_stiffness = 1.0e5;
-  double contact_damping = 100.0;   ///< 3D contacts' normal damper, N·s/m per contact
+  double contact_damping = 100.0;  ///< 3D contacts' normal damper, N·s/m per contact
   /// s of sim time a module keeps its last command; then it holds where it is and reports
   /// kFaultCommandExpired until a new one comes (0: forever). 0.25 s: HEBI's kits set 250 ms.
   double command_lifetime = 0.25;
@@ -66,8 +66,8 @@ bool valid_module_command(const modules::RawCommand& command, std::size_t module
 
 /// Where the body really is.
 struct BodyTruth {
-  std::vector<Eigen::Vector3d> link_positions;   ///< body origins, world, m (head first)
-  std::vector<Eigen::Vector4d> link_orientations;  ///< quaternions x, y, z, w
+  std::vector<Eigen::Vector3d> link_positions;                 ///< body origins, world, m (head first)
+  std::vector<Eigen::Vector4d> link_orientations;              ///< quaternions x, y, z, w
   Eigen::Vector3d geometric_center = Eigen::Vector3d::Zero();  ///< mean of link centres, m
   Eigen::Vector3d center_velocity = Eigen::Vector3d::Zero();   ///< m/s
   std::size_t contact_count = 0;

@@ -20,18 +20,18 @@ struct Region {
 constexpr double kMaxPegs = 20000;
 
 struct PegArrayConfig {
-  bool random = true;         ///< random field (density) or regular grid (spacing)
-  double radius = 0.02;       ///< m
-  double height = 0.15;       ///< m
-  double spacing = 0.25;      ///< grid pitch, m
-  double density = 12.0;      ///< pegs per m² (random)
-  double min_gap = 0.10;      ///< minimum free distance between peg surfaces, m (random)
+  bool random = true;     ///< random field (density) or regular grid (spacing)
+  double radius = 0.02;   ///< m
+  double height = 0.15;   ///< m
+  double spacing = 0.25;  ///< grid pitch, m
+  double density = 12.0;  ///< pegs per m² (random)
+  double min_gap = 0.10;  ///< minimum free distance between peg surfaces, m (random)
   Region region;
 };
 
 struct RockPileConfig {
-  int count = 60;             ///< rocks
-  double size_min = 0.04;     ///< rock edge length range, m
+  int count = 60;          ///< rocks
+  double size_min = 0.04;  ///< rock edge length range, m
   double size_max = 0.12;
   double pile_height = 0.06;  ///< how far rocks sink/rise around the mean height, m
   Region region;
@@ -39,12 +39,12 @@ struct RockPileConfig {
 
 /// Where the snake starts: head position and the direction the head points.
 struct StartPose {
-  double x = 0.0, y = 0.0;    ///< head position, m
-  double heading = 0.0;       ///< rad, direction of travel (head first)
-  bool random = false;        ///< draw x, y, heading from the seed inside start_region
-  std::uint64_t seed = 0;     ///< seed of the random start (0: the world seed), so poses vary over one obstacle field
+  double x = 0.0, y = 0.0;  ///< head position, m
+  double heading = 0.0;     ///< rad, direction of travel (head first)
+  bool random = false;      ///< draw x, y, heading from the seed inside start_region
+  std::uint64_t seed = 0;   ///< seed of the random start (0: the world seed), so poses vary over one obstacle field
   Region start_region{-0.3, 0.3, -0.3, 0.3};
-  double clearance = 0.03;    ///< free space around the body required from obstacles, m
+  double clearance = 0.03;  ///< free space around the body required from obstacles, m
 };
 
 /// How the body may move: in the ground plane (planar root joint, dorsal joints welded, DART's
@@ -76,10 +76,10 @@ WorldConfig load_world_config(const std::string& path);
 
 /// A peg (vertical cylinder) or rock (box) placed in the world.
 struct Obstacle {
-  double x = 0, y = 0, z = 0;  ///< centre, m
+  double x = 0, y = 0, z = 0;           ///< centre, m
   double yaw = 0, pitch = 0, roll = 0;  ///< rad (rocks)
-  double radius = 0;           ///< pegs, m
-  double sx = 0, sy = 0, sz = 0;  ///< rock box size, m
+  double radius = 0;                    ///< pegs, m
+  double sx = 0, sy = 0, sz = 0;        ///< rock box size, m
 };
 
 /// Obstacles of a world, deterministic for its seed. Random pegs keep min_gap from each other and,

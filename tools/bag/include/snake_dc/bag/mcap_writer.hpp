@@ -19,10 +19,10 @@ namespace snake_dc::bag {
 class McapWriter {
  public:
   struct Options {
-    std::string profile = "ros2";                ///< Header profile (rosbag2's)
+    std::string profile = "ros2";  ///< Header profile (rosbag2's)
     std::string library = "snake_dc mcap_writer";
-    std::size_t chunk_size = 1 << 20;            ///< uncompressed bytes before a chunk is closed
-    int zstd_level = 3;                          ///< ZSTD_compress level (rosbag2's default preset)
+    std::size_t chunk_size = 1 << 20;  ///< uncompressed bytes before a chunk is closed
+    int zstd_level = 3;                ///< ZSTD_compress level (rosbag2's default preset)
   };
 
   /// Creates `path` and writes magic and Header. Throws std::runtime_error naming the file.
@@ -73,8 +73,9 @@ class McapWriter {
   std::vector<Schema> schemas_;
   std::vector<Channel> channels_;
   std::vector<bool> schema_in_chunk_, channel_in_chunk_;  // written into the current chunk
-  std::vector<std::uint8_t> chunk_;                      // uncompressed records of the open chunk
-  std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;  // channel -> (time, offset)
+  std::vector<std::uint8_t> chunk_;                       // uncompressed records of the open chunk
+  std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>>
+      chunk_index_;  // channel -> (time, offset)
   std::uint64_t chunk_start_ = 0, chunk_end_ = 0;
   std::vector<ChunkIndex> chunk_indexes_;
   std::map<std::uint16_t, std::uint64_t> channel_counts_;

@@ -24,20 +24,20 @@ constexpr double kLiftHeight = 0.005;
 
 struct TrialResult {
   TrialSpec spec;
-  std::string error;                        ///< empty when the trial ran
+  std::string error;                                   ///< empty when the trial ran
   double start_x = 0, start_y = 0, start_heading = 0;  ///< the start pose used (head), m, rad
-  std::vector<TrajectorySample> trajectory; ///< geometric centre every sample_period
+  std::vector<TrajectorySample> trajectory;            ///< geometric centre every sample_period
   /// The lateral plane's A_d at each trajectory sample: the windows' amplitudes weighted by how
   /// much of each is on the body, rad (in-process only; empty through DDS).
   std::vector<double> amplitude_trace;
   TrialMetrics metrics;
-  std::uint64_t mode_switches = 0;          ///< window mode changes, both planes (in-process only)
-  double mode_time[3] = {0, 0, 0};          ///< window-seconds on the body in NC, PDC, NDC (in-process only)
+  std::uint64_t mode_switches = 0;               ///< window mode changes, both planes (in-process only)
+  double mode_time[3] = {0, 0, 0};               ///< window-seconds on the body in NC, PDC, NDC (in-process only)
   double lateral_offset = 0, dorsal_offset = 0;  ///< friction offsets used, rad (in-process only)
-  double absition_peak[2] = {0, 0};         ///< largest |absition| of any window, lateral/dorsal, rad·s (in-process only)
-  double mean_amplitude[2] = {0, 0};        ///< window amplitude averaged over window time on the body, rad (in-process only)
-  std::uint64_t rejected_commands = 0;      ///< commands the simulator refused
-  double self_contact_time = 0;             ///< s with the body touching itself, sampled per control period (in-process only)
+  double absition_peak[2] = {0, 0};   ///< largest |absition| of any window, lateral/dorsal, rad·s (in-process only)
+  double mean_amplitude[2] = {0, 0};  ///< window amplitude averaged over window time on the body, rad (in-process only)
+  std::uint64_t rejected_commands = 0;  ///< commands the simulator refused
+  double self_contact_time = 0;  ///< s with the body touching itself, sampled per control period (in-process only)
   /// How the body moved out of the plane and onto itself (in-process only; sampled per control
   /// period; planar worlds: roll and lift stay 0).
   struct BodyMotion {
@@ -46,10 +46,11 @@ struct TrialResult {
     double roll_peak = 0;           ///< largest |roll| of any link, rad (a link's lateral axis out of the ground plane)
     double roll_mean = 0;           ///< |roll| averaged over links and time, rad
     double amplitude_peak = 0;      ///< largest lateral window amplitude on the body, rad
-    double heading_change = 0;      ///< the body's heading (geometry::body_heading), unwrapped end - start, rad (> 0: counter-clockwise)
-    double roll_travel = 0;         ///< the links' rotation about their long axes, unwrapped, mean of links, rad
+    double heading_change =
+        0;  ///< the body's heading (geometry::body_heading), unwrapped end - start, rad (> 0: counter-clockwise)
+    double roll_travel = 0;  ///< the links' rotation about their long axes, unwrapped, mean of links, rad
   } body;
-  double sim_seconds = 0;                   ///< simulated
+  double sim_seconds = 0;  ///< simulated
   double wall_seconds = 0;
 };
 
@@ -60,9 +61,9 @@ TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec
 
 /// The open-ground calibration's outcome (see OpenGroundCalibration).
 struct CalibrationRun {
-  std::string file;                    ///< the friction offsets written (controller calibration file)
-  TrialResult run;                     ///< the open-ground run; absition_peak: the drift budget
-  std::vector<double> region_drift[2]; ///< peak |absition| per body region after calibration, rad·s
+  std::string file;                     ///< the friction offsets written (controller calibration file)
+  TrialResult run;                      ///< the open-ground run; absition_peak: the drift budget
+  std::vector<double> region_drift[2];  ///< peak |absition| per body region after calibration, rad·s
 };
 
 /// Runs the experiment's open-ground calibration in-process (fixed start on the calibration world,
@@ -78,7 +79,7 @@ void use_calibration_file(ExperimentConfig& config, control::Strategy strategy, 
 /// run into `output_dir`. The metrics come from the recorded ground truth. `record`: the run
 /// folder also gets run.mcap and run.mp4 (otherwise --no-bag --no-video: a study needs neither).
 TrialResult run_trial_through_dds(const ExperimentConfig& config, const TrialSpec& trial,
-                                  const std::string& snake_launch, const std::string& output_dir,
-                                  const std::string& ns, bool record = false);
+                                  const std::string& snake_launch, const std::string& output_dir, const std::string& ns,
+                                  bool record = false);
 
 }  // namespace snake_dc::experiment

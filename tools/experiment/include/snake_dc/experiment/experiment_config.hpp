@@ -20,9 +20,9 @@ namespace snake_dc::experiment {
 
 /// What makes the trials of one pose differ.
 struct Perturbation {
-  double pose_jitter = 0.01;   ///< std of the start position jitter, m (heading: 2 rad/m of it)
-  double angle_noise = 0.0;    ///< std of joint angle noise, rad
-  double torque_noise = 0.0;   ///< std of sensed torque noise, N·m
+  double pose_jitter = 0.01;  ///< std of the start position jitter, m (heading: 2 rad/m of it)
+  double angle_noise = 0.0;   ///< std of joint angle noise, rad
+  double torque_noise = 0.0;  ///< std of sensed torque noise, N·m
 };
 
 /// When the robot counts as jammed: its geometric centre moved less than `distance` over the
@@ -52,22 +52,22 @@ struct StrategySwitch {
 
 struct ExperimentConfig {
   std::string name;
-  std::string file;                       ///< where it was read from
-  std::string launch_file;                ///< resolved path
-  launch::LaunchSpec launch;              ///< nodes and their parameter files
+  std::string file;           ///< where it was read from
+  std::string launch_file;    ///< resolved path
+  launch::LaunchSpec launch;  ///< nodes and their parameter files
   /// Experiment-wide parameter overrides per node name ("sim" -> {"world_file:=..."}).
   std::map<std::string, std::vector<std::string>> overrides;
-  double duration = 120.0;                ///< s of sim time per trial
+  double duration = 120.0;  ///< s of sim time per trial
   std::vector<control::Strategy> strategies;
   int poses = 5;
-  std::uint64_t pose_seed = 1;            ///< pose k starts from seed pose_seed + k
-  int trials = 4;                         ///< per strategy and pose
-  std::uint64_t trial_seed = 1;           ///< noise seed of (pose k, trial j): see trial_plan()
+  std::uint64_t pose_seed = 1;   ///< pose k starts from seed pose_seed + k
+  int trials = 4;                ///< per strategy and pose
+  std::uint64_t trial_seed = 1;  ///< noise seed of (pose k, trial j): see trial_plan()
   Perturbation perturbation;
   JamCriterion jam;
-  double sample_period = 0.02;            ///< trajectory sampling, s of sim time (= ground_truth_period)
-  OpenGroundCalibration calibration;      ///< off: each trial calibrates as its parameter files say
-  std::vector<StrategySwitch> schedule;   ///< switches after the trial's own strategy, increasing times
+  double sample_period = 0.02;           ///< trajectory sampling, s of sim time (= ground_truth_period)
+  OpenGroundCalibration calibration;     ///< off: each trial calibrates as its parameter files say
+  std::vector<StrategySwitch> schedule;  ///< switches after the trial's own strategy, increasing times
   /// Overrides per strategy, after the experiment's (the open-ground calibration file of the
   /// strategy's resting mode), per node name.
   std::map<control::Strategy, std::map<std::string, std::vector<std::string>>> strategy_overrides;
@@ -85,7 +85,7 @@ ExperimentConfig load_experiment_config(const std::string& path);
 
 /// One run of the plan.
 struct TrialSpec {
-  int index = 0;                          ///< position in the plan
+  int index = 0;  ///< position in the plan
   control::Strategy strategy = control::Strategy::kNominal;
   int pose = 0, trial = 0;
   std::uint64_t start_seed = 0, noise_seed = 0;
@@ -97,8 +97,7 @@ std::vector<TrialSpec> trial_plan(const ExperimentConfig& config);
 /// The parameter overrides of one trial per node name: the experiment's, then the trial's
 /// (simulator: random_start, start_seed, noise_seed, pose_jitter, angle_noise, torque_noise,
 /// ground_truth_period; controller: strategy). Both the in-process and the DDS paths use these.
-std::map<std::string, std::vector<std::string>> trial_overrides(const ExperimentConfig& config,
-                                                                const TrialSpec& trial);
+std::map<std::string, std::vector<std::string>> trial_overrides(const ExperimentConfig& config, const TrialSpec& trial);
 
 /// A double as an override value: every bit kept, always read back as a double ("5.0", not "5").
 std::string override_number(double value);

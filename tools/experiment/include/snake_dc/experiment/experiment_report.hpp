@@ -18,14 +18,14 @@ struct StrategySummary {
   double mean_displacement = 0;                ///< m
   std::vector<double> pose_mean_velocity;      ///< per pose, m/s
   double mean_mode_switches = 0, mean_jams = 0, mean_jammed_time = 0;
-  double mode_fraction[3] = {0, 0, 0};         ///< share of window time in NC, PDC, NDC
-  double mean_absition_peak[2] = {0, 0};       ///< mean over trials of the peak |absition|, lateral/dorsal, rad·s
-  double mean_amplitude[2] = {0, 0};           ///< mean over trials of the mean window amplitude, rad
-  double mean_self_contact_time = 0;           ///< s per trial with the body touching itself
-  double mean_self_contact_episodes = 0;       ///< self-contact episodes per trial
-  double mean_lift_time = 0;                   ///< s per trial with a link off the ground (3D)
-  double mean_roll_peak = 0;                   ///< mean over trials of the peak |roll| of any link, rad (3D)
-  double mean_amplitude_peak = 0;              ///< mean over trials of the peak lateral window amplitude, rad
+  double mode_fraction[3] = {0, 0, 0};    ///< share of window time in NC, PDC, NDC
+  double mean_absition_peak[2] = {0, 0};  ///< mean over trials of the peak |absition|, lateral/dorsal, rad·s
+  double mean_amplitude[2] = {0, 0};      ///< mean over trials of the mean window amplitude, rad
+  double mean_self_contact_time = 0;      ///< s per trial with the body touching itself
+  double mean_self_contact_episodes = 0;  ///< self-contact episodes per trial
+  double mean_lift_time = 0;              ///< s per trial with a link off the ground (3D)
+  double mean_roll_peak = 0;              ///< mean over trials of the peak |roll| of any link, rad (3D)
+  double mean_amplitude_peak = 0;         ///< mean over trials of the peak lateral window amplitude, rad
 };
 
 std::vector<StrategySummary> summarize(const ExperimentConfig& config, const std::vector<TrialResult>& results);

@@ -23,7 +23,6 @@ struct TrialMetrics {
 };
 
 /// Metrics of a trajectory sampled at increasing times; `duration` divides the displacement.
-TrialMetrics trial_metrics(const std::vector<TrajectorySample>& trajectory, const JamCriterion& jam,
-                           double duration);
+TrialMetrics trial_metrics(const std::vector<TrajectorySample>& trajectory, const JamCriterion& jam, double duration);
 
 }  // namespace snake_dc::experiment

@@ -11,8 +11,8 @@
 namespace snake_dc::experiment {
 
 struct WorkerCallbacks {
-  std::function<void()> started;              ///< after every worker is forked (start your threads here)
-  std::function<void(double)> simulated;      ///< sim seconds done since the last call, any worker
+  std::function<void()> started;          ///< after every worker is forked (start your threads here)
+  std::function<void(double)> simulated;  ///< sim seconds done since the last call, any worker
   /// One per finished trial, with its result (metrics computed), from a reader thread per worker.
   std::function<void(const TrialResult&)> trial_done;
 };

@@ -22,9 +22,9 @@ struct NodeSpec {
 
 struct LaunchSpec {
   std::string name = "run", ns = "/snake", output_dir = "runs";
-  double duration = 120.0;             ///< s of sim time (0: until stopped)
+  double duration = 120.0;  ///< s of sim time (0: until stopped)
   bool single_process = false, plots = true;
-  std::vector<NodeSpec> nodes;         ///< configured in this order, activated in reverse
+  std::vector<NodeSpec> nodes;  ///< configured in this order, activated in reverse
 
   /// The node running `executable` ("snake_sim"), or nullptr.
   const NodeSpec* node_running(const std::string& executable) const;

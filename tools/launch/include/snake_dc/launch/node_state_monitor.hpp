@@ -2,7 +2,8 @@
 /// What snake_launch hears of its nodes' lifecycles: every <node>/transition_event, written to
 /// transitions.csv in the run folder (the wall time it arrived, so fault tests can measure
 /// detection times), and the nodes that entered error processing (a component that raises an
-/// error while active deactivates into it, then ends unconfigured). Fast DDS delivers on its threads; the launch's loop polls next_fault().
+/// error while active deactivates into it, then ends unconfigured). Fast DDS delivers on its threads; the launch's loop
+/// polls next_fault().
 
 #include <deque>
 #include <fstream>

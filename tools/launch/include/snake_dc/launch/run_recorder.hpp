@@ -58,7 +58,7 @@ class RunRecorder {
   Eigen::Vector3d start_ = Eigen::Vector3d::Zero(), last_ = Eigen::Vector3d::Zero();
   double path_length_ = 0.0;
   double last_controller_time_ = -1.0;
-  std::map<std::string, double> mode_seconds_;             // "lateral.NC" -> window-seconds
+  std::map<std::string, double> mode_seconds_;              // "lateral.NC" -> window-seconds
   std::map<std::uint32_t, std::uint8_t> last_window_mode_;  // per window (window frame)
   std::map<std::uint32_t, std::uint8_t> last_region_mode_;  // per region (region frame)
   int mode_switches_ = 0;

@@ -26,29 +26,29 @@ struct RecordedTopic {
 };
 
 struct RunSummary {
-  std::string name;                    ///< the launch's name
-  std::string strategy;                ///< the controller's strategy ("ds", "pdc", ...)
-  double sim_time_s = 0.0;             ///< s of sim time recorded
-  double wall_time_s = 0.0;            ///< s of wall time
-  std::array<double, 2> displacement_xy_m{0.0, 0.0};  ///< centre of mass, start to end (m)
-  double path_length_m = 0.0;          ///< length of the centre-of-mass path (m)
-  std::string absition_frame;          ///< "window" or "region"
-  int mode_switches = 0;               ///< mode changes of windows or regions
-  int dc_episodes = 0;                 ///< entries from NC into PDC or NDC
-  std::map<std::string, double> window_seconds_in_mode;  ///< "lateral.NC" -> window-seconds
-  std::array<double, 2> lateral_thresholds{0.0, 0.0};    ///< lower, upper (rad·s)
-  std::array<double, 2> dorsal_thresholds{0.0, 0.0};     ///< lower, upper (rad·s)
+  std::string name;                                             ///< the launch's name
+  std::string strategy;                                         ///< the controller's strategy ("ds", "pdc", ...)
+  double sim_time_s = 0.0;                                      ///< s of sim time recorded
+  double wall_time_s = 0.0;                                     ///< s of wall time
+  std::array<double, 2> displacement_xy_m{0.0, 0.0};            ///< centre of mass, start to end (m)
+  double path_length_m = 0.0;                                   ///< length of the centre-of-mass path (m)
+  std::string absition_frame;                                   ///< "window" or "region"
+  int mode_switches = 0;                                        ///< mode changes of windows or regions
+  int dc_episodes = 0;                                          ///< entries from NC into PDC or NDC
+  std::map<std::string, double> window_seconds_in_mode;         ///< "lateral.NC" -> window-seconds
+  std::array<double, 2> lateral_thresholds{0.0, 0.0};           ///< lower, upper (rad·s)
+  std::array<double, 2> dorsal_thresholds{0.0, 0.0};            ///< lower, upper (rad·s)
   std::vector<std::pair<std::string, std::uint64_t>> rejected;  ///< counter name -> count, in order
   std::uint64_t ground_truth_samples = 0;
-  bool interrupted = false;            ///< stopped by a signal before the end
-  std::vector<NodeRecord> nodes;       ///< in launch order
+  bool interrupted = false;       ///< stopped by a signal before the end
+  std::vector<NodeRecord> nodes;  ///< in launch order
   /// The run folder's files (name -> the topics it records, empty for files that are not a
   /// recording of topics), so the folder describes itself.
   std::map<std::string, std::map<std::string, RecordedTopic>> files;
 
-  double displacement_m() const;       ///< |displacement_xy_m| (m)
-  double real_time_factor() const;     ///< sim time / wall time (0 without wall time)
-  double mean_velocity_m_s() const;    ///< displacement / sim time (0 without sim time)
+  double displacement_m() const;     ///< |displacement_xy_m| (m)
+  double real_time_factor() const;   ///< sim time / wall time (0 without wall time)
+  double mean_velocity_m_s() const;  ///< displacement / sim time (0 without sim time)
 };
 
 /// The summary as JSON text (pretty-printed, newline-terminated).

@@ -34,8 +34,8 @@ struct Image {
 };
 
 /// Colours, for the tests and the legend.
-inline constexpr std::array<std::uint8_t, 3> kBackground{245, 243, 236}, kObstacle{120, 120, 128},
-    kModeNc{60, 90, 170}, kModePdc{40, 160, 60}, kModeNdc{210, 50, 40};
+inline constexpr std::array<std::uint8_t, 3> kBackground{245, 243, 236}, kObstacle{120, 120, 128}, kModeNc{60, 90, 170},
+    kModePdc{40, 160, 60}, kModeNdc{210, 50, 40};
 
 /// Renders `run_dir`/run.mp4 from its CSV files. Returns the number of frames; throws
 /// std::runtime_error naming the file that is missing or malformed, or ffmpeg's failure.
