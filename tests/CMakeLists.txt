@@ -1,13 +1,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# A DDS domain of its own for every test process (helpers/test_domain.cpp), linked into each test.
+add_library(snake_dc_test_domain OBJECT helpers/test_domain.cpp)
+
 # snake_dc_add_test(NAME SOURCES... LIBS ...): one gtest executable; every TEST becomes a ctest
 # entry (discovered before the test run, so a crash names its test).
 function(snake_dc_add_test name)
   # RUN_SERIAL: a test that takes both cores (worker processes) runs alone, not next to the
   # timing-sensitive DDS tests.
   cmake_parse_arguments(ARG "RUN_SERIAL" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
+  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:snake_dc_test_domain>)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main snake_dc::warnings)
   # Where tests find the project's files and executables (compiled in: ctest's ENVIRONMENT list
   # does not survive gtest_discover_tests' PROPERTIES).

@@ -19,8 +19,7 @@ using snake_dc::test::fresh;
 using snake_dc::test::run_command;
 
 TEST(BagPlay, ReplayRecordedAgainGivesTheSameSamplesAtTheRecordedTimes) {
-  // A domain of its own: other tests' simulators publish /clock too.
-  ::setenv("ROS_DOMAIN_ID", std::to_string(150 + ::getpid() % 80).c_str(), 1);
+  // In a domain of its own (helpers/test_domain.cpp): other tests' simulators publish /clock too.
   const std::string ns = "/" + fresh("play");
   const std::string original = ::testing::TempDir() + fresh("original") + ".mcap";
   const std::string replay = ::testing::TempDir() + fresh("replay") + ".mcap";

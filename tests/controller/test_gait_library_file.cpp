@@ -12,21 +12,9 @@ using namespace snake_dc;
 
 namespace {
 
-std::string write(const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / (test::fresh("gaits") + ".yaml")).string();
-  std::ofstream(path) << text;
-  return path;
-}
-
 std::string error_of(const std::string& text) {
-  const std::string path = write(text);
-  try {
-    controller::load_gait_library(path);
-  } catch (const controller::GaitFileError& e) {
-    const std::string what = e.what();
-    return what.rfind(path, 0) == 0 ? what.substr(path.size()) : what;
-  }
-  return "no error";
+  return test::config_error<controller::GaitFileError>(text,
+                                                       [](const std::string& p) { controller::load_gait_library(p); });
 }
 
 }  // namespace

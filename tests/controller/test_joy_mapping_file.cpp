@@ -13,15 +13,8 @@ using namespace snake_dc;
 namespace {
 
 std::string error_of(const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / (test::fresh("joy") + ".yaml")).string();
-  std::ofstream(path) << text;
-  try {
-    controller::load_joy_mapping(path);
-  } catch (const controller::GaitFileError& e) {
-    const std::string what = e.what();
-    return what.rfind(path, 0) == 0 ? what.substr(path.size()) : what;
-  }
-  return "no error";
+  return test::config_error<controller::GaitFileError>(text,
+                                                       [](const std::string& p) { controller::load_joy_mapping(p); });
 }
 
 }  // namespace

@@ -26,14 +26,12 @@ TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
   fs::remove_all(out);
   const std::string ns = "/" + fresh("mcap");
   std::string log;
-  // A DDS domain of its own (/clock and /tf are global topics: parallel tests publish them too),
-  // and one process: samples reach both recorders synchronously, so none is lost to either.
-  const std::string domain = "ROS_DOMAIN_ID=" + std::to_string(150 + ::getpid() % 80);
-  ASSERT_EQ(
-      run_command({"/usr/bin/env", domain, built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"),
-                   "--duration", "4", "--single-process", "--no-plots", "--output", out.string(), "--namespace", ns},
-                  log, std::chrono::milliseconds(120000)),
-      0)
+  // In a DDS domain of its own (helpers/test_domain.cpp: /clock and /tf are global topics, parallel
+  // tests publish them too), and one process: samples reach both recorders synchronously.
+  ASSERT_EQ(run_command({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "4",
+                         "--single-process", "--no-plots", "--output", out.string(), "--namespace", ns},
+                        log, std::chrono::milliseconds(120000)),
+            0)
       << log;
   fs::path run;
   for (const auto& e : fs::directory_iterator(out)) run = e.path();

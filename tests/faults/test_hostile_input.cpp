@@ -5,12 +5,17 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
+#include <mutex>
 
 #include "../helpers/test_support.hpp"
+#include "diagnostic_msgs/msg/DiagnosticArrayPubSubTypes.h"
+#include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/controller/controller_component.hpp"
 #include "snake_dc/hal/hal_component.hpp"
 #include "snake_dc/runtime/publisher.hpp"
+#include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
 #include "snake_dc/sim/simulator_component.hpp"
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
@@ -171,4 +176,43 @@ TEST(HostileInput, EveryMalformedSampleIsRefusedAndCountedAndTheGaitGoesOn) {
   EXPECT_EQ(chain.hal.state(), State::kActive);
   EXPECT_EQ(chain.controller.state(), State::kActive);
   for (double q : chain.simulator.joint_positions()) EXPECT_TRUE(std::isfinite(q));
+
+  // A velocity command with a NaN: refused and counted, as every other hostile input.
+  Publisher<geometry_msgs::msg::TwistPubSubType> cmd_vel(attacker, topic_to_dds(chain.ns + "/cmd_vel"),
+                                                         QosProfile::reliable_default());
+  geometry_msgs::msg::Twist twist;
+  twist.linear().x(std::nan(""));
+  ASSERT_TRUE(wait_until([&] {
+    cmd_vel.publish(twist);
+    return chain.controller.rejected_cmd_vel() >= 1;
+  }));
+
+  // What was counted is reported on /diagnostics, the ROS convention, per node and key.
+  std::mutex m;
+  std::map<std::string, std::map<std::string, std::string>> seen;  // node -> key -> value
+  Subscription<diagnostic_msgs::msg::DiagnosticArrayPubSubType> diagnostics(
+      attacker, topic_to_dds("/diagnostics"), QosProfile::reliable_default(), [&](const auto& a, const auto&) {
+        std::lock_guard<std::mutex> lock(m);
+        for (const auto& status : a.status())
+          for (const auto& kv : status.values()) seen[status.name()][kv.key()] = kv.value();
+      });
+  auto reported = [&](const LifecycleNode& node, const std::string& key, std::uint64_t value) {
+    std::lock_guard<std::mutex> lock(m);
+    const auto it = seen.find(node.fqn());
+    return it != seen.end() && it->second.count(key) && it->second.at(key) == std::to_string(value);
+  };
+  EXPECT_TRUE(wait_until(
+      [&] { return reported(chain.controller, "rejected_joint_states", chain.controller.rejected_joint_states()); },
+      milliseconds(5000)));
+  EXPECT_TRUE(
+      wait_until([&] { return reported(chain.controller, "rejected_cmd_vel", chain.controller.rejected_cmd_vel()); },
+                 milliseconds(5000)));
+  EXPECT_TRUE(
+      wait_until([&] { return reported(chain.hal, "rejected_feedback", chain.hal.counters().rejected_feedback); },
+                 milliseconds(5000)));
+  EXPECT_TRUE(
+      wait_until([&] { return reported(chain.simulator, "rejected_commands", chain.simulator.rejected_commands()); },
+                 milliseconds(5000)));
+  EXPECT_TRUE(
+      wait_until([&] { return reported(chain.controller, "malformed_service_requests", 0); }, milliseconds(5000)));
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Test helpers: unique names per test process, waiting on conditions, child processes.
 
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -107,6 +108,21 @@ class ChildProcess {
   int status_ = 0;
   std::string output_path_;
 };
+
+/// What a config-file loader throws (`Error`) for `text` written to a fresh temporary file, with
+/// the file's path cut off (so a test compares ":3: key 'a.b': ..."); "no error" when it loads.
+template <class Error, class Load>
+std::string config_error(const std::string& text, Load load) {
+  const std::string path = ::testing::TempDir() + fresh("config") + ".yaml";
+  std::ofstream(path) << text;
+  try {
+    load(path);
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    return what.rfind(path, 0) == 0 ? what.substr(path.size()) : what;
+  }
+  return "no error";
+}
 
 /// Runs a command to completion; returns exit code and fills `output`.
 inline int run_command(std::vector<std::string> argv, std::string& output,

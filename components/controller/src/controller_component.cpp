@@ -424,6 +424,19 @@ void ControllerComponent::end_teleop(const std::string& by) {
   log_info(by + " ends teleoperation");
 }
 
+void ControllerComponent::report_diagnostics(DiagnosticReport& report) const {
+  report.add("rejected_joint_states", rejected_.load());
+  report.add("ignored_joint_states", ignored_.load());
+  report.add("rejected_cmd_vel", rejected_cmd_vel_.load());
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (core_) {
+    report.add("strategy", std::string(control::to_string(core_->params().strategy)));
+    report.add("gait", gait_name_.empty() ? "(parameters)" : gait_name_);
+    report.add("teleop", teleop_ ? control::to_string(teleop_->motion()) : "off");
+  }
+  if (holding_) report.raise(DiagnosticReport::Level::kWarn, "holding: no valid joint state");
+}
+
 void ControllerComponent::watchdog_tick() {
   if (state() != State::kActive || holding_) return;
   if (steady_seconds() - last_state_wall_.load() <= state_timeout_) return;

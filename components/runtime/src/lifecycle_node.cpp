@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "builtin_interfaces/msg/Time.h"
+#include "diagnostic_msgs/msg/DiagnosticArrayPubSubTypes.h"
 #include "lifecycle_msgs/msg/TransitionEventPubSubTypes.h"
 #include "lifecycle_msgs/srv/ChangeStatePubSubTypes.h"
 #include "lifecycle_msgs/srv/GetAvailableStatesPubSubTypes.h"
@@ -101,6 +102,12 @@ class LifecycleEndpoints {
     events_.publish(event);
   }
 
+  /// Requests dropped because they did not decode, over the five lifecycle services.
+  std::uint64_t malformed_requests() const {
+    return change_state_.malformed_requests() + get_state_.malformed_requests() +
+           get_available_states_.malformed_requests() + get_available_transitions_.malformed_requests();
+  }
+
  private:
   LifecycleNode& node_;
   Publisher<lm::TransitionEventPubSubType> events_;
@@ -171,10 +178,50 @@ LifecycleNode::LifecycleNode(Options options, ParameterDeclarations declarations
   // of a derived class not yet constructed ("pure virtual method called", seen in the e2e test).
 }
 
+struct LifecycleNode::DiagnosticsEndpoint {
+  explicit DiagnosticsEndpoint(LifecycleNode& node)
+      : publisher(node.participant(), topic_to_dds("/diagnostics"), QosProfile::reliable_default()) {}
+  Publisher<diagnostic_msgs::msg::DiagnosticArrayPubSubType> publisher;
+  std::unique_ptr<RateLoop> loop;  // last: stopped and joined first
+};
+
 void LifecycleNode::serve() {
   std::lock_guard<std::mutex> lock(jobs_mutex_);
   if (stopped_ || worker_.joinable()) return;
   worker_ = std::thread([this] { worker_loop(); });
+  // From here the derived component is whole, so its report_diagnostics() may be called.
+  diagnostics_ = std::make_unique<DiagnosticsEndpoint>(*this);
+  diagnostics_->loop = std::make_unique<RateLoop>(1.0, [this](double) { publish_diagnostics(); });
+}
+
+void LifecycleNode::publish_diagnostics() {
+  DiagnosticReport report;
+  const State now = state();
+  report.add("lifecycle_state", label(now));
+  const std::string error = last_error();
+  if (!error.empty()) report.add("last_error", error);
+  report.add("malformed_service_requests", (endpoints_ ? endpoints_->malformed_requests() : 0) +
+                                               (parameter_services_ ? parameter_services_->malformed_requests() : 0));
+  if (now == State::kErrorProcessing || now == State::kFinalized)
+    report.raise(DiagnosticReport::Level::kError, label(now));
+  report_diagnostics(report);
+  diagnostic_msgs::msg::DiagnosticArray array;
+  array.header().stamp(
+      from_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+                  .count()));
+  diagnostic_msgs::msg::DiagnosticStatus status;
+  status.level(static_cast<std::uint8_t>(report.level));
+  status.name(fqn_);
+  status.message(report.message.empty() ? "ok" : report.message);
+  status.hardware_id(fqn_);
+  for (const auto& [key, value] : report.values) {
+    diagnostic_msgs::msg::KeyValue kv;
+    kv.key(key);
+    kv.value(value);
+    status.values().push_back(kv);
+  }
+  array.status().push_back(status);
+  diagnostics_->publisher.publish(array);
 }
 
 LifecycleNode::~LifecycleNode() { stop(); }
@@ -186,6 +233,7 @@ void LifecycleNode::stop() {
     stopped_ = true;
     stopping_ = true;
   }
+  diagnostics_.reset();  // first: it calls the derived component, which is being destroyed
   jobs_cv_.notify_all();
   if (worker_.joinable()) worker_.join();
   shutdown();  // transition events still go out

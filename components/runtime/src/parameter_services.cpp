@@ -335,4 +335,10 @@ struct ParameterServices::Endpoints {
 ParameterServices::ParameterServices(LifecycleNode& node) : endpoints_(std::make_unique<Endpoints>(node)) {}
 ParameterServices::~ParameterServices() = default;
 
+std::uint64_t ParameterServices::malformed_requests() const {
+  const Endpoints& e = *endpoints_;
+  return e.list.malformed_requests() + e.describe.malformed_requests() + e.get.malformed_requests() +
+         e.get_types.malformed_requests() + e.set.malformed_requests() + e.set_atomically.malformed_requests();
+}
+
 }  // namespace snake_dc::runtime

@@ -63,6 +63,27 @@ std::string HalComponent::status() const {
   return core_ ? core_->status() : "unconfigured";
 }
 
+void HalComponent::report_diagnostics(DiagnosticReport& report) const {
+  const HalCounters c = counters();
+  const std::string now = status();
+  report.add("status", now);
+  report.add("feedback_frames", c.feedback_frames);
+  report.add("commands_forwarded", c.commands_forwarded);
+  report.add("rejected_non_finite", c.rejected_non_finite);
+  report.add("rejected_wrong_length", c.rejected_wrong_length);
+  report.add("rejected_out_of_order", c.rejected_out_of_order);
+  report.add("rejected_feedback", c.rejected_feedback);
+  report.add("clamped_position", c.clamped_position);
+  report.add("clamped_velocity", c.clamped_velocity);
+  report.add("slewed", c.slewed);
+  report.add("stale_holds", c.stale_holds);
+  report.add("own_stalls", c.own_stalls);
+  if (now.rfind("fault", 0) == 0)
+    report.raise(DiagnosticReport::Level::kError, now);
+  else if (now.rfind("holding", 0) == 0)
+    report.raise(DiagnosticReport::Level::kWarn, now);
+}
+
 HalSetup hal_setup_from(const Parameters& p) {
   const HalSettings settings = hal_parameter_table().read(p);
   HalSetup setup;

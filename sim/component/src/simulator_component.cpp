@@ -59,6 +59,11 @@ ParameterDeclarations SimulatorComponent::declare() { return simulator_parameter
 SimulatorComponent::SimulatorComponent(Options options) : LifecycleNode(std::move(options), declare()) { serve(); }
 SimulatorComponent::~SimulatorComponent() { stop(); }
 
+void SimulatorComponent::report_diagnostics(DiagnosticReport& report) const {
+  report.add("sim_time", std::to_string(sim_time()));
+  report.add("rejected_commands", rejected_commands());
+}
+
 SimulationSetup simulation_setup_from(const Parameters& p) {
   const SimulatorSettings settings = simulator_parameter_table().read(p);
   SimulationSetup setup;

@@ -10,6 +10,8 @@
 ///                                 its enable button is held
 ///   publishes   joint_commands    snake_msgs/JointCommand, stamped with the joint state it answers
 ///               controller_state  snake_msgs/ControllerState, every step
+///               /diagnostics      diagnostic_msgs/DiagnosticArray, 1 Hz: rejected joint states and
+///                                 cmd_vel, strategy, gait, teleop; WARN while holding
 /// The controller steps once per joint state (the HAL publishes one per module feedback), with
 /// the state's stamp as time, so a lockstep run is deterministic. External torque = -effort.
 /// Parameters: every field of control::ControllerParams under the same dotted names
@@ -116,6 +118,7 @@ class ControllerComponent : public runtime::LifecycleNode {
   runtime::CallbackReturn on_deactivate() override;
   void release() override;
   std::string on_live_parameters(const std::map<std::string, runtime::ParameterValue>& changes) override;
+  void report_diagnostics(runtime::DiagnosticReport& report) const override;
 
  private:
   struct Endpoints;
@@ -131,7 +134,7 @@ class ControllerComponent : public runtime::LifecycleNode {
   /// Hands the gait back from teleop (a GaitCommand or a gait parameter); `by` is logged. Holds mutex_.
   void end_teleop(const std::string& by);
 
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::unique_ptr<control::DirectionalComplianceController> core_;
   std::unique_ptr<Endpoints> endpoints_;
   std::atomic<bool> holding_{false};

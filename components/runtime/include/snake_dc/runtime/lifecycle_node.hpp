@@ -13,6 +13,9 @@
 /// applied on top (live ones at once, the others at the next configure).
 /// Threads: service requests arrive on DDS listener threads; change_state runs on the node's own
 /// worker so get_state keeps answering during a long configure. Transitions are serialised.
+/// Every node publishes /diagnostics (diagnostic_msgs/DiagnosticArray, once a second of wall time,
+/// from its own diagnostics thread): lifecycle state, last error, malformed service requests and
+/// what the component adds in report_diagnostics() (diagnostics.hpp).
 
 #include <atomic>
 #include <condition_variable>
@@ -27,6 +30,7 @@
 
 #include "rcl_interfaces/msg/Parameter.h"
 #include "snake_dc/runtime/dds_participant.hpp"
+#include "snake_dc/runtime/diagnostics.hpp"
 #include "snake_dc/runtime/lifecycle_state_machine.hpp"
 #include "snake_dc/runtime/parameters.hpp"
 #include "snake_dc/runtime/rate_loop.hpp"
@@ -121,6 +125,9 @@ class LifecycleNode {
   virtual std::string on_live_parameters(const std::map<std::string, ParameterValue>& /*changes*/) { return {}; }
   /// Put the hardware in a safe state; SUCCESS -> unconfigured, otherwise finalized.
   virtual CallbackReturn on_error(State /*previous*/) { return CallbackReturn::kSuccess; }
+  /// Adds the component's counters and health to its /diagnostics status (diagnostics.hpp); called
+  /// once a second from the diagnostics thread, so it takes the locks it needs.
+  virtual void report_diagnostics(DiagnosticReport& /*report*/) const {}
   /// Starts serving change_state requests (those that came earlier wait). Every concrete
   /// component calls it last in its constructor, as its destructor calls stop() first: a request
   /// served earlier would run a callback of a class not yet constructed.
@@ -135,6 +142,7 @@ class LifecycleNode {
  private:
   friend class LifecycleEndpoints;
   void worker_loop();
+  void publish_diagnostics();
   void enqueue_change_state(std::uint8_t id, std::string label, std::function<void(bool)> done);
 
   Options options_;
@@ -170,6 +178,8 @@ class LifecycleNode {
   std::atomic<bool> error_queued_{false};
   bool stopped_ = false;
   std::thread worker_;
+  struct DiagnosticsEndpoint;
+  std::unique_ptr<DiagnosticsEndpoint> diagnostics_;  // from serve() to stop()
 };
 
 }  // namespace snake_dc::runtime

@@ -60,6 +60,8 @@ class ParameterServices {
   ~ParameterServices();
   ParameterServices(const ParameterServices&) = delete;
   ParameterServices& operator=(const ParameterServices&) = delete;
+  /// Requests dropped because they did not decode, over all six services.
+  std::uint64_t malformed_requests() const;
 
  private:
   struct Endpoints;

@@ -8,6 +8,8 @@
 ///                                effort = SEA spring torque N·m; stamp = the feedback's stamp
 ///               module_commands  snake_msgs/ModuleCommandArray (via the module bus)
 ///               hal_diagnostics  snake_msgs/HalDiagnostics at 1/10 of the feedback rate
+///               /diagnostics     diagnostic_msgs/DiagnosticArray, 1 Hz: status and every counter;
+///                                ERROR on a fault, WARN while holding
 /// Parameters:
 ///   calibration_file (string, ""): module calibration YAML; "" = default SEA snake of module_count
 ///   module_count (int, 16), module_timeout (s, 0.25), command_lifetime (s, 0.1),
@@ -65,6 +67,7 @@ class HalComponent : public runtime::LifecycleNode {
 
  protected:
   runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
+  void report_diagnostics(runtime::DiagnosticReport& report) const override;
   runtime::CallbackReturn on_activate() override;
   runtime::CallbackReturn on_deactivate() override;
   runtime::CallbackReturn on_shutdown(runtime::State previous) override;

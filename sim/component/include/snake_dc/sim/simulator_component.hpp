@@ -10,6 +10,7 @@
 ///               robot_description std_msgs/String, the URDF (transient local, as robot_state_publisher)
 ///               obstacles        visualization_msgs/MarkerArray: a cylinder per peg, a box per
 ///                                rock, frame world (transient local; at configure and ~/reset)
+///               /diagnostics     diagnostic_msgs/DiagnosticArray, 1 Hz: sim time, rejected commands
 /// Parameters:
 ///   world_file (string, "worlds/peg_array.yaml"), robot_file (string, "robots/sea_snake.urdf")
 ///   mode ("lockstep" | "realtime"), physics_step (s, 0.001), control_period (s, 0.005),
@@ -98,6 +99,7 @@ class SimulatorComponent : public runtime::LifecycleNode {
 
  protected:
   runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
+  void report_diagnostics(runtime::DiagnosticReport& report) const override;
   runtime::CallbackReturn on_activate() override;
   runtime::CallbackReturn on_deactivate() override;
   void release() override;
