@@ -26,7 +26,10 @@ TEST(Teleop, SnakectlTeleopInATerminalTurnsTheSnakeTheWayTheKeysSay) {
   const std::string ns = unique("/teleop");
   const fs::path out = fs::temp_directory_path() / fresh("teleop_run");
   ChildProcess launch({built("tools/snake_launch"), source("config/launch/teleop_demo.yaml"), "--duration", "17",
-                       "--no-plots", "--no-video", "--no-bag", "--output", out.string(), "--namespace", ns});
+                       "--no-plots", "--no-video", "--no-bag", "--output", out.string(), "--namespace", ns,
+                       // Realtime on a loaded host (CI, the suite beside a demo): wall-clock timeouts
+                       // with the lockstep margin (params/hal_lockstep.yaml), not a fault on a stall.
+                       "-p", "hal:module_timeout:=2.0", "-p", "hal:command_lifetime:=2.0"});
   int terminal = -1;
   const std::string snakectl = built("tools/snakectl");
   const pid_t teleop = forkpty(&terminal, nullptr, nullptr, nullptr);
@@ -42,10 +45,10 @@ TEST(Teleop, SnakectlTeleopInATerminalTurnsTheSnakeTheWayTheKeysSay) {
   ASSERT_TRUE(wait_until([&] { return now() > 1.0; }, std::chrono::seconds(60))) << launch.output();
   type("u");
   const double left_from = now();
-  ASSERT_TRUE(wait_until([&] { return now() > left_from + 7.0; }, std::chrono::seconds(60)));
+  ASSERT_TRUE(wait_until([&] { return now() > left_from + 7.0; }, std::chrono::seconds(60))) << launch.output();
   type("o");
   const double right_from = now();
-  ASSERT_TRUE(wait_until([&] { return now() > right_from + 7.0; }, std::chrono::seconds(60)));
+  ASSERT_TRUE(wait_until([&] { return now() > right_from + 7.0; }, std::chrono::seconds(60))) << launch.output();
   type("k\x03");
   int status = 0;
   char drain[4096];

@@ -278,7 +278,10 @@ TEST(CycloneddsCmdVel, ATwistFromCycloneSteersTheSimulatedSnake) {
   const std::string ns = unique("/cyclone_drive");
   const fs::path out = fs::temp_directory_path() / fresh("cyclone_drive");
   ChildProcess launch({built("tools/snake_launch"), source("config/launch/teleop_demo.yaml"), "--duration", "11",
-                       "--no-plots", "--no-video", "--no-bag", "--output", out.string(), "--namespace", ns});
+                       "--no-plots", "--no-video", "--no-bag", "--output", out.string(), "--namespace", ns,
+                       // Realtime on a loaded host (CI, the suite beside a demo): wall-clock timeouts
+                       // with the lockstep margin (params/hal_lockstep.yaml), not a fault on a stall.
+                       "-p", "hal:module_timeout:=2.0", "-p", "hal:command_lifetime:=2.0"});
   CycloneParticipant participant(static_cast<dds_domainid_t>(snake_dc::runtime::domain_id_from_environment()));
   const dds_entity_t topic = dds_create_topic(participant.get(), &geometry_msgs_msg_dds__Twist__desc,
                                               ("rt" + ns + "/cmd_vel").c_str(), nullptr, nullptr);

@@ -108,9 +108,9 @@ TEST(ComponentProcess, SnakectlNodeAndParamVerbsWithEitherRmw) {
   ASSERT_TRUE(component.started());
   std::string out;
   ASSERT_EQ(run_command({snakectl(), "node", "info", fqn}, out), 0) << out;
-  EXPECT_NE(
-      out.find(fqn + "\n  Subscribers:\n  Publishers:\n    /parameter_events: rcl_interfaces/msg/ParameterEvent\n"),
-      std::string::npos)
+  EXPECT_NE(out.find(fqn + "\n  Subscribers:\n  Publishers:\n    /diagnostics: diagnostic_msgs/msg/DiagnosticArray\n"
+                           "    /parameter_events: rcl_interfaces/msg/ParameterEvent\n"),
+            std::string::npos)
       << out;
   EXPECT_NE(out.find("  Service Servers:\n    " + fqn + "/change_state: lifecycle_msgs/srv/ChangeState\n"),
             std::string::npos)
