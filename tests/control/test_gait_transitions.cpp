@@ -85,6 +85,15 @@ TEST(GaitLibrary, RunnableChecksThePlaneAndTheMotorLimit) {
   EXPECT_EQ(with.dorsal.gait.amplitude, 0.6);
   p.planar = true;
   EXPECT_EQ(with_gait(p, side).dorsal.gait.amplitude, p.dorsal.gait.amplitude);  // planar: dorsal untouched
+  EXPECT_TRUE(runs(with, side));
+  ControllerParams other = with;
+  other.lateral.gait.amplitude = 0.5;  // one field changed: another gait
+  EXPECT_FALSE(runs(other, side));
+  other = with;
+  other.dorsal.gait.phase = 0.1;
+  EXPECT_FALSE(runs(other, side));
+  other.planar = true;  // a planar controller does not run the dorsal plane: it is not compared
+  EXPECT_TRUE(runs(other, side));
   const GaitLibrary library({side, NamedGait{"roll", "", {}, {}}});
   EXPECT_EQ(library.names(), "sidewinding, roll");
   EXPECT_EQ(library.find("roll")->name, "roll");

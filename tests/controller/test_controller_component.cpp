@@ -308,3 +308,39 @@ TEST(ControllerComponent, AJoystickDrivesWhileTheEnableButtonIsHeld) {
     return rig.teleop_motion == "forward";
   }));
 }
+
+TEST(ControllerComponent, AGaitByNameLiveAndItsNameOnlyWhileItRunsUnchanged) {
+  Rig rig({"friction_calibration:=none", "gait:=paper_undulation"});
+  ASSERT_EQ(rig.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess);
+  ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
+  ASSERT_TRUE(wait_until([&] { return rig.states->matched() > 0; }));
+  const std::vector<double> zeros(16, 0.0);
+  double t = 0.0;
+  auto step_until = [&](const std::function<bool()>& done) {
+    return wait_until([&] {
+      rig.send(t += 0.005, zeros, zeros);
+      std::lock_guard<std::mutex> lock(rig.m);
+      return done();
+    });
+  };
+  auto set = [&](const std::string& name, auto value) {
+    rcl_interfaces::msg::Parameter p;
+    p.name(name);
+    if constexpr (std::is_same_v<decltype(value), double>) {
+      p.value().type(3);
+      p.value().double_value(value);
+    } else {
+      p.value().type(4);
+      p.value().string_value(value);
+    }
+    return rig.node->set_parameters({p});
+  };
+  ASSERT_TRUE(step_until([&] { return rig.gait == "paper_undulation"; }));
+  EXPECT_EQ(set("gait", std::string("lateral_undulation")).reason, "");
+  ASSERT_TRUE(step_until([&] { return rig.gait == "lateral_undulation" && std::abs(rig.last_nominal - 0.6) < 1e-12; }));
+  const auto refused = set("gait", std::string("sidewinding"));  // planar: refused, nothing changes
+  EXPECT_FALSE(refused.successful);
+  EXPECT_EQ(refused.reason, "gait 'sidewinding' bends the dorsal plane: it needs planar: false");
+  EXPECT_EQ(set("lateral.amplitude", 0.5).reason, "");  // now another gait than the library's
+  ASSERT_TRUE(step_until([&] { return rig.gait.empty() && std::abs(rig.last_nominal - 0.5) < 1e-12; }));
+}

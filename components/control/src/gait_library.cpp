@@ -26,6 +26,10 @@ std::string why_not_runnable(const NamedGait& gait, const ControllerParams& para
   return {};
 }
 
+bool runs(const ControllerParams& params, const NamedGait& gait) {
+  return params.lateral.gait == gait.lateral && (params.planar || params.dorsal.gait == gait.dorsal);
+}
+
 ControllerParams with_gait(ControllerParams params, const NamedGait& gait) {
   params.lateral.gait = gait.lateral;
   if (!params.planar) params.dorsal.gait = gait.dorsal;

@@ -379,7 +379,9 @@ std::string ControllerComponent::on_live_parameters(const std::map<std::string, 
   const control::GaitParams& dorsal = settings.core.dorsal.gait;
   if (const auto why = apply_gait(strategy, lateral, dorsal); !why.empty()) return why;
   end_teleop("a parameter change");
-  gait_name_ = settings.gait;
+  // The name stays only while the planes are the named gait's (a live amplitude makes it another).
+  const control::NamedGait* named = settings.gait.empty() ? nullptr : gaits_.find(settings.gait);
+  gait_name_ = named && control::runs(core_->params(), *named) ? settings.gait : "";
   log_info("parameters applied live (strategy " + std::string(control::to_string(core_->params().strategy)) + ")");
   return {};
 }
@@ -406,11 +408,7 @@ void ControllerComponent::on_teleop_command(const control::TeleopCommand& comman
 void ControllerComponent::drive_teleop(double gait_time) {
   const control::Teleop::Output out = teleop_->update(gait_time, gait_time - last_gait_time_);
   const auto& now = core_->params();
-  auto same = [](const control::GaitParams& a, const control::GaitParams& b) {
-    return a.amplitude == b.amplitude && a.spatial_frequency == b.spatial_frequency &&
-           a.temporal_frequency == b.temporal_frequency && a.offset == b.offset && a.phase == b.phase;
-  };
-  if (same(out.lateral, now.lateral.gait) && (now.planar || same(out.dorsal, now.dorsal.gait))) return;
+  if (out.lateral == now.lateral.gait && (now.planar || out.dorsal == now.dorsal.gait)) return;
   if (const std::string why = apply_gait(std::nullopt, out.lateral, out.dorsal); !why.empty()) {
     log_error("teleop gait refused: " + why + "; teleoperation ends");
     teleop_.reset();

@@ -19,6 +19,13 @@ struct GaitParams {
   double phase = 0.0;                     ///< phi, rad
 };
 
+/// The same wave: every field equal.
+inline bool operator==(const GaitParams& a, const GaitParams& b) {
+  return a.amplitude == b.amplitude && a.spatial_frequency == b.spatial_frequency &&
+         a.temporal_frequency == b.temporal_frequency && a.offset == b.offset && a.phase == b.phase;
+}
+inline bool operator!=(const GaitParams& a, const GaitParams& b) { return !(a == b); }
+
 /// Shape-based compliance and directional-compliance settings of one plane.
 struct PlaneParams {
   GaitParams gait;

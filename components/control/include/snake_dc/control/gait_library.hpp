@@ -35,6 +35,9 @@ double peak_joint_speed(const NamedGait& gait);
 /// of a planar controller, or asks the joints for more speed than transition_rate (the motors').
 std::string why_not_runnable(const NamedGait& gait, const ControllerParams& params);
 
+/// Whether `params` run exactly `gait` (its dorsal plane too, unless planar).
+bool runs(const ControllerParams& params, const NamedGait& gait);
+
 /// `params` with the gait's planes in place of theirs (the dorsal plane only when not planar).
 ControllerParams with_gait(ControllerParams params, const NamedGait& gait);
 
