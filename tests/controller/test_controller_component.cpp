@@ -84,6 +84,18 @@ struct Rig {
     std::lock_guard<std::mutex> lock(m);
     return got.size();
   }
+  /// Steps the controller with zero joint states 5 ms apart (after `before` each time, e.g. a
+  /// command to resend) until `done` holds under the state lock; `stamp` is the last one sent, s.
+  double stamp = 0.0;
+  bool step_until(const std::function<bool()>& done, const std::function<void()>& before = {}) {
+    const std::vector<double> zeros(16, 0.0);
+    return wait_until([&] {
+      if (before) before();
+      send(stamp += 0.005, zeros, zeros);
+      std::lock_guard<std::mutex> lock(m);
+      return done();
+    });
+  }
 };
 
 }  // namespace
@@ -158,15 +170,7 @@ TEST(ControllerComponent, GaitCommandsChangeStrategyAndAmplitudeWhileActiveAndBa
   Publisher<snake_msgs::msg::GaitCommandPubSubType> gait(rig.peer, topic_to_dds(rig.ns + "/gait"),
                                                          QosProfile::latched());
   ASSERT_TRUE(wait_until([&] { return gait.matched() > 0 && rig.states->matched() > 0; }));
-  const std::vector<double> zeros(16, 0.0);
-  double t = 0.0;
-  auto step_until = [&](const std::function<bool()>& done) {
-    return wait_until([&] {
-      rig.send(t += 0.005, zeros, zeros);
-      std::lock_guard<std::mutex> lock(rig.m);
-      return done();
-    });
-  };
+  auto step_until = [&](const std::function<bool()>& done) { return rig.step_until(done); };
   ASSERT_TRUE(step_until([&] { return rig.last_strategy == "ds"; }));
   snake_msgs::msg::GaitCommand g;
   g.strategy("nc");
@@ -228,8 +232,6 @@ TEST(ControllerComponent, CmdVelDrivesTheGaitRefusesBadTwistsAndTheDeadmanStops)
   Publisher<geometry_msgs::msg::TwistPubSubType> cmd_vel(rig.peer, topic_to_dds(rig.ns + "/cmd_vel"),
                                                          QosProfile::reliable_default());
   ASSERT_TRUE(wait_until([&] { return cmd_vel.matched() > 0 && rig.states->matched() > 0; }));
-  const std::vector<double> zeros(16, 0.0);
-  double t = 0.0;
   auto twist = [](double x, double z) {
     geometry_msgs::msg::Twist m;
     m.linear().x(x);
@@ -237,11 +239,8 @@ TEST(ControllerComponent, CmdVelDrivesTheGaitRefusesBadTwistsAndTheDeadmanStops)
     return m;
   };
   auto step_until = [&](const std::function<bool()>& done, const geometry_msgs::msg::Twist* send = nullptr) {
-    return wait_until([&] {
+    return rig.step_until(done, [&] {
       if (send) cmd_vel.publish(*send);
-      rig.send(t += 0.005, zeros, zeros);
-      std::lock_guard<std::mutex> lock(rig.m);
-      return done();
     });
   };
   ASSERT_TRUE(step_until([&] { return rig.gait == "paper_undulation" && rig.teleop_motion.empty(); }));
@@ -255,10 +254,10 @@ TEST(ControllerComponent, CmdVelDrivesTheGaitRefusesBadTwistsAndTheDeadmanStops)
   ASSERT_TRUE(step_until([&] { return rig.rejected_cmd_vel >= 3u; }));
   EXPECT_EQ(rig.node->rejected_cmd_vel(), 3u);
   // No more cmd_vel: after cmd_vel_timeout (0.5 s of gait time) and the 1 s ramp the motion stops.
-  const double silent_from = t;
+  const double silent_from = rig.stamp;
   ASSERT_TRUE(step_until([&] { return rig.teleop_motion == "stopped"; }));
-  EXPECT_GE(t - silent_from, 0.5);
-  EXPECT_LT(t - silent_from, 0.5 + 1.0 + 0.1);
+  EXPECT_GE(rig.stamp - silent_from, 0.5);
+  EXPECT_LT(rig.stamp - silent_from, 0.5 + 1.0 + 0.1);
 }
 
 TEST(ControllerComponent, AnUnknownOrUnrunnableGaitIsRefusedWithTheKnownOnes) {
@@ -280,33 +279,23 @@ TEST(ControllerComponent, AJoystickDrivesWhileTheEnableButtonIsHeld) {
   ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
   Publisher<sensor_msgs::msg::JoyPubSubType> joy(rig.peer, topic_to_dds(rig.ns + "/joy"), QosProfile::sensor_data());
   ASSERT_TRUE(wait_until([&] { return joy.matched() > 0 && rig.states->matched() > 0; }));
-  const std::vector<double> zeros(16, 0.0);
-  double t = 0.0;
   sensor_msgs::msg::Joy released;
   released.axes({0.0f, 1.0f, 0.0f, 0.0f});  // left stick up
   released.buttons({0, 0, 0, 0, 0, 0});
   sensor_msgs::msg::Joy held = released;
   held.buttons()[4] = 1;  // l_bumper
   // Released: a stick pushed moves nothing (teleop never starts).
+  const std::vector<double> zeros(16, 0.0);
   for (int k = 0; k < 50; ++k) {
     joy.publish(released);
-    rig.send(t += 0.005, zeros, zeros);
+    rig.send(rig.stamp += 0.005, zeros, zeros);
   }
-  ASSERT_TRUE(wait_until([&] {
-    rig.send(t += 0.005, zeros, zeros);
-    std::lock_guard<std::mutex> lock(rig.m);
-    return rig.gait == "paper_undulation";
-  }));
+  ASSERT_TRUE(rig.step_until([&] { return rig.gait == "paper_undulation"; }));
   {
     std::lock_guard<std::mutex> lock(rig.m);
     EXPECT_EQ(rig.teleop_motion, "");
   }
-  ASSERT_TRUE(wait_until([&] {
-    joy.publish(held);
-    rig.send(t += 0.005, zeros, zeros);
-    std::lock_guard<std::mutex> lock(rig.m);
-    return rig.teleop_motion == "forward";
-  }));
+  ASSERT_TRUE(rig.step_until([&] { return rig.teleop_motion == "forward"; }, [&] { joy.publish(held); }));
 }
 
 TEST(ControllerComponent, AGaitByNameLiveAndItsNameOnlyWhileItRunsUnchanged) {
@@ -314,15 +303,7 @@ TEST(ControllerComponent, AGaitByNameLiveAndItsNameOnlyWhileItRunsUnchanged) {
   ASSERT_EQ(rig.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess);
   ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
   ASSERT_TRUE(wait_until([&] { return rig.states->matched() > 0; }));
-  const std::vector<double> zeros(16, 0.0);
-  double t = 0.0;
-  auto step_until = [&](const std::function<bool()>& done) {
-    return wait_until([&] {
-      rig.send(t += 0.005, zeros, zeros);
-      std::lock_guard<std::mutex> lock(rig.m);
-      return done();
-    });
-  };
+  auto step_until = [&](const std::function<bool()>& done) { return rig.step_until(done); };
   auto set = [&](const std::string& name, auto value) {
     rcl_interfaces::msg::Parameter p;
     p.name(name);
