@@ -127,6 +127,9 @@ if(SNAKE_DC_BUILD_SIM)
   # Two network namespaces as two hosts (root and iproute2; skipped otherwise).
   snake_dc_add_test(test_multi_host SOURCES dds/test_multi_host.cpp LIBS snake_dc::runtime LABELS dds TIMEOUT 120)
   add_dependencies(test_multi_host snake_sim snakectl)
+  # SROS2 policies -> DDS permissions, without DDS.
+  snake_dc_add_test(test_security_policy SOURCES security/test_security_policy.cpp LIBS snake_dc::security
+    LABELS security)
   # DDS Security with a keystore made by snakectl (openssl).
   snake_dc_add_test(test_dds_security SOURCES security/test_dds_security.cpp LIBS snake_dc::runtime
     LABELS security TIMEOUT 200)

@@ -45,7 +45,7 @@ for a in sorted(sim):
 for a in ("snake_dc_hal_core", "snake_dc_sim_core"):
     if "snake_dc_modules" not in reaches(a):
         problems.append(f"{a} does not stand on snake_dc_modules")
-for a in ("snake_dc_modules", "snake_dc_control_core", "snake_dc_hal_core", "snake_dc_sim_core", "snake_dc_yaml",
+for a in ("snake_dc_modules", "snake_dc_control_core", "snake_dc_hal_core", "snake_dc_sim_core", "snake_dc_yaml", "snake_dc_security",
           "snake_dc_geometry"):
     if a not in graph and a not in names.values():
         problems.append(f"{a} is not a target")

@@ -15,6 +15,7 @@
 
 #include "rmw_dds_common/msg/ParticipantEntitiesInfo.h"
 #include "snake_dc/runtime/ros_discovery_info.hpp"
+#include "snake_dc/security/security_policy.hpp"
 
 namespace snake_dc::tools {
 
@@ -43,11 +44,13 @@ class GraphDiscovery : public fdds::DomainParticipantListener {
     std::lock_guard<std::mutex> lock(mutex_);
     std::ostringstream key;
     key << info.info.m_guid.guidPrefix;
-    if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT)
+    if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) {
       participants_[key.str()] = info.info.m_participantName.to_string();
-    else if (info.status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
-             info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT) {
+      names_[info.info.m_guid.guidPrefix] = info.info.m_participantName.to_string();
+    } else if (info.status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
+               info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT) {
       participants_.erase(key.str());
+      names_.erase(info.info.m_guid.guidPrefix);
       nodes_.erase(info.info.m_guid.guidPrefix);
     }
   }
@@ -76,10 +79,43 @@ class GraphDiscovery : public fdds::DomainParticipantListener {
     }
     return out;
   }
+  /// What each participant was seen to run, by enclave (its name, made absolute, as the runtime
+  /// chooses enclaves): its announced nodes with their endpoints, or, for a participant that
+  /// announces none (snake_launch), itself as one node. Participants named `exclude` are left out.
+  std::map<std::string, std::vector<security::ObservedNode>> observed_graph(const std::string& exclude) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::map<std::string, std::vector<security::ObservedNode>> out;
+    auto topics = [&](const auto& gids, std::vector<std::string>& into) {
+      for (const auto& g : gids)
+        if (auto it = endpoints_.find(runtime::to_guid(g)); it != endpoints_.end()) into.push_back(it->second.topic);
+    };
+    for (const auto& [prefix, name] : names_) {
+      if (name == exclude) continue;
+      const std::string enclave = name.front() == '/' ? name : "/" + name;
+      auto& list = out[enclave];
+      auto announced = nodes_.find(prefix);
+      if (announced != nodes_.end() && !announced->second.empty()) {
+        for (const auto& n : announced->second) {
+          const std::string ns = n.node_namespace().to_string();
+          security::ObservedNode node{(ns == "/" ? "" : ns) + "/" + n.node_name().to_string(), {}, {}};
+          topics(n.reader_gid_seq(), node.reader_topics);
+          topics(n.writer_gid_seq(), node.writer_topics);
+          list.push_back(std::move(node));
+        }
+        continue;
+      }
+      security::ObservedNode self{enclave, {}, {}};
+      for (const auto& [guid, e] : endpoints_)
+        if (guid.guidPrefix == prefix) (kinds_[guid] ? self.writer_topics : self.reader_topics).push_back(e.topic);
+      list.push_back(std::move(self));
+    }
+    return out;
+  }
   void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
     if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
     std::lock_guard<std::mutex> lock(mutex_);
     endpoints_[info.info.guid()] = {info.info.topicName().to_string(), info.info.typeName().to_string()};
+    kinds_[info.info.guid()] = true;
     writers_[info.info.topicName().to_string()].push_back(
         {info.info.typeName().to_string(), info.info.m_qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS,
          info.info.m_qos.m_durability.kind == fdds::TRANSIENT_LOCAL_DURABILITY_QOS});
@@ -88,6 +124,7 @@ class GraphDiscovery : public fdds::DomainParticipantListener {
     if (info.status != rtps::ReaderDiscoveryInfo::DISCOVERED_READER) return;
     std::lock_guard<std::mutex> lock(mutex_);
     endpoints_[info.info.guid()] = {info.info.topicName().to_string(), info.info.typeName().to_string()};
+    kinds_[info.info.guid()] = false;
     readers_[info.info.topicName().to_string()] = info.info.typeName().to_string();
   }
   std::set<std::string> participant_names() {
@@ -114,6 +151,8 @@ class GraphDiscovery : public fdds::DomainParticipantListener {
   std::map<std::string, std::vector<Endpoint>> writers_;
   std::map<std::string, std::string> readers_;
   std::map<rtps::GUID_t, NodeEndpoint> endpoints_;
+  std::map<rtps::GUID_t, bool> kinds_;  // true: a writer
+  std::map<rtps::GuidPrefix_t, std::string> names_;  // participant names by GUID prefix
   std::map<rtps::GuidPrefix_t, std::vector<rmw_dds_common::msg::NodeEntitiesInfo>> nodes_;
 };
 

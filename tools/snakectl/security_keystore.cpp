@@ -5,7 +5,11 @@
 #include <iostream>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+#include <memory>
+
 #include "snake_dc/runtime/child_process.hpp"
+#include "snake_dc/runtime/config_files.hpp"
 
 namespace snake_dc::snakectl {
 namespace fs = std::filesystem;
@@ -77,27 +81,56 @@ const char* kGovernance = R"(<?xml version="1.0" encoding="UTF-8"?>
 </dds>
 )";
 
-std::string permissions(const std::string& enclave, bool read_only) {
-  std::string rules = "        <subscribe><topics><topic>*</topic></topics></subscribe>\n";
-  if (!read_only) rules = "        <publish><topics><topic>*</topic></topics></publish>\n" + rules;
-  return R"(<?xml version="1.0" encoding="UTF-8"?>
-<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
-     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
-  <permissions>
-    <grant name=")" +
-         enclave + R"(">
-      <subject_name>CN=)" +
-         enclave + R"(</subject_name>
-      <validity><not_before>2020-01-01T00:00:00</not_before><not_after>2035-01-01T00:00:00</not_after></validity>
-      <allow_rule>
-        <domains><id_range><min>0</min><max>232</max></id_range></domains>
-)" + rules +
-         R"(      </allow_rule>
-      <default>DENY</default>
-    </grant>
-  </permissions>
-</dds>
-)";
+/// The enclave's grant: from the policy, or one of the two policy-free grants.
+std::string permissions(const std::string& enclave, const PermissionSource& source, std::string& error) {
+  security::PolicyEnclave grant{enclave, {}};
+  if (source.read_only || source.allow_all) {
+    security::PolicyProfile everything{"/", "*", {{"topics", "subscribe", true, {"/*"}}}};
+    if (source.allow_all)  // as SROS2's default policy: every topic and service
+      for (const char* verb : {"publish", "request", "reply"})
+        everything.rules.push_back({verb == std::string("publish") ? "topics" : "services", verb, true, {"/*"}});
+    grant.profiles.push_back(everything);
+    return security::permissions_xml(grant, source.validity);
+  }
+  const std::string file =
+      source.policy_file.empty() ? runtime::find_config_file("security/snake_dc_policy.xml") : source.policy_file;
+  if (file.empty()) {
+    error = "no security/snake_dc_policy.xml installed or in the source tree: give --policy FILE";
+    return {};
+  }
+  try {
+    security::Policy policy = security::read_policy_file(file);
+    if (!source.policy_namespace.empty() && source.policy_namespace != "/snake")
+      policy = security::rebase(policy, "/snake", source.policy_namespace);
+    const security::PolicyEnclave* found = policy.find(enclave);
+    if (!found) {
+      std::string known;
+      for (const auto& e : policy.enclaves) known += (known.empty() ? "" : ", ") + e.path;
+      error = "enclave " + enclave + " is not in policy " + file + " (it has " + known +
+              "): give --policy FILE, --read-only or --allow-all";
+      return {};
+    }
+    return security::permissions_xml(*found, source.validity);
+  } catch (const security::PolicyError& e) {
+    error = e.what();
+    return {};
+  }
+}
+
+/// Writes and signs the enclave's permissions.xml/p7s.
+std::string write_permissions(const fs::path& dir, const fs::path& e, const std::string& enclave,
+                              const PermissionSource& source) {
+  std::string error;
+  const std::string xml = permissions(enclave, source, error);
+  if (!error.empty()) return error;
+  if (!write(e / "permissions.xml", xml)) return "cannot write " + (e / "permissions.xml").string();
+  return sign(dir, e / "permissions.xml", e / "permissions.p7s");
+}
+
+std::string check_enclave_name(const std::string& enclave) {
+  if (enclave.size() < 2 || enclave.front() != '/' || enclave.back() == '/' || enclave.find("//") != std::string::npos)
+    return "enclave: expected an absolute name like /snake/controller, got '" + enclave + "'";
+  return {};
 }
 
 }  // namespace
@@ -128,12 +161,16 @@ std::string create_keystore(const std::string& dir_text) {
   return sign(dir, governance, dir / "enclaves" / "governance.p7s");
 }
 
-std::string create_enclave(const std::string& dir_text, const std::string& enclave, bool read_only) {
+std::string create_enclave(const std::string& dir_text, const std::string& enclave, const PermissionSource& source) {
   const fs::path dir(dir_text);
   if (!fs::exists(dir / "enclaves" / "governance.p7s"))
     return "'" + dir_text + "' is not a keystore (snakectl security create_keystore " + dir_text + ")";
-  if (enclave.size() < 2 || enclave.front() != '/' || enclave.back() == '/' || enclave.find("//") != std::string::npos)
-    return "enclave: expected an absolute name like /snake/controller, got '" + enclave + "'";
+  if (auto bad = check_enclave_name(enclave); !bad.empty()) return bad;
+  {  // the permissions first: a policy that refuses leaves no half-made enclave behind
+    std::string error;
+    permissions(enclave, source, error);
+    if (!error.empty()) return error;
+  }
   const fs::path e = dir / "enclaves" / enclave.substr(1);
   std::error_code ec;
   fs::create_directories(e, ec);
@@ -160,20 +197,71 @@ std::string create_enclave(const std::string& dir_text, const std::string& encla
                   fs::copy_options::overwrite_existing, ec);
   fs::copy_file(dir / "enclaves" / "governance.p7s", e / "governance.p7s", fs::copy_options::overwrite_existing, ec);
   if (ec) return "cannot copy into " + e.string() + ": " + ec.message();
-  if (!write(e / "permissions.xml", permissions(enclave, read_only))) return "cannot write permissions.xml";
-  return sign(dir, e / "permissions.xml", e / "permissions.p7s");
+  return write_permissions(dir, e, enclave, source);
 }
 
-int run_security_command(const std::string& command, const std::string& dir, const std::string& enclave,
-                         bool read_only) {
-  const bool keystore = command == "create_keystore";
-  const std::string error = keystore ? create_keystore(dir) : create_enclave(dir, enclave, read_only);
-  if (!error.empty()) {
-    std::cerr << "snakectl: " << error << "\n";
-    return 1;
-  }
-  std::cout << (keystore ? "keystore " + dir : "enclave " + enclave) << " created\n";
-  return 0;
+std::string create_permission(const std::string& dir_text, const std::string& enclave,
+                              const PermissionSource& source) {
+  if (auto bad = check_enclave_name(enclave); !bad.empty()) return bad;
+  const fs::path dir(dir_text), e = fs::path(dir_text) / "enclaves" / enclave.substr(1);
+  if (!fs::exists(e / "cert.pem"))
+    return "no enclave " + enclave + " in keystore " + dir_text + " (snakectl security create_enclave " + dir_text +
+           " " + enclave + ")";
+  return write_permissions(dir, e, enclave, source);
+}
+
+void add_security_commands(CLI::App& security, const std::string& ns, int& exit_code) {
+  // Owned by the callbacks: the options live as long as the command line.
+  struct Arguments {
+    std::string keystore, enclave;
+    PermissionSource source;
+  };
+  auto args = std::make_shared<Arguments>();
+  auto report = [&exit_code](const std::string& error, const std::string& done) {
+    if (!error.empty()) std::cerr << "snakectl: " << error << "\n";
+    else std::cout << done << "\n";
+    exit_code = error.empty() ? 0 : 1;
+  };
+  CLI::App* keystore = security.add_subcommand("create_keystore", "Create a keystore: CA, signed governance");
+  keystore->add_option("keystore", args->keystore, "Keystore folder (ROS_SECURITY_KEYSTORE)")->required();
+  keystore->callback([args, report] { report(create_keystore(args->keystore), "keystore " + args->keystore + " created"); });
+
+  auto permission_options = [&](CLI::App* sub) {
+    sub->add_option("keystore", args->keystore, "Keystore folder")->required();
+    sub->add_option("enclave", args->enclave, "Enclave name, e.g. /snake/controller")->required();
+    sub->add_option("--not-after", args->source.validity.not_after,
+                    "Last moment the permissions are valid (UTC, YYYY-MM-DDThh:mm:ss)")
+        ->capture_default_str()
+        ->check(CLI::Validator(
+            [](std::string& v) {
+              const bool shape = v.size() == 19 && v[4] == '-' && v[7] == '-' && v[10] == 'T' && v[13] == ':' &&
+                                 v[16] == ':';
+              return shape ? std::string() : "expected YYYY-MM-DDThh:mm:ss, got '" + v + "'";
+            },
+            "DATE"));
+  };
+  CLI::App* enclave = security.add_subcommand(
+      "create_enclave", "Create an enclave: identity, and permissions from the policy (default: the shipped one)");
+  permission_options(enclave);
+  enclave->add_option("--policy", args->source.policy_file, "SROS2 policy file (default: security/snake_dc_policy.xml)")
+      ->check(CLI::ExistingFile);
+  auto* read_only =
+      enclave->add_flag("--read-only", args->source.read_only, "No policy: may subscribe to every topic, publish none");
+  enclave->add_flag("--allow-all", args->source.allow_all, "No policy: may publish and subscribe every topic")
+      ->excludes(read_only);
+  enclave->callback([args, report, &ns] {
+    args->source.policy_namespace = ns;
+    report(create_enclave(args->keystore, args->enclave, args->source), "enclave " + args->enclave + " created");
+  });
+  CLI::App* permission =
+      security.add_subcommand("create_permission", "Re-write an enclave's permissions from a policy file");
+  permission_options(permission);
+  permission->add_option("policy", args->source.policy_file, "SROS2 policy file")->required()->check(CLI::ExistingFile);
+  permission->callback([args, report, &ns] {
+    args->source.policy_namespace = ns;
+    report(create_permission(args->keystore, args->enclave, args->source),
+           "permissions of " + args->enclave + " created");
+  });
 }
 
 }  // namespace snake_dc::snakectl

@@ -7,22 +7,44 @@
 //                                   governance.p7s permissions.{xml,p7s}
 // Governance (SROS2's default): no unauthenticated participants, join access control, discovery
 // and liveliness encrypted, RTPS signed, every topic's data encrypted with read and write access
-// control. An enclave may publish and subscribe every topic, or (read_only) only subscribe.
+// control. Permissions come from an SROS2 policy (security/security_policy.hpp): by default the
+// shipped config/security/snake_dc_policy.xml, in which each component may use exactly the
+// topics and services the running graph showed it using; --read-only and --allow-all are the two
+// policy-free grants (subscribe to everything; SROS2's default policy, everything).
 
 #include <string>
 
+#include "snake_dc/security/security_policy.hpp"
+
+namespace CLI {
+class App;
+}
+
 namespace snake_dc::snakectl {
+
+/// Where an enclave's permissions come from.
+struct PermissionSource {
+  std::string policy_file;          ///< "" = the installed security/snake_dc_policy.xml
+  std::string policy_namespace;     ///< the policy's /snake is read as this namespace ("" or /snake: as written)
+  bool read_only = false;           ///< subscribe to every topic, publish none (a monitoring station)
+  bool allow_all = false;           ///< publish and subscribe every topic (SROS2's default policy)
+  security::Validity validity;
+};
 
 /// Creates the keystore at `dir` (refused if `dir`/enclaves exists). Empty on success, else why.
 std::string create_keystore(const std::string& dir);
 
 /// Creates enclave `enclave` (absolute name, e.g. /snake/controller) in keystore `dir`: an
-/// identity certificate with subject CN=<enclave> and its permissions. Empty on success, else why.
-std::string create_enclave(const std::string& dir, const std::string& enclave, bool read_only);
+/// identity certificate with subject CN=<enclave> and its signed permissions. Empty or why.
+std::string create_enclave(const std::string& dir, const std::string& enclave, const PermissionSource& source);
 
-/// `snakectl security <command>`: runs create_keystore or create_enclave, prints what was
-/// created or "snakectl: <why>"; the exit code (0, or 1 on failure).
-int run_security_command(const std::string& command, const std::string& dir, const std::string& enclave,
-                         bool read_only);
+/// Re-writes and re-signs the permissions of existing enclave `enclave` (`ros2 security
+/// create_permission`). Empty on success, else why.
+std::string create_permission(const std::string& dir, const std::string& enclave, const PermissionSource& source);
+
+/// Adds `snakectl security create_keystore | create_enclave | create_permission` to `app`; each
+/// runs from its own callback and sets `exit_code` (0, or 1 with "snakectl: <why>" on stderr).
+/// `ns` is the global --namespace (the namespace the shipped policy is read for).
+void add_security_commands(CLI::App& security, const std::string& ns, int& exit_code);
 
 }  // namespace snake_dc::snakectl

@@ -9,7 +9,8 @@
 //   snakectl topic echo TOPIC [--once]
 //   snakectl topic hz TOPIC [--count N]
 //   snakectl bag play FILE.mcap [--rate R] [--topics T...] [--clock]   (as ros2 bag play)
-//   snakectl security create_keystore DIR | create_enclave DIR /ENCLAVE [--read-only]
+//   snakectl security create_keystore DIR | create_enclave DIR /ENCLAVE [--policy F|--read-only|--allow-all]
+//   snakectl security create_permission DIR /ENCLAVE POLICY | generate_policy POLICY  (as ros2 security)
 // Options: --timeout SECONDS (5), --namespace NS (/snake) for relative node and topic names,
 // --rmw fastrtps|cyclonedds: the service wire format to call with (service.hpp).
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -345,8 +347,34 @@ class Ctl {
     return 0;
   }
 
+  // `ros2 security generate_policy`: the graph, once it has not changed for 3 s (at most 30 s).
+  int generate_policy(const std::string& file) {
+    std::map<std::string, std::vector<snake_dc::security::ObservedNode>> graph, seen;
+    auto key = [](const auto& g) { return snake_dc::security::policy_xml(g); };
+    auto stable_since = Clock::now();
+    const auto deadline = Clock::now() + std::max(timeout(), std::chrono::milliseconds(30000));
+    while (Clock::now() < deadline && Clock::now() - stable_since < std::chrono::seconds(3) && !g_interrupted) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      graph = discovery_.observed_graph("snakectl");
+      if (key(graph) != key(seen)) stable_since = Clock::now(), seen = graph;
+    }
+    if (graph.empty()) {
+      std::cerr << "snakectl: no participant seen within the deadline: nothing to write\n";
+      return 1;
+    }
+    std::ofstream out(file);
+    out << key(graph);
+    if (!out) {
+      std::cerr << "snakectl: cannot write " << file << "\n";
+      return 1;
+    }
+    std::cout << "policy for " << graph.size() << " enclaves written to " << file << "\n";
+    return 0;
+  }
+
   int run() {
     const auto& w = options_.words;
+    if (w.size() == 3 && w[0] == "security" && w[1] == "generate_policy") return generate_policy(w[2]);
     if (w.size() >= 2 && w[0] == "lifecycle") {
       if (w[1] == "nodes" && w.size() == 2) return node_list(true);
       if (w.size() >= 3) {
@@ -457,16 +485,13 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   CLI::App* security = app.add_subcommand("security", "DDS Security keystores (SROS2 layout)")->require_subcommand(1);
-  std::string keystore, enclave;
-  bool read_only = false;
-  CLI::App* create_keystore =
-      leaf(security, "create_keystore", "Create a keystore: CA, signed governance", {"security", "create_keystore"});
-  create_keystore->add_option("keystore", keystore, "Keystore folder (ROS_SECURITY_KEYSTORE)")->required();
-  CLI::App* create_enclave =
-      leaf(security, "create_enclave", "Create an enclave: identity and permissions", {"security", "create_enclave"});
-  create_enclave->add_option("keystore", keystore, "Keystore folder")->required();
-  create_enclave->add_option("enclave", enclave, "Enclave name, e.g. /snake/controller")->required();
-  create_enclave->add_flag("--read-only", read_only, "May subscribe to every topic, publish none");
+  int security_exit = -1;  // set by the security subcommands' callbacks
+  snake_dc::snakectl::add_security_commands(*security, options.ns, security_exit);
+  std::string policy_file;
+  leaf(security, "generate_policy", "Write the SROS2 policy the running graph needs (ros2 security generate_policy)",
+       {"security", "generate_policy"})
+      ->add_option("policy", policy_file, "Policy file to write")
+      ->required();
   snake_dc::snakectl::TeleopOptions teleop;
   CLI::App* teleop_cmd =
       leaf(&app, "teleop", "Drive the snake from the keyboard (teleop_twist_keyboard's keys) on cmd_vel", {"teleop"});
@@ -484,8 +509,8 @@ int main(int argc, char** argv) {
     return snake_dc::snakectl::run_teleop(teleop);
   }
   if (!options.words.empty() && options.words[0] == "bag") return snake_dc::snakectl::play_bag(bag_file, play);
-  if (!options.words.empty() && options.words[0] == "security")
-    return snake_dc::snakectl::run_security_command(options.words[1], keystore, enclave, read_only);
+  if (security_exit >= 0) return security_exit;
+  if (!policy_file.empty()) options.words.push_back(policy_file);
   if (!node.empty()) options.words.push_back(node);
   if (!transition.empty()) options.words.push_back(transition);
   if (!topic.empty()) options.words.push_back(topic);
