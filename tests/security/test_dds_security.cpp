@@ -1,7 +1,9 @@
-// DDS Security end to end: a keystore made by `snakectl security`, the three components and
-// snake_launch secured (one enclave each), and three outsiders: a participant without
-// credentials (sees no topic, reads nothing, its commands never reach the HAL), and one with a
-// read-only enclave (reads joint states, may not create a writer for joint commands).
+// DDS Security end to end: a keystore made by `snakectl security` under the shipped
+// least-privilege policy, the three components and snake_launch secured (one enclave each), and
+// outsiders: a participant without credentials (sees no topic, reads nothing, its commands never
+// reach the HAL), the policy's read-only viewer (reads joint states, refused every writer), and
+// the components' own identities refused the writers the graph does not give them. Expired
+// permissions and certificates are refused.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <stdlib.h>
@@ -12,14 +14,18 @@
 #include <thread>
 
 #include "../helpers/test_support.hpp"
+#include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "snake_dc/runtime/dds_participant.hpp"
 #include "snake_dc/runtime/dds_security.hpp"
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/qos.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/subscription.hpp"
+#include "snake_dc/security/security_policy.hpp"
 #include "snake_msgs/msg/HalDiagnosticsPubSubTypes.h"
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
+#include "snake_msgs/msg/ModuleCommandArrayPubSubTypes.h"
+#include "snake_msgs/msg/ModuleFeedbackArrayPubSubTypes.h"
 
 namespace fs = std::filesystem;
 using namespace snake_dc::test;
@@ -45,13 +51,15 @@ std::string read_text(const fs::path& p) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-/// A keystore with enclaves for `enclaves`, in a fresh temporary folder.
-fs::path keystore_with(const std::vector<std::string>& enclaves, const std::vector<std::string>& read_only = {}) {
+/// A keystore with enclaves for `enclaves` from the shipped policy read for namespace `ns`, and
+/// `read_only` ones without a policy, in a fresh temporary folder.
+fs::path keystore_with(const std::vector<std::string>& enclaves, const std::vector<std::string>& read_only = {},
+                       const std::string& ns = "/snake") {
   const fs::path dir = fs::path(::testing::TempDir()) / fresh("keystore");
   std::string out;
   EXPECT_EQ(snakectl_run({}, {"security", "create_keystore", dir.string()}, out), 0) << out;
   for (const auto& e : enclaves)
-    EXPECT_EQ(snakectl_run({}, {"security", "create_enclave", dir.string(), e}, out), 0) << out;
+    EXPECT_EQ(snakectl_run({}, {"--namespace", ns, "security", "create_enclave", dir.string(), e}, out), 0) << out;
   for (const auto& e : read_only)
     EXPECT_EQ(snakectl_run({}, {"security", "create_enclave", dir.string(), e, "--read-only"}, out), 0) << out;
   return dir;
@@ -95,14 +103,87 @@ TEST(SecurityKeystore, EnclavesHaveTheSros2FilesTheirSubjectAndSignedPermissions
             0)
       << out;
   EXPECT_NE(out.find("<subject_name>CN=/snake/hal</subject_name>"), std::string::npos) << out;
-  EXPECT_NE(out.find("<publish>"), std::string::npos);
-  EXPECT_EQ(read_text(ks / "enclaves" / "snake" / "reader" / "permissions.xml").find("<publish>"), std::string::npos);
+  // The HAL's grant is the shipped policy's: it writes module commands, never joint commands.
+  EXPECT_NE(out.find("<topic>rt/snake/module_commands</topic>"), std::string::npos) << out;
+  EXPECT_EQ(out.find("rt/snake/joint_commands</topic>\n          </topics>\n        </publish>"), std::string::npos);
+  // --read-only: one publish, rmw's ros_discovery_info.
+  const std::string reader = read_text(ks / "enclaves" / "snake" / "reader" / "permissions.xml");
+  EXPECT_EQ(reader.find("<publish>"), reader.rfind("<publish>"));
+  EXPECT_NE(reader.find("<publish>\n          <topics>\n            <topic>ros_discovery_info"), std::string::npos);
   // Refusals name what is wrong.
   EXPECT_EQ(snakectl_run({}, {"security", "create_keystore", ks.string()}, out), 1);
   EXPECT_NE(out.find("already holds a keystore"), std::string::npos) << out;
   EXPECT_EQ(snakectl_run({}, {"security", "create_enclave", ks.string(), "snake/relative"}, out), 1);
   EXPECT_NE(out.find("expected an absolute name like /snake/controller, got 'snake/relative'"), std::string::npos)
       << out;
+  // An enclave the policy does not name gets nothing unless asked for explicitly; none is made.
+  EXPECT_EQ(snakectl_run({}, {"security", "create_enclave", ks.string(), "/intruder"}, out), 1);
+  EXPECT_NE(out.find("enclave /intruder is not in policy "), std::string::npos) << out;
+  EXPECT_NE(out.find("give --policy FILE, --read-only or --allow-all"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(ks / "enclaves" / "intruder"));
+  EXPECT_EQ(snakectl_run({}, {"security", "create_enclave", ks.string(), "/e", "--not-after", "2030"}, out), 2) << out;
+  EXPECT_NE(out.find("expected YYYY-MM-DDThh:mm:ss, got '2030'"), std::string::npos) << out;
+  // create_permission re-signs an existing enclave from another policy.
+  const fs::path policy = fs::path(::testing::TempDir()) / fresh("policy.xml");
+  std::ofstream(policy) << "<policy version=\"0.2.0\"><enclaves><enclave path=\"/snake/hal\"><profiles>"
+                           "<profile ns=\"/snake\" node=\"hal\"><topics publish=\"ALLOW\"><topic>only_this</topic>"
+                           "</topics></profile></profiles></enclave></enclaves></policy>";
+  ASSERT_EQ(snakectl_run({}, {"security", "create_permission", ks.string(), "/snake/hal", policy.string()}, out), 0)
+      << out;
+  ASSERT_EQ(run_command({"/usr/bin/openssl", "smime", "-verify", "-in", (hal / "permissions.p7s").string(), "-CAfile",
+                         (hal / "permissions_ca.cert.pem").string()},
+                        out),
+            0);
+  EXPECT_NE(out.find("<topic>rt/snake/only_this</topic>"), std::string::npos) << out;
+  EXPECT_EQ(out.find("module_commands"), std::string::npos) << out;
+  EXPECT_EQ(snakectl_run({}, {"security", "create_permission", ks.string(), "/snake/none", policy.string()}, out), 1);
+  EXPECT_NE(out.find("no enclave /snake/none in keystore"), std::string::npos) << out;
+}
+
+// Fast DDS 2.9 checks both validity periods when a participant starts: the permissions grant's
+// <validity> and the identity certificate's notBefore/notAfter.
+TEST(SecurityEnvironment, ExpiredPermissionsAndExpiredCertificatesAreRefused) {
+  const fs::path ks = keystore_with({"/snake/hal"});
+  std::string out;
+  ASSERT_EQ(
+      snakectl_run({}, {"security", "create_enclave", ks.string(), "/snake/sim", "--not-after", "2021-01-01T00:00:00"},
+                   out),
+      0)
+      << out;
+  {
+    SecurityEnvironment env(ks, "/snake/hal");
+    EXPECT_NO_THROW(DdsParticipant("valid"));  // the control: same keystore, valid dates
+  }
+  {
+    SecurityEnvironment env(ks, "/snake/sim");
+    EXPECT_THROW(DdsParticipant("expired_permissions"), std::runtime_error);
+  }
+  // An identity certificate that expired in 2021, signed by the keystore's CA (openssl ca sets
+  // both dates; x509 -req cannot make one in the past).
+  const fs::path ca = fs::path(::testing::TempDir()) / fresh("ca");
+  fs::create_directories(ca);
+  std::ofstream(ca / "index.txt");
+  std::ofstream(ca / "serial") << "1000\n";
+  std::ofstream(ca / "ca.cnf")
+      << "[ca]\ndefault_ca = d\n[d]\ndatabase = " << (ca / "index.txt").string() << "\nnew_certs_dir = " << ca.string()
+      << "\nserial = " << (ca / "serial").string()
+      << "\ndefault_md = sha256\npolicy = p\nunique_subject = no\n[p]\ncommonName = supplied\n";
+  const fs::path hal = ks / "enclaves" / "snake" / "hal";
+  ASSERT_EQ(run_command({"/usr/bin/openssl", "req", "-new", "-sha256", "-key", (hal / "key.pem").string(), "-out",
+                         (ca / "request.pem").string(), "-subj", "/CN=\\/snake\\/hal"},
+                        out),
+            0)
+      << out;
+  ASSERT_EQ(run_command({"/usr/bin/openssl", "ca", "-batch", "-config", (ca / "ca.cnf").string(), "-cert",
+                         (ks / "public" / "identity_ca.cert.pem").string(), "-keyfile",
+                         (ks / "private" / "identity_ca.key.pem").string(), "-in", (ca / "request.pem").string(),
+                         "-out", (hal / "cert.pem").string(), "-startdate", "20200101000000Z", "-enddate",
+                         "20210101000000Z", "-notext"},
+                        out),
+            0)
+      << out;
+  SecurityEnvironment env(ks, "/snake/hal");
+  EXPECT_THROW(DdsParticipant("expired_certificate"), std::runtime_error);
 }
 
 TEST(SecurityEnvironment, EnforceRefusesAMissingEnclaveNamingTheFileAndPermissiveRunsOpen) {
@@ -131,8 +212,10 @@ TEST(SecurityEnvironment, EnforceRefusesAMissingEnclaveNamingTheFileAndPermissiv
 
 TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {
   const std::string ns = "/" + fresh("secured");
-  const fs::path ks =
-      keystore_with({ns + "/sim", ns + "/hal", ns + "/controller", ns + "/snake_launch"}, {ns + "/reader"});
+  // Every enclave from the shipped policy read for this namespace: the components', the
+  // operator's (/snakectl) and the read-only viewer's.
+  const fs::path ks = keystore_with(
+      {ns + "/sim", ns + "/hal", ns + "/controller", ns + "/snake_launch", ns + "/viewer", "/snakectl"}, {}, ns);
   const std::vector<std::string> secured = {"ROS_SECURITY_ENABLE=true", "ROS_SECURITY_KEYSTORE=" + ks.string(),
                                             "ROS_SECURITY_STRATEGY=Enforce"};
   const fs::path out = fs::path(::testing::TempDir()) / fresh("secured_runs");
@@ -150,9 +233,9 @@ TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {
   EXPECT_EQ(snakectl_run({}, {"topic", "list"}, text), 0);
   EXPECT_EQ(text.find(ns + "/"), std::string::npos) << text;
   EXPECT_NE(snakectl_run({}, {"topic", "echo", ns + "/joint_states", "--once", "--timeout", "4"}, text), 0) << text;
-  // With the read-only enclave: joint states are read.
+  // With the policy's read-only viewer: joint states are read.
   std::vector<std::string> reader = secured;
-  reader.push_back("ROS_SECURITY_ENCLAVE_OVERRIDE=" + ns + "/reader");
+  reader.push_back("ROS_SECURITY_ENCLAVE_OVERRIDE=" + ns + "/viewer");
   EXPECT_EQ(snakectl_run(reader, {"topic", "echo", ns + "/joint_states", "--once", "--timeout", "15"}, text), 0)
       << text;
   EXPECT_NE(text.find("position"), std::string::npos) << text;
@@ -161,13 +244,57 @@ TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {
   DdsParticipant outsider("outsider");
   Publisher<snake_msgs::msg::JointCommandPubSubType> flood(outsider, topic_to_dds(ns + "/joint_commands"),
                                                            QosProfile::sensor_data());
+  // Least privilege: each identity is refused the writers the graph does not give it.
+  auto refused = [&](const std::string& enclave, auto type_tag, const std::string& name) {
+    SecurityEnvironment env(ks, enclave);
+    DdsParticipant p("probe");
+    try {
+      Publisher<decltype(type_tag)> w(p, topic_to_dds(ns + "/" + name), QosProfile::sensor_data());
+      return false;
+    } catch (const std::runtime_error&) {
+      return true;
+    }
+  };
+  using JointCommands = snake_msgs::msg::JointCommandPubSubType;
+  using ModuleCommands = snake_msgs::msg::ModuleCommandArrayPubSubType;
+  using ModuleFeedback = snake_msgs::msg::ModuleFeedbackArrayPubSubType;
+  using Twist = geometry_msgs::msg::TwistPubSubType;
+  EXPECT_TRUE(refused(ns + "/sim", JointCommands{}, "joint_commands"));
+  EXPECT_TRUE(refused(ns + "/sim", ModuleCommands{}, "module_commands"));
+  EXPECT_FALSE(refused(ns + "/sim", ModuleFeedback{}, "module_feedback"));  // its own, for contrast
+  EXPECT_TRUE(refused(ns + "/controller", ModuleCommands{}, "module_commands"));
+  EXPECT_TRUE(refused(ns + "/controller", ModuleFeedback{}, "module_feedback"));
+  EXPECT_TRUE(refused(ns + "/hal", JointCommands{}, "joint_commands"));
+  for (const char* topic : {"joint_commands", "module_commands"})
+    EXPECT_TRUE(refused("/snakectl", JointCommands{}, topic)) << topic;
+  EXPECT_TRUE(refused(ns + "/viewer", JointCommands{}, "joint_commands"));
+  EXPECT_TRUE(refused(ns + "/viewer", ModuleCommands{}, "module_commands"));
+  EXPECT_TRUE(refused(ns + "/viewer", ModuleFeedback{}, "module_feedback"));
+  EXPECT_TRUE(refused(ns + "/viewer", Twist{}, "cmd_vel"));
+
+  // The shipped policy is what the running graph uses: snakectl (the operator's enclave) regenerates
+  // it from discovery, and each component's grant is the same as the shipped one read for `ns`.
+  const fs::path generated = fs::path(::testing::TempDir()) / fresh("generated_policy.xml");
+  std::vector<std::string> operator_env = secured;
+  operator_env.push_back("ROS_SECURITY_ENCLAVE_OVERRIDE=/snakectl");
+  ASSERT_EQ(snakectl_run(operator_env, {"security", "generate_policy", generated.string()}, text, milliseconds(60000)),
+            0)
+      << text;
+  const auto shipped = snake_dc::security::rebase(
+      snake_dc::security::read_policy_file(source("config/security/snake_dc_policy.xml")), "/snake", ns);
+  const auto seen = snake_dc::security::read_policy_file(generated.string());
+  for (const char* component : {"/sim", "/hal", "/controller", "/snake_launch"}) {
+    const auto* a = shipped.find(ns + component);
+    const auto* b = seen.find(ns + component);
+    ASSERT_TRUE(a && b) << component << "\n" << read_text(generated);
+    const auto ga = snake_dc::security::dds_grant(*a), gb = snake_dc::security::dds_grant(*b);
+    EXPECT_EQ(ga.allow_publish, gb.allow_publish) << component;
+    EXPECT_EQ(ga.allow_subscribe, gb.allow_subscribe) << component;
+  }
+
   {
-    SecurityEnvironment env(ks, ns + "/reader");
-    // The read-only enclave may not write joint commands: Fast DDS's access control refuses the writer.
+    SecurityEnvironment env(ks, ns + "/viewer");
     DdsParticipant read_only("read_only");
-    EXPECT_THROW((Publisher<snake_msgs::msg::JointCommandPubSubType>(read_only, topic_to_dds(ns + "/joint_commands"),
-                                                                     QosProfile::sensor_data())),
-                 std::runtime_error);
     // It reads the HAL's diagnostics while the outsider floods.
     std::atomic<std::uint64_t> forwarded_before{0}, forwarded_after{0}, non_finite{0};
     std::atomic<int> samples{0};

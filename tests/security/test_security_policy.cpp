@@ -107,23 +107,23 @@ TEST(SecurityPolicy, PermissionsAreTheGrantSros2Writes) {
   write(dir / "common" / "node.xml", kNodeCommon);
   const Policy policy = read_policy_file(write(dir / "policy.xml", kPolicy).string());
   const DdsGrant g = dds_grant(*policy.find("/robot/driver"));
-  EXPECT_EQ(g.allow_publish, (std::vector<std::string>{
-                                 "rq/robot/arm/homeRequest", "rq/robot/navigate/_action/cancel_goalRequest",
-                                 "rq/robot/navigate/_action/get_resultRequest",
-                                 "rq/robot/navigate/_action/send_goalRequest", "rr/robot/driver/get_parametersReply",
-                                 "rt/robot/cmd"}));
+  EXPECT_EQ(g.allow_publish,
+            (std::vector<std::string>{"rq/robot/arm/homeRequest", "rq/robot/navigate/_action/cancel_goalRequest",
+                                      "rq/robot/navigate/_action/get_resultRequest",
+                                      "rq/robot/navigate/_action/send_goalRequest",
+                                      "rr/robot/driver/get_parametersReply", "rt/robot/cmd"}));
   EXPECT_EQ(g.allow_subscribe,
-            (std::vector<std::string>{"rq/robot/driver/get_parametersRequest", "rr/robot/arm/homeReply",
-                                      "rr/robot/navigate/_action/cancel_goalReply",
-                                      "rr/robot/navigate/_action/get_resultReply",
-                                      "rr/robot/navigate/_action/send_goalReply", "rt/robot/driver/status",
-                                      "rt/robot/navigate/_action/feedback", "rt/robot/navigate/_action/status",
-                                      "rt/tf"}));
+            (std::vector<std::string>{
+                "rq/robot/driver/get_parametersRequest", "rr/robot/arm/homeReply",
+                "rr/robot/navigate/_action/cancel_goalReply", "rr/robot/navigate/_action/get_resultReply",
+                "rr/robot/navigate/_action/send_goalReply", "rt/robot/driver/status",
+                "rt/robot/navigate/_action/feedback", "rt/robot/navigate/_action/status", "rt/tf"}));
   EXPECT_TRUE(g.deny_publish.empty());
   EXPECT_EQ(g.deny_subscribe, std::vector<std::string>{"rt/robot/cmd"});
 
   // The document: deny before allow (the first matching rule decides), ros_discovery_info, DENY.
-  PolicyEnclave small{"/a/b", {{"/a", "b", {{"topics", "publish", true, {"/a/x"}}, {"topics", "subscribe", false, {"/a/y"}}}}}};
+  PolicyEnclave small{"/a/b",
+                      {{"/a", "b", {{"topics", "publish", true, {"/a/x"}}, {"topics", "subscribe", false, {"/a/y"}}}}}};
   EXPECT_EQ(permissions_xml(small, {"2026-01-01T00:00:00", "2027-01-01T00:00:00"}),
             R"(<?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -171,9 +171,10 @@ TEST(SecurityPolicy, PermissionsAreTheGrantSros2Writes) {
 TEST(SecurityPolicy, BadPoliciesAreRefusedNamingFileLineAndWhatWasExpected) {
   const fs::path dir = folder();
   auto policy_with = [&](const std::string& name, const std::string& profile_body) {
-    return write(dir / name, "<policy version=\"0.2.0\">\n<enclaves>\n<enclave path=\"/e\">\n<profiles>\n"
-                             "<profile ns=\"/\" node=\"n\">\n" +
-                                 profile_body + "\n</profile>\n</profiles>\n</enclave>\n</enclaves>\n</policy>\n");
+    return write(dir / name,
+                 "<policy version=\"0.2.0\">\n<enclaves>\n<enclave path=\"/e\">\n<profiles>\n"
+                 "<profile ns=\"/\" node=\"n\">\n" +
+                     profile_body + "\n</profile>\n</profiles>\n</enclave>\n</enclaves>\n</policy>\n");
   };
   const fs::path qualifier = policy_with("q.xml", "<topics publish=\"MAYBE\"><topic>x</topic></topics>");
   EXPECT_EQ(error_of(qualifier), qualifier.string() + ":6: <topics> publish=\"MAYBE\": expected ALLOW or DENY");
@@ -192,11 +193,13 @@ TEST(SecurityPolicy, BadPoliciesAreRefusedNamingFileLineAndWhatWasExpected) {
   EXPECT_EQ(error_of(pointer), pointer.string() +
                                    ":6: xi:include xpointer 'xpointer(//topics)': expected 'xpointer(/policy/*)' "
                                    "(the children of the included file's root) or none");
-  const fs::path path = write(dir / "r.xml", "<policy version=\"0.2.0\"><enclaves>\n<enclave path=\"e\"/>"
-                                             "</enclaves></policy>");
+  const fs::path path = write(dir / "r.xml",
+                              "<policy version=\"0.2.0\"><enclaves>\n<enclave path=\"e\"/>"
+                              "</enclaves></policy>");
   EXPECT_EQ(error_of(path), path.string() + ":2: path 'e': expected an absolute enclave name");
-  const fs::path twice = write(dir / "t.xml", "<policy version=\"0.2.0\"><enclaves>\n<enclave path=\"/e\"/>\n"
-                                              "<enclave path=\"/e\"/></enclaves></policy>");
+  const fs::path twice = write(dir / "t.xml",
+                               "<policy version=\"0.2.0\"><enclaves>\n<enclave path=\"/e\"/>\n"
+                               "<enclave path=\"/e\"/></enclaves></policy>");
   EXPECT_EQ(error_of(twice), twice.string() + ":3: enclave /e appears twice");
   const fs::path version = write(dir / "w.xml", "<policy><enclaves/></policy>");
   EXPECT_EQ(error_of(version),
@@ -209,12 +212,11 @@ TEST(SecurityPolicy, BadPoliciesAreRefusedNamingFileLineAndWhatWasExpected) {
 }
 
 TEST(SecurityPolicy, GeneratedFromAGraphItAllowsExactlyWhatEachNodeUsed) {
-  const ObservedNode controller{
-      "/snake/controller",
-      {"rt/snake/joint_states", "rq/snake/controller/get_stateRequest", "rr/snake/planner/planReply",
-       "ros_discovery_info"},
-      {"rt/snake/joint_commands", "rt/diagnostics", "rr/snake/controller/get_stateReply",
-       "rq/snake/planner/planRequest", "rt/snake/controller/transition_event"}};
+  const ObservedNode controller{"/snake/controller",
+                                {"rt/snake/joint_states", "rq/snake/controller/get_stateRequest",
+                                 "rr/snake/planner/planReply", "ros_discovery_info"},
+                                {"rt/snake/joint_commands", "rt/diagnostics", "rr/snake/controller/get_stateReply",
+                                 "rq/snake/planner/planRequest", "rt/snake/controller/transition_event"}};
   const ObservedNode launcher{"/snake_launch", {"rt/snake/joint_states"}, {"rq/snake/controller/get_stateRequest"}};
   const std::string xml = policy_xml({{"/snake/controller", {controller}}, {"/snake_launch", {launcher, launcher}}});
   EXPECT_NE(xml.find("<profile ns=\"/snake\" node=\"controller\">\n          <services reply=\"ALLOW\">\n"
@@ -231,13 +233,11 @@ TEST(SecurityPolicy, GeneratedFromAGraphItAllowsExactlyWhatEachNodeUsed) {
   const DdsGrant g = dds_grant(*policy.find("/snake/controller"));
   // Writers are publications; a server also reads requests and a client replies, so each
   // service adds its other half (what rmw creates for it).
-  EXPECT_EQ(g.allow_publish,
-            (std::vector<std::string>{"rq/snake/planner/planRequest", "rr/snake/controller/get_stateReply",
-                                      "rt/diagnostics", "rt/snake/controller/transition_event",
-                                      "rt/snake/joint_commands"}));
-  EXPECT_EQ(g.allow_subscribe,
-            (std::vector<std::string>{"rq/snake/controller/get_stateRequest", "rr/snake/planner/planReply",
-                                      "rt/snake/joint_states"}));
+  EXPECT_EQ(g.allow_publish, (std::vector<std::string>{
+                                 "rq/snake/planner/planRequest", "rr/snake/controller/get_stateReply", "rt/diagnostics",
+                                 "rt/snake/controller/transition_event", "rt/snake/joint_commands"}));
+  EXPECT_EQ(g.allow_subscribe, (std::vector<std::string>{"rq/snake/controller/get_stateRequest",
+                                                         "rr/snake/planner/planReply", "rt/snake/joint_states"}));
   const DdsGrant l = dds_grant(*policy.find("/snake_launch"));
   EXPECT_EQ(l.allow_publish, std::vector<std::string>{"rq/snake/controller/get_stateRequest"});
   EXPECT_EQ(l.allow_subscribe,

@@ -151,7 +151,7 @@ class GraphDiscovery : public fdds::DomainParticipantListener {
   std::map<std::string, std::vector<Endpoint>> writers_;
   std::map<std::string, std::string> readers_;
   std::map<rtps::GUID_t, NodeEndpoint> endpoints_;
-  std::map<rtps::GUID_t, bool> kinds_;  // true: a writer
+  std::map<rtps::GUID_t, bool> kinds_;               // true: a writer
   std::map<rtps::GuidPrefix_t, std::string> names_;  // participant names by GUID prefix
   std::map<rtps::GuidPrefix_t, std::vector<rmw_dds_common::msg::NodeEntitiesInfo>> nodes_;
 };

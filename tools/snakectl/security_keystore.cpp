@@ -200,8 +200,7 @@ std::string create_enclave(const std::string& dir_text, const std::string& encla
   return write_permissions(dir, e, enclave, source);
 }
 
-std::string create_permission(const std::string& dir_text, const std::string& enclave,
-                              const PermissionSource& source) {
+std::string create_permission(const std::string& dir_text, const std::string& enclave, const PermissionSource& source) {
   if (auto bad = check_enclave_name(enclave); !bad.empty()) return bad;
   const fs::path dir(dir_text), e = fs::path(dir_text) / "enclaves" / enclave.substr(1);
   if (!fs::exists(e / "cert.pem"))
@@ -218,13 +217,16 @@ void add_security_commands(CLI::App& security, const std::string& ns, int& exit_
   };
   auto args = std::make_shared<Arguments>();
   auto report = [&exit_code](const std::string& error, const std::string& done) {
-    if (!error.empty()) std::cerr << "snakectl: " << error << "\n";
-    else std::cout << done << "\n";
+    if (!error.empty())
+      std::cerr << "snakectl: " << error << "\n";
+    else
+      std::cout << done << "\n";
     exit_code = error.empty() ? 0 : 1;
   };
   CLI::App* keystore = security.add_subcommand("create_keystore", "Create a keystore: CA, signed governance");
   keystore->add_option("keystore", args->keystore, "Keystore folder (ROS_SECURITY_KEYSTORE)")->required();
-  keystore->callback([args, report] { report(create_keystore(args->keystore), "keystore " + args->keystore + " created"); });
+  keystore->callback(
+      [args, report] { report(create_keystore(args->keystore), "keystore " + args->keystore + " created"); });
 
   auto permission_options = [&](CLI::App* sub) {
     sub->add_option("keystore", args->keystore, "Keystore folder")->required();
@@ -234,8 +236,8 @@ void add_security_commands(CLI::App& security, const std::string& ns, int& exit_
         ->capture_default_str()
         ->check(CLI::Validator(
             [](std::string& v) {
-              const bool shape = v.size() == 19 && v[4] == '-' && v[7] == '-' && v[10] == 'T' && v[13] == ':' &&
-                                 v[16] == ':';
+              const bool shape =
+                  v.size() == 19 && v[4] == '-' && v[7] == '-' && v[10] == 'T' && v[13] == ':' && v[16] == ':';
               return shape ? std::string() : "expected YYYY-MM-DDThh:mm:ss, got '" + v + "'";
             },
             "DATE"));

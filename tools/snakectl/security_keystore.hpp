@@ -24,10 +24,10 @@ namespace snake_dc::snakectl {
 
 /// Where an enclave's permissions come from.
 struct PermissionSource {
-  std::string policy_file;          ///< "" = the installed security/snake_dc_policy.xml
-  std::string policy_namespace;     ///< the policy's /snake is read as this namespace ("" or /snake: as written)
-  bool read_only = false;           ///< subscribe to every topic, publish none (a monitoring station)
-  bool allow_all = false;           ///< publish and subscribe every topic (SROS2's default policy)
+  std::string policy_file;       ///< "" = the installed security/snake_dc_policy.xml
+  std::string policy_namespace;  ///< the policy's /snake is read as this namespace ("" or /snake: as written)
+  bool read_only = false;        ///< subscribe to every topic, publish none (a monitoring station)
+  bool allow_all = false;        ///< publish and subscribe every topic (SROS2's default policy)
   security::Validity validity;
 };
 

@@ -123,18 +123,25 @@ void BagRecorder::subscribe(const std::string& dds_topic, const std::string& dds
   QosProfile qos{reliable, transient_local, transient_local ? 1 : 1000};
   auto* topic = participant_->topic(dds_topic, [dds_type] { return new SerializedType(dds_type, 256); });
   const bool is_clock = ros_topic == "/clock";
-  auto subscription = std::make_unique<Subscription<SerializedType>>(
-      *participant_, topic, qos, [this, channel, is_clock](const SerializedSample& s, const fdds::SampleInfo&) {
-        if (rosgraph_msgs::msg::Clock c; is_clock && decode_cdr(s.cdr, c, nullptr))
-          clock_ns_.store(to_ns(c.clock()));  // the recording's time, its own sample included
-        const auto t = static_cast<std::uint64_t>(std::max<std::int64_t>(0, clock_ns_.load()));
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          if (stopping_) return;
-          samples_.push_back({channel, t, s.cdr});  // the writer thread compresses, not this one
-        }
-        cv_.notify_all();
-      });
+  std::unique_ptr<Subscription<SerializedType>> subscription;
+  try {
+    subscription = std::make_unique<Subscription<SerializedType>>(
+        *participant_, topic, qos, [this, channel, is_clock](const SerializedSample& s, const fdds::SampleInfo&) {
+          if (rosgraph_msgs::msg::Clock c; is_clock && decode_cdr(s.cdr, c, nullptr))
+            clock_ns_.store(to_ns(c.clock()));  // the recording's time, its own sample included
+          const auto t = static_cast<std::uint64_t>(std::max<std::int64_t>(0, clock_ns_.load()));
+          {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (stopping_) return;
+            samples_.push_back({channel, t, s.cdr});  // the writer thread compresses, not this one
+          }
+          cv_.notify_all();
+        });
+  } catch (const std::exception& e) {  // DDS Security: the launch's permissions do not cover the topic
+    std::lock_guard<std::mutex> lock(mutex_);
+    unrecorded_[ros_topic] = std::string("no reader allowed: ") + e.what();  // its channel stays empty
+    return;
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   channel->subscription = std::move(subscription);
 }

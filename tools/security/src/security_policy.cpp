@@ -31,9 +31,9 @@ class Reader {
     auto& doc = *documents_.emplace_back(std::make_unique<XMLDocument>());
     if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
       const int line = doc.ErrorLineNum();
-      throw PolicyError(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
-                        (doc.ErrorID() == tinyxml2::XML_ERROR_FILE_NOT_FOUND ? "no such file"
-                                                                              : std::string(doc.ErrorStr())));
+      throw PolicyError(
+          file + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
+          (doc.ErrorID() == tinyxml2::XML_ERROR_FILE_NOT_FOUND ? "no such file" : std::string(doc.ErrorStr())));
     }
     return doc.RootElement();
   }
@@ -139,11 +139,20 @@ std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -176,8 +185,7 @@ Policy read_policy_file(const std::string& path) {
     if (name_of(enclaves) != "enclaves")
       throw PolicyError(at(enclaves) + "<" + name_of(enclaves) + "> in <policy>: expected <enclaves>");
     for (const auto& e : reader.children(enclaves)) {
-      if (name_of(e) != "enclave")
-        throw PolicyError(at(e) + "<" + name_of(e) + "> in <enclaves>: expected <enclave>");
+      if (name_of(e) != "enclave") throw PolicyError(at(e) + "<" + name_of(e) + "> in <enclaves>: expected <enclave>");
       PolicyEnclave enclave{attribute(e, "path", "an absolute enclave name like /snake/controller"), {}};
       if (enclave.path.front() != '/')
         throw PolicyError(at(e) + "path '" + enclave.path + "': expected an absolute enclave name");
@@ -297,7 +305,9 @@ std::string policy_xml(const std::map<std::string, std::vector<ObservedNode>>& g
       // (list, verb) -> names; std::map orders them: services reply/request, topics publish/subscribe.
       std::map<std::pair<std::string, std::string>, std::set<std::string>> rules;
       auto classify = [&](const std::string& t, bool writer) {
-        auto ends = [&](const std::string& s) { return t.size() > 3 + s.size() && t.compare(t.size() - s.size(), s.size(), s) == 0; };
+        auto ends = [&](const std::string& s) {
+          return t.size() > 3 + s.size() && t.compare(t.size() - s.size(), s.size(), s) == 0;
+        };
         const std::string head = t.substr(0, 3);
         if (head == "rt/") rules[{"topics", writer ? "publish" : "subscribe"}].insert(relative(t.substr(2)));
         if (head == "rq/" && ends("Request"))
