@@ -131,7 +131,7 @@ if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_security_policy SOURCES security/test_security_policy.cpp LIBS snake_dc::security
     LABELS security)
   # DDS Security with a keystore made by snakectl (openssl).
-  snake_dc_add_test(test_dds_security SOURCES security/test_dds_security.cpp LIBS snake_dc::runtime snake_dc::security
+  snake_dc_add_test(test_dds_security SOURCES security/test_dds_security.cpp LIBS snake_dc::runtime snake_dc::security nlohmann_json::nlohmann_json
     LABELS security TIMEOUT 200)
   add_dependencies(test_dds_security snake_launch snake_sim snake_hal snake_controller snakectl)
   # The same two hosts over a bad link: link_impairment (an NFQUEUE stand-in for tc netem) needs

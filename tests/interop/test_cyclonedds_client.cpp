@@ -274,6 +274,45 @@ TEST_F(CycloneddsClient, FindsTheNodeWithItsEndpointsSetsParametersAndDrivesTheL
 // A cmd_vel from Cyclone DDS (geometry_msgs/Twist as rmw_cyclonedds writes it, best effort as
 // teleop_twist_joy's default QoS allows) steers the simulated snake: ahead and left for 8 s of a
 // realtime run turns the body counter-clockwise.
+// /diagnostics as a Cyclone-based rqt_robot_monitor reads it: the controller's status, named
+// after the node, with its lifecycle state and counters.
+TEST_F(CycloneddsClient, ReadsTheControllersDiagnostics) {
+  dds_qos_t* q = reliable_qos();
+  const dds_entity_t topic = dds_create_topic(participant_.get(), &diagnostic_msgs_msg_dds__DiagnosticArray__desc,
+                                              "rt/diagnostics", nullptr, nullptr);
+  const dds_entity_t reader = dds_create_reader(participant_.get(), topic, q, nullptr);
+  dds_delete_qos(q);
+  ASSERT_GE(reader, 0);
+  std::map<std::string, std::string> values;
+  int level = -1;
+  std::string message, hardware_id;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        take_all<diagnostic_msgs_msg_dds__DiagnosticArray_>(
+            reader, [&](const diagnostic_msgs_msg_dds__DiagnosticArray_& a) {
+              for (std::uint32_t i = 0; i < a.status._length; ++i) {
+                const auto& s = a.status._buffer[i];
+                if (fqn_ != s.name) continue;  // other tests' nodes may share the domain's /diagnostics
+                level = s.level;
+                message = s.message;
+                hardware_id = s.hardware_id;
+                for (std::uint32_t k = 0; k < s.values._length; ++k)
+                  values[s.values._buffer[k].key] = s.values._buffer[k].value;
+              }
+            });
+        return !values.empty();
+      },
+      milliseconds(15000)))
+      << controller_->output();
+  EXPECT_EQ(level, 0);
+  EXPECT_EQ(message, "ok");
+  EXPECT_EQ(hardware_id, fqn_);
+  EXPECT_EQ(values["lifecycle_state"], "unconfigured");
+  EXPECT_EQ(values["malformed_service_requests"], "0");
+  EXPECT_EQ(values["rejected_cmd_vel"], "0");
+  EXPECT_EQ(values.count("rejected_joint_states"), 1u);
+}
+
 TEST(CycloneddsCmdVel, ATwistFromCycloneSteersTheSimulatedSnake) {
   const std::string ns = unique("/cyclone_drive");
   const fs::path out = fs::temp_directory_path() / fresh("cyclone_drive");

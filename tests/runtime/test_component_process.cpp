@@ -118,6 +118,12 @@ TEST(ComponentProcess, SnakectlNodeAndParamVerbsWithEitherRmw) {
   EXPECT_NE(out.find("    " + fqn + "/set_parameters_atomically: rcl_interfaces/srv/SetParametersAtomically\n"),
             std::string::npos)
       << out;
+  // `snakectl diagnostics`: the node's status as `ros2 topic echo /diagnostics` prints it.
+  ASSERT_EQ(run_command({snakectl(), "diagnostics", "--once", "--timeout", "10"}, out), 0) << out;
+  EXPECT_NE(out.find("status:\n  -\n    level: 0\n    name: " + fqn + "\n    message: ok\n    hardware_id: " + fqn +
+                     "\n    values:\n    -\n      key: lifecycle_state\n      value: unconfigured\n"),
+            std::string::npos)
+      << out;
   for (const std::string rmw : {"fastrtps", "cyclonedds"}) {
     SCOPED_TRACE(rmw);
     ASSERT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "list", fqn}, out), 0) << out;

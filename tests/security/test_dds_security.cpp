@@ -11,6 +11,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "../helpers/test_support.hpp"
@@ -321,4 +322,10 @@ TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {
   launch.signal(SIGTERM);
   ASSERT_EQ(launch.wait(milliseconds(60000)), 0) << launch.output();
   EXPECT_NE(launch.output().find("snake_launch: displacement"), std::string::npos) << launch.output();
+  // The launch's grant covers what it records: /diagnostics of the three components is in run.mcap.
+  fs::path run;
+  for (const auto& e : fs::directory_iterator(out)) run = e.path();
+  const auto summary = nlohmann::json::parse(std::ifstream(run / "summary.json"));
+  EXPECT_GE(summary["files"]["run.mcap"]["/diagnostics"]["messages"].get<int>(), 3) << summary.dump(1);
+  EXPECT_EQ(summary["files"]["run.mcap"]["/diagnostics"]["type"], "diagnostic_msgs/msg/DiagnosticArray");
 }

@@ -158,4 +158,24 @@ void print(YamlWriter& w, const snake_msgs::msg::BodyState& m) {
   w.scalar("link_count", m.link_poses().size());
 }
 
+void print(YamlWriter& w, const diagnostic_msgs::msg::DiagnosticArray& m) {
+  print(w, m.header());
+  w.open("status");
+  for (const auto& s : m.status()) {
+    w.item();
+    w.scalar("  level", static_cast<int>(s.level()));  // 0 OK, 1 WARN, 2 ERROR, 3 STALE
+    w.text("  name", s.name());
+    w.text("  message", s.message());
+    w.text("  hardware_id", s.hardware_id());
+    w.open("  values");
+    for (const auto& kv : s.values()) {
+      w.item();
+      w.text("  key", kv.key());
+      w.text("  value", kv.value());
+    }
+    w.close();
+  }
+  w.close();
+}
+
 }  // namespace snake_dc::tools

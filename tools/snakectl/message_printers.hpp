@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "diagnostic_msgs/msg/DiagnosticArray.h"
 #include "lifecycle_msgs/msg/TransitionEvent.h"
 #include "rosgraph_msgs/msg/Clock.h"
 #include "sensor_msgs/msg/JointState.h"
@@ -73,5 +74,6 @@ void print(YamlWriter& w, const snake_msgs::msg::ControllerState& m);
 void print(YamlWriter& w, const snake_msgs::msg::ModuleFeedbackArray& m);
 void print(YamlWriter& w, const snake_msgs::msg::ModuleCommandArray& m);
 void print(YamlWriter& w, const snake_msgs::msg::BodyState& m);
+void print(YamlWriter& w, const diagnostic_msgs::msg::DiagnosticArray& m);
 
 }  // namespace snake_dc::tools

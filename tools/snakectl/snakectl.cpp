@@ -8,6 +8,7 @@
 //   snakectl topic list [-t]
 //   snakectl topic echo TOPIC [--once]
 //   snakectl topic hz TOPIC [--count N]
+//   snakectl diagnostics [--once]          -> /diagnostics, as `ros2 topic echo /diagnostics`
 //   snakectl bag play FILE.mcap [--rate R] [--topics T...] [--clock]   (as ros2 bag play)
 //   snakectl security create_keystore DIR | create_enclave DIR /ENCLAVE [--policy F|--read-only|--allow-all]
 //   snakectl security create_permission DIR /ENCLAVE POLICY | generate_policy POLICY  (as ros2 security)
@@ -31,6 +32,7 @@
 #include <vector>
 
 #include "bag_play.hpp"
+#include "diagnostic_msgs/msg/DiagnosticArrayPubSubTypes.h"
 #include "graph_discovery.hpp"
 #include "lifecycle_msgs/msg/TransitionEventPubSubTypes.h"
 #include "lifecycle_msgs/srv/ChangeStatePubSubTypes.h"
@@ -109,6 +111,7 @@ const std::map<std::string, SubscriptionFactory>& registry() {
       {"snake_msgs::msg::dds_::ModuleFeedbackArray_", &make<snake_msgs::msg::ModuleFeedbackArrayPubSubType>},
       {"snake_msgs::msg::dds_::ModuleCommandArray_", &make<snake_msgs::msg::ModuleCommandArrayPubSubType>},
       {"snake_msgs::msg::dds_::BodyState_", &make<snake_msgs::msg::BodyStatePubSubType>},
+      {"diagnostic_msgs::msg::dds_::DiagnosticArray_", &make<diagnostic_msgs::msg::DiagnosticArrayPubSubType>},
   };
   return r;
 }
@@ -471,6 +474,9 @@ int main(int argc, char** argv) {
   CLI::App* hz = leaf(topic_cmd, "hz", "Print a topic's rate", {"topic", "hz"});
   hz->add_option("topic", topic, "Topic name")->required();
   hz->add_option("--count", options.count, "Reports before exiting (0: until Ctrl-C)")->check(CLI::NonNegativeNumber);
+  leaf(&app, "diagnostics", "Print /diagnostics (every node's status) as `ros2 topic echo /diagnostics`",
+       {"topic", "echo", "/diagnostics"})
+      ->add_flag("--once", options.once, "Exit after the first message");
   CLI::App* bag_cmd = app.add_subcommand("bag", "Recordings (MCAP)")->require_subcommand(1);
   snake_dc::snakectl::PlayOptions play;
   std::string bag_file;
