@@ -23,6 +23,7 @@
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/security/security_policy.hpp"
+#include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_msgs/msg/HalDiagnosticsPubSubTypes.h"
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
 #include "snake_msgs/msg/ModuleCommandArrayPubSubTypes.h"
@@ -209,6 +210,50 @@ TEST(SecurityEnvironment, EnforceRefusesAMissingEnclaveNamingTheFileAndPermissiv
     EXPECT_THROW(security_enclave_from_environment("/snake/hal"), std::runtime_error);
   }
   EXPECT_FALSE(security_enclave_from_environment("/snake/hal").has_value());  // ROS_SECURITY_ENABLE unset
+}
+
+// `snakectl security revoke`: the identity goes on the keystore's CRL, which every enclave's
+// identity CA then carries. The revoked enclave cannot start, and a thief who kept its files from
+// before cannot talk to the others (they refuse its handshake); the rest still talk.
+TEST(SecurityEnvironment, ARevokedIdentityCannotStartAndItsPeersRefuseIt) {
+  const fs::path ks = keystore_with({"/snake/hal", "/snake/viewer", "/snake/controller"});
+  const fs::path stolen = fs::path(::testing::TempDir()) / fresh("stolen_keystore");
+  fs::copy(ks, stolen, fs::copy_options::recursive);
+  // Whether `reader` (from `reader_keystore`) hears the HAL's joint states within 8 s.
+  auto hears = [&](const fs::path& reader_keystore, const std::string& reader) {
+    std::unique_ptr<DdsParticipant> hal, listener;
+    {
+      SecurityEnvironment env(ks, "/snake/hal");
+      hal = std::make_unique<DdsParticipant>("hal");
+    }
+    {
+      SecurityEnvironment env(reader_keystore, reader);
+      listener = std::make_unique<DdsParticipant>("listener");
+    }
+    Publisher<sensor_msgs::msg::JointStatePubSubType> states(*hal, topic_to_dds("/snake/joint_states"),
+                                                             QosProfile::sensor_data());
+    std::atomic<int> heard{0};
+    Subscription<sensor_msgs::msg::JointStatePubSubType> sub(*listener, topic_to_dds("/snake/joint_states"),
+                                                             QosProfile::sensor_data(),
+                                                             [&](const auto&, const auto&) { ++heard; });
+    return wait_until(
+        [&] {
+          states.publish(sensor_msgs::msg::JointState{});
+          return heard > 0;
+        },
+        milliseconds(8000));
+  };
+  ASSERT_TRUE(hears(ks, "/snake/viewer"));  // before: the viewer reads joint states
+  std::string out;
+  ASSERT_EQ(snakectl_run({}, {"security", "revoke", ks.string(), "/snake/viewer"}, out), 0) << out;
+  EXPECT_NE(out.find("revoked /snake/viewer (serial "), std::string::npos) << out;
+  EXPECT_NE(out.find("the revocation list is in the identity CA of 3 enclaves"), std::string::npos) << out;
+  {
+    SecurityEnvironment env(ks, "/snake/viewer");
+    EXPECT_THROW(DdsParticipant("revoked"), std::runtime_error);
+  }
+  EXPECT_FALSE(hears(stolen, "/snake/viewer"));  // its old files: the HAL refuses the handshake
+  EXPECT_TRUE(hears(ks, "/snake/controller"));   // everyone else still talks
 }
 
 TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {

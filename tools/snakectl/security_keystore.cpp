@@ -1,5 +1,7 @@
 #include "security_keystore.hpp"
 
+#include <cctype>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -30,6 +32,30 @@ std::string openssl(std::vector<std::string> args, const fs::path& log) {
   return {};
 }
 
+bool write(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  return static_cast<bool>(out);
+}
+
+/// Runs openssl with `args` and returns what it printed in `out`; empty on success.
+std::string openssl_output(const std::vector<std::string>& args, const fs::path& dir, std::string& out) {
+  const fs::path log = dir / "private" / "openssl_output.log";
+  if (auto e = openssl(args, log); !e.empty()) return e;
+  std::ifstream in(log);
+  out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return {};
+}
+
+/// The identity CA as enclaves hold it: the CA certificate, then the keystore's CRL if any (Fast
+/// DDS 2.9 reads revocation lists only from the CA file itself; it has no CRL property).
+std::string install_identity_ca(const fs::path& dir, const fs::path& enclave_dir) {
+  std::ifstream ca(dir / "public" / "identity_ca.cert.pem"), crl(dir / "public" / "crl.pem");
+  std::string text((std::istreambuf_iterator<char>(ca)), std::istreambuf_iterator<char>());
+  if (crl) text.append(std::istreambuf_iterator<char>(crl), std::istreambuf_iterator<char>());
+  return write(enclave_dir / "identity_ca.cert.pem", text) ? "" : "cannot write " + enclave_dir.string();
+}
+
 /// Signs `xml` as S/MIME with the permissions CA of keystore `dir` into `p7s`.
 std::string sign(const fs::path& dir, const fs::path& xml, const fs::path& p7s) {
   return openssl({"smime", "-sign", "-text", "-in", xml.string(), "-out", p7s.string(), "-signer",
@@ -46,12 +72,6 @@ std::string subject(const std::string& cn) {
     out += c;
   }
   return out;
-}
-
-bool write(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  return static_cast<bool>(out);
 }
 
 const char* kGovernance = R"(<?xml version="1.0" encoding="UTF-8"?>
@@ -192,9 +212,9 @@ std::string create_enclave(const std::string& dir_text, const std::string& encla
       !r.empty())
     return r;
   fs::remove(request, ec);
-  for (const char* role : {"identity_ca", "permissions_ca"})
-    fs::copy_file(dir / "public" / (std::string(role) + ".cert.pem"), e / (std::string(role) + ".cert.pem"),
-                  fs::copy_options::overwrite_existing, ec);
+  fs::copy_file(dir / "public" / "permissions_ca.cert.pem", e / "permissions_ca.cert.pem",
+                fs::copy_options::overwrite_existing, ec);
+  if (auto r = install_identity_ca(dir, e); !r.empty()) return r;
   fs::copy_file(dir / "enclaves" / "governance.p7s", e / "governance.p7s", fs::copy_options::overwrite_existing, ec);
   if (ec) return "cannot copy into " + e.string() + ": " + ec.message();
   return write_permissions(dir, e, enclave, source);
@@ -207,6 +227,50 @@ std::string create_permission(const std::string& dir_text, const std::string& en
     return "no enclave " + enclave + " in keystore " + dir_text + " (snakectl security create_enclave " + dir_text +
            " " + enclave + ")";
   return write_permissions(dir, e, enclave, source);
+}
+
+std::string revoke(const std::string& dir_text, const std::string& enclave, std::string& report) {
+  if (auto bad = check_enclave_name(enclave); !bad.empty()) return bad;
+  const fs::path dir(dir_text), cert = dir / "enclaves" / enclave.substr(1) / "cert.pem";
+  if (!fs::exists(cert)) return "no enclave " + enclave + " in keystore " + dir_text;
+  std::string text;
+  if (auto e = openssl_output({"x509", "-in", cert.string(), "-noout", "-serial", "-enddate", "-dateopt", "iso_8601"},
+                              dir, text);
+      !e.empty())
+    return e;
+  // "serial=HEX\nnotAfter=2036-12-14 15:59:53Z" -> the CA database's fields
+  const auto serial_at = text.find("serial="), end_at = text.find("notAfter=");
+  if (serial_at == std::string::npos || end_at == std::string::npos) return "cannot read " + cert.string() + ": " + text;
+  const std::string serial = text.substr(serial_at + 7, text.find('\n', serial_at) - serial_at - 7);
+  std::string end;  // YYMMDDHHMMSSZ
+  for (char c : text.substr(end_at + 11, 17))
+    if (std::isdigit(static_cast<unsigned char>(c))) end += c;
+  const std::time_t now = std::time(nullptr);
+  char revoked[16];
+  std::strftime(revoked, sizeof revoked, "%y%m%d%H%M%SZ", std::gmtime(&now));
+  {
+    std::ofstream index(dir / "private" / "revoked.txt", std::ios::app);
+    index << "R\t" << end << "Z\t" << revoked << "\t" << serial << "\tunknown\t/CN=" << enclave << "\n";
+    std::ofstream cnf(dir / "private" / "crl.cnf");
+    cnf << "[ca]\ndefault_ca = keystore\n[keystore]\ndatabase = " << (dir / "private" / "revoked.txt").string()
+        << "\ndefault_md = sha256\ndefault_crl_days = " << kValidityDays << "\n";
+    if (!index || !cnf) return "cannot write " + (dir / "private").string();
+  }
+  if (auto e = openssl({"ca", "-gencrl", "-config", (dir / "private" / "crl.cnf").string(), "-cert",
+                        (dir / "public" / "identity_ca.cert.pem").string(), "-keyfile",
+                        (dir / "private" / "identity_ca.key.pem").string(), "-out", (dir / "public" / "crl.pem").string()},
+                       dir / "private" / "openssl.log");
+      !e.empty())
+    return e;
+  int enclaves = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir / "enclaves"))
+    if (entry.path().filename() == "cert.pem") {
+      if (auto e = install_identity_ca(dir, entry.path().parent_path()); !e.empty()) return e;
+      ++enclaves;
+    }
+  report = "revoked " + enclave + " (serial " + serial + "); the revocation list is in the identity CA of " +
+           std::to_string(enclaves) + " enclaves";
+  return {};
 }
 
 void add_security_commands(CLI::App& security, const std::string& ns, int& exit_code) {
@@ -254,6 +318,15 @@ void add_security_commands(CLI::App& security, const std::string& ns, int& exit_
   enclave->callback([args, report, &ns] {
     args->source.policy_namespace = ns;
     report(create_enclave(args->keystore, args->enclave, args->source), "enclave " + args->enclave + " created");
+  });
+  CLI::App* revoke_cmd =
+      security.add_subcommand("revoke", "Revoke an enclave's identity: a CRL every enclave's identity CA carries");
+  revoke_cmd->add_option("keystore", args->keystore, "Keystore folder")->required();
+  revoke_cmd->add_option("enclave", args->enclave, "Enclave name")->required();
+  revoke_cmd->callback([args, report] {
+    std::string done;
+    const std::string error = revoke(args->keystore, args->enclave, done);
+    report(error, done);
   });
   CLI::App* permission =
       security.add_subcommand("create_permission", "Re-write an enclave's permissions from a policy file");

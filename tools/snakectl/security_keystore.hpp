@@ -10,7 +10,8 @@
 // control. Permissions come from an SROS2 policy (security/security_policy.hpp): by default the
 // shipped config/security/snake_dc_policy.xml, in which each component may use exactly the
 // topics and services the running graph showed it using; --read-only and --allow-all are the two
-// policy-free grants (subscribe to everything; SROS2's default policy, everything).
+// policy-free grants (subscribe to everything; SROS2's default policy, everything). `revoke` puts
+// an identity on the keystore's CRL, which every enclave's identity CA file then carries.
 
 #include <string>
 
@@ -41,6 +42,12 @@ std::string create_enclave(const std::string& dir, const std::string& enclave, c
 /// Re-writes and re-signs the permissions of existing enclave `enclave` (`ros2 security
 /// create_permission`). Empty on success, else why.
 std::string create_permission(const std::string& dir, const std::string& enclave, const PermissionSource& source);
+
+/// Revokes enclave `enclave`'s identity certificate: adds it to the keystore's CRL
+/// (public/crl.pem, signed by the identity CA) and puts the CRL into every enclave's
+/// identity_ca.cert.pem, so peers refuse its handshake and it cannot start. `report` says what was
+/// done. Empty on success, else why.
+std::string revoke(const std::string& dir, const std::string& enclave, std::string& report);
 
 /// Adds `snakectl security create_keystore | create_enclave | create_permission` to `app`; each
 /// runs from its own callback and sets `exit_code` (0, or 1 with "snakectl: <why>" on stderr).
