@@ -1,3 +1,4 @@
 add_subdirectory(control)
 add_subdirectory(runtime)
 add_subdirectory(controller)
+add_subdirectory(foxglove_bridge)

@@ -16,6 +16,7 @@
 
 #include "../helpers/test_support.hpp"
 #include "geometry_msgs/msg/TwistPubSubTypes.h"
+#include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/runtime/dds_participant.hpp"
 #include "snake_dc/runtime/dds_security.hpp"
 #include "snake_dc/runtime/publisher.hpp"
@@ -23,7 +24,6 @@
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/security/security_policy.hpp"
-#include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_msgs/msg/HalDiagnosticsPubSubTypes.h"
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
 #include "snake_msgs/msg/ModuleCommandArrayPubSubTypes.h"

@@ -24,6 +24,7 @@
 
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/controller/controller_component.hpp"
+#include "snake_dc/foxglove_bridge/foxglove_bridge_component.hpp"
 #include "snake_dc/hal/hal_component.hpp"
 #include "snake_dc/launch/bag_recorder.hpp"
 #include "snake_dc/launch/launch_spec.hpp"
@@ -75,6 +76,7 @@ std::unique_ptr<LifecycleNode> in_process_node(const NodeSpec& n, LifecycleNode:
   if (n.executable == "snake_sim") return std::make_unique<sim::SimulatorComponent>(options);
   if (n.executable == "snake_hal") return std::make_unique<hal::HalComponent>(options);
   if (n.executable == "snake_controller") return std::make_unique<controller::ControllerComponent>(options);
+  if (n.executable == "snake_foxglove_bridge") return std::make_unique<foxglove::FoxgloveBridgeComponent>(options);
   return nullptr;
 }
 
@@ -88,6 +90,7 @@ int main(int argc, char** argv) {
   std::string output_override, namespace_override;
   std::vector<std::string> node_overrides, record_topics;
   bool no_bag = false, no_video = false;
+  int viewer_port = -1;
   CLI::App app(
       "Brings up the launch file's components, drives their lifecycles, records the run "
       "(CSV, summary.json, plots) and shuts them down at the end of --duration or on Ctrl-C.",
@@ -104,6 +107,10 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   app.add_flag("--no-bag", no_bag, "Do not write run.mcap");
   app.add_flag("--no-video", no_video, "Do not render run.mp4");
+  app.add_option("--viewer", viewer_port,
+                 "Also run the Foxglove bridge on this port (8765 is foxglove_bridge's): Foxglove at "
+                 "ws://127.0.0.1:PORT, the live page at http://127.0.0.1:PORT/")
+      ->check(CLI::Range(1, 65535));
   app.add_option("-p,--param", node_overrides, "Parameter override NODE:key:=value (repeatable)")
       ->allow_extra_args(false);
   if (auto code = parse_command_line(app, argc, argv)) return *code;
@@ -124,6 +131,9 @@ int main(int argc, char** argv) {
   if (no_plots) spec.plots = false;
   if (!output_override.empty()) spec.output_dir = output_override;
   if (!namespace_override.empty()) spec.ns = namespace_override;
+  if (viewer_port > 0 && !spec.node_named("foxglove_bridge"))  // first: activated last, when the rest runs
+    spec.nodes.insert(spec.nodes.begin(), {"foxglove_bridge", "snake_foxglove_bridge", {}, {}, 0, false, 0.0});
+  if (viewer_port > 0) overrides["foxglove_bridge"].push_back("port:=" + std::to_string(viewer_port));
   for (const auto& [node, list] : overrides)
     if (!spec.node_named(node)) fail("-p: no node '" + node + "' in " + found);
   for (auto& n : spec.nodes) n.overrides = overrides[n.name];
@@ -217,6 +227,9 @@ int main(int argc, char** argv) {
               << launch::NodeSupervisor::errors_of(nodes[failed]) << std::endl;
     return shutdown_all(1);
   }
+  if (viewer_port > 0)
+    std::cout << "snake_launch: live view: http://127.0.0.1:" << viewer_port << "/ (Foxglove or Lichtblick: "
+              << "Foxglove WebSocket ws://127.0.0.1:" << viewer_port << ")" << std::endl;
   std::cout << "snake_launch: all active; running "
             << (spec.duration > 0 ? std::to_string(spec.duration) + " s of sim time" : std::string("until Ctrl-C"))
             << std::endl;

@@ -74,7 +74,27 @@ std::string subject(const std::string& cn) {
   return out;
 }
 
-const char* kGovernance = R"(<?xml version="1.0" encoding="UTF-8"?>
+/// One topic rule: the data of topics matching `expression` encrypted, or only signed.
+std::string topic_rule(const std::string& expression, bool encrypt) {
+  const char* kind = encrypt ? "ENCRYPT" : "SIGN";
+  return std::string("        <topic_rule>\n          <topic_expression>") + expression +
+         "</topic_expression>\n"
+         "          <enable_discovery_protection>true</enable_discovery_protection>\n"
+         "          <enable_liveliness_protection>true</enable_liveliness_protection>\n"
+         "          <enable_read_access_control>true</enable_read_access_control>\n"
+         "          <enable_write_access_control>true</enable_write_access_control>\n"
+         "          <metadata_protection_kind>" +
+         kind + "</metadata_protection_kind>\n          <data_protection_kind>" + kind +
+         "</data_protection_kind>\n        </topic_rule>\n";
+}
+
+/// SROS2's default governance, with the topics of `sign_only` (DDS names) signed rather than
+/// encrypted: their rules come first, as the first matching rule applies.
+std::string governance(const std::vector<std::string>& sign_only) {
+  std::string rules;
+  for (const auto& t : sign_only) rules += topic_rule(t, false);
+  rules += topic_rule("*", true);
+  return R"(<?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
   <domain_access_rules>
@@ -86,20 +106,13 @@ const char* kGovernance = R"(<?xml version="1.0" encoding="UTF-8"?>
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
       <rtps_protection_kind>SIGN</rtps_protection_kind>
       <topic_access_rules>
-        <topic_rule>
-          <topic_expression>*</topic_expression>
-          <enable_discovery_protection>true</enable_discovery_protection>
-          <enable_liveliness_protection>true</enable_liveliness_protection>
-          <enable_read_access_control>true</enable_read_access_control>
-          <enable_write_access_control>true</enable_write_access_control>
-          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
-          <data_protection_kind>ENCRYPT</data_protection_kind>
-        </topic_rule>
-      </topic_access_rules>
+)" + rules +
+         R"(      </topic_access_rules>
     </domain_rule>
   </domain_access_rules>
 </dds>
 )";
+}
 
 /// The enclave's grant: from the policy, or one of the two policy-free grants.
 std::string permissions(const std::string& enclave, const PermissionSource& source, std::string& error) {
@@ -155,7 +168,7 @@ std::string check_enclave_name(const std::string& enclave) {
 
 }  // namespace
 
-std::string create_keystore(const std::string& dir_text) {
+std::string create_keystore(const std::string& dir_text, const std::vector<std::string>& sign_only) {
   const fs::path dir(dir_text);
   if (fs::exists(dir / "enclaves")) return "'" + dir_text + "' already holds a keystore";
   std::error_code ec;
@@ -176,9 +189,11 @@ std::string create_keystore(const std::string& dir_text) {
     fs::copy_file(key, dir / "private" / (std::string(role) + ".key.pem"), fs::copy_options::overwrite_existing, ec);
   }
   if (ec) return "cannot copy the CA: " + ec.message();
-  const fs::path governance = dir / "enclaves" / "governance.xml";
-  if (!write(governance, kGovernance)) return "cannot write " + governance.string();
-  return sign(dir, governance, dir / "enclaves" / "governance.p7s");
+  const fs::path governance_file = dir / "enclaves" / "governance.xml";
+  std::vector<std::string> dds_topics;
+  for (const auto& t : sign_only) dds_topics.push_back("rt" + (t.front() == '/' ? t : "/" + t));
+  if (!write(governance_file, governance(dds_topics))) return "cannot write " + governance_file.string();
+  return sign(dir, governance_file, dir / "enclaves" / "governance.p7s");
 }
 
 std::string create_enclave(const std::string& dir_text, const std::string& enclave, const PermissionSource& source) {
@@ -240,7 +255,8 @@ std::string revoke(const std::string& dir_text, const std::string& enclave, std:
     return e;
   // "serial=HEX\nnotAfter=2036-12-14 15:59:53Z" -> the CA database's fields
   const auto serial_at = text.find("serial="), end_at = text.find("notAfter=");
-  if (serial_at == std::string::npos || end_at == std::string::npos) return "cannot read " + cert.string() + ": " + text;
+  if (serial_at == std::string::npos || end_at == std::string::npos)
+    return "cannot read " + cert.string() + ": " + text;
   const std::string serial = text.substr(serial_at + 7, text.find('\n', serial_at) - serial_at - 7);
   std::string end;  // YYMMDDHHMMSSZ
   for (char c : text.substr(end_at + 11, 17))
@@ -256,10 +272,11 @@ std::string revoke(const std::string& dir_text, const std::string& enclave, std:
         << "\ndefault_md = sha256\ndefault_crl_days = " << kValidityDays << "\n";
     if (!index || !cnf) return "cannot write " + (dir / "private").string();
   }
-  if (auto e = openssl({"ca", "-gencrl", "-config", (dir / "private" / "crl.cnf").string(), "-cert",
-                        (dir / "public" / "identity_ca.cert.pem").string(), "-keyfile",
-                        (dir / "private" / "identity_ca.key.pem").string(), "-out", (dir / "public" / "crl.pem").string()},
-                       dir / "private" / "openssl.log");
+  if (auto e =
+          openssl({"ca", "-gencrl", "-config", (dir / "private" / "crl.cnf").string(), "-cert",
+                   (dir / "public" / "identity_ca.cert.pem").string(), "-keyfile",
+                   (dir / "private" / "identity_ca.key.pem").string(), "-out", (dir / "public" / "crl.pem").string()},
+                  dir / "private" / "openssl.log");
       !e.empty())
     return e;
   int enclaves = 0;
@@ -277,6 +294,7 @@ void add_security_commands(CLI::App& security, const std::string& ns, int& exit_
   // Owned by the callbacks: the options live as long as the command line.
   struct Arguments {
     std::string keystore, enclave;
+    std::vector<std::string> sign_only;
     PermissionSource source;
   };
   auto args = std::make_shared<Arguments>();
@@ -289,8 +307,11 @@ void add_security_commands(CLI::App& security, const std::string& ns, int& exit_
   };
   CLI::App* keystore = security.add_subcommand("create_keystore", "Create a keystore: CA, signed governance");
   keystore->add_option("keystore", args->keystore, "Keystore folder (ROS_SECURITY_KEYSTORE)")->required();
-  keystore->callback(
-      [args, report] { report(create_keystore(args->keystore), "keystore " + args->keystore + " created"); });
+  keystore->add_option("--sign-only", args->sign_only,
+                       "Topics (ROS names, wildcards) whose data is signed, not encrypted: e.g. '*/joint_states'");
+  keystore->callback([args, report] {
+    report(create_keystore(args->keystore, args->sign_only), "keystore " + args->keystore + " created");
+  });
 
   auto permission_options = [&](CLI::App* sub) {
     sub->add_option("keystore", args->keystore, "Keystore folder")->required();

@@ -14,6 +14,7 @@
 // an identity on the keystore's CRL, which every enclave's identity CA file then carries.
 
 #include <string>
+#include <vector>
 
 #include "snake_dc/security/security_policy.hpp"
 
@@ -32,8 +33,10 @@ struct PermissionSource {
   security::Validity validity;
 };
 
-/// Creates the keystore at `dir` (refused if `dir`/enclaves exists). Empty on success, else why.
-std::string create_keystore(const std::string& dir);
+/// Creates the keystore at `dir` (refused if `dir`/enclaves exists), its governance encrypting
+/// every topic's data except those matching `sign_only` (ROS names, fnmatch wildcards), which are
+/// signed only. Empty on success, else why.
+std::string create_keystore(const std::string& dir, const std::vector<std::string>& sign_only = {});
 
 /// Creates enclave `enclave` (absolute name, e.g. /snake/controller) in keystore `dir`: an
 /// identity certificate with subject CN=<enclave> and its signed permissions. Empty or why.

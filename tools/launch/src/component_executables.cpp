@@ -12,8 +12,9 @@ std::string find_component_executable(const std::string& name) {
   namespace fs = std::filesystem;
   if (name.empty() || name.find('/') != std::string::npos) return "";
   const fs::path here = runtime::executable_dir();
-  for (const fs::path& dir : {here, here / ".." / "sim" / "component", here / ".." / "hal" / "component",
-                              here / ".." / "components" / "controller"}) {
+  for (const fs::path& dir :
+       {here, here / ".." / "sim" / "component", here / ".." / "hal" / "component",
+        here / ".." / "components" / "controller", here / ".." / "components" / "foxglove_bridge"}) {
     const fs::path candidate = dir / name;
     if (fs::is_regular_file(candidate) && ::access(candidate.c_str(), X_OK) == 0) return candidate.string();
   }

@@ -1,0 +1,169 @@
+// The Foxglove bridge of a running system, read by an independent client (npm's
+// @foxglove/ws-protocol over npm's ws, Foxglove's ROS 2 CDR reader and writer:
+// foxglove_client.mjs): the protocol's server info and channels with ros2msg schemas, joint states
+// equal to what the run's joint_states.csv records, controller state, time, parameters read and
+// set through the nodes' parameter services, a GaitCommand published through the bridge applied by
+// the controller, the page served over HTTP, and refusals of what clients may not do.
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../helpers/test_support.hpp"
+#include "snake_dc/interfaces/message_definitions.hpp"
+
+namespace fs = std::filesystem;
+using namespace snake_dc::test;
+using nlohmann::json;
+using std::chrono::milliseconds;
+
+namespace {
+
+/// A port nothing listens on now (the kernel's choice for port 0).
+int free_port() {
+  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t n = sizeof a;
+  ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
+  ::close(s);
+  return ntohs(a.sin_port);
+}
+
+/// Runs the client with `args`; its JSON.
+json client(int port, const std::vector<std::string>& args, int timeout_s = 40) {
+  std::vector<std::string> argv = {"/usr/bin/env", "node", source("tests/foxglove_bridge/foxglove_client.mjs"),
+                                   "ws://127.0.0.1:" + std::to_string(port), "--timeout", std::to_string(timeout_s)};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::string out;
+  const int code = run_command(argv, out, milliseconds((timeout_s + 20) * 1000));
+  const auto j = json::parse(out.substr(0, out.find('\n')), nullptr, false);
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_FALSE(j.is_discarded()) << out;
+  return j.is_discarded() ? json::object() : j;
+}
+
+/// `j` without its channels (their schemas are long), for failure messages.
+std::string brief(json j) {
+  j.erase("channels");
+  return j.dump().substr(0, 3000);
+}
+
+}  // namespace
+
+TEST(FoxgloveBridge, AnIndependentClientReadsTheSystemSetsParametersAndSteersIt) {
+  const std::string ns = "/" + fresh("foxglove");
+  const fs::path out = fs::path(::testing::TempDir()) / fresh("foxglove_runs");
+  const int port = free_port();
+  ChildProcess launch({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--namespace", ns,
+                       "--duration", "40", "--no-plots", "--no-video", "--output", out.string(), "--viewer",
+                       std::to_string(port), "-p", "sim:mode:=realtime"});
+  ASSERT_TRUE(wait_until([&] { return launch.output().find("all active") != std::string::npos; }, milliseconds(60000)))
+      << launch.output();
+  EXPECT_NE(launch.output().find("live view: http://127.0.0.1:" + std::to_string(port) + "/"), std::string::npos);
+
+  // 1. The protocol, the channels, the data.
+  const json a = client(port, {"--topic", ns + "/joint_states", "--topic", ns + "/controller_state", "--count", "40",
+                               "--get", ns + "/controller.strategy", "--get", ns + "/controller.lateral.amplitude"});
+  ASSERT_TRUE(a.contains("serverInfo")) << brief(a);
+  EXPECT_EQ(a["serverInfo"]["capabilities"], json({"time", "parameters", "clientPublish"}));
+  EXPECT_EQ(a["serverInfo"]["supportedEncodings"], json({"cdr"}));
+  for (const auto& [topic, type] : std::map<std::string, std::string>{
+           {ns + "/joint_states", "sensor_msgs/msg/JointState"},
+           {ns + "/controller_state", "snake_msgs/msg/ControllerState"},
+           {"/tf", "tf2_msgs/msg/TFMessage"},
+           {"/clock", "rosgraph_msgs/msg/Clock"},
+           {ns + "/obstacles", "visualization_msgs/msg/MarkerArray"},
+           {ns + "/robot_description", "std_msgs/msg/String"}}) {
+    ASSERT_TRUE(a["channels"].contains(topic)) << topic << " " << a["channels"].dump();
+    EXPECT_EQ(a["channels"][topic]["schemaName"], type);
+    EXPECT_EQ(a["channels"][topic]["encoding"], "cdr");
+    EXPECT_EQ(a["channels"][topic]["schemaEncoding"], "ros2msg");
+    EXPECT_EQ(a["channels"][topic]["schema"], *snake_dc::interfaces::ros2_message_definition(type));
+  }
+  ASSERT_EQ(a["messages"][ns + "/joint_states"].size(), 40u);
+  ASSERT_EQ(a["messages"][ns + "/controller_state"].size(), 40u);
+  EXPECT_EQ(a["messages"][ns + "/controller_state"][0]["message"]["strategy"], "ds");
+  EXPECT_EQ(a["parameters"][ns + "/controller.strategy"], "ds");
+  EXPECT_NEAR(a["parameters"][ns + "/controller.lateral.amplitude"].get<double>(), M_PI / 5, 1e-12);
+  EXPECT_GT(a["times"].get<int>(), 0);  // the time capability: sim time
+  EXPECT_GT(a["lastTime"].get<double>(), 0.0);
+
+  // 2. A live parameter set through the bridge, read back from the node.
+  const json b = client(port, {"--set", ns + "/controller.lateral.offset=0.05"});
+  EXPECT_DOUBLE_EQ(b["parameters"][ns + "/controller.lateral.offset"].get<double>(), 0.05) << brief(b);
+  EXPECT_TRUE(b["status"].empty()) << brief(b);
+  const json refused = client(port, {"--set", ns + "/controller.lateral.mass=0.9"});  // read at configure
+  ASSERT_EQ(refused["status"].size(), 1u) << brief(refused);
+  EXPECT_EQ(refused["status"][0]["message"],
+            "setParameters: " + ns + "/controller.lateral.mass: parameter 'lateral.mass' is read-only while the node is "
+            "active: it is read at configure (set it while unconfigured)");
+  EXPECT_DOUBLE_EQ(refused["parameters"][ns + "/controller.lateral.mass"].get<double>(), 0.75);  // unchanged
+
+  // 3. A GaitCommand published through the bridge: the controller applies it (strategy nc).
+  const fs::path schema = fs::path(::testing::TempDir()) / fresh("GaitCommand.msg");
+  std::ofstream(schema) << *snake_dc::interfaces::ros2_message_definition("snake_msgs/msg/GaitCommand");
+  const double a0 = M_PI / 5;
+  const json gait = {{"header", {{"stamp", {{"sec", 0}, {"nanosec", 0}}}, {"frame_id", ""}}},
+                     {"strategy", "nc"},
+                     {"planar", true},
+                     {"lateral",
+                      {{"amplitude", a0}, {"spatial_frequency", 2 * M_PI}, {"temporal_frequency", 1.0}, {"offset", 0.0}, {"phase", 0.0}}},
+                     {"dorsal", {{"amplitude", 0.0}, {"spatial_frequency", 0.0}, {"temporal_frequency", 0.0}, {"offset", 0.0}, {"phase", 0.0}}}};
+  const json c = client(port, {"--schema", "snake_msgs/msg/GaitCommand=" + schema.string(), "--publish",
+                               ns + "/gait=snake_msgs/msg/GaitCommand=" + gait.dump(), "--topic", ns + "/controller_state",
+                               "--count", "600"});
+  EXPECT_EQ(c["published"], 1) << brief(c);
+  EXPECT_EQ(c["messages"][ns + "/controller_state"].back()["message"]["strategy"], "nc");
+  // Clients may not publish what the controller writes.
+  const json d = client(port, {"--publish", ns + "/joint_commands=snake_msgs/msg/JointCommand={}", "--timeout", "3"}, 3);
+  ASSERT_FALSE(d["status"].empty()) << brief(d);
+  EXPECT_EQ(d["status"][0]["message"], "advertise: clients may publish " + ns + "/{cmd_vel, gait, joy}, not '" + ns +
+                                           "/joint_commands'");
+
+  // 4. The page over HTTP, from the same port.
+  std::string page;
+  ASSERT_EQ(run_command({"/usr/bin/env", "node", "-e",
+                         "fetch('http://127.0.0.1:" + std::to_string(port) +
+                             "/').then(r => r.text().then(t => console.log(r.status, t.includes('<html'))))"},
+                        page, milliseconds(20000)),
+            0);
+  EXPECT_EQ(page, "200 true\n");
+
+  launch.signal(SIGTERM);
+  ASSERT_EQ(launch.wait(milliseconds(60000)), 0) << launch.output();
+  // The joint states the client decoded are the run's: each one's stamp is a row of joint_states.csv
+  // with the same positions (6 significant digits there).
+  fs::path run;
+  for (const auto& e : fs::directory_iterator(out)) run = e.path();
+  std::map<long long, std::vector<double>> csv;
+  std::ifstream rows(run / "joint_states.csv");
+  std::string line;
+  std::getline(rows, line);
+  while (std::getline(rows, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
+    csv[std::llround(v[0] * 1e6)] = std::vector<double>(v.begin() + 1, v.begin() + 17);
+  }
+  int matched = 0;
+  for (const auto& m : a["messages"][ns + "/joint_states"]) {
+    const auto& stamp = m["message"]["header"]["stamp"];
+    const long long us = stamp["sec"].get<long long>() * 1000000 + stamp["nsec"].get<long long>() / 1000;
+    auto it = csv.find(us);
+    ASSERT_NE(it, csv.end()) << "stamp " << us << " not in joint_states.csv";
+    const auto position = m["message"]["position"].get<std::vector<double>>();
+    for (std::size_t i = 0; i < 16; ++i) EXPECT_NEAR(position[i], it->second[i], 1e-5 * std::abs(it->second[i]) + 1e-9);
+    ++matched;
+  }
+  EXPECT_EQ(matched, 40);
+}
