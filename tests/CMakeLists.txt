@@ -88,7 +88,8 @@ if(SNAKE_DC_BUILD_SIM)
     e2e/test_teleop.cpp
     architecture/test_component_headers.cpp
     LIBS snake_dc::runtime snake_dc::geometry nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 400)
-  add_dependencies(test_e2e snake_launch snake_sim snake_hal snake_controller snake_experiment snakectl)
+  add_dependencies(test_e2e snake_launch snake_sim snake_hal snake_controller snake_experiment snakectl
+    snake_foxglove_bridge)
   if(SNAKE_DC_BUILD_BENCHMARKS)
     add_dependencies(test_e2e sim_rtf control_step)
   endif()
@@ -127,9 +128,11 @@ if(SNAKE_DC_BUILD_SIM)
   # Two network namespaces as two hosts (root and iproute2; skipped otherwise).
   snake_dc_add_test(test_multi_host SOURCES dds/test_multi_host.cpp LIBS snake_dc::runtime LABELS dds TIMEOUT 120)
   add_dependencies(test_multi_host snake_sim snakectl)
+  snake_dc_add_test(test_foxglove_protocol SOURCES foxglove_bridge/test_foxglove_protocol.cpp
+    LIBS snake_dc::foxglove_bridge LABELS foxglove_bridge)
   # The Foxglove bridge read by npm's @foxglove/ws-protocol client (tests/foxglove_bridge/package-lock.json).
   snake_dc_add_test(test_foxglove_bridge SOURCES foxglove_bridge/test_foxglove_bridge.cpp
-    LIBS snake_dc::runtime snake_dc::interfaces nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 240)
+    LIBS snake_dc::runtime snake_dc::interfaces nlohmann_json::nlohmann_json LABELS e2e foxglove_bridge TIMEOUT 240)
   add_dependencies(test_foxglove_bridge snake_launch snake_sim snake_hal snake_controller snake_foxglove_bridge)
   # SROS2 policies -> DDS permissions, without DDS.
   snake_dc_add_test(test_security_policy SOURCES security/test_security_policy.cpp LIBS snake_dc::security

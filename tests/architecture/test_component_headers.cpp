@@ -45,6 +45,8 @@ TEST(ComponentHeaders, FollowTheTemplateAndNameEveryDeclaredParameter) {
        "components/controller/include/snake_dc/controller/controller_component.hpp"},
       {"hal/component/snake_hal", "hal/component/include/snake_dc/hal/hal_component.hpp"},
       {"sim/component/snake_sim", "sim/component/include/snake_dc/sim/simulator_component.hpp"},
+      {"components/foxglove_bridge/snake_foxglove_bridge",
+       "components/foxglove_bridge/include/snake_dc/foxglove_bridge/foxglove_bridge_component.hpp"},
   };
   for (const auto& [exe, header] : components) {
     const std::string comment = header_comment(source(header));
