@@ -3,7 +3,10 @@
 // foxglove_client.mjs): the protocol's server info and channels with ros2msg schemas, joint states
 // equal to what the run's joint_states.csv records, controller state, time, parameters read and
 // set through the nodes' parameter services, a GaitCommand published through the bridge applied by
-// the controller, the page served over HTTP, and refusals of what clients may not do.
+// the controller, refusals of what clients may not do; and the page it serves, in a real browser
+// (Debian's chromium, headless, driven by npm's puppeteer-core: browser_check.mjs): the sim time
+// it shows advances, and after its NC and then its PDC button the snake's pixels are in that
+// mode's colour (the controller's state confirming the strategy each time).
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <signal.h>
@@ -40,8 +43,12 @@ int free_port() {
 
 /// Runs the client with `args`; its JSON.
 json client(int port, const std::vector<std::string>& args, int timeout_s = 40) {
-  std::vector<std::string> argv = {"/usr/bin/env", "node", source("tests/foxglove_bridge/foxglove_client.mjs"),
-                                   "ws://127.0.0.1:" + std::to_string(port), "--timeout", std::to_string(timeout_s)};
+  std::vector<std::string> argv = {"/usr/bin/env",
+                                   "node",
+                                   source("tests/foxglove_bridge/foxglove_client.mjs"),
+                                   "ws://127.0.0.1:" + std::to_string(port),
+                                   "--timeout",
+                                   std::to_string(timeout_s)};
   argv.insert(argv.end(), args.begin(), args.end());
   std::string out;
   const int code = run_command(argv, out, milliseconds((timeout_s + 20) * 1000));
@@ -59,12 +66,12 @@ std::string brief(json j) {
 
 }  // namespace
 
-TEST(FoxgloveBridge, AnIndependentClientReadsTheSystemSetsParametersAndSteersIt) {
+TEST(FoxgloveBridge, AnIndependentClientAndARealBrowserSeeTheRunningSystemAndSteerIt) {
   const std::string ns = "/" + fresh("foxglove");
   const fs::path out = fs::path(::testing::TempDir()) / fresh("foxglove_runs");
   const int port = free_port();
   ChildProcess launch({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--namespace", ns,
-                       "--duration", "40", "--no-plots", "--no-video", "--output", out.string(), "--viewer",
+                       "--duration", "90", "--no-plots", "--no-video", "--output", out.string(), "--viewer",
                        std::to_string(port), "-p", "sim:mode:=realtime"});
   ASSERT_TRUE(wait_until([&] { return launch.output().find("all active") != std::string::npos; }, milliseconds(60000)))
       << launch.output();
@@ -76,13 +83,13 @@ TEST(FoxgloveBridge, AnIndependentClientReadsTheSystemSetsParametersAndSteersIt)
   ASSERT_TRUE(a.contains("serverInfo")) << brief(a);
   EXPECT_EQ(a["serverInfo"]["capabilities"], json({"time", "parameters", "clientPublish"}));
   EXPECT_EQ(a["serverInfo"]["supportedEncodings"], json({"cdr"}));
-  for (const auto& [topic, type] : std::map<std::string, std::string>{
-           {ns + "/joint_states", "sensor_msgs/msg/JointState"},
-           {ns + "/controller_state", "snake_msgs/msg/ControllerState"},
-           {"/tf", "tf2_msgs/msg/TFMessage"},
-           {"/clock", "rosgraph_msgs/msg/Clock"},
-           {ns + "/obstacles", "visualization_msgs/msg/MarkerArray"},
-           {ns + "/robot_description", "std_msgs/msg/String"}}) {
+  for (const auto& [topic, type] :
+       std::map<std::string, std::string>{{ns + "/joint_states", "sensor_msgs/msg/JointState"},
+                                          {ns + "/controller_state", "snake_msgs/msg/ControllerState"},
+                                          {"/tf", "tf2_msgs/msg/TFMessage"},
+                                          {"/clock", "rosgraph_msgs/msg/Clock"},
+                                          {ns + "/obstacles", "visualization_msgs/msg/MarkerArray"},
+                                          {ns + "/robot_description", "std_msgs/msg/String"}}) {
     ASSERT_TRUE(a["channels"].contains(topic)) << topic << " " << a["channels"].dump();
     EXPECT_EQ(a["channels"][topic]["schemaName"], type);
     EXPECT_EQ(a["channels"][topic]["encoding"], "cdr");
@@ -104,39 +111,59 @@ TEST(FoxgloveBridge, AnIndependentClientReadsTheSystemSetsParametersAndSteersIt)
   const json refused = client(port, {"--set", ns + "/controller.lateral.mass=0.9"});  // read at configure
   ASSERT_EQ(refused["status"].size(), 1u) << brief(refused);
   EXPECT_EQ(refused["status"][0]["message"],
-            "setParameters: " + ns + "/controller.lateral.mass: parameter 'lateral.mass' is read-only while the node is "
-            "active: it is read at configure (set it while unconfigured)");
+            "setParameters: " + ns +
+                "/controller.lateral.mass: parameter 'lateral.mass' is read-only while the node is "
+                "active: it is read at configure (set it while unconfigured)");
   EXPECT_DOUBLE_EQ(refused["parameters"][ns + "/controller.lateral.mass"].get<double>(), 0.75);  // unchanged
 
   // 3. A GaitCommand published through the bridge: the controller applies it (strategy nc).
   const fs::path schema = fs::path(::testing::TempDir()) / fresh("GaitCommand.msg");
   std::ofstream(schema) << *snake_dc::interfaces::ros2_message_definition("snake_msgs/msg/GaitCommand");
   const double a0 = M_PI / 5;
-  const json gait = {{"header", {{"stamp", {{"sec", 0}, {"nanosec", 0}}}, {"frame_id", ""}}},
-                     {"strategy", "nc"},
-                     {"planar", true},
-                     {"lateral",
-                      {{"amplitude", a0}, {"spatial_frequency", 2 * M_PI}, {"temporal_frequency", 1.0}, {"offset", 0.0}, {"phase", 0.0}}},
-                     {"dorsal", {{"amplitude", 0.0}, {"spatial_frequency", 0.0}, {"temporal_frequency", 0.0}, {"offset", 0.0}, {"phase", 0.0}}}};
+  const json gait = {
+      {"header", {{"stamp", {{"sec", 0}, {"nanosec", 0}}}, {"frame_id", ""}}},
+      {"strategy", "nc"},
+      {"planar", true},
+      {"lateral",
+       {{"amplitude", a0},
+        {"spatial_frequency", 2 * M_PI},
+        {"temporal_frequency", 1.0},
+        {"offset", 0.0},
+        {"phase", 0.0}}},
+      {"dorsal",
+       {{"amplitude", 0.0}, {"spatial_frequency", 0.0}, {"temporal_frequency", 0.0}, {"offset", 0.0}, {"phase", 0.0}}}};
   const json c = client(port, {"--schema", "snake_msgs/msg/GaitCommand=" + schema.string(), "--publish",
-                               ns + "/gait=snake_msgs/msg/GaitCommand=" + gait.dump(), "--topic", ns + "/controller_state",
-                               "--count", "600"});
+                               ns + "/gait=snake_msgs/msg/GaitCommand=" + gait.dump(), "--topic",
+                               ns + "/controller_state", "--count", "600"});
   EXPECT_EQ(c["published"], 1) << brief(c);
   EXPECT_EQ(c["messages"][ns + "/controller_state"].back()["message"]["strategy"], "nc");
   // Clients may not publish what the controller writes.
-  const json d = client(port, {"--publish", ns + "/joint_commands=snake_msgs/msg/JointCommand={}", "--timeout", "3"}, 3);
+  const json d =
+      client(port, {"--publish", ns + "/joint_commands=snake_msgs/msg/JointCommand={}", "--timeout", "3"}, 3);
   ASSERT_FALSE(d["status"].empty()) << brief(d);
-  EXPECT_EQ(d["status"][0]["message"], "advertise: clients may publish " + ns + "/{cmd_vel, gait, joy}, not '" + ns +
-                                           "/joint_commands'");
+  EXPECT_EQ(d["status"][0]["message"],
+            "advertise: clients may publish " + ns + "/{cmd_vel, gait, joy}, not '" + ns + "/joint_commands'");
 
-  // 4. The page over HTTP, from the same port.
-  std::string page;
-  ASSERT_EQ(run_command({"/usr/bin/env", "node", "-e",
-                         "fetch('http://127.0.0.1:" + std::to_string(port) +
-                             "/').then(r => r.text().then(t => console.log(r.status, t.includes('<html'))))"},
-                        page, milliseconds(20000)),
-            0);
-  EXPECT_EQ(page, "200 true\n");
+  // 4. The page, in a real browser.
+  const fs::path shots = fs::path(::testing::TempDir()) / fresh("live_page");
+  fs::create_directories(shots);
+  std::string text;
+  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/foxglove_bridge/browser_check.mjs"),
+                         "http://127.0.0.1:" + std::to_string(port) + "/", shots.string()},
+                        text, milliseconds(120000)),
+            0)
+      << text;
+  const json page = json::parse(text.substr(0, text.find('\n')));
+  EXPECT_FALSE(page.contains("pageErrors")) << text;
+  EXPECT_GT(page["simTimeLater"].get<double>(), page["simTimeStart"].get<double>() + 1.0) << text;
+  EXPECT_GT(page["obstacles"].get<int>(), 100) << text;  // the peg field, from /obstacles
+  EXPECT_EQ(page["nc"]["strategy"], "nc");
+  EXPECT_GT(page["nc"]["pixels"]["nc"].get<int>(), 2000) << text;  // the snake, all in NC's colour
+  EXPECT_LT(page["nc"]["pixels"]["pdc"].get<int>(), 20) << text;
+  EXPECT_EQ(page["pdc"]["strategy"], "pdc");
+  EXPECT_GT(page["pdc"]["pixels"]["pdc"].get<int>(), 2000) << text;  // and now all in PDC's
+  EXPECT_LT(page["pdc"]["pixels"]["nc"].get<int>(), 20) << text;
+  EXPECT_TRUE(fs::exists(shots / "live_pdc.png"));
 
   launch.signal(SIGTERM);
   ASSERT_EQ(launch.wait(milliseconds(60000)), 0) << launch.output();

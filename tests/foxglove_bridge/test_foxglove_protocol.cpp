@@ -52,11 +52,13 @@ TEST(FoxgloveProtocol, ServerMessagesCarryTheSpecsFields) {
                         R"("schemaName":"tf2_msgs/msg/TFMessage","schema":"x","schemaEncoding":"ros2msg"}]})"));
   EXPECT_EQ(json::parse(unadvertise({1, 2})), json::parse(R"({"op":"unadvertise","channelIds":[1,2]})"));
   EXPECT_EQ(json::parse(status(2, "no")), json::parse(R"({"op":"status","level":2,"message":"no"})"));
-  EXPECT_EQ(json::parse(parameter_values(json::array(), "")), json::parse(R"({"op":"parameterValues","parameters":[]})"));
+  EXPECT_EQ(json::parse(parameter_values(json::array(), "")),
+            json::parse(R"({"op":"parameterValues","parameters":[]})"));
 }
 
 TEST(FoxgloveProtocol, ClientMessagesParseOrAreRefusedNamingTheField) {
-  const auto s = std::get<Subscribe>(parse_client_text(R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":3}]})"));
+  const auto s =
+      std::get<Subscribe>(parse_client_text(R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":3}]})"));
   EXPECT_EQ(s.subscriptions, (std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 3}}));
   const auto a = std::get<ClientAdvertise>(parse_client_text(
       R"({"op":"advertise","channels":[{"id":1,"topic":"/snake/cmd_vel","encoding":"cdr","schemaName":"geometry_msgs/msg/Twist"}]})"));
@@ -66,7 +68,8 @@ TEST(FoxgloveProtocol, ClientMessagesParseOrAreRefusedNamingTheField) {
       R"({"op":"setParameters","parameters":[{"name":"/n.x","value":1,"type":"float64"}],"id":"r"})"));
   EXPECT_EQ(p.parameters[0].type, "float64");
   EXPECT_EQ(p.id, "r");
-  EXPECT_EQ(std::get<GetParameters>(parse_client_text(R"({"op":"getParameters","parameterNames":[]})")).names.size(), 0u);
+  EXPECT_EQ(std::get<GetParameters>(parse_client_text(R"({"op":"getParameters","parameterNames":[]})")).names.size(),
+            0u);
 
   EXPECT_EQ(refusal("[1]"), "not a JSON object");
   EXPECT_EQ(refusal("{"), "not a JSON object");

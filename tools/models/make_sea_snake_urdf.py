@@ -48,7 +48,8 @@ def link(name, length, mass):
 """
 
 
-COMMAND = " ".join(sys.argv[1:])
+# The arguments in the comment, their dashes spelled out: "--" may not appear in an XML comment.
+COMMAND = " ".join(a.replace("--", "option ") for a in sys.argv[1:])
 
 
 def main():

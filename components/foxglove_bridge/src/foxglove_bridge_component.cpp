@@ -68,23 +68,26 @@ const std::map<std::string, ClientTopicKind>& client_topic_kinds() {
       {"cmd_vel",
        {"geometry_msgs/msg/Twist",
         [](DdsParticipant& p, const std::string& t) -> std::unique_ptr<ClientTopic> {
-          return std::make_unique<TypedClientTopic<geometry_msgs::msg::TwistPubSubType>>(p, t, QosProfile::reliable_default());
+          return std::make_unique<TypedClientTopic<geometry_msgs::msg::TwistPubSubType>>(
+              p, t, QosProfile::reliable_default());
         }}},
       {"gait",
        {"snake_msgs/msg/GaitCommand",
         [](DdsParticipant& p, const std::string& t) -> std::unique_ptr<ClientTopic> {
-          return std::make_unique<TypedClientTopic<snake_msgs::msg::GaitCommandPubSubType>>(p, t, QosProfile::latched());
+          return std::make_unique<TypedClientTopic<snake_msgs::msg::GaitCommandPubSubType>>(p, t,
+                                                                                            QosProfile::latched());
         }}},
-      {"joy",
-       {"sensor_msgs/msg/Joy", [](DdsParticipant& p, const std::string& t) -> std::unique_ptr<ClientTopic> {
-          return std::make_unique<TypedClientTopic<sensor_msgs::msg::JoyPubSubType>>(p, t, QosProfile::reliable_default());
-        }}}};
+      {"joy", {"sensor_msgs/msg/Joy", [](DdsParticipant& p, const std::string& t) -> std::unique_ptr<ClientTopic> {
+                 return std::make_unique<TypedClientTopic<sensor_msgs::msg::JoyPubSubType>>(
+                     p, t, QosProfile::reliable_default());
+               }}}};
   return kinds;
 }
 
 std::uint64_t wall_ns() {
   return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count());
 }
 
 }  // namespace
@@ -94,8 +97,8 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
   Bridge(FoxgloveBridgeComponent& node, FoxgloveBridgeSettings settings, std::string www)
       : node_(node), settings_(std::move(settings)), www_(std::move(www)) {
     worker_ = std::thread([this] { work(); });
-    participant_ = std::make_unique<DdsParticipant>(
-        node_.fqn(), ParticipantOptions{domain_id_from_environment(), true, this});
+    participant_ =
+        std::make_unique<DdsParticipant>(node_.fqn(), ParticipantOptions{domain_id_from_environment(), true, this});
     parameters_ = std::make_unique<ParameterBridge>(*participant_);
     clock_ = std::make_unique<Subscription<rosgraph_msgs::msg::ClockPubSubType>>(
         *participant_, topic_to_dds("/clock"), QosProfile::sensor_data(),
@@ -349,7 +352,9 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
     for (auto id : m.channel_ids) clients_[c].published.erase(id);
   }
 
-  void handle(ClientId c, const GetParameters& m) { send(c, foxglove::parameter_values(parameters_->get(m.names), m.id)); }
+  void handle(ClientId c, const GetParameters& m) {
+    send(c, foxglove::parameter_values(parameters_->get(m.names), m.id));
+  }
 
   void handle(ClientId c, const SetParameters& m) {
     auto [values, error] = parameters_->set(m.parameters);
@@ -366,8 +371,11 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
     }
     auto& published = clients_[c].published;
     auto it = published.find(data.channel);
-    if (it == published.end()) return refuse(c, "message on channel " + std::to_string(data.channel) + ": not advertised");
-    if (!it->second->publish(data.payload)) refuse(c, "message on channel " + std::to_string(data.channel) + ": its CDR does not decode as the advertised type");
+    if (it == published.end())
+      return refuse(c, "message on channel " + std::to_string(data.channel) + ": not advertised");
+    if (!it->second->publish(data.payload))
+      refuse(c,
+             "message on channel " + std::to_string(data.channel) + ": its CDR does not decode as the advertised type");
   }
 
   void make_subscription(std::uint32_t channel_id) {
@@ -382,9 +390,8 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
     }
     auto* topic = participant_->topic(dds_topic, [dds_type] { return new SerializedType(dds_type, 256); });
     auto subscription = std::make_unique<Subscription<SerializedType>>(
-        *participant_, topic, qos, [this, channel_id](const SerializedSample& sample, const fdds::SampleInfo&) {
-          forward(channel_id, sample);
-        });
+        *participant_, topic, qos,
+        [this, channel_id](const SerializedSample& sample, const fdds::SampleInfo&) { forward(channel_id, sample); });
     std::lock_guard<std::mutex> lock(routes_mutex_);
     auto& s = channels_.at(channel_id);
     if (s.subscribers.empty()) return;  // everyone left meanwhile: `subscription` goes now
@@ -418,7 +425,8 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
     const std::int64_t t = clock_ns_.load();
     if (t <= 0) return;
     std::lock_guard<std::mutex> lock(routes_mutex_);
-    for (ClientId c : open_clients_) server_->send(c, foxglove::time_message(static_cast<std::uint64_t>(t)), true, true);
+    for (ClientId c : open_clients_)
+      server_->send(c, foxglove::time_message(static_cast<std::uint64_t>(t)), true, true);
   }
 
   FoxgloveBridgeComponent& node_;
@@ -437,7 +445,7 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
   std::set<ClientId> open_clients_;
   std::uint32_t next_channel_ = 1;
 
-  std::map<ClientId, ClientState> clients_;                         // worker only
+  std::map<ClientId, ClientState> clients_;                            // worker only
   std::map<std::string, std::unique_ptr<ClientTopic>> client_topics_;  // worker only
   std::atomic<std::uint64_t> refused_{0}, forwarded_{0};
 
@@ -463,7 +471,8 @@ CallbackReturn FoxgloveBridgeComponent::on_configure(const Parameters& p) {
   std::string www = settings.www_dir;
   if (www.empty()) {
     const std::string installed = find_config_file("www/index.html");
-    www = installed.empty() ? std::string(SNAKE_DC_FOXGLOVE_WWW_DIR) : std::filesystem::path(installed).parent_path().string();
+    www = installed.empty() ? std::string(SNAKE_DC_FOXGLOVE_WWW_DIR)
+                            : std::filesystem::path(installed).parent_path().string();
   }
   if (!std::filesystem::exists(std::filesystem::path(www) / "index.html")) {
     set_error("www_dir: no index.html in '" + www + "'");

@@ -39,12 +39,9 @@ std::string string_of(const json& j, const char* name, const std::string& op) {
 
 std::string server_info(const std::string& name, const std::vector<std::string>& capabilities,
                         const std::string& session_id) {
-  return json{{"op", "serverInfo"},
-              {"name", name},
-              {"capabilities", capabilities},
-              {"supportedEncodings", {"cdr"}},
-              {"metadata", json::object()},
-              {"sessionId", session_id}}
+  return json{{"op", "serverInfo"},           {"name", name},
+              {"capabilities", capabilities}, {"supportedEncodings", {"cdr"}},
+              {"metadata", json::object()},   {"sessionId", session_id}}
       .dump();
 }
 
@@ -97,7 +94,8 @@ ClientMessage parse_client_text(const std::string& text) {
   const std::string op = string_of(j, "op", "message");
   if (op == "subscribe") {
     Subscribe s;
-    for (const auto& e : array_of(j, "subscriptions", op)) s.subscriptions.emplace_back(id_of(e, "id", op), id_of(e, "channelId", op));
+    for (const auto& e : array_of(j, "subscriptions", op))
+      s.subscriptions.emplace_back(id_of(e, "id", op), id_of(e, "channelId", op));
     return s;
   }
   if (op == "unsubscribe") {
@@ -147,9 +145,11 @@ ClientMessage parse_client_text(const std::string& text) {
 
 ClientData parse_client_binary(const std::string& frame) {
   if (frame.empty() || frame[0] != 1)
-    throw ProtocolError("binary message: opcode " + (frame.empty() ? std::string("missing") : std::to_string(int(frame[0]))) +
+    throw ProtocolError("binary message: opcode " +
+                        (frame.empty() ? std::string("missing") : std::to_string(int(frame[0]))) +
                         ", expected 1 (client message data)");
-  if (frame.size() < 5) throw ProtocolError("client message data: " + std::to_string(frame.size()) + " bytes, expected at least 5");
+  if (frame.size() < 5)
+    throw ProtocolError("client message data: " + std::to_string(frame.size()) + " bytes, expected at least 5");
   ClientData d;
   for (std::size_t i = 0; i < 4; ++i)
     d.channel |= static_cast<std::uint32_t>(static_cast<unsigned char>(frame[1 + i])) << (8 * i);

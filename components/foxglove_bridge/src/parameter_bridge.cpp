@@ -19,15 +19,24 @@ using runtime::ServiceClient;
 
 json to_json(const rm::ParameterValue& v) {
   switch (v.type()) {
-    case pt::PARAMETER_BOOL: return {{"value", v.bool_value()}};
-    case pt::PARAMETER_INTEGER: return {{"value", v.integer_value()}};
-    case pt::PARAMETER_DOUBLE: return {{"value", v.double_value()}, {"type", "float64"}};
-    case pt::PARAMETER_STRING: return {{"value", v.string_value()}};
-    case pt::PARAMETER_BOOL_ARRAY: return {{"value", v.bool_array_value()}};
-    case pt::PARAMETER_INTEGER_ARRAY: return {{"value", v.integer_array_value()}};
-    case pt::PARAMETER_DOUBLE_ARRAY: return {{"value", v.double_array_value()}, {"type", "float64_array"}};
-    case pt::PARAMETER_STRING_ARRAY: return {{"value", v.string_array_value()}};
-    default: return json::object();
+    case pt::PARAMETER_BOOL:
+      return {{"value", v.bool_value()}};
+    case pt::PARAMETER_INTEGER:
+      return {{"value", v.integer_value()}};
+    case pt::PARAMETER_DOUBLE:
+      return {{"value", v.double_value()}, {"type", "float64"}};
+    case pt::PARAMETER_STRING:
+      return {{"value", v.string_value()}};
+    case pt::PARAMETER_BOOL_ARRAY:
+      return {{"value", v.bool_array_value()}};
+    case pt::PARAMETER_INTEGER_ARRAY:
+      return {{"value", v.integer_array_value()}};
+    case pt::PARAMETER_DOUBLE_ARRAY:
+      return {{"value", v.double_array_value()}, {"type", "float64_array"}};
+    case pt::PARAMETER_STRING_ARRAY:
+      return {{"value", v.string_array_value()}};
+    default:
+      return json::object();
   }
 }
 

@@ -23,10 +23,14 @@ using tcp = net::ip::tcp;
 namespace {
 
 std::string content_type(const std::filesystem::path& p) {
-  static const std::map<std::string, std::string> types = {
-      {".html", "text/html; charset=utf-8"}, {".js", "text/javascript"}, {".mjs", "text/javascript"},
-      {".css", "text/css"},                  {".json", "application/json"}, {".png", "image/png"},
-      {".svg", "image/svg+xml"},             {".map", "application/json"}};
+  static const std::map<std::string, std::string> types = {{".html", "text/html; charset=utf-8"},
+                                                           {".js", "text/javascript"},
+                                                           {".mjs", "text/javascript"},
+                                                           {".css", "text/css"},
+                                                           {".json", "application/json"},
+                                                           {".png", "image/png"},
+                                                           {".svg", "image/svg+xml"},
+                                                           {".map", "application/json"}};
   const auto it = types.find(p.extension().string());
   return it == types.end() ? "application/octet-stream" : it->second;
 }

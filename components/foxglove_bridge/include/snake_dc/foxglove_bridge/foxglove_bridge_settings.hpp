@@ -9,11 +9,11 @@ namespace snake_dc::foxglove {
 
 struct FoxgloveBridgeSettings {
   std::string address = "127.0.0.1";  ///< listen address (loopback by default: nothing leaves the machine)
-  int port = 8765;                     ///< listen port (foxglove_bridge's); 0 = any free one
-  std::string www_dir;                 ///< the page's folder; "" = the installed one (share/snake_dc/www)
-  int client_queue = 256;              ///< frames queued per client before its oldest message goes
-  double time_rate = 20.0;             ///< time messages (the /clock) per second of wall time, Hz
-  bool client_publish = true;          ///< clients may publish cmd_vel, gait and joy
+  int port = 8765;                    ///< listen port (foxglove_bridge's); 0 = any free one
+  std::string www_dir;                ///< the page's folder; "" = the installed one (share/snake_dc/www)
+  int client_queue = 256;             ///< frames queued per client before its oldest message goes
+  double time_rate = 20.0;            ///< time messages (the /clock) per second of wall time, Hz
+  bool client_publish = true;         ///< clients may publish cmd_vel, gait and joy
 };
 
 /// Name, member, description (units), range and liveness of every bridge parameter.

@@ -28,10 +28,10 @@ class WebSocketServer {
   };
   struct Options {
     std::string address = "127.0.0.1";
-    std::uint16_t port = 8765;        ///< 0: any free port (see port())
-    std::string subprotocol;          ///< a client must offer it (Sec-WebSocket-Protocol)
-    std::string http_root;            ///< GET /x serves http_root/x ("/" -> index.html); "" = no files
-    std::size_t queue_limit = 1024;   ///< frames queued per client before the oldest droppable goes
+    std::uint16_t port = 8765;       ///< 0: any free port (see port())
+    std::string subprotocol;         ///< a client must offer it (Sec-WebSocket-Protocol)
+    std::string http_root;           ///< GET /x serves http_root/x ("/" -> index.html); "" = no files
+    std::size_t queue_limit = 1024;  ///< frames queued per client before the oldest droppable goes
   };
 
   /// Listens (throws std::runtime_error "cannot listen on ADDRESS:PORT: why") and serves.

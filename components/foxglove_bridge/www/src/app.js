@@ -1,0 +1,297 @@
+// The live page of snake_dc's Foxglove bridge: the snake in 3D from /tf and robot_description,
+// the obstacles from <ns>/obstacles, each link in its window's mode colour (as run.mp4), the
+// regions' absition with the thresholds and DC episodes (the paper's Figs. 2 and 5), sim time,
+// displacement and velocity; strategy and gait controls (parameters) and a drive pad (cmd_vel).
+// Talks the Foxglove WebSocket protocol with Foxglove's own client and CDR reader and writer.
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { FoxgloveClient } from "@foxglove/ws-protocol";
+import { parse } from "@foxglove/rosmsg";
+import { MessageReader, MessageWriter } from "@foxglove/rosmsg2-serialization";
+
+// The mode colours of run.mp4 (tools/video/include/snake_dc/video/run_video.hpp).
+const MODE_COLOURS = [0x3c5aaa, 0x28a03c, 0xd23228]; // NC, PDC, NDC
+const BACKGROUND = 0xf5f3ec;
+// geometry_msgs/msg/Twist as ROS 2 defines it, to write cmd_vel (no channel advertises it).
+const TWIST = "geometry_msgs/Vector3 linear\ngeometry_msgs/Vector3 angular\n" + "=".repeat(80) +
+  "\nMSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n";
+const HISTORY_S = 30;
+
+const $ = (id) => document.getElementById(id);
+// What the page shows, for people and for the browser test.
+const view = (window.snakeView = { connected: false, simTime: 0, strategy: "", gait: "", ns: "", links: 0, obstacles: 0, messages: 0 });
+
+// --- scene ---
+const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+renderer.setPixelRatio(1);
+$("scene").appendChild(renderer.domElement);
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(BACKGROUND);
+const camera = new THREE.PerspectiveCamera(45, 1, 0.01, 100);
+camera.position.set(0.6, 1.4, 1.2);
+const controls = new OrbitControls(camera, renderer.domElement);
+scene.add(new THREE.HemisphereLight(0xffffff, 0x888888, 2.0));
+const sun = new THREE.DirectionalLight(0xffffff, 1.5);
+sun.position.set(2, 5, 3);
+scene.add(sun);
+const world = new THREE.Group(); // ROS: z up; three.js: y up
+world.rotation.x = -Math.PI / 2;
+scene.add(world);
+const grid = new THREE.GridHelper(20, 80, 0xcccccc, 0xdddddd);
+grid.rotation.x = Math.PI / 2;
+world.add(grid);
+const frames = new Map(); // link name -> Object3D placed from /tf
+const linkMaterials = []; // by link index, head first
+let centre = null;
+
+function resize() {
+  const el = $("scene");
+  renderer.setSize(el.clientWidth, el.clientHeight);
+  camera.aspect = el.clientWidth / el.clientHeight;
+  camera.updateProjectionMatrix();
+}
+window.addEventListener("resize", resize);
+resize();
+
+function frameOf(name) {
+  let f = frames.get(name);
+  if (!f) {
+    f = new THREE.Group();
+    world.add(f);
+    frames.set(name, f);
+  }
+  return f;
+}
+
+// The links' cylinders from the URDF, each in its link's frame (URDF rpy: fixed-axis, Rz Ry Rx).
+function buildRobot(urdf) {
+  const doc = new DOMParser().parseFromString(urdf, "application/xml");
+  const links = [...doc.querySelectorAll("robot > link")];
+  links.forEach((link, i) => {
+    const cylinder = link.querySelector("visual geometry cylinder");
+    if (!cylinder) return;
+    const r = Number(cylinder.getAttribute("radius")), l = Number(cylinder.getAttribute("length"));
+    const geometry = new THREE.CylinderGeometry(r, r, l, 20).rotateX(Math.PI / 2); // axis y -> z, as URDF's
+    const material = new THREE.MeshBasicMaterial({ color: MODE_COLOURS[0] });
+    linkMaterials[i] = material;
+    const mesh = new THREE.Mesh(geometry, material);
+    const origin = link.querySelector("visual origin");
+    const xyz = (origin?.getAttribute("xyz") ?? "0 0 0").split(/\s+/).map(Number);
+    const rpy = (origin?.getAttribute("rpy") ?? "0 0 0").split(/\s+/).map(Number);
+    mesh.position.set(...xyz);
+    mesh.rotation.set(rpy[0], rpy[1], rpy[2], "ZYX");
+    frameOf(link.getAttribute("name")).add(mesh);
+  });
+  view.links = linkMaterials.filter(Boolean).length;
+}
+
+// Pegs (CYLINDER) and rocks (CUBE) as two instanced meshes.
+function buildObstacles(markers) {
+  const byType = { 3: [], 1: [] };
+  for (const m of markers) byType[m.type]?.push(m);
+  const material = new THREE.MeshLambertMaterial({ color: 0x78787f });
+  const shapes = { 3: new THREE.CylinderGeometry(0.5, 0.5, 1, 24).rotateX(Math.PI / 2), 1: new THREE.BoxGeometry(1, 1, 1) };
+  const m4 = new THREE.Matrix4(), q = new THREE.Quaternion(), p = new THREE.Vector3(), s = new THREE.Vector3();
+  for (const [type, list] of Object.entries(byType)) {
+    if (!list.length) continue;
+    const mesh = new THREE.InstancedMesh(shapes[type], material, list.length);
+    list.forEach((m, i) => {
+      p.set(m.pose.position.x, m.pose.position.y, m.pose.position.z);
+      q.set(m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w);
+      s.set(m.scale.x, m.scale.y, m.scale.z);
+      mesh.setMatrixAt(i, m4.compose(p, q, s));
+    });
+    world.add(mesh);
+  }
+  view.obstacles = markers.length;
+}
+
+// --- absition plot ---
+const history = []; // {t, regions: [{absition, mode}]}
+let thresholds = { upper: NaN, lower: NaN };
+function drawAbsition() {
+  const c = $("absition"), g = c.getContext("2d");
+  g.clearRect(0, 0, c.width, c.height);
+  if (!history.length) return;
+  const t1 = history[history.length - 1].t, t0 = t1 - HISTORY_S;
+  const values = history.flatMap((h) => h.regions.map((r) => r.absition)).concat([thresholds.upper, thresholds.lower]).filter(Number.isFinite);
+  const hi = Math.max(...values, 0.1), lo = Math.min(...values, -0.1);
+  const rows = history[history.length - 1].regions.length, rowH = c.height / Math.max(rows, 1);
+  for (let k = 0; k < rows; k++) {
+    const top = k * rowH, x = (t) => ((t - t0) / HISTORY_S) * c.width, y = (v) => top + rowH - 4 - ((v - lo) / (hi - lo)) * (rowH - 8);
+    for (const h of history) { // DC episodes
+      const r = h.regions[k];
+      if (r && r.mode !== 0) {
+        g.fillStyle = r.mode === 1 ? "rgba(40,160,60,0.18)" : "rgba(210,50,40,0.18)";
+        g.fillRect(x(h.t), top, Math.max(1, c.width / 600), rowH);
+      }
+    }
+    g.setLineDash([4, 3]);
+    g.strokeStyle = "#888";
+    for (const v of [thresholds.upper, thresholds.lower].filter(Number.isFinite)) {
+      g.beginPath(); g.moveTo(0, y(v)); g.lineTo(c.width, y(v)); g.stroke();
+    }
+    g.setLineDash([]);
+    g.strokeStyle = "#222";
+    g.beginPath();
+    history.forEach((h, i) => (i ? g.lineTo : g.moveTo).call(g, x(h.t), y(h.regions[k]?.absition ?? 0)));
+    g.stroke();
+    g.fillStyle = "#555";
+    g.fillText(`region ${k + 1}`, 4, top + 12);
+  }
+}
+
+// --- the connection ---
+const client = new FoxgloveClient({ ws: new WebSocket(`ws://${location.host}`, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]) });
+const handlers = new Map(); // subscription id -> (message) => void
+let twistChannel = null;
+const twistWriter = new MessageWriter(parse(TWIST, { ros2: true }));
+let firstCentre = null;
+
+function status(text) { $("status").textContent = text; }
+client.on("open", () => { view.connected = true; $("connection").textContent = "connected"; });
+client.on("close", () => { view.connected = false; $("connection").textContent = "closed"; });
+client.on("status", (s) => status(s.message));
+client.on("time", ({ timestamp }) => {
+  view.simTime = Number(timestamp) * 1e-9;
+  $("sim-time").textContent = `${view.simTime.toFixed(2)} s`;
+});
+client.on("serverInfo", (info) => {
+  if (info.capabilities.includes("clientPublish")) twistChannel = null; // advertised once the namespace is known
+});
+client.on("advertise", (channels) => {
+  for (const c of channels) {
+    if (c.topic.endsWith("/controller_state") && !view.ns) {
+      view.ns = c.topic.slice(0, -"/controller_state".length);
+      onNamespace();
+    }
+  }
+  for (const c of channels) subscribeIfWanted(c);
+});
+client.on("message", ({ subscriptionId, data }) => {
+  view.messages += 1;
+  handlers.get(subscriptionId)?.(new Uint8Array(data.buffer, data.byteOffset, data.byteLength));
+});
+client.on("parameterValues", ({ parameters }) => {
+  for (const p of parameters) {
+    if (p.name.endsWith(".threshold_upper")) thresholds.upper = p.value ?? NaN;
+    if (p.name.endsWith(".threshold_lower")) thresholds.lower = p.value ?? NaN;
+    if (p.name.endsWith(".threshold_scale")) thresholds.scale = p.value;
+    if (p.name.endsWith(".lateral.amplitude")) thresholds.a0 = p.value;
+  }
+  if (!Number.isFinite(thresholds.upper) && thresholds.scale && thresholds.a0) thresholds.upper = thresholds.scale * thresholds.a0;
+  if (!Number.isFinite(thresholds.lower) && thresholds.scale && thresholds.a0) thresholds.lower = -thresholds.scale * thresholds.a0;
+});
+
+const pendingChannels = [];
+function subscribeIfWanted(c) {
+  if (!view.ns) return pendingChannels.push(c);
+  const decode = (fn) => {
+    const reader = new MessageReader(parse(c.schema, { ros2: true }));
+    handlers.set(client.subscribe(c.id), (bytes) => {
+      try {
+        fn(reader.readMessage(bytes));
+      } catch (e) {
+        status(`${c.topic}: ${e}`);
+        (view.errors ??= []).push(`${c.topic}: ${e}`);
+      }
+    });
+  };
+  const ns = view.ns;
+  if (c.topic === "/tf") decode((m) => {
+    for (const t of m.transforms) {
+      const f = frameOf(t.child_frame_id), tr = t.transform.translation, r = t.transform.rotation;
+      f.position.set(tr.x, tr.y, tr.z);
+      f.quaternion.set(r.x, r.y, r.z, r.w);
+    }
+  });
+  else if (c.topic === `${ns}/robot_description`) decode((m) => {
+    view.robotDescription = m.data.length;
+    if (!view.links) buildRobot(m.data);
+  });
+  else if (c.topic === `${ns}/obstacles`) decode((m) => { if (!view.obstacles) buildObstacles(m.markers); });
+  else if (c.topic === `${ns}/ground_truth`) decode((m) => {
+    const p = m.geometric_center, v = m.center_velocity;
+    centre = new THREE.Vector3(p.x, p.y, p.z);
+    firstCentre ??= centre.clone();
+    $("displacement").textContent = `${Math.hypot(p.x - firstCentre.x, p.y - firstCentre.y).toFixed(3)} m`;
+    $("velocity").textContent = `${(Math.hypot(v.x, v.y) * 1000).toFixed(1)} mm/s`;
+  });
+  else if (c.topic === `${ns}/controller_state`) decode(onControllerState);
+}
+
+function onNamespace() {
+  const ctl = `${view.ns}/controller`;
+  client.getParameters([`${ctl}.lateral.amplitude`, `${ctl}.lateral.threshold_scale`, `${ctl}.lateral.threshold_upper`, `${ctl}.lateral.threshold_lower`], "thresholds");
+  for (const c of pendingChannels.splice(0)) subscribeIfWanted(c);
+}
+
+function onControllerState(m) {
+  view.strategy = m.strategy;
+  view.gait = m.gait;
+  $("strategy").textContent = m.strategy;
+  $("gait").textContent = m.gait || "(parameters)";
+  for (const s of ["nc", "pdc", "ndc", "ds"]) $(`strategy-${s}`).classList.toggle("on", s === m.strategy);
+  // Each link's colour: the mode of the lateral window over it (link i spans body length i/(N-1)).
+  const n = linkMaterials.length, windows = m.lateral.windows;
+  view.linkModes = [];
+  for (let i = 0; i < n; i++) {
+    const s = Math.max(0, (i - 0.5) / (n - 1));
+    const w = windows.find((w) => s >= w.s_left && s < w.s_right);
+    const mode = w ? w.mode : 0;
+    view.linkModes.push(mode);
+    linkMaterials[i]?.color.setHex(MODE_COLOURS[mode] ?? MODE_COLOURS[0]);
+  }
+  const stamp = m.header.stamp; // Foxglove's reader names builtin_interfaces/Time's fields sec, nsec
+  const t = stamp.sec + (stamp.nsec ?? stamp.nanosec) * 1e-9;
+  if (!history.length || t > history[history.length - 1].t + 0.04) {
+    history.push({ t, regions: m.lateral.regions.map((r) => ({ absition: r.absition, mode: r.mode })) });
+    while (history.length && history[0].t < t - HISTORY_S) history.shift();
+  }
+}
+
+// --- controls ---
+function setParameter(name, value) {
+  if (!view.ns) return;
+  client.setParameters([{ name: `${view.ns}/controller.${name}`, value }], name);
+}
+for (const s of ["nc", "pdc", "ndc", "ds"]) $(`strategy-${s}`).onclick = () => setParameter("strategy", s);
+$("gait-apply").onclick = () => setParameter("gait", $("gait-select").value);
+// The gait library's names, from the file the controller reads (served beside the page).
+fetch("gaits/sea_snake.yaml").then((r) => (r.ok ? r.text() : "")).then((text) => {
+  const names = [...text.matchAll(/^ {2}([a-z_]+):\s*$/gm)].map((m) => m[1]);
+  for (const n of names) $("gait-select").append(new Option(n, n));
+});
+
+let driving = null;
+function drive(linear, angular) {
+  if (!view.ns) return;
+  twistChannel ??= client.advertise({ topic: `${view.ns}/cmd_vel`, encoding: "cdr", schemaName: "geometry_msgs/msg/Twist" });
+  const send = () => client.sendMessage(twistChannel, twistWriter.writeMessage({ linear: { x: linear, y: 0, z: 0 }, angular: { x: 0, y: 0, z: angular } }));
+  clearInterval(driving);
+  send();
+  driving = linear || angular ? setInterval(send, 100) : null; // the controller's deadman: 0.5 s
+}
+const pad = { forward: [0.05, 0], back: [-0.05, 0], left: [0.05, 0.5], right: [0.05, -0.5] };
+for (const [id, [v, w]] of Object.entries(pad)) {
+  const b = $(`drive-${id}`);
+  b.onpointerdown = () => drive(v, w);
+  b.onpointerup = b.onpointerleave = () => driving && drive(0, 0);
+}
+$("drive-stop").onclick = () => drive(0, 0);
+
+// --- render loop ---
+const follow = new THREE.Vector3();
+function animate() {
+  if (centre) {
+    follow.set(centre.x, centre.z, -centre.y); // ROS -> three.js axes
+    camera.position.add(follow.clone().sub(controls.target));
+    controls.target.copy(follow);
+  }
+  controls.update();
+  renderer.render(scene, camera);
+  view.frames = (view.frames ?? 0) + 1;
+  drawAbsition();
+  requestAnimationFrame(animate);
+}
+animate();

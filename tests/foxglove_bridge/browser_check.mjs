@@ -1,0 +1,63 @@
+// The live page in a real browser: Debian's chromium, headless, driven by npm's puppeteer-core.
+// Opens the page the bridge serves, waits until the sim time it shows advances, then clicks the
+// page's NC and PDC buttons in turn and, after each, counts the snake's pixels in each mode colour
+// in the rendered scene (the WebGL canvas) and saves a screenshot. Prints one JSON object.
+//   node browser_check.mjs http://127.0.0.1:PORT/ OUT_DIR
+import puppeteer from "puppeteer-core";
+
+const [url, outDir] = process.argv.slice(2);
+const result = {};
+const browser = await puppeteer.launch({
+  executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+  headless: true,
+  args: ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--window-size=1280,720"],
+});
+try {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1280, height: 720 });
+  page.on("pageerror", (e) => (result.pageErrors ??= []).push(String(e)));
+  await page.goto(url, { waitUntil: "load" });
+  await page.waitForFunction(() => window.snakeView?.connected && window.snakeView.links > 0 && window.snakeView.simTime > 0,
+    { timeout: 30000, polling: 100 });
+  result.simTimeStart = await page.evaluate(() => window.snakeView.simTime);
+  await page.waitForFunction((t) => window.snakeView.simTime > t + 1.0, { timeout: 30000, polling: 100 }, result.simTimeStart);
+  result.simTimeLater = await page.evaluate(() => window.snakeView.simTime);
+  result.shown = await page.$eval("#sim-time", (e) => e.textContent);
+  result.obstacles = await page.evaluate(() => window.snakeView.obstacles);
+
+  // The scene's pixels in each mode colour (run.mp4's), within a small tolerance.
+  const count = () => page.evaluate(() => {
+    const gl = document.querySelector("#scene canvas");
+    const c = document.createElement("canvas");
+    c.width = gl.width;
+    c.height = gl.height;
+    const g = c.getContext("2d");
+    g.drawImage(gl, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    const colours = { nc: [60, 90, 170], pdc: [40, 160, 60], ndc: [210, 50, 40] };
+    const n = { nc: 0, pdc: 0, ndc: 0 };
+    for (let i = 0; i < d.length; i += 4)
+      for (const [k, [r, gg, b]] of Object.entries(colours))
+        if (Math.abs(d[i] - r) < 12 && Math.abs(d[i + 1] - gg) < 12 && Math.abs(d[i + 2] - b) < 12) n[k]++;
+    return n;
+  });
+  for (const strategy of ["nc", "pdc"]) {
+    await page.click(`#strategy-${strategy}`);
+    // The controller confirms (controller_state's strategy), then every window is in that mode.
+    await page.waitForFunction((s) => window.snakeView.strategy === s, { timeout: 20000, polling: 50 }, strategy);
+    const mode = strategy === "nc" ? 0 : 1;
+    await page.waitForFunction((m) => window.snakeView.linkModes?.length && window.snakeView.linkModes.every((x) => x === m),
+      { timeout: 20000, polling: 50 }, mode);
+    // Two frames drawn after that, in the new colours (software WebGL may take a while per frame).
+    const frames = await page.evaluate(() => window.snakeView.frames);
+    await page.waitForFunction((f) => window.snakeView.frames > f + 2, { timeout: 20000, polling: 50 }, frames);
+    result[strategy] = { strategy: await page.evaluate(() => window.snakeView.strategy), pixels: await count() };
+    await page.screenshot({ path: `${outDir}/live_${strategy}.png` });
+  }
+} catch (e) {
+  result.error = String(e?.message ?? e);
+} finally {
+  await browser.close();
+}
+process.stdout.write(JSON.stringify(result) + "\n");
+process.exit(result.error ? 1 : 0);
