@@ -58,7 +58,7 @@ target_link_libraries(snake_dc_test_probe PUBLIC snake_dc::runtime)
 add_executable(lifecycle_probe helpers/lifecycle_probe_main.cpp)
 target_link_libraries(lifecycle_probe PRIVATE snake_dc_test_probe)
 snake_dc_add_test(test_runtime_dds
-  SOURCES runtime/test_lifecycle_node.cpp runtime/test_component_process.cpp
+  SOURCES runtime/test_lifecycle_node.cpp runtime/test_component_process.cpp runtime/test_dds_participant.cpp
   LIBS snake_dc_test_probe LABELS runtime)
 add_dependencies(test_runtime_dds lifecycle_probe snakectl)
 

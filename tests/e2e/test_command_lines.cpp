@@ -13,6 +13,7 @@ namespace {
 const std::vector<std::pair<std::string, std::string>> kExecutables = {
     {"components/controller/snake_controller", "snake_controller"},
     {"hal/component/snake_hal", "snake_hal"},
+    {"components/foxglove_bridge/snake_foxglove_bridge", "snake_foxglove_bridge"},
     {"sim/component/snake_sim", "snake_sim"},
     {"tools/snakectl", "snakectl"},
     {"tools/snake_launch", "snake_launch"},

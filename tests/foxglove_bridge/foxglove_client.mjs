@@ -3,6 +3,9 @@
 // schema each channel advertises. Prints one JSON object on stdout.
 //   node foxglove_client.mjs ws://127.0.0.1:PORT [--topic T]... [--count N] [--get NAME]...
 //        [--set NAME=JSON]... [--publish TOPIC=TYPE=JSON] [--timeout S]
+//   node foxglove_client.mjs ws://127.0.0.1:PORT --all [--stall]   (the viewer benchmark's clients)
+// --all: subscribe to every channel and read until killed, counting messages; --stall: then stop
+// reading the socket altogether (a client that hangs).
 // --schema TYPE=FILE: the ros2msg definition to encode TYPE with when no channel advertises it.
 // --count: messages to collect per --topic (default 20); --set values are JSON (a double that
 // looks whole is sent with type float64); --publish advertises TOPIC as TYPE and sends JSON as
@@ -20,7 +23,7 @@ const { MessageReader, MessageWriter } = serialization;
 const args = process.argv.slice(2);
 const url = args.shift();
 const topics = [], gets = [], sets = [], publishes = [], schemas = [];
-let count = 20, timeout = 30;
+let count = 20, timeout = 30, all = false, stall = false;
 while (args.length) {
   const a = args.shift();
   if (a === "--topic") topics.push(args.shift());
@@ -30,6 +33,8 @@ while (args.length) {
   else if (a === "--publish") publishes.push(args.shift());
   else if (a === "--timeout") timeout = Number(args.shift());
   else if (a === "--schema") schemas.push(args.shift());
+  else if (a === "--all") all = true;
+  else if (a === "--stall") stall = true;
   else throw new Error(`unknown argument ${a}`);
 }
 
@@ -46,10 +51,13 @@ const finish = (code) => {
   client.close();
   setTimeout(() => process.exit(code), 100);
 };
-setTimeout(() => {
-  out.error = `timed out after ${timeout} s`;
-  finish(1);
-}, timeout * 1000);
+if (!all)
+  setTimeout(() => {
+    out.error = `timed out after ${timeout} s`;
+    finish(1);
+  }, timeout * 1000);
+if (stall) ws.on("open", () => setTimeout(() => ws._socket.pause(), 500)); // the kernel's buffers fill, then the server's queue
+process.on("SIGTERM", () => finish(0));
 
 const definitionOf = (schema) => parse(schema, { ros2: true });
 let pending = gets.length + sets.length + publishes.length;
@@ -95,7 +103,10 @@ client.on("serverInfo", (info) => {
 client.on("advertise", (channels) => {
   for (const c of channels) {
     out.channels[c.topic] = { id: c.id, encoding: c.encoding, schemaName: c.schemaName, schemaEncoding: c.schemaEncoding, schema: c.schema };
-    if (topics.includes(c.topic)) {
+    if (all) {
+      const id = client.subscribe(c.id);
+      readers.set(id, [c.topic, null]);
+    } else if (topics.includes(c.topic)) {
       const id = client.subscribe(c.id);
       readers.set(id, [c.topic, new MessageReader(definitionOf(c.schema))]);
     }
@@ -103,6 +114,10 @@ client.on("advertise", (channels) => {
 });
 client.on("message", ({ subscriptionId, timestamp, data }) => {
   const [topic, reader] = readers.get(subscriptionId);
+  if (!reader) {
+    out.received = (out.received ?? 0) + 1;
+    return;
+  }
   const list = (out.messages[topic] ??= []);
   if (list.length >= count) return;
   list.push({ timestamp: Number(timestamp), message: reader.readMessage(new Uint8Array(data.buffer, data.byteOffset, data.byteLength)) });

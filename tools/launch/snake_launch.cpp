@@ -110,7 +110,8 @@ int main(int argc, char** argv) {
   app.add_option("--viewer", viewer_port,
                  "Also run the Foxglove bridge on this port (8765 is foxglove_bridge's): Foxglove at "
                  "ws://127.0.0.1:PORT, the live page at http://127.0.0.1:PORT/")
-      ->check(CLI::Range(1, 65535));
+      ->check(CLI::Range(1, 65535))
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // ./run demo gives one, a user may give another
   app.add_option("-p,--param", node_overrides, "Parameter override NODE:key:=value (repeatable)")
       ->allow_extra_args(false);
   if (auto code = parse_command_line(app, argc, argv)) return *code;

@@ -97,11 +97,15 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
   Bridge(FoxgloveBridgeComponent& node, FoxgloveBridgeSettings settings, std::string www)
       : node_(node), settings_(std::move(settings)), www_(std::move(www)) {
     worker_ = std::thread([this] { work(); });
+    // Two participants: this one (with the discovery listener) holds only the channels' readers,
+    // every topic on it registered as raw CDR; the node's holds what is typed (the clock, the
+    // parameter clients, the client publishers). One topic cannot be both on one participant:
+    // a raw reader on a topic first made typed is handed samples decoded as the typed message.
     participant_ =
         std::make_unique<DdsParticipant>(node_.fqn(), ParticipantOptions{domain_id_from_environment(), true, this});
-    parameters_ = std::make_unique<ParameterBridge>(*participant_);
+    parameters_ = std::make_unique<ParameterBridge>(node_.participant());
     clock_ = std::make_unique<Subscription<rosgraph_msgs::msg::ClockPubSubType>>(
-        *participant_, topic_to_dds("/clock"), QosProfile::sensor_data(),
+        node_.participant(), topic_to_dds("/clock"), QosProfile::sensor_data(),
         [this](const rosgraph_msgs::msg::Clock& c, const auto&) { clock_ns_ = to_ns(c.clock()); });
   }
 
@@ -343,7 +347,7 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
         continue;
       }
       auto& topic = client_topics_[relative];
-      if (!topic) topic = kind->second.make(*participant_, node_.resolve(relative));
+      if (!topic) topic = kind->second.make(node_.participant(), node_.resolve(relative));
       clients_[c].published[ch.id] = topic.get();
     }
   }
@@ -398,6 +402,7 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
     s.subscription = std::move(subscription);
   }
 
+  // A channel nobody watches any more loses its reader: the run pays nothing for it.
   void drop_subscription(std::uint32_t channel_id) {
     std::unique_ptr<Subscription<SerializedType>> gone;
     {
@@ -406,7 +411,7 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
       if (!s.subscribers.empty()) return;
       gone = std::move(s.subscription);
     }
-    // `gone` is deleted here, outside the lock its callback takes.
+    // `gone` is deleted here, outside routes_mutex_, which its callback (forward) takes.
   }
 
   // Fast DDS listener thread: frame once per client and queue; never wait.

@@ -59,8 +59,8 @@ class WebSocketServer::Session : public std::enable_shared_from_this<Session> {
     if (!ws_ || closed_) return;
     queue_.push_back({std::move(data), binary, droppable});
     if (queue_.size() > server_.options_.queue_limit) {
-      // The oldest droppable frame not being written goes.
-      for (auto it = queue_.begin() + (writing_ ? 1 : 0); it != queue_.end(); ++it)
+      // The oldest droppable frame goes (the one being written is not in the queue).
+      for (auto it = queue_.begin(); it != queue_.end(); ++it)
         if (it->droppable) {
           queue_.erase(it);
           ++server_.dropped_;
@@ -83,7 +83,7 @@ class WebSocketServer::Session : public std::enable_shared_from_this<Session> {
  private:
   struct Frame {
     std::string data;
-    bool binary, droppable;
+    bool binary = false, droppable = false;
   };
 
   void read_request() {
@@ -141,10 +141,12 @@ class WebSocketServer::Session : public std::enable_shared_from_this<Session> {
       return;
     }
     writing_ = true;
-    ws_->binary(queue_.front().binary);
-    ws_->async_write(net::buffer(queue_.front().data), [self = shared_from_this()](beast::error_code ec, std::size_t) {
+    // Out of the queue while it is written: dropping from the queue moves its elements.
+    current_ = std::move(queue_.front());
+    queue_.pop_front();
+    ws_->binary(current_.binary);
+    ws_->async_write(net::buffer(current_.data), [self = shared_from_this()](beast::error_code ec, std::size_t) {
       if (ec) return self->gone();
-      self->queue_.pop_front();
       self->write_next();
     });
   }
@@ -196,7 +198,8 @@ class WebSocketServer::Session : public std::enable_shared_from_this<Session> {
   beast::flat_buffer buffer_, in_;
   http::request<http::string_body> request_;
   ClientId id_;
-  std::deque<Frame> queue_;
+  std::deque<Frame> queue_;  // waiting to be written
+  Frame current_;            // being written
   bool writing_ = false, closed_ = false, open_ = false;
 };
 

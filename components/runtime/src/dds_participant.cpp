@@ -1,6 +1,7 @@
 #include "snake_dc/runtime/dds_participant.hpp"
 
 #include "snake_dc/runtime/ros_discovery_info.hpp"
+#include "snake_dc/runtime/serialized_type.hpp"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
@@ -114,10 +115,23 @@ void DdsParticipant::remove_endpoint(const eprosima::fastrtps::rtps::GUID_t& gui
 
 dds::Topic* DdsParticipant::topic(const std::string& dds_name, const TypeFactory& factory) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (auto it = topics_.find(dds_name); it != topics_.end()) return it->second;
   dds::TypeSupport type(factory());
   const std::string type_name = type.get_type_name();
   auto known = types_.find(type_name);
+  // One type name, one class per participant: a raw-CDR reader (SerializedType) on a topic first
+  // made with the generated type would be handed samples decoded as that type, and the reverse.
+  const auto raw = [](const dds::TypeSupport& t) { return dynamic_cast<const SerializedType*>(t.get()) != nullptr; };
+  if (known != types_.end() && raw(known->second) != raw(type))
+    throw std::runtime_error("DDS type " + type_name + " on " + dds_name + " is registered on participant " +
+                             participant_->get_qos().name().to_string() +
+                             (raw(type) ? " as the generated type" : " as raw CDR") +
+                             ": raw and typed endpoints of one type need two participants");
+  if (auto it = topics_.find(dds_name); it != topics_.end()) {
+    if (it->second->get_type_name() != type_name)
+      throw std::runtime_error("DDS topic " + dds_name + " has type " + it->second->get_type_name() + ", not " +
+                               type_name);
+    return it->second;
+  }
   if (known == types_.end()) {
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("cannot register DDS type " + type_name);
