@@ -84,6 +84,12 @@ const std::map<std::string, ClientTopicKind>& client_topic_kinds() {
   return kinds;
 }
 
+std::uint64_t steady_ns() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+          .count());
+}
+
 std::uint64_t wall_ns() {
   return static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
@@ -95,7 +101,10 @@ std::uint64_t wall_ns() {
 class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
  public:
   Bridge(FoxgloveBridgeComponent& node, FoxgloveBridgeSettings settings, std::string www)
-      : node_(node), settings_(std::move(settings)), www_(std::move(www)) {
+      : node_(node),
+        settings_(std::move(settings)),
+        www_(std::move(www)),
+        min_interval_ns_(settings_.max_rate > 0 ? static_cast<std::uint64_t>(1e9 / settings_.max_rate) : 0) {
     worker_ = std::thread([this] { work(); });
     // Two participants: this one (with the discovery listener) holds only the channels' readers,
     // every topic on it registered as raw CDR; the node's holds what is typed (the clock, the
@@ -187,6 +196,7 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
     Channel channel;
     std::string dds_topic, dds_type;
     bool reliable = false, latched = false;
+    std::uint64_t last_forward_ns = 0;  // steady clock (routes_mutex_)
     std::unique_ptr<Subscription<SerializedType>> subscription;
     std::map<ClientId, std::uint32_t> subscribers;  // client -> its subscription id (routes_mutex_)
   };
@@ -417,9 +427,13 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
   // Fast DDS listener thread: frame once per client and queue; never wait.
   void forward(std::uint32_t channel_id, const SerializedSample& sample) {
     const std::uint64_t t = clock_ns_ > 0 ? static_cast<std::uint64_t>(clock_ns_.load()) : wall_ns();
+    const std::uint64_t now = steady_ns();
     std::lock_guard<std::mutex> lock(routes_mutex_);
     const auto it = channels_.find(channel_id);
     if (it == channels_.end() || !server_) return;
+    // At most max_rate per channel (latched channels, sent once, always go).
+    if (min_interval_ns_ > 0 && !it->second.latched && now - it->second.last_forward_ns < min_interval_ns_) return;
+    it->second.last_forward_ns = now;
     for (const auto& [client, sub_id] : it->second.subscribers) {
       server_->send(client, foxglove::message_data(sub_id, t, sample.cdr.data(), sample.cdr.size()), true, true);
       ++forwarded_;
@@ -437,6 +451,7 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
   FoxgloveBridgeComponent& node_;
   const FoxgloveBridgeSettings settings_;
   const std::string www_;
+  const std::uint64_t min_interval_ns_;  // 1 / max_rate (0: no limit)
   std::unique_ptr<DdsParticipant> participant_;
   std::unique_ptr<ParameterBridge> parameters_;
   std::unique_ptr<Subscription<rosgraph_msgs::msg::ClockPubSubType>> clock_;

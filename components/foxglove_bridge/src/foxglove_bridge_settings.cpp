@@ -21,6 +21,11 @@ runtime::ParameterTable<FoxgloveBridgeSettings> make_table() {
        "time_rate", [](auto& s) -> auto& { return s.time_rate; }, "time messages (sim time) per second, Hz")
       .range(0.1, 1000.0);
   t.add(
+       "max_rate", [](auto& s) -> auto& { return s.max_rate; },
+       "messages forwarded per channel per second of wall time, Hz (0: every one); a lockstep run "
+       "outpaces any screen")
+      .range(0.0, 100000.0);
+  t.add(
       "client_publish", [](auto& s) -> auto& { return s.client_publish; },
       "clients may publish cmd_vel, gait and joy (Foxglove's Teleop panel, the page's controls)");
   return t;

@@ -13,6 +13,7 @@ struct FoxgloveBridgeSettings {
   std::string www_dir;                ///< the page's folder; "" = the installed one (share/snake_dc/www)
   int client_queue = 256;             ///< frames queued per client before its oldest message goes
   double time_rate = 20.0;            ///< time messages (the /clock) per second of wall time, Hz
+  double max_rate = 60.0;             ///< messages per channel per second of wall time, Hz (0: all)
   bool client_publish = true;         ///< clients may publish cmd_vel, gait and joy
 };
 
