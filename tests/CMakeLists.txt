@@ -140,7 +140,7 @@ if(SNAKE_DC_BUILD_SIM)
   # DDS Security with a keystore made by snakectl (openssl).
   snake_dc_add_test(test_dds_security SOURCES security/test_dds_security.cpp LIBS snake_dc::runtime snake_dc::security nlohmann_json::nlohmann_json
     LABELS security TIMEOUT 200)
-  add_dependencies(test_dds_security snake_launch snake_sim snake_hal snake_controller snakectl)
+  add_dependencies(test_dds_security snake_launch snake_sim snake_hal snake_controller snakectl snake_foxglove_bridge)
   # The same two hosts over a bad link: link_impairment (an NFQUEUE stand-in for tc netem) needs
   # libnetfilter-queue; without it the test skips, naming the package.
   find_path(NETFILTER_QUEUE_INCLUDE_DIR libnetfilter_queue/libnetfilter_queue.h)

@@ -3,7 +3,7 @@
      namespace /snake (snakectl's global namespace option reads it for another one).
      `snakectl security create_enclave` takes an enclave's permissions from here.
      The four component enclaves are exactly what `snakectl security generate_policy` writes for
-     the running demo (each may use only the topics and services it was seen using; the test
+     the running demo (./run demo: with the live view) (each may use only the topics and services it was seen using; the test
      SecuredSystem.ShippedPolicyIsWhatTheRunningGraphUses regenerates and compares them).
      The tool enclaves below them are written by hand. -->
 <policy version="0.2.0" xmlns:xi="http://www.w3.org/2001/XInclude">
@@ -107,6 +107,7 @@
         <profile ns="/snake" node="snake_launch">
           <services request="ALLOW">
             <service>controller/change_state</service>
+            <service>foxglove_bridge/change_state</service>
             <service>hal/change_state</service>
             <service>sim/change_state</service>
           </services>
@@ -117,6 +118,7 @@
             <topic>/tf</topic>
             <topic>controller/transition_event</topic>
             <topic>controller_state</topic>
+            <topic>foxglove_bridge/transition_event</topic>
             <topic>ground_truth</topic>
             <topic>hal/transition_event</topic>
             <topic>hal_diagnostics</topic>
@@ -139,6 +141,34 @@
           <services request="ALLOW">
             <service>*</service>
           </services>
+          <topics subscribe="ALLOW">
+            <topic>/*</topic>
+          </topics>
+        </profile>
+      </profiles>
+    </enclave>
+    <!-- The Foxglove bridge (snake_launch's viewer option), by hand: it subscribes whatever its clients
+         watch (every topic), publishes only the teleop inputs, calls the nodes' parameter
+         services, and answers its own lifecycle and parameter services. -->
+    <enclave path="/snake/foxglove_bridge">
+      <profiles>
+        <profile ns="/snake" node="foxglove_bridge">
+          <services reply="ALLOW">
+            <service>~/*</service>
+          </services>
+          <services request="ALLOW">
+            <service>*/get_parameters</service>
+            <service>*/list_parameters</service>
+            <service>*/set_parameters</service>
+          </services>
+          <topics publish="ALLOW">
+            <topic>/diagnostics</topic>
+            <topic>/parameter_events</topic>
+            <topic>~/transition_event</topic>
+            <topic>cmd_vel</topic>
+            <topic>gait</topic>
+            <topic>joy</topic>
+          </topics>
           <topics subscribe="ALLOW">
             <topic>/*</topic>
           </topics>

@@ -8,9 +8,7 @@
 // it shows advances, and after its NC and then its PDC button the snake's pixels are in that
 // mode's colour (the controller's state confirming the strategy each time).
 #include <gtest/gtest.h>
-#include <netinet/in.h>
 #include <signal.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -27,19 +25,6 @@ using nlohmann::json;
 using std::chrono::milliseconds;
 
 namespace {
-
-/// A port nothing listens on now (the kernel's choice for port 0).
-int free_port() {
-  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t n = sizeof a;
-  ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
-  ::close(s);
-  return ntohs(a.sin_port);
-}
 
 /// Runs the client with `args`; its JSON.
 json client(int port, const std::vector<std::string>& args, int timeout_s = 40) {

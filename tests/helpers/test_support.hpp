@@ -2,7 +2,9 @@
 // Test helpers: unique names per test process, waiting on conditions, child processes.
 
 #include <gtest/gtest.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,6 +23,19 @@ namespace snake_dc::test {
 
 /// A name unique to this test process ("<base>_<pid>"), so parallel tests never share topics.
 inline std::string unique(const std::string& base) { return base + "_" + std::to_string(::getpid()); }
+/// A TCP port nothing on 127.0.0.1 listens on now (the kernel's choice for port 0).
+inline int free_port() {
+  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t n = sizeof a;
+  ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
+  ::close(s);
+  return ntohs(a.sin_port);
+}
+
 /// A fresh unique name on every call ("<base>_<pid>_<n>").
 inline std::string fresh(const std::string& base) {
   static int n = 0;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
@@ -258,18 +259,20 @@ TEST(SecurityEnvironment, ARevokedIdentityCannotStartAndItsPeersRefuseIt) {
 
 TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {
   const std::string ns = "/" + fresh("secured");
-  // Every enclave from the shipped policy read for this namespace: the components', the
-  // operator's (/snakectl) and the read-only viewer's.
-  const fs::path ks = keystore_with(
-      {ns + "/sim", ns + "/hal", ns + "/controller", ns + "/snake_launch", ns + "/viewer", "/snakectl"}, {}, ns);
+  const int port = free_port();  // the live view too, as ./run demo runs it
+  // Every enclave from the shipped policy read for this namespace: the components', the live
+  // view's, the operator's (/snakectl) and the read-only viewer's.
+  const fs::path ks = keystore_with({ns + "/sim", ns + "/hal", ns + "/controller", ns + "/snake_launch",
+                                     ns + "/foxglove_bridge", ns + "/viewer", "/snakectl"},
+                                    {}, ns);
   const std::vector<std::string> secured = {"ROS_SECURITY_ENABLE=true", "ROS_SECURITY_KEYSTORE=" + ks.string(),
                                             "ROS_SECURITY_STRATEGY=Enforce"};
   const fs::path out = fs::path(::testing::TempDir()) / fresh("secured_runs");
   std::vector<std::string> argv = {"/usr/bin/env"};
   argv.insert(argv.end(), secured.begin(), secured.end());
   argv.insert(argv.end(), {built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--namespace", ns,
-                           "--duration", "60", "--no-plots", "--output", out.string(), "-p",
-                           "sim:mode:=realtime"});  // realtime: the run lasts while the outsiders try
+                           "--duration", "60", "--no-plots", "--output", out.string(), "--viewer", std::to_string(port),
+                           "-p", "sim:mode:=realtime"});  // realtime: the run lasts while the outsiders try
   ChildProcess launch(argv);
   ASSERT_TRUE(wait_until([&] { return launch.output().find("all active") != std::string::npos; }, milliseconds(60000)))
       << launch.output();
@@ -337,6 +340,15 @@ TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {
     EXPECT_EQ(ga.allow_publish, gb.allow_publish) << component;
     EXPECT_EQ(ga.allow_subscribe, gb.allow_subscribe) << component;
   }
+
+  // The live view works under its grant: a WebSocket client reads joint states through the bridge.
+  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/foxglove_bridge/foxglove_client.mjs"),
+                         "ws://127.0.0.1:" + std::to_string(port), "--topic", ns + "/joint_states", "--count", "3",
+                         "--timeout", "20"},
+                        text, milliseconds(40000)),
+            0)
+      << text;
+  EXPECT_NE(text.find("\"position\""), std::string::npos);
 
   {
     SecurityEnvironment env(ks, ns + "/viewer");
