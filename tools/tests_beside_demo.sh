@@ -4,15 +4,19 @@
 # `ctest -L LABELS`, each reported, the exit code non-zero if any run failed.
 #   tools/tests_beside_demo.sh [RUNS (3)] [LABELS ('dds|interop|runtime|e2e|security|faults|launch')]
 # Uses the build tree (build/snake_dc) and the installed demo (install/); run ./run build first.
+# Each run's ctest output and the demo's log are kept in log/tests_beside_demo/ (the last call's).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-3}
 labels=${2:-'dds|interop|runtime|e2e|security|faults|launch'}
 work=$(mktemp -d)
+logs=log/tests_beside_demo
+rm -rf "$logs" && mkdir -p "$logs"
 demo_pid='' busy_pid=''
 cleanup() {
   [ -z "$busy_pid" ] || kill "$busy_pid" 2>/dev/null || true
   [ -z "$demo_pid" ] || { kill -INT "$demo_pid" 2>/dev/null || true; wait "$demo_pid" 2>/dev/null || true; }
+  cp "$work"/*.log "$logs"/ 2>/dev/null || true
   rm -rf "$work"
 }
 trap cleanup EXIT

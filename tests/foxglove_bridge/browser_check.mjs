@@ -7,6 +7,14 @@ import puppeteer from "puppeteer-core";
 
 const [url, outDir] = process.argv.slice(2);
 const result = {};
+// Each wait names what it waited for; 60 s: software WebGL on a loaded 2-core machine is slow.
+const waitFor = async (page, what, fn, arg) => {
+  try {
+    await page.waitForFunction(fn, { timeout: 60000, polling: 50 }, arg);
+  } catch (e) {
+    throw new Error(`${what}: ${e?.message ?? e}`);
+  }
+};
 const browser = await puppeteer.launch({
   executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
   headless: true,
@@ -17,10 +25,10 @@ try {
   await page.setViewport({ width: 1280, height: 720 });
   page.on("pageerror", (e) => (result.pageErrors ??= []).push(String(e)));
   await page.goto(url, { waitUntil: "load" });
-  await page.waitForFunction(() => window.snakeView?.connected && window.snakeView.links > 0 && window.snakeView.simTime > 0,
-    { timeout: 30000, polling: 100 });
+  await waitFor(page, "connected, links and sim time shown",
+    () => window.snakeView?.connected && window.snakeView.links > 0 && window.snakeView.simTime > 0);
   result.simTimeStart = await page.evaluate(() => window.snakeView.simTime);
-  await page.waitForFunction((t) => window.snakeView.simTime > t + 1.0, { timeout: 30000, polling: 100 }, result.simTimeStart);
+  await waitFor(page, "sim time advancing 1 s", (t) => window.snakeView.simTime > t + 1.0, result.simTimeStart);
   result.simTimeLater = await page.evaluate(() => window.snakeView.simTime);
   result.shown = await page.$eval("#sim-time", (e) => e.textContent);
   result.obstacles = await page.evaluate(() => window.snakeView.obstacles);
@@ -44,13 +52,13 @@ try {
   for (const strategy of ["nc", "pdc"]) {
     await page.click(`#strategy-${strategy}`);
     // The controller confirms (controller_state's strategy), then every window is in that mode.
-    await page.waitForFunction((s) => window.snakeView.strategy === s, { timeout: 20000, polling: 50 }, strategy);
+    await waitFor(page, `controller_state's strategy ${strategy}`, (s) => window.snakeView.strategy === s, strategy);
     const mode = strategy === "nc" ? 0 : 1;
-    await page.waitForFunction((m) => window.snakeView.linkModes?.length && window.snakeView.linkModes.every((x) => x === m),
-      { timeout: 20000, polling: 50 }, mode);
+    await waitFor(page, `every window in mode ${mode}`,
+      (m) => window.snakeView.linkModes?.length && window.snakeView.linkModes.every((x) => x === m), mode);
     // Two frames drawn after that, in the new colours (software WebGL may take a while per frame).
     const frames = await page.evaluate(() => window.snakeView.frames);
-    await page.waitForFunction((f) => window.snakeView.frames > f + 2, { timeout: 20000, polling: 50 }, frames);
+    await waitFor(page, "two frames drawn", (f) => window.snakeView.frames > f + 2, frames);
     result[strategy] = { strategy: await page.evaluate(() => window.snakeView.strategy), pixels: await count() };
     await page.screenshot({ path: `${outDir}/live_${strategy}.png` });
   }

@@ -55,8 +55,9 @@ TEST(FoxgloveBridge, AnIndependentClientAndARealBrowserSeeTheRunningSystemAndSte
   const std::string ns = "/" + fresh("foxglove");
   const fs::path out = fs::path(::testing::TempDir()) / fresh("foxglove_runs");
   const int port = free_port();
+  // Until stopped: on a loaded machine the browser's part alone can outlast a fixed run.
   ChildProcess launch({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--namespace", ns,
-                       "--duration", "90", "--no-plots", "--no-video", "--output", out.string(), "--viewer",
+                       "--duration", "0", "--no-plots", "--no-video", "--output", out.string(), "--viewer",
                        std::to_string(port), "-p", "sim:mode:=realtime"});
   ASSERT_TRUE(wait_until([&] { return launch.output().find("all active") != std::string::npos; }, milliseconds(60000)))
       << launch.output();
@@ -135,7 +136,7 @@ TEST(FoxgloveBridge, AnIndependentClientAndARealBrowserSeeTheRunningSystemAndSte
   std::string text;
   ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/foxglove_bridge/browser_check.mjs"),
                          "http://127.0.0.1:" + std::to_string(port) + "/", shots.string()},
-                        text, milliseconds(120000)),
+                        text, milliseconds(240000)),
             0)
       << text;
   const json page = json::parse(text.substr(0, text.find('\n')));

@@ -271,8 +271,8 @@ TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {
   std::vector<std::string> argv = {"/usr/bin/env"};
   argv.insert(argv.end(), secured.begin(), secured.end());
   argv.insert(argv.end(), {built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--namespace", ns,
-                           "--duration", "60", "--no-plots", "--output", out.string(), "--viewer", std::to_string(port),
-                           "-p", "sim:mode:=realtime"});  // realtime: the run lasts while the outsiders try
+                           "--duration", "0", "--no-plots", "--output", out.string(), "--viewer", std::to_string(port),
+                           "-p", "sim:mode:=realtime"});  // realtime, until stopped: it lasts while the outsiders try
   ChildProcess launch(argv);
   ASSERT_TRUE(wait_until([&] { return launch.output().find("all active") != std::string::npos; }, milliseconds(60000)))
       << launch.output();
