@@ -59,8 +59,11 @@ add_executable(lifecycle_probe helpers/lifecycle_probe_main.cpp)
 target_link_libraries(lifecycle_probe PRIVATE snake_dc_test_probe)
 snake_dc_add_test(test_runtime_dds
   SOURCES runtime/test_lifecycle_node.cpp runtime/test_component_process.cpp runtime/test_dds_participant.cpp
+          runtime/test_min_period_filter.cpp
   LIBS snake_dc_test_probe LABELS runtime)
-add_dependencies(test_runtime_dds lifecycle_probe snakectl)
+add_executable(min_period_publisher helpers/min_period_publisher_main.cpp)
+target_link_libraries(min_period_publisher PRIVATE snake_dc::runtime snake_dc::warnings)
+add_dependencies(test_runtime_dds lifecycle_probe snakectl min_period_publisher)
 
 snake_dc_add_test(test_modules SOURCES modules/test_sea_actuator.cpp modules/test_module_messages.cpp
   LIBS snake_dc::module_messages LABELS modules)

@@ -201,7 +201,8 @@ TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModu
 }
 
 TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResumes) {
-  Launch launch({"hal"}, {}, 1.0);  // long enough an outage to see the modules' command lifetime end
+  const double respawn_delay = 1.0;  // long enough an outage to see the modules' command lifetime end
+  Launch launch({"hal"}, {}, respawn_delay);
   ASSERT_TRUE(launch.active()) << launch.process->output();
   const pid_t hal = wait_for_pid(launch.ns, "snake_hal");
   ASSERT_GT(hal, 0);
@@ -223,14 +224,17 @@ TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResu
   EXPECT_GT(gap, 1.0);  // respawn_delay at least
   EXPECT_LT(gap, 10.0);
   EXPECT_GT(stamps.back(), gap_end + 1.0) << "joint states did not resume";
-  // Meanwhile the modules' commands expired (0.25 s) and they held: the body came to rest.
+  // Meanwhile the modules' commands expired (0.25 s) and they held: the body came to rest. The
+  // window ends before the new HAL can exist (respawn_delay after the kill): under load the
+  // recorder can miss the new HAL's first joint states, which moves gap_end past the restart.
   const double gap_start = gap_end - gap;
+  const double window_end = std::min(gap_end, gap_start + respawn_delay) - 0.05;
   const auto t = csv_column(run / "ground_truth.csv", 0);
   const auto vx = csv_column(run / "ground_truth.csv", 4), vy = csv_column(run / "ground_truth.csv", 5);
   double fastest = 0.0;
   int rows = 0;
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] > gap_start + 0.5 && t[i] < gap_end - 0.05) {  // lifetime 0.25 s, then the body settles
+    if (t[i] > gap_start + 0.5 && t[i] < window_end) {  // lifetime 0.25 s, then the body settles
       fastest = std::max(fastest, std::hypot(vx[i], vy[i]));
       ++rows;
     }

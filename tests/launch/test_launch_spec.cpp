@@ -43,7 +43,7 @@ TEST(LaunchSpec, ReadsNodesInOrderWithResolvedParameterFiles) {
             "    - {name: sim, executable: snake_sim, params: [" +
                 p +
                 "]}\n"
-                "    - {name: hal, executable: snake_hal, respawn: true, respawn_delay: 0.5}\n"));
+                "    - {name: hal, executable: snake_hal, respawn: true, respawn_delay: 0.5, nice: 10}\n"));
   EXPECT_EQ(spec.name, "t");
   EXPECT_EQ(spec.ns, "/x");
   EXPECT_EQ(spec.duration, 5.0);
@@ -58,6 +58,8 @@ TEST(LaunchSpec, ReadsNodesInOrderWithResolvedParameterFiles) {
   EXPECT_FALSE(spec.nodes[0].respawn);
   EXPECT_TRUE(spec.nodes[1].respawn);
   EXPECT_EQ(spec.nodes[1].respawn_delay, 0.5);
+  EXPECT_EQ(spec.nodes[0].nice, 0);
+  EXPECT_EQ(spec.nodes[1].nice, 10);
 }
 
 TEST(LaunchSpec, NodeNamesMustBeUnique) {
@@ -85,9 +87,11 @@ TEST(LaunchSpec, ParameterFilesMustExistAndParse) {
 }
 
 TEST(LaunchSpec, UnknownKeysAndBadValuesAreRefused) {
-  EXPECT_EQ(
-      error_of("launch:\n  nodes:\n    - {name: sim, executable: snake_sim, parms: []}\n"),
-      ":3: unknown key 'launch.nodes[0].parms' (expected one of executable, name, params, respawn, respawn_delay)");
+  EXPECT_EQ(error_of("launch:\n  nodes:\n    - {name: sim, executable: snake_sim, parms: []}\n"),
+            ":3: unknown key 'launch.nodes[0].parms' (expected one of executable, name, nice, params, respawn, "
+            "respawn_delay)");
+  EXPECT_EQ(error_of("launch:\n  nodes:\n    - {name: sim, executable: snake_sim, nice: -5}\n"),
+            ":3: key 'launch.nodes[0].nice': expected a whole number in [0, 19], got '-5'");
   EXPECT_EQ(error_of("launch:\n  durration: 3\n  nodes:\n    - {name: sim, executable: snake_sim}\n"),
             ":2: unknown key 'launch.durration' (expected one of duration, name, namespace, nodes, output_dir, "
             "plots, single_process)");

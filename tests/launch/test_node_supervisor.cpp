@@ -3,6 +3,8 @@
 #include <signal.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "../helpers/lifecycle_probe.hpp"
 #include "../helpers/test_support.hpp"
@@ -84,6 +86,35 @@ TEST(NodeSupervisor, AProcessThatDiesIsReportedOnce) {
   ASSERT_TRUE(test::wait_until([&] { return (gone = supervisor.exited()) != nullptr; }, std::chrono::seconds(10)));
   EXPECT_EQ(gone->spec.name, spec.nodes[1].name);
   EXPECT_EQ(supervisor.exited(), nullptr);
+}
+
+namespace {
+/// Field 19 of /proc/PID/stat (the niceness) and its command name, once `pid` runs the probe.
+std::pair<int, std::string> nice_and_name(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  const std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto open = stat.find('('), close = stat.rfind(')');
+  if (open == std::string::npos || close == std::string::npos) return {-100, ""};
+  std::istringstream rest(stat.substr(close + 2));
+  std::string field;
+  for (int i = 3; i <= 19 && rest >> field; ++i) {
+  }
+  return {std::stoi(field), stat.substr(open + 1, close - open - 1)};
+}
+}  // namespace
+
+TEST(NodeSupervisor, ANiceNodeRunsAtItsNicenessUnderItsOwnPid) {
+  LaunchSpec spec = probes(false);
+  spec.nodes[1].nice = 7;
+  NodeSupervisor supervisor(spec, log_dir(), nullptr);
+  // The pid is the component's (nice execs it), at niceness 7; the other node stays at ours.
+  std::pair<int, std::string> second;
+  ASSERT_TRUE(
+      test::wait_until([&] { return (second = nice_and_name(supervisor.nodes()[1].pid)).second == "lifecycle_probe"; },
+                       std::chrono::seconds(10)))
+      << second.second;
+  EXPECT_EQ(second.first, 7);
+  EXPECT_EQ(nice_and_name(supervisor.nodes()[0].pid).first, nice_and_name(getpid()).first);
 }
 
 TEST(NodeSupervisor, InProcessNodesComeFromTheFactory) {

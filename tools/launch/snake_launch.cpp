@@ -133,7 +133,8 @@ int main(int argc, char** argv) {
   if (!output_override.empty()) spec.output_dir = output_override;
   if (!namespace_override.empty()) spec.ns = namespace_override;
   if (viewer_port > 0 && !spec.node_named("foxglove_bridge"))  // first: activated last, when the rest runs
-    spec.nodes.insert(spec.nodes.begin(), {"foxglove_bridge", "snake_foxglove_bridge", {}, {}, 0, false, 0.0});
+    spec.nodes.insert(spec.nodes.begin(),
+                      {"foxglove_bridge", "snake_foxglove_bridge", {}, {}, 0, false, 0.0, launch::kObserverNice});
   if (viewer_port > 0) overrides["foxglove_bridge"].push_back("port:=" + std::to_string(viewer_port));
   for (const auto& [node, list] : overrides)
     if (!spec.node_named(node)) fail("-p: no node '" + node + "' in " + found);

@@ -84,12 +84,6 @@ const std::map<std::string, ClientTopicKind>& client_topic_kinds() {
   return kinds;
 }
 
-std::uint64_t steady_ns() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-          .count());
-}
-
 std::uint64_t wall_ns() {
   return static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
@@ -113,8 +107,14 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
     participant_ =
         std::make_unique<DdsParticipant>(node_.fqn(), ParticipantOptions{domain_id_from_environment(), true, this});
     parameters_ = std::make_unique<ParameterBridge>(node_.participant());
+    // The clock too at most max_rate: it stamps what goes out at that rate (and the time messages).
+    fdds::TopicDescription* clock =
+        node_.participant().topic<rosgraph_msgs::msg::ClockPubSubType>(topic_to_dds("/clock"));
+    if (min_interval_ns_ > 0)
+      clock = node_.participant().min_period_topic(static_cast<fdds::Topic*>(clock),
+                                                   static_cast<std::int64_t>(min_interval_ns_));
     clock_ = std::make_unique<Subscription<rosgraph_msgs::msg::ClockPubSubType>>(
-        node_.participant(), topic_to_dds("/clock"), QosProfile::sensor_data(),
+        node_.participant(), clock, QosProfile::sensor_data(),
         [this](const rosgraph_msgs::msg::Clock& c, const auto&) { clock_ns_ = to_ns(c.clock()); });
   }
 
@@ -196,7 +196,6 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
     Channel channel;
     std::string dds_topic, dds_type;
     bool reliable = false, latched = false;
-    std::uint64_t last_forward_ns = 0;  // steady clock (routes_mutex_)
     std::unique_ptr<Subscription<SerializedType>> subscription;
     std::map<ClientId, std::uint32_t> subscribers;  // client -> its subscription id (routes_mutex_)
   };
@@ -402,7 +401,13 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
       dds_type = s.dds_type;
       qos = {s.reliable, s.latched, s.latched ? 1 : 10};
     }
-    auto* topic = participant_->topic(dds_topic, [dds_type] { return new SerializedType(dds_type, 256); });
+    fdds::TopicDescription* topic =
+        participant_->topic(dds_topic, [dds_type] { return new SerializedType(dds_type, 256); });
+    // At most max_rate per channel, held back by the writer: a dropped sample costs the loop no
+    // send (latched channels, sent once, always go).
+    if (min_interval_ns_ > 0 && !qos.transient_local)
+      topic =
+          participant_->min_period_topic(static_cast<fdds::Topic*>(topic), static_cast<std::int64_t>(min_interval_ns_));
     auto subscription = std::make_unique<Subscription<SerializedType>>(
         *participant_, topic, qos,
         [this, channel_id](const SerializedSample& sample, const fdds::SampleInfo&) { forward(channel_id, sample); });
@@ -427,13 +432,9 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
   // Fast DDS listener thread: frame once per client and queue; never wait.
   void forward(std::uint32_t channel_id, const SerializedSample& sample) {
     const std::uint64_t t = clock_ns_ > 0 ? static_cast<std::uint64_t>(clock_ns_.load()) : wall_ns();
-    const std::uint64_t now = steady_ns();
     std::lock_guard<std::mutex> lock(routes_mutex_);
     const auto it = channels_.find(channel_id);
     if (it == channels_.end() || !server_) return;
-    // At most max_rate per channel (latched channels, sent once, always go).
-    if (min_interval_ns_ > 0 && !it->second.latched && now - it->second.last_forward_ns < min_interval_ns_) return;
-    it->second.last_forward_ns = now;
     for (const auto& [client, sub_id] : it->second.subscribers) {
       server_->send(client, foxglove::message_data(sub_id, t, sample.cdr.data(), sample.cdr.size()), true, true);
       ++forwarded_;

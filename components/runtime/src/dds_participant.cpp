@@ -91,6 +91,11 @@ DdsParticipant::DdsParticipant(const std::string& name, ParticipantOptions optio
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id), qos, listener,
                                              dds::StatusMask::all() >> dds::StatusMask::data_on_readers());
   if (participant_ == nullptr) throw std::runtime_error("Fast DDS refused to create participant " + name);
+  if (participant_->register_content_filter_factory(kMinPeriodFilterClass, &min_period_filters_) !=
+      ReturnCode_t::RETCODE_OK) {
+    factory->delete_participant(participant_);
+    throw std::runtime_error("Fast DDS refused the min-period content filter on participant " + name);
+  }
 }
 
 DdsParticipant::~DdsParticipant() {
@@ -141,6 +146,17 @@ dds::Topic* DdsParticipant::topic(const std::string& dds_name, const TypeFactory
   if (topic == nullptr) throw std::runtime_error("cannot create DDS topic " + dds_name + " of type " + type_name);
   topics_.emplace(dds_name, topic);
   return topic;
+}
+
+dds::ContentFilteredTopic* DdsParticipant::min_period_topic(dds::Topic* topic, std::int64_t min_period_ns) {
+  const std::string name = topic->get_name() + "/min_period_" + std::to_string(min_period_ns);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (auto it = filtered_topics_.find(name); it != filtered_topics_.end()) return it->second;
+  dds::ContentFilteredTopic* filtered = participant_->create_contentfilteredtopic(
+      name, topic, min_period_expression(min_period_ns), {}, kMinPeriodFilterClass);
+  if (filtered == nullptr) throw std::runtime_error("cannot create the min-period filtered topic " + name);
+  filtered_topics_.emplace(name, filtered);
+  return filtered;
 }
 
 }  // namespace snake_dc::runtime

@@ -1,5 +1,8 @@
 #include "snake_dc/launch/bag_recorder.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 #include <algorithm>
@@ -73,6 +76,9 @@ BagRecorder::BagRecorder(const std::string& path, std::vector<std::string> topic
 BagRecorder::~BagRecorder() { finish(); }
 
 void BagRecorder::run() {
+  // An observer: this thread (zstd, file writes) yields the cores to the loop's processes, as the
+  // bridge's process does (its launch node's nice); Linux nices threads one by one.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kObserverNice);
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     cv_.wait(lock, [&] { return stopping_ || !pending_.empty() || !samples_.empty(); });

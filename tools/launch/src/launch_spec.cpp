@@ -37,7 +37,7 @@ using Reader = yaml::YamlReader<LaunchSpecError>;
 
 NodeSpec read_node(const Reader& r, const YAML::Node& n, const std::string& key) {
   if (!n.IsMap()) r.fail(n, key, "expected a map {name, executable, params}");
-  r.only(n, key, {"name", "executable", "params", "respawn", "respawn_delay"});
+  r.only(n, key, {"name", "executable", "params", "respawn", "respawn_delay", "nice"});
   NodeSpec node;
   node.line = n.Mark().line + 1;
   if (!n["name"]) r.fail(n, key + ".name", "required (the node name)");
@@ -51,6 +51,7 @@ NodeSpec read_node(const Reader& r, const YAML::Node& n, const std::string& key)
            "no executable '" + node.executable + "' next to this program (" + runtime::executable_dir() + ")");
   if (n["respawn"]) node.respawn = r.boolean(n["respawn"], key + ".respawn");
   if (n["respawn_delay"]) node.respawn_delay = r.number(n["respawn_delay"], key + ".respawn_delay", 0, 3600);
+  if (n["nice"]) node.nice = static_cast<int>(r.integer(n["nice"], key + ".nice", 0, 19));
   if (const auto params = n["params"]) {
     for (const auto& file : r.strings(params, key + ".params")) {
       const std::string found = runtime::find_config_file(file);

@@ -19,6 +19,8 @@ namespace {
 
 std::vector<std::string> process_arguments(const std::string& exe, const NodeSpec& n, const std::string& ns) {
   std::vector<std::string> args = {exe, "--name", n.name, "--namespace", ns};
+  // coreutils' nice execs the component: the pid stays the component's.
+  if (n.nice > 0) args.insert(args.begin(), {"/usr/bin/nice", "-n", std::to_string(n.nice)});
   for (const auto& p : n.params) args.insert(args.end(), {"--params-file", p});
   for (const auto& o : n.overrides) args.insert(args.end(), {"-p", o});
   return args;

@@ -15,7 +15,8 @@
 ///               and counted); /diagnostics (clients, channels, dropped frames, refused messages)
 /// Parameters: address (127.0.0.1), port (8765; 0 any), www_dir (the page; "" installed),
 ///   client_queue (frames per client before its oldest message goes), time_rate (Hz), max_rate
-///   (messages per channel per second, Hz; 0 all), client_publish (bool); use_sim_time (every node)
+///   (messages per channel per second, Hz, held back by the writers through a min-period content
+///   filter; 0 all), client_publish (bool); use_sim_time (every node)
 /// Lifecycle:
 ///   configure   discovery starts (channels are collected), the page's folder is checked.
 ///   activate    listens on address:port (FAILURE naming why, e.g. the port in use) and serves

@@ -10,6 +10,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
@@ -19,6 +20,8 @@
 #include <memory>
 #include <mutex>
 #include <string>
+
+#include "snake_dc/runtime/min_period_filter.hpp"
 
 namespace snake_dc::runtime {
 
@@ -68,6 +71,12 @@ class DdsParticipant {
   using TypeFactory = std::function<eprosima::fastdds::dds::TopicDataType*()>;
   /// The topic `dds_name` of the type `factory` makes (types known only at run time: a recorder's).
   eprosima::fastdds::dds::Topic* topic(const std::string& dds_name, const TypeFactory& factory);
+  /// `topic` for a reader that takes at most one sample per `min_period_ns` (min_period_filter.hpp;
+  /// made once per topic and period, shared).
+  eprosima::fastdds::dds::ContentFilteredTopic* min_period_topic(eprosima::fastdds::dds::Topic* topic,
+                                                                 std::int64_t min_period_ns);
+  /// Samples this participant's writers (or filtered readers) held back from a min-period reader.
+  std::uint64_t min_period_refused() const { return min_period_filters_.refused(); }
 
  private:
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
@@ -75,6 +84,8 @@ class DdsParticipant {
   std::mutex mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::TypeSupport> types_;
+  std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_topics_;
+  MinPeriodFilterFactory min_period_filters_;  // registered on participant_, deleted in ~DdsParticipant before it
 };
 
 }  // namespace snake_dc::runtime

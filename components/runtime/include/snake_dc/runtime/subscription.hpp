@@ -23,8 +23,9 @@ class Subscription : private eprosima::fastdds::dds::DataReaderListener {
   /// Calls `callback` for every valid sample, in arrival order, from the DDS listener thread.
   Subscription(DdsParticipant& participant, const std::string& dds_topic, const QosProfile& qos, Callback callback)
       : Subscription(participant, participant.topic<PubSubType>(dds_topic), qos, std::move(callback)) {}
-  /// On a topic already made (participant.topic(name, factory): a type named at run time).
-  Subscription(DdsParticipant& participant, eprosima::fastdds::dds::Topic* topic, const QosProfile& qos,
+  /// On a topic already made (participant.topic(name, factory): a type named at run time), or a
+  /// filtered one (participant.min_period_topic).
+  Subscription(DdsParticipant& participant, eprosima::fastdds::dds::TopicDescription* topic, const QosProfile& qos,
                Callback callback)
       : participant_(participant), callback_(std::move(callback)) {
     const std::string dds_topic = topic->get_name();

@@ -18,6 +18,7 @@ struct NodeSpec {
   int line = 0;                        ///< where the launch file declares it (1-based)
   bool respawn = false;                ///< a process that exits is started again (--autostart); a fault re-activates it
   double respawn_delay = 0.0;          ///< s to wait before starting it again
+  int nice = 0;  ///< CPU niceness of its process (0..19): an observer (the bridge) yields the cores to the loop
 };
 
 struct LaunchSpec {

@@ -1,0 +1,58 @@
+// The min-period content filter (DDS's TIME_BASED_FILTER done by the writer): a reader through a
+// min_period_topic gets one sample per period; the writer, in another process, held the rest back
+// (its participant's count), and another reader of the same writer still gets every sample.
+#include "snake_dc/runtime/min_period_filter.hpp"
+
+#include <gtest/gtest.h>
+#include <fastdds/dds/core/LoanableSequence.hpp>
+
+#include <atomic>
+#include <cstdio>
+
+#include "../helpers/test_support.hpp"
+#include "rosgraph_msgs/msg/ClockPubSubTypes.h"
+#include "snake_dc/runtime/subscription.hpp"
+
+using namespace snake_dc::runtime;
+using snake_dc::test::built;
+using snake_dc::test::ChildProcess;
+using snake_dc::test::fresh;
+using snake_dc::test::wait_until;
+using Clock = rosgraph_msgs::msg::ClockPubSubType;
+
+TEST(MinPeriodFilter, TheWriterPassesOneSamplePerPeriodToAFilteredReaderAndAllToAnother) {
+  const std::string topic = "rt/" + fresh("min_period");
+  DdsParticipant readers(fresh("filter_readers"));
+  std::atomic<int> filtered{0}, all{0};
+  Subscription<Clock> slow(readers, readers.min_period_topic(readers.topic<Clock>(topic), 100'000'000),
+                           QosProfile::sensor_data(), [&](const auto&, const auto&) { ++filtered; });
+  Subscription<Clock> fast(readers, topic, QosProfile::reliable_default(), [&](const auto&, const auto&) { ++all; });
+  ChildProcess writer({built("tests/min_period_publisher"), topic});
+  ASSERT_EQ(writer.wait(std::chrono::milliseconds(60000)), 0) << writer.output();
+  int sent = 0;
+  unsigned long long refused = 0;
+  ASSERT_EQ(std::sscanf(writer.output().c_str(), "sent %d refused %llu", &sent, &refused), 2) << writer.output();
+  ASSERT_TRUE(wait_until([&] { return all.load() == sent; }, std::chrono::milliseconds(10000))) << all << "/" << sent;
+  // 1.05 s at about 1 kHz: 11 periods of 100 ms begin in it (10 on a slow start).
+  EXPECT_GE(filtered.load(), 10);
+  EXPECT_LE(filtered.load(), 12);
+  // Held back by the writer, not dropped here: nothing was sent that did not pass.
+  EXPECT_EQ(refused, static_cast<unsigned long long>(sent - filtered.load()));
+  EXPECT_EQ(readers.min_period_refused(), 0u);
+}
+
+TEST(MinPeriodFilter, TheFactoryRefusesOtherClassesAndBadExpressions) {
+  MinPeriodFilterFactory factory;
+  eprosima::fastdds::dds::IContentFilter* filter = nullptr;
+  const eprosima::fastdds::dds::LoanableSequence<const char*> none;
+  using RC = eprosima::fastrtps::types::ReturnCode_t;
+  EXPECT_EQ(factory.create_content_filter("DDSSQL", "T", nullptr, "5", none, filter), RC::RETCODE_BAD_PARAMETER);
+  for (const char* bad : {"", "x", "5ms", "0", "-3"})
+    EXPECT_EQ(factory.create_content_filter(kMinPeriodFilterClass, "T", nullptr, bad, none, filter),
+              RC::RETCODE_BAD_PARAMETER)
+        << bad;
+  EXPECT_EQ(filter, nullptr);
+  EXPECT_EQ(factory.create_content_filter(kMinPeriodFilterClass, "T", nullptr, "1000", none, filter), RC::RETCODE_OK);
+  ASSERT_NE(filter, nullptr);
+  EXPECT_EQ(factory.delete_content_filter(kMinPeriodFilterClass, filter), RC::RETCODE_OK);
+}
