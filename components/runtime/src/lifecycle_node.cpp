@@ -186,9 +186,14 @@ struct LifecycleNode::DiagnosticsEndpoint {
 };
 
 void LifecycleNode::serve() {
-  std::lock_guard<std::mutex> lock(jobs_mutex_);
-  if (stopped_ || worker_.joinable()) return;
-  worker_ = std::thread([this] { worker_loop(); });
+  {
+    std::lock_guard<std::mutex> lock(jobs_mutex_);
+    if (stopped_ || worker_.joinable()) return;
+    worker_ = std::thread([this] { worker_loop(); });
+  }
+  // Not under jobs_mutex_: making a writer waits for Fast DDS's receive lock, under which a
+  // change_state request that came early (snake_launch asks as soon as it sees the service) waits
+  // for jobs_mutex_. That deadlocked a HAL at start, twice under load (its stacks, 2026-12-20).
   // From here the derived component is whole, so its report_diagnostics() may be called.
   diagnostics_ = std::make_unique<DiagnosticsEndpoint>(*this);
   diagnostics_->loop = std::make_unique<RateLoop>(1.0, [this](double) { publish_diagnostics(); });
