@@ -126,11 +126,17 @@ std::optional<TransitionRow> first_reaching(const std::vector<TransitionRow>& ro
 }  // namespace
 
 TEST(ComponentFaults, AStoppedControllerGetsHoldsThenTheGaitResumes) {
-  const fs::path run = stopped_for("snake_controller", 1.0).dir;
+  const StoppedRun stopped = stopped_for("snake_controller", 1.0);
+  const fs::path& run = stopped.dir;
   // The modules' view: the HAL answered the feedback it got no command for with hold
   // (command_lifetime 0.1 s), about one hold per 5 ms feedback of the 1 s stop.
   const double holds = summary_of(run)["rejected"]["hal_stale_holds"].get<double>();
-  EXPECT_GT(holds, 100.0);
+  // When it fails: did feedback reach the HAL during the stop (the largest gap between joint
+  // states, in sim time), and what did the launcher see?
+  const auto [state_gap, state_gap_end] = largest_gap(csv_column(run / "joint_states.csv", 0));
+  EXPECT_GT(holds, 100.0) << "largest gap between joint states " << state_gap << " s of sim time, ending at "
+                          << state_gap_end << " s\n"
+                          << stopped.output;
   EXPECT_LT(holds, 400.0);
   // Commands resumed: the controller answers states stamped well after the stop (it was stopped
   // at t ~ 2 s of sim time and the run went on past 6 s). Command stamps are those of the states

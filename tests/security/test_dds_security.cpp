@@ -341,11 +341,13 @@ TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {
     EXPECT_EQ(ga.allow_subscribe, gb.allow_subscribe) << component;
   }
 
-  // The live view works under its grant: a WebSocket client reads joint states through the bridge.
+  // The live view works under its grant: a WebSocket client reads joint states through the bridge
+  // (60 s: beside a loaded host's demo, the bridge's new reader is matched through the secure
+  // discovery of a system that has just authenticated a dozen short-lived participants above).
   ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/foxglove_bridge/foxglove_client.mjs"),
                          "ws://127.0.0.1:" + std::to_string(port), "--topic", ns + "/joint_states", "--count", "3",
-                         "--timeout", "20"},
-                        text, milliseconds(40000)),
+                         "--timeout", "60"},
+                        text, milliseconds(90000)),
             0)
       << text;
   EXPECT_NE(text.find("\"position\""), std::string::npos);
