@@ -1,7 +1,7 @@
 add_subdirectory(bag)
 add_subdirectory(video)
 add_subdirectory(security)
-add_executable(snakectl snakectl/snakectl.cpp snakectl/message_printers.cpp snakectl/security_keystore.cpp snakectl/param_commands.cpp snakectl/bag_play.cpp
+add_executable(snakectl snakectl/snakectl.cpp snakectl/graph_commands.cpp snakectl/message_printers.cpp snakectl/security_keystore.cpp snakectl/param_commands.cpp snakectl/bag_play.cpp
   snakectl/teleop_keyboard.cpp)
 target_link_libraries(snakectl PRIVATE snake_dc::runtime snake_dc::bag snake_dc::yaml snake_dc::security snake_dc::warnings)
 install(TARGETS snakectl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,7 +5,8 @@ snake_dc_add_library(runtime
           src/lifecycle_state_machine.cpp src/lifecycle_node.cpp src/parameters.cpp src/parameter_declarations.cpp
           src/dds_security.cpp src/ros_discovery_info.cpp src/parameter_services.cpp
           src/component_main.cpp src/command_line.cpp src/config_files.cpp src/rate_loop.cpp src/child_process.cpp
+          src/run_folder.cpp
   PUBLIC_LIBS snake_dc::interfaces fastrtps fastcdr yaml-cpp snake_dc::yaml CLI11::CLI11 Threads::Threads)
 # Build-tree fallback for shipped config files (installed binaries look next to themselves first).
-set_source_files_properties(src/config_files.cpp PROPERTIES
+set_source_files_properties(src/config_files.cpp src/run_folder.cpp PROPERTIES
   COMPILE_DEFINITIONS "SNAKE_DC_SOURCE_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/config\"")

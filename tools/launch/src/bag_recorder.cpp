@@ -12,6 +12,7 @@
 #include "rosgraph_msgs/msg/Clock.h"
 #include "snake_dc/bag/mcap_writer.hpp"
 #include "snake_dc/interfaces/message_definitions.hpp"
+#include "snake_dc/launch/launch_spec.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/serialized_type.hpp"
 #include "snake_dc/runtime/service_wire.hpp"

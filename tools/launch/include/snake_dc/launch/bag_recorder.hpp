@@ -30,10 +30,6 @@ class McapWriter;
 
 namespace snake_dc::launch {
 
-/// The niceness of what watches a run without being part of its loop: the recorder's writing
-/// thread and the Foxglove bridge's process (snake_launch --viewer).
-inline constexpr int kObserverNice = 10;
-
 class BagRecorder {
  public:
   /// Records into `path` the ROS topics in `topics` (all when empty), on a participant named

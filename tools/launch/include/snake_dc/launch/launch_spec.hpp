@@ -10,6 +10,10 @@
 
 namespace snake_dc::launch {
 
+/// The niceness of what watches a run without being part of its loop: the recorder's writing
+/// thread and the Foxglove bridge's process (snake_launch --viewer).
+inline constexpr int kObserverNice = 10;
+
 /// One component of a launch.
 struct NodeSpec {
   std::string name, executable;
