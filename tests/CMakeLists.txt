@@ -76,7 +76,7 @@ add_test(NAME architecture_layers
 set_tests_properties(architecture_layers PROPERTIES TIMEOUT 120 LABELS architecture)
 
 if(SNAKE_DC_BUILD_SIM)
-  snake_dc_add_test(test_simulator SOURCES sim/test_snake_simulator.cpp sim/test_world_config.cpp sim/test_contact_geometry.cpp
+  snake_dc_add_test(test_simulator SOURCES sim/test_snake_simulator.cpp sim/test_sea_snake_robot.cpp sim/test_scene_messages.cpp sim/test_world_config.cpp sim/test_contact_geometry.cpp
     sim/test_simulator_component.cpp sim/test_loop_latency_meter.cpp
     LIBS snake_dc::sim snake_dc::control_core LABELS sim TIMEOUT 300)
 endif()
@@ -113,7 +113,7 @@ set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 300 LABELS pa
 snake_dc_add_test(test_hal_component SOURCES hal/test_hal_component.cpp LIBS snake_dc::hal LABELS hal)
 
 if(SNAKE_DC_BUILD_SIM)
-  snake_dc_add_test(test_experiment SOURCES experiment/test_experiment.cpp experiment/test_study_folder.cpp
+  snake_dc_add_test(test_experiment SOURCES experiment/test_experiment.cpp experiment/test_snake_experiment.cpp experiment/test_study_folder.cpp
     LIBS snake_dc::experiment snake_dc::runtime nlohmann_json::nlohmann_json LABELS experiment TIMEOUT 300)
   add_dependencies(test_experiment snake_experiment snake_launch snake_sim snake_hal snake_controller)
   # The gait library's signature motions on open 3D ground.

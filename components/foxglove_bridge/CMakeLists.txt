@@ -25,7 +25,7 @@ install(DIRECTORY ${www_out}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/snake_dc/www)
 
 snake_dc_add_library(foxglove_bridge
   SOURCES src/foxglove_protocol.cpp src/websocket_server.cpp src/parameter_bridge.cpp
-          src/foxglove_bridge_settings.cpp src/foxglove_bridge_component.cpp
+          src/foxglove_bridge_settings.cpp src/foxglove_bridge_component.cpp src/foxglove_bridge.cpp src/client_topics.cpp
   PUBLIC_LIBS snake_dc::runtime nlohmann_json::nlohmann_json
   PRIVATE_LIBS Boost::boost)
 target_compile_definitions(snake_dc_foxglove_bridge PRIVATE SNAKE_DC_FOXGLOVE_WWW_DIR="${www_out}")

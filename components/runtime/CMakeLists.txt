@@ -2,7 +2,7 @@
 # services with ROS 2 naming, the lifecycle state machine and node, parameters, component main.
 snake_dc_add_library(runtime
   SOURCES src/ros_names.cpp src/dds_participant.cpp src/min_period_filter.cpp src/qos.cpp src/logging.cpp
-          src/lifecycle_state_machine.cpp src/lifecycle_node.cpp src/parameters.cpp src/parameter_declarations.cpp
+          src/lifecycle_state_machine.cpp src/lifecycle_node.cpp src/parameters.cpp src/parameters_to_yaml.cpp src/parameter_declarations.cpp
           src/dds_security.cpp src/ros_discovery_info.cpp src/parameter_services.cpp
           src/component_main.cpp src/command_line.cpp src/config_files.cpp src/rate_loop.cpp src/child_process.cpp
           src/run_folder.cpp

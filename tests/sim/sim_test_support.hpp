@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "../helpers/test_support.hpp"
+#include "snake_dc/control/directional_compliance_controller.hpp"
 #include "snake_dc/sim/snake_simulator.hpp"
 
 namespace snake_dc::test {
@@ -25,6 +26,26 @@ inline std::vector<modules::RawCommand> hold_all(int n, double q = 0.0) {
   for (int i = 0; i < n; ++i)
     c.push_back({static_cast<std::uint16_t>(i + 1), modules::ModuleMode::kPosition, q, 0.0, 7.0});
   return c;
+}
+
+/// Open-loop serpenoid for `seconds`; returns the geometric centre's displacement, m.
+inline Eigen::Vector3d run_serpenoid(sim::SnakeSimulator& s, double seconds) {
+  control::ControllerParams cp;
+  cp.strategy = control::Strategy::kNominal;
+  control::DirectionalComplianceController c(cp);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(16);
+  auto commands = hold_all(16);
+  const auto start = s.body().geometric_center;
+  const auto steps = static_cast<long>(seconds / 0.001);
+  for (long k = 0; k < steps; ++k) {
+    if (k % 5 == 0) {
+      c.step(s.time(), zero, zero);
+      for (int i = 0; i < 16; ++i) commands[static_cast<std::size_t>(i)].position = c.setpoints()[i];
+      s.apply_commands(commands);
+    }
+    s.step();
+  }
+  return s.body().geometric_center - start;
 }
 
 }  // namespace snake_dc::test

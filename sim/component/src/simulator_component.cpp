@@ -1,8 +1,7 @@
 #include "snake_dc/sim/simulator_component.hpp"
 
+#include "snake_dc/sim/scene_messages.hpp"
 #include "snake_dc/sim/simulator_settings.hpp"
-
-#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <chrono>
@@ -232,44 +231,9 @@ void SimulatorComponent::publish_feedback() {
 }
 
 void SimulatorComponent::publish_ground_truth() {
-  const BodyTruth truth = simulator_->body();
-  snake_msgs::msg::BodyState msg;
-  msg.header().stamp(from_ns(static_cast<std::int64_t>(std::llround(simulator_->time() * 1e9))));
-  msg.header().frame_id("world");
-  for (std::size_t i = 0; i < truth.link_positions.size(); ++i) {
-    geometry_msgs::msg::Pose pose;
-    pose.position().x(truth.link_positions[i].x());
-    pose.position().y(truth.link_positions[i].y());
-    pose.position().z(truth.link_positions[i].z());
-    pose.orientation().x(truth.link_orientations[i][0]);
-    pose.orientation().y(truth.link_orientations[i][1]);
-    pose.orientation().z(truth.link_orientations[i][2]);
-    pose.orientation().w(truth.link_orientations[i][3]);
-    msg.link_poses().push_back(pose);
-  }
-  msg.geometric_center().x(truth.geometric_center.x());
-  msg.geometric_center().y(truth.geometric_center.y());
-  msg.geometric_center().z(truth.geometric_center.z());
-  msg.center_velocity().x(truth.center_velocity.x());
-  msg.center_velocity().y(truth.center_velocity.y());
-  msg.center_velocity().z(truth.center_velocity.z());
-  msg.contact_count(static_cast<std::uint32_t>(truth.contact_count));
+  const auto msg = body_state_message(simulator_->body(), simulator_->time());
   endpoints_->ground_truth.publish(msg);
-  tf2_msgs::msg::TFMessage tf;  // the same poses as world -> link_NN, the URDF's link names
-  for (std::size_t i = 0; i < msg.link_poses().size(); ++i) {
-    geometry_msgs::msg::TransformStamped t;
-    t.header(msg.header());
-    char name[32];  // room for any size_t: "link_" and up to 20 digits
-    std::snprintf(name, sizeof name, "link_%02zu", i);
-    t.child_frame_id(name);
-    const auto& p = msg.link_poses()[i];
-    t.transform().translation().x(p.position().x());
-    t.transform().translation().y(p.position().y());
-    t.transform().translation().z(p.position().z());
-    t.transform().rotation(p.orientation());
-    tf.transforms().push_back(t);
-  }
-  endpoints_->tf.publish(tf);
+  endpoints_->tf.publish(link_transforms(msg));
 }
 
 void SimulatorComponent::publish_scene() {
@@ -279,38 +243,7 @@ void SimulatorComponent::publish_scene() {
   std_msgs::msg::String description;
   description.data(text.str());
   endpoints_->robot_description.publish(description);
-  // The obstacle field as RViz and Foxglove draw it: a cylinder per peg, a box per rock.
-  visualization_msgs::msg::MarkerArray markers;
-  const bool pegs = world_.terrain == Terrain::kPegArray;
-  int id = 0;
-  for (const auto& o : simulator_->obstacles()) {
-    visualization_msgs::msg::Marker m;
-    m.header().frame_id("world");
-    m.ns(pegs ? "pegs" : "rocks");
-    m.id(id++);
-    m.type(pegs ? visualization_msgs::msg::Marker_Constants::CYLINDER
-                : visualization_msgs::msg::Marker_Constants::CUBE);
-    m.action(visualization_msgs::msg::Marker_Constants::ADD);
-    m.pose().position().x(o.x);
-    m.pose().position().y(o.y);
-    m.pose().position().z(pegs ? world_.pegs.height / 2 : o.z);
-    const Eigen::Quaterniond q = Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()) *
-                                 Eigen::AngleAxisd(o.pitch, Eigen::Vector3d::UnitY()) *
-                                 Eigen::AngleAxisd(o.roll, Eigen::Vector3d::UnitX());
-    m.pose().orientation().x(q.x());
-    m.pose().orientation().y(q.y());
-    m.pose().orientation().z(q.z());
-    m.pose().orientation().w(q.w());
-    m.scale().x(pegs ? 2 * o.radius : o.sx);
-    m.scale().y(pegs ? 2 * o.radius : o.sy);
-    m.scale().z(pegs ? world_.pegs.height : o.sz);
-    m.color().r(0.55f);
-    m.color().g(0.55f);
-    m.color().b(0.6f);
-    m.color().a(1.0f);
-    markers.markers().push_back(m);
-  }
-  endpoints_->obstacles.publish(markers);
+  endpoints_->obstacles.publish(obstacle_markers(simulator_->obstacles(), world_));
 }
 
 void SimulatorComponent::loop() {

@@ -7,6 +7,7 @@
 #include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/sim/simulator_component.hpp"
+#include "snake_dc/sim/simulator_settings.hpp"
 
 namespace snake_dc::launch {
 
@@ -40,8 +41,9 @@ void write_obstacles_csv(const LaunchSpec& spec, const std::filesystem::path& fi
     try {
       const auto p =
           Parameters::load(sim::SimulatorComponent::declare(), n.params, node_fqn(spec.ns, n.name), n.overrides);
-      auto world = sim::load_world_config(runtime::find_config_file(p.get_string("world_file")));
-      if (p.get_int("seed") >= 0) world.seed = static_cast<std::uint64_t>(p.get_int("seed"));
+      const sim::SimulatorSettings settings = sim::simulator_parameter_table().read(p);
+      auto world = sim::load_world_config(runtime::find_config_file(settings.world_file));
+      if (settings.seed >= 0) world.seed = static_cast<std::uint64_t>(settings.seed);
       for (const auto& o : sim::place_obstacles(world))
         obstacles << o.x << "," << o.y << "," << o.radius << "," << o.sx << "," << o.sy << "," << o.yaw << "," << o.z
                   << "," << o.sz << "\n";

@@ -37,7 +37,7 @@
 
 namespace snake_dc::runtime {
 
-class LifecycleEndpoints;  // DDS side: services and transition events (lifecycle_node.cpp)
+class LifecycleEndpoints;  // DDS side: services and transition events (src/lifecycle_endpoints.hpp)
 class ParameterServices;   // DDS side of the parameters (parameter_services.hpp)
 class SimClock;
 
