@@ -41,7 +41,7 @@ snake_dc_add_test(test_yaml SOURCES common/yaml/test_yaml_reader.cpp LIBS snake_
 
 snake_dc_add_test(test_runtime_pure
   SOURCES runtime/test_lifecycle_state_machine.cpp runtime/test_parameters.cpp runtime/test_parameter_table.cpp
-          runtime/test_rate_loop.cpp
+          runtime/test_rate_loop.cpp runtime/test_child_process.cpp
           runtime/test_command_line.cpp runtime/test_parameter_services.cpp runtime/test_service_wire.cpp
   LIBS snake_dc::runtime LABELS runtime)
 
@@ -135,7 +135,7 @@ if(SNAKE_DC_BUILD_SIM)
     LIBS snake_dc::foxglove_bridge LABELS foxglove_bridge)
   # The Foxglove bridge read by npm's @foxglove/ws-protocol client (tests/foxglove_bridge/package-lock.json).
   snake_dc_add_test(test_foxglove_bridge SOURCES foxglove_bridge/test_foxglove_bridge.cpp
-    LIBS snake_dc::runtime snake_dc::interfaces nlohmann_json::nlohmann_json LABELS e2e foxglove_bridge TIMEOUT 400)
+    LIBS snake_dc::runtime snake_dc::interfaces nlohmann_json::nlohmann_json LABELS e2e foxglove_bridge TIMEOUT 540)
   add_dependencies(test_foxglove_bridge snake_launch snake_sim snake_hal snake_controller snake_foxglove_bridge)
   # SROS2 policies -> DDS permissions, without DDS.
   snake_dc_add_test(test_security_policy SOURCES security/test_security_policy.cpp LIBS snake_dc::security

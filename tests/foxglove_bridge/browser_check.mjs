@@ -7,10 +7,12 @@ import puppeteer from "puppeteer-core";
 
 const [url, outDir] = process.argv.slice(2);
 const result = {};
-// Each wait names what it waited for; 60 s: software WebGL on a loaded 2-core machine is slow.
-const waitFor = async (page, what, fn, arg) => {
+// Each wait names what it waited for; 60 s, and 150 s for drawn frames: software WebGL on a
+// loaded 2-core machine is slow (beside the demo under the whole suite, two frames once took
+// longer than 60 s).
+const waitFor = async (page, what, fn, arg, timeout = 60000) => {
   try {
-    await page.waitForFunction(fn, { timeout: 60000, polling: 50 }, arg);
+    await page.waitForFunction(fn, { timeout, polling: 50 }, arg);
   } catch (e) {
     throw new Error(`${what}: ${e?.message ?? e}`);
   }
@@ -18,6 +20,7 @@ const waitFor = async (page, what, fn, arg) => {
 const browser = await puppeteer.launch({
   executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
   headless: true,
+  timeout: 120000, // starting chromium on a loaded machine took longer than puppeteer's 30 s
   args: ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--window-size=1280,720"],
 });
 try {
@@ -58,7 +61,7 @@ try {
       (m) => window.snakeView.linkModes?.length && window.snakeView.linkModes.every((x) => x === m), mode);
     // Two frames drawn after that, in the new colours (software WebGL may take a while per frame).
     const frames = await page.evaluate(() => window.snakeView.frames);
-    await waitFor(page, "two frames drawn", (f) => window.snakeView.frames > f + 2, frames);
+    await waitFor(page, "two frames drawn", (f) => window.snakeView.frames > f + 2, frames, 150000);
     result[strategy] = { strategy: await page.evaluate(() => window.snakeView.strategy), pixels: await count() };
     await page.screenshot({ path: `${outDir}/live_${strategy}.png` });
   }

@@ -136,7 +136,7 @@ TEST(FoxgloveBridge, AnIndependentClientAndARealBrowserSeeTheRunningSystemAndSte
   std::string text;
   ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/foxglove_bridge/browser_check.mjs"),
                          "http://127.0.0.1:" + std::to_string(port) + "/", shots.string()},
-                        text, milliseconds(240000)),
+                        text, milliseconds(360000)),
             0)
       << text;
   const json page = json::parse(text.substr(0, text.find('\n')));

@@ -10,7 +10,7 @@
 
 namespace snake_dc::runtime {
 
-pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log_path) {
+pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log_path, int stdin_fd) {
   if (argv.empty()) return -1;
   // Everything the child needs is prepared before fork(): between fork and exec only
   // async-signal-safe calls (the parent has DDS threads).
@@ -27,6 +27,7 @@ pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log
     dup2(fd, 1);
     dup2(fd, 2);
   }
+  if (stdin_fd >= 0) dup2(stdin_fd, 0);  // dup2 clears close-on-exec on 0
   sigset_t none;
   sigemptyset(&none);
   sigprocmask(SIG_SETMASK, &none, nullptr);  // the child gets SIGTERM/SIGINT normally

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +12,8 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+
+#include "snake_dc/runtime/child_process.hpp"
 
 namespace snake_dc::video {
 
@@ -306,24 +307,9 @@ int render_run_video(const std::string& run_dir, const VideoOptions& options) {
       "-pix_fmt",     "rgb24",   "-s",        size,         "-r",      std::to_string(options.fps),
       "-i",           "-",       "-c:v",      "libx264",    "-preset", "veryfast",
       "-pix_fmt",     "yuv420p", "-movflags", "+faststart", out};
-  int fds[2];
-  if (::pipe(fds) != 0) throw std::runtime_error("video: pipe() failed");
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::dup2(fds[0], 0);
-    const int logfd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (logfd >= 0) {
-      ::dup2(logfd, 1);
-      ::dup2(logfd, 2);
-    }
-    ::close(fds[0]);
-    ::close(fds[1]);
-    std::vector<char*> args;
-    for (auto& a : argv) args.push_back(a.data());
-    args.push_back(nullptr);
-    ::execv(args[0], args.data());
-    ::_exit(127);
-  }
+  int fds[2];  // close-on-exec: ffmpeg keeps only its stdin, so it sees the end of the frames
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("video: pipe() failed");
+  const pid_t pid = runtime::spawn_process(argv, log, fds[0]);
   ::close(fds[0]);
   if (pid < 0) {
     ::close(fds[1]);
@@ -352,11 +338,9 @@ int render_run_video(const std::string& run_dir, const VideoOptions& options) {
     }
   }
   ::close(fds[1]);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  const int status = runtime::wait_process(pid);
   ::sigaction(SIGPIPE, &previous, nullptr);
-  if (!written || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("video: " + options.ffmpeg + " failed (see " + log + ")");
+  if (!written || status != 0) throw std::runtime_error("video: " + options.ffmpeg + " failed (see " + log + ")");
   return frames;
 }
 

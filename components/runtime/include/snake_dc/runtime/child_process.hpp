@@ -1,6 +1,7 @@
 #pragma once
 /// Starting a program with its output in a log file: how snake_launch starts components,
-/// snake_experiment starts snake_launch, and the tests start executables.
+/// snake_experiment starts snake_launch, the video is encoded by ffmpeg, and the tests start
+/// executables. No DDS (library snake_dc::process, below the runtime and the tools).
 
 #include <sys/types.h>
 
@@ -9,12 +10,13 @@
 
 namespace snake_dc::runtime {
 
-/// Starts argv[0] (a path) with stdout and stderr written to `log_path` (truncated), and
+/// Starts argv[0] (a path) with stdout and stderr written to `log_path` (truncated), stdin from
+/// `stdin_fd` when it is not -1 (the read end of a close-on-exec pipe: the child keeps only it), and
 /// SIGINT/SIGTERM unblocked (component mains block them in their own threads). The child gets
 /// SIGTERM when the calling thread ends (PR_SET_PDEATHSIG), so no child outlives its launcher:
 /// call it from a thread that lives as long as the child should (the main thread). Returns the
 /// pid, or -1 when fork() failed; a program that cannot be executed exits with 127.
-pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log_path);
+pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log_path, int stdin_fd = -1);
 
 /// Waits for `pid`; its exit code, 128 + signal when a signal ended it, -1 on error.
 int wait_process(pid_t pid);

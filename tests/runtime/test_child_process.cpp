@@ -1,0 +1,59 @@
+// Starting a program: its output in the log, its exit code, its stdin from a pipe, and a program
+// that cannot be executed.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "snake_dc/runtime/child_process.hpp"
+
+using namespace snake_dc::runtime;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string log_file(const std::string& name) {
+  return (fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()) + ".log")).string();
+}
+
+std::string text_of(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(ChildProcess, OutputGoesToTheLogAndTheExitCodeComesBack) {
+  const std::string log = log_file("child_exit");
+  const pid_t pid = spawn_process({"/bin/sh", "-c", "echo out; echo err >&2; exit 3"}, log);
+  ASSERT_GT(pid, 0);
+  EXPECT_EQ(wait_process(pid), 3);
+  EXPECT_EQ(text_of(log), "out\nerr\n");
+}
+
+TEST(ChildProcess, StdinComesFromThePipeAndItsEndEndsTheChild) {
+  const std::string log = log_file("child_stdin");
+  int fds[2];
+  ASSERT_EQ(::pipe2(fds, O_CLOEXEC), 0);
+  const pid_t pid = spawn_process({"/bin/cat"}, log, fds[0]);
+  ::close(fds[0]);
+  ASSERT_GT(pid, 0);
+  const std::string frames = "frame 1\nframe 2\n";
+  ASSERT_EQ(::write(fds[1], frames.data(), frames.size()), static_cast<ssize_t>(frames.size()));
+  ::close(fds[1]);  // cat holds no copy of the write end (close-on-exec), so it sees the end
+  EXPECT_EQ(wait_process(pid), 0);
+  EXPECT_EQ(text_of(log), frames);
+}
+
+TEST(ChildProcess, AProgramThatCannotBeExecutedExitsWith127) {
+  const pid_t pid = spawn_process({"/nonexistent/program"}, log_file("child_missing"));
+  ASSERT_GT(pid, 0);
+  EXPECT_EQ(wait_process(pid), 127);
+  EXPECT_EQ(wait_process(pid), -1);  // reaped: nothing left to wait for
+}
