@@ -54,7 +54,8 @@ tf2_msgs::msg::TFMessage link_transforms(const snake_msgs::msg::BodyState& msg) 
   return tf;
 }
 
-visualization_msgs::msg::MarkerArray obstacle_markers(const std::vector<Obstacle>& obstacles, const WorldConfig& world) {
+visualization_msgs::msg::MarkerArray obstacle_markers(const std::vector<Obstacle>& obstacles,
+                                                      const WorldConfig& world) {
   visualization_msgs::msg::MarkerArray markers;
   const bool pegs = world.terrain == Terrain::kPegArray;
   int id = 0;

@@ -20,7 +20,6 @@ snake_msgs::msg::BodyState body_state_message(const BodyTruth& truth, double tim
 tf2_msgs::msg::TFMessage link_transforms(const snake_msgs::msg::BodyState& body);
 
 /// One marker per obstacle in frame "world" (pegs: cylinders of the world's peg height).
-visualization_msgs::msg::MarkerArray obstacle_markers(const std::vector<Obstacle>& obstacles,
-                                                      const WorldConfig& world);
+visualization_msgs::msg::MarkerArray obstacle_markers(const std::vector<Obstacle>& obstacles, const WorldConfig& world);
 
 }  // namespace snake_dc::sim
