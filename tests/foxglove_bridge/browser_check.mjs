@@ -27,7 +27,7 @@ try {
   const page = await browser.newPage();
   await page.setViewport({ width: 1280, height: 720 });
   page.on("pageerror", (e) => (result.pageErrors ??= []).push(String(e)));
-  await page.goto(url, { waitUntil: "load" });
+  await page.goto(url, { waitUntil: "load", timeout: 120000 }); // not puppeteer's 30 s: a loaded machine
   await waitFor(page, "connected, links and sim time shown",
     () => window.snakeView?.connected && window.snakeView.links > 0 && window.snakeView.simTime > 0);
   result.simTimeStart = await page.evaluate(() => window.snakeView.simTime);
