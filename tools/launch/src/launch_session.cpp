@@ -50,7 +50,8 @@ Clock::time_point after_respawn_delay(const RunningNode& n) {
 
 }  // namespace
 
-/// What runs while the session does, in the order it is made (and the reverse it goes).
+/// What runs while the session does, in the order it is made; members go in the reverse order
+/// (the subscriptions and monitor before the participant, the nodes last).
 struct LaunchSession::Parts {
   std::unique_ptr<NodeSupervisor> supervisor;
   std::unique_ptr<DdsParticipant> participant;
@@ -115,21 +116,7 @@ LaunchSession::LaunchSession(const ResolvedLaunch& launch, const LaunchOptions& 
       [&r](const auto& m, const auto&) { r.on_hal_diagnostics(m); });
 }
 
-LaunchSession::~LaunchSession() {
-  // The subscriptions and monitor go before the participant, the nodes last (reverse of making).
-  Parts& p = *parts_;
-  p.hal_diagnostics.reset();
-  p.ground_truth.reset();
-  p.controller_state.reset();
-  p.joint_commands.reset();
-  p.joint_states.reset();
-  p.monitor.reset();
-  p.bag.reset();
-  p.recorder.reset();
-  p.driver.reset();
-  p.participant.reset();
-  p.supervisor.reset();
-}
+LaunchSession::~LaunchSession() = default;  // Parts goes in reverse: subscriptions first, nodes last
 
 int LaunchSession::run(const std::atomic<bool>& stop) {
   Parts& p = *parts_;
