@@ -94,16 +94,20 @@ void add_commands(CLI::App& app, Invocation& in) {
        [node](GraphCommands& g) { return param_dump(g.services(), node(g)); })
       ->add_option("node", in.node, "Node name")
       ->required();
-  const std::pair<const char*, std::function<int(GraphCommands&)>> named[] = {
-      {"get", [node, &in](GraphCommands& g) { return param_get(g.services(), node(g), in.parameter); }},
-      {"describe", [node, &in](GraphCommands& g) { return param_describe(g.services(), node(g), in.parameter); }},
-      {"set", [node, &in](GraphCommands& g) { return param_set(g.services(), node(g), in.parameter, in.value); }}};
-  const std::map<std::string, std::string> help = {
-      {"get", "Print a parameter's value"},
-      {"describe", "Print a parameter's type, description and constraints"},
-      {"set", "Set a parameter (YAML value: 0.5, 3, true, nc, [1.0, 2.0])"}};
-  for (const auto& [verb, action] : named) {
-    CLI::App* sub = leaf(param, verb, help.at(verb), action);
+  struct NamedParameterVerb {
+    const char* verb;
+    const char* help;
+    std::function<int(GraphCommands&)> action;
+  };
+  const NamedParameterVerb named[] = {
+      {"get", "Print a parameter's value",
+       [node, &in](GraphCommands& g) { return param_get(g.services(), node(g), in.parameter); }},
+      {"describe", "Print a parameter's type, description and constraints",
+       [node, &in](GraphCommands& g) { return param_describe(g.services(), node(g), in.parameter); }},
+      {"set", "Set a parameter (YAML value: 0.5, 3, true, nc, [1.0, 2.0])",
+       [node, &in](GraphCommands& g) { return param_set(g.services(), node(g), in.parameter, in.value); }}};
+  for (const auto& [verb, help, action] : named) {
+    CLI::App* sub = leaf(param, verb, help, action);
     sub->add_option("node", in.node, "Node name")->required();
     sub->add_option("parameter", in.parameter, "Parameter name, e.g. lateral.amplitude")->required();
     if (std::string(verb) == "set") sub->add_option("value", in.value, "The new value")->required();

@@ -22,9 +22,9 @@ fs::path stamped_folder(const fs::path& parent, const std::string& name) {
 std::string find_tool_script(const std::string& name) {
   std::error_code ec;
   // Not find_config_file("../tools/NAME"): a relative path is tried from the working directory first.
-  const std::string bin = executable_dir();
-  if (!bin.empty()) {
-    const fs::path installed = fs::path(bin).parent_path() / "share" / "snake_dc" / "tools" / name;
+  const std::string config = installed_config_dir();  // <prefix>/share/snake_dc/config
+  if (!config.empty()) {
+    const fs::path installed = fs::path(config).parent_path() / "tools" / name;
     if (fs::exists(installed, ec)) return installed.string();
   }
   const fs::path source = fs::path(SNAKE_DC_SOURCE_CONFIG_DIR).parent_path() / "tools" / name;

@@ -72,7 +72,7 @@ struct LaunchSession::Parts {
 };
 
 LaunchSession::LaunchSession(const ResolvedLaunch& launch, const LaunchOptions& options)
-    : spec_(launch.spec), options_(options), parts_(std::make_unique<Parts>()) {
+    : spec_(launch.spec), ns_(normalize_namespace(spec_.ns)), options_(options), parts_(std::make_unique<Parts>()) {
   run_dir_ = stamped_folder(spec_.output_dir, spec_.name);
   fs::create_directories(run_dir_ / "params");
   fs::create_directories(run_dir_ / "logs");
@@ -87,17 +87,16 @@ LaunchSession::LaunchSession(const ResolvedLaunch& launch, const LaunchOptions& 
   // Start the components; the run recorder sees every topic from t = 0.
   Parts& p = *parts_;
   p.supervisor = std::make_unique<NodeSupervisor>(spec_, (run_dir_ / "logs").string(), in_process_node);
-  const std::string ns = normalize_namespace(spec_.ns);
-  p.participant = std::make_unique<DdsParticipant>(ns + "/snake_launch");
+  p.participant = std::make_unique<DdsParticipant>(ns_ + "/snake_launch");
   p.driver = std::make_unique<LifecycleDriver>(*p.participant, spec_.ns, p.supervisor->nodes());
   p.recorder = std::make_unique<RunRecorder>(run_dir_.string(), spec_.duration);
   // The launch's own enclave under DDS Security: the recorder is part of snake_launch.
   if (!options_.no_bag)
     p.bag =
-        std::make_unique<BagRecorder>((run_dir_ / "run.mcap").string(), options_.record_topics, ns + "/snake_launch");
+        std::make_unique<BagRecorder>((run_dir_ / "run.mcap").string(), options_.record_topics, ns_ + "/snake_launch");
   p.monitor = std::make_unique<NodeStateMonitor>(*p.participant, spec_.ns, p.supervisor->nodes(),
                                                  (run_dir_ / "transitions.csv").string());
-  auto topic = [&](const char* name) { return topic_to_dds(ns + "/" + name); };
+  auto topic = [&](const char* name) { return topic_to_dds(ns_ + "/" + name); };
   RunRecorder& r = *p.recorder;
   p.joint_states = std::make_unique<Subscription<sensor_msgs::msg::JointStatePubSubType>>(
       *p.participant, topic("joint_states"), QosProfile::sensor_data(),
@@ -121,7 +120,6 @@ LaunchSession::~LaunchSession() = default;  // Parts goes in reverse: subscripti
 int LaunchSession::run(const std::atomic<bool>& stop) {
   Parts& p = *parts_;
   auto& nodes = p.supervisor->nodes();
-  const std::string ns = normalize_namespace(spec_.ns);
   std::size_t failed = 0;
   std::string what;
   const bool up = p.driver->bring_up(failed, what, [&] {
@@ -134,7 +132,7 @@ int LaunchSession::run(const std::atomic<bool>& stop) {
       std::vector<std::string> essential = options_.record_topics;
       if (essential.empty()) {
         for (const char* t : {"joint_states", "joint_commands", "controller_state", "ground_truth"})
-          essential.push_back(ns + "/" + t);
+          essential.push_back(ns_ + "/" + t);
         essential.insert(essential.end(), {"/clock", "/tf"});
       }
       if (!p.bag->wait_for(essential, std::max(1.0, std::chrono::duration<double>(deadline - Clock::now()).count())))
@@ -155,7 +153,7 @@ int LaunchSession::run(const std::atomic<bool>& stop) {
             << (spec_.duration > 0 ? std::to_string(spec_.duration) + " s of sim time" : std::string("until Ctrl-C"))
             << std::endl;
   const auto wall_start = Clock::now();
-  const int lost = supervise(stop);
+  const int lost = supervise(stop, wall_start);
   if (lost != 0) {
     p.supervisor->stop_all();
     return lost;
@@ -167,10 +165,9 @@ int LaunchSession::run(const std::atomic<bool>& stop) {
   return write_artifacts(0, stop, wall_total);
 }
 
-int LaunchSession::supervise(const std::atomic<bool>& stop) {
+int LaunchSession::supervise(const std::atomic<bool>& stop, Clock::time_point wall_start) {
   Parts& p = *parts_;
   auto& nodes = p.supervisor->nodes();
-  const auto wall_start = Clock::now();
   double last_print = 0.0;
   std::map<std::size_t, Clock::time_point> respawn_due;     // node index -> when to start it again
   std::map<std::size_t, Clock::time_point> reactivate_due;  // node index -> when to drive it back to active

@@ -6,6 +6,7 @@
 /// snake_launch is its command line; the experiment harness runs snake_launch.
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -35,13 +36,15 @@ class LaunchSession {
 
  private:
   struct Parts;
-  /// The supervision loop; 0 at the end of the run, 1 when a node was lost for good.
-  int supervise(const std::atomic<bool>& stop);
+  /// The supervision loop from `wall_start` (when the run began, for the status line's RTF);
+  /// 0 at the end of the run, 1 when a node was lost for good.
+  int supervise(const std::atomic<bool>& stop, std::chrono::steady_clock::time_point wall_start);
   /// summary.json, obstacles.csv, run.mp4 and the plots; the exit code given, or 1 if the
   /// summary could not be written.
   int write_artifacts(int code, bool interrupted, double wall_s);
 
   LaunchSpec spec_;
+  std::string ns_;  ///< spec_.ns normalised
   LaunchOptions options_;
   std::filesystem::path run_dir_;
   std::unique_ptr<Parts> parts_;
