@@ -20,6 +20,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 # Installed executables find the installed libraries.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# Every executable is built into bin/ as the programs are installed into bin/: a program finds its
+# siblings (snake_launch its components) next to itself in the build tree and the install alike.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fastcdr REQUIRED)
@@ -52,6 +55,7 @@ target_compile_options(snake_dc_warnings INTERFACE
 add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(modules)
+add_subdirectory(runtime)
 add_subdirectory(components)
 add_subdirectory(hal)
 if(SNAKE_DC_BUILD_SIM)
@@ -74,7 +78,7 @@ endif()
 install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/snake_dc/config)
 install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/snake_dc)
 
-# Installed CMake package: find_package(snake_dc) gives snake_dc::interfaces, snake_dc::control_core, ...
+# Installed CMake package: find_package(snake_dc) gives snake_dc::interfaces, snake_dc::controller_core, ...
 install(EXPORT snake_dcTargets NAMESPACE snake_dc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/snake_dc)
 configure_package_config_file(cmake/snake_dcConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/snake_dcConfig.cmake

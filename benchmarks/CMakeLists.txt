@@ -2,14 +2,14 @@
 find_package(benchmark REQUIRED)
 if(SNAKE_DC_BUILD_SIM)
   add_executable(sim_rtf sim_rtf.cpp)
-  target_link_libraries(sim_rtf PRIVATE snake_dc::sim_core snake_dc::control_core snake_dc::runtime)
+  target_link_libraries(sim_rtf PRIVATE snake_dc::sim_core snake_dc::controller_core snake_dc::runtime)
   # The speed anchor: MuJoCo (Debian libmujoco-dev) on the same scenes, in the same run. Not
   # through its CMake package: Debian 12's names /usr/include/libqhull_r, which nothing installs.
   find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
   find_library(MUJOCO_LIBRARY mujoco REQUIRED)
   add_executable(sim_vs_mujoco sim_vs_mujoco.cpp)
   target_include_directories(sim_vs_mujoco SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(sim_vs_mujoco PRIVATE snake_dc::sim_core snake_dc::control_core snake_dc::runtime ${MUJOCO_LIBRARY})
+  target_link_libraries(sim_vs_mujoco PRIVATE snake_dc::sim_core snake_dc::controller_core snake_dc::runtime ${MUJOCO_LIBRARY})
 endif()
 add_executable(control_step control_step.cpp)
-target_link_libraries(control_step PRIVATE snake_dc::control_core benchmark::benchmark)
+target_link_libraries(control_step PRIVATE snake_dc::controller_core benchmark::benchmark)

@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "snake_dc/control/directional_compliance_controller.hpp"
+#include "snake_dc/controller/directional_compliance_controller.hpp"
 
-using namespace snake_dc::control;
+using namespace snake_dc::controller;
 
 namespace {
 

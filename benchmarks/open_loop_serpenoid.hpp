@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "snake_dc/control/directional_compliance_controller.hpp"
+#include "snake_dc/controller/directional_compliance_controller.hpp"
 #include "snake_dc/sim/snake_simulator.hpp"
 
 namespace snake_dc::benchmarks {
@@ -29,14 +29,14 @@ class OpenLoopSerpenoid {
 
  private:
   static constexpr long kControlEvery = 5;
-  static control::ControllerParams params(const sim::SnakeSimulator& simulator) {
-    control::ControllerParams p;
+  static controller::ControllerParams params(const sim::SnakeSimulator& simulator) {
+    controller::ControllerParams p;
     p.planar = simulator.planar();
-    p.strategy = control::Strategy::kNominal;
+    p.strategy = controller::Strategy::kNominal;
     return p;
   }
   sim::SnakeSimulator& simulator_;
-  control::DirectionalComplianceController controller_;
+  controller::DirectionalComplianceController controller_;
   Eigen::VectorXd zero_;
   std::vector<modules::RawCommand> commands_;
   long steps_ = 0;

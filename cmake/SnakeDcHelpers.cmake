@@ -16,9 +16,16 @@ function(snake_dc_add_library name)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
+# snake_dc_add_program(<exe> SOURCES ... LIBS ...): an installed executable (built into bin/, like
+# every executable: CMAKE_RUNTIME_OUTPUT_DIRECTORY).
+function(snake_dc_add_program exe)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${exe} ${ARG_SOURCES})
+  target_link_libraries(${exe} PRIVATE ${ARG_LIBS} snake_dc::warnings)
+  install(TARGETS ${exe} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
 # snake_dc_add_component_executable(<exe> <source> <library>): a component's own process.
 function(snake_dc_add_component_executable exe source library)
-  add_executable(${exe} ${source})
-  target_link_libraries(${exe} PRIVATE ${library})
-  install(TARGETS ${exe} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  snake_dc_add_program(${exe} SOURCES ${source} LIBS ${library})
 endfunction()

@@ -27,15 +27,15 @@ function(snake_dc_add_test name)
     PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" RUN_SERIAL ${serial})
 endfunction()
 
-snake_dc_add_test(test_control_core
+snake_dc_add_test(test_controller_core
   SOURCES control/test_activation_windows.cpp control/test_shape_admittance.cpp
           control/test_controller.cpp control/test_controller_params.cpp
           control/test_body_regions.cpp control/test_joint_state_step.cpp control/test_gait_transitions.cpp
           control/test_teleop.cpp
-  LIBS snake_dc::control_core LABELS core)
+  LIBS snake_dc::controller_core LABELS core)
 # Own executable: it replaces the global operator new.
-snake_dc_add_test(test_control_step_allocation
-  SOURCES control/test_step_allocation.cpp LIBS snake_dc::control_core LABELS core)
+snake_dc_add_test(test_controller_step_allocation
+  SOURCES control/test_step_allocation.cpp LIBS snake_dc::controller_core LABELS core)
 
 snake_dc_add_test(test_yaml SOURCES common/yaml/test_yaml_reader.cpp LIBS snake_dc::yaml LABELS common)
 
@@ -78,7 +78,7 @@ set_tests_properties(architecture_layers PROPERTIES TIMEOUT 120 LABELS architect
 if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_simulator SOURCES sim/test_snake_simulator.cpp sim/test_sea_snake_robot.cpp sim/test_scene_messages.cpp sim/test_world_config.cpp sim/test_contact_geometry.cpp
     sim/test_simulator_component.cpp sim/test_loop_latency_meter.cpp
-    LIBS snake_dc::sim snake_dc::control_core LABELS sim TIMEOUT 300)
+    LIBS snake_dc::sim snake_dc::controller_core LABELS sim TIMEOUT 300)
 endif()
 
 snake_dc_add_test(test_controller_component SOURCES controller/test_controller_component.cpp
@@ -153,7 +153,6 @@ if(SNAKE_DC_BUILD_SIM)
     add_executable(link_impairment helpers/link_impairment.cpp)
     target_include_directories(link_impairment PRIVATE ${NETFILTER_QUEUE_INCLUDE_DIR})
     target_link_libraries(link_impairment PRIVATE ${NETFILTER_QUEUE_LIBRARY} ${NFNETLINK_LIBRARY} CLI11::CLI11)
-    set_target_properties(link_impairment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   endif()
   snake_dc_add_test(test_network_faults SOURCES faults/test_network_faults.cpp
     LIBS snake_dc::runtime nlohmann_json::nlohmann_json LABELS faults TIMEOUT 300)

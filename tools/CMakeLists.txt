@@ -1,10 +1,9 @@
 add_subdirectory(bag)
 add_subdirectory(video)
 add_subdirectory(security)
-add_executable(snakectl snakectl/snakectl.cpp snakectl/graph_commands.cpp snakectl/message_printers.cpp snakectl/security_keystore.cpp snakectl/param_commands.cpp snakectl/bag_play.cpp
-  snakectl/teleop_keyboard.cpp)
-target_link_libraries(snakectl PRIVATE snake_dc::runtime snake_dc::bag snake_dc::yaml snake_dc::security snake_dc::warnings)
-install(TARGETS snakectl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+snake_dc_add_program(snakectl SOURCES snakectl/snakectl.cpp snakectl/graph_commands.cpp snakectl/message_printers.cpp snakectl/security_keystore.cpp snakectl/param_commands.cpp snakectl/bag_play.cpp
+  snakectl/teleop_keyboard.cpp
+  LIBS snake_dc::runtime snake_dc::bag snake_dc::yaml snake_dc::security)
 
 if(SNAKE_DC_BUILD_SIM)
   add_subdirectory(launch)

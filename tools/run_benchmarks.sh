@@ -2,7 +2,7 @@
 # Runs the benchmarks recorded in docs/performance.md (after ./run build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-b=build/snake_dc/benchmarks
+b=build/snake_dc/bin
 echo "== control core step"; "$b/control_step" --benchmark_min_time=2
 echo "== simulator real-time factor (1 ms physics step, open-loop serpenoid, median of 5 runs of 20 s)"
 "$b/sim_rtf" --seconds 20 --runs 5 config/worlds/flat.yaml config/worlds/peg_array.yaml config/worlds/peg_grid.yaml \

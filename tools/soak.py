@@ -58,7 +58,7 @@ def main():
     parser.add_argument("--duration", type=float, default=3600.0, help="s of sim time")
     parser.add_argument("--period", type=float, default=2.0, help="s of wall time between samples")
     parser.add_argument("--launch", default=os.path.join(HERE, "..", "config", "launch", "peg_array_demo.yaml"))
-    parser.add_argument("--snake-launch", default=os.path.join(HERE, "..", "build", "snake_dc", "tools", "snake_launch"))
+    parser.add_argument("--snake-launch", default=os.path.join(HERE, "..", "build", "snake_dc", "bin", "snake_launch"))
     parser.add_argument("--output", default=os.path.join(HERE, "..", "runs", "soak"))
     parser.add_argument("--rss-bound", type=float, default=8.0, help="MiB of growth allowed after the warm-up")
     args = parser.parse_args()

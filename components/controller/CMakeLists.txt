@@ -1,6 +1,3 @@
-# Controller component: lifecycle node around the control core.
-snake_dc_add_library(controller
-  SOURCES src/controller_settings.cpp src/gait_library_file.cpp src/joy_mapping_file.cpp
-          src/controller_setup.cpp src/controller_component.cpp
-  PUBLIC_LIBS snake_dc::control_core snake_dc::runtime)
-snake_dc_add_component_executable(snake_controller src/controller_main.cpp snake_dc::controller)
+# The controller: its core (the paper's algorithm, pure) and its lifecycle component.
+add_subdirectory(core)
+add_subdirectory(component)

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   Opt-in multi-host profile for snake_dc (the default keeps DDS on 127.0.0.1, see
-  components/runtime/include/snake_dc/runtime/dds_participant.hpp). Use on a robot network:
+  runtime/include/snake_dc/runtime/dds_participant.hpp). Use on a robot network:
     export SNAKE_DC_DDS_PROFILES_FILE=/path/to/multi_host.xml
     export SNAKE_DC_DDS_PROFILE=snake_dc_multi_host
   Discovery by unicast initial peers (list every host below, replacing the example addresses),

@@ -2,7 +2,8 @@
 """The layering of docs/architecture.md, read from the targets' link dependencies: configures the
 project into a scratch folder with `cmake --graphviz` (CMake's own dependency graph) and checks
 that the HAL and the simulator sit side by side above the modules' contract with no edge between
-them, and that the pure layers link nothing of the middleware.
+them, that each component (controller, HAL, simulator) stands on its core and not the reverse,
+that the runtime knows no component, and that the pure layers link nothing of the middleware.
   check_layers.py SOURCE_DIR SCRATCH_DIR"""
 import re
 import shutil
@@ -45,11 +46,23 @@ for a in sorted(sim):
 for a in ("snake_dc_hal_core", "snake_dc_sim_core"):
     if "snake_dc_modules" not in reaches(a):
         problems.append(f"{a} does not stand on snake_dc_modules")
-for a in ("snake_dc_modules", "snake_dc_control_core", "snake_dc_hal_core", "snake_dc_sim_core", "snake_dc_yaml", "snake_dc_security",
+for a in ("snake_dc_modules", "snake_dc_controller_core", "snake_dc_hal_core", "snake_dc_sim_core", "snake_dc_yaml", "snake_dc_security",
           "snake_dc_geometry"):
     if a not in graph and a not in names.values():
         problems.append(f"{a} is not a target")
     problems += [f"{a} (a pure layer) depends on {b}" for b in sorted(reaches(a) & middleware)]
+# Each component stands on its pure core (controller, hal, sim: <dir>/core and <dir>/component),
+# never the other way; the runtime, the framework every component stands on, knows none of them.
+components = {"snake_dc_controller": "snake_dc_controller_core", "snake_dc_hal": "snake_dc_hal_core",
+              "snake_dc_sim": "snake_dc_sim_core"}
+for component, core in components.items():
+    if core not in reaches(component):
+        problems.append(f"{component} does not stand on {core}")
+    for c in components:
+        if c in reaches(core):
+            problems.append(f"{core} (a core) depends on the component {c}")
+    if component in reaches("snake_dc_runtime") or core in reaches("snake_dc_runtime"):
+        problems.append(f"snake_dc_runtime depends on {component} or {core}")
 for p in problems:
     print("layering:", p)
 print(f"layering: {len(graph)} targets read, {len(problems)} problems")

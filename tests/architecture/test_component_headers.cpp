@@ -41,11 +41,11 @@ bool names(const std::string& comment, const std::string& parameter) {
 
 TEST(ComponentHeaders, FollowTheTemplateAndNameEveryDeclaredParameter) {
   const std::vector<std::pair<std::string, std::string>> components = {
-      {"components/controller/snake_controller",
-       "components/controller/include/snake_dc/controller/controller_component.hpp"},
-      {"hal/component/snake_hal", "hal/component/include/snake_dc/hal/hal_component.hpp"},
-      {"sim/component/snake_sim", "sim/component/include/snake_dc/sim/simulator_component.hpp"},
-      {"components/foxglove_bridge/snake_foxglove_bridge",
+      {"snake_controller",
+       "components/controller/component/include/snake_dc/controller/controller_component.hpp"},
+      {"snake_hal", "hal/component/include/snake_dc/hal/hal_component.hpp"},
+      {"snake_sim", "sim/component/include/snake_dc/sim/simulator_component.hpp"},
+      {"snake_foxglove_bridge",
        "components/foxglove_bridge/include/snake_dc/foxglove_bridge/foxglove_bridge_component.hpp"},
   };
   for (const auto& [exe, header] : components) {

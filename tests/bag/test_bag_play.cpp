@@ -48,7 +48,7 @@ TEST(BagPlay, ReplayRecordedAgainGivesTheSameSamplesAtTheRecordedTimes) {
   {
     launch::BagRecorder recorder(replay, {ns + "/joint_states", ns + "/note", "/clock"});
     std::string out;
-    ASSERT_EQ(run_command({built("tools/snakectl"), "bag", "play", original, "--rate", "4", "--clock", "--delay", "2"},
+    ASSERT_EQ(run_command({built("snakectl"), "bag", "play", original, "--rate", "4", "--clock", "--delay", "2"},
                           out, std::chrono::milliseconds(30000)),
               0)
         << out;

@@ -195,11 +195,11 @@ TEST(ControllerComponent, GaitCommandsChangeStrategyAndAmplitudeWhileActiveAndBa
 }
 
 TEST(ControllerComponent, CalibrationFileRoundTripsPerRegionOffsetsAndRefusesTheWrongCount) {
-  control::ControllerParams params;
-  params.absition_frame = control::AbsitionFrame::kRegion;
-  control::DirectionalComplianceController core(params);
-  core.set_friction_offset(control::Plane::kLateral, -0.03);
-  core.set_region_friction_offset(control::Plane::kLateral, 1, -0.0625);
+  controller::ControllerParams params;
+  params.absition_frame = controller::AbsitionFrame::kRegion;
+  controller::DirectionalComplianceController core(params);
+  core.set_friction_offset(controller::Plane::kLateral, -0.03);
+  core.set_region_friction_offset(controller::Plane::kLateral, 1, -0.0625);
   const std::string file = (std::filesystem::temp_directory_path() / (fresh("offsets") + ".yaml")).string();
   controller::write_friction_offsets(file, core, "a test");
   const auto declarations = controller::declare_controller_parameters();
@@ -211,8 +211,8 @@ TEST(ControllerComponent, CalibrationFileRoundTripsPerRegionOffsetsAndRefusesThe
   EXPECT_EQ(setup.lateral_region_offsets[0], -0.03);
   EXPECT_EQ(setup.lateral_region_offsets[1], -0.0625);
   const auto rebuilt = controller::make_controller_core(setup);
-  EXPECT_EQ(rebuilt->region(control::Plane::kLateral, 1).friction_offset, -0.0625);
-  EXPECT_EQ(rebuilt->region(control::Plane::kLateral, 2).friction_offset, -0.03);
+  EXPECT_EQ(rebuilt->region(controller::Plane::kLateral, 1).friction_offset, -0.0625);
+  EXPECT_EQ(rebuilt->region(controller::Plane::kLateral, 2).friction_offset, -0.03);
   try {
     controller::controller_setup_from(
         Parameters::load(declarations, {}, "/snake/controller",

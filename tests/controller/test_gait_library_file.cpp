@@ -20,14 +20,14 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST(GaitLibraryFile, TheShippedLibraryRunsEveryGaitOnTheSeaSnake) {
-  const control::GaitLibrary library = controller::load_gait_library(test::source("config/gaits/sea_snake.yaml"));
+  const controller::GaitLibrary library = controller::load_gait_library(test::source("config/gaits/sea_snake.yaml"));
   ASSERT_EQ(library.gaits().size(), 9u);
-  control::ControllerParams params;
+  controller::ControllerParams params;
   params.planar = false;
   for (const auto& gait : library.gaits()) {
-    EXPECT_EQ(control::why_not_runnable(gait, params), "") << gait.name;
-    EXPECT_TRUE(control::validate(control::with_gait(params, gait)).empty()) << gait.name;
-    EXPECT_LE(control::peak_joint_speed(gait), 2.0 + 1e-9) << gait.name;  // the scaling rule of the file
+    EXPECT_EQ(controller::why_not_runnable(gait, params), "") << gait.name;
+    EXPECT_TRUE(controller::validate(controller::with_gait(params, gait)).empty()) << gait.name;
+    EXPECT_LE(controller::peak_joint_speed(gait), 2.0 + 1e-9) << gait.name;  // the scaling rule of the file
   }
   const auto* side = library.find("sidewinding");
   ASSERT_NE(side, nullptr);

@@ -16,12 +16,12 @@ namespace {
 /// Module feedback of a simulator in host a, as snakectl in host b sees it (exit code, output).
 std::pair<int, std::string> feedback_across(const TwoHosts& hosts, bool profile, const std::string& ns) {
   ChildProcess sim(
-      TwoHosts::in(hosts.a, profile, {built("sim/component/snake_sim"), "--namespace", ns, "--autostart"}));
+      TwoHosts::in(hosts.a, profile, {built("snake_sim"), "--namespace", ns, "--autostart"}));
   EXPECT_TRUE(sim.started());
   std::string output;
   const int code = run_command(
       TwoHosts::in(hosts.b, profile,
-                   {built("tools/snakectl"), "topic", "echo", ns + "/module_feedback", "--once", "--timeout", "8"}),
+                   {built("snakectl"), "topic", "echo", ns + "/module_feedback", "--once", "--timeout", "8"}),
       output, std::chrono::seconds(20));
   return {code, output + "\n--- simulator:\n" + sim.output()};
 }

@@ -44,7 +44,7 @@ TEST(Bringup, PegArrayRunThroughRealProcesses) {
   const fs::path out = fs::path(::testing::TempDir()) / ("e2e_" + std::to_string(::getpid()));
   fs::remove_all(out);
   std::string log;
-  const int code = run_command({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration",
+  const int code = run_command({built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration",
                                 "10", "--output", out.string(), "--namespace", "/" + fresh("e2e")},
                                log, std::chrono::milliseconds(240000));
   ASSERT_EQ(code, 0) << log;
@@ -98,7 +98,7 @@ TEST(Bringup, PegArrayRunThroughRealProcesses) {
 TEST(Bringup, FailedConfigureStopsTheLaunchWithItsError) {
   const fs::path out = fs::path(::testing::TempDir()) / ("e2e_fail_" + std::to_string(::getpid()));
   std::string log;
-  EXPECT_EQ(run_command({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "1",
+  EXPECT_EQ(run_command({built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "1",
                          "--output", out.string(), "--no-plots", "--namespace", "/" + fresh("e2e"), "-p",
                          "sim:world_file:=worlds/missing.yaml"},
                         log, std::chrono::milliseconds(60000)),
@@ -112,7 +112,7 @@ TEST(Bringup, SingleProcessCompositionRuns) {
   const fs::path out = fs::path(::testing::TempDir()) / ("e2e_single_" + std::to_string(::getpid()));
   fs::remove_all(out);
   std::string log;
-  ASSERT_EQ(run_command({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "3",
+  ASSERT_EQ(run_command({built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "3",
                          "--single-process", "--no-plots", "--output", out.string(), "--namespace", "/" + fresh("e2e")},
                         log, std::chrono::milliseconds(120000)),
             0)

@@ -28,7 +28,7 @@ TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
   std::string log;
   // In a DDS domain of its own (helpers/test_domain.cpp: /clock and /tf are global topics, parallel
   // tests publish them too), and one process: samples reach both recorders synchronously.
-  ASSERT_EQ(run_command({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "4",
+  ASSERT_EQ(run_command({built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "4",
                          "--single-process", "--no-plots", "--output", out.string(), "--namespace", ns},
                         log, std::chrono::milliseconds(120000)),
             0)

@@ -31,17 +31,17 @@ namespace fs = std::filesystem;
 TEST(Teleop, SnakectlTeleopInATerminalTurnsTheSnakeTheWayTheKeysSay) {
   const std::string ns = unique("/teleop");
   const fs::path out = fs::temp_directory_path() / fresh("teleop_run");
-  ChildProcess launch({built("tools/snake_launch"), source("config/launch/teleop_demo.yaml"), "--duration", "25",
+  ChildProcess launch({built("snake_launch"), source("config/launch/teleop_demo.yaml"), "--duration", "25",
                        "--no-plots", "--no-video", "--no-bag", "--output", out.string(), "--namespace", ns,
                        // Realtime on a loaded host (CI, the suite beside a demo): wall-clock timeouts
                        // with the lockstep margin (params/hal_lockstep.yaml), not a fault on a stall.
                        "-p", "hal:module_timeout:=2.0", "-p", "hal:command_lifetime:=2.0",
                        // and the deadman too: a teleop starved for 0.5 s stopped the turn under the
                        // whole suite beside the demo ('u' +0.48 rad, 'o' -0.32); the deadman itself
-                       // is tested in tests/control/test_teleop.cpp.
+                       // is tested in tests/controller/test_teleop.cpp.
                        "-p", "controller:cmd_vel_timeout:=2.0"});
   int terminal = -1;
-  const std::string snakectl = built("tools/snakectl");
+  const std::string snakectl = built("snakectl");
   const pid_t teleop = forkpty(&terminal, nullptr, nullptr, nullptr);
   ASSERT_GE(teleop, 0);
   if (teleop == 0) {

@@ -55,7 +55,7 @@ TEST(ExperimentConfig, ReadsTheShippedFiles) {
   const auto c = load_experiment_config(source("config/experiments/peg_array.yaml"));
   EXPECT_EQ(c.name, "peg_array");
   EXPECT_EQ(c.strategies.size(), 5u);  // the paper's four and ds_pdc
-  EXPECT_EQ(c.strategies.back(), control::Strategy::kDynamicalSystemPdc);
+  EXPECT_EQ(c.strategies.back(), controller::Strategy::kDynamicalSystemPdc);
   EXPECT_EQ(c.poses, 5);
   EXPECT_EQ(c.trials, 4);
   EXPECT_DOUBLE_EQ(c.duration, 120.0);
@@ -72,15 +72,15 @@ TEST(ExperimentConfig, ReadsTheShippedFiles) {
 TEST(ExperimentConfig, TheFig3ProtocolSwitchesStrategiesAtTheCaptionsTimes) {
   const auto c = load_experiment_config(source("config/experiments/fig3_amplitude.yaml"));
   ASSERT_EQ(c.schedule.size(), 4u);
-  const std::pair<double, control::Strategy> expected[] = {{5.0, control::Strategy::kPositive},
-                                                           {14.0, control::Strategy::kNominal},
-                                                           {19.0, control::Strategy::kNegative},
-                                                           {32.0, control::Strategy::kNominal}};
+  const std::pair<double, controller::Strategy> expected[] = {{5.0, controller::Strategy::kPositive},
+                                                           {14.0, controller::Strategy::kNominal},
+                                                           {19.0, controller::Strategy::kNegative},
+                                                           {32.0, controller::Strategy::kNominal}};
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(c.schedule[i].time, expected[i].first);
     EXPECT_EQ(c.schedule[i].strategy, expected[i].second);
   }
-  EXPECT_EQ(c.strategies, std::vector<control::Strategy>{control::Strategy::kNominal});
+  EXPECT_EQ(c.strategies, std::vector<controller::Strategy>{controller::Strategy::kNominal});
   EXPECT_NE(std::find(c.overrides.at("controller").begin(), c.overrides.at("controller").end(), "centralised:=true"),
             c.overrides.at("controller").end());
 }
@@ -195,9 +195,9 @@ TEST(ClosedLoopTrial, AScheduleSwitchesTheStrategyAtItsTimesAndRunsInProcessOnly
   // control period), and A_d is sampled with the trajectory.
   auto c = peg_array(3.0);
   c.calibration.enabled = false;
-  c.schedule = {{1.0, control::Strategy::kPositive}};
+  c.schedule = {{1.0, controller::Strategy::kPositive}};
   const TrialSpec trial = trial_plan(c)[0];
-  ASSERT_EQ(trial.strategy, control::Strategy::kNominal);
+  ASSERT_EQ(trial.strategy, controller::Strategy::kNominal);
   const TrialResult r = run_trial_in_process(c, trial);
   ASSERT_TRUE(r.error.empty()) << r.error;
   const double total = r.mode_time[0] + r.mode_time[1] + r.mode_time[2];
@@ -206,18 +206,18 @@ TEST(ClosedLoopTrial, AScheduleSwitchesTheStrategyAtItsTimesAndRunsInProcessOnly
   ASSERT_EQ(r.amplitude_trace.size(), r.trajectory.size());
   EXPECT_GT(r.amplitude_trace[25], 0.4);  // at 0.5 s: near A0 = pi/5, below it (the ground squeezes)
   EXPECT_LT(r.amplitude_trace[25], M_PI / 5);
-  const TrialResult dds = run_trial_through_dds(c, trial, built("tools/snake_launch"), "/nonexistent", "/x");
+  const TrialResult dds = run_trial_through_dds(c, trial, built("snake_launch"), "/nonexistent", "/x");
   EXPECT_EQ(dds.error, "a strategy schedule runs in-process only (not through snake_launch)");
 }
 
 TEST(ClosedLoopTrial, InProcessAndThroughDdsGiveTheSameTrajectory) {
   auto c = peg_array(3.0);
   const TrialSpec trial = trial_plan(c)[static_cast<std::size_t>(3 * c.poses * c.trials + 5)];  // ds, with noise
-  ASSERT_EQ(trial.strategy, control::Strategy::kDynamicalSystem);
+  ASSERT_EQ(trial.strategy, controller::Strategy::kDynamicalSystem);
   const TrialResult local = run_trial_in_process(c, trial);
   ASSERT_TRUE(local.error.empty()) << local.error;
   const std::string out = (fs::temp_directory_path() / fresh("experiment_dds")).string();
-  const TrialResult dds = run_trial_through_dds(c, trial, built("tools/snake_launch"), out, "/" + fresh("exp"));
+  const TrialResult dds = run_trial_through_dds(c, trial, built("snake_launch"), out, "/" + fresh("exp"));
   ASSERT_TRUE(dds.error.empty()) << dds.error;
   ASSERT_EQ(local.trajectory.size(), 151u);
   ASSERT_EQ(dds.trajectory.size(), local.trajectory.size());

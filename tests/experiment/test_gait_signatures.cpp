@@ -38,7 +38,7 @@ std::map<std::string, std::string> row_of(const fs::path& csv) {
 
 Motion run_gait(const std::vector<std::string>& params) {
   const std::string dir = (fs::temp_directory_path() / fresh("gait_signature")).string();
-  std::vector<std::string> argv = {built("tools/snake_experiment"), source("config/experiments/gaits_flat.yaml"),
+  std::vector<std::string> argv = {built("snake_experiment"), source("config/experiments/gaits_flat.yaml"),
                                    "--no-plots", "--dir", dir};
   for (const auto& p : params) argv.insert(argv.end(), {"-p", p});
   std::string output;

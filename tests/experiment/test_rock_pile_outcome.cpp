@@ -63,7 +63,7 @@ TEST(RockPileOutcome, TheContactModelKeepsEachStrategysStatisticsWithinTheTrialS
   // The reference's robot and controller (before issue 26's defaults): no motor speed limit, this
   // project's admittance gains, the calibration on planar open ground. This test is about the
   // contact model alone.
-  ASSERT_EQ(run_command({built("tools/snake_experiment"),
+  ASSERT_EQ(run_command({built("snake_experiment"),
                          source("config/experiments/rock_pile.yaml"),
                          "--poses",
                          "5",

@@ -32,7 +32,7 @@ const std::vector<std::string> kSmallStudy = {"--duration", "1", "--poses",     
 /// Runs snake_experiment on the peg array with `args`; expects exit code `code`.
 void run_experiment(std::vector<std::string> args, int code = 0,
                     std::chrono::seconds timeout = std::chrono::seconds(120)) {
-  args.insert(args.begin(), {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml")});
+  args.insert(args.begin(), {built("snake_experiment"), source("config/experiments/peg_array.yaml")});
   std::string output;
   EXPECT_EQ(run_command(args, output, timeout), code) << output;
 }
@@ -77,7 +77,7 @@ TEST(SnakeExperiment, ShardsMergedAreTheOneMachineStudyBitForBit) {
   auto args = kSmallStudy;
   args.insert(args.end(), {"--dir", whole});
   run_experiment(args);
-  std::vector<std::string> merge = {built("tools/snake_experiment"), "merge"};
+  std::vector<std::string> merge = {built("snake_experiment"), "merge"};
   for (int k = 1; k <= 3; ++k) {  // 4 trials in 3 shards: 2, 1, 1
     const std::string shard = temp("experiment_shard" + std::to_string(k));
     args = kSmallStudy;
@@ -111,7 +111,7 @@ TEST(SnakeExperiment, AStudyWhoseWorkerWasKilledResumesWithoutRedoingItsTrials) 
   args.insert(args.end(), {"--dir", whole});
   run_experiment(args);
   // The same study; one worker is killed once it has delivered a trial.
-  std::vector<std::string> argv = {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml")};
+  std::vector<std::string> argv = {built("snake_experiment"), source("config/experiments/peg_array.yaml")};
   argv.insert(argv.end(), study.begin(), study.end());
   argv.insert(argv.end(), {"--dir", cut, "--jobs", "2"});
   const pid_t parent = runtime::spawn_process(argv, cut + ".log");
@@ -135,7 +135,7 @@ TEST(SnakeExperiment, AStudyWhoseWorkerWasKilledResumesWithoutRedoingItsTrials) 
   for (const auto& e : fs::directory_iterator(fs::path(cut) / "records"))
     before[e.path().string()] = e.last_write_time();
   std::string output;
-  argv = {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml")};
+  argv = {built("snake_experiment"), source("config/experiments/peg_array.yaml")};
   argv.insert(argv.end(), study.begin(), study.end());
   argv.insert(argv.end(), {"--resume", cut});
   ASSERT_EQ(run_command(argv, output, std::chrono::seconds(120)), 0) << output;
@@ -143,7 +143,7 @@ TEST(SnakeExperiment, AStudyWhoseWorkerWasKilledResumesWithoutRedoingItsTrials) 
   for (const auto& [path, time] : before) EXPECT_EQ(fs::last_write_time(path), time) << path << " was run again";
   expect_same_results(whole, cut, false);
   // A resume with another study's command line is refused, and changes nothing.
-  argv = {built("tools/snake_experiment"),
+  argv = {built("snake_experiment"),
           source("config/experiments/peg_array.yaml"),
           "--duration",
           "61",
@@ -165,7 +165,7 @@ TEST(SnakeExperiment, WritesOneRowPerTrialTheSummaryAndTheFigure) {
   const std::string out = (fs::temp_directory_path() / fresh("experiment_cli")).string();
   std::string output;
   const int code =
-      run_command({built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"), "--duration", "1",
+      run_command({built("snake_experiment"), source("config/experiments/peg_array.yaml"), "--duration", "1",
                    "--poses", "2", "--trials", "1", "--strategies", "nc,pdc", "--output", out, "--jobs", "2"},
                   output, std::chrono::seconds(120));
   ASSERT_EQ(code, 0) << output;
@@ -192,7 +192,7 @@ TEST(SnakeExperiment, WritesOneRowPerTrialTheSummaryAndTheFigure) {
   EXPECT_NE(output.find("strategy  trials v mean[cm/s]"), std::string::npos) << output;
 
   EXPECT_EQ(run_command(
-                {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml"), "--strategies", "fast"},
+                {built("snake_experiment"), source("config/experiments/peg_array.yaml"), "--strategies", "fast"},
                 output),
             2);
   EXPECT_NE(output.find("snake_experiment: --strategies: expected nc, pdc, ndc, ds or ds_pdc, got 'fast'"),

@@ -137,7 +137,7 @@ struct Launch {
   std::unique_ptr<ChildProcess> process;
   explicit Launch(const std::set<std::string>& respawn = {}, std::vector<std::string> extra = {},
                   double respawn_delay = 0.2) {
-    std::vector<std::string> argv = {built("tools/snake_launch"), write_launch(ns, respawn, respawn_delay), "--output",
+    std::vector<std::string> argv = {built("snake_launch"), write_launch(ns, respawn, respawn_delay), "--output",
                                      out.string()};
     argv.insert(argv.end(), extra.begin(), extra.end());
     process = std::make_unique<ChildProcess>(argv);

@@ -41,7 +41,7 @@ bool in_namespace(const std::string& ns, std::vector<std::string> argv) {
 std::string missing_prerequisite() {
   if (!can_make_namespaces()) return "needs root and iproute2 to create network namespaces";
   if (::access(kIptables, X_OK) != 0) return "needs iptables (Debian package iptables)";
-  if (::access(built("tests/link_impairment").c_str(), X_OK) != 0)
+  if (::access(built("link_impairment").c_str(), X_OK) != 0)
     return "link_impairment was not built (Debian package libnetfilter-queue-dev)";
   const std::string probe = "sdc" + std::to_string(::getpid()) + "q";
   if (!ip({"netns", "add", probe})) return "cannot create a probe namespace";
@@ -63,7 +63,7 @@ LinkRun run_across(const TwoHosts& hosts, bool impaired) {
           host, {kIptables, "-A", "OUTPUT", "-o", veth, "-p", "udp", "-j", "NFQUEUE", "--queue-num", "1"}));
       impairers.push_back(std::make_unique<ChildProcess>(
           TwoHosts::in(host, false,
-                       {built("tests/link_impairment"), "--queue", "1", "--loss", "0.10", "--delay", "0.020",
+                       {built("link_impairment"), "--queue", "1", "--loss", "0.10", "--delay", "0.020",
                         "--jitter", "0.010", "--corrupt", "0.01", "--seed", std::to_string(seed++)})));
       EXPECT_TRUE(
           wait_until([&] { return impairers.back()->output().find("ready") != std::string::npos; }, milliseconds(5000)))
@@ -72,7 +72,7 @@ LinkRun run_across(const TwoHosts& hosts, bool impaired) {
   }
   const std::string p = source("config/params/");
   ChildProcess controller(TwoHosts::in(hosts.a, true,
-                                       {built("components/controller/snake_controller"), "--namespace", ns, "--name",
+                                       {built("snake_controller"), "--namespace", ns, "--name",
                                         "controller", "--params-file", p + "controller.yaml", "--autostart"}));
   const fs::path file = fs::path(::testing::TempDir()) / (fresh("network_faults_launch") + ".yaml");
   const fs::path out = fs::path(::testing::TempDir()) / fresh("network_faults_runs");
@@ -82,7 +82,7 @@ LinkRun run_across(const TwoHosts& hosts, bool impaired) {
                       << "sim_sea_snake_actuator.yaml]}\n"
                       << "    - {name: hal, executable: snake_hal, params: [" << p << "hal.yaml]}\n";
   ChildProcess launch(
-      TwoHosts::in(hosts.b, true, {built("tools/snake_launch"), file.string(), "--output", out.string()}));
+      TwoHosts::in(hosts.b, true, {built("snake_launch"), file.string(), "--output", out.string()}));
   const int code = launch.wait(milliseconds(static_cast<int>(kDuration * 1000) + 90000));
   result.launch_output = launch.output();
   EXPECT_EQ(code, 0) << result.launch_output;

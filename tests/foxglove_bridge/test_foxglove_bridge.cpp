@@ -56,7 +56,7 @@ TEST(FoxgloveBridge, AnIndependentClientAndARealBrowserSeeTheRunningSystemAndSte
   const fs::path out = fs::path(::testing::TempDir()) / fresh("foxglove_runs");
   const int port = free_port();
   // Until stopped: on a loaded machine the browser's part alone can outlast a fixed run.
-  ChildProcess launch({built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--namespace", ns,
+  ChildProcess launch({built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--namespace", ns,
                        "--duration", "0", "--no-plots", "--no-video", "--output", out.string(), "--viewer",
                        std::to_string(port), "-p", "sim:mode:=realtime"});
   ASSERT_TRUE(wait_until([&] { return launch.output().find("all active") != std::string::npos; }, milliseconds(60000)))

@@ -66,8 +66,8 @@ inline bool wait_until(const std::function<bool()>& condition,
   return condition();
 }
 
-/// Path of a file built by this project (the build tree is compiled into each test).
-inline std::string built(const std::string& relative) { return std::string(SNAKE_DC_TEST_BINARY_DIR) + "/" + relative; }
+/// Path of the executable `program` built by this project (in the build tree's bin/).
+inline std::string built(const std::string& program) { return std::string(SNAKE_DC_TEST_BINARY_DIR) + "/bin/" + program; }
 /// Path of a file in the source tree.
 inline std::string source(const std::string& relative) {
   return std::string(SNAKE_DC_TEST_SOURCE_DIR) + "/" + relative;

@@ -68,7 +68,7 @@ class CycloneddsClient : public ::testing::Test {
  protected:
   void SetUp() override {
     controller_ = std::make_unique<ChildProcess>(std::vector<std::string>{
-        built("components/controller/snake_controller"), "--namespace", ns_, "-p", "friction_calibration:=none"});
+        built("snake_controller"), "--namespace", ns_, "-p", "friction_calibration:=none"});
     ASSERT_TRUE(controller_->started());
   }
   void TearDown() override {
@@ -316,7 +316,7 @@ TEST_F(CycloneddsClient, ReadsTheControllersDiagnostics) {
 TEST(CycloneddsCmdVel, ATwistFromCycloneSteersTheSimulatedSnake) {
   const std::string ns = unique("/cyclone_drive");
   const fs::path out = fs::temp_directory_path() / fresh("cyclone_drive");
-  ChildProcess launch({built("tools/snake_launch"), source("config/launch/teleop_demo.yaml"), "--duration", "11",
+  ChildProcess launch({built("snake_launch"), source("config/launch/teleop_demo.yaml"), "--duration", "11",
                        "--no-plots", "--no-video", "--no-bag", "--output", out.string(), "--namespace", ns,
                        // Realtime on a loaded host (CI, the suite beside a demo): wall-clock timeouts
                        // with the lockstep margin (params/hal_lockstep.yaml), not a fault on a stall.

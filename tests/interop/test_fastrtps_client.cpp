@@ -145,9 +145,9 @@ class FastrtpsClient : public ::testing::Test {
 };
 
 TEST_F(FastrtpsClient, FindsEveryComponentNodeWithItsEndpoints) {
-  start("components/controller/snake_controller");
-  start("hal/component/snake_hal");
-  start("sim/component/snake_sim");
+  start("snake_controller");
+  start("snake_hal");
+  start("snake_sim");
   for (const std::string name : {"controller", "hal", "sim"}) {
     const std::string fqn = ns_ + "/" + name;
     EXPECT_TRUE(wait_until(
@@ -170,7 +170,7 @@ TEST_F(FastrtpsClient, FindsEveryComponentNodeWithItsEndpoints) {
 }
 
 TEST_F(FastrtpsClient, ParametersAndLifecycleByRelatedSampleIdentity) {
-  start("components/controller/snake_controller", {"-p", "friction_calibration:=none"});
+  start("snake_controller", {"-p", "friction_calibration:=none"});
   std::vector<rm::ParameterEvent> events;
   std::mutex events_mutex;
   Subscription<rm::ParameterEventPubSubType> event_sub(participant_, topic_to_dds("/parameter_events"),

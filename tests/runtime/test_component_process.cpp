@@ -13,8 +13,8 @@ using snake_dc::test::unique;
 using std::chrono::milliseconds;
 
 namespace {
-std::string snakectl() { return built("tools/snakectl"); }
-std::string probe() { return built("tests/lifecycle_probe"); }
+std::string snakectl() { return built("snakectl"); }
+std::string probe() { return built("lifecycle_probe"); }
 }  // namespace
 
 TEST(ComponentProcess, SnakectlDrivesLifecycleAcrossProcesses) {

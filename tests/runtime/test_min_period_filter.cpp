@@ -27,7 +27,7 @@ TEST(MinPeriodFilter, TheWriterPassesOneSamplePerPeriodToAFilteredReaderAndAllTo
   Subscription<Clock> slow(readers, readers.min_period_topic(readers.topic<Clock>(topic), 100'000'000),
                            QosProfile::sensor_data(), [&](const auto&, const auto&) { ++filtered; });
   Subscription<Clock> fast(readers, topic, QosProfile::reliable_default(), [&](const auto&, const auto&) { ++all; });
-  ChildProcess writer({built("tests/min_period_publisher"), topic});
+  ChildProcess writer({built("min_period_publisher"), topic});
   ASSERT_EQ(writer.wait(std::chrono::milliseconds(60000)), 0) << writer.output();
   int sent = 0;
   unsigned long long refused = 0;

@@ -37,7 +37,7 @@ using std::chrono::milliseconds;
 
 namespace {
 
-std::string snakectl() { return built("tools/snakectl"); }
+std::string snakectl() { return built("snakectl"); }
 
 /// Runs snakectl with `args` (and `env` as VAR=value words first); exit code, output in `out`.
 int snakectl_run(const std::vector<std::string>& env, const std::vector<std::string>& args, std::string& out,
@@ -270,7 +270,7 @@ TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {
   const fs::path out = fs::path(::testing::TempDir()) / fresh("secured_runs");
   std::vector<std::string> argv = {"/usr/bin/env"};
   argv.insert(argv.end(), secured.begin(), secured.end());
-  argv.insert(argv.end(), {built("tools/snake_launch"), source("config/launch/peg_array_demo.yaml"), "--namespace", ns,
+  argv.insert(argv.end(), {built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--namespace", ns,
                            "--duration", "0", "--no-plots", "--output", out.string(), "--viewer", std::to_string(port),
                            "-p", "sim:mode:=realtime"});  // realtime, until stopped: it lasts while the outsiders try
   ChildProcess launch(argv);

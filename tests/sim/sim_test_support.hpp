@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "../helpers/test_support.hpp"
-#include "snake_dc/control/directional_compliance_controller.hpp"
+#include "snake_dc/controller/directional_compliance_controller.hpp"
 #include "snake_dc/sim/snake_simulator.hpp"
 
 namespace snake_dc::test {
@@ -30,9 +30,9 @@ inline std::vector<modules::RawCommand> hold_all(int n, double q = 0.0) {
 
 /// Open-loop serpenoid for `seconds`; returns the geometric centre's displacement, m.
 inline Eigen::Vector3d run_serpenoid(sim::SnakeSimulator& s, double seconds) {
-  control::ControllerParams cp;
-  cp.strategy = control::Strategy::kNominal;
-  control::DirectionalComplianceController c(cp);
+  controller::ControllerParams cp;
+  cp.strategy = controller::Strategy::kNominal;
+  controller::DirectionalComplianceController c(cp);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(16);
   auto commands = hold_all(16);
   const auto start = s.body().geometric_center;

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "sim_test_support.hpp"
-#include "snake_dc/control/directional_compliance_controller.hpp"
+#include "snake_dc/controller/directional_compliance_controller.hpp"
 #include "snake_dc/modules/module_faults.hpp"
 
 using namespace snake_dc;

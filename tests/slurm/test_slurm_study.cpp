@@ -80,7 +80,7 @@ class SlurmCluster : public ::testing::Test {
     // nothing here (proctrack/linuxproc, task/none) ever asks it for a controller.
     std::ofstream(dir_ / "cgroup.conf") << "CgroupPlugin=cgroup/v1\n";
     ::setenv("SLURM_CONF", (dir_ / "slurm.conf").c_str(), 1);  // for the daemons, sbatch and the jobs
-    ::setenv("SNAKE_EXPERIMENT", built("tools/snake_experiment").c_str(), 1);
+    ::setenv("SNAKE_EXPERIMENT", built("snake_experiment").c_str(), 1);
     slurmctld_ = std::make_unique<ChildProcess>(std::vector<std::string>{"/usr/sbin/slurmctld", "-D", "-i"});
     slurmd_ = std::make_unique<ChildProcess>(std::vector<std::string>{"/usr/sbin/slurmd", "-D", "-N", "snake_dc_node"});
     std::string output;
@@ -128,7 +128,7 @@ void expect_same_study(const fs::path& a, const fs::path& b) {
 
 TEST_F(SlurmCluster, AJobArrayStudyMergedEqualsTheOneMachineRun) {
   const fs::path whole = dir_ / "one_machine";
-  std::vector<std::string> argv = {built("tools/snake_experiment"), source("config/experiments/peg_array.yaml")};
+  std::vector<std::string> argv = {built("snake_experiment"), source("config/experiments/peg_array.yaml")};
   argv.insert(argv.end(), kStudy.begin(), kStudy.end());
   argv.insert(argv.end(), {"--dir", whole.string()});
   std::string output;

@@ -3,10 +3,8 @@ snake_dc_add_library(experiment
   SOURCES src/experiment_config.cpp src/closed_loop_trial.cpp src/trial_metrics.cpp src/experiment_report.cpp
           src/trial_record.cpp src/worker_pool.cpp src/study_folder.cpp
           src/study_options.cpp src/study_progress.cpp src/study_run.cpp
-  PUBLIC_LIBS snake_dc::launch snake_dc::control_core snake_dc::sim_core
+  PUBLIC_LIBS snake_dc::launch snake_dc::controller_core snake_dc::sim_core
   PRIVATE_LIBS snake_dc::sim snake_dc::hal snake_dc::controller snake_dc::runtime snake_dc::yaml snake_dc::geometry
                nlohmann_json::nlohmann_json)
-add_executable(snake_experiment snake_experiment.cpp)
-target_link_libraries(snake_experiment PRIVATE snake_dc::experiment snake_dc::runtime snake_dc::warnings Threads::Threads)
-set_target_properties(snake_experiment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
-install(TARGETS snake_experiment RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+snake_dc_add_program(snake_experiment SOURCES snake_experiment.cpp
+  LIBS snake_dc::experiment snake_dc::runtime Threads::Threads)

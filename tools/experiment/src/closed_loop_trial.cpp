@@ -12,7 +12,7 @@
 #include <optional>
 #include <sstream>
 
-#include "snake_dc/control/joint_state_step.hpp"
+#include "snake_dc/controller/joint_state_step.hpp"
 #include "snake_dc/controller/controller_component.hpp"
 #include "snake_dc/hal/hal_component.hpp"
 #include "snake_dc/runtime/child_process.hpp"
@@ -25,7 +25,7 @@ namespace snake_dc::experiment {
 namespace {
 
 namespace fs = std::filesystem;
-using control::Plane;
+using controller::Plane;
 
 double wall_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -51,14 +51,14 @@ runtime::Parameters trial_parameters(const ExperimentConfig& config, const Trial
 /// of another mode is no switch).
 class WindowStatistics {
  public:
-  void update(const control::DirectionalComplianceController& core, Plane p, double dt, TrialResult& out) {
-    const control::ActivationWindows& windows = core.windows(p);
+  void update(const controller::DirectionalComplianceController& core, Plane p, double dt, TrialResult& out) {
+    const controller::ActivationWindows& windows = core.windows(p);
     const auto plane = static_cast<std::size_t>(p);
-    const bool by_region = core.params().absition_frame == control::AbsitionFrame::kRegion;
+    const bool by_region = core.params().absition_frame == controller::AbsitionFrame::kRegion;
     if (by_region) {
       region_peak_[plane].resize(static_cast<std::size_t>(core.region_count()), 0.0);
       for (int r = 0; r < core.region_count(); ++r) {
-        const control::BodyRegion& region = core.region(p, r);
+        const controller::BodyRegion& region = core.region(p, r);
         auto& last = region_mode_[plane][static_cast<std::size_t>(r)];
         if (last && region.mode != *last) ++out.mode_switches;
         last = region.mode;
@@ -67,7 +67,7 @@ class WindowStatistics {
       }
     }
     for (std::size_t j = 0; j < windows.size(); ++j) {
-      const control::Window& w = windows[j];
+      const controller::Window& w = windows[j];
       auto& slot = last_[plane][w.id % kSlots];
       if (!by_region && slot.first == w.id && slot.second != w.mode) ++out.mode_switches;
       slot = {w.id, w.mode};
@@ -87,14 +87,14 @@ class WindowStatistics {
   const std::vector<double>& region_peak(std::size_t plane) const { return region_peak_[plane]; }
 
  private:
-  std::array<std::array<std::optional<control::ComplianceMode>, control::kMaxBodyRegions>, 2> region_mode_{};
+  std::array<std::array<std::optional<controller::ComplianceMode>, controller::kMaxBodyRegions>, 2> region_mode_{};
   std::array<std::vector<double>, 2> region_peak_{};
   static constexpr std::size_t kSlots = 64;  // more than ever alive at once
   // Slots start with an id no window has (id 0 is the first window born).
-  static constexpr std::pair<std::uint32_t, control::ComplianceMode> kEmpty{UINT32_MAX,
-                                                                            control::ComplianceMode::kNominal};
-  std::array<std::array<std::pair<std::uint32_t, control::ComplianceMode>, kSlots>, 2> last_ = [] {
-    std::array<std::array<std::pair<std::uint32_t, control::ComplianceMode>, kSlots>, 2> slots{};
+  static constexpr std::pair<std::uint32_t, controller::ComplianceMode> kEmpty{UINT32_MAX,
+                                                                            controller::ComplianceMode::kNominal};
+  std::array<std::array<std::pair<std::uint32_t, controller::ComplianceMode>, kSlots>, 2> last_ = [] {
+    std::array<std::array<std::pair<std::uint32_t, controller::ComplianceMode>, kSlots>, 2> slots{};
     for (auto& plane : slots) plane.fill(kEmpty);
     return slots;
   }();
@@ -144,7 +144,7 @@ class BodyMotionStatistics {
 };
 
 /// Called once a trial ends, with its controller and statistics.
-using TrialFinish = std::function<void(const control::DirectionalComplianceController&, const WindowStatistics&)>;
+using TrialFinish = std::function<void(const controller::DirectionalComplianceController&, const WindowStatistics&)>;
 
 /// The in-process loop; `last` overrides come after the trial's.
 TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& trial,
@@ -169,8 +169,8 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
     hal.reset(0.0);
     hal.set_active(true, 0.0);
     const auto core_owner = controller::make_controller_core(cs);
-    control::DirectionalComplianceController& core = *core_owner;
-    control::StartupCalibration calibration(cs.calibration_duration);
+    controller::DirectionalComplianceController& core = *core_owner;
+    controller::StartupCalibration calibration(cs.calibration_duration);
 
     const auto n = static_cast<Eigen::Index>(cs.params.module_count);
     Eigen::VectorXd angles(n), torques(n);
@@ -188,7 +188,7 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
       const Eigen::Vector3d c = simulator.body().geometric_center;
       result.trajectory.push_back({simulator.time(), c.x(), c.y(), c.z()});
       double amplitude = 0, weight = 0;
-      for (const control::Window& w : core.windows(Plane::kLateral)) {
+      for (const controller::Window& w : core.windows(Plane::kLateral)) {
         amplitude += w.presence * w.amplitude;
         weight += w.presence;
       }
@@ -206,9 +206,9 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
       const double time = runtime::to_seconds(runtime::from_ns(states.stamp_ns));
       while (next_switch < config.schedule.size() && time + 1e-9 >= config.schedule[next_switch].time)
         core.set_strategy(config.schedule[next_switch++].strategy);
-      if (control::step_from_joint_state(core, calibration, time, states.position.data(), states.effort.data(), angles,
+      if (controller::step_from_joint_state(core, calibration, time, states.position.data(), states.effort.data(), angles,
                                          torques)
-              .status != control::StepStatus::kOk)
+              .status != controller::StepStatus::kOk)
         throw std::runtime_error("the controller refused the joint state at t = " + std::to_string(time));
       for (Eigen::Index i = 0; i < n; ++i) setpoints[static_cast<std::size_t>(i)] = core.setpoints()[i];
       if (hal.on_command(states.stamp_ns, setpoints, {}, simulator.time(), command) == hal::CommandResult::kForwarded)
@@ -249,7 +249,7 @@ TrialResult run_trial_in_process(const ExperimentConfig& config, const TrialSpec
 }
 
 CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const std::string& file,
-                                           control::Strategy strategy) {
+                                           controller::Strategy strategy) {
   const std::string sim = config.launch.node_running("snake_sim")->name;
   const std::string controller = config.launch.node_running("snake_controller")->name;
   ExperimentConfig open = config;
@@ -271,7 +271,7 @@ CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const
   CalibrationRun out;
   out.file = file;
   out.run = run_closed_loop(
-      open, spec, {}, last, [&](const control::DirectionalComplianceController& core, const WindowStatistics& stats) {
+      open, spec, {}, last, [&](const controller::DirectionalComplianceController& core, const WindowStatistics& stats) {
         controller::write_friction_offsets(file, core,
                                            "snake_experiment's open-ground calibration on " + config.calibration.world);
         for (std::size_t p = 0; p < 2; ++p) out.region_drift[p] = stats.region_peak(p);
@@ -281,7 +281,7 @@ CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const
   return out;
 }
 
-void use_calibration_file(ExperimentConfig& config, control::Strategy strategy, const std::string& file) {
+void use_calibration_file(ExperimentConfig& config, controller::Strategy strategy, const std::string& file) {
   auto& o = config.strategy_overrides[strategy][config.launch.node_running("snake_controller")->name];
   o.push_back("friction_calibration:=file");
   o.push_back("calibration_file:=" + file);

@@ -48,10 +48,10 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   if (x["duration"]) c.duration = r.number(x["duration"], "experiment.duration", 0.01, 1e5);
   if (!x["strategies"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.strategies' is required");
   for (const auto& s : x["strategies"]) {
-    const auto strategy = control::strategy_from_string(r.string(s, "experiment.strategies"));
+    const auto strategy = controller::strategy_from_string(r.string(s, "experiment.strategies"));
     if (!strategy)
       r.fail(s, "experiment.strategies",
-             "expected " + std::string(control::strategy_names()) + ", got '" + s.Scalar() + "'");
+             "expected " + std::string(controller::strategy_names()) + ", got '" + s.Scalar() + "'");
     c.strategies.push_back(*strategy);
   }
   if (c.strategies.empty()) r.fail(x["strategies"], "experiment.strategies", "expected at least one strategy");
@@ -93,10 +93,10 @@ ExperimentConfig load_experiment_config(const std::string& path) {
       if (!e["time"] || !e["strategy"]) r.fail(e, "experiment.schedule", "expected both time and strategy");
       StrategySwitch w;
       w.time = r.number(e["time"], "experiment.schedule.time", 0, 1e5);
-      const auto strategy = control::strategy_from_string(r.string(e["strategy"], "experiment.schedule.strategy"));
+      const auto strategy = controller::strategy_from_string(r.string(e["strategy"], "experiment.schedule.strategy"));
       if (!strategy)
         r.fail(e["strategy"], "experiment.schedule.strategy",
-               "expected " + std::string(control::strategy_names()) + ", got '" + e["strategy"].Scalar() + "'");
+               "expected " + std::string(controller::strategy_names()) + ", got '" + e["strategy"].Scalar() + "'");
       w.strategy = *strategy;
       if (!c.schedule.empty() && w.time <= c.schedule.back().time)
         r.fail(e["time"], "experiment.schedule.time", "expected times in increasing order");
@@ -143,7 +143,7 @@ std::map<std::string, std::vector<std::string>> trial_overrides(const Experiment
   sim.push_back("ground_truth_period:=" + number(config.sample_period));
   sim.push_back("mode:=lockstep");
   out[config.launch.node_running("snake_controller")->name].push_back("strategy:=" +
-                                                                      std::string(control::to_string(trial.strategy)));
+                                                                      std::string(controller::to_string(trial.strategy)));
   return out;
 }
 
@@ -156,7 +156,7 @@ std::string override_number(double value) {
 }
 
 std::string trial_label(const TrialSpec& trial) {
-  return std::string(control::to_string(trial.strategy)) + "_p" + std::to_string(trial.pose) + "_t" +
+  return std::string(controller::to_string(trial.strategy)) + "_p" + std::to_string(trial.pose) + "_t" +
          std::to_string(trial.trial);
 }
 

@@ -101,7 +101,7 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
          "sim_seconds,error\n";
   csv << std::setprecision(9);
   for (const auto& r : results) {
-    csv << r.spec.index << "," << control::to_string(r.spec.strategy) << "," << r.spec.pose << "," << r.spec.trial
+    csv << r.spec.index << "," << controller::to_string(r.spec.strategy) << "," << r.spec.pose << "," << r.spec.trial
         << "," << r.spec.start_seed << "," << r.spec.noise_seed << "," << r.start_x << "," << r.start_y << ","
         << r.start_heading << "," << r.metrics.displacement << "," << r.metrics.mean_velocity << ","
         << r.metrics.path_length << "," << r.metrics.jams << "," << r.metrics.jammed_time << "," << r.mode_switches
@@ -142,7 +142,7 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
   j["strategies"] = nlohmann::ordered_json::array();
   for (const auto& s : summaries) {
     nlohmann::ordered_json e;
-    e["strategy"] = control::to_string(s.strategy);
+    e["strategy"] = controller::to_string(s.strategy);
     e["trials"] = s.trials;
     e["failed"] = s.failed;
     e["mean_velocity"] = s.mean_velocity;
@@ -199,7 +199,7 @@ std::string summary_table(const std::vector<StrategySummary>& summaries) {
     std::snprintf(
         line, sizeof(line),
         "%-9s %6d %12.2f %12.2f %9.1f %6.1f %7.1f %5.0f%% %5.0f%% %5.0f%% %8.2f %6.2f %6.2f %7.1f %6.1f %7.1f %6.2f ",
-        std::string(control::to_string(x.strategy)).c_str(), x.trials, 100 * x.mean_velocity, 100 * x.std_velocity,
+        std::string(controller::to_string(x.strategy)).c_str(), x.trials, 100 * x.mean_velocity, 100 * x.std_velocity,
         x.mean_mode_switches, x.mean_jams, x.mean_jammed_time, 100 * x.mode_fraction[0], 100 * x.mode_fraction[1],
         100 * x.mode_fraction[2], x.mean_absition_peak[0], x.mean_amplitude[0], x.mean_amplitude_peak,
         x.mean_self_contact_time, x.mean_self_contact_episodes, x.mean_lift_time, x.mean_roll_peak);

@@ -69,7 +69,7 @@ std::string study_identity(const ExperimentConfig& c, bool dds) {
   j["path"] = dds ? "dds" : "in-process";
   j["duration"] = c.duration;
   j["strategies"] = ordered_json::array();
-  for (const auto s : c.strategies) j["strategies"].push_back(control::to_string(s));
+  for (const auto s : c.strategies) j["strategies"].push_back(controller::to_string(s));
   j["poses"] = c.poses;
   j["pose_seed"] = c.pose_seed;
   j["trials_per_pose"] = c.trials;
@@ -88,7 +88,7 @@ std::string study_identity(const ExperimentConfig& c, bool dds) {
   if (!c.schedule.empty()) {  // only then: the studies before schedules keep their identity
     j["schedule"] = ordered_json::array();
     for (const auto& w : c.schedule)
-      j["schedule"].push_back({{"time", w.time}, {"strategy", control::to_string(w.strategy)}});
+      j["schedule"].push_back({{"time", w.time}, {"strategy", controller::to_string(w.strategy)}});
   }
   return j.dump(2);
 }

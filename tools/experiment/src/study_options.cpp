@@ -21,7 +21,7 @@ void add_study_options(CLI::App& app, StudyOptions& o) {
       ->check(CLI::PositiveNumber);
   app.add_option("--poses", o.poses, "Initial poses (default: the file's)")->check(CLI::PositiveNumber);
   app.add_option("--trials", o.trials, "Trials per pose (default: the file's)")->check(CLI::PositiveNumber);
-  app.add_option("--strategies", o.strategies, "Comma-separated strategies: " + std::string(control::strategy_names()));
+  app.add_option("--strategies", o.strategies, "Comma-separated strategies: " + std::string(controller::strategy_names()));
   app.add_option("--pose-seed", o.pose_seed, "Seed of the initial poses (default: the file's)")
       ->check(CLI::PositiveNumber);
   app.add_option("--trial-seed", o.trial_seed, "Seed of the perturbations (default: the file's)")
@@ -87,9 +87,9 @@ ExperimentConfig resolve_study(const StudyOptions& o) {
     config.strategies.clear();
     std::stringstream list(o.strategies);
     for (std::string s; std::getline(list, s, ',');) {
-      const auto strategy = control::strategy_from_string(s);
+      const auto strategy = controller::strategy_from_string(s);
       if (!strategy)
-        throw StudyError("--strategies: expected " + std::string(control::strategy_names()) + ", got '" + s + "'");
+        throw StudyError("--strategies: expected " + std::string(controller::strategy_names()) + ", got '" + s + "'");
       config.strategies.push_back(*strategy);
     }
   }

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "snake_dc/control/directional_compliance.hpp"
+#include "snake_dc/controller/directional_compliance.hpp"
 #include "snake_dc/experiment/closed_loop_trial.hpp"
 #include "snake_dc/experiment/experiment_report.hpp"
 #include "snake_dc/experiment/study_folder.hpp"
@@ -36,12 +36,12 @@ void calibrate(ExperimentConfig& config, const fs::path& dir) {
   // The paper's protocol: calibrate on open ground first; every trial then loads the offsets.
   // One calibration per resting mode in the plan (NC for nc and ds, PDC for pdc and ds_pdc, NDC
   // for ndc): the offset is what that mode shows on open ground.
-  std::map<control::ComplianceMode, std::vector<control::Strategy>> by_rest;
-  for (const auto s : config.strategies) by_rest[control::initial_mode(s)].push_back(s);
+  std::map<controller::ComplianceMode, std::vector<controller::Strategy>> by_rest;
+  for (const auto s : config.strategies) by_rest[controller::initial_mode(s)].push_back(s);
   std::ofstream drift(dir / "open_ground.csv");
   drift << "resting_mode,plane,region,peak_abs_absition\n";
   for (const auto& [rest, resting] : by_rest) {
-    const std::string mode_name = control::to_string(rest).data();
+    const std::string mode_name = controller::to_string(rest).data();
     std::string lower = mode_name;
     for (auto& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     const std::string offsets_file = fs::absolute(dir / ("friction_offsets_" + lower + ".yaml")).string();

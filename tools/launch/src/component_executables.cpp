@@ -11,14 +11,9 @@ namespace snake_dc::launch {
 std::string find_component_executable(const std::string& name) {
   namespace fs = std::filesystem;
   if (name.empty() || name.find('/') != std::string::npos) return "";
-  const fs::path here = runtime::executable_dir();
-  for (const fs::path& dir :
-       {here, here / ".." / "sim" / "component", here / ".." / "hal" / "component",
-        here / ".." / "components" / "controller", here / ".." / "components" / "foxglove_bridge"}) {
-    const fs::path candidate = dir / name;
-    if (fs::is_regular_file(candidate) && ::access(candidate.c_str(), X_OK) == 0) return candidate.string();
-  }
-  return "";
+  // Every program is built into bin/ as it is installed (snake_dc_add_program): a sibling.
+  const fs::path candidate = runtime::executable_dir() / name;
+  return fs::is_regular_file(candidate) && ::access(candidate.c_str(), X_OK) == 0 ? candidate.string() : "";
 }
 
 }  // namespace snake_dc::launch

@@ -14,7 +14,7 @@
 #include "snake_dc/launch/lifecycle_driver.hpp"
 #include "snake_dc/launch/node_state_monitor.hpp"
 #include "snake_dc/launch/node_supervisor.hpp"
-#include "snake_dc/launch/run_artifacts.hpp"
+#include "snake_dc/launch/controller_summary.hpp"
 #include "snake_dc/launch/run_recorder.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/run_folder.hpp"
@@ -25,6 +25,7 @@
 #include "snake_msgs/msg/ControllerStatePubSubTypes.h"
 #include "snake_msgs/msg/HalDiagnosticsPubSubTypes.h"
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
+#include "visualization_msgs/msg/MarkerArrayPubSubTypes.h"
 
 namespace snake_dc::launch {
 
@@ -64,6 +65,7 @@ struct LaunchSession::Parts {
   std::unique_ptr<Subscription<snake_msgs::msg::ControllerStatePubSubType>> controller_state;
   std::unique_ptr<Subscription<snake_msgs::msg::BodyStatePubSubType>> ground_truth;
   std::unique_ptr<Subscription<snake_msgs::msg::HalDiagnosticsPubSubType>> hal_diagnostics;
+  std::unique_ptr<Subscription<visualization_msgs::msg::MarkerArrayPubSubType>> obstacles;
 
   bool recorder_matched() const {
     return joint_states->matched() > 0 && joint_commands->matched() > 0 && controller_state->matched() > 0 &&
@@ -113,6 +115,9 @@ LaunchSession::LaunchSession(const ResolvedLaunch& launch, const LaunchOptions& 
   p.hal_diagnostics = std::make_unique<Subscription<snake_msgs::msg::HalDiagnosticsPubSubType>>(
       *p.participant, topic("hal_diagnostics"), QosProfile::sensor_data(),
       [&r](const auto& m, const auto&) { r.on_hal_diagnostics(m); });
+  p.obstacles = std::make_unique<Subscription<visualization_msgs::msg::MarkerArrayPubSubType>>(
+      *p.participant, topic("obstacles"), QosProfile::latched(),
+      [&r](const auto& m, const auto&) { r.on_obstacles(m); });
 }
 
 LaunchSession::~LaunchSession() = default;  // Parts goes in reverse: subscriptions first, nodes last
@@ -245,7 +250,6 @@ int LaunchSession::write_artifacts(int code, bool interrupted, double wall_s) {
       std::cerr << "snake_launch: run.mcap: " << name << " not recorded: " << why << std::endl;
   }
   summarize_controller(spec_, summary);
-  write_obstacles_csv(spec_, run_dir_ / "obstacles.csv");  // closed: the plot script reads it
   summary.name = spec_.name;
   summary.wall_time_s = wall_s;
   summary.interrupted = interrupted;

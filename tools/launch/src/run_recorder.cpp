@@ -14,6 +14,7 @@ namespace snake_dc::launch {
 namespace {
 
 const char* kModeNames[] = {"NC", "PDC", "NDC"};
+const char* kObstaclesHeader = "x,y,radius,sx,sy,yaw,z,sz\n";
 
 std::uint8_t known_mode(std::uint8_t mode) { return mode < 3 ? mode : 0; }
 
@@ -24,8 +25,12 @@ void open(std::ofstream& file, const std::filesystem::path& path) {
 
 }  // namespace
 
-RunRecorder::RunRecorder(const std::string& run_dir, double duration_s) : duration_s_(duration_s) {
+RunRecorder::RunRecorder(const std::string& run_dir, double duration_s)
+    : duration_s_(duration_s), obstacles_path_(std::filesystem::path(run_dir) / "obstacles.csv") {
   const std::filesystem::path dir(run_dir);
+  std::ofstream obstacles;
+  open(obstacles, obstacles_path_);
+  obstacles << kObstaclesHeader;  // no simulator, no field: the header alone
   open(joint_states_, dir / "joint_states.csv");
   open(joint_commands_, dir / "joint_commands.csv");
   open(controller_state_, dir / "controller_state.csv");
@@ -34,6 +39,25 @@ RunRecorder::RunRecorder(const std::string& run_dir, double duration_s) : durati
   ground_truth_ << std::setprecision(17);  // full precision: trajectories are compared across runs
   controller_state_ << "t,strategy,holding,plane,window,s_left,s_right,nominal,amplitude,rate,force,absition,mode\n";
   regions_ << "t,frame,plane,region,s_begin,s_end,deviation,friction_offset,absition,mode\n";
+}
+
+void RunRecorder::on_obstacles(const visualization_msgs::msg::MarkerArray& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_) return;
+  // The latest field replaces the file (a reset with a new seed publishes a new one).
+  std::ofstream obstacles;
+  open(obstacles, obstacles_path_);
+  obstacles << kObstaclesHeader;
+  for (const auto& marker : m.markers()) {
+    const auto& p = marker.pose().position();
+    const auto& q = marker.pose().orientation();
+    const double yaw = std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+    if (marker.type() == visualization_msgs::msg::Marker_Constants::CYLINDER)  // a peg: radius only
+      obstacles << p.x() << "," << p.y() << "," << marker.scale().x() / 2 << ",0,0," << yaw << ",0,0\n";
+    else  // a rock's box
+      obstacles << p.x() << "," << p.y() << ",0," << marker.scale().x() << "," << marker.scale().y() << "," << yaw << ","
+                << p.z() << "," << marker.scale().z() << "\n";
+  }
 }
 
 void RunRecorder::on_joint_states(const sensor_msgs::msg::JointState& m) {

@@ -70,10 +70,10 @@ struct CalibrationRun {
 /// the controller under `strategy`, which calibrates in its resting mode) and writes the offsets
 /// to `file`. Throws std::runtime_error when the run fails.
 CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const std::string& file,
-                                           control::Strategy strategy = control::Strategy::kNominal);
+                                           controller::Strategy strategy = controller::Strategy::kNominal);
 
 /// The controller overrides that make the trials of `strategy` load `file` (friction_calibration:=file).
-void use_calibration_file(ExperimentConfig& config, control::Strategy strategy, const std::string& file);
+void use_calibration_file(ExperimentConfig& config, controller::Strategy strategy, const std::string& file);
 
 /// Runs `trial` through snake_launch (`snake_launch` is its path) in namespace `ns`, writing the
 /// run into `output_dir`. The metrics come from the recorded ground truth. `record`: the run

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "snake_dc/control/types.hpp"
+#include "snake_dc/controller/types.hpp"
 #include "snake_dc/launch/launch_spec.hpp"
 
 namespace snake_dc::experiment {
@@ -47,7 +47,7 @@ struct OpenGroundCalibration {
 /// NC at 14 s, NDC at 19 s, NC at 32 s by hand). In-process trials only.
 struct StrategySwitch {
   double time = 0;  ///< s of sim time
-  control::Strategy strategy = control::Strategy::kNominal;
+  controller::Strategy strategy = controller::Strategy::kNominal;
 };
 
 struct ExperimentConfig {
@@ -58,7 +58,7 @@ struct ExperimentConfig {
   /// Experiment-wide parameter overrides per node name ("sim" -> {"world_file:=..."}).
   std::map<std::string, std::vector<std::string>> overrides;
   double duration = 120.0;  ///< s of sim time per trial
-  std::vector<control::Strategy> strategies;
+  std::vector<controller::Strategy> strategies;
   int poses = 5;
   std::uint64_t pose_seed = 1;   ///< pose k starts from seed pose_seed + k
   int trials = 4;                ///< per strategy and pose
@@ -70,7 +70,7 @@ struct ExperimentConfig {
   std::vector<StrategySwitch> schedule;  ///< switches after the trial's own strategy, increasing times
   /// Overrides per strategy, after the experiment's (the open-ground calibration file of the
   /// strategy's resting mode), per node name.
-  std::map<control::Strategy, std::map<std::string, std::vector<std::string>>> strategy_overrides;
+  std::map<controller::Strategy, std::map<std::string, std::vector<std::string>>> strategy_overrides;
 };
 
 /// Thrown for a bad experiment file: what() names the file, line, key and the expectation.
@@ -86,7 +86,7 @@ ExperimentConfig load_experiment_config(const std::string& path);
 /// One run of the plan.
 struct TrialSpec {
   int index = 0;  ///< position in the plan
-  control::Strategy strategy = control::Strategy::kNominal;
+  controller::Strategy strategy = controller::Strategy::kNominal;
   int pose = 0, trial = 0;
   std::uint64_t start_seed = 0, noise_seed = 0;
 };

@@ -12,7 +12,7 @@ namespace snake_dc::experiment {
 
 /// Per-strategy aggregate over its trials.
 struct StrategySummary {
-  control::Strategy strategy = control::Strategy::kNominal;
+  controller::Strategy strategy = controller::Strategy::kNominal;
   int trials = 0, failed = 0;
   double mean_velocity = 0, std_velocity = 0;  ///< over trials (sample std), m/s
   double mean_displacement = 0;                ///< m

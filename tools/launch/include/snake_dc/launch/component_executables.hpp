@@ -1,12 +1,12 @@
 #pragma once
-/// Where a launch finds the component executables: next to the running program (installed
-/// bin/), or in the build tree's component folders (tools/ beside sim/, hal/, components/).
+/// Where a launch finds the component executables: next to the running program, in bin/ of the
+/// install or of the build tree (both hold every program: snake_dc_add_program).
 
 #include <string>
 
 namespace snake_dc::launch {
 
-/// The path of executable `name` ("snake_sim"), or "" when it is in none of those places.
+/// The path of executable `name` ("snake_sim"), or "" when there is none beside the running program.
 std::string find_component_executable(const std::string& name);
 
 }  // namespace snake_dc::launch

@@ -1,6 +1,8 @@
 #pragma once
 /// What snake_launch records of a run, from the messages the components publish: the CSV files
-/// (joint_states, joint_commands, controller_state per window, regions, ground_truth), whose
+/// (joint_states, joint_commands, controller_state per window, regions, ground_truth, and
+/// obstacles: the simulator's latched field, one row per marker: x,y,radius (pegs),
+/// sx,sy,yaw,z,sz (rocks' boxes; yaw of the marker's orientation)), whose
 /// columns follow the messages (module_count joints, module_count + 1 links: the header is written
 /// with the first message), and the counts the run summary reports (mode switches, DC episodes,
 /// window-seconds per mode, path length). No DDS: snake_launch's subscriptions call it; thread
@@ -9,6 +11,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -20,6 +23,7 @@
 #include "snake_msgs/msg/ControllerState.h"
 #include "snake_msgs/msg/HalDiagnostics.h"
 #include "snake_msgs/msg/JointCommand.h"
+#include "visualization_msgs/msg/MarkerArray.h"
 
 namespace snake_dc::launch {
 
@@ -34,6 +38,8 @@ class RunRecorder {
   void on_controller_state(const snake_msgs::msg::ControllerState& m);
   void on_ground_truth(const snake_msgs::msg::BodyState& m);
   void on_hal_diagnostics(const snake_msgs::msg::HalDiagnostics& m);
+  /// Rewrites obstacles.csv from the field (the latest one received wins).
+  void on_obstacles(const visualization_msgs::msg::MarkerArray& m);
 
   /// A one-line status: sim time, displacement, the modes of the windows on the body.
   struct Progress {
@@ -50,6 +56,7 @@ class RunRecorder {
 
   mutable std::mutex mutex_;
   double duration_s_;
+  std::filesystem::path obstacles_path_;
   bool finished_ = false;
   std::ofstream joint_states_, joint_commands_, controller_state_, regions_, ground_truth_;
   bool joint_states_header_ = false, joint_commands_header_ = false, ground_truth_header_ = false;

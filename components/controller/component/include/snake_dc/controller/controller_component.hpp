@@ -1,0 +1,133 @@
+#pragma once
+/// Controller component: the directional-compliance control core on the robot's topics.
+///
+/// Topics (relative names, resolved in the node's namespace, default /snake):
+///   subscribes  joint_states      sensor_msgs/JointState (effort = SEA torque, N·m)
+///               gait              snake_msgs/GaitCommand (reliable, transient local)
+///               cmd_vel           geometry_msgs/Twist (best effort: any writer matches): teleop
+///                                 (control/teleop.hpp; docs/gaits.md), from the first one taken
+///               joy               sensor_msgs/Joy: the same through joy_file's mapping while
+///                                 its enable button is held
+///   publishes   joint_commands    snake_msgs/JointCommand, stamped with the joint state it answers
+///               controller_state  snake_msgs/ControllerState, every step
+///               /diagnostics      diagnostic_msgs/DiagnosticArray, 1 Hz: rejected joint states and
+///                                 cmd_vel, strategy, gait, teleop; WARN while holding
+/// The controller steps once per joint state (the HAL publishes one per module feedback), with
+/// the state's stamp as time, so a lockstep run is deterministic. External torque = -effort.
+/// Parameters: every field of controller::ControllerParams under the same dotted names
+///   (--print-parameters gives types, defaults and ranges):
+///   strategy, planar, module_count, window_slope, window_margin, centralised, control_period,
+///   absition_frame, region_count, absition_source, exit_rule, transition_rate (rad/s, 2.2089:
+///   the set points' speed while a gait change blends in);
+///   lateral.* and dorsal.* (one set per plane): amplitude, spatial_frequency, temporal_frequency,
+///   offset, phase, mass, damping, stiffness, amplitude_min, amplitude_max, threshold_lower,
+///   threshold_upper, threshold_scale, torque_deadband, zero_amplitude_threshold; and
+///   friction_calibration ("none" | "startup" | "file"), calibration_cycles (gait cycles, 3),
+///   calibration_file (YAML with lateral/dorsal offsets and optional per-region lists
+///   lateral_regions/dorsal_regions: read for "file", written after "startup" when set),
+///   state_timeout (s, 0.1, wall clock), max_stamp_step (s, 1: a joint state stamped earlier than
+///   the last step or further ahead is refused and counted; any jump is taken after activation
+///   or a hold); gait (a gait of gait_file by name, "": the plane parameters as given),
+///   gait_file ("gaits/sea_snake.yaml"); cmd_vel_timeout (s of gait time, 0.5: the deadman),
+///   teleop.max_linear (m/s), teleop.max_angular (rad/s), teleop.max_offset (rad),
+///   teleop.ramp_time (s), teleop.sidewind_gait, teleop.turn_gait, joy_file
+///   ("teleop/joy_logitech_dual_action.yaml"); use_sim_time (every node).
+///   Live (set_parameters while inactive or active, applied at once as a GaitCommand would be):
+///   strategy, gait and each plane's amplitude, spatial_frequency, temporal_frequency, offset, phase
+///   (each ends teleop, as a GaitCommand does);
+///   the others are read at configure (parameter_services.hpp).
+/// Lifecycle:
+///   configure   validate parameters (each violation names its parameter and range: FAILURE,
+///               stays unconfigured), build the core, create the endpoints.
+///   activate    command output on; the gait resumes from the current shape and phase; the
+///               first activation runs the friction calibration when asked.
+///   active      malformed joint states (wrong length, NaN, inf) are dropped and counted; no
+///               joint state for state_timeout -> holding is reported (the HAL holds the
+///               modules), and the controller resumes when states return. cmd_vel is taken only
+///               here; refused ones (NaN, beyond limits, no gait for the motion) are counted.
+///   deactivate  command output off: the HAL answers with its safe mode, the snake stops.
+/// Threads: the DDS listener thread steps the core on each joint state (under the component's
+/// mutex, publishing outside it); the watchdog (a RateLoop, every 10 ms of wall time) reports
+/// holding when joint states stop; the lifecycle worker runs the transitions.
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "snake_dc/controller/directional_compliance_controller.hpp"
+#include "snake_dc/controller/controller_settings.hpp"
+#include "snake_dc/controller/controller_setup.hpp"
+#include "snake_dc/controller/gait_library_file.hpp"
+#include "snake_dc/controller/joy_mapping_file.hpp"
+#include "snake_dc/runtime/lifecycle_node.hpp"
+
+namespace snake_dc::controller {
+
+class ControllerComponent : public runtime::LifecycleNode {
+ public:
+  explicit ControllerComponent(Options options);
+  ~ControllerComponent() override;
+
+  std::uint32_t rejected_joint_states() const { return rejected_.load(); }
+  bool holding() const { return holding_.load(); }
+  /// Joint states that arrived while not active (not stepped, not answered).
+  std::uint64_t ignored_joint_states() const { return ignored_.load(); }
+  /// cmd_vel messages refused (non-finite, beyond limits, a motion without a gait).
+  std::uint32_t rejected_cmd_vel() const { return rejected_cmd_vel_.load(); }
+
+ protected:
+  runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
+  runtime::CallbackReturn on_activate() override;
+  runtime::CallbackReturn on_deactivate() override;
+  void release() override;
+  std::string on_live_parameters(const std::map<std::string, runtime::ParameterValue>& changes) override;
+  void report_diagnostics(runtime::DiagnosticReport& report) const override;
+
+ private:
+  struct Endpoints;
+  void watchdog_tick();
+  /// Applies a gait (and strategy) after checking it whole; why not, or empty. Holds mutex_.
+  std::string apply_gait(std::optional<controller::Strategy> strategy, const controller::GaitParams& lateral,
+                         const controller::GaitParams& dorsal);
+  /// A cmd_vel (or a joystick's): checked and taken by the teleop (created on the first one), or
+  /// refused and counted.
+  void on_teleop_command(const controller::TeleopCommand& command);
+  /// Sets the teleop's gait for this step. Holds mutex_.
+  void drive_teleop(double gait_time);
+  /// Hands the gait back from teleop (a GaitCommand or a gait parameter); `by` is logged. Holds mutex_.
+  void end_teleop(const std::string& by);
+
+  mutable std::mutex mutex_;
+  std::unique_ptr<controller::DirectionalComplianceController> core_;
+  std::unique_ptr<Endpoints> endpoints_;
+  std::atomic<bool> holding_{false};
+  std::atomic<std::uint32_t> rejected_{0};
+  std::atomic<std::uint64_t> ignored_{0};
+  std::unique_ptr<runtime::RateLoop> watchdog_;  // state timeout, every 10 ms of wall time
+  std::atomic<double> last_state_wall_{0.0};
+  double state_timeout_ = 0.1;
+  double max_stamp_step_ = 1.0;
+  // Gait clock: state stamp minus the time spent inactive, so a re-activation resumes the phase.
+  double gait_offset_ = 0.0;
+  double last_gait_time_ = 0.0;
+  bool resync_ = true;
+  // Gaits and teleoperation.
+  controller::GaitLibrary gaits_;
+  std::string gait_name_;
+  controller::TeleopParams teleop_params_;
+  controller::JoyMapping joy_mapping_;
+  std::optional<controller::NamedGait> sidewind_gait_, turn_gait_;
+  std::unique_ptr<controller::Teleop> teleop_;  // from the first cmd_vel taken
+  bool started_teleop_ = false;
+  std::atomic<std::uint32_t> rejected_cmd_vel_{0};
+  // Friction calibration.
+  std::string calibration_file_;
+  controller::StartupCalibration calibration_;
+};
+
+}  // namespace snake_dc::controller

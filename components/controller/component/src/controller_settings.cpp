@@ -1,0 +1,187 @@
+#include "snake_dc/controller/controller_settings.hpp"
+
+namespace snake_dc::controller {
+
+using controller::PlaneParams;
+using runtime::ParameterTable;
+
+namespace {
+
+using Table = ParameterTable<ControllerSettings>;
+
+void add_plane(Table& t, const std::string& plane, PlaneParams controller::ControllerParams::*member) {
+  // `field` picks a member of the plane: [](auto& p) -> auto& { return p.mass; }.
+  auto add = [&](const std::string& key, auto field, const std::string& what) -> runtime::ParameterDescriptor& {
+    return t.add(
+        plane + "." + key, [ member, field ](auto& s) -> auto& { return field(s.core.*member); }, what);
+  };
+  // The gait: GaitCommand changes these live too (set_parameters or /snake/gait alike).
+  add(
+      "amplitude", [](auto& p) -> auto& { return p.gait.amplitude; }, "A0, nominal amplitude of new windows, rad")
+      .changes_live();
+  add(
+      "spatial_frequency", [](auto& p) -> auto& { return p.gait.spatial_frequency; }, "eta, rad per body length (> 0)")
+      .changes_live();
+  add(
+      "temporal_frequency", [](auto& p) -> auto& { return p.gait.temporal_frequency; }, "omega, rad/s")
+      .changes_live();
+  add(
+      "offset", [](auto& p) -> auto& { return p.gait.offset; }, "kappa, rad")
+      .changes_live();
+  add(
+      "phase", [](auto& p) -> auto& { return p.gait.phase; }, "phi, rad")
+      .changes_live();
+  add(
+      "mass", [](auto& p) -> auto& { return p.mass; }, "M of the amplitude admittance, N·m·s²/rad (> 0)");
+  add(
+      "damping", [](auto& p) -> auto& { return p.damping; }, "B, N·m·s/rad (> 0)");
+  add(
+      "stiffness", [](auto& p) -> auto& { return p.stiffness; }, "K, N·m/rad (> 0)");
+  add(
+      "torque_deadband", [](auto& p) -> auto& { return p.torque_deadband; }, "external torque deadband, N·m (>= 0)");
+  add(
+      "amplitude_min", [](auto& p) -> auto& { return p.amplitude_min; }, "window amplitude clamp, rad");
+  add(
+      "amplitude_max", [](auto& p) -> auto& { return p.amplitude_max; }, "window amplitude clamp, rad");
+  add(
+      "threshold_scale", [](auto& p) -> auto& { return p.threshold_scale; },
+      "DS thresholds = +-scale * |A0|, rad·s (> 0)");
+  add(
+      "zero_amplitude_threshold", [](auto& p) -> auto& { return p.zero_amplitude_threshold; },
+      "DS threshold when A0 = 0, rad·s (> 0)");
+  add(
+      "threshold_upper", [](auto& p) -> auto& { return p.threshold_upper; },
+      "explicit upper DS threshold, rad·s (.nan: derived)");
+  add(
+      "threshold_lower", [](auto& p) -> auto& { return p.threshold_lower; },
+      "explicit lower DS threshold, rad·s (.nan: derived)");
+}
+
+Table make_table() {
+  using namespace control;
+  Table t;
+  t.add_enum(
+       "strategy", [](auto& s) -> auto& { return s.core.strategy; }, "compliance strategy",
+       std::vector<Strategy>{Strategy::kNominal, Strategy::kPositive, Strategy::kNegative, Strategy::kDynamicalSystem,
+                             Strategy::kDynamicalSystemPdc})
+      .changes_live();
+  t.add(
+      "planar", [](auto& s) -> auto& { return s.core.planar; }, "only the lateral plane moves");
+  t.add(
+       "module_count", [](auto& s) -> auto& { return s.core.module_count; }, "modules, head to tail")
+      .range(2.0, 256.0);
+  t.add(
+      "window_slope", [](auto& s) -> auto& { return s.core.window_slope; },
+      "m, sigmoid slope of the windows, 1/body length");
+  t.add(
+      "window_margin", [](auto& s) -> auto& { return s.core.window_margin; },
+      "window life beyond head and tail, body lengths");
+  t.add(
+      "centralised", [](auto& s) -> auto& { return s.core.centralised; },
+      "one window spanning the whole body (the paper's Fig. 3) instead of travelling windows");
+  t.add(
+      "control_period", [](auto& s) -> auto& { return s.core.control_period; }, "nominal step, s");
+  t.add_enum(
+      "absition_frame", [](auto& s) -> auto& { return s.core.absition_frame; },
+      "absition and DS mode per travelling window or per body region",
+      std::vector<AbsitionFrame>{AbsitionFrame::kWindow, AbsitionFrame::kRegion});
+  t.add(
+       "region_count", [](auto& s) -> auto& { return s.core.region_count; },
+       "body regions of the region frame, head to tail")
+      .range(1.0, double(kMaxBodyRegions));
+  t.add_enum(
+      "absition_source", [](auto& s) -> auto& { return s.core.absition_source; },
+      "region absition of A_d (the paper) or of the amplitude the joints reached",
+      std::vector<AbsitionSource>{AbsitionSource::kDesired, AbsitionSource::kMeasured});
+  t.add_enum(
+      "exit_rule", [](auto& s) -> auto& { return s.core.exit_rule; },
+      "DS return to NC: absition at zero, back inside the thresholds, or threshold as nominal in eq. 7",
+      std::vector<ExitRule>{ExitRule::kZero, ExitRule::kThreshold, ExitRule::kSubstituted});
+  t.add(
+       "transition_rate", [](auto& s) -> auto& { return s.core.transition_rate; },
+       "largest set-point speed while a gait change blends in, rad/s (the SEA Snake's motor limit)")
+      .range(0.01, 100.0);
+  add_plane(t, "lateral", &ControllerParams::lateral);
+  add_plane(t, "dorsal", &ControllerParams::dorsal);
+  t.add(
+       "friction_calibration", [](auto& s) -> auto& { return s.friction_calibration; },
+       "friction offset: none, startup (measure on first activation) or file")
+      .one_of({"none", "startup", "file"});
+  t.add(
+       "calibration_cycles", [](auto& s) -> auto& { return s.calibration_cycles; }, "gait cycles measured at startup")
+      .range(0.5, 100.0);
+  t.add(
+      "calibration_file", [](auto& s) -> auto& { return s.calibration_file; },
+      "friction offsets YAML: read for 'file', written after 'startup' when set");
+  t.add(
+       "state_timeout", [](auto& s) -> auto& { return s.state_timeout; },
+       "no joint state this long -> holding, s (wall)")
+      .range(0.001, 60.0);
+  t.add(
+       "gait", [](auto& s) -> auto& { return s.gait; },
+       "a gait of gait_file by name; '' runs the lateral.* and dorsal.* parameters as given")
+      .changes_live();
+  t.add(
+      "gait_file", [](auto& s) -> auto& { return s.gait_file; }, "gait library YAML (config/gaits/*.yaml)");
+  t.add(
+       "cmd_vel_timeout", [](auto& s) -> auto& { return s.teleop.timeout; },
+       "no cmd_vel this long: the gait slows to a stop and the body straightens, s (gait clock)")
+      .range(0.01, 60.0);
+  t.add(
+       "teleop.max_linear", [](auto& s) -> auto& { return s.teleop.max_linear; },
+       "cmd_vel linear.x / linear.y that runs the gait at its full temporal frequency, m/s (beyond: refused)")
+      .range(1e-4, 10.0);
+  t.add(
+       "teleop.max_angular", [](auto& s) -> auto& { return s.teleop.max_angular; },
+       "cmd_vel angular.z of the full steering offset or turn-in-place speed, rad/s (beyond: refused)")
+      .range(1e-4, 10.0);
+  t.add(
+       "teleop.max_offset", [](auto& s) -> auto& { return s.teleop.max_offset; },
+       "lateral steering offset at full angular.z, rad")
+      .range(0.0, 1.0);
+  t.add(
+       "teleop.ramp_time", [](auto& s) -> auto& { return s.teleop.ramp_time; },
+       "time from a standstill to full speed and back, s")
+      .range(0.01, 60.0);
+  t.add(
+      "teleop.sidewind_gait", [](auto& s) -> auto& { return s.sidewind_gait; },
+      "the gait cmd_vel linear.y runs (needs planar: false)");
+  t.add(
+      "teleop.turn_gait", [](auto& s) -> auto& { return s.turn_gait; },
+      "the gait cmd_vel angular.z runs at linear.x = 0 (needs planar: false)");
+  t.add(
+      "joy_file", [](auto& s) -> auto& { return s.joy_file; },
+      "joystick mapping YAML for joy (config/teleop/joy_*.yaml): axes -> cmd_vel, the enable button");
+  t.add(
+       "max_stamp_step", [](auto& s) -> auto& { return s.max_stamp_step; },
+       "largest forward jump of joint-state stamps taken while stepping, s")
+      .range(0.001, 3600.0);
+  return t;
+}
+
+}  // namespace
+
+ControllerSettings controller_defaults() {
+  ControllerSettings s;
+  s.core.dorsal.gait.amplitude = 0.0;
+  return s;
+}
+
+const ParameterTable<ControllerSettings>& controller_parameter_table() {
+  static const Table table = make_table();
+  return table;
+}
+
+runtime::ParameterDeclarations declare_controller_parameters() {
+  return controller_parameter_table().declarations(controller_defaults());
+}
+
+ControllerSettings controller_settings_from(const runtime::Parameters& p) {
+  return controller_parameter_table().read(p, controller_defaults());
+}
+
+controller::ControllerParams controller_params_from(const runtime::Parameters& p) {
+  return controller_settings_from(p).core;
+}
+
+}  // namespace snake_dc::controller
