@@ -28,14 +28,14 @@ function(snake_dc_add_test name)
 endfunction()
 
 snake_dc_add_test(test_controller_core
-  SOURCES control/test_activation_windows.cpp control/test_shape_admittance.cpp
-          control/test_controller.cpp control/test_controller_params.cpp
-          control/test_body_regions.cpp control/test_joint_state_step.cpp control/test_gait_transitions.cpp
-          control/test_teleop.cpp
+  SOURCES controller/test_activation_windows.cpp controller/test_shape_admittance.cpp
+          controller/test_controller.cpp controller/test_controller_params.cpp
+          controller/test_body_regions.cpp controller/test_joint_state_step.cpp controller/test_gait_transitions.cpp
+          controller/test_teleop.cpp
   LIBS snake_dc::controller_core LABELS core)
 # Own executable: it replaces the global operator new.
 snake_dc_add_test(test_controller_step_allocation
-  SOURCES control/test_step_allocation.cpp LIBS snake_dc::controller_core LABELS core)
+  SOURCES controller/test_step_allocation.cpp LIBS snake_dc::controller_core LABELS core)
 
 snake_dc_add_test(test_yaml SOURCES common/yaml/test_yaml_reader.cpp LIBS snake_dc::yaml LABELS common)
 
@@ -102,7 +102,7 @@ if(SNAKE_DC_BUILD_SIM)
   add_dependencies(test_faults snake_launch snake_sim snake_hal snake_controller)
   snake_dc_add_test(test_launch SOURCES launch/test_launch_spec.cpp launch/test_run_summary.cpp
     launch/test_run_recorder.cpp launch/test_node_supervisor.cpp launch/test_node_state_monitor.cpp
-    LIBS snake_dc::launch snake_dc_test_probe nlohmann_json::nlohmann_json LABELS launch)
+    LIBS snake_dc::launch snake_dc::sim snake_dc_test_probe nlohmann_json::nlohmann_json LABELS launch)
   add_dependencies(test_launch snake_sim snake_hal snake_controller lifecycle_probe)
 endif()
 

@@ -41,8 +41,7 @@ bool names(const std::string& comment, const std::string& parameter) {
 
 TEST(ComponentHeaders, FollowTheTemplateAndNameEveryDeclaredParameter) {
   const std::vector<std::pair<std::string, std::string>> components = {
-      {"snake_controller",
-       "components/controller/component/include/snake_dc/controller/controller_component.hpp"},
+      {"snake_controller", "components/controller/component/include/snake_dc/controller/controller_component.hpp"},
       {"snake_hal", "hal/component/include/snake_dc/hal/hal_component.hpp"},
       {"snake_sim", "sim/component/include/snake_dc/sim/simulator_component.hpp"},
       {"snake_foxglove_bridge",

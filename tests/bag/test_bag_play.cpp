@@ -48,8 +48,8 @@ TEST(BagPlay, ReplayRecordedAgainGivesTheSameSamplesAtTheRecordedTimes) {
   {
     launch::BagRecorder recorder(replay, {ns + "/joint_states", ns + "/note", "/clock"});
     std::string out;
-    ASSERT_EQ(run_command({built("snakectl"), "bag", "play", original, "--rate", "4", "--clock", "--delay", "2"},
-                          out, std::chrono::milliseconds(30000)),
+    ASSERT_EQ(run_command({built("snakectl"), "bag", "play", original, "--rate", "4", "--clock", "--delay", "2"}, out,
+                          std::chrono::milliseconds(30000)),
               0)
         << out;
     EXPECT_NE(out.find("playing " + ns + "/joint_states [sensor_msgs/msg/JointState]"), std::string::npos) << out;

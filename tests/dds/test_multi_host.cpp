@@ -15,8 +15,7 @@ namespace {
 
 /// Module feedback of a simulator in host a, as snakectl in host b sees it (exit code, output).
 std::pair<int, std::string> feedback_across(const TwoHosts& hosts, bool profile, const std::string& ns) {
-  ChildProcess sim(
-      TwoHosts::in(hosts.a, profile, {built("snake_sim"), "--namespace", ns, "--autostart"}));
+  ChildProcess sim(TwoHosts::in(hosts.a, profile, {built("snake_sim"), "--namespace", ns, "--autostart"}));
   EXPECT_TRUE(sim.started());
   std::string output;
   const int code = run_command(

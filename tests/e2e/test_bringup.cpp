@@ -44,8 +44,8 @@ TEST(Bringup, PegArrayRunThroughRealProcesses) {
   const fs::path out = fs::path(::testing::TempDir()) / ("e2e_" + std::to_string(::getpid()));
   fs::remove_all(out);
   std::string log;
-  const int code = run_command({built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration",
-                                "10", "--output", out.string(), "--namespace", "/" + fresh("e2e")},
+  const int code = run_command({built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "10",
+                                "--output", out.string(), "--namespace", "/" + fresh("e2e")},
                                log, std::chrono::milliseconds(240000));
   ASSERT_EQ(code, 0) << log;
   for (const char* n : {"sim", "hal", "controller"})

@@ -10,7 +10,8 @@ using snake_dc::test::built;
 using snake_dc::test::run_command;
 
 namespace {
-const std::vector<std::string> kExecutables = {"snake_controller", "snake_hal", "snake_foxglove_bridge", "snake_sim", "snakectl", "snake_launch", "snake_experiment", "sim_rtf"};
+const std::vector<std::string> kExecutables = {"snake_controller", "snake_hal",    "snake_foxglove_bridge", "snake_sim",
+                                               "snakectl",         "snake_launch", "snake_experiment",      "sim_rtf"};
 }  // namespace
 
 TEST(CommandLines, EveryExecutableAnswersHelp) {

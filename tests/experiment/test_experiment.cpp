@@ -73,9 +73,9 @@ TEST(ExperimentConfig, TheFig3ProtocolSwitchesStrategiesAtTheCaptionsTimes) {
   const auto c = load_experiment_config(source("config/experiments/fig3_amplitude.yaml"));
   ASSERT_EQ(c.schedule.size(), 4u);
   const std::pair<double, controller::Strategy> expected[] = {{5.0, controller::Strategy::kPositive},
-                                                           {14.0, controller::Strategy::kNominal},
-                                                           {19.0, controller::Strategy::kNegative},
-                                                           {32.0, controller::Strategy::kNominal}};
+                                                              {14.0, controller::Strategy::kNominal},
+                                                              {19.0, controller::Strategy::kNegative},
+                                                              {32.0, controller::Strategy::kNominal}};
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(c.schedule[i].time, expected[i].first);
     EXPECT_EQ(c.schedule[i].strategy, expected[i].second);

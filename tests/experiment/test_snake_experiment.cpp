@@ -165,8 +165,8 @@ TEST(SnakeExperiment, WritesOneRowPerTrialTheSummaryAndTheFigure) {
   const std::string out = (fs::temp_directory_path() / fresh("experiment_cli")).string();
   std::string output;
   const int code =
-      run_command({built("snake_experiment"), source("config/experiments/peg_array.yaml"), "--duration", "1",
-                   "--poses", "2", "--trials", "1", "--strategies", "nc,pdc", "--output", out, "--jobs", "2"},
+      run_command({built("snake_experiment"), source("config/experiments/peg_array.yaml"), "--duration", "1", "--poses",
+                   "2", "--trials", "1", "--strategies", "nc,pdc", "--output", out, "--jobs", "2"},
                   output, std::chrono::seconds(120));
   ASSERT_EQ(code, 0) << output;
   ASSERT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
@@ -191,10 +191,10 @@ TEST(SnakeExperiment, WritesOneRowPerTrialTheSummaryAndTheFigure) {
   EXPECT_TRUE(fs::exists(dir / "fig6.png")) << output;
   EXPECT_NE(output.find("strategy  trials v mean[cm/s]"), std::string::npos) << output;
 
-  EXPECT_EQ(run_command(
-                {built("snake_experiment"), source("config/experiments/peg_array.yaml"), "--strategies", "fast"},
-                output),
-            2);
+  EXPECT_EQ(
+      run_command({built("snake_experiment"), source("config/experiments/peg_array.yaml"), "--strategies", "fast"},
+                  output),
+      2);
   EXPECT_NE(output.find("snake_experiment: --strategies: expected nc, pdc, ndc, ds or ds_pdc, got 'fast'"),
             std::string::npos);
 }

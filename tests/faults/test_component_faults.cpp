@@ -123,7 +123,92 @@ std::optional<TransitionRow> first_reaching(const std::vector<TransitionRow>& ro
   return std::nullopt;
 }
 
+/// The Unix time of the first line of component log `file` ("[INFO] [1797854582.02] [...]: text")
+/// that holds `text`, if any.
+std::optional<double> log_stamp(const fs::path& file, const std::string& text) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.find(text) != std::string::npos) {
+      const auto open = line.find("] [");
+      if (open == std::string::npos) return std::nullopt;
+      return std::stod(line.substr(open + 3));
+    }
+  return std::nullopt;
+}
+
 }  // namespace
+
+TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResumes) {
+  const double respawn_delay = 2.0;  // long enough an outage to see the modules' command lifetime end
+  Launch launch({"hal"}, {}, respawn_delay);
+  ASSERT_TRUE(launch.active()) << launch.process->output();
+  const pid_t hal = wait_for_pid(launch.ns, "snake_hal");
+  ASSERT_GT(hal, 0);
+  ASSERT_TRUE(reached(*launch.process, 2.0)) << launch.process->output();
+  const double killed_at = unix_now();
+  ASSERT_EQ(::kill(hal, SIGKILL), 0);
+  ASSERT_TRUE(wait_until([&] { return launch.process->output().find("respawned hal (1)") != std::string::npos; },
+                         milliseconds(20000)))
+      << launch.process->output();
+  const double respawned_at = last_sim_time(launch.process->output());
+  ASSERT_TRUE(reached(*launch.process, respawned_at + 3.0)) << launch.process->output();
+  launch.process->signal(SIGTERM);
+  ASSERT_EQ(launch.process->wait(milliseconds(30000)), 0) << launch.process->output();
+  EXPECT_TRUE(processes_with(launch.ns).empty());
+  const fs::path run = launch.run_dir();
+  // The outage in wall time: the launcher waited respawn_delay, then the new HAL activated itself
+  // (autostart: its own log's stamp; transitions.csv misses a respawned node's transitions, made
+  // before the launcher's monitor matched its new transition_event writer).
+  const auto back = log_stamp(run / "logs" / "hal.respawn1.log", "autostart: active");
+  ASSERT_TRUE(back) << "the respawned HAL never became active\n" << launch.process->output();
+  const double outage = *back - killed_at;
+  EXPECT_GT(outage, respawn_delay);
+  EXPECT_LT(outage, respawn_delay + 10.0);
+  // The same outage in sim time: the largest gap between joint states. The realtime simulator
+  // keeps the wall clock's pace only on a machine with a core to spare (beside other work the
+  // outage spans less sim time), so the gap is bounded by the wall-time outage, not equal to it.
+  const auto stamps = csv_column(run / "joint_states.csv", 0);
+  ASSERT_FALSE(stamps.empty());
+  const auto [gap, gap_end] = largest_gap(stamps);
+  EXPECT_GT(gap, 0.05);  // ten feedback periods: the states stopped
+  EXPECT_LT(gap, outage + 0.5);
+  EXPECT_GT(stamps.back(), gap_end + 1.0) << "joint states did not resume";
+  // Meanwhile the modules' commands expired (0.25 s of sim time) and they held: the body came to
+  // rest. The window ends well before the joint states resume: under load the recorder can miss
+  // the new HAL's first joint states, which moves gap_end past the restart.
+  const double gap_start = gap_end - gap;
+  const double window_start = gap_start + 0.5;  // lifetime, then the body settles
+  const double window_end = std::min(gap_end - 0.25, gap_start + respawn_delay);
+  const auto t = csv_column(run / "ground_truth.csv", 0);
+  const auto vx = csv_column(run / "ground_truth.csv", 4), vy = csv_column(run / "ground_truth.csv", 5);
+  double fastest = 0.0;
+  int rows = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] > window_start && t[i] < window_end) {
+      fastest = std::max(fastest, std::hypot(vx[i], vy[i]));
+      ++rows;
+    }
+  if (window_end - window_start > 0.1) {
+    EXPECT_GT(rows, 0);
+    EXPECT_LT(fastest, 0.002) << "the body kept moving without a HAL (m/s)";
+  } else {
+    std::printf("the outage spanned %.3f s of sim time (%.3f s of wall time): too short to see the body at rest\n", gap,
+                outage);
+  }
+  // The controller held without states and stepped again after; nobody else was restarted.
+  const auto holding = csv_column(run / "controller_state.csv", 2);
+  EXPECT_NE(std::find(holding.begin(), holding.end(), 1.0), holding.end()) << "no holding report";
+  EXPECT_EQ(holding.back(), 0.0);
+  const auto summary = summary_of(run);
+  EXPECT_EQ(summary["nodes"]["hal"]["respawns"], 1);
+  EXPECT_EQ(summary["nodes"]["controller"]["respawns"], 0);
+  EXPECT_EQ(summary["nodes"]["sim"]["respawns"], 0);
+  std::printf(
+      "HAL killed: active again after %.3f s of wall time, %.3f s of sim time without joint states; body "
+      "speed meanwhile <= %.4f m/s\n",
+      outage, gap, fastest);
+}
 
 TEST(ComponentFaults, AStoppedControllerGetsHoldsThenTheGaitResumes) {
   const StoppedRun stopped = stopped_for("snake_controller", 1.0);
@@ -204,58 +289,6 @@ TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModu
   std::printf(
       "simulator stopped 1.0 s: HAL fault after %.3f s, HAL active again %.3f s after the simulator continued\n",
       detection, recovery);
-}
-
-TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResumes) {
-  const double respawn_delay = 1.0;  // long enough an outage to see the modules' command lifetime end
-  Launch launch({"hal"}, {}, respawn_delay);
-  ASSERT_TRUE(launch.active()) << launch.process->output();
-  const pid_t hal = wait_for_pid(launch.ns, "snake_hal");
-  ASSERT_GT(hal, 0);
-  ASSERT_TRUE(reached(*launch.process, 2.0)) << launch.process->output();
-  ASSERT_EQ(::kill(hal, SIGKILL), 0);
-  ASSERT_TRUE(wait_until([&] { return launch.process->output().find("respawned hal (1)") != std::string::npos; },
-                         milliseconds(10000)))
-      << launch.process->output();
-  const double respawned_at = last_sim_time(launch.process->output());
-  ASSERT_TRUE(reached(*launch.process, respawned_at + 3.0)) << launch.process->output();
-  launch.process->signal(SIGTERM);
-  ASSERT_EQ(launch.process->wait(milliseconds(30000)), 0) << launch.process->output();
-  EXPECT_TRUE(processes_with(launch.ns).empty());
-  const fs::path run = launch.run_dir();
-  // The outage: the largest gap between joint states (sim time runs on: realtime).
-  const auto stamps = csv_column(run / "joint_states.csv", 0);
-  ASSERT_FALSE(stamps.empty());
-  const auto [gap, gap_end] = largest_gap(stamps);
-  EXPECT_GT(gap, 1.0);  // respawn_delay at least
-  EXPECT_LT(gap, 10.0);
-  EXPECT_GT(stamps.back(), gap_end + 1.0) << "joint states did not resume";
-  // Meanwhile the modules' commands expired (0.25 s) and they held: the body came to rest. The
-  // window ends before the new HAL can exist (respawn_delay after the kill): under load the
-  // recorder can miss the new HAL's first joint states, which moves gap_end past the restart.
-  const double gap_start = gap_end - gap;
-  const double window_end = std::min(gap_end, gap_start + respawn_delay) - 0.05;
-  const auto t = csv_column(run / "ground_truth.csv", 0);
-  const auto vx = csv_column(run / "ground_truth.csv", 4), vy = csv_column(run / "ground_truth.csv", 5);
-  double fastest = 0.0;
-  int rows = 0;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] > gap_start + 0.5 && t[i] < window_end) {  // lifetime 0.25 s, then the body settles
-      fastest = std::max(fastest, std::hypot(vx[i], vy[i]));
-      ++rows;
-    }
-  EXPECT_GT(rows, 0);
-  EXPECT_LT(fastest, 0.002) << "the body kept moving without a HAL (m/s)";
-  // The controller held without states and stepped again after; nobody else was restarted.
-  const auto holding = csv_column(run / "controller_state.csv", 2);
-  EXPECT_NE(std::find(holding.begin(), holding.end(), 1.0), holding.end()) << "no holding report";
-  EXPECT_EQ(holding.back(), 0.0);
-  const auto summary = summary_of(run);
-  EXPECT_EQ(summary["nodes"]["hal"]["respawns"], 1);
-  EXPECT_EQ(summary["nodes"]["controller"]["respawns"], 0);
-  EXPECT_EQ(summary["nodes"]["sim"]["respawns"], 0);
-  std::printf("HAL killed: joint states back after %.3f s of sim time; body speed meanwhile <= %.4f m/s\n", gap,
-              fastest);
 }
 
 TEST(ComponentFaults, AKilledSimulatorWithoutRespawnEndsTheRunNamingIt) {

@@ -63,8 +63,8 @@ LinkRun run_across(const TwoHosts& hosts, bool impaired) {
           host, {kIptables, "-A", "OUTPUT", "-o", veth, "-p", "udp", "-j", "NFQUEUE", "--queue-num", "1"}));
       impairers.push_back(std::make_unique<ChildProcess>(
           TwoHosts::in(host, false,
-                       {built("link_impairment"), "--queue", "1", "--loss", "0.10", "--delay", "0.020",
-                        "--jitter", "0.010", "--corrupt", "0.01", "--seed", std::to_string(seed++)})));
+                       {built("link_impairment"), "--queue", "1", "--loss", "0.10", "--delay", "0.020", "--jitter",
+                        "0.010", "--corrupt", "0.01", "--seed", std::to_string(seed++)})));
       EXPECT_TRUE(
           wait_until([&] { return impairers.back()->output().find("ready") != std::string::npos; }, milliseconds(5000)))
           << impairers.back()->output();
@@ -72,8 +72,8 @@ LinkRun run_across(const TwoHosts& hosts, bool impaired) {
   }
   const std::string p = source("config/params/");
   ChildProcess controller(TwoHosts::in(hosts.a, true,
-                                       {built("snake_controller"), "--namespace", ns, "--name",
-                                        "controller", "--params-file", p + "controller.yaml", "--autostart"}));
+                                       {built("snake_controller"), "--namespace", ns, "--name", "controller",
+                                        "--params-file", p + "controller.yaml", "--autostart"}));
   const fs::path file = fs::path(::testing::TempDir()) / (fresh("network_faults_launch") + ".yaml");
   const fs::path out = fs::path(::testing::TempDir()) / fresh("network_faults_runs");
   std::ofstream(file) << "launch:\n  name: network_faults\n  namespace: " << ns << "\n  duration: " << kDuration
@@ -81,8 +81,7 @@ LinkRun run_across(const TwoHosts& hosts, bool impaired) {
                       << "    - {name: sim, executable: snake_sim, params: [" << p << "sim_realtime.yaml, " << p
                       << "sim_sea_snake_actuator.yaml]}\n"
                       << "    - {name: hal, executable: snake_hal, params: [" << p << "hal.yaml]}\n";
-  ChildProcess launch(
-      TwoHosts::in(hosts.b, true, {built("snake_launch"), file.string(), "--output", out.string()}));
+  ChildProcess launch(TwoHosts::in(hosts.b, true, {built("snake_launch"), file.string(), "--output", out.string()}));
   const int code = launch.wait(milliseconds(static_cast<int>(kDuration * 1000) + 90000));
   result.launch_output = launch.output();
   EXPECT_EQ(code, 0) << result.launch_output;

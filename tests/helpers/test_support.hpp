@@ -67,7 +67,9 @@ inline bool wait_until(const std::function<bool()>& condition,
 }
 
 /// Path of the executable `program` built by this project (in the build tree's bin/).
-inline std::string built(const std::string& program) { return std::string(SNAKE_DC_TEST_BINARY_DIR) + "/bin/" + program; }
+inline std::string built(const std::string& program) {
+  return std::string(SNAKE_DC_TEST_BINARY_DIR) + "/bin/" + program;
+}
 /// Path of a file in the source tree.
 inline std::string source(const std::string& relative) {
   return std::string(SNAKE_DC_TEST_SOURCE_DIR) + "/" + relative;

@@ -238,8 +238,7 @@ TEST_F(Roundtrip, ModuleBusAndGroundTruth) {
 TEST(CrossProcess, JointStateEchoedByAnotherProcess) {
   const std::string in = "/" + unique("echo_in");
   const std::string out = "/" + unique("echo_out");
-  snake_dc::test::ChildProcess peer(
-      {snake_dc::test::built("dds_echo_peer"), topic_to_dds(in), topic_to_dds(out)});
+  snake_dc::test::ChildProcess peer({snake_dc::test::built("dds_echo_peer"), topic_to_dds(in), topic_to_dds(out)});
   ASSERT_TRUE(peer.started());
   DdsParticipant participant(unique("echo_client"));
   std::mutex m;

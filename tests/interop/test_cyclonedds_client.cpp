@@ -67,8 +67,8 @@ char* c_string(const std::string& s) { return dds_string_dup(s.c_str()); }
 class CycloneddsClient : public ::testing::Test {
  protected:
   void SetUp() override {
-    controller_ = std::make_unique<ChildProcess>(std::vector<std::string>{
-        built("snake_controller"), "--namespace", ns_, "-p", "friction_calibration:=none"});
+    controller_ = std::make_unique<ChildProcess>(
+        std::vector<std::string>{built("snake_controller"), "--namespace", ns_, "-p", "friction_calibration:=none"});
     ASSERT_TRUE(controller_->started());
   }
   void TearDown() override {

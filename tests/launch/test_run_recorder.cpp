@@ -1,5 +1,6 @@
 // The run recorder against hand-made messages: columns follow the message sizes, mode switches
-// and DC episodes counted in the frame that keeps the modes, nothing after the run's end.
+// and DC episodes counted in the frame that keeps the modes, nothing after the run's end; the
+// obstacle field against the simulator's own markers of it.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -10,6 +11,8 @@
 
 #include "../helpers/test_support.hpp"
 #include "snake_dc/launch/run_recorder.hpp"
+#include "snake_dc/sim/scene_messages.hpp"
+#include "snake_dc/sim/world_config.hpp"
 
 using snake_dc::launch::RunRecorder;
 using snake_dc::launch::RunSummary;
@@ -154,4 +157,50 @@ TEST(RunRecorder, PathDisplacementAndTheEndOfTheRun) {
   EXPECT_DOUBLE_EQ(s.sim_time_s, 2.0);  // capped at the duration
   EXPECT_EQ(s.ground_truth_samples, 3u);
   EXPECT_EQ(s.rejected.size(), 1u);  // no HAL diagnostics arrived
+}
+
+namespace {
+
+std::vector<std::vector<double>> csv_rows(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::vector<double> row;
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+// obstacles.csv comes from the simulator's /snake/obstacles; checked against the field the world
+// file and seed make (place_obstacles), which is what the simulator builds its markers from.
+TEST(RunRecorder, ObstaclesAreTheLatestFieldReceivedOneRowPerMarker) {
+  const fs::path dir = fresh_dir("obstacles");
+  RunRecorder recorder(dir.string(), 0.0);
+  EXPECT_EQ(first_line(dir / "obstacles.csv"), "x,y,radius,sx,sy,yaw,z,sz");  // before any field
+  EXPECT_TRUE(csv_rows(dir / "obstacles.csv").empty());
+  for (const char* name : {"peg_array.yaml", "rock_pile.yaml"}) {  // the second replaces the first
+    const auto world = snake_dc::sim::load_world_config(snake_dc::test::source(std::string("config/worlds/") + name));
+    const auto field = snake_dc::sim::place_obstacles(world);
+    ASSERT_FALSE(field.empty()) << name;
+    recorder.on_obstacles(snake_dc::sim::obstacle_markers(field, world));
+    const auto rows = csv_rows(dir / "obstacles.csv");
+    ASSERT_EQ(rows.size(), field.size()) << name;
+    const bool pegs = world.terrain == snake_dc::sim::Terrain::kPegArray;
+    for (std::size_t i = 0; i < field.size(); ++i) {
+      const auto& o = field[i];
+      // x, y, radius, sx, sy, yaw, z, sz (6 significant digits); pegs: radius only, rocks: their box.
+      const std::vector<double> expected = pegs ? std::vector<double>{o.x, o.y, o.radius, 0, 0, 0, 0, 0}
+                                                : std::vector<double>{o.x, o.y, 0, o.sx, o.sy, o.yaw, o.z, o.sz};
+      ASSERT_EQ(rows[i].size(), expected.size());
+      for (std::size_t c = 0; c < expected.size(); ++c)
+        EXPECT_NEAR(rows[i][c], expected[c], 1e-5 * std::max(1.0, std::abs(expected[c])))
+            << name << " row " << i << " column " << c;
+    }
+  }
 }

@@ -12,8 +12,8 @@
 #include <optional>
 #include <sstream>
 
-#include "snake_dc/controller/joint_state_step.hpp"
 #include "snake_dc/controller/controller_component.hpp"
+#include "snake_dc/controller/joint_state_step.hpp"
 #include "snake_dc/hal/hal_component.hpp"
 #include "snake_dc/runtime/child_process.hpp"
 #include "snake_dc/runtime/parameters.hpp"
@@ -92,7 +92,7 @@ class WindowStatistics {
   static constexpr std::size_t kSlots = 64;  // more than ever alive at once
   // Slots start with an id no window has (id 0 is the first window born).
   static constexpr std::pair<std::uint32_t, controller::ComplianceMode> kEmpty{UINT32_MAX,
-                                                                            controller::ComplianceMode::kNominal};
+                                                                               controller::ComplianceMode::kNominal};
   std::array<std::array<std::pair<std::uint32_t, controller::ComplianceMode>, kSlots>, 2> last_ = [] {
     std::array<std::array<std::pair<std::uint32_t, controller::ComplianceMode>, kSlots>, 2> slots{};
     for (auto& plane : slots) plane.fill(kEmpty);
@@ -206,8 +206,8 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
       const double time = runtime::to_seconds(runtime::from_ns(states.stamp_ns));
       while (next_switch < config.schedule.size() && time + 1e-9 >= config.schedule[next_switch].time)
         core.set_strategy(config.schedule[next_switch++].strategy);
-      if (controller::step_from_joint_state(core, calibration, time, states.position.data(), states.effort.data(), angles,
-                                         torques)
+      if (controller::step_from_joint_state(core, calibration, time, states.position.data(), states.effort.data(),
+                                            angles, torques)
               .status != controller::StepStatus::kOk)
         throw std::runtime_error("the controller refused the joint state at t = " + std::to_string(time));
       for (Eigen::Index i = 0; i < n; ++i) setpoints[static_cast<std::size_t>(i)] = core.setpoints()[i];
@@ -270,12 +270,13 @@ CalibrationRun run_open_ground_calibration(const ExperimentConfig& config, const
                   config.calibration.drift;
   CalibrationRun out;
   out.file = file;
-  out.run = run_closed_loop(
-      open, spec, {}, last, [&](const controller::DirectionalComplianceController& core, const WindowStatistics& stats) {
-        controller::write_friction_offsets(file, core,
-                                           "snake_experiment's open-ground calibration on " + config.calibration.world);
-        for (std::size_t p = 0; p < 2; ++p) out.region_drift[p] = stats.region_peak(p);
-      });
+  out.run =
+      run_closed_loop(open, spec, {}, last,
+                      [&](const controller::DirectionalComplianceController& core, const WindowStatistics& stats) {
+                        controller::write_friction_offsets(
+                            file, core, "snake_experiment's open-ground calibration on " + config.calibration.world);
+                        for (std::size_t p = 0; p < 2; ++p) out.region_drift[p] = stats.region_peak(p);
+                      });
   if (!out.run.error.empty())
     throw std::runtime_error("open-ground calibration on " + config.calibration.world + ": " + out.run.error);
   return out;

@@ -142,8 +142,8 @@ std::map<std::string, std::vector<std::string>> trial_overrides(const Experiment
   sim.push_back("torque_noise:=" + number(config.perturbation.torque_noise));
   sim.push_back("ground_truth_period:=" + number(config.sample_period));
   sim.push_back("mode:=lockstep");
-  out[config.launch.node_running("snake_controller")->name].push_back("strategy:=" +
-                                                                      std::string(controller::to_string(trial.strategy)));
+  out[config.launch.node_running("snake_controller")->name].push_back(
+      "strategy:=" + std::string(controller::to_string(trial.strategy)));
   return out;
 }
 

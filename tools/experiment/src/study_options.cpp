@@ -21,7 +21,8 @@ void add_study_options(CLI::App& app, StudyOptions& o) {
       ->check(CLI::PositiveNumber);
   app.add_option("--poses", o.poses, "Initial poses (default: the file's)")->check(CLI::PositiveNumber);
   app.add_option("--trials", o.trials, "Trials per pose (default: the file's)")->check(CLI::PositiveNumber);
-  app.add_option("--strategies", o.strategies, "Comma-separated strategies: " + std::string(controller::strategy_names()));
+  app.add_option("--strategies", o.strategies,
+                 "Comma-separated strategies: " + std::string(controller::strategy_names()));
   app.add_option("--pose-seed", o.pose_seed, "Seed of the initial poses (default: the file's)")
       ->check(CLI::PositiveNumber);
   app.add_option("--trial-seed", o.trial_seed, "Seed of the perturbations (default: the file's)")

@@ -55,8 +55,8 @@ void RunRecorder::on_obstacles(const visualization_msgs::msg::MarkerArray& m) {
     if (marker.type() == visualization_msgs::msg::Marker_Constants::CYLINDER)  // a peg: radius only
       obstacles << p.x() << "," << p.y() << "," << marker.scale().x() / 2 << ",0,0," << yaw << ",0,0\n";
     else  // a rock's box
-      obstacles << p.x() << "," << p.y() << ",0," << marker.scale().x() << "," << marker.scale().y() << "," << yaw << ","
-                << p.z() << "," << marker.scale().z() << "\n";
+      obstacles << p.x() << "," << p.y() << ",0," << marker.scale().x() << "," << marker.scale().y() << "," << yaw
+                << "," << p.z() << "," << marker.scale().z() << "\n";
   }
 }
 

@@ -27,7 +27,8 @@ using controller::Plane;
 
 namespace {
 
-void fill_plane(const controller::DirectionalComplianceController& core, Plane plane, snake_msgs::msg::PlaneState& out) {
+void fill_plane(const controller::DirectionalComplianceController& core, Plane plane,
+                snake_msgs::msg::PlaneState& out) {
   const auto& windows = core.windows(plane);
   out.friction_offset(core.friction_offset(plane));
   out.windows().resize(windows.size());
@@ -212,7 +213,7 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
           log_warn("gait command: planar cannot change while configured (reconfigure); ignoring the flag");
         auto gait = [](const snake_msgs::msg::PlaneGait& m) {
           return controller::GaitParams{m.amplitude(), m.spatial_frequency(), m.temporal_frequency(), m.offset(),
-                                     m.phase()};
+                                        m.phase()};
         };
         if (const auto why = apply_gait(strategy, gait(g.lateral()), gait(g.dorsal())); !why.empty()) {
           log_error("gait command refused: " + why);
@@ -220,7 +221,8 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
         }
         end_teleop("a gait command");
         gait_name_.clear();
-        log_info("gait command applied (strategy " + std::string(controller::to_string(core_->params().strategy)) + ")");
+        log_info("gait command applied (strategy " + std::string(controller::to_string(core_->params().strategy)) +
+                 ")");
       });
   endpoints_->cmd_vel = std::make_unique<Subscription<geometry_msgs::msg::TwistPubSubType>>(
       participant(), topic_to_dds(resolve("cmd_vel")), QosProfile::sensor_data(),
@@ -231,7 +233,7 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
       participant(), topic_to_dds(resolve("joy")), QosProfile::sensor_data(),
       [this](const sensor_msgs::msg::Joy& j, const auto&) {
         const auto c = controller::joy_command(joy_mapping_, teleop_params_, j.axes().data(), j.axes().size(),
-                                            j.buttons().data(), j.buttons().size());
+                                               j.buttons().data(), j.buttons().size());
         if (c) on_teleop_command(*c);
       });
   watchdog_ = std::make_unique<RateLoop>(0.01, [this](double) { watchdog_tick(); });
@@ -239,7 +241,8 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
 }
 
 std::string ControllerComponent::apply_gait(std::optional<controller::Strategy> strategy,
-                                            const controller::GaitParams& lateral, const controller::GaitParams& dorsal) {
+                                            const controller::GaitParams& lateral,
+                                            const controller::GaitParams& dorsal) {
   // Check both planes before changing either: a refused command changes nothing.
   controller::ControllerParams trial = core_->params();
   trial.lateral.gait = lateral;

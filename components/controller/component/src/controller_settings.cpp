@@ -58,7 +58,6 @@ void add_plane(Table& t, const std::string& plane, PlaneParams controller::Contr
 }
 
 Table make_table() {
-  using namespace control;
   Table t;
   t.add_enum(
        "strategy", [](auto& s) -> auto& { return s.core.strategy; }, "compliance strategy",

@@ -59,9 +59,9 @@
 #include <thread>
 #include <vector>
 
-#include "snake_dc/controller/directional_compliance_controller.hpp"
 #include "snake_dc/controller/controller_settings.hpp"
 #include "snake_dc/controller/controller_setup.hpp"
+#include "snake_dc/controller/directional_compliance_controller.hpp"
 #include "snake_dc/controller/gait_library_file.hpp"
 #include "snake_dc/controller/joy_mapping_file.hpp"
 #include "snake_dc/runtime/lifecycle_node.hpp"

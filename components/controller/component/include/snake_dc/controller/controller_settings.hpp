@@ -19,7 +19,7 @@ struct ControllerSettings {
   double max_stamp_step = 1.0;                     ///< largest forward jump of joint-state stamps taken, s
   std::string gait;                                ///< a gait of gait_file by name ("": the plane parameters as given)
   std::string gait_file = "gaits/sea_snake.yaml";  ///< the gait library
-  controller::TeleopParams teleop;                    ///< cmd_vel limits, deadman and ramps
+  controller::TeleopParams teleop;                 ///< cmd_vel limits, deadman and ramps
   std::string sidewind_gait = "sidewinding";       ///< what linear.y runs
   std::string turn_gait = "differential_turning";  ///< what angular.z runs at linear.x = 0
   std::string joy_file = "teleop/joy_logitech_dual_action.yaml";  ///< joystick axes -> cmd_vel

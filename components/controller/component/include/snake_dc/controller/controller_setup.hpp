@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "snake_dc/controller/directional_compliance_controller.hpp"
 #include "snake_dc/controller/controller_settings.hpp"
+#include "snake_dc/controller/directional_compliance_controller.hpp"
 #include "snake_dc/controller/gait_library_file.hpp"
 #include "snake_dc/controller/joy_mapping_file.hpp"
 #include "snake_dc/runtime/parameters.hpp"
@@ -25,12 +25,12 @@ struct ControllerSetup {
   double calibration_duration = 0.0;      ///< startup calibration, s of gait time
   double state_timeout = 0.1;             ///< no joint state this long -> holding, s (wall clock)
   double max_stamp_step = 1.0;            ///< largest forward jump of joint-state stamps taken, s
-  controller::GaitLibrary gaits;             ///< gait_file's gaits
+  controller::GaitLibrary gaits;          ///< gait_file's gaits
   std::string gait;                       ///< the named gait in params ("" none)
   controller::TeleopParams teleop;
   /// The gaits cmd_vel's linear.y and turn in place run (absent when planar).
   std::optional<controller::NamedGait> sidewind_gait, turn_gait;
-  controller::JoyMapping joy;                           ///< joy_file's mapping
+  controller::JoyMapping joy;                        ///< joy_file's mapping
   double lateral_offset = 0.0, dorsal_offset = 0.0;  ///< read from the file for "file", rad
   /// Per-region offsets from the file (empty: the plane's offset for every region), rad.
   std::vector<double> lateral_region_offsets, dorsal_region_offsets;

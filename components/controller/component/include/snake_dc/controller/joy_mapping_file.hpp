@@ -9,8 +9,8 @@
 
 #include <string>
 
-#include "snake_dc/controller/teleop.hpp"
 #include "snake_dc/controller/gait_library_file.hpp"
+#include "snake_dc/controller/teleop.hpp"
 
 namespace snake_dc::controller {
 
