@@ -194,8 +194,8 @@ TEST(RunRecorder, ObstaclesAreTheLatestFieldReceivedOneRowPerMarker) {
     const bool pegs = world.terrain == snake_dc::sim::Terrain::kPegArray;
     for (std::size_t i = 0; i < field.size(); ++i) {
       const auto& o = field[i];
-      // x, y, radius, sx, sy, yaw, z, sz (6 significant digits); pegs: radius only, rocks: their box.
-      const std::vector<double> expected = pegs ? std::vector<double>{o.x, o.y, o.radius, 0, 0, 0, 0, 0}
+      // x, y, radius, sx, sy, yaw, z, sz (6 significant digits); pegs: radius and centre, rocks: their box.
+      const std::vector<double> expected = pegs ? std::vector<double>{o.x, o.y, o.radius, 0, 0, 0, o.z, 0}
                                                 : std::vector<double>{o.x, o.y, 0, o.sx, o.sy, o.yaw, o.z, o.sz};
       ASSERT_EQ(rows[i].size(), expected.size());
       for (std::size_t c = 0; c < expected.size(); ++c)

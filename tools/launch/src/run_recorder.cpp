@@ -52,8 +52,8 @@ void RunRecorder::on_obstacles(const visualization_msgs::msg::MarkerArray& m) {
     const auto& p = marker.pose().position();
     const auto& q = marker.pose().orientation();
     const double yaw = std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
-    if (marker.type() == visualization_msgs::msg::Marker_Constants::CYLINDER)  // a peg: radius only
-      obstacles << p.x() << "," << p.y() << "," << marker.scale().x() / 2 << ",0,0," << yaw << ",0,0\n";
+    if (marker.type() == visualization_msgs::msg::Marker_Constants::CYLINDER)  // a peg: radius, centre height
+      obstacles << p.x() << "," << p.y() << "," << marker.scale().x() / 2 << ",0,0," << yaw << "," << p.z() << ",0\n";
     else  // a rock's box
       obstacles << p.x() << "," << p.y() << ",0," << marker.scale().x() << "," << marker.scale().y() << "," << yaw
                 << "," << p.z() << "," << marker.scale().z() << "\n";

@@ -1,7 +1,7 @@
 #pragma once
 /// What snake_launch records of a run, from the messages the components publish: the CSV files
 /// (joint_states, joint_commands, controller_state per window, regions, ground_truth, and
-/// obstacles: the simulator's latched field, one row per marker: x,y,radius (pegs),
+/// obstacles: the simulator's latched field, one row per marker: x,y,radius,z (pegs), x,y,
 /// sx,sy,yaw,z,sz (rocks' boxes; yaw of the marker's orientation)), whose
 /// columns follow the messages (module_count joints, module_count + 1 links: the header is written
 /// with the first message), and the counts the run summary reports (mode switches, DC episodes,
