@@ -2,6 +2,7 @@
 // node that raises an error while active reported once as a fault.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,16 +36,21 @@ TEST(NodeStateMonitor, RecordsEveryTransitionAndReportsAnErrorWhileActiveOnce) {
   runtime::DdsParticipant participant("/snake/" + test::unique("monitor"));
   launch::NodeStateMonitor monitor(participant, o.ns, nodes, csv.string());
   FaultingProbe node(o);
-  // Transition events are reliable but volatile: configure and clean up until the monitor has
-  // heard the node, then configure for good.
+  // Transition events are reliable but volatile: configure (cleaning up first) every 100 ms until
+  // the monitor has heard the node, then configure for good. Discovery on a loaded machine can
+  // take seconds: a minute's deadline.
+  auto next_try = std::chrono::steady_clock::now();
   ASSERT_TRUE(test::wait_until(
       [&] {
-        node.trigger(Transition::kConfigure);
         if (monitor.events_from(0) > 0) return true;
-        node.trigger(Transition::kCleanup);
+        if (std::chrono::steady_clock::now() >= next_try) {
+          if (node.state() == State::kInactive) node.trigger(Transition::kCleanup);
+          node.trigger(Transition::kConfigure);
+          next_try += milliseconds(100);
+        }
         return false;
       },
-      milliseconds(10000)));
+      milliseconds(60000)));
   if (node.state() == State::kUnconfigured) node.trigger(Transition::kConfigure);
   ASSERT_EQ(node.state(), State::kInactive);
   ASSERT_EQ(node.trigger(Transition::kActivate).callback_return, runtime::CallbackReturn::kSuccess);
