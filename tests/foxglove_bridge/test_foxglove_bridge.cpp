@@ -158,16 +158,8 @@ TEST(FoxgloveBridge, AnIndependentClientAndARealBrowserSeeTheRunningSystemAndSte
   fs::path run;
   for (const auto& e : fs::directory_iterator(out)) run = e.path();
   std::map<long long, std::vector<double>> csv;
-  std::ifstream rows(run / "joint_states.csv");
-  std::string line;
-  std::getline(rows, line);
-  while (std::getline(rows, line)) {
-    std::stringstream cells(line);
-    std::string cell;
-    std::vector<double> v;
-    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
+  for (const auto& v : snake_dc::test::csv_rows(run / "joint_states.csv"))
     csv[std::llround(v[0] * 1e6)] = std::vector<double>(v.begin() + 1, v.begin() + 17);
-  }
   int matched = 0;
   for (const auto& m : a["messages"][ns + "/joint_states"]) {
     const auto& stamp = m["message"]["header"]["stamp"];

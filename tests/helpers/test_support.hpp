@@ -42,6 +42,14 @@ inline std::string fresh(const std::string& base) {
   return unique(base) + "_" + std::to_string(n++);
 }
 
+/// One CSV line's cells, as numbers.
+inline std::vector<double> csv_numbers(const std::string& line) {
+  std::vector<double> out;
+  std::stringstream cells(line);
+  for (std::string cell; std::getline(cells, cell, ',');) out.push_back(std::stod(cell));
+  return out;
+}
+
 /// The first data row of a CSV file (after its header), as numbers; `header` gets the header line.
 inline std::vector<double> first_csv_row(const std::string& file, std::string* header = nullptr) {
   std::ifstream in(file);
@@ -49,10 +57,17 @@ inline std::vector<double> first_csv_row(const std::string& file, std::string* h
   std::getline(in, head);
   std::getline(in, row);
   if (header) *header = head;
-  std::vector<double> out;
-  std::stringstream cells(row);
-  for (std::string cell; std::getline(cells, cell, ',');) out.push_back(std::stod(cell));
-  return out;
+  return csv_numbers(row);
+}
+
+/// Every data row of a CSV file (after its header), as numbers.
+inline std::vector<std::vector<double>> csv_rows(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) rows.push_back(csv_numbers(line));
+  return rows;
 }
 
 /// Polls `condition` every 5 ms until true or `timeout`; returns its last value.

@@ -159,37 +159,19 @@ TEST(RunRecorder, PathDisplacementAndTheEndOfTheRun) {
   EXPECT_EQ(s.rejected.size(), 1u);  // no HAL diagnostics arrived
 }
 
-namespace {
-
-std::vector<std::vector<double>> csv_rows(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream cells(line);
-    std::vector<double> row;
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-}  // namespace
-
 // obstacles.csv comes from the simulator's /snake/obstacles; checked against the field the world
 // file and seed make (place_obstacles), which is what the simulator builds its markers from.
 TEST(RunRecorder, ObstaclesAreTheLatestFieldReceivedOneRowPerMarker) {
   const fs::path dir = fresh_dir("obstacles");
   RunRecorder recorder(dir.string(), 0.0);
   EXPECT_EQ(first_line(dir / "obstacles.csv"), "x,y,radius,sx,sy,yaw,z,sz");  // before any field
-  EXPECT_TRUE(csv_rows(dir / "obstacles.csv").empty());
+  EXPECT_TRUE(snake_dc::test::csv_rows(dir / "obstacles.csv").empty());
   for (const char* name : {"peg_array.yaml", "rock_pile.yaml"}) {  // the second replaces the first
     const auto world = snake_dc::sim::load_world_config(snake_dc::test::source(std::string("config/worlds/") + name));
     const auto field = snake_dc::sim::place_obstacles(world);
     ASSERT_FALSE(field.empty()) << name;
     recorder.on_obstacles(snake_dc::sim::obstacle_markers(field, world));
-    const auto rows = csv_rows(dir / "obstacles.csv");
+    const auto rows = snake_dc::test::csv_rows(dir / "obstacles.csv");
     ASSERT_EQ(rows.size(), field.size()) << name;
     const bool pegs = world.terrain == snake_dc::sim::Terrain::kPegArray;
     for (std::size_t i = 0; i < field.size(); ++i) {
