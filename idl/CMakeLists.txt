@@ -81,7 +81,7 @@ foreach(dir IN LISTS idl_dirs)
   install(DIRECTORY ${gen_root}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/snake_dc/interfaces/${dir}
           FILES_MATCHING PATTERN "*.h")
 endforeach()
-install(FILES include/snake_dc/interfaces/message_definitions.hpp
+install(FILES include/snake_dc/interfaces/message_definitions.hpp include/snake_dc/interfaces/traverse_action.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/snake_dc/interfaces/snake_dc/interfaces)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/snake_dc/idl
         FILES_MATCHING PATTERN "*.idl")

@@ -31,7 +31,7 @@ snake_dc_add_test(test_controller_core
   SOURCES controller/test_activation_windows.cpp controller/test_shape_admittance.cpp
           controller/test_controller.cpp controller/test_controller_params.cpp
           controller/test_body_regions.cpp controller/test_joint_state_step.cpp controller/test_gait_transitions.cpp
-          controller/test_teleop.cpp controller/test_body_odometry.cpp
+          controller/test_teleop.cpp controller/test_body_odometry.cpp controller/test_traverse_goal.cpp
   LIBS snake_dc::controller_core snake_dc::robot_model snake_dc::runtime LABELS core)
 # Own executable: it replaces the global operator new.
 snake_dc_add_test(test_controller_step_allocation
@@ -43,6 +43,7 @@ snake_dc_add_test(test_runtime_pure
   SOURCES runtime/test_lifecycle_state_machine.cpp runtime/test_parameters.cpp runtime/test_parameter_table.cpp
           runtime/test_rate_loop.cpp runtime/test_child_process.cpp
           runtime/test_command_line.cpp runtime/test_parameter_services.cpp runtime/test_service_wire.cpp
+          runtime/test_action_goals.cpp
   LIBS snake_dc::runtime LABELS runtime)
 
 add_executable(dds_echo_peer helpers/dds_echo_peer.cpp)
@@ -59,7 +60,7 @@ add_executable(lifecycle_probe helpers/lifecycle_probe_main.cpp)
 target_link_libraries(lifecycle_probe PRIVATE snake_dc_test_probe)
 snake_dc_add_test(test_runtime_dds
   SOURCES runtime/test_lifecycle_node.cpp runtime/test_component_process.cpp runtime/test_dds_participant.cpp
-          runtime/test_min_period_filter.cpp
+          runtime/test_min_period_filter.cpp runtime/test_action_server.cpp
   LIBS snake_dc_test_probe LABELS runtime)
 add_executable(min_period_publisher helpers/min_period_publisher_main.cpp)
 target_link_libraries(min_period_publisher PRIVATE snake_dc::runtime snake_dc::warnings)

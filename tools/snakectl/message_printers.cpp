@@ -178,4 +178,37 @@ void print(YamlWriter& w, const diagnostic_msgs::msg::DiagnosticArray& m) {
   w.close();
 }
 
+void print(YamlWriter& w, const snake_msgs::action::Traverse_Goal& m) {
+  w.open("target");
+  w.scalar("x", m.target().x());
+  w.scalar("y", m.target().y());
+  w.scalar("z", m.target().z());
+  w.close();
+  w.flag("relative", m.relative());
+  w.scalar("tolerance", m.tolerance());
+  w.scalar("timeout", m.timeout());
+}
+
+void print(YamlWriter& w, const snake_msgs::action::Traverse_Feedback& m) {
+  const auto numbers = [](const std::vector<std::uint8_t>& v) { return std::vector<int>(v.begin(), v.end()); };
+  w.scalar("distance_remaining", m.distance_remaining());
+  w.scalar("progress", m.progress());
+  w.scalar("heading_error", m.heading_error());
+  w.scalar("distance_travelled", m.distance_travelled());
+  w.scalar("elapsed", m.elapsed());
+  w.list("lateral_modes", numbers(m.lateral_modes()));
+  w.list("dorsal_modes", numbers(m.dorsal_modes()));
+  w.flag("jammed", m.jammed());
+  w.scalar("jammed_time", m.jammed_time());
+}
+
+void print(YamlWriter& w, const snake_msgs::action::Traverse_Result& m) {
+  w.scalar("outcome", static_cast<int>(m.outcome()));
+  w.scalar("distance_made_good", m.distance_made_good());
+  w.scalar("distance_remaining", m.distance_remaining());
+  w.scalar("distance_travelled", m.distance_travelled());
+  w.scalar("elapsed", m.elapsed());
+  w.text("message", m.message());
+}
+
 }  // namespace snake_dc::tools

@@ -9,6 +9,7 @@
 #include "lifecycle_msgs/msg/TransitionEvent.h"
 #include "rosgraph_msgs/msg/Clock.h"
 #include "sensor_msgs/msg/JointState.h"
+#include "snake_msgs/action/Traverse.h"
 #include "snake_msgs/msg/BodyState.h"
 #include "snake_msgs/msg/ControllerState.h"
 #include "snake_msgs/msg/GaitCommand.h"
@@ -75,5 +76,8 @@ void print(YamlWriter& w, const snake_msgs::msg::ModuleFeedbackArray& m);
 void print(YamlWriter& w, const snake_msgs::msg::ModuleCommandArray& m);
 void print(YamlWriter& w, const snake_msgs::msg::BodyState& m);
 void print(YamlWriter& w, const diagnostic_msgs::msg::DiagnosticArray& m);
+void print(YamlWriter& w, const snake_msgs::action::Traverse_Goal& m);
+void print(YamlWriter& w, const snake_msgs::action::Traverse_Feedback& m);
+void print(YamlWriter& w, const snake_msgs::action::Traverse_Result& m);
 
 }  // namespace snake_dc::tools

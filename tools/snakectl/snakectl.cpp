@@ -9,6 +9,7 @@
 //   snakectl topic echo TOPIC [--once]
 //   snakectl topic hz TOPIC [--count N]
 //   snakectl diagnostics [--once]          -> /diagnostics, as `ros2 topic echo /diagnostics`
+//   snakectl action send_goal ACTION TYPE GOAL [--feedback]  (as ros2 action send_goal; Ctrl-C cancels)
 //   snakectl bag play FILE.mcap [--rate R] [--topics T...] [--clock]   (as ros2 bag play)
 //   snakectl security create_keystore DIR | create_enclave DIR /ENCLAVE [--policy F|--read-only|--allow-all]
 //   snakectl security create_permission DIR /ENCLAVE POLICY | generate_policy POLICY  (as ros2 security)
@@ -22,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "action_commands.hpp"
 #include "bag_play.hpp"
 #include "graph_commands.hpp"
 #include "param_commands.hpp"
@@ -38,6 +40,9 @@ namespace {
 struct Invocation {
   GraphOptions graph;
   std::string node, transition, topic, parameter, value, policy_file, bag_file;
+  std::string action, action_type, goal;
+  bool feedback = false;
+  double result_timeout = 0.0;
   PlayOptions play;
   TeleopOptions teleop;
   int security_exit = -1;                       ///< set by the security subcommands' callbacks
@@ -128,6 +133,20 @@ void add_commands(CLI::App& app, Invocation& in) {
   leaf(&app, "diagnostics", "Print /diagnostics (every node's status) as `ros2 topic echo /diagnostics`",
        [](GraphCommands& g) { return g.topic_echo(g.topic_name("/diagnostics")); })
       ->add_flag("--once", in.graph.once, "Exit after the first message");
+  CLI::App* action_cmd = app.add_subcommand("action", "Actions (ROS 2 action protocol)")->require_subcommand(1);
+  CLI::App* send_goal =
+      leaf(action_cmd, "send_goal", "Send a goal and print its feedback and result", [&in](GraphCommands& g) {
+        return action_send_goal(g.services(), g.topic_name(in.action), in.action_type, in.goal, in.feedback,
+                                in.result_timeout);
+      });
+  send_goal->add_option("action", in.action, "Action name (traverse: the controller's, under --namespace)")->required();
+  send_goal->add_option("type", in.action_type, std::string("Action type: ") + known_action_types())->required();
+  send_goal->add_option("goal", in.goal, "The goal as YAML: \"{target: {x: 1.0, y: 0.5}, tolerance: 0.1}\"")
+      ->required();
+  send_goal->add_flag("-f,--feedback", in.feedback, "Print the feedback messages");
+  send_goal->add_option("--result-timeout", in.result_timeout, "Seconds to wait for the result (0: until it comes)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   CLI::App* bag_cmd = app.add_subcommand("bag", "Recordings (MCAP)")->require_subcommand(1);
   CLI::App* play_cmd = bag_cmd->add_subcommand("play", "Republish a recording over DDS");
   play_cmd->callback([&in] { in.standalone = [&in] { return play_bag(in.bag_file, in.play); }; });

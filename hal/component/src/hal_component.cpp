@@ -249,6 +249,7 @@ void HalComponent::handle_feedback(const modules::FeedbackFrame& frame) {
       modules::to_message(core_->last_feedback()[i], e.diag_msg.modules()[i]);
   }
   lock.unlock();
+  if (send_imu) imu_cv_.notify_all();  // an activation may be waiting for the offsets
   // Publish outside the lock: an in-process controller answers synchronously inside publish().
   if (safe) bus_->write(*safe);
   e.joint_states.publish(e.state_msg);
@@ -273,7 +274,13 @@ void HalComponent::watchdog_tick() {
 }
 
 CallbackReturn HalComponent::on_activate() {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_lock<std::mutex> lock(mutex_);
+  // The gyro offsets come from frames at rest before the first activation (a launcher that
+  // activates right after configure gives too few): wait for them, then go on without the IMU.
+  if (!imu_cv_.wait_for(lock, std::chrono::duration<double>(configure_timeout_),
+                        [&] { return core_->imu_calibrated(); }))
+    log_warn("gyro offsets not estimated within " + std::to_string(configure_timeout_) +
+             " s of frames at rest: imu stays unpublished until the next configure");
   core_->set_active(true, steady_seconds());
   return CallbackReturn::kSuccess;
 }

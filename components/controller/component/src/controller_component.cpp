@@ -152,6 +152,14 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
           resync_ = false;
         }
         const double gait_time = stamp - gait_offset_;
+        if (traverse_) {
+          std::vector<std::uint8_t> lateral_modes, dorsal_modes;
+          for (int r = 0; r < core_->region_count(); ++r) {
+            lateral_modes.push_back(static_cast<std::uint8_t>(core_->region(Plane::kLateral, r).mode));
+            dorsal_modes.push_back(static_cast<std::uint8_t>(core_->region(Plane::kDorsal, r).mode));
+          }
+          if (const auto c = traverse_->step(odometry_->pose(), lateral_modes, dorsal_modes)) take_teleop_command(*c);
+        }
         if (teleop_) drive_teleop(gait_time);
         const controller::JointStateStepResult step = controller::step_from_joint_state(
             *core_, calibration_, gait_time, js.position().data(), js.effort().data(), e.angles, e.torques);
@@ -238,6 +246,12 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
       });
   odometry_ = std::make_unique<OdometryPublisher>(
       participant(), [this](const std::string& name) { return resolve(name); }, setup.odometry_period, setup.odometry);
+  TraverseServer::Hooks hooks;
+  hooks.why_not_ready = [this] { return why_traverse_cannot_start(); };
+  hooks.now_ns = [this] { return now_ns(); };
+  hooks.log = [this](const std::string& line) { log_info(line); };
+  traverse_ = std::make_unique<TraverseServer>(participant(), resolve("traverse"), setup.traverse, setup.teleop,
+                                               setup.traverse_feedback_period, std::move(hooks));
   watchdog_ = std::make_unique<RateLoop>(0.01, [this](double) { watchdog_tick(); });
   return CallbackReturn::kSuccess;
 }
@@ -292,6 +306,21 @@ std::string ControllerComponent::on_live_parameters(const std::map<std::string, 
 void ControllerComponent::on_teleop_command(const controller::TeleopCommand& command) {
   std::lock_guard<std::mutex> guard(mutex_);
   if (!core_ || state() != State::kActive) return;  // taken only while active
+  if (traverse_ && traverse_->running()) {
+    if (rejected_cmd_vel_++ == 0) log_warn("cmd_vel refused: a Traverse goal is running (cancel it first)");
+    return;
+  }
+  take_teleop_command(command);
+}
+
+std::string ControllerComponent::why_traverse_cannot_start() const {
+  std::lock_guard<std::mutex> guard(mutex_);
+  if (!core_ || state() != State::kActive) return "the controller is not active";
+  if (!odometry_ || !odometry_->pose()) return "no odometry: " + (odometry_ ? odometry_->problem() : std::string("-"));
+  return "";
+}
+
+void ControllerComponent::take_teleop_command(const controller::TeleopCommand& command) {
   if (!teleop_) {
     controller::NamedGait forward;
     forward.name = gait_name_;
@@ -339,6 +368,11 @@ void ControllerComponent::report_diagnostics(DiagnosticReport& report) const {
     const std::string problem = odometry_->problem();
     report.add("odometry", problem.empty() ? "running" : problem);
   }
+  if (traverse_) {
+    report.add("traverse", traverse_->running() ? "running" : "idle");
+    report.add("traverse_goals_accepted", traverse_->accepted());
+    report.add("traverse_goals_refused", traverse_->refused());
+  }
   if (holding_) report.raise(DiagnosticReport::Level::kWarn, "holding: no valid joint state");
 }
 
@@ -369,11 +403,17 @@ CallbackReturn ControllerComponent::on_activate() {
 
 CallbackReturn ControllerComponent::on_deactivate() {
   std::lock_guard<std::mutex> lock(mutex_);  // a step in progress finishes first
+  if (traverse_) traverse_->stop("the controller was deactivated");
   return CallbackReturn::kSuccess;
 }
 
 void ControllerComponent::release() {
   watchdog_.reset();  // stops and joins
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (traverse_) traverse_->stop("the controller was cleaned up");
+  }
+  traverse_.reset();  // before the odometry its hooks read
   odometry_.reset();
   std::unique_ptr<Endpoints> endpoints;
   {

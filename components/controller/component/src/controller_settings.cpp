@@ -164,6 +164,29 @@ Table make_table() {
       "joy_file", [](auto& s) -> auto& { return s.joy_file; },
       "joystick mapping YAML for joy (config/teleop/joy_*.yaml): axes -> cmd_vel, the enable button");
   t.add(
+       "traverse.heading_band", [](auto& s) -> auto& { return s.traverse.heading_band; },
+       "Traverse: heading error that asks the full turn rate (teleop.max_angular), rad")
+      .range(0.01, 3.2);
+  t.add(
+       "traverse.speed", [](auto& s) -> auto& { return s.traverse.speed; },
+       "Traverse: forward command as a fraction of teleop.max_linear")
+      .range(0.01, 1.0);
+  t.add(
+       "traverse.jam_window", [](auto& s) -> auto& { return s.traverse.jam_window; },
+       "Traverse: jammed while the odometry moved less than jam_distance in this, s")
+      .range(0.1, 600.0);
+  t.add(
+       "traverse.jam_distance", [](auto& s) -> auto& { return s.traverse.jam_distance; }, "Traverse: see jam_window, m")
+      .range(0.0, 10.0);
+  t.add(
+       "traverse.jam_abort", [](auto& s) -> auto& { return s.traverse.jam_abort; },
+       "Traverse: jammed this long without a break ends the goal (JAMMED), s (0: never)")
+      .range(0.0, 3600.0);
+  t.add(
+       "traverse.feedback_period", [](auto& s) -> auto& { return s.traverse_feedback_period; },
+       "Traverse: feedback every this, s of stamp time")
+      .range(0.0, 60.0);
+  t.add(
        "max_stamp_step", [](auto& s) -> auto& { return s.max_stamp_step; },
        "largest forward jump of joint-state stamps taken while stepping, s")
       .range(0.001, 3600.0);

@@ -53,6 +53,8 @@ ControllerSetup controller_setup_from(const Parameters& p) {
   setup.max_stamp_step = settings.max_stamp_step;
   setup.odometry_period = settings.odometry_period;
   setup.odometry = settings.odometry;
+  setup.traverse = settings.traverse;
+  setup.traverse_feedback_period = settings.traverse_feedback_period;
   if (setup.calibration_mode == "startup")
     setup.calibration_duration = settings.calibration_cycles * 2.0 * M_PI /
                                  std::max(1e-6, std::abs(setup.params.lateral.gait.temporal_frequency));

@@ -22,8 +22,9 @@
 ///   configure   load calibration, open the bus, wait for feedback: exactly the calibrated ids
 ///               must answer (missing, unexpected or duplicate ids -> FAILURE naming them).
 ///   inactive    joint states are published; every feedback is answered with safe_mode.
-///   activate    joint commands are limited (position clamp, velocity slew) and forwarded; NaN,
-///               infinite or wrong-length commands are refused whole and counted.
+///   activate    first waits (up to configure_timeout) for the gyro offsets' frames at rest,
+///               then joint commands are limited (position clamp, velocity slew) and forwarded;
+///               NaN, infinite or wrong-length commands are refused whole and counted.
 ///   active      a feedback with no command within command_lifetime is answered with hold;
 ///               fresh commands resume (slewed from the held angle).
 ///   deactivate  back to inactive: modules get safe_mode.
@@ -34,6 +35,7 @@
 /// enforces command_lifetime and module_timeout; the lifecycle worker runs the transitions.
 
 #include <atomic>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -85,6 +87,7 @@ class HalComponent : public runtime::LifecycleNode {
 
   BusFactory bus_factory_;
   mutable std::mutex mutex_;
+  std::condition_variable imu_cv_;  // with mutex_: the gyro offsets are estimated
   std::unique_ptr<HalCore> core_;
   std::unique_ptr<ModuleBus> bus_;
   std::unique_ptr<Endpoints> endpoints_;

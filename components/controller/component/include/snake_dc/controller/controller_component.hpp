@@ -14,6 +14,9 @@
 ///                                 cmd_vel, strategy, gait, teleop, odometry; WARN while holding
 ///   and, from configure to cleanup, the odometry (odometry_publisher.hpp): robot_description,
 ///   joint_states and imu in; odom (nav_msgs/Odometry) and /tf odom -> base_link out
+/// Action (from configure to cleanup; goals accepted while active): traverse
+///   (snake_msgs/action/Traverse, traverse_server.hpp): crawl to a point of the odom frame, steering
+///   the running gait through the teleop on the odometry heading; cmd_vel is refused meanwhile.
 /// The controller steps once per joint state (the HAL publishes one per module feedback), with
 /// the state's stamp as time, so a lockstep run is deterministic. External torque = -effort.
 /// Parameters: every field of controller::ControllerParams under the same dotted names
@@ -34,7 +37,9 @@
 ///   by name, "": the plane parameters as given), gait_file ("gaits/sea_snake.yaml"); cmd_vel_timeout (s of gait time,
 ///   0.5: the deadman), teleop.max_linear (m/s), teleop.max_angular (rad/s), teleop.max_offset (rad), teleop.ramp_time
 ///   (s), teleop.sidewind_gait, teleop.turn_gait, joy_file
-///   ("teleop/joy_logitech_dual_action.yaml"); use_sim_time (every node).
+///   ("teleop/joy_logitech_dual_action.yaml"); traverse.heading_band (rad), traverse.speed,
+///   traverse.jam_window (s), traverse.jam_distance (m), traverse.jam_abort (s),
+///   traverse.feedback_period (s): the Traverse action (traverse_goal.hpp); use_sim_time (every node).
 ///   Live (set_parameters while inactive or active, applied at once as a GaitCommand would be):
 ///   strategy, gait and each plane's amplitude, spatial_frequency, temporal_frequency, offset, phase
 ///   (each ends teleop, as a GaitCommand does);
@@ -48,7 +53,8 @@
 ///               joint state for state_timeout -> holding is reported (the HAL holds the
 ///               modules), and the controller resumes when states return. cmd_vel is taken only
 ///               here; refused ones (NaN, beyond limits, no gait for the motion) are counted.
-///   deactivate  command output off: the HAL answers with its safe mode, the snake stops.
+///   deactivate  command output off: the HAL answers with its safe mode, the snake stops; a
+///               running Traverse goal ends ABORTED (outcome STOPPED).
 /// Threads: the DDS listener thread steps the core on each joint state (under the component's
 /// mutex, publishing outside it); the watchdog (a RateLoop, every 10 ms of wall time) reports
 /// holding when joint states stop; the lifecycle worker runs the transitions.
@@ -68,6 +74,7 @@
 #include "snake_dc/controller/gait_library_file.hpp"
 #include "snake_dc/controller/joy_mapping_file.hpp"
 #include "snake_dc/controller/odometry_publisher.hpp"
+#include "snake_dc/controller/traverse_server.hpp"
 #include "snake_dc/runtime/lifecycle_node.hpp"
 
 namespace snake_dc::controller {
@@ -99,8 +106,12 @@ class ControllerComponent : public runtime::LifecycleNode {
   std::string apply_gait(std::optional<controller::Strategy> strategy, const controller::GaitParams& lateral,
                          const controller::GaitParams& dorsal);
   /// A cmd_vel (or a joystick's): checked and taken by the teleop (created on the first one), or
-  /// refused and counted.
+  /// refused and counted (also while a Traverse goal drives the teleop).
   void on_teleop_command(const controller::TeleopCommand& command);
+  /// The same for a command of the Traverse goal or a client's. Holds mutex_.
+  void take_teleop_command(const controller::TeleopCommand& command);
+  /// Why a Traverse goal cannot start now ("" when it can).
+  std::string why_traverse_cannot_start() const;
   /// Sets the teleop's gait for this step. Holds mutex_.
   void drive_teleop(double gait_time);
   /// Hands the gait back from teleop (a GaitCommand or a gait parameter); `by` is logged. Holds mutex_.
@@ -110,6 +121,7 @@ class ControllerComponent : public runtime::LifecycleNode {
   std::unique_ptr<controller::DirectionalComplianceController> core_;
   std::unique_ptr<Endpoints> endpoints_;
   std::unique_ptr<OdometryPublisher> odometry_;  // configure to cleanup, its own threads and mutex
+  std::unique_ptr<TraverseServer> traverse_;     // configure to cleanup, its own mutex (after mutex_)
   std::atomic<bool> holding_{false};
   std::atomic<std::uint32_t> rejected_{0};
   std::atomic<std::uint64_t> ignored_{0};

@@ -6,6 +6,7 @@
 #include "snake_dc/controller/body_odometry.hpp"
 #include "snake_dc/controller/controller_params.hpp"
 #include "snake_dc/controller/teleop.hpp"
+#include "snake_dc/controller/traverse_goal.hpp"
 #include "snake_dc/runtime/parameter_table.hpp"
 
 namespace snake_dc::controller {
@@ -26,6 +27,8 @@ struct ControllerSettings {
   std::string sidewind_gait = "sidewinding";       ///< what linear.y runs
   std::string turn_gait = "differential_turning";  ///< what angular.z runs at linear.x = 0
   std::string joy_file = "teleop/joy_logitech_dual_action.yaml";  ///< joystick axes -> cmd_vel
+  controller::TraverseParams traverse;    ///< the Traverse action's heading control and jam rule
+  double traverse_feedback_period = 0.1;  ///< s of stamp time between Traverse feedback messages
 };
 
 /// The parameters' defaults: the core's, with the dorsal plane still (the paper's rock pile: A0 = 0).

@@ -33,6 +33,8 @@ struct ControllerSetup {
   /// The gaits cmd_vel's linear.y and turn in place run (absent when planar).
   std::optional<controller::NamedGait> sidewind_gait, turn_gait;
   controller::JoyMapping joy;                        ///< joy_file's mapping
+  controller::TraverseParams traverse;               ///< the Traverse action's
+  double traverse_feedback_period = 0.1;             ///< s of stamp time
   double lateral_offset = 0.0, dorsal_offset = 0.0;  ///< read from the file for "file", rad
   /// Per-region offsets from the file (empty: the plane's offset for every region), rad.
   std::vector<double> lateral_region_offsets, dorsal_region_offsets;

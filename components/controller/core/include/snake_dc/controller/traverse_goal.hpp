@@ -1,0 +1,95 @@
+#pragma once
+/// One Traverse goal (the controller's action, snake_msgs/action/Traverse): crawl to a point on
+/// the ground by steering the forward gait on the odometry heading, with the compliance on. Pure:
+/// poses are the odometry's (odom frame), times the controller's stamp clock, so a lockstep run
+/// is deterministic.
+///
+/// Heading control: bearing b to the target, heading psi, error e = wrap(b - psi) in (-pi, pi];
+/// the teleop command asks linear.x = speed * max_linear and angular.z = max_angular *
+/// clamp(e / heading_band, -1, 1) (REP 103: positive turns counter-clockwise), which the teleop
+/// turns into the lateral steering offset of the forward gait (teleop.hpp). A proportional band
+/// rather than a gain: the snake's turn rate under an offset depends on the terrain, so the law
+/// only asks "full turn beyond the band, proportionally less inside it".
+/// Ends: reached (planar distance <= tolerance), jammed (moved less than jam_distance in every
+/// jam_window for jam_abort seconds), timed out (elapsed > timeout, when timeout > 0).
+
+#include <deque>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "snake_dc/controller/teleop.hpp"
+
+namespace snake_dc::controller {
+
+struct TraverseParams {
+  double heading_band = 0.6;  ///< |heading error| that asks the full turn rate, rad (> 0)
+  double speed = 1.0;         ///< forward command as a fraction of teleop.max_linear (0..1]
+  double jam_window = 5.0;    ///< s: jammed while the body moved less than jam_distance in this
+  double jam_distance = 0.02; ///< m (the experiments' jam criterion)
+  double jam_abort = 10.0;    ///< s jammed without a break: the goal ends jammed (0: never); nav2's movement_time_allowance
+};
+
+/// What the client asks (odom frame).
+struct TraverseRequest {
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();  ///< m
+  bool relative = false;   ///< target in base_link at acceptance (x toward the head, y left)
+  double tolerance = 0.1;  ///< m (> 0)
+  double timeout = 0.0;    ///< s; 0: none
+};
+/// Why a request cannot run ("" when it can): non-finite numbers, tolerance <= 0, timeout < 0.
+std::string traverse_request_error(const TraverseRequest& r);
+
+/// The odometry's planar pose (odom frame).
+struct PlanarPose {
+  double time = 0.0;                                   ///< s
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m
+  double heading = 0.0;                                ///< rad
+  double distance = 0.0;                               ///< path length so far, m
+};
+
+enum class TraverseOutcome { kRunning, kReached, kJammed, kTimedOut };
+const char* to_string(TraverseOutcome outcome);
+
+/// Wraps an angle into (-pi, pi].
+double wrap_angle(double a);
+
+class TraverseGoal {
+ public:
+  /// Starts at `start`; a relative target is placed in odom from it.
+  TraverseGoal(const TraverseRequest& request, const TraverseParams& params, const TeleopParams& teleop,
+               const PlanarPose& start);
+
+  struct Step {
+    TraverseOutcome outcome = TraverseOutcome::kRunning;
+    TeleopCommand command;          ///< what the teleop runs now (zero once ended)
+    double distance_remaining = 0;  ///< m
+    double progress = 0;            ///< made good / start distance
+    double heading_error = 0;       ///< rad
+    double distance_travelled = 0;  ///< m since the start
+    double elapsed = 0;             ///< s
+    bool jammed = false;
+    double jammed_time = 0;         ///< s jammed in all
+  };
+  /// Advances to the odometry pose `pose` (time non-decreasing).
+  Step update(const PlanarPose& pose);
+
+  const Eigen::Vector2d& target() const { return target_; }  ///< odom, m
+  double start_distance() const { return start_distance_; }  ///< m
+
+ private:
+  TraverseRequest request_;
+  TraverseParams params_;
+  TeleopParams teleop_;
+  PlanarPose start_;
+  Eigen::Vector2d target_;
+  double start_distance_ = 0;
+  std::deque<PlanarPose> window_;  // poses of the last jam_window
+  double last_time_ = 0;
+  double jammed_since_ = -1;       // < 0: not jammed
+  double jammed_time_ = 0;
+  Step last_;
+};
+
+}  // namespace snake_dc::controller
