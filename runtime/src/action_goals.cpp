@@ -7,13 +7,20 @@ namespace snake_dc::runtime {
 
 const char* to_string(GoalStatus status) {
   switch (status) {
-    case GoalStatus::kUnknown: return "unknown";
-    case GoalStatus::kAccepted: return "accepted";
-    case GoalStatus::kExecuting: return "executing";
-    case GoalStatus::kCanceling: return "canceling";
-    case GoalStatus::kSucceeded: return "succeeded";
-    case GoalStatus::kCanceled: return "canceled";
-    case GoalStatus::kAborted: return "aborted";
+    case GoalStatus::kUnknown:
+      return "unknown";
+    case GoalStatus::kAccepted:
+      return "accepted";
+    case GoalStatus::kExecuting:
+      return "executing";
+    case GoalStatus::kCanceling:
+      return "canceling";
+    case GoalStatus::kSucceeded:
+      return "succeeded";
+    case GoalStatus::kCanceled:
+      return "canceled";
+    case GoalStatus::kAborted:
+      return "aborted";
   }
   return "unknown";
 }
@@ -24,11 +31,16 @@ bool is_terminal(GoalStatus status) {
 
 const char* to_string(GoalEvent event) {
   switch (event) {
-    case GoalEvent::kExecute: return "execute";
-    case GoalEvent::kCancelGoal: return "cancel_goal";
-    case GoalEvent::kSucceed: return "succeed";
-    case GoalEvent::kAbort: return "abort";
-    case GoalEvent::kCanceled: return "canceled";
+    case GoalEvent::kExecute:
+      return "execute";
+    case GoalEvent::kCancelGoal:
+      return "cancel_goal";
+    case GoalEvent::kSucceed:
+      return "succeed";
+    case GoalEvent::kAbort:
+      return "abort";
+    case GoalEvent::kCanceled:
+      return "canceled";
   }
   return "?";
 }
@@ -50,7 +62,8 @@ std::optional<GoalStatus> goal_transition(GoalStatus status, GoalEvent event) {
       if (event == GoalEvent::kAbort) return GoalStatus::kAborted;
       if (event == GoalEvent::kCanceled) return GoalStatus::kCanceled;
       return std::nullopt;
-    default: return std::nullopt;
+    default:
+      return std::nullopt;
   }
 }
 

@@ -44,8 +44,8 @@ TEST(TraverseGoal, SteersProportionallyInsideTheBandAndFullyBeyondIt) {
     double heading, expected_error;
   };
   // Target straight ahead along +x of odom at (1, 0): the error is -heading.
-  for (const Case c : {Case{0.0, 0.0}, Case{0.25, -0.25}, Case{-0.1, 0.1}, Case{1.0, -1.0}, Case{-2.0, 2.0},
-                       Case{3.0, -3.0}}) {
+  for (const Case c :
+       {Case{0.0, 0.0}, Case{0.25, -0.25}, Case{-0.1, 0.1}, Case{1.0, -1.0}, Case{-2.0, 2.0}, Case{3.0, -3.0}}) {
     TraverseGoal goal(to(1.0, 0.0), params, teleop, at(0, 0, 0, c.heading));
     const auto s = goal.update(at(0.1, 0, 0, c.heading));
     EXPECT_NEAR(s.heading_error, c.expected_error, 1e-12) << c.heading;

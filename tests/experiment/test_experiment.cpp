@@ -85,6 +85,63 @@ TEST(ExperimentConfig, TheFig3ProtocolSwitchesStrategiesAtTheCaptionsTimes) {
             c.overrides.at("controller").end());
 }
 
+TEST(ExperimentConfig, ReadsAGoalTaskAndNamesWhatIsWrongWithOne) {
+  const auto c = load_experiment_config(source("config/experiments/goal_rock_pile.yaml"));
+  ASSERT_TRUE(c.goal.enabled);
+  EXPECT_EQ(c.goal.distance_min, 0.4);
+  EXPECT_EQ(c.goal.distance_max, 0.8);
+  EXPECT_EQ(c.goal.bearing_min, -60.0);
+  EXPECT_EQ(c.goal.tolerance, 0.15);
+  EXPECT_FALSE(load_experiment_config(source("config/experiments/rock_pile.yaml")).goal.enabled);
+  EXPECT_NE(load_error(std::string(kGood) + "  goal: {distance: [1.0, 0.5]}\n")
+                .find(":5: key 'experiment.goal.distance': expected min <= max"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kGood) + "  goal: {bearing: 30}\n")
+                .find(":5: key 'experiment.goal.bearing': expected [min, max]"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kGood) + "  goal: {heading: 3}\n").find("unknown key 'experiment.goal.heading'"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kGood) + "  duration: 10\n  goal: {start: 20}\n")
+                .find("key 'experiment.goal.start': expected a start before the duration"),
+            std::string::npos);
+}
+
+// The goal trial as the controller runs a Traverse goal, on open ground with the outdoor skin
+// (where the odometry holds): it turns to a goal 50 deg to the left and ends within the tolerance
+// by the true chassis; every strategy gets the same goal (drawn from the noise seed).
+TEST(GoalTask, AGoalOnOpenGroundIsReachedByTheTrueChassis) {
+  auto c = load_experiment_config(source("config/experiments/goal_rock_pile.yaml"));
+  c.overrides["sim"].push_back("world_file:=worlds/flat_3d.yaml");
+  c.calibration.enabled = false;
+  c.duration = 40.0;
+  c.poses = 1;
+  c.trials = 1;
+  c.goal.distance_min = c.goal.distance_max = 0.5;
+  c.goal.bearing_min = c.goal.bearing_max = 50.0;
+  const auto plan = trial_plan(c);
+  const TrialResult r = run_trial_in_process(c, plan.front());
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  ASSERT_TRUE(r.goal.sent);
+  EXPECT_EQ(r.goal.outcome, "reached");
+  EXPECT_NEAR(r.goal.odometry_remaining, 0.15, 0.01) << "it ends as the odometry crosses the tolerance";
+  EXPECT_LT(r.goal.true_remaining, 0.2) << "the true chassis is there too (odometry drift: docs/performance.md)";
+  EXPECT_GT(r.body.heading_change, 0.4) << "it turned left, toward the goal";
+  EXPECT_LT(r.sim_seconds, c.duration) << "the trial ends with its goal";
+  EXPECT_EQ(r.goal.distance, 0.5);
+  EXPECT_EQ(r.goal.bearing, 50.0);
+  auto random = c;
+  random.goal.distance_min = 0.4;
+  random.goal.distance_max = 0.8;
+  random.duration = 3.0;
+  const auto spec = trial_plan(random);
+  const TrialResult a = run_trial_in_process(random, spec[0]);
+  const TrialResult b = run_trial_in_process(random, spec[1]);  // the other strategy, same pose and trial
+  EXPECT_NE(a.spec.strategy, b.spec.strategy);
+  EXPECT_EQ(a.goal.distance, b.goal.distance);
+  EXPECT_GT(a.goal.distance, 0.4);
+  EXPECT_LT(a.goal.distance, 0.8);
+}
+
 TEST(ExperimentConfig, EachErrorNamesFileLineAndKey) {
   EXPECT_NE(load_error(std::string(kGood) + "  schedule: [{time: 5, strategy: fast}]\n")
                 .find(":5: key 'experiment.schedule.strategy': expected nc, pdc, ndc, ds or ds_pdc, got 'fast'"),
@@ -237,6 +294,9 @@ TEST(TrialRecord, RoundTripsEveryBit) {
   TrialResult r = run_trial_in_process(c, trial_plan(c)[3]);
   ASSERT_TRUE(r.error.empty()) << r.error;
   r.error = "two\nlines";
+  r.goal.sent = true;
+  r.goal.outcome = "jammed";
+  r.goal.true_closest = 0.1 / 3.0;
   const std::string text = encode_trial_record(r);
   std::istringstream in(text);
   std::string first;
@@ -249,6 +309,9 @@ TEST(TrialRecord, RoundTripsEveryBit) {
   EXPECT_EQ(back.mean_amplitude[0], r.mean_amplitude[0]);
   EXPECT_EQ(back.wall_seconds, r.wall_seconds);
   EXPECT_EQ(back.self_contact_time, r.self_contact_time);
+  EXPECT_TRUE(back.goal.sent);
+  EXPECT_EQ(back.goal.outcome, "jammed");
+  EXPECT_EQ(back.goal.true_closest, r.goal.true_closest);
   ASSERT_EQ(back.trajectory.size(), r.trajectory.size());
   for (std::size_t i = 0; i < r.trajectory.size(); ++i) ASSERT_EQ(back.trajectory[i].x, r.trajectory[i].x);
   std::istringstream cut(text.substr(0, text.size() / 2));

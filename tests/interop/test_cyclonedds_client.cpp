@@ -343,3 +343,155 @@ TEST(CycloneddsCmdVel, ATwistFromCycloneSteersTheSimulatedSnake) {
   EXPECT_GT(turn, 0.5);
   fs::remove_all(out);
 }
+
+// The Traverse action from an independent stack, the rmw_cyclonedds way: a Cyclone client sends
+// a goal to the controller of the running simulated snake, hears its feedback and status, gets
+// the result (reached); then sends a second goal and cancels it (canceled).
+TEST(CycloneddsTraverse, AGoalIsReachedWithFeedbackAndASecondIsCanceled) {
+  const std::string ns = unique("/cyclone_traverse");
+  const std::string action = ns + "/traverse/_action/";
+  const fs::path out = fs::temp_directory_path() / fresh("cyclone_traverse");
+  ChildProcess launch({built("snake_launch"), source("config/launch/teleop_demo.yaml"), "--duration", "0", "--no-plots",
+                       "--no-video", "--no-bag", "--output", out.string(), "--namespace", ns, "-p",
+                       "hal:module_timeout:=2.0", "-p", "hal:command_lifetime:=2.0"});
+  CycloneParticipant participant(static_cast<dds_domainid_t>(snake_dc::runtime::domain_id_from_environment()));
+  using SendGoal = CycloneServiceClient<snake_msgs_action_dds__Traverse_SendGoal_Request_,
+                                        snake_msgs_action_dds__Traverse_SendGoal_Response_>;
+  using GetResult = CycloneServiceClient<snake_msgs_action_dds__Traverse_GetResult_Request_,
+                                         snake_msgs_action_dds__Traverse_GetResult_Response_>;
+  using CancelGoal =
+      CycloneServiceClient<action_msgs_srv_dds__CancelGoal_Request_, action_msgs_srv_dds__CancelGoal_Response_>;
+  SendGoal send_goal(participant.get(), action + "send_goal", &snake_msgs_action_dds__Traverse_SendGoal_Request__desc,
+                     &snake_msgs_action_dds__Traverse_SendGoal_Response__desc, 0x5a5a0001);
+  GetResult get_result(participant.get(), action + "get_result",
+                       &snake_msgs_action_dds__Traverse_GetResult_Request__desc,
+                       &snake_msgs_action_dds__Traverse_GetResult_Response__desc, 0x5a5a0002);
+  CancelGoal cancel_goal(participant.get(), action + "cancel_goal", &action_msgs_srv_dds__CancelGoal_Request__desc,
+                         &action_msgs_srv_dds__CancelGoal_Response__desc, 0x5a5a0003);
+  dds_qos_t* volatile_qos = reliable_qos();
+  dds_qos_t* status_qos = reliable_qos(true);  // rcl_action's status: transient local
+  const dds_entity_t feedback_reader =
+      dds_create_reader(participant.get(),
+                        dds_create_topic(participant.get(), &snake_msgs_action_dds__Traverse_FeedbackMessage__desc,
+                                         ("rt" + action + "feedback").c_str(), nullptr, nullptr),
+                        volatile_qos, nullptr);
+  const dds_entity_t status_reader =
+      dds_create_reader(participant.get(),
+                        dds_create_topic(participant.get(), &action_msgs_msg_dds__GoalStatusArray__desc,
+                                         ("rt" + action + "status").c_str(), nullptr, nullptr),
+                        status_qos, nullptr);
+  dds_delete_qos(volatile_qos);
+  dds_delete_qos(status_qos);
+  ASSERT_GE(feedback_reader, 0);
+  ASSERT_GE(status_reader, 0);
+  ASSERT_TRUE(send_goal.wait_for_service(milliseconds(60000))) << launch.output();
+  ASSERT_TRUE(get_result.wait_for_service(milliseconds(10000)));
+  ASSERT_TRUE(cancel_goal.wait_for_service(milliseconds(10000)));
+
+  auto goal_request = [](std::uint8_t tag, double x, double tolerance) {
+    snake_msgs_action_dds__Traverse_SendGoal_Request_ r{};
+    for (int i = 0; i < 16; ++i) r.goal_id.uuid[i] = static_cast<std::uint8_t>(tag + i);
+    r.goal.target.x = x;
+    r.goal.relative = true;
+    r.goal.tolerance = tolerance;
+    return r;
+  };
+  // Refused until the controller is active with its odometry: send until one is accepted.
+  auto send = [&](std::uint8_t tag, double x, double tolerance) {
+    bool accepted = false;
+    wait_until(
+        [&] {
+          auto r = goal_request(tag, x, tolerance);
+          send_goal.call(r, [&](const auto& response) { accepted = response.accepted; });
+          if (!accepted) {
+            ++tag;  // a refused id is not known to the server; a fresh one all the same
+            std::this_thread::sleep_for(milliseconds(500));
+          }
+          return accepted;
+        },
+        milliseconds(60000));
+    return accepted ? std::optional<std::uint8_t>(tag) : std::nullopt;
+  };
+  const auto a = send(1, 0.25, 0.1);
+  ASSERT_TRUE(a) << launch.output();
+  const auto a_id = goal_request(*a, 0, 0).goal_id;
+
+  std::vector<double> remaining;
+  std::set<int> statuses;
+  auto hear = [&](const unique_identifier_msgs_msg_dds__UUID_& id) {
+    take_all<snake_msgs_action_dds__Traverse_FeedbackMessage_>(
+        feedback_reader, [&](const snake_msgs_action_dds__Traverse_FeedbackMessage_& f) {
+          if (std::memcmp(f.goal_id.uuid, id.uuid, 16) == 0) remaining.push_back(f.feedback.distance_remaining);
+        });
+    take_all<action_msgs_msg_dds__GoalStatusArray_>(status_reader, [&](const action_msgs_msg_dds__GoalStatusArray_& s) {
+      for (std::uint32_t i = 0; i < s.status_list._length; ++i)
+        if (std::memcmp(s.status_list._buffer[i].goal_info.goal_id.uuid, id.uuid, 16) == 0)
+          statuses.insert(s.status_list._buffer[i].status);
+    });
+  };
+  snake_msgs_action_dds__Traverse_GetResult_Request_ ask{};
+  ask.goal_id = a_id;
+  int status = -1;
+  std::uint8_t outcome = 0;
+  double made_good = 0;
+  std::thread listener([&] {
+    get_result.call(
+        ask,
+        [&](const auto& r) {
+          status = r.status;
+          outcome = r.result.outcome;
+          made_good = r.result.distance_made_good;
+        },
+        milliseconds(120000));
+  });
+  while (status < 0 && launch.running()) {
+    hear(a_id);
+    std::this_thread::sleep_for(milliseconds(20));
+  }
+  listener.join();
+  hear(a_id);
+  ASSERT_EQ(status, 4) << "SUCCEEDED; " << launch.output();
+  EXPECT_EQ(outcome, 1) << "OUTCOME_REACHED";
+  EXPECT_GT(made_good, 0.1);
+  ASSERT_GE(remaining.size(), 3u) << "feedback every 0.1 s of sim time";
+  EXPECT_LT(remaining.back(), remaining.front());
+  EXPECT_TRUE(statuses.count(2)) << "EXECUTING was on the status topic";
+  std::printf("goal A: %zu feedback messages, %.3f -> %.3f m, made good %.3f m\n", remaining.size(), remaining.front(),
+              remaining.back(), made_good);
+
+  // Goal B, far away: feedback comes, then the cancel is taken and the result is CANCELED.
+  const auto b = send(100, 5.0, 0.1);
+  ASSERT_TRUE(b);
+  const auto b_id = goal_request(*b, 0, 0).goal_id;
+  remaining.clear();
+  ASSERT_TRUE(wait_until(
+      [&] {
+        hear(b_id);
+        return !remaining.empty();
+      },
+      milliseconds(30000)));
+  action_msgs_srv_dds__CancelGoal_Request_ cancel{};
+  cancel.goal_info.goal_id = b_id;
+  int code = -1;
+  std::uint32_t canceling = 0;
+  ASSERT_TRUE(cancel_goal.call(cancel, [&](const auto& r) {
+    code = r.return_code;
+    canceling = r.goals_canceling._length;
+  }));
+  EXPECT_EQ(code, 0) << "ERROR_NONE";
+  EXPECT_EQ(canceling, 1u);
+  ask.goal_id = b_id;
+  status = -1;
+  ASSERT_TRUE(get_result.call(
+      ask,
+      [&](const auto& r) {
+        status = r.status;
+        outcome = r.result.outcome;
+      },
+      milliseconds(30000)));
+  EXPECT_EQ(status, 5) << "CANCELED";
+  EXPECT_EQ(outcome, 3) << "OUTCOME_CANCELED";
+  launch.signal(SIGTERM);
+  EXPECT_EQ(launch.wait(milliseconds(30000)), 0) << launch.output();
+  fs::remove_all(out);
+}

@@ -94,7 +94,7 @@ TEST(LaunchSpec, UnknownKeysAndBadValuesAreRefused) {
             ":3: key 'launch.nodes[0].nice': expected a whole number in [0, 19], got '-5'");
   EXPECT_EQ(error_of("launch:\n  durration: 3\n  nodes:\n    - {name: sim, executable: snake_sim}\n"),
             ":2: unknown key 'launch.durration' (expected one of duration, name, namespace, nodes, output_dir, "
-            "plots, single_process)");
+            "plots, single_process, traverse)");
   EXPECT_EQ(error_of("launch:\n  duration: long\n  nodes:\n    - {name: sim, executable: snake_sim}\n"),
             ":2: key 'launch.duration': expected a number in [0, 10000000], got 'long'");
   EXPECT_EQ(error_of("launch:\n  nodes:\n    - {name: my/sim, executable: snake_sim}\n"),
@@ -104,6 +104,22 @@ TEST(LaunchSpec, UnknownKeysAndBadValuesAreRefused) {
   EXPECT_EQ(error_of("launch:\n  nodes:\n    - {name: sim, executable: snake_sim}\n  nodes:\n    - {name: a, "
                      "executable: snake_sim}\n"),
             ":4: duplicate key 'launch.nodes' (first at line 2)");
+}
+
+TEST(LaunchSpec, ATraverseGoalIsReadAndNeedsAController) {
+  const auto spec = load_launch_spec(std::string(SNAKE_DC_TEST_SOURCE_DIR) + "/config/launch/traverse_demo.yaml");
+  ASSERT_TRUE(spec.traverse);
+  EXPECT_EQ(spec.traverse->x, 0.6);
+  EXPECT_EQ(spec.traverse->y, 0.3);
+  EXPECT_TRUE(spec.traverse->relative);
+  EXPECT_EQ(spec.traverse->tolerance, 0.15);
+  EXPECT_EQ(spec.traverse->timeout, 0.0);
+  EXPECT_EQ(error_of("launch:\n  nodes:\n    - {name: sim, executable: snake_sim}\n  traverse: {x: 1}\n"),
+            ":4: key 'launch.traverse': expected a node running snake_controller (it serves the Traverse action)");
+  EXPECT_EQ(error_of("launch:\n  nodes:\n    - {name: c, executable: snake_controller}\n  traverse: {x: 1, z: 2}\n"),
+            ":4: unknown key 'launch.traverse.z' (expected one of relative, timeout, tolerance, x, y)");
+  EXPECT_EQ(error_of("launch:\n  nodes:\n    - {name: c, executable: snake_controller}\n  traverse: {tolerance: 0}\n"),
+            ":4: key 'launch.traverse.tolerance': expected a number in [0.001, 100], got '0'");
 }
 
 TEST(LaunchSpec, NodeOverridesSplitAtTheNodesColon) {

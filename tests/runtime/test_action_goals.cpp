@@ -24,14 +24,14 @@ TEST(ActionGoals, FullTransitionTable) {
   using S = GoalStatus;
   using E = GoalEvent;
   const std::map<std::pair<S, E>, S> allowed = {
-      {{S::kAccepted, E::kExecute}, S::kExecuting},   {{S::kAccepted, E::kCancelGoal}, S::kCanceling},
+      {{S::kAccepted, E::kExecute}, S::kExecuting},     {{S::kAccepted, E::kCancelGoal}, S::kCanceling},
       {{S::kExecuting, E::kCancelGoal}, S::kCanceling}, {{S::kExecuting, E::kSucceed}, S::kSucceeded},
-      {{S::kExecuting, E::kAbort}, S::kAborted},      {{S::kCanceling, E::kSucceed}, S::kSucceeded},
-      {{S::kCanceling, E::kAbort}, S::kAborted},      {{S::kCanceling, E::kCanceled}, S::kCanceled},
+      {{S::kExecuting, E::kAbort}, S::kAborted},        {{S::kCanceling, E::kSucceed}, S::kSucceeded},
+      {{S::kCanceling, E::kAbort}, S::kAborted},        {{S::kCanceling, E::kCanceled}, S::kCanceled},
   };
   int checked = 0;
-  for (const S s : {S::kUnknown, S::kAccepted, S::kExecuting, S::kCanceling, S::kSucceeded, S::kCanceled,
-                    S::kAborted}) {
+  for (const S s :
+       {S::kUnknown, S::kAccepted, S::kExecuting, S::kCanceling, S::kSucceeded, S::kCanceled, S::kAborted}) {
     for (const E e : {E::kExecute, E::kCancelGoal, E::kSucceed, E::kAbort, E::kCanceled}) {
       const auto it = allowed.find({s, e});
       const std::optional<S> expected = it == allowed.end() ? std::nullopt : std::optional<S>(it->second);

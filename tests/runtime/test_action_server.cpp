@@ -31,8 +31,8 @@ struct Owner {
       server->execute(id);
     };
     cb.cancel = [this](const GoalId&) { return take_cancel.load(); };
-    server = std::make_unique<ActionServer<TraverseAction>>(p, name, cb, [this] { return clock.load(); },
-                                                            result_timeout_ns);
+    server = std::make_unique<ActionServer<TraverseAction>>(
+        p, name, cb, [this] { return clock.load(); }, result_timeout_ns);
   }
   std::atomic<std::int64_t> clock{1'000'000'000};
   std::atomic<bool> take_cancel{true};
@@ -197,7 +197,7 @@ TEST_P(ActionServerTest, ForgetsFinishedGoalsAfterTheResultTimeout) {
   const auto a = client.send_goal(goal(), kWait);
   ASSERT_TRUE(a && a->accepted);
   EXPECT_TRUE(owner.server->finish(a->id, GoalStatus::kAborted, result(2, "jammed")));
-  owner.clock = 2'000'000'001;  // finished at 1 s, kept 1 s
+  owner.clock = 2'000'000'001;                     // finished at 1 s, kept 1 s
   const auto b = client.send_goal(goal(), kWait);  // the server expires goals as it takes new ones
   ASSERT_TRUE(b && b->accepted);
   const auto r = client.get_result(a->id, kWait);

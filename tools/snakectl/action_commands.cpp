@@ -28,7 +28,8 @@ TraverseAction::Goal parse_traverse_goal(const std::string& text) {
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument("the goal is not YAML: " + std::string(e.what()));
   }
-  if (!node.IsMap()) throw std::invalid_argument("the goal must be a YAML map, e.g. \"{target: {x: 1.0}, tolerance: 0.1}\"");
+  if (!node.IsMap())
+    throw std::invalid_argument("the goal must be a YAML map, e.g. \"{target: {x: 1.0}, tolerance: 0.1}\"");
   TraverseAction::Goal goal;
   auto number = [](const YAML::Node& n, const std::string& field) {
     try {
@@ -45,10 +46,14 @@ TraverseAction::Goal parse_traverse_goal(const std::string& text) {
       for (const auto& axis : value) {
         const std::string a = axis.first.as<std::string>();
         const double v = number(axis.second, "target." + a);
-        if (a == "x") goal.target().x(v);
-        else if (a == "y") goal.target().y(v);
-        else if (a == "z") goal.target().z(v);
-        else throw std::invalid_argument("goal field 'target." + a + "' is not one of x, y, z");
+        if (a == "x")
+          goal.target().x(v);
+        else if (a == "y")
+          goal.target().y(v);
+        else if (a == "z")
+          goal.target().z(v);
+        else
+          throw std::invalid_argument("goal field 'target." + a + "' is not one of x, y, z");
       }
     } else if (key == "relative") {
       try {
@@ -91,16 +96,15 @@ int action_send_goal(const ServiceTarget& target, const std::string& action, con
     return 2;
   }
   std::mutex print_mutex;
-  runtime::ActionClient<TraverseAction> client(
-      target.participant, action, target.format,
-      [&](const runtime::GoalId&, const TraverseAction::Feedback& f) {
-        if (!feedback) return;
-        std::lock_guard<std::mutex> lock(print_mutex);
-        std::cout << "Feedback:\n";
-        tools::YamlWriter w(std::cout);
-        print(w, f);
-        std::cout << "\n" << std::flush;
-      });
+  runtime::ActionClient<TraverseAction> client(target.participant, action, target.format,
+                                               [&](const runtime::GoalId&, const TraverseAction::Feedback& f) {
+                                                 if (!feedback) return;
+                                                 std::lock_guard<std::mutex> lock(print_mutex);
+                                                 std::cout << "Feedback:\n";
+                                                 tools::YamlWriter w(std::cout);
+                                                 print(w, f);
+                                                 std::cout << "\n" << std::flush;
+                                               });
   std::cout << "Waiting for an action server to become available...\n" << std::flush;
   if (!client.wait_for_server(target.timeout)) {
     std::cerr << "snakectl: no action server " << action << " answered within the timeout\n";

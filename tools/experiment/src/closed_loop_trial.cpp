@@ -10,11 +10,14 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <random>
 #include <sstream>
 
 #include "snake_dc/controller/body_odometry.hpp"
 #include "snake_dc/controller/controller_component.hpp"
 #include "snake_dc/controller/joint_state_step.hpp"
+#include "snake_dc/controller/teleop.hpp"
+#include "snake_dc/controller/traverse_goal.hpp"
 #include "snake_dc/geometry/virtual_chassis.hpp"
 #include "snake_dc/hal/hal_component.hpp"
 #include "snake_dc/robot_model/urdf_chain.hpp"
@@ -169,6 +172,11 @@ class OdometryCheck {
     last_ = truth_.origin;
     have_truth_ = true;
   }
+  /// The estimate (valid after the first update) and the true chassis (valid once have_truth()).
+  const controller::BodyPose& pose() const { return odometry_.pose(); }
+  bool have_truth() const { return have_truth_; }
+  Eigen::Vector2d true_position() const { return truth_.origin.head<2>(); }
+  double true_heading() const { return std::atan2(truth_.rotation(1, 0), truth_.rotation(0, 0)); }
   void finish(TrialResult& out) const {
     if (!have_truth_) return;
     const controller::BodyPose& p = odometry_.pose();
@@ -191,6 +199,80 @@ class OdometryCheck {
   Eigen::Vector3d start_ = Eigen::Vector3d::Zero(), last_ = Eigen::Vector3d::Zero();
   double travel_ = 0;
   bool have_truth_ = false;
+};
+
+/// The trial's Traverse goal (GoalTask), run as the controller component runs one: the
+/// TraverseGoal on the odometry's pose, its command through a Teleop onto the core's gait.
+class GoalRun {
+ public:
+  GoalRun(const GoalTask& task, const controller::ControllerSetup& cs, std::uint64_t seed) : task_(task), cs_(cs) {
+    std::mt19937_64 random(seed ^ 0x9e3779b97f4a7c15ull);  // its own stream: the noise draws are unchanged
+    distance_ = std::uniform_real_distribution<double>(task.distance_min, task.distance_max)(random);
+    bearing_ = std::uniform_real_distribution<double>(task.bearing_min, task.bearing_max)(random);
+  }
+  /// One control step at `time` (dt after the last); true once the goal has ended.
+  bool update(double time, double dt, const OdometryCheck& odometry, controller::DirectionalComplianceController& core,
+              TrialResult& out) {
+    if (!task_.enabled || ended_ || time + 1e-9 < task_.start || !odometry.have_truth()) return ended_;
+    const controller::BodyPose& p = odometry.pose();
+    const controller::PlanarPose pose{p.time, p.position.head<2>(), p.heading, p.distance};
+    if (!goal_) {
+      controller::TraverseRequest request;
+      const double b = bearing_ * M_PI / 180.0;
+      request.target = {distance_ * std::cos(b), distance_ * std::sin(b)};
+      request.relative = true;
+      request.tolerance = task_.tolerance;
+      goal_.emplace(request, cs_.traverse, cs_.teleop, pose);
+      const double h = odometry.true_heading();
+      true_target_ = odometry.true_position() + distance_ * Eigen::Vector2d(std::cos(h + b), std::sin(h + b));
+      controller::NamedGait forward;
+      forward.lateral = core.params().lateral.gait;
+      forward.dorsal = core.params().dorsal.gait;
+      teleop_.emplace(cs_.teleop, forward, cs_.sidewind_gait, cs_.turn_gait);
+      out.goal.sent = true;
+      out.goal.distance = distance_;
+      out.goal.bearing = bearing_;
+      out.goal.true_closest = (odometry.true_position() - true_target_).norm();
+      start_ = time;
+      last_true_ = odometry.true_position();
+      last_path_time_ = time;
+    }
+    const controller::TraverseGoal::Step step = goal_->update(pose);
+    if (const std::string why = teleop_->command(time, step.command); !why.empty())
+      throw std::runtime_error("the goal's command was refused by the teleop: " + why);
+    const controller::Teleop::Output drive = teleop_->update(time, dt);
+    // As the component's drive_teleop: a gait that changed is set (each set starts a blend).
+    if (!(drive.lateral == core.params().lateral.gait)) core.set_gait(Plane::kLateral, drive.lateral);
+    if (!core.params().planar && !(drive.dorsal == core.params().dorsal.gait))
+      core.set_gait(Plane::kDorsal, drive.dorsal);
+    const Eigen::Vector2d truth = odometry.true_position();
+    if (time - last_path_time_ >= kPathPeriod) {  // the chassis sways with the gait: sample the path at 1 s
+      out.goal.true_path += (truth - last_true_).norm();
+      last_true_ = truth;
+      last_path_time_ = time;
+    }
+    out.goal.true_remaining = (truth - true_target_).norm();
+    out.goal.true_closest = std::min(out.goal.true_closest, out.goal.true_remaining);
+    out.goal.odometry_remaining = step.distance_remaining;
+    out.goal.time = time - start_;
+    out.goal.outcome = controller::to_string(step.outcome);
+    ended_ = step.outcome != controller::TraverseOutcome::kRunning;
+    return ended_;
+  }
+  /// At the trial's end: a goal still running has timed out (the trial's duration).
+  void finish(TrialResult& out) const {
+    if (out.goal.sent && !ended_) out.goal.outcome = controller::to_string(controller::TraverseOutcome::kTimedOut);
+  }
+
+ private:
+  GoalTask task_;
+  const controller::ControllerSetup& cs_;
+  static constexpr double kPathPeriod = 1.0;  // s
+  double distance_ = 0, bearing_ = 0, start_ = 0, last_path_time_ = 0;
+  std::optional<controller::TraverseGoal> goal_;
+  std::optional<controller::Teleop> teleop_;
+  Eigen::Vector2d true_target_ = Eigen::Vector2d::Zero(), last_true_ = Eigen::Vector2d::Zero();
+  bool ended_ = false;
 };
 
 /// Called once a trial ends, with its controller and statistics.
@@ -233,6 +315,7 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
     WindowStatistics modes;
     BodyMotionStatistics motion;
     OdometryCheck odometry(ss.params.robot_urdf, cs.odometry);
+    GoalRun goal(config.goal, cs, trial.noise_seed);
     double next_sample = 0.0, last_time = 0.0, last_report = 0.0;
     result.trajectory.reserve(static_cast<std::size_t>(config.duration / config.sample_period) + 2);
     auto sample = [&] {
@@ -256,6 +339,7 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
       // As the controller component: the stamp through a message, the step from the joint state.
       const double time = runtime::to_seconds(runtime::from_ns(states.stamp_ns));
       odometry.update(time, states, simulator);
+      if (goal.update(time, time - last_time, odometry, core, result)) break;  // the trial ends with its goal
       while (next_switch < config.schedule.size() && time + 1e-9 >= config.schedule[next_switch].time)
         core.set_strategy(config.schedule[next_switch++].strategy);
       if (controller::step_from_joint_state(core, calibration, time, states.position.data(), states.effort.data(),
@@ -280,6 +364,7 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
     modes.finish(result);
     motion.finish(result);
     odometry.finish(result);
+    goal.finish(result);
     if (finish) finish(core, modes);
     result.lateral_offset = core.friction_offset(Plane::kLateral);
     result.dorsal_offset = core.friction_offset(Plane::kDorsal);

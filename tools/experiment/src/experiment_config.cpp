@@ -19,7 +19,7 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   if (!x || !x.IsMap()) throw ExperimentConfigError(path + ": expected a top-level 'experiment:' map");
   r.only(x, "experiment",
          {"name", "launch", "overrides", "duration", "strategies", "poses", "pose_seed", "trials", "trial_seed",
-          "perturbation", "jam", "sample_period", "calibration", "schedule"});
+          "perturbation", "jam", "sample_period", "calibration", "schedule", "goal"});
   ExperimentConfig c;
   c.file = path;
   if (!x["name"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.name' is required");
@@ -104,6 +104,24 @@ ExperimentConfig load_experiment_config(const std::string& path) {
     }
   }
   if (x["sample_period"]) c.sample_period = r.number(x["sample_period"], "experiment.sample_period", 0.001, 10);
+  if (const auto g = x["goal"]) {
+    r.only(g, "experiment.goal", {"distance", "bearing", "tolerance", "start"});
+    c.goal.enabled = true;
+    auto range = [&](const char* key, double lo, double hi, double& min, double& max) {
+      const std::string name = std::string("experiment.goal.") + key;
+      const YAML::Node n = g[key];
+      if (!n) return;
+      if (!n.IsSequence() || n.size() != 2) r.fail(n, name, "expected [min, max]");
+      min = r.number(n[0], name, lo, hi);
+      max = r.number(n[1], name, lo, hi);
+      if (min > max) r.fail(n, name, "expected min <= max");
+    };
+    range("distance", 0.0, 100.0, c.goal.distance_min, c.goal.distance_max);
+    range("bearing", -180.0, 180.0, c.goal.bearing_min, c.goal.bearing_max);
+    if (g["tolerance"]) c.goal.tolerance = r.number(g["tolerance"], "experiment.goal.tolerance", 1e-3, 10);
+    if (g["start"]) c.goal.start = r.number(g["start"], "experiment.goal.start", 0, 1e5);
+    if (c.goal.start >= c.duration) r.fail(g, "experiment.goal.start", "expected a start before the duration");
+  }
   return c;
 }
 

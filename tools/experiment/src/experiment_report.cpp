@@ -98,7 +98,8 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
          "absition_peak_lateral,absition_peak_dorsal,mean_amplitude_lateral,mean_amplitude_dorsal,"
          "self_contact_time,self_contact_episodes,lift_time,roll_peak,roll_mean,amplitude_peak,heading_change,roll_"
          "travel,odom_position_error,odom_heading_error,odom_travel,rejected_commands,"
-         "sim_seconds,error\n";
+         "goal_outcome,goal_distance,goal_bearing,goal_time,goal_odometry_remaining,goal_true_remaining,"
+         "goal_true_closest,goal_true_path,sim_seconds,error\n";
   csv << std::setprecision(9);
   for (const auto& r : results) {
     csv << r.spec.index << "," << controller::to_string(r.spec.strategy) << "," << r.spec.pose << "," << r.spec.trial
@@ -110,7 +111,9 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
         << "," << r.mean_amplitude[1] << "," << r.self_contact_time << "," << r.body.self_contact_episodes << ","
         << r.body.lift_time << "," << r.body.roll_peak << "," << r.body.roll_mean << "," << r.body.amplitude_peak << ","
         << r.body.heading_change << "," << r.body.roll_travel << "," << r.odometry.position_error << ","
-        << r.odometry.heading_error << "," << r.odometry.travel << "," << r.rejected_commands << "," << r.sim_seconds
+        << r.odometry.heading_error << "," << r.odometry.travel << "," << r.rejected_commands << "," << r.goal.outcome
+        << "," << r.goal.distance << "," << r.goal.bearing << "," << r.goal.time << "," << r.goal.odometry_remaining
+        << "," << r.goal.true_remaining << "," << r.goal.true_closest << "," << r.goal.true_path << "," << r.sim_seconds
         << "," << nlohmann::json(r.error).dump() << "\n";  // JSON-quoted
     std::ofstream traj(fs::path(dir) / "trajectories" / (trial_label(r.spec) + ".csv"));
     const bool amplitude = r.amplitude_trace.size() == r.trajectory.size();

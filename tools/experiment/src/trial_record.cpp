@@ -22,6 +22,9 @@ std::string encode_trial_record(const TrialResult& r) {
     << r.body.roll_mean << " " << r.body.amplitude_peak << " " << r.body.heading_change << " " << r.body.roll_travel
     << "\n";
   s << "odometry " << r.odometry.position_error << " " << r.odometry.heading_error << " " << r.odometry.travel << "\n";
+  s << "goal " << r.goal.sent << " " << (r.goal.outcome.empty() ? "-" : r.goal.outcome) << " " << r.goal.distance << " "
+    << r.goal.bearing << " " << r.goal.time << " " << r.goal.odometry_remaining << " " << r.goal.true_remaining << " "
+    << r.goal.true_closest << " " << r.goal.true_path << "\n";
   s << "trajectory " << r.trajectory.size() << "\n";
   for (const auto& p : r.trajectory) s << p.t << " " << p.x << " " << p.y << " " << p.z << "\n";
   s << "amplitude " << r.amplitude_trace.size() << "\n";
@@ -49,6 +52,11 @@ bool decode_trial_record(const std::string& first_line, std::istream& in, TrialR
     return false;
   if (!(in >> tag >> r.odometry.position_error >> r.odometry.heading_error >> r.odometry.travel) || tag != "odometry")
     return false;
+  if (!(in >> tag >> r.goal.sent >> r.goal.outcome >> r.goal.distance >> r.goal.bearing >> r.goal.time >>
+        r.goal.odometry_remaining >> r.goal.true_remaining >> r.goal.true_closest >> r.goal.true_path) ||
+      tag != "goal")
+    return false;
+  if (r.goal.outcome == "-") r.goal.outcome.clear();
   std::size_t n = 0;
   if (!(in >> tag >> n) || tag != "trajectory") return false;
   r.trajectory.resize(n);

@@ -16,6 +16,7 @@
 #include "snake_dc/launch/node_state_monitor.hpp"
 #include "snake_dc/launch/node_supervisor.hpp"
 #include "snake_dc/launch/run_recorder.hpp"
+#include "snake_dc/launch/traverse_goal_sender.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/run_folder.hpp"
 #include "snake_dc/runtime/subscription.hpp"
@@ -60,6 +61,7 @@ struct LaunchSession::Parts {
   std::unique_ptr<RunRecorder> recorder;
   std::unique_ptr<BagRecorder> bag;
   std::unique_ptr<NodeStateMonitor> monitor;
+  std::unique_ptr<TraverseGoalSender> traverse;  // the launch's goal, once all are active
   std::unique_ptr<Subscription<sensor_msgs::msg::JointStatePubSubType>> joint_states;
   std::unique_ptr<Subscription<snake_msgs::msg::JointCommandPubSubType>> joint_commands;
   std::unique_ptr<Subscription<snake_msgs::msg::ControllerStatePubSubType>> controller_state;
@@ -157,6 +159,9 @@ int LaunchSession::run(const std::atomic<bool>& stop) {
   std::cout << "snake_launch: all active; running "
             << (spec_.duration > 0 ? std::to_string(spec_.duration) + " s of sim time" : std::string("until Ctrl-C"))
             << std::endl;
+  if (spec_.traverse)
+    p.traverse = std::make_unique<TraverseGoalSender>(*p.participant, ns_ + "/traverse", *spec_.traverse,
+                                                      (run_dir_ / "traverse.csv").string());
   const auto wall_start = Clock::now();
   const int lost = supervise(stop, wall_start);
   if (lost != 0) {
@@ -250,6 +255,7 @@ int LaunchSession::write_artifacts(int code, bool interrupted, double wall_s) {
       std::cerr << "snake_launch: run.mcap: " << name << " not recorded: " << why << std::endl;
   }
   summarize_controller(spec_, summary);
+  if (p.traverse) summary.traverse = p.traverse->record();
   summary.name = spec_.name;
   summary.wall_time_s = wall_s;
   summary.interrupted = interrupted;

@@ -73,7 +73,7 @@ LaunchSpec load_launch_spec(const std::string& path) {
   const YAML::Node l = root.IsMap() ? root["launch"] : YAML::Node();
   if (!l || !l.IsMap()) throw LaunchSpecError(path + ": expected a top-level 'launch:' map");
   r.only(root, "", {"launch"});
-  r.only(l, "launch", {"name", "namespace", "duration", "single_process", "output_dir", "plots", "nodes"});
+  r.only(l, "launch", {"name", "namespace", "duration", "single_process", "output_dir", "plots", "nodes", "traverse"});
   LaunchSpec spec;
   if (l["name"]) spec.name = r.string(l["name"], "launch.name");
   if (l["namespace"]) {
@@ -97,6 +97,18 @@ LaunchSpec load_launch_spec(const std::string& path) {
       r.fail(nodes[i]["name"], key + ".name",
              "node name '" + node.name + "' used twice (first at line " + std::to_string(it->second) + ")");
     spec.nodes.push_back(std::move(node));
+  }
+  if (const YAML::Node t = l["traverse"]) {
+    r.only(t, "launch.traverse", {"x", "y", "relative", "tolerance", "timeout"});
+    TraverseGoalSpec g;
+    if (t["x"]) g.x = r.number(t["x"], "launch.traverse.x", -1e4, 1e4);
+    if (t["y"]) g.y = r.number(t["y"], "launch.traverse.y", -1e4, 1e4);
+    if (t["relative"]) g.relative = r.boolean(t["relative"], "launch.traverse.relative");
+    if (t["tolerance"]) g.tolerance = r.number(t["tolerance"], "launch.traverse.tolerance", 1e-3, 100);
+    if (t["timeout"]) g.timeout = r.number(t["timeout"], "launch.traverse.timeout", 0, 1e7);
+    if (!spec.node_running("snake_controller"))
+      r.fail(t, "launch.traverse", "expected a node running snake_controller (it serves the Traverse action)");
+    spec.traverse = g;
   }
   return spec;
 }

@@ -50,6 +50,17 @@ std::string run_summary_json(const RunSummary& s) {
   j["nodes"] = nlohmann::ordered_json::object();
   for (const auto& n : s.nodes)
     j["nodes"][n.name] = {{"faults", n.faults}, {"respawns", n.respawns}, {"reactivations", n.reactivations}};
+  if (s.traverse) {
+    const TraverseRecord& t = *s.traverse;
+    j["traverse"] = {{"status", t.status},
+                     {"outcome", t.outcome},
+                     {"message", t.message},
+                     {"distance_made_good_m", number(t.distance_made_good)},
+                     {"distance_remaining_m", number(t.distance_remaining)},
+                     {"distance_travelled_m", number(t.distance_travelled)},
+                     {"elapsed_s", number(t.elapsed)},
+                     {"feedback_messages", t.feedback}};
+  }
   j["files"] = nlohmann::ordered_json::object();
   for (const auto& [file, topics] : s.files) {
     j["files"][file] = nlohmann::ordered_json::object();

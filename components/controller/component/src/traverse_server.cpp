@@ -10,9 +10,7 @@ namespace Outcomes = snake_msgs::action::Traverse_Result_Constants;
 
 namespace {
 
-PlanarPose planar(const BodyPose& p) {
-  return PlanarPose{p.time, p.position.head<2>(), p.heading, p.distance};
-}
+PlanarPose planar(const BodyPose& p) { return PlanarPose{p.time, p.position.head<2>(), p.heading, p.distance}; }
 
 std::string describe(const TraverseRequest& r) {
   char text[160];
@@ -90,14 +88,19 @@ std::optional<TeleopCommand> TraverseServer::step(const std::optional<BodyPose>&
     r.last_feedback = pose->time;
   }
   switch (r.last.outcome) {
-    case TraverseOutcome::kRunning: return r.last.command;
-    case TraverseOutcome::kReached: finish(r, Outcomes::OUTCOME_REACHED, "reached"); break;
-    case TraverseOutcome::kJammed:
-      finish(r, Outcomes::OUTCOME_JAMMED, "jammed: moved less than " + std::to_string(params_.jam_distance) +
-                                              " m per " + std::to_string(params_.jam_window) + " s for " +
-                                              std::to_string(params_.jam_abort) + " s");
+    case TraverseOutcome::kRunning:
+      return r.last.command;
+    case TraverseOutcome::kReached:
+      finish(r, Outcomes::OUTCOME_REACHED, "reached");
       break;
-    case TraverseOutcome::kTimedOut: finish(r, Outcomes::OUTCOME_TIMED_OUT, "timed out"); break;
+    case TraverseOutcome::kJammed:
+      finish(r, Outcomes::OUTCOME_JAMMED,
+             "jammed: moved less than " + std::to_string(params_.jam_distance) + " m per " +
+                 std::to_string(params_.jam_window) + " s for " + std::to_string(params_.jam_abort) + " s");
+      break;
+    case TraverseOutcome::kTimedOut:
+      finish(r, Outcomes::OUTCOME_TIMED_OUT, "timed out");
+      break;
   }
   return TeleopCommand{};
 }

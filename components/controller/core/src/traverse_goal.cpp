@@ -14,10 +14,14 @@ std::string traverse_request_error(const TraverseRequest& r) {
 
 const char* to_string(TraverseOutcome outcome) {
   switch (outcome) {
-    case TraverseOutcome::kRunning: return "running";
-    case TraverseOutcome::kReached: return "reached";
-    case TraverseOutcome::kJammed: return "jammed";
-    case TraverseOutcome::kTimedOut: return "timed_out";
+    case TraverseOutcome::kRunning:
+      return "running";
+    case TraverseOutcome::kReached:
+      return "reached";
+    case TraverseOutcome::kJammed:
+      return "jammed";
+    case TraverseOutcome::kTimedOut:
+      return "timed_out";
   }
   return "?";
 }

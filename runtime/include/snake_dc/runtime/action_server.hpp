@@ -97,7 +97,7 @@ class ActionServer {
   /// Ends a goal: kSucceeded, kAborted or kCanceled, with its result; answers every get_result
   /// waiting for it. False when the goal's state does not allow it (rcl_action's machine).
   bool finish(const GoalId& id, GoalStatus terminal, const Result& result) {
-    const GoalEvent event = terminal == GoalStatus::kSucceeded ? GoalEvent::kSucceed
+    const GoalEvent event = terminal == GoalStatus::kSucceeded  ? GoalEvent::kSucceed
                             : terminal == GoalStatus::kCanceled ? GoalEvent::kCanceled
                                                                 : GoalEvent::kAbort;
     std::vector<RequestId> waiting;
@@ -166,8 +166,8 @@ class ActionServer {
     ActionGoals::CancelSelection selection;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      selection = goals_.select_for_cancel(request.goal_info().goal_id().uuid(),
-                                           action_stamp_ns(request.goal_info().stamp()));
+      selection =
+          goals_.select_for_cancel(request.goal_info().goal_id().uuid(), action_stamp_ns(request.goal_info().stamp()));
     }
     action_msgs::srv::CancelGoal_Response response;
     bool any = false;

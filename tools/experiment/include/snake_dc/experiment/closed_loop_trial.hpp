@@ -57,6 +57,18 @@ struct TrialResult {
     double heading_error = 0;   ///< estimated - true heading of base_link, wrapped, rad
     double travel = 0;          ///< the true base_link's path length in the ground plane, m
   } odometry;
+  /// The trial's Traverse goal (GoalTask; in-process only), judged against the true chassis.
+  struct Goal {
+    bool sent = false;
+    std::string outcome;            ///< "reached", "jammed", "timed_out" (by the goal's own rules), "" not sent
+    double distance = 0;            ///< m to the target when sent
+    double bearing = 0;             ///< deg from the heading when sent
+    double time = 0;                ///< s from sent to the end
+    double odometry_remaining = 0;  ///< m: what the odometry says is left at the end
+    double true_remaining = 0;      ///< m: the true chassis' distance to the target at the end
+    double true_closest = 0;        ///< m: its smallest distance to the target during the goal
+    double true_path = 0;  ///< m: its path length during the goal, sampled every 1 s (the gait's sway left out)
+  } goal;
   double sim_seconds = 0;  ///< simulated
   double wall_seconds = 0;
 };

@@ -50,6 +50,19 @@ struct StrategySwitch {
   controller::Strategy strategy = controller::Strategy::kNominal;
 };
 
+/// A Traverse goal per trial (beyond the paper): at `start` s of sim time the controller's
+/// TraverseGoal (the Traverse action's logic) is given a point at a distance and bearing from the
+/// body's pose then, drawn per pose and trial from the noise seed (every strategy gets the same
+/// goals); it steers the gait through the teleop on the odometry; the trial ends with the goal
+/// (reached by the odometry, jammed) or at `duration`. Judged against the true chassis.
+struct GoalTask {
+  bool enabled = false;
+  double distance_min = 0.5, distance_max = 1.0;  ///< m
+  double bearing_min = -60, bearing_max = 60;     ///< deg from the heading at the start (> 0: left)
+  double tolerance = 0.1;                         ///< m
+  double start = 2.0;                             ///< s of sim time
+};
+
 struct ExperimentConfig {
   std::string name;
   std::string file;           ///< where it was read from
@@ -68,6 +81,7 @@ struct ExperimentConfig {
   double sample_period = 0.02;           ///< trajectory sampling, s of sim time (= ground_truth_period)
   OpenGroundCalibration calibration;     ///< off: each trial calibrates as its parameter files say
   std::vector<StrategySwitch> schedule;  ///< switches after the trial's own strategy, increasing times
+  GoalTask goal;                         ///< off: the gait crawls straight on
   /// Overrides per strategy, after the experiment's (the open-ground calibration file of the
   /// strategy's resting mode), per node name.
   std::map<controller::Strategy, std::map<std::string, std::vector<std::string>>> strategy_overrides;

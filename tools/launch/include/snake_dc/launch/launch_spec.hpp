@@ -25,11 +25,22 @@ struct NodeSpec {
   int nice = 0;  ///< CPU niceness of its process (0..19): an observer (the bridge) yields the cores to the loop
 };
 
+/// A Traverse goal the launcher sends the controller once every node is active (its action,
+/// snake_msgs/action/Traverse): feedback and result go to the run folder's traverse.csv and
+/// summary.json.
+struct TraverseGoalSpec {
+  double x = 0, y = 0;      ///< m: the target (odom frame, or base_link when relative)
+  bool relative = true;     ///< in base_link at acceptance: x toward the head, y left
+  double tolerance = 0.15;  ///< m
+  double timeout = 0.0;     ///< s of controller time (0: none)
+};
+
 struct LaunchSpec {
   std::string name = "run", ns = "/snake", output_dir = "runs";
   double duration = 120.0;  ///< s of sim time (0: until stopped)
   bool single_process = false, plots = true;
-  std::vector<NodeSpec> nodes;  ///< configured in this order, activated in reverse
+  std::vector<NodeSpec> nodes;               ///< configured in this order, activated in reverse
+  std::optional<TraverseGoalSpec> traverse;  ///< sent once all are active (needs a snake_controller)
 
   /// The node running `executable` ("snake_sim"), or nullptr.
   const NodeSpec* node_running(const std::string& executable) const;

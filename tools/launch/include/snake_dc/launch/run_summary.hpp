@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +26,18 @@ struct RecordedTopic {
   std::uint64_t messages = 0;
 };
 
+/// The launch's Traverse goal (LaunchSpec::traverse), as the controller answered it.
+struct TraverseRecord {
+  std::string status;  ///< "succeeded", "aborted", "canceled", or "not accepted" / "running"
+  int outcome = 0;     ///< Traverse_Result OUTCOME_* (0: no result)
+  std::string message;
+  double distance_made_good = 0;  ///< m
+  double distance_remaining = 0;  ///< m
+  double distance_travelled = 0;  ///< m
+  double elapsed = 0;             ///< s of controller time
+  std::uint64_t feedback = 0;     ///< feedback messages (rows of traverse.csv)
+};
+
 struct RunSummary {
   std::string name;                                             ///< the launch's name
   std::string strategy;                                         ///< the controller's strategy ("ds", "pdc", ...)
@@ -40,8 +53,9 @@ struct RunSummary {
   std::array<double, 2> dorsal_thresholds{0.0, 0.0};            ///< lower, upper (rad·s)
   std::vector<std::pair<std::string, std::uint64_t>> rejected;  ///< counter name -> count, in order
   std::uint64_t ground_truth_samples = 0;
-  bool interrupted = false;       ///< stopped by a signal before the end
-  std::vector<NodeRecord> nodes;  ///< in launch order
+  bool interrupted = false;                ///< stopped by a signal before the end
+  std::vector<NodeRecord> nodes;           ///< in launch order
+  std::optional<TraverseRecord> traverse;  ///< when the launch sent a goal
   /// The run folder's files (name -> the topics it records, empty for files that are not a
   /// recording of topics), so the folder describes itself.
   std::map<std::string, std::map<std::string, RecordedTopic>> files;

@@ -22,8 +22,8 @@
 
 #include "snake_dc/controller/body_odometry.hpp"
 #include "snake_dc/controller/traverse_goal.hpp"
-#include "snake_dc/runtime/action_server.hpp"
 #include "snake_dc/interfaces/traverse_action.hpp"
+#include "snake_dc/runtime/action_server.hpp"
 
 namespace snake_dc::controller {
 
@@ -32,8 +32,8 @@ using interfaces::TraverseAction;
 class TraverseServer {
  public:
   struct Hooks {
-    std::function<std::string()> why_not_ready;  ///< "" when a goal may start (takes the controller's lock)
-    std::function<std::int64_t()> now_ns;        ///< the node's clock
+    std::function<std::string()> why_not_ready;   ///< "" when a goal may start (takes the controller's lock)
+    std::function<std::int64_t()> now_ns;         ///< the node's clock
     std::function<void(const std::string&)> log;  ///< one line per goal event
   };
   TraverseServer(runtime::DdsParticipant& participant, const std::string& ros_action, const TraverseParams& params,

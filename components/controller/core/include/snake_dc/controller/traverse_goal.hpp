@@ -24,19 +24,20 @@
 namespace snake_dc::controller {
 
 struct TraverseParams {
-  double heading_band = 0.6;  ///< |heading error| that asks the full turn rate, rad (> 0)
-  double speed = 1.0;         ///< forward command as a fraction of teleop.max_linear (0..1]
-  double jam_window = 5.0;    ///< s: jammed while the body moved less than jam_distance in this
-  double jam_distance = 0.02; ///< m (the experiments' jam criterion)
-  double jam_abort = 10.0;    ///< s jammed without a break: the goal ends jammed (0: never); nav2's movement_time_allowance
+  double heading_band = 0.6;   ///< |heading error| that asks the full turn rate, rad (> 0)
+  double speed = 1.0;          ///< forward command as a fraction of teleop.max_linear (0..1]
+  double jam_window = 5.0;     ///< s: jammed while the body moved less than jam_distance in this
+  double jam_distance = 0.02;  ///< m (the experiments' jam criterion)
+  double jam_abort =
+      10.0;  ///< s jammed without a break: the goal ends jammed (0: never); nav2's movement_time_allowance
 };
 
 /// What the client asks (odom frame).
 struct TraverseRequest {
   Eigen::Vector2d target = Eigen::Vector2d::Zero();  ///< m
-  bool relative = false;   ///< target in base_link at acceptance (x toward the head, y left)
-  double tolerance = 0.1;  ///< m (> 0)
-  double timeout = 0.0;    ///< s; 0: none
+  bool relative = false;                             ///< target in base_link at acceptance (x toward the head, y left)
+  double tolerance = 0.1;                            ///< m (> 0)
+  double timeout = 0.0;                              ///< s; 0: none
 };
 /// Why a request cannot run ("" when it can): non-finite numbers, tolerance <= 0, timeout < 0.
 std::string traverse_request_error(const TraverseRequest& r);
@@ -70,7 +71,7 @@ class TraverseGoal {
     double distance_travelled = 0;  ///< m since the start
     double elapsed = 0;             ///< s
     bool jammed = false;
-    double jammed_time = 0;         ///< s jammed in all
+    double jammed_time = 0;  ///< s jammed in all
   };
   /// Advances to the odometry pose `pose` (time non-decreasing).
   Step update(const PlanarPose& pose);
@@ -87,7 +88,7 @@ class TraverseGoal {
   double start_distance_ = 0;
   std::deque<PlanarPose> window_;  // poses of the last jam_window
   double last_time_ = 0;
-  double jammed_since_ = -1;       // < 0: not jammed
+  double jammed_since_ = -1;  // < 0: not jammed
   double jammed_time_ = 0;
   Step last_;
 };
