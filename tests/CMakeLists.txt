@@ -87,12 +87,13 @@ endif()
 
 snake_dc_add_test(test_controller_component SOURCES controller/test_controller_component.cpp
   controller/test_gait_library_file.cpp controller/test_joy_mapping_file.cpp controller/test_odometry_publisher.cpp
+  controller/test_traverse_server.cpp
   LIBS snake_dc::controller LABELS controller)
 if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_hal_with_simulator SOURCES hal/test_hal_with_simulator.cpp
     LIBS snake_dc::hal snake_dc::sim LABELS hal TIMEOUT 180)
   snake_dc_add_test(test_e2e SOURCES e2e/test_bringup.cpp e2e/test_command_lines.cpp e2e/test_run_recording.cpp
-    e2e/test_teleop.cpp
+    e2e/test_teleop.cpp e2e/test_traverse.cpp
     architecture/test_component_headers.cpp
     LIBS snake_dc::runtime snake_dc::geometry nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 400)
   add_dependencies(test_e2e snake_launch snake_sim snake_hal snake_controller snake_experiment snakectl

@@ -71,16 +71,19 @@ def main():
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
+        fig, axes = plt.subplots(1, 2, figsize=(11, 3.8))
+        present = [n for n in ORDER if any(n in t for _, t in tables)]
         width = 0.8 / max(1, len(tables))
         for k, (label, s) in enumerate(tables):
-            names = [n for n in ORDER if n in s]
-            xs = [ORDER.index(n) + k * width for n in names]
+            names = [n for n in present if n in s]
+            xs = [present.index(n) + k * width for n in names]
             axes[0].bar(xs, [100.0 * s[n]["success"] / s[n]["n"] for n in names], width, label=label)
-            axes[1].bar(xs, [s[n]["time"] for n in names], width, label=label)
-        for ax, title in zip(axes, ["goals reached within tolerance (true) [%]", "time to goal, median of successes [s]"]):
-            ax.set_xticks([i + 0.4 - width / 2 for i in range(len(ORDER))])
-            ax.set_xticklabels(ORDER)
+            axes[1].bar(xs, [100.0 * s[n]["passed"] / s[n]["n"] for n in names], width, label=label)
+        for ax, title in zip(axes, ["ended within tolerance of the goal (true chassis) [%]",
+                                    "passed within tolerance at some time (true chassis) [%]"]):
+            ax.set_xticks([i + 0.4 - width / 2 for i in range(len(present))])
+            ax.set_xticklabels(present)
+            ax.set_ylim(0, 100)
             ax.set_title(title, fontsize=10)
         axes[0].legend(fontsize=8)
         fig.tight_layout()

@@ -4,7 +4,11 @@
      `snakectl security create_enclave` takes an enclave's permissions from here.
      The four component enclaves are exactly what `snakectl security generate_policy` writes for
      the running demo (./run demo: with the live view) (each may use only the topics and services it was seen using; the test
-     SecuredSystem.ShippedPolicyIsWhatTheRunningGraphUses regenerates and compares them).
+     SecuredSystem.ShippedPolicyIsWhatTheRunningGraphUses regenerates and compares their DDS
+     grants; the controller's Traverse action is written as SROS2's <actions execute>, which grants
+     the same action services and topics generate_policy lists one by one). A launch file's
+     `traverse:` goal is sent by snake_launch: under security give its enclave
+     <actions call="ALLOW"><action>traverse</action></actions>.
      The tool enclaves below them are written by hand. -->
 <policy version="0.2.0" xmlns:xi="http://www.w3.org/2001/XInclude">
   <enclaves>
@@ -34,12 +38,16 @@
           </topics>
           <topics subscribe="ALLOW">
             <topic>cmd_vel</topic>
+            <topic>external_pose</topic>
             <topic>gait</topic>
             <topic>imu</topic>
             <topic>joint_states</topic>
             <topic>joy</topic>
             <topic>robot_description</topic>
           </topics>
+          <actions execute="ALLOW">
+            <action>traverse</action>
+          </actions>
         </profile>
       </profiles>
     </enclave>

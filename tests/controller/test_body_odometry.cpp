@@ -122,6 +122,41 @@ TEST(BodyOdometry, ABodyFollowingItsOwnPathIsTrackedToAFewPercentOfTheDistance) 
   EXPECT_NEAR(std::remainder(odometry.pose().heading - last.chassis_yaw, 2 * M_PI), 0.0, 1e-9);
 }
 
+// An external pose (motion capture): the estimate jumps onto it and carries the odometry's own
+// motion from there, turned by the heading correction.
+TEST(BodyOdometry, AnExternalPoseCorrectsTheEstimateAndTheMotionContinuesFromIt) {
+  const auto chain = sea_snake();
+  BodyOdometry odometry(chain, {1e4, 0.01});
+  BodyOdometry reference(chain, {1e4, 0.01});  // the same samples, never corrected
+  const double dt = 0.005, speed = 0.05;
+  double heading_at_fix = 0;
+  Eigen::Vector2d at_fix;
+  for (int k = 0; k <= 800; ++k) {
+    const OnPath p = on_path(-speed * dt * k, 0.12, 0.9);
+    const Sample s = sample(chain, p.head, p.yaw, p.q);
+    ASSERT_TRUE(odometry.update(dt * k, p.q, s.orientations));
+    ASSERT_TRUE(reference.update(dt * k, p.q, s.orientations));
+    if (k == 400) {
+      odometry.correct({1.0, 2.0}, M_PI / 2);
+      EXPECT_NEAR(odometry.pose().position.x(), 1.0, 1e-12);
+      EXPECT_NEAR(odometry.pose().position.y(), 2.0, 1e-12);
+      EXPECT_NEAR(odometry.pose().heading, M_PI / 2, 1e-12);
+      const Eigen::Vector3d x_axis = odometry.pose().orientation * Eigen::Vector3d::UnitX();
+      EXPECT_NEAR(std::atan2(x_axis.y(), x_axis.x()), M_PI / 2, 1e-9) << "the orientation turns with the heading";
+      heading_at_fix = reference.pose().heading;
+      at_fix = reference.pose().position.head<2>();
+    }
+  }
+  // What the uncorrected odometry did after the fix, turned by (pi/2 - its heading then).
+  const Eigen::Rotation2Dd turn(M_PI / 2 - heading_at_fix);
+  const Eigen::Vector2d expected =
+      Eigen::Vector2d(1.0, 2.0) + turn * (reference.pose().position.head<2>() - at_fix);
+  EXPECT_LT((odometry.pose().position.head<2>() - expected).norm(), 1e-9);
+  EXPECT_NEAR(odometry.pose().heading - reference.pose().heading, M_PI / 2 - heading_at_fix, 1e-9);
+  EXPECT_EQ(odometry.pose().distance, reference.pose().distance) << "the body's own path length";
+  EXPECT_LT((odometry.pose().linear_velocity - reference.pose().linear_velocity).norm(), 1e-12);
+}
+
 TEST(BodyOdometry, SlidingSidewaysOrAlongAStraightBodyIsWhatItCannotSee) {
   const auto chain = sea_snake();
   const std::vector<double> q(16, 0.0);

@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "../helpers/test_support.hpp"
+#include "geometry_msgs/msg/PoseWithCovarianceStampedPubSubTypes.h"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/controller/odometry_publisher.hpp"
@@ -152,4 +153,53 @@ TEST(OdometryPublisher, ARobotDescriptionThatIsNoChainIsNamedAndGivesNoOdometry)
   EXPECT_EQ(rig.odometry->problem(), "robot_description:2: joint 'j': expected type revolute, got 'fixed'");
   for (int k = 1; k <= 20; ++k) rig.send(1.0 + 0.005 * k, 0.0);
   EXPECT_FALSE(rig.odometry->pose().has_value());
+}
+
+// external_pose: a pose of base_link in odom moves the estimate onto it; one in another frame or
+// not finite is refused and counted, and changes nothing.
+TEST(OdometryPublisher, AnExternalPoseInOdomMovesTheEstimateOthersAreRefused) {
+  Rig rig(0.0);
+  Publisher<geometry_msgs::msg::PoseWithCovarianceStampedPubSubType> external{
+      rig.peer, topic_to_dds(rig.ns + "/external_pose"), QosProfile::reliable_default()};
+  std_msgs::msg::String d;
+  d.data(urdf());
+  rig.description.publish(d);
+  ASSERT_TRUE(wait_until([&] { return rig.odometry->problem().empty(); }, std::chrono::seconds(20)));
+  double t = 1.0;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        rig.send(t += 0.005, 0.4);
+        return rig.odometry->pose().has_value();
+      },
+      std::chrono::seconds(20)));
+  auto pose_msg = [](const std::string& frame, double x, double y, double yaw) {
+    geometry_msgs::msg::PoseWithCovarianceStamped m;
+    m.header().frame_id(frame);
+    m.pose().pose().position().x(x);
+    m.pose().pose().position().y(y);
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    m.pose().pose().orientation().x(q.x());
+    m.pose().pose().orientation().y(q.y());
+    m.pose().pose().orientation().z(q.z());
+    m.pose().pose().orientation().w(q.w());
+    return m;
+  };
+  ASSERT_TRUE(wait_until(
+      [&] {
+        external.publish(pose_msg("odom", 1.5, -0.5, 0.25));
+        return rig.odometry->external_poses() > 0;
+      },
+      std::chrono::seconds(20)));
+  auto pose = *rig.odometry->pose();
+  EXPECT_NEAR(pose.position.x(), 1.5, 1e-12);
+  EXPECT_NEAR(pose.position.y(), -0.5, 1e-12);
+  EXPECT_NEAR(std::remainder(pose.heading - 0.25, 2 * M_PI), 0.0, 1e-12);
+  rig.send(t += 0.005, 0.4);  // the next sample (the body at rest) keeps the corrected pose
+  ASSERT_TRUE(wait_until([&] { return rig.odometry->pose()->time >= t - 1e-9; }, std::chrono::seconds(20)));
+  EXPECT_NEAR(rig.odometry->pose()->position.x(), 1.5, 1e-9);
+  const std::uint64_t refused = rig.odometry->rejected_external_poses();
+  external.publish(pose_msg("map", 9.0, 9.0, 0.0));
+  external.publish(pose_msg("odom", NAN, 0.0, 0.0));
+  ASSERT_TRUE(wait_until([&] { return rig.odometry->rejected_external_poses() == refused + 2; }));
+  EXPECT_NEAR(rig.odometry->pose()->position.x(), 1.5, 1e-9);
 }

@@ -215,7 +215,11 @@ class GoalRun {
               TrialResult& out) {
     if (!task_.enabled || ended_ || time + 1e-9 < task_.start || !odometry.have_truth()) return ended_;
     const controller::BodyPose& p = odometry.pose();
-    const controller::PlanarPose pose{p.time, p.position.head<2>(), p.heading, p.distance};
+    controller::PlanarPose pose{p.time, p.position.head<2>(), p.heading, p.distance};
+    if (task_.pose_source == "truth") {  // motion capture: the true chassis in the odom frame's axes
+      pose.position = odometry.true_position();
+      pose.heading = odometry.true_heading();
+    }
     if (!goal_) {
       controller::TraverseRequest request;
       const double b = bearing_ * M_PI / 180.0;

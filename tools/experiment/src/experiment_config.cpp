@@ -105,7 +105,7 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   }
   if (x["sample_period"]) c.sample_period = r.number(x["sample_period"], "experiment.sample_period", 0.001, 10);
   if (const auto g = x["goal"]) {
-    r.only(g, "experiment.goal", {"distance", "bearing", "tolerance", "start"});
+    r.only(g, "experiment.goal", {"distance", "bearing", "tolerance", "start", "pose_source"});
     c.goal.enabled = true;
     auto range = [&](const char* key, double lo, double hi, double& min, double& max) {
       const std::string name = std::string("experiment.goal.") + key;
@@ -120,6 +120,12 @@ ExperimentConfig load_experiment_config(const std::string& path) {
     range("bearing", -180.0, 180.0, c.goal.bearing_min, c.goal.bearing_max);
     if (g["tolerance"]) c.goal.tolerance = r.number(g["tolerance"], "experiment.goal.tolerance", 1e-3, 10);
     if (g["start"]) c.goal.start = r.number(g["start"], "experiment.goal.start", 0, 1e5);
+    if (g["pose_source"]) {
+      c.goal.pose_source = r.string(g["pose_source"], "experiment.goal.pose_source");
+      if (c.goal.pose_source != "odometry" && c.goal.pose_source != "truth")
+        r.fail(g["pose_source"], "experiment.goal.pose_source",
+               "expected odometry or truth, got '" + c.goal.pose_source + "'");
+    }
     if (c.goal.start >= c.duration) r.fail(g, "experiment.goal.start", "expected a start before the duration");
   }
   return c;

@@ -22,15 +22,15 @@ TraverseGoalSender::TraverseGoalSender(runtime::DdsParticipant& participant, con
   if (!csv_) throw std::runtime_error("cannot write " + csv_path);
   csv_ << "elapsed,distance_remaining,progress,heading_error,distance_travelled,jammed,jammed_time\n";
   record_.status = "not accepted";
-  client_ = std::make_unique<Client>(
-      participant, action, runtime::ServiceFormat::kFastrtps,
-      runtime::ActionClient<TraverseAction>::FeedbackCallback(
-          [this](const runtime::GoalId&, const TraverseAction::Feedback& f) {
-            std::lock_guard<std::mutex> lock(mutex_);
-            csv_ << f.elapsed() << "," << f.distance_remaining() << "," << f.progress() << "," << f.heading_error()
-                 << "," << f.distance_travelled() << "," << (f.jammed() ? 1 : 0) << "," << f.jammed_time() << "\n";
-            ++record_.feedback;
-          }));
+  client_ = std::make_unique<Client>(participant, action, runtime::ServiceFormat::kFastrtps,
+                                     runtime::ActionClient<TraverseAction>::FeedbackCallback(
+                                         [this](const runtime::GoalId&, const TraverseAction::Feedback& f) {
+                                           std::lock_guard<std::mutex> lock(mutex_);
+                                           csv_ << f.elapsed() << "," << f.distance_remaining() << "," << f.progress()
+                                                << "," << f.heading_error() << "," << f.distance_travelled() << ","
+                                                << (f.jammed() ? 1 : 0) << "," << f.jammed_time() << "\n";
+                                           ++record_.feedback;
+                                         }));
   thread_ = std::thread([this, goal] { run(goal); });
 }
 

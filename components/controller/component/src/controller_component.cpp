@@ -367,6 +367,8 @@ void ControllerComponent::report_diagnostics(DiagnosticReport& report) const {
   if (odometry_) {
     const std::string problem = odometry_->problem();
     report.add("odometry", problem.empty() ? "running" : problem);
+    report.add("external_poses", odometry_->external_poses());
+    report.add("rejected_external_poses", odometry_->rejected_external_poses());
   }
   if (traverse_) {
     report.add("traverse", traverse_->running() ? "running" : "idle");

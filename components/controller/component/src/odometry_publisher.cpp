@@ -1,5 +1,8 @@
 #include "snake_dc/controller/odometry_publisher.hpp"
 
+#include <cmath>
+
+#include "geometry_msgs/msg/PoseWithCovarianceStampedPubSubTypes.h"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/robot_model/urdf_chain.hpp"
@@ -21,6 +24,7 @@ struct OdometryPublisher::Endpoints {
   std::unique_ptr<Subscription<std_msgs::msg::StringPubSubType>> description;
   std::unique_ptr<Subscription<sensor_msgs::msg::JointStatePubSubType>> joint_states;
   std::unique_ptr<Subscription<snake_msgs::msg::ImuArrayPubSubType>> imu;
+  std::unique_ptr<Subscription<geometry_msgs::msg::PoseWithCovarianceStampedPubSubType>> external_pose;
   nav_msgs::msg::Odometry odom_msg;
   tf2_msgs::msg::TFMessage tf_msg;
   Endpoints(DdsParticipant& p, const std::function<std::string(const std::string&)>& resolve)
@@ -66,11 +70,31 @@ OdometryPublisher::OdometryPublisher(DdsParticipant& participant,
         }
         on_sample();
       });
+  e.external_pose = std::make_unique<Subscription<geometry_msgs::msg::PoseWithCovarianceStampedPubSubType>>(
+      participant, topic_to_dds(resolve("external_pose")), QosProfile::reliable_default(),
+      [this](const geometry_msgs::msg::PoseWithCovarianceStamped& m, const auto&) {
+        const auto& p = m.pose().pose().position();
+        const auto& q = m.pose().pose().orientation();
+        const Eigen::Quaterniond rotation(q.w(), q.x(), q.y(), q.z());
+        std::lock_guard<std::mutex> lock(mutex_);
+        // Only poses of base_link in odom, finite, with a unit quaternion, once the odometry runs.
+        const bool ok = m.header().frame_id() == "odom" && std::isfinite(p.x()) && std::isfinite(p.y()) &&
+                        rotation.coeffs().allFinite() && std::abs(rotation.norm() - 1.0) < 1e-3 && odometry_ &&
+                        odometry_->started();
+        if (!ok) {
+          ++rejected_external_poses_;
+          return;
+        }
+        const Eigen::Vector3d x_axis = rotation * Eigen::Vector3d::UnitX();
+        odometry_->correct({p.x(), p.y()}, std::atan2(x_axis.y(), x_axis.x()));
+        ++external_poses_;
+      });
 }
 
 OdometryPublisher::~OdometryPublisher() {
   // Readers first: a callback in progress finishes before the rest goes.
   if (endpoints_) {
+    endpoints_->external_pose.reset();
     endpoints_->imu.reset();
     endpoints_->joint_states.reset();
     endpoints_->description.reset();
@@ -81,6 +105,16 @@ std::optional<BodyPose> OdometryPublisher::pose() const {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!odometry_ || !odometry_->started()) return std::nullopt;
   return odometry_->pose();
+}
+
+std::uint64_t OdometryPublisher::external_poses() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return external_poses_;
+}
+
+std::uint64_t OdometryPublisher::rejected_external_poses() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return rejected_external_poses_;
 }
 
 std::string OdometryPublisher::problem() const {

@@ -17,9 +17,11 @@ BodyOdometry::BodyOdometry(geometry::ChainModel chain, OdometryParams params)
 
 void BodyOdometry::reset() {
   started_ = false;
-  pose_ = BodyPose{};
+  pose_ = internal_ = BodyPose{};
   last_offsets_.clear();
   head_position_.setZero();
+  correction_yaw_ = 0.0;
+  correction_shift_.setZero();
 }
 
 bool BodyOdometry::update(double time, const std::vector<double>& q,
@@ -93,25 +95,45 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
     // odom's origin: where base_link starts (ground-plane), the IMUs' gravity-aligned axes.
     head_position_.head<2>() -= position.head<2>();
     position.head<2>().setZero();
-    pose_ = BodyPose{};
+    internal_ = BodyPose{};
     last_yaw_ = std::atan2(rotation(1, 0), rotation(0, 0));
-    pose_.heading = last_yaw_;
+    internal_.heading = last_yaw_;
   } else {
     const double yaw = std::atan2(rotation(1, 0), rotation(0, 0));
-    pose_.heading += std::remainder(yaw - last_yaw_, 2.0 * M_PI);
+    internal_.heading += std::remainder(yaw - last_yaw_, 2.0 * M_PI);
     last_yaw_ = yaw;
-    pose_.linear_velocity = rotation.transpose() * (position - last_position_) / dt;
+    internal_.linear_velocity = rotation.transpose() * (position - last_position_) / dt;
     const Eigen::AngleAxisd turn(last_rotation_.transpose() * rotation);
-    pose_.angular_velocity = turn.axis() * turn.angle() / dt;
-    pose_.distance += (position - last_position_).head<2>().norm();
+    internal_.angular_velocity = turn.axis() * turn.angle() / dt;
+    internal_.distance += (position - last_position_).head<2>().norm();
   }
-  pose_.time = time;
-  pose_.position = position;
-  pose_.orientation = Eigen::Quaterniond(rotation);
+  internal_.time = time;
+  internal_.position = position;
+  internal_.orientation = Eigen::Quaterniond(rotation);
   last_rotation_ = rotation;
   last_position_ = position;
   started_ = true;
+  pose_ = corrected(internal_);
   return true;
+}
+
+void BodyOdometry::correct(const Eigen::Vector2d& position, double heading) {
+  if (!started_) return;
+  // The correction maps the internal estimate onto the given pose: yaw first, then the shift.
+  correction_yaw_ = heading - internal_.heading;
+  const Eigen::Rotation2Dd turn(correction_yaw_);
+  correction_shift_ = position - turn * internal_.position.head<2>();
+  pose_ = corrected(internal_);
+}
+
+BodyPose BodyOdometry::corrected(const BodyPose& p) const {
+  if (correction_yaw_ == 0.0 && correction_shift_.isZero()) return p;
+  BodyPose out = p;
+  const Eigen::Rotation2Dd turn(correction_yaw_);
+  out.position.head<2>() = turn * p.position.head<2>() + correction_shift_;
+  out.orientation = Eigen::AngleAxisd(correction_yaw_, Eigen::Vector3d::UnitZ()) * p.orientation;
+  out.heading = p.heading + correction_yaw_;
+  return out;  // velocities are in base_link and the path length is the body's own: unchanged
 }
 
 }  // namespace snake_dc::controller

@@ -61,6 +61,9 @@ struct GoalTask {
   double bearing_min = -60, bearing_max = 60;     ///< deg from the heading at the start (> 0: left)
   double tolerance = 0.1;                         ///< m
   double start = 2.0;                             ///< s of sim time
+  /// Where the goal's pose comes from: "odometry" (the controller's) or "truth" (the true
+  /// chassis: what the controller's external pose input gives a lab with motion capture).
+  std::string pose_source = "odometry";
 };
 
 struct ExperimentConfig {

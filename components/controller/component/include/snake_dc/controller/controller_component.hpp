@@ -13,7 +13,8 @@
 ///               /diagnostics      diagnostic_msgs/DiagnosticArray, 1 Hz: rejected joint states and
 ///                                 cmd_vel, strategy, gait, teleop, odometry; WARN while holding
 ///   and, from configure to cleanup, the odometry (odometry_publisher.hpp): robot_description,
-///   joint_states and imu in; odom (nav_msgs/Odometry) and /tf odom -> base_link out
+///   joint_states, imu and (optional) external_pose in; odom (nav_msgs/Odometry) and /tf
+///   odom -> base_link out
 /// Action (from configure to cleanup; goals accepted while active): traverse
 ///   (snake_msgs/action/Traverse, traverse_server.hpp): crawl to a point of the odom frame, steering
 ///   the running gait through the teleop on the odometry heading; cmd_vel is refused meanwhile.

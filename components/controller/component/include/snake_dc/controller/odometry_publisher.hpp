@@ -5,6 +5,11 @@
 ///   subscribes  robot_description  std_msgs/String (reliable, transient local)
 ///               joint_states       sensor_msgs/JointState
 ///               imu                snake_msgs/ImuArray (the sample with the joint state's stamp)
+///               external_pose      geometry_msgs/PoseWithCovarianceStamped (optional: motion capture,
+///                                  a localisation): base_link in odom (frame_id "odom"); each one
+///                                  moves the estimate onto it (BodyOdometry::correct); others,
+///                                  non-finite ones and those before the first sample are refused
+///                                  and counted
 ///   publishes   odom               nav_msgs/Odometry: pose of base_link (the virtual chassis) in
 ///                                  odom, twist in base_link; covariances 0 (unknown)
 ///               /tf                odom -> base_link, both every `period` s of stamp time
@@ -33,6 +38,9 @@ class OdometryPublisher {
 
   /// The estimate so far (nullopt before the chain and the first matched sample).
   std::optional<BodyPose> pose() const;
+  /// External poses taken, and refused (not in odom, not finite, before the odometry runs).
+  std::uint64_t external_poses() const;
+  std::uint64_t rejected_external_poses() const;
   /// Why there is no odometry ("" when there is): no robot_description yet, or what was wrong with it.
   std::string problem() const;
 
@@ -46,6 +54,7 @@ class OdometryPublisher {
   OdometryParams params_;
   double last_published_ = -1e300;
   std::int64_t joint_stamp_ = -1, imu_stamp_ = -2, used_stamp_ = -3;
+  std::uint64_t external_poses_ = 0, rejected_external_poses_ = 0;
   std::vector<double> positions_;
   std::vector<std::array<double, 4>> orientations_;
   std::unique_ptr<Endpoints> endpoints_;

@@ -56,12 +56,20 @@ class BodyOdometry {
   bool started() const { return started_; }
   /// Starts again: the next sample is the origin.
   void reset();
+  /// An external pose of base_link in odom (motion capture, a localisation): from now on the
+  /// estimate is the odometry's motion carried from this pose (planar: position in the ground
+  /// plane, m, and heading, rad). Ignored before the first sample.
+  void correct(const Eigen::Vector2d& position, double heading);
 
  private:
   geometry::ChainModel chain_;
   OdometryParams params_;
   bool started_ = false;
-  BodyPose pose_;
+  BodyPose internal_;  // the odometry's own estimate
+  BodyPose pose_;      // internal_ through the external correction
+  double correction_yaw_ = 0.0;                                 // rad
+  Eigen::Vector2d correction_shift_ = Eigen::Vector2d::Zero();  // m
+  BodyPose corrected(const BodyPose& p) const;
   geometry::ChassisFrame chassis_;                           // in the head's frame, the last
   std::vector<Eigen::Vector3d> last_offsets_;                // module positions minus the head's, world axes
   Eigen::Vector3d head_position_ = Eigen::Vector3d::Zero();  // the head link's origin, odom
