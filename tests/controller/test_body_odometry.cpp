@@ -149,8 +149,7 @@ TEST(BodyOdometry, AnExternalPoseCorrectsTheEstimateAndTheMotionContinuesFromIt)
   }
   // What the uncorrected odometry did after the fix, turned by (pi/2 - its heading then).
   const Eigen::Rotation2Dd turn(M_PI / 2 - heading_at_fix);
-  const Eigen::Vector2d expected =
-      Eigen::Vector2d(1.0, 2.0) + turn * (reference.pose().position.head<2>() - at_fix);
+  const Eigen::Vector2d expected = Eigen::Vector2d(1.0, 2.0) + turn * (reference.pose().position.head<2>() - at_fix);
   EXPECT_LT((odometry.pose().position.head<2>() - expected).norm(), 1e-9);
   EXPECT_NEAR(odometry.pose().heading - reference.pose().heading, M_PI / 2 - heading_at_fix, 1e-9);
   EXPECT_EQ(odometry.pose().distance, reference.pose().distance) << "the body's own path length";

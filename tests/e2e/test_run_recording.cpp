@@ -70,13 +70,34 @@ TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
     EXPECT_EQ(listed[topic]["messages"], bag["topics"][topic]["count"]) << topic;  // summary.json says the same
     EXPECT_EQ(listed[topic]["type"], type);
   }
-  // The robot on screen: /tf has world -> link_00..link_16 with every ground truth, the URDF is
-  // latched once, and the field has one marker per obstacle of obstacles.csv.
-  EXPECT_EQ(bag["topics"]["/tf"]["count"], bag["topics"][ns + "/ground_truth"]["count"]);
-  const auto& transforms = bag["topics"]["/tf"]["last"]["message"]["transforms"];
-  ASSERT_EQ(transforms.size(), 17u);
-  EXPECT_EQ(transforms[0]["header"]["frame_id"], "world");
-  EXPECT_EQ(transforms[16]["child_frame_id"], "link_16");
+  // The robot on screen: /tf has world -> link_00..link_16 with every ground truth (the
+  // simulator) and odom -> base_link (the controller's odometry), the URDF is latched once, and
+  // the field has one marker per obstacle of obstacles.csv.
+  std::string tf_text;
+  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/bag/read_mcap.mjs"), (run / "run.mcap").string(),
+                         "--dump", "/tf"},
+                        tf_text, std::chrono::milliseconds(60000)),
+            0)
+      << tf_text;
+  int world = 0, odom = 0;
+  const auto tf = nlohmann::json::parse(tf_text);  // kept: a range-for over parse(...)["dump"] dangles
+  for (const auto& m : tf["dump"]) {
+    const auto& transforms = m["message"]["transforms"];
+    ASSERT_FALSE(transforms.empty());
+    if (transforms[0]["header"]["frame_id"] == "world") {
+      ASSERT_EQ(transforms.size(), 17u);
+      EXPECT_EQ(transforms[16]["child_frame_id"], "link_16");
+      ++world;
+    } else {
+      ASSERT_EQ(transforms.size(), 1u);
+      EXPECT_EQ(transforms[0]["header"]["frame_id"], "odom");
+      EXPECT_EQ(transforms[0]["child_frame_id"], "base_link");
+      ++odom;
+    }
+  }
+  EXPECT_EQ(world, bag["topics"][ns + "/ground_truth"]["count"].get<int>());
+  EXPECT_GT(odom, 0);
+  EXPECT_EQ(world + odom, bag["topics"]["/tf"]["count"].get<int>());
   EXPECT_EQ(bag["topics"][ns + "/robot_description"]["count"], 1);
   EXPECT_NE(bag["topics"][ns + "/robot_description"]["first"]["message"]["data"].get<std::string>().find("<robot"),
             std::string::npos);

@@ -55,14 +55,15 @@ TEST(Traverse, ALaunchGoalAndASnakectlGoalAreReachedOnOpenGround) {
                          milliseconds(120000)))
       << launch.output();
   std::string cli;
-  const int code = run_command({built("snakectl"), "--namespace", ns, "--timeout", "10", "action", "send_goal",
-                                "traverse", "snake_msgs/action/Traverse",
-                                "{target: {x: 0.2, y: 0.1}, relative: true, tolerance: 0.1, timeout: 60}", "--feedback"},
-                               cli);
+  const int code =
+      run_command({built("snakectl"), "--namespace", ns, "--timeout", "10", "action", "send_goal", "traverse",
+                   "snake_msgs/action/Traverse",
+                   "{target: {x: 0.2, y: 0.1}, relative: true, tolerance: 0.1, timeout: 60}", "--feedback"},
+                  cli);
   EXPECT_EQ(code, 0) << cli;
-  for (const char* line : {"Waiting for an action server to become available...", "Sending goal:\n", "Goal accepted with ID: ",
-                           "Feedback:\ndistance_remaining: ", "Result:\noutcome: 1\n", "message: reached\n",
-                           "Goal finished with status: SUCCEEDED\n"})
+  for (const char* line : {"Waiting for an action server to become available...", "Sending goal:\n",
+                           "Goal accepted with ID: ", "Feedback:\ndistance_remaining: ", "Result:\noutcome: 1\n",
+                           "message: reached\n", "Goal finished with status: SUCCEEDED\n"})
     EXPECT_NE(cli.find(line), std::string::npos) << line << "\n" << cli;
   launch.signal(SIGTERM);
   ASSERT_EQ(launch.wait(milliseconds(30000)), 0) << launch.output();

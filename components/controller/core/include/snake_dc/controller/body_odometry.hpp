@@ -65,8 +65,8 @@ class BodyOdometry {
   geometry::ChainModel chain_;
   OdometryParams params_;
   bool started_ = false;
-  BodyPose internal_;  // the odometry's own estimate
-  BodyPose pose_;      // internal_ through the external correction
+  BodyPose internal_;                                           // the odometry's own estimate
+  BodyPose pose_;                                               // internal_ through the external correction
   double correction_yaw_ = 0.0;                                 // rad
   Eigen::Vector2d correction_shift_ = Eigen::Vector2d::Zero();  // m
   BodyPose corrected(const BodyPose& p) const;
