@@ -88,6 +88,20 @@ struct Rig {
     std::lock_guard<std::mutex> lock(m);
     return odoms.size();
   }
+  /// Publishes the URDF and sends samples (from stamp `t`, a head yaw of 0.4 rad) until an
+  /// estimate starts: until the readers have matched, samples may be lost.
+  bool start(double& t) {
+    std_msgs::msg::String d;
+    d.data(urdf());
+    description.publish(d);
+    if (!wait_until([&] { return odometry->problem().empty(); }, std::chrono::seconds(20))) return false;
+    return wait_until(
+        [&] {
+          send(t += 0.005, 0.4);
+          return odometry->pose().has_value();
+        },
+        std::chrono::seconds(20));
+  }
 };
 
 double yaw_of(const geometry_msgs::msg::Quaternion& q) {
@@ -99,18 +113,8 @@ double yaw_of(const geometry_msgs::msg::Quaternion& q) {
 
 TEST(OdometryPublisher, OdomAndItsTransformComeFromStampsBothTopicsCarryAtItsPeriod) {
   Rig rig(0.02);
-  std_msgs::msg::String d;
-  d.data(urdf());
-  rig.description.publish(d);
-  ASSERT_TRUE(wait_until([&] { return rig.odometry->problem().empty(); }, std::chrono::seconds(20)));
-  // Until the readers have matched, samples may be lost: send until an estimate starts.
   double t = 1.0;
-  ASSERT_TRUE(wait_until(
-      [&] {
-        rig.send(t += 0.005, 0.4);
-        return rig.odometry->pose().has_value();
-      },
-      std::chrono::seconds(20)));
+  ASSERT_TRUE(rig.start(t));
   const double first = rig.odometry->pose()->time;
   // Half the stamps have only their joint state, half only their IMUs: no update from either.
   for (int k = 0; k < 10; ++k) rig.send(t += 0.005, 0.4, k % 2 == 0, k % 2 == 1);
@@ -161,17 +165,8 @@ TEST(OdometryPublisher, AnExternalPoseInOdomMovesTheEstimateOthersAreRefused) {
   Rig rig(0.0);
   Publisher<geometry_msgs::msg::PoseWithCovarianceStampedPubSubType> external{
       rig.peer, topic_to_dds(rig.ns + "/external_pose"), QosProfile::reliable_default()};
-  std_msgs::msg::String d;
-  d.data(urdf());
-  rig.description.publish(d);
-  ASSERT_TRUE(wait_until([&] { return rig.odometry->problem().empty(); }, std::chrono::seconds(20)));
   double t = 1.0;
-  ASSERT_TRUE(wait_until(
-      [&] {
-        rig.send(t += 0.005, 0.4);
-        return rig.odometry->pose().has_value();
-      },
-      std::chrono::seconds(20)));
+  ASSERT_TRUE(rig.start(t));
   auto pose_msg = [](const std::string& frame, double x, double y, double yaw) {
     geometry_msgs::msg::PoseWithCovarianceStamped m;
     m.header().frame_id(frame);
