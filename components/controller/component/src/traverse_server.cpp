@@ -62,7 +62,7 @@ std::optional<TeleopCommand> TraverseServer::step(const std::optional<BodyPose>&
                                                   const std::vector<std::uint8_t>& dorsal_modes) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!running_) return std::nullopt;
-  Running& r = *running_;
+  TraverseRun& r = *running_;
   if (r.cancel_requested) {
     finish(r, Outcomes::OUTCOME_CANCELED, "canceled by the client");
     return TeleopCommand{};
@@ -110,7 +110,7 @@ void TraverseServer::stop(const std::string& why) {
   if (running_) finish(*running_, Outcomes::OUTCOME_STOPPED, why);
 }
 
-void TraverseServer::finish(Running& r, std::uint8_t outcome, const std::string& message) {
+void TraverseServer::finish(TraverseRun& r, std::uint8_t outcome, const std::string& message) {
   TraverseAction::Result result;
   result.outcome(outcome);
   if (r.goal) {

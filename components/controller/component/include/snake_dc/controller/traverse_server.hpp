@@ -29,6 +29,17 @@ namespace snake_dc::controller {
 
 using interfaces::TraverseAction;
 
+/// The goal a TraverseServer runs (at namespace scope: std::optional of a nested class with default
+/// member initializers is not constructible inside the enclosing class for clang).
+struct TraverseRun {
+  runtime::GoalId id{};
+  TraverseRequest request;
+  std::unique_ptr<TraverseGoal> goal;  // from the first pose after acceptance
+  bool cancel_requested = false;
+  double last_feedback = -1e300;
+  TraverseGoal::Step last;
+};
+
 class TraverseServer {
  public:
   struct Hooks {
@@ -52,22 +63,14 @@ class TraverseServer {
   std::uint64_t refused() const;
 
  private:
-  struct Running {
-    runtime::GoalId id{};
-    TraverseRequest request;
-    std::unique_ptr<TraverseGoal> goal;  // from the first pose after acceptance
-    bool cancel_requested = false;
-    double last_feedback = -1e300;
-    TraverseGoal::Step last;
-  };
-  void finish(Running& r, std::uint8_t outcome, const std::string& message);  // holds mutex_
+  void finish(TraverseRun& r, std::uint8_t outcome, const std::string& message);  // holds mutex_
 
   TraverseParams params_;
   TeleopParams teleop_;
   double feedback_period_;
   Hooks hooks_;
   mutable std::mutex mutex_;
-  std::optional<Running> running_;
+  std::optional<TraverseRun> running_;
   std::uint64_t accepted_ = 0, refused_ = 0;
   std::unique_ptr<runtime::ActionServer<TraverseAction>> server_;  // last: its callbacks use the above
 };
