@@ -152,7 +152,7 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
           resync_ = false;
         }
         const double gait_time = stamp - gait_offset_;
-        if (traverse_) {
+        if (traverse_ && traverse_->running()) {  // no pose copy or mode lists on steps without a goal
           std::vector<std::uint8_t> lateral_modes, dorsal_modes;
           for (int r = 0; r < core_->region_count(); ++r) {
             lateral_modes.push_back(static_cast<std::uint8_t>(core_->region(Plane::kLateral, r).mode));
