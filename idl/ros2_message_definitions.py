@@ -30,7 +30,7 @@ def msg_type(idl_type, where):
         return "string<=" + m.group(1), None
     if idl_type in PRIMITIVES:
         return PRIMITIVES[idl_type], None
-    m = re.fullmatch(r"(\w+)::msg::(\w+)", idl_type)
+    m = re.fullmatch(r"(\w+)::(?:msg|action)::(\w+)", idl_type)
     if m:
         name = m.group(1) + "/" + m.group(2)
         return name, name
@@ -38,7 +38,8 @@ def msg_type(idl_type, where):
 
 
 def parse(path):
-    """-> {'pkg/Name': (lines, deps)} for the msg structs of one file (srv structs are skipped)."""
+    """-> {'pkg/Name': (lines, deps, kind)} for the msg and action structs of one file (srv
+    structs are skipped; an action's are the types rosidl makes of it, FeedbackMessage included)."""
     structs, constants = {}, {}  # constants: struct name -> lines
     package, kind, struct, constants_of = None, None, None, None
     for number, raw in enumerate(open(path, encoding="utf-8"), 1):
@@ -76,7 +77,7 @@ def parse(path):
                 t += "[%s]" % m.group(3)
             key = package + "/" + struct
             lines, deps = structs.setdefault(key, ([], set()))
-            if kind == "msg":
+            if kind in ("msg", "action"):
                 lines.append("%s %s" % (t, m.group(2)))
                 if dep:
                     deps.add(dep)
@@ -84,7 +85,7 @@ def parse(path):
     for key, (lines, deps) in structs.items():
         name = key.split("/")[1]
         if lines:  # a constants-only message keeps rosidl's placeholder member, as on the wire
-            out[key] = (constants.get(name, []) + lines, deps)
+            out[key] = (constants.get(name, []) + lines, deps, kind)
     return out
 
 
@@ -92,7 +93,7 @@ def main():
     output, files = sys.argv[1], sys.argv[3:]
     structs = {}
     for f in files:
-        if "/msg/" in f:
+        if "/msg/" in f or "/action/" in f:
             structs.update(parse(f))
 
     def closure(name, seen):
@@ -112,7 +113,7 @@ def main():
             for dep in closure(name, []):
                 text += SEPARATOR + "\nMSG: " + dep + "\n" + "\n".join(structs[dep][0]) + "\n"
             pkg, msg = name.split("/")
-            out.write('      {"%s/msg/%s", R"msgdef(%s)msgdef"},\n' % (pkg, msg, text))
+            out.write('      {"%s/%s/%s", R"msgdef(%s)msgdef"},\n' % (pkg, structs[name][2], msg, text))
         out.write("  };\n  auto it = definitions.find(ros_type);\n")
         out.write("  return it == definitions.end() ? nullptr : &it->second;\n}\n\n}  // namespace snake_dc::interfaces\n")
 

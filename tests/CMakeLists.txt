@@ -60,7 +60,7 @@ add_executable(lifecycle_probe helpers/lifecycle_probe_main.cpp)
 target_link_libraries(lifecycle_probe PRIVATE snake_dc_test_probe)
 snake_dc_add_test(test_runtime_dds
   SOURCES runtime/test_lifecycle_node.cpp runtime/test_component_process.cpp runtime/test_dds_participant.cpp
-          runtime/test_min_period_filter.cpp runtime/test_action_server.cpp
+          runtime/test_min_period_filter.cpp runtime/test_action_server.cpp runtime/test_udp_unless_shared_memory.cpp
   LIBS snake_dc_test_probe LABELS runtime)
 add_executable(min_period_publisher helpers/min_period_publisher_main.cpp)
 target_link_libraries(min_period_publisher PRIVATE snake_dc::runtime snake_dc::warnings)

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "snake_dc/runtime/dds_security.hpp"
+#include "snake_dc/runtime/udp_unless_shared_memory.hpp"
 
 namespace snake_dc::runtime {
 
@@ -48,10 +49,14 @@ dds::DomainParticipantQos loopback_participant_qos(const std::string& name, bool
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList.emplace_back(kLoopback);
   udp->maxInitialPeersRange = kInitialPeerRange;
-  qos.transport().user_transports.push_back(udp);
-  if (shared_memory)
+  if (shared_memory) {
+    // Shared memory for the endpoints on this host, UDP for the rest (udp_unless_shared_memory.hpp).
     qos.transport().user_transports.push_back(
         std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+    qos.transport().user_transports.push_back(std::make_shared<UdpUnlessSharedMemoryDescriptor>(udp));
+  } else {
+    qos.transport().user_transports.push_back(udp);
+  }
   auto& builtin = qos.wire_protocol().builtin;
   // Explicit unicast metatraffic on loopback and no multicast locator: discovery goes only to the
   // initial peers (port 0: every participant id's well-known port).
@@ -87,6 +92,9 @@ DdsParticipant::DdsParticipant(const std::string& name, ParticipantOptions optio
   }
   // DDS Security when ROS_SECURITY_ENABLE=true (dds_security.hpp): on either profile.
   if (const auto enclave = security_enclave_from_environment(name)) apply_dds_security(qos, *enclave);
+  for (const auto& transport : qos.transport().user_transports)
+    if (const auto udp = std::dynamic_pointer_cast<UdpUnlessSharedMemoryDescriptor>(transport))
+      udp_datagrams_received_ = udp->datagrams_received;
   // Everything but data_on_readers: with it the participant listener would take every reader's data.
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id), qos, listener,
                                              dds::StatusMask::all() >> dds::StatusMask::data_on_readers());
@@ -103,6 +111,10 @@ DdsParticipant::~DdsParticipant() {
   discovery_info_.reset();
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+std::uint64_t DdsParticipant::udp_datagrams_received() const {
+  return udp_datagrams_received_ ? udp_datagrams_received_->load(std::memory_order_relaxed) : 0;
 }
 
 void DdsParticipant::announce_node(const std::string& ns, const std::string& name) {

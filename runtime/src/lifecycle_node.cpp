@@ -102,6 +102,8 @@ void LifecycleNode::publish_diagnostics() {
   if (!error.empty()) report.add("last_error", error);
   report.add("malformed_service_requests", (endpoints_ ? endpoints_->malformed_requests() : 0) +
                                                (parameter_services_ ? parameter_services_->malformed_requests() : 0));
+  // Samples from this host come by shared memory: a count near the message rate means UDP carries them.
+  report.add("udp_datagrams_received", participant().udp_datagrams_received());
   if (now == State::kErrorProcessing || now == State::kFinalized)
     report.raise(DiagnosticReport::Level::kError, label(now));
   report_diagnostics(report);

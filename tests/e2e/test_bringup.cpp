@@ -1,10 +1,12 @@
 // End to end through the real processes and DDS: snake_launch brings up simulator, HAL and
 // controller, runs 10 s of sim time in lockstep, shuts down, and leaves a complete run folder.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -44,8 +46,9 @@ TEST(Bringup, PegArrayRunThroughRealProcesses) {
   const fs::path out = fs::path(::testing::TempDir()) / ("e2e_" + std::to_string(::getpid()));
   fs::remove_all(out);
   std::string log;
+  const std::string ns = "/" + fresh("e2e");
   const int code = run_command({built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "10",
-                                "--output", out.string(), "--namespace", "/" + fresh("e2e")},
+                                "--output", out.string(), "--namespace", ns},
                                log, std::chrono::milliseconds(240000));
   ASSERT_EQ(code, 0) << log;
   for (const char* n : {"sim", "hal", "controller"})
@@ -88,6 +91,28 @@ TEST(Bringup, PegArrayRunThroughRealProcesses) {
     windows.insert(plane + id);
   }
   EXPECT_GE(windows.size(), 5u);
+  // Samples between the processes travel by shared memory alone (udp_unless_shared_memory.hpp):
+  // the HAL's last /diagnostics counts the UDP datagrams it received: discovery only (a few
+  // hundred, more with other participants in the domain), fewer than the module_feedback frames
+  // alone, where Fast DDS's own UDPv4 had sent it every frame and every joint command by UDP too.
+  std::string diagnostics_text;
+  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/bag/read_mcap.mjs"), (run / "run.mcap").string(),
+                         "--dump", "/diagnostics"},
+                        diagnostics_text, std::chrono::milliseconds(60000)),
+            0)
+      << diagnostics_text;
+  const auto bag = nlohmann::json::parse(diagnostics_text);
+  const long frames = bag["topics"][ns + "/module_feedback"]["count"].get<long>();
+  long hal_udp = -1;
+  for (const auto& m : bag["dump"])
+    for (const auto& status : m["message"]["status"])
+      if (status["name"] == ns + "/hal")
+        for (const auto& kv : status["values"])
+          if (kv["key"] == "udp_datagrams_received") hal_udp = std::stol(kv["value"].get<std::string>());
+  ASSERT_GT(frames, 1500);  // 10 s at 200 Hz
+  ASSERT_GE(hal_udp, 0) << "no /diagnostics of " << ns << "/hal in run.mcap";
+  EXPECT_LT(hal_udp, frames) << "module_feedback frames";
+  std::cerr << "HAL: " << hal_udp << " UDP datagrams, " << frames << " module_feedback frames\n";
   // Clean shutdown: every component went through its lifecycle shutdown.
   for (const char* n : {"sim", "hal", "controller"})
     EXPECT_NE(slurp(run / "logs" / (std::string(n) + ".log")).find("received SIGTERM, shutting down"),

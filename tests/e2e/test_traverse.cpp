@@ -3,6 +3,7 @@
 // (summary.json "traverse", traverse.csv); then `snakectl action send_goal`, as `ros2 action
 // send_goal`, sends a second goal to the same controller and prints its feedback and result.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <csignal>
 #include <cstring>
@@ -49,7 +50,7 @@ TEST(Traverse, ALaunchGoalAndASnakectlGoalAreReachedOnOpenGround) {
   const fs::path launch_file = out / "traverse_launch.yaml";
   std::ofstream(launch_file) << launch_text;
   ChildProcess launch({built("snake_launch"), launch_file.string(), "--duration", "0", "--no-plots", "--no-video",
-                       "--no-bag", "--output", out.string(), "--namespace", ns, "-p", "hal:module_timeout:=2.0", "-p",
+                       "--output", out.string(), "--namespace", ns, "-p", "hal:module_timeout:=2.0", "-p",
                        "hal:command_lifetime:=2.0"});
   ASSERT_TRUE(wait_until([&] { return launch.output().find("Traverse goal succeeded") != std::string::npos; },
                          milliseconds(120000)))
@@ -80,5 +81,21 @@ TEST(Traverse, ALaunchGoalAndASnakectlGoalAreReachedOnOpenGround) {
   int rows = 0;
   while (std::getline(csv, row)) ++rows;
   EXPECT_GE(rows, 5) << "feedback every 0.1 s of the goal";
+  // run.mcap holds the action's feedback too (both goals'), decoded by npm's reader with the
+  // ros2msg schema of snake_msgs/action/Traverse_FeedbackMessage.
+  std::string bag_text;
+  const std::string feedback_topic = ns + "/traverse/_action/feedback";
+  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/bag/read_mcap.mjs"), (run / "run.mcap").string(),
+                         "--dump", feedback_topic},
+                        bag_text, milliseconds(60000)),
+            0)
+      << bag_text;
+  const auto bag = nlohmann::json::parse(bag_text);
+  ASSERT_TRUE(bag["topics"].contains(feedback_topic)) << bag_text.substr(0, 3000);
+  EXPECT_EQ(bag["topics"][feedback_topic]["schema"], "snake_msgs/action/Traverse_FeedbackMessage");
+  EXPECT_GT(bag["topics"][feedback_topic]["count"].get<int>(), rows);
+  const auto& first = bag["dump"][0]["message"];
+  EXPECT_EQ(first["goal_id"]["uuid"].size(), 16u);
+  EXPECT_GT(first["feedback"]["distance_remaining"].get<double>(), 0.0);
   fs::remove_all(out);
 }

@@ -1,7 +1,8 @@
 #pragma once
 /// One Fast DDS participant per process part, on the loopback-only default profile.
 ///
-/// Default (always, unless opted out): UDPv4 restricted to 127.0.0.1 plus shared memory, no
+/// Default (always, unless opted out): shared memory, and UDPv4 restricted to 127.0.0.1 for the
+/// peers shared memory cannot reach (udp_unless_shared_memory.hpp), no
 /// multicast locators, unicast initial peers on 127.0.0.1 for participant ids 0..31. Nothing leaves
 /// this machine. Opt-in multi-host: set SNAKE_DC_DDS_PROFILES_FILE to a Fast DDS XML file (for
 /// example config/dds/multi_host.xml) and SNAKE_DC_DDS_PROFILE to the participant profile name.
@@ -15,6 +16,8 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <atomic>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -77,6 +80,9 @@ class DdsParticipant {
                                                                  std::int64_t min_period_ns);
   /// Samples this participant's writers (or filtered readers) held back from a min-period reader.
   std::uint64_t min_period_refused() const { return min_period_filters_.refused(); }
+  /// UDP datagrams received since creation, when the loopback profile's shared memory is on (else 0:
+  /// not counted). Peers on this host send by shared memory (udp_unless_shared_memory.hpp).
+  std::uint64_t udp_datagrams_received() const;
 
  private:
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
@@ -85,6 +91,7 @@ class DdsParticipant {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::TypeSupport> types_;
   std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_topics_;
+  std::shared_ptr<std::atomic<std::uint64_t>> udp_datagrams_received_;  // the transport's counter
   MinPeriodFilterFactory min_period_filters_;  // registered on participant_, deleted in ~DdsParticipant before it
 };
 

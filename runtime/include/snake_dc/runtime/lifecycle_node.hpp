@@ -14,8 +14,9 @@
 /// Threads: service requests arrive on DDS listener threads; change_state runs on the node's own
 /// worker so get_state keeps answering during a long configure. Transitions are serialised.
 /// Every node publishes /diagnostics (diagnostic_msgs/DiagnosticArray, once a second of wall time,
-/// from its own diagnostics thread): lifecycle state, last error, malformed service requests and
-/// what the component adds in report_diagnostics() (diagnostics.hpp).
+/// from its own diagnostics thread): lifecycle state, last error, malformed service requests, UDP
+/// datagrams received (udp_unless_shared_memory.hpp) and what the component adds in
+/// report_diagnostics() (diagnostics.hpp).
 
 #include <atomic>
 #include <condition_variable>
