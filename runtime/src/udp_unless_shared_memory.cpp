@@ -1,8 +1,8 @@
 #include "snake_dc/runtime/udp_unless_shared_memory.hpp"
 
-#include <fastdds/rtps/common/LocatorSelector.hpp>
 #include <fastdds/rtps/network/SenderResource.h>
 #include <fastdds/rtps/transport/TransportReceiverInterface.h>
+#include <fastdds/rtps/common/LocatorSelector.hpp>
 
 #include <algorithm>
 #include <vector>
@@ -72,8 +72,8 @@ bool UdpUnlessSharedMemoryTransport::send(rtps::SenderResource* low_sender_resou
                                           rtps::LocatorsIterator* destination_locators_begin,
                                           rtps::LocatorsIterator* destination_locators_end,
                                           const std::chrono::steady_clock::time_point& timeout) {
-  return low_sender_resource->send(send_buffer, send_buffer_size, destination_locators_begin,
-                                   destination_locators_end, timeout);
+  return low_sender_resource->send(send_buffer, send_buffer_size, destination_locators_begin, destination_locators_end,
+                                   timeout);
 }
 
 void UdpUnlessSharedMemoryTransport::receive(transport::TransportReceiverInterface* next_receiver,

@@ -1,17 +1,17 @@
 // UdpUnlessSharedMemoryTransport: UDP serves only the remote endpoints that shared memory does
 // not. The selection on a real LocatorSelector (against Fast DDS's own UDPv4 transport, which
-// takes every UDP locator; discovery's endpoints and a port's successor kept on UDP); samples from another process by shared memory alone;
-// a UDP-only reader still served by UDP. (In this small pairing Fast DDS 2.9.1 itself sends no
+// takes every UDP locator; discovery's endpoints and a port's successor kept on UDP); samples from another process by
+// shared memory alone; a UDP-only reader still served by UDP. (In this small pairing Fast DDS 2.9.1 itself sends no
 // duplicates; in the running system it does for some readers: Bringup.PegArrayRunThroughRealProcesses
 // counts the HAL's UDP datagrams.)
 #include "snake_dc/runtime/udp_unless_shared_memory.hpp"
 
 #include <gtest/gtest.h>
 
-#include <fastdds/rtps/common/LocatorSelector.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <fastdds/rtps/common/LocatorSelector.hpp>
 
 #include <atomic>
 #include <cstdio>
@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "../helpers/test_support.hpp"
+#include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 #include "snake_dc/runtime/dds_participant.hpp"
 #include "snake_dc/runtime/publisher.hpp"
 #include "snake_dc/runtime/subscription.hpp"
-#include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 #include "std_msgs/msg/StringPubSubTypes.h"
 
 using namespace snake_dc::runtime;
@@ -76,8 +76,8 @@ TEST(UdpUnlessSharedMemory, UdpSelectsOnlyTheEndpointsWithoutASharedMemoryLocato
   ASSERT_TRUE(plain->init());
 
   Endpoint same_host(1, {udp_locator(7415), shm_locator(7415)});  // a Fast DDS reader with shared memory
-  Endpoint udp_only(2, {udp_locator(7417)});                       // snakectl, Cyclone DDS
-  Endpoint disabled(3, {udp_locator(7419)});                       // not a destination of this message
+  Endpoint udp_only(2, {udp_locator(7417)});                      // snakectl, Cyclone DDS
+  Endpoint disabled(3, {udp_locator(7419)});                      // not a destination of this message
   rtps::LocatorSelector selector(eprosima::fastrtps::ResourceLimitedContainerConfig::fixed_size_configuration(3));
   for (auto* e : {&same_host, &udp_only, &disabled}) selector.add_entry(&e->entry);
   selector.reset(true);

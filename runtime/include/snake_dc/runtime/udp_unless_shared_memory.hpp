@@ -31,8 +31,7 @@ namespace snake_dc::runtime {
 
 /// Creates UdpUnlessSharedMemoryTransport over `udp`; counts what it receives in `datagrams_received`.
 struct UdpUnlessSharedMemoryDescriptor : eprosima::fastdds::rtps::ChainingTransportDescriptor {
-  explicit UdpUnlessSharedMemoryDescriptor(
-      std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> udp);
+  explicit UdpUnlessSharedMemoryDescriptor(std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> udp);
   eprosima::fastdds::rtps::TransportInterface* create_transport() const override;
   /// UDP datagrams received by every transport made from this descriptor (shared with them).
   std::shared_ptr<std::atomic<std::uint64_t>> datagrams_received = std::make_shared<std::atomic<std::uint64_t>>(0);
