@@ -4,7 +4,6 @@
 #include <fastdds/rtps/transport/TransportReceiverInterface.h>
 #include <fastdds/rtps/common/LocatorSelector.hpp>
 
-#include <algorithm>
 #include <vector>
 
 namespace snake_dc::runtime {
