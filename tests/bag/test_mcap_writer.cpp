@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "../helpers/mcap_reader.hpp"
 #include "../helpers/test_support.hpp"
 #include "sensor_msgs/msg/JointState.h"
 #include "snake_dc/bag/mcap_reader.hpp"
@@ -119,10 +120,7 @@ TEST(McapWriter, AnUnfinishedOrDamagedFileIsRefusedNamingIt) {
 // checks CRCs, and Foxglove's decoder reads every message with the ros2msg schema.
 TEST(McapWriter, NpmMcapCoreAndRosmsg2DecodeEveryMessage) {
   const auto path = write_sample_file(300);
-  std::string out;
-  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/bag/read_mcap.mjs"), path, "--dump", "/js"}, out), 0)
-      << out << "\n(./run setup installs the reader's npm packages in tests/bag/node_modules)";
-  const auto j = nlohmann::json::parse(out);
+  const auto j = snake_dc::test::read_mcap(path, "/js");
   EXPECT_EQ(j["profile"], "ros2");
   EXPECT_GT(j["chunks"].get<int>(), 3);
   EXPECT_EQ(j["compression"], nlohmann::json::array({"zstd"}));

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "../helpers/mcap_reader.hpp"
 #include "../helpers/test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -95,13 +96,7 @@ TEST(Bringup, PegArrayRunThroughRealProcesses) {
   // the HAL's last /diagnostics counts the UDP datagrams it received: discovery only (a few
   // hundred, more with other participants in the domain), fewer than the module_feedback frames
   // alone, where Fast DDS's own UDPv4 had sent it every frame and every joint command by UDP too.
-  std::string diagnostics_text;
-  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/bag/read_mcap.mjs"), (run / "run.mcap").string(),
-                         "--dump", "/diagnostics"},
-                        diagnostics_text, std::chrono::milliseconds(60000)),
-            0)
-      << diagnostics_text;
-  const auto bag = nlohmann::json::parse(diagnostics_text);
+  const auto bag = snake_dc::test::read_mcap((run / "run.mcap").string(), "/diagnostics");
   const long frames = bag["topics"][ns + "/module_feedback"]["count"].get<long>();
   long hal_udp = -1;
   for (const auto& m : bag["dump"])

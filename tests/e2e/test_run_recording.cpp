@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "../helpers/mcap_reader.hpp"
 #include "../helpers/test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -40,13 +41,7 @@ TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
   const auto summary = nlohmann::json::parse(summary_file);
   const auto& listed = summary["files"]["run.mcap"];
 
-  std::string text;
-  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/bag/read_mcap.mjs"), (run / "run.mcap").string(),
-                         "--dump", ns + "/joint_states"},
-                        text, std::chrono::milliseconds(60000)),
-            0)
-      << text;
-  const auto bag = nlohmann::json::parse(text);
+  const auto bag = snake_dc::test::read_mcap((run / "run.mcap").string(), ns + "/joint_states");
   EXPECT_EQ(bag["profile"], "ros2");
   EXPECT_EQ(bag["compression"], nlohmann::json::array({"zstd"}));
   const std::map<std::string, std::string> expected = {
@@ -73,14 +68,9 @@ TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
   // The robot on screen: /tf has world -> link_00..link_16 with every ground truth (the
   // simulator) and odom -> base_link (the controller's odometry), the URDF is latched once, and
   // the field has one marker per obstacle of obstacles.csv.
-  std::string tf_text;
-  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/bag/read_mcap.mjs"), (run / "run.mcap").string(),
-                         "--dump", "/tf"},
-                        tf_text, std::chrono::milliseconds(60000)),
-            0)
-      << tf_text;
   int world = 0, odom = 0;
-  const auto tf = nlohmann::json::parse(tf_text);  // kept: a range-for over parse(...)["dump"] dangles
+  // Kept in a variable: a range-for over read_mcap(...)["dump"] would dangle.
+  const auto tf = snake_dc::test::read_mcap((run / "run.mcap").string(), "/tf");
   for (const auto& m : tf["dump"]) {
     const auto& transforms = m["message"]["transforms"];
     ASSERT_FALSE(transforms.empty());

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../helpers/mcap_reader.hpp"
 #include "../helpers/test_support.hpp"
 
 using namespace snake_dc::test;
@@ -83,15 +84,9 @@ TEST(Traverse, ALaunchGoalAndASnakectlGoalAreReachedOnOpenGround) {
   EXPECT_GE(rows, 5) << "feedback every 0.1 s of the goal";
   // run.mcap holds the action's feedback too (both goals'), decoded by npm's reader with the
   // ros2msg schema of snake_msgs/action/Traverse_FeedbackMessage.
-  std::string bag_text;
   const std::string feedback_topic = ns + "/traverse/_action/feedback";
-  ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/bag/read_mcap.mjs"), (run / "run.mcap").string(),
-                         "--dump", feedback_topic},
-                        bag_text, milliseconds(60000)),
-            0)
-      << bag_text;
-  const auto bag = nlohmann::json::parse(bag_text);
-  ASSERT_TRUE(bag["topics"].contains(feedback_topic)) << bag_text.substr(0, 3000);
+  const auto bag = read_mcap((run / "run.mcap").string(), feedback_topic);
+  ASSERT_TRUE(bag["topics"].contains(feedback_topic)) << bag["topics"].dump().substr(0, 3000);
   EXPECT_EQ(bag["topics"][feedback_topic]["schema"], "snake_msgs/action/Traverse_FeedbackMessage");
   EXPECT_GT(bag["topics"][feedback_topic]["count"].get<int>(), rows);
   const auto& first = bag["dump"][0]["message"];
