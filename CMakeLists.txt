@@ -11,6 +11,10 @@ option(SNAKE_DC_BUILD_SIM "Build the DART simulator component" ON)
 option(SNAKE_DC_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 option(SNAKE_DC_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" OFF)
 option(SNAKE_DC_BUILD_FUZZERS "Build the libFuzzer targets with ASan + UBSan (clang; a separate build)" OFF)
+# The HAL's HEBI bus (real SEA Snake modules) needs HEBI's C API, which is not a Debian package:
+# AUTO builds it when the API is found (HEBI_ROOT or CMAKE_PREFIX_PATH), ON requires it, OFF leaves it out.
+set(SNAKE_DC_HEBI AUTO CACHE STRING "Build the HAL's HEBI bus: AUTO, ON or OFF")
+set_property(CACHE SNAKE_DC_HEBI PROPERTY STRINGS AUTO ON OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -31,6 +35,24 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+
+set(SNAKE_DC_HAVE_HEBI OFF)
+if(NOT SNAKE_DC_HEBI STREQUAL "OFF")
+  list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+  find_package(HEBI QUIET)
+  if(HEBI_FOUND)
+    set(SNAKE_DC_HAVE_HEBI ON)
+    message(STATUS "snake_dc: the HEBI bus is built (HEBI C API: ${HEBI_LIBRARY})")
+    add_compile_definitions(SNAKE_DC_HAVE_HEBI=1)
+  elseif(SNAKE_DC_HEBI STREQUAL "ON")
+    message(FATAL_ERROR "SNAKE_DC_HEBI=ON, but HEBI's C API was not found: install HEBI's C API (hebi.h and "
+      "libhebi.so.2, in HEBI's C++ API or its ROS package hebi_cpp_api) and point HEBI_ROOT at the folder "
+      "holding include/hebi.h and lib/linux_x86_64/ (docs/hardware.md)")
+  else()
+    message(STATUS "snake_dc: the HEBI bus is not built (HEBI's C API not found); to build it: "
+      "-DSNAKE_DC_HEBI=ON -DHEBI_ROOT=<HEBI C API folder> (docs/hardware.md)")
+  endif()
+endif()
 
 if(SNAKE_DC_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -62,6 +84,12 @@ if(SNAKE_DC_BUILD_SIM)
   add_subdirectory(sim)
 endif()
 add_subdirectory(tools)
+# What ./run says after a build: whether this build has the HEBI bus.
+if(SNAKE_DC_HAVE_HEBI)
+  file(WRITE ${PROJECT_BINARY_DIR}/hebi_bus.txt "built\n")
+else()
+  file(WRITE ${PROJECT_BINARY_DIR}/hebi_bus.txt "not built\n")
+endif()
 
 if(BUILD_TESTING)
   enable_testing()

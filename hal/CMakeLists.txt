@@ -1,2 +1,5 @@
 add_subdirectory(core)
+if(SNAKE_DC_HAVE_HEBI)
+  add_subdirectory(hebi)
+endif()
 add_subdirectory(component)

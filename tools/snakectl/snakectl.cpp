@@ -13,6 +13,7 @@
 //   snakectl bag play FILE.mcap [--rate R] [--topics T...] [--clock]   (as ros2 bag play)
 //   snakectl security create_keystore DIR | create_enclave DIR /ENCLAVE [--policy F|--read-only|--allow-all]
 //   snakectl security create_permission DIR /ENCLAVE POLICY | generate_policy POLICY  (as ros2 security)
+//   snakectl hebi lookup [--timeout S]     -> the HEBI modules found (family, name, MAC)
 // Options: --timeout SECONDS (5), --namespace NS (/snake) for relative node and topic names,
 // --rmw fastrtps|cyclonedds: the service wire format to call with (service.hpp).
 #include <csignal>
@@ -26,6 +27,7 @@
 #include "action_commands.hpp"
 #include "bag_play.hpp"
 #include "graph_commands.hpp"
+#include "hebi_commands.hpp"
 #include "param_commands.hpp"
 #include "security_keystore.hpp"
 #include "snake_dc/runtime/command_line.hpp"
@@ -183,6 +185,10 @@ void add_commands(CLI::App& app, Invocation& in) {
       ->capture_default_str()
       ->check(CLI::Range(1.0, 1000.0));
   teleop_cmd->add_option("--script", in.teleop.script, "Publish a steps file instead (teleop/figure_eight.yaml)");
+  CLI::App* hebi_cmd = app.add_subcommand("hebi", "HEBI modules (the real robot's bus)")->require_subcommand(1);
+  hebi_cmd->add_subcommand("lookup", "List the HEBI modules on the network (family, name, MAC)")->callback([&in] {
+    in.standalone = [&in] { return hebi_lookup_command(in.graph.timeout); };
+  });
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/hal/dds_module_bus.hpp"
+#include "snake_dc/hal/hebi_bus_factory.hpp"
 #include "snake_dc/modules/module_messages.hpp"
 #include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/publisher.hpp"
@@ -66,6 +67,10 @@ void fill_imu_message(const JointStates& states, snake_msgs::msg::ImuArray& m) {
     imu.linear_acceleration().x(r.accelerometer[0]);
     imu.linear_acceleration().y(r.accelerometer[1]);
     imu.linear_acceleration().z(r.accelerometer[2]);
+    // sensor_msgs/Imu: a covariance whose first element is -1 says the part is not provided.
+    imu.orientation_covariance()[0] = states.imu_missing & modules::kFieldImuOrientation ? -1.0 : 0.0;
+    imu.angular_velocity_covariance()[0] = states.imu_missing & modules::kFieldImuGyro ? -1.0 : 0.0;
+    imu.linear_acceleration_covariance()[0] = states.imu_missing & modules::kFieldImuAccelerometer ? -1.0 : 0.0;
   }
 }
 
@@ -75,13 +80,17 @@ ParameterDeclarations HalComponent::declare() { return hal_parameter_table().dec
 
 HalComponent::HalComponent(Options options, BusFactory bus_factory)
     : LifecycleNode(std::move(options), declare()), bus_factory_(std::move(bus_factory)) {
-  if (!bus_factory_) {
-    bus_factory_ = [](HalComponent& c) {
-      return std::make_unique<DdsModuleBus>(c.participant(), c.resolve("module_feedback"),
-                                            c.resolve("module_commands"));
-    };
-  }
   serve();
+}
+
+std::unique_ptr<ModuleBus> HalComponent::make_bus(const HalSetup& setup) {
+  if (bus_factory_) return bus_factory_(*this);
+  if (setup.bus == ModuleBusKind::kHebi) {
+    std::vector<std::uint16_t> ids;  // the group's modules in body order
+    for (const auto& m : setup.calibration.modules) ids.push_back(m.id);
+    return make_hebi_bus(setup.hebi, std::move(ids));
+  }
+  return std::make_unique<DdsModuleBus>(participant(), resolve("module_feedback"), resolve("module_commands"));
 }
 
 HalComponent::~HalComponent() { stop(); }
@@ -111,6 +120,11 @@ void HalComponent::report_diagnostics(DiagnosticReport& report) const {
   report.add("slewed", c.slewed);
   report.add("stale_holds", c.stale_holds);
   report.add("own_stalls", c.own_stalls);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (bus_)
+      for (const auto& [key, value] : bus_->describe()) report.add(key, value);
+  }
   if (now.rfind("fault", 0) == 0)
     report.raise(DiagnosticReport::Level::kError, now);
   else if (now.rfind("holding", 0) == 0)
@@ -127,6 +141,8 @@ HalSetup hal_setup_from(const Parameters& p) {
       file.empty() ? default_calibration(settings.module_count) : load_calibration(found.empty() ? file : found);
   setup.params = settings.core;
   setup.configure_timeout = settings.configure_timeout;
+  setup.bus = settings.bus;
+  setup.hebi = settings.hebi;
   return setup;
 }
 
@@ -156,7 +172,13 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
     // Bus and reader outside mutex_ (see the controller's on_configure: an intra-process delivery
     // during reader creation would wait for mutex_ in our callback). The bus first: the command
     // callback writes to it.
-    bus_ = bus_factory_(*this);
+    try {
+      bus_ = make_bus(setup);
+    } catch (const std::exception& e) {
+      set_error(e.what());
+      release();
+      return CallbackReturn::kFailure;
+    }
     endpoints_->commands = std::make_unique<Subscription<snake_msgs::msg::JointCommandPubSubType>>(
         participant(), topic_to_dds(resolve("joint_commands")), QosProfile::sensor_data(),
         [this](const snake_msgs::msg::JointCommand& m, const auto&) {
@@ -180,9 +202,9 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
     if (!endpoints_->first_cv.wait_for(lock, std::chrono::duration<double>(configure_timeout_),
                                        [&] { return endpoints_->first_seen; })) {
       lock.unlock();
-      set_error("no module answered on " + resolve("module_feedback") + " within " +
-                std::to_string(configure_timeout_) + " s (expected " + std::to_string(calibration.modules.size()) +
-                " modules)");
+      const std::string where = setup.bus == ModuleBusKind::kHebi ? "the HEBI bus" : resolve("module_feedback");
+      set_error("no module answered on " + where + " within " + std::to_string(configure_timeout_) + " s (expected " +
+                std::to_string(calibration.modules.size()) + " modules)");
       release();
       return CallbackReturn::kFailure;
     }

@@ -36,6 +36,32 @@ runtime::ParameterTable<HalSettings> make_table() {
        "imu_calibration_frames", [](auto& s) -> auto& { return s.core.imu_calibration_frames; },
        "feedback frames at rest (before activation) whose mean gyro reading is each gyro's offset (0: none)")
       .range(0.0, 100000.0);
+  t.add_enum(
+      "bus", [](auto& s) -> auto& { return s.bus; },
+      "the module bus: dds (module_feedback / module_commands topics: the simulator, a bridge) or hebi "
+      "(HEBI's C API: real modules, or HEBI's imitation group)",
+      std::vector<ModuleBusKind>{ModuleBusKind::kDds, ModuleBusKind::kHebi});
+  t.add(
+      "hebi.imitation", [](auto& s) -> auto& { return s.hebi.imitation; },
+      "bus hebi: HEBI's imitation group of module_count modules (commands come back as feedback), no lookup");
+  t.add(
+      "hebi.family", [](auto& s) -> auto& { return s.hebi.family; },
+      "bus hebi: the modules' family as HEBI's tools show it ('*': any family)");
+  t.add(
+      "hebi.names", [](auto& s) -> auto& { return s.hebi.names; },
+      "bus hebi: the modules' names head to tail, one per calibrated module (they fix the module order)");
+  t.add(
+       "hebi.lookup_timeout", [](auto& s) -> auto& { return s.hebi.lookup_timeout; },
+       "bus hebi: how long configure looks for every named module, s")
+      .range(0.05, 600.0);
+  t.add(
+       "hebi.feedback_frequency", [](auto& s) -> auto& { return s.hebi.feedback_frequency; },
+       "bus hebi: the group's feedback rate, Hz (set on the group and read back)")
+      .range(1.0, 1000.0);
+  t.add(
+       "hebi.command_lifetime", [](auto& s) -> auto& { return s.hebi.command_lifetime; },
+       "bus hebi: the modules stop by themselves this long after the last command, s (HEBI's default 0.25)")
+      .range(0.001, 60.0);
   return t;
 }
 

@@ -22,6 +22,7 @@ HalCore::HalCore(RobotCalibration calibration, HalParams params)
       gyro_offsets_(calibration_.modules.size(), params.imu_calibration_frames) {
   filters_.assign(calibration_.modules.size(), VelocityFilter(params_.velocity_cutoff_hz));
   last_setpoint_.assign(calibration_.modules.size(), 0.0);
+  last_position_.assign(calibration_.modules.size(), 0.0);
 }
 
 void HalCore::reset(double now) {
@@ -32,6 +33,7 @@ void HalCore::reset(double now) {
   have_setpoint_ = false;
   have_command_stamp_ = false;
   for (auto& f : filters_) f.reset();
+  have_position_ = false;
   gyro_offsets_.reset();
   status_ = "ok";
 }
@@ -80,14 +82,29 @@ bool HalCore::on_feedback(const modules::FeedbackFrame& frame, double now, Joint
       if (!std::isfinite(v)) return false;
     return true;
   };
+  // Only reported fields are readings (a bus leaves the others' bits clear); the angle and a
+  // torque (the module's own or the spring's) are needed.
+  std::uint32_t imu_missing = 0;
   for (const auto& raw : frame.modules) {
-    if (!(std::isfinite(raw.output_angle) && std::isfinite(raw.spring_deflection) && std::isfinite(raw.motor_angle) &&
-          std::isfinite(raw.velocity) && std::isfinite(raw.temperature) && finite(raw.imu.orientation) &&
-          finite(raw.imu.gyro) && finite(raw.imu.accelerometer))) {
+    using namespace modules;
+    auto bad = [&](std::uint32_t field, bool is_finite) { return raw.has(field) && !is_finite; };
+    if (!raw.has(kFieldOutputAngle) || !(raw.has(kFieldEffort) || raw.has(kFieldSpringDeflection))) {
+      error = "module id " + std::to_string(raw.id) + " reports " +
+              (raw.has(kFieldOutputAngle) ? "neither its effort nor its spring deflection" : "no output angle");
+      ++counters_.rejected_feedback;
+      return false;
+    }
+    if (bad(kFieldOutputAngle, std::isfinite(raw.output_angle)) ||
+        bad(kFieldSpringDeflection, std::isfinite(raw.spring_deflection)) ||
+        bad(kFieldMotorAngle, std::isfinite(raw.motor_angle)) || bad(kFieldVelocity, std::isfinite(raw.velocity)) ||
+        bad(kFieldTemperature, std::isfinite(raw.temperature)) || bad(kFieldEffort, std::isfinite(raw.effort)) ||
+        bad(kFieldImuOrientation, finite(raw.imu.orientation)) || bad(kFieldImuGyro, finite(raw.imu.gyro)) ||
+        bad(kFieldImuAccelerometer, finite(raw.imu.accelerometer))) {
       error = "non-finite feedback from module id " + std::to_string(raw.id);
       ++counters_.rejected_feedback;
       return false;
     }
+    imu_missing |= ~raw.reported & (kFieldImuOrientation | kFieldImuGyro | kFieldImuAccelerometer);
   }
   const std::size_t n = calibration_.modules.size();
   last_feedback_.resize(n);
@@ -100,7 +117,10 @@ bool HalCore::on_feedback(const modules::FeedbackFrame& frame, double now, Joint
     for (std::size_t j = 0; j < n; ++j) {
       const auto& cal = calibration_.modules[j];
       if (cal.id != raw.id) continue;
-      const JointSample sample = joint_from_feedback(cal, raw);
+      JointSample sample = joint_from_feedback(cal, raw);
+      if (!raw.has(modules::kFieldVelocity))  // the angle's rate since the previous frame
+        sample.velocity = have_position_ && dt > 0.0 ? (sample.position - last_position_[j]) / dt : 0.0;
+      last_position_[j] = sample.position;
       states.position[j] = sample.position;
       states.velocity[j] = filters_[j].update(sample.velocity, dt);
       states.effort[j] = sample.effort;
@@ -113,6 +133,8 @@ bool HalCore::on_feedback(const modules::FeedbackFrame& frame, double now, Joint
   if (!active_) gyro_offsets_.add_rest_frame(states.imu);
   if (gyro_offsets_.done())
     for (std::size_t j = 0; j < n; ++j) states.imu[j] = gyro_offsets_.corrected(j, states.imu[j]);
+  states.imu_missing = imu_missing;
+  have_position_ = true;
   states.stamp_ns = frame.stamp_ns;
   last_stamp_ns_ = frame.stamp_ns;
   last_feedback_time_ = now;

@@ -3,10 +3,10 @@
 ///
 /// Topics (relative names, resolved in the node's namespace, default /snake):
 ///   subscribes  joint_commands   snake_msgs/JointCommand   (best effort, keep last 1)
-///               module_feedback  snake_msgs/ModuleFeedbackArray (via the module bus)
+///               module_feedback  snake_msgs/ModuleFeedbackArray (bus dds; bus hebi: HEBI's group)
 ///   publishes   joint_states     sensor_msgs/JointState: position rad, velocity rad/s (filtered),
 ///                                effort = SEA spring torque N·m; stamp = the feedback's stamp
-///               module_commands  snake_msgs/ModuleCommandArray (via the module bus)
+///               module_commands  snake_msgs/ModuleCommandArray (bus dds)
 ///               imu              snake_msgs/ImuArray: each module's sensor_msgs/Imu (frame link_NN,
 ///                                gyro offsets removed), every feedback once the offsets are estimated
 ///               hal_diagnostics  snake_msgs/HalDiagnostics at 1/10 of the feedback rate
@@ -17,6 +17,9 @@
 ///   module_count (int, 16), module_timeout (s, 0.25), command_lifetime (s, 0.1),
 ///   configure_timeout (s, 2.0), safe_mode ("hold" | "limp"), velocity_cutoff (Hz, 20),
 ///   imu_calibration_frames (50): frames at rest before activation that estimate the gyro offsets;
+///   bus ("dds" | "hebi"): the module bus; hebi.imitation (false), hebi.family ("*"), hebi.names
+///   (head to tail), hebi.lookup_timeout (s, 5), hebi.feedback_frequency (Hz, 200),
+///   hebi.command_lifetime (s, 0.25): HEBI's group (docs/hardware.md);
 ///   use_sim_time (every node)
 /// Lifecycle (as ros2_control hardware interfaces):
 ///   configure   load calibration, open the bus, wait for feedback: exactly the calibrated ids
@@ -30,7 +33,8 @@
 ///   deactivate  back to inactive: modules get safe_mode.
 ///   fault       no feedback for module_timeout -> error processing: commands stop, the modules
 ///               get safe_mode once more, the node ends unconfigured with the fault in last_error.
-/// Threads: the bus's receive thread turns each feedback into joint states and answers it; the
+/// Threads: the bus's receive thread (DDS's listener, or HEBI's feedback thread) turns each feedback
+/// into joint states and answers it; the
 /// DDS listener thread takes joint commands; the watchdog (a RateLoop, every 5 ms of wall time)
 /// enforces command_lifetime and module_timeout; the lifecycle worker runs the transitions.
 
@@ -41,6 +45,7 @@
 #include <thread>
 
 #include "snake_dc/hal/hal_core.hpp"
+#include "snake_dc/hal/hal_settings.hpp"
 #include "snake_dc/hal/module_bus.hpp"
 #include "snake_dc/runtime/lifecycle_node.hpp"
 
@@ -50,7 +55,9 @@ namespace snake_dc::hal {
 struct HalSetup {
   RobotCalibration calibration;
   HalParams params;
-  double configure_timeout = 2.0;  ///< how long configure waits for the modules, s
+  double configure_timeout = 2.0;           ///< how long configure waits for the modules, s
+  ModuleBusKind bus = ModuleBusKind::kDds;  ///< which module bus configure opens
+  HebiBusSettings hebi;                     ///< its group and rates, for bus hebi
 };
 
 /// Builds the setup from validated parameters (the component's and snake_experiment's one way).
@@ -59,7 +66,7 @@ HalSetup hal_setup_from(const runtime::Parameters& parameters);
 
 class HalComponent : public runtime::LifecycleNode {
  public:
-  /// Builds a bus for the configured node (default: DdsModuleBus); tests pass a test double.
+  /// Builds a bus for the configured node (default: the `bus` parameter's); tests pass a test double.
   using BusFactory = std::function<std::unique_ptr<ModuleBus>(HalComponent&)>;
 
   explicit HalComponent(Options options, BusFactory bus_factory = {});
@@ -81,6 +88,7 @@ class HalComponent : public runtime::LifecycleNode {
 
  private:
   struct Endpoints;
+  std::unique_ptr<ModuleBus> make_bus(const HalSetup& setup);
   void handle_feedback(const modules::FeedbackFrame& frame);
   void watchdog_tick();
   void write_outside_lock(std::optional<modules::CommandFrame> frame);

@@ -46,6 +46,8 @@ struct JointStates {
   std::vector<double> position, velocity, effort;
   /// Each module's IMU, body order, gyro offsets removed once estimated (imu_calibrated()).
   std::vector<modules::ImuReading> imu;
+  /// The IMU parts (kFieldImu* bits) that some module did not report: not readings, whatever `imu` holds.
+  std::uint32_t imu_missing = 0;
 };
 
 enum class CommandResult {
@@ -118,6 +120,8 @@ class HalCore {
   RobotCalibration calibration_;
   HalParams params_;
   std::vector<VelocityFilter> filters_;
+  std::vector<double> last_position_;  // joint frame: the velocity of a module that reports none
+  bool have_position_ = false;
   GyroOffsetEstimator gyro_offsets_;
   std::vector<double> last_setpoint_;  // joint frame, for slewing
   bool have_setpoint_ = false;

@@ -18,12 +18,16 @@ struct JointSample {
   double effort = 0.0;    ///< SEA spring torque on the output, N·m
 };
 
-/// Raw module feedback -> joint state (angle, velocity, torque from spring deflection).
+/// Raw module feedback -> joint state: angle; velocity (0 when the module does not report it: the
+/// caller differentiates the angle then); torque from the module's own estimate where it reports one,
+/// else from the spring deflection (the caller refuses a module that reports neither).
 inline JointSample joint_from_feedback(const ModuleCalibration& c, const modules::RawFeedback& f) {
   JointSample j;
   j.position = c.direction * (f.output_angle - c.zero_offset);
-  j.velocity = c.direction * f.velocity;
-  j.effort = c.direction * (modules::spring_torque(c.spring_stiffness, f.spring_deflection) - c.torque_offset);
+  j.velocity = f.has(modules::kFieldVelocity) ? c.direction * f.velocity : 0.0;
+  const double module_torque =
+      f.has(modules::kFieldEffort) ? f.effort : modules::spring_torque(c.spring_stiffness, f.spring_deflection);
+  j.effort = c.direction * (module_torque - c.torque_offset);
   return j;
 }
 

@@ -1,10 +1,12 @@
 #pragma once
 /// The module bus: how the HAL reads module feedback and writes module commands. Implementations:
 /// DdsModuleBus (/snake/module_feedback, /snake/module_commands: what the simulator and a module
-/// bridge speak) and, in tests, a documented test double. See docs/adding_a_module_bus.md.
+/// bridge speak), HebiModuleBus (real HEBI modules, hal/hebi) and, in tests, a documented test double. See
+/// docs/adding_a_module_bus.md.
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "snake_dc/modules/module_frames.hpp"
@@ -22,6 +24,8 @@ class ModuleBus {
   virtual void close() = 0;
   /// Sends one command frame; false if the bus refused it.
   virtual bool write(const modules::CommandFrame& frame) = 0;
+  /// What the bus is and how it runs (name, value), for the HAL's /diagnostics.
+  virtual std::vector<std::pair<std::string, std::string>> describe() const { return {}; }
 };
 
 }  // namespace snake_dc::hal

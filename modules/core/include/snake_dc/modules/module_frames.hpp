@@ -20,16 +20,39 @@ struct ImuReading {
   std::array<double, 3> accelerometer = {};  ///< specific force (acceleration minus gravity), module frame, m/s²
 };
 
+/// Which fields of a RawFeedback a module reported (bit flags): a bus leaves a field's bit clear
+/// when the module did not send it (HEBI's field bits), and the HAL never reads such a field.
+enum FeedbackField : std::uint32_t {
+  kFieldOutputAngle = 1u << 0,
+  kFieldSpringDeflection = 1u << 1,
+  kFieldMotorAngle = 1u << 2,
+  kFieldVelocity = 1u << 3,
+  kFieldTemperature = 1u << 4,
+  kFieldEffort = 1u << 5,  ///< the module's own output torque estimate
+  kFieldImuOrientation = 1u << 6,
+  kFieldImuGyro = 1u << 7,
+  kFieldImuAccelerometer = 1u << 8,
+};
+/// What the simulated SEA modules (and the DDS bus's wire format) report: everything but effort,
+/// which the HAL computes from the spring deflection.
+inline constexpr std::uint32_t kFieldsOfSeaModule = kFieldOutputAngle | kFieldSpringDeflection | kFieldMotorAngle |
+                                                    kFieldVelocity | kFieldTemperature | kFieldImuOrientation |
+                                                    kFieldImuGyro | kFieldImuAccelerometer;
+
 /// What a module reports, in its own frame.
 struct RawFeedback {
   std::uint16_t id = 0;
-  double output_angle = 0.0;       ///< rad
-  double spring_deflection = 0.0;  ///< motor angle - output angle, rad
-  double motor_angle = 0.0;        ///< rad
-  double velocity = 0.0;           ///< output, rad/s
-  double temperature = 0.0;        ///< deg C
-  std::uint32_t fault_flags = 0;   ///< ModuleFault bits
-  ImuReading imu;                  ///< the module's inertial sensor, on the link its joint drives
+  double output_angle = 0.0;                    ///< rad
+  double spring_deflection = 0.0;               ///< motor angle - output angle, rad
+  double motor_angle = 0.0;                     ///< rad
+  double velocity = 0.0;                        ///< output, rad/s
+  double temperature = 0.0;                     ///< deg C
+  std::uint32_t fault_flags = 0;                ///< ModuleFault bits
+  ImuReading imu;                               ///< the module's inertial sensor, on the link its joint drives
+  double effort = 0.0;                          ///< output torque as the module estimates it, N·m (kFieldEffort)
+  std::uint32_t reported = kFieldsOfSeaModule;  ///< FeedbackField bits of the fields that hold a reading
+  /// Whether every field in `fields` (FeedbackField bits) was reported.
+  bool has(std::uint32_t fields) const { return (reported & fields) == fields; }
 };
 
 /// Module command modes (values are snake_msgs ModuleCommand MODE_*; a test checks them).
