@@ -6,11 +6,12 @@
 # HEBI::hebi. The library is linked through a link named by its SONAME (libhebi.so.2) in the build
 # tree: a copy of HEBI's folder that lost its symbolic links (libhebi.so.2 as a one-line text file)
 # still builds and runs.
+if(NOT HEBI_ROOT AND DEFINED ENV{HEBI_ROOT})
+  set(HEBI_ROOT "$ENV{HEBI_ROOT}" CACHE PATH "HEBI's C API folder (include/hebi.h, lib/linux_x86_64/)")
+endif()
 set(_hebi_roots)
 if(HEBI_ROOT)
   list(APPEND _hebi_roots "${HEBI_ROOT}")
-elseif(DEFINED ENV{HEBI_ROOT})
-  list(APPEND _hebi_roots "$ENV{HEBI_ROOT}")
 endif()
 list(APPEND _hebi_roots ${CMAKE_PREFIX_PATH})
 
@@ -18,21 +19,21 @@ find_path(HEBI_INCLUDE_DIR hebi.h PATHS ${_hebi_roots} PATH_SUFFIXES include NO_
 find_path(HEBI_INCLUDE_DIR hebi.h)
 
 # The library: the first candidate that is an ELF file, not a link's stand-in.
-set(HEBI_LIBRARY "")
 foreach(_root IN LISTS _hebi_roots)
+  if(HEBI_LIBRARY)
+    break()
+  endif()
   file(GLOB _candidates "${_root}/lib/linux_x86_64/libhebi.so*" "${_root}/lib/libhebi.so*")
   list(SORT _candidates)
   list(REVERSE _candidates)  # libhebi.so.2.0 before libhebi.so.2 before libhebi.so
   foreach(_candidate IN LISTS _candidates)
     file(READ "${_candidate}" _magic LIMIT 4 HEX)
     if(_magic STREQUAL "7f454c46")
-      get_filename_component(HEBI_LIBRARY "${_candidate}" REALPATH)
+      get_filename_component(_real "${_candidate}" REALPATH)
+      set(HEBI_LIBRARY "${_real}" CACHE FILEPATH "HEBI's C API library (an ELF file)")
       break()
     endif()
   endforeach()
-  if(HEBI_LIBRARY)
-    break()
-  endif()
 endforeach()
 
 if(HEBI_INCLUDE_DIR AND EXISTS "${HEBI_INCLUDE_DIR}/hebi.h")

@@ -198,3 +198,12 @@ endif()
 
 # run.mp4: frames, size and content checked with ffmpeg's own ffprobe and decoder.
 snake_dc_add_test(test_video SOURCES video/test_run_video.cpp LIBS snake_dc::video snake_dc::runtime LABELS video)
+
+# The HAL's HEBI bus through HEBI's C API (its imitation group; lookups only in network namespaces
+# the tests make): built and run where the build has the HEBI bus (CI: ../shared/vendor/hebi).
+if(SNAKE_DC_HAVE_HEBI)
+  snake_dc_add_test(test_hal_hebi SOURCES hal/hebi/test_hebi_module_bus.cpp hal/hebi/test_hal_on_hebi_imitation.cpp
+    hal/hebi/test_hebi_lookup.cpp
+    LIBS snake_dc::hal_hebi snake_dc::hal snake_dc::controller HEBI::hebi LABELS hebi)
+  add_dependencies(test_hal_hebi snake_hal snakectl)
+endif()

@@ -134,8 +134,9 @@ TEST(LaunchSpec, NodeOverridesSplitAtTheNodesColon) {
 }
 
 TEST(LaunchSpec, EveryShippedLaunchFileIsValid) {
-  for (const char* file : {"launch/peg_array_demo.yaml", "launch/experiment_peg_array.yaml",
-                           "launch/experiment_rock_pile.yaml", "launch/loop_latency.yaml"}) {
+  for (const char* file :
+       {"launch/peg_array_demo.yaml", "launch/experiment_peg_array.yaml", "launch/experiment_rock_pile.yaml",
+        "launch/loop_latency.yaml", "launch/hebi_imitation.yaml", "launch/sea_snake.yaml"}) {
     const std::string path = std::string(SNAKE_DC_TEST_SOURCE_DIR) + "/config/" + file;
     EXPECT_NO_THROW(load_launch_spec(path)) << path;
   }

@@ -15,12 +15,12 @@ int hebi_lookup_command(double timeout_s) {
   try {
     const auto modules = hal::hebi_lookup(timeout_s);
     if (modules.empty()) {
-      std::cerr << "snakectl: no HEBI module answered within " << timeout_s
-                << " s (HEBI C API " << hal::hebi_library_version()
-                << "): are the modules powered and on this host's network?\n";
+      std::cerr << "snakectl: no HEBI module answered within " << timeout_s << " s (HEBI C API "
+                << hal::hebi_library_version() << "): are the modules powered and on this host's network?\n";
       return 1;
     }
-    std::cout << std::left << std::setw(22) << "family" << std::setw(22) << "name" << "mac\n";
+    std::cout << std::left << std::setw(22) << "family" << std::setw(22) << "name"
+              << "mac\n";
     for (const auto& m : modules) std::cout << std::setw(22) << m.family << std::setw(22) << m.name << m.mac << "\n";
     return 0;
   } catch (const std::exception& e) {

@@ -62,8 +62,8 @@ std::vector<HebiModuleEntry> hebi_lookup(double timeout_s) {
     HebiMacAddress mac{};
     if (hebiLookupEntryListGetMacAddress(list, i, &mac) == HebiStatusSuccess) {
       char text[18];
-      std::snprintf(text, sizeof(text), "%02x:%02x:%02x:%02x:%02x:%02x", mac.bytes_[0], mac.bytes_[1],
-                    mac.bytes_[2], mac.bytes_[3], mac.bytes_[4], mac.bytes_[5]);
+      std::snprintf(text, sizeof(text), "%02x:%02x:%02x:%02x:%02x:%02x", mac.bytes_[0], mac.bytes_[1], mac.bytes_[2],
+                    mac.bytes_[3], mac.bytes_[4], mac.bytes_[5]);
       e.mac = text;
     }
     found.push_back(std::move(e));

@@ -52,11 +52,12 @@ void set_angle(HebiCommandRef& ref, HebiCommandHighResAngleField field, double v
     a.revolutions_ = 0;
     a.offset_ = std::numeric_limits<float>::quiet_NaN();
   }
-  set_bit(ref.message_bitfield_, command_metadata().high_res_angle_field_bitfield_offset_ + field);
+  set_bit(ref.message_bitfield_,
+          command_metadata().high_res_angle_field_bitfield_offset_ + static_cast<std::uint32_t>(field));
 }
 void set_float(HebiCommandRef& ref, HebiCommandFloatField field, double value) {
   ref.float_fields_[field] = static_cast<float>(value);
-  set_bit(ref.message_bitfield_, command_metadata().float_field_bitfield_offset_ + field);
+  set_bit(ref.message_bitfield_, command_metadata().float_field_bitfield_offset_ + static_cast<std::uint32_t>(field));
 }
 
 std::int64_t system_ns() {
@@ -76,6 +77,12 @@ std::string hebi_library_version() {
   std::int32_t major = 0, minor = 0, revision = 0;
   hebiGetLibraryVersion(&major, &minor, &revision);
   return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(revision);
+}
+
+std::string hebi_version_problem(int major, int minor, int revision) {
+  if (major == 2) return "";
+  return "HEBI's C API " + std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(revision) +
+         " is loaded; the HEBI bus needs major version 2 (libhebi.so.2)";
 }
 
 struct HebiModuleBus::Group {
@@ -111,10 +118,8 @@ bool HebiModuleBus::open(FeedbackHandler handler, std::string& error) {
   std::int32_t major = 0, minor = 0, revision = 0;
   hebiGetLibraryVersion(&major, &minor, &revision);
   version_ = hebi_library_version();
-  if (major != 2) {
-    error = "HEBI's C API " + version_ + " is loaded; the HEBI bus needs major version 2 (libhebi.so.2)";
-    return false;
-  }
+  error = hebi_version_problem(major, minor, revision);
+  if (!error.empty()) return false;
   const std::size_t n = ids_.size();
   auto g = std::make_unique<Group>();
   if (settings_.imitation) {
@@ -224,7 +229,7 @@ void HebiModuleBus::on_feedback(HebiGroupFeedbackPtr feedback) {
     // A float field holds a reading when its bit is set and it is a number.
     auto read = [&](HebiFeedbackFloatField field, double& out, std::uint32_t flag) {
       const float v = ref.float_fields_[field];
-      if (!bit(bits, m.float_field_bitfield_offset_ + field) || !std::isfinite(v)) return;
+      if (!bit(bits, m.float_field_bitfield_offset_ + static_cast<std::uint32_t>(field)) || !std::isfinite(v)) return;
       out = v;
       r.reported |= flag;
     };
@@ -238,10 +243,10 @@ void HebiModuleBus::on_feedback(HebiGroupFeedbackPtr feedback) {
     read(HebiFeedbackFloatMotorWindingTemperature, r.temperature, modules::kFieldTemperature);
     if (r.has(modules::kFieldOutputAngle | modules::kFieldSpringDeflection)) {
       r.motor_angle = r.output_angle + r.spring_deflection;  // the spring's input side (HEBI's motor
-      r.reported |= modules::kFieldMotorAngle;              // position is before the gears)
+      r.reported |= modules::kFieldMotorAngle;               // position is before the gears)
     }
     auto vector = [&](HebiFeedbackVector3fField field, std::array<double, 3>& out, std::uint32_t flag) {
-      if (!bit(bits, m.vector3f_field_bitfield_offset_ + field)) return;
+      if (!bit(bits, m.vector3f_field_bitfield_offset_ + static_cast<std::uint32_t>(field))) return;
       const HebiVector3f& v = ref.vector3f_fields_[field];
       out = {v.x, v.y, v.z};
       r.reported |= flag;
@@ -321,8 +326,9 @@ std::pair<double, double> HebiModuleBus::effort_limits(std::size_t index) const 
   hebiCommandGetReference(hebiGroupCommandGetModuleCommand(group_->command, index), &ref);
   const auto& m = command_metadata();
   auto get = [&](HebiCommandFloatField f) {
-    return bit(ref.message_bitfield_, m.float_field_bitfield_offset_ + f) ? static_cast<double>(ref.float_fields_[f])
-                                                                          : nan;
+    return bit(ref.message_bitfield_, m.float_field_bitfield_offset_ + static_cast<std::uint32_t>(f))
+               ? static_cast<double>(ref.float_fields_[f])
+               : nan;
   };
   return {get(HebiCommandFloatEffortLimitMin), get(HebiCommandFloatEffortLimitMax)};
 }

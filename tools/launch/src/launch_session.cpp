@@ -1,5 +1,6 @@
 #include "snake_dc/launch/launch_session.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -69,14 +70,19 @@ struct LaunchSession::Parts {
   std::unique_ptr<Subscription<snake_msgs::msg::HalDiagnosticsPubSubType>> hal_diagnostics;
   std::unique_ptr<Subscription<visualization_msgs::msg::MarkerArrayPubSubType>> obstacles;
 
-  bool recorder_matched() const {
+  bool recorder_matched(bool simulated) const {
     return joint_states->matched() > 0 && joint_commands->matched() > 0 && controller_state->matched() > 0 &&
-           ground_truth->matched() > 0;
+           (!simulated || ground_truth->matched() > 0);
   }
 };
 
 LaunchSession::LaunchSession(const ResolvedLaunch& launch, const LaunchOptions& options)
-    : spec_(launch.spec), ns_(normalize_namespace(spec_.ns)), options_(options), parts_(std::make_unique<Parts>()) {
+    : spec_(launch.spec),
+      ns_(normalize_namespace(spec_.ns)),
+      simulated_(std::any_of(spec_.nodes.begin(), spec_.nodes.end(),
+                             [](const auto& n) { return n.executable == "snake_sim"; })),
+      options_(options),
+      parts_(std::make_unique<Parts>()) {
   run_dir_ = stamped_folder(spec_.output_dir, spec_.name);
   fs::create_directories(run_dir_ / "params");
   fs::create_directories(run_dir_ / "logs");
@@ -132,15 +138,15 @@ int LaunchSession::run(const std::atomic<bool>& stop) {
   const bool up = p.driver->bring_up(failed, what, [&] {
     // The recording must see the run from t = 0: wait until it has matched every publisher.
     const auto deadline = Clock::now() + std::chrono::seconds(10);
-    while (Clock::now() < deadline && !p.recorder_matched()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    if (!p.recorder_matched())
+    while (Clock::now() < deadline && !p.recorder_matched(simulated_))
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!p.recorder_matched(simulated_))
       std::cerr << "snake_launch: warning: the recorder did not discover every topic within 10 s" << std::endl;
     if (p.bag) {  // run.mcap from t = 0 too: the topics asked for, or the loop's when all are
       std::vector<std::string> essential = options_.record_topics;
       if (essential.empty()) {
-        for (const char* t : {"joint_states", "joint_commands", "controller_state", "ground_truth"})
-          essential.push_back(ns_ + "/" + t);
-        essential.insert(essential.end(), {"/clock", "/tf"});
+        for (const char* t : {"joint_states", "joint_commands", "controller_state"}) essential.push_back(ns_ + "/" + t);
+        if (simulated_) essential.insert(essential.end(), {ns_ + "/ground_truth", "/clock", "/tf"});
       }
       if (!p.bag->wait_for(essential, std::max(1.0, std::chrono::duration<double>(deadline - Clock::now()).count())))
         std::cerr << "snake_launch: warning: run.mcap did not subscribe to every topic within 10 s" << std::endl;
@@ -157,7 +163,8 @@ int LaunchSession::run(const std::atomic<bool>& stop) {
               << "/ (Foxglove or Lichtblick: Foxglove WebSocket ws://127.0.0.1:" << options_.viewer_port << ")"
               << std::endl;
   std::cout << "snake_launch: all active; running "
-            << (spec_.duration > 0 ? std::to_string(spec_.duration) + " s of sim time" : std::string("until Ctrl-C"))
+            << (spec_.duration > 0 ? std::to_string(spec_.duration) + (simulated_ ? " s of sim time" : " s")
+                                   : std::string("until Ctrl-C"))
             << std::endl;
   if (spec_.traverse)
     p.traverse = std::make_unique<TraverseGoalSender>(*p.participant, ns_ + "/traverse", *spec_.traverse,
@@ -187,11 +194,14 @@ int LaunchSession::supervise(const std::atomic<bool>& stop, Clock::time_point wa
     const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
     if (wall - last_print >= 1.0) {
       last_print = wall;
-      std::printf("\r  t %7.2f s | RTF %5.2f | displacement %6.3f m | modes%s        ", progress.sim_time_s,
-                  progress.sim_time_s / wall, progress.displacement_m, progress.modes.c_str());
+      if (simulated_)
+        std::printf("\r  t %7.2f s | RTF %5.2f | displacement %6.3f m | modes%s        ", progress.sim_time_s,
+                    progress.sim_time_s / wall, progress.displacement_m, progress.modes.c_str());
+      else
+        std::printf("\r  t %7.2f s | modes%s        ", wall, progress.modes.c_str());
       std::fflush(stdout);
     }
-    if (spec_.duration > 0 && progress.sim_time_s >= spec_.duration) break;
+    if (spec_.duration > 0 && (simulated_ ? progress.sim_time_s : wall) >= spec_.duration) break;
     if (const auto* gone = p.supervisor->exited()) {
       std::cerr << "\nsnake_launch: " << gone->spec.name << " exited unexpectedly:\n"
                 << NodeSupervisor::errors_of(*gone) << std::endl;
@@ -275,9 +285,12 @@ int LaunchSession::write_artifacts(int code, bool interrupted, double wall_s) {
     }
   };
   write_summary();
-  std::printf("snake_launch: displacement %.3f m in %.1f s of sim time (mean velocity %.4f m/s), RTF %.2f\n",
-              summary.displacement_m(), summary.sim_time_s, summary.mean_velocity_m_s(), summary.real_time_factor());
-  if (!options_.no_video) {
+  if (simulated_)
+    std::printf("snake_launch: displacement %.3f m in %.1f s of sim time (mean velocity %.4f m/s), RTF %.2f\n",
+                summary.displacement_m(), summary.sim_time_s, summary.mean_velocity_m_s(), summary.real_time_factor());
+  else
+    std::printf("snake_launch: %.1f s; no simulator, so no ground truth (displacement) and no run.mp4\n", wall_s);
+  if (!options_.no_video && simulated_) {
     try {
       const auto started = Clock::now();
       const int frames = video::render_run_video(run_dir_.string());

@@ -31,6 +31,9 @@ namespace snake_dc::hal {
 
 /// HEBI's library version, "major.minor.revision".
 std::string hebi_library_version();
+/// Empty when the bus can use a HEBI C API of this version (major 2: libhebi.so.2's interface),
+/// else why not.
+std::string hebi_version_problem(int major, int minor, int revision);
 
 class HebiModuleBus : public ModuleBus {
  public:

@@ -26,7 +26,8 @@ class LaunchSession {
   LaunchSession(const LaunchSession&) = delete;
   LaunchSession& operator=(const LaunchSession&) = delete;
 
-  /// Brings the nodes up, runs until spec.duration of sim time or until `stop`, shuts down and
+  /// Brings the nodes up, runs until spec.duration of sim time (of wall time in a launch without a
+  /// simulator: the real robot, HEBI's imitation group) or until `stop`, shuts down and
   /// writes the artifacts. The exit code: 0, or 1 when a node failed to come up, exited or
   /// faulted without respawn, or the summary could not be written.
   int run(const std::atomic<bool>& stop);
@@ -45,6 +46,7 @@ class LaunchSession {
 
   LaunchSpec spec_;
   std::string ns_;  ///< spec_.ns normalised
+  bool simulated_;  ///< a snake_sim node runs: sim time, ground truth, the video
   LaunchOptions options_;
   std::filesystem::path run_dir_;
   std::unique_ptr<Parts> parts_;
