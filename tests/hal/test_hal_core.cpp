@@ -242,3 +242,53 @@ TEST_F(Fixture, TheGyroOffsetsComeFromTheFramesBeforeActivationAndANonFiniteImuI
   c.reset(0.0);  // configure again: a new estimate
   EXPECT_FALSE(c.imu_calibrated());
 }
+
+// A bus that marks fields unreported (HEBI's field bits): the HAL reads only what was reported.
+TEST(HalCoreReportedFields, EffortFromTheModuleVelocityFromTheAngleAndNothingReadAsZero) {
+  RobotCalibration cal = default_calibration(2);
+  cal.modules[1].direction = -1.0;
+  cal.modules[1].torque_offset = 0.5;
+  HalParams params;
+  params.velocity_cutoff_hz = 0.0;  // unfiltered: the closed form below
+  HalCore core(cal, params);
+  JointStates states;
+  std::string error;
+  std::optional<CommandFrame> safe;
+  auto frame = [&](std::uint64_t seq, double angle) {
+    FeedbackFrame f;
+    f.sequence = seq;
+    f.stamp_ns = static_cast<std::int64_t>(seq) * 10'000'000;  // 100 Hz
+    for (const auto& m : cal.modules) {
+      RawFeedback r;
+      r.id = m.id;
+      r.output_angle = angle;
+      r.effort = 1.25;
+      r.spring_deflection = std::nan("");  // not a reading: its bit is clear
+      r.velocity = std::nan("");
+      r.reported = kFieldOutputAngle | kFieldEffort | kFieldImuGyro;
+      f.modules.push_back(r);
+    }
+    return f;
+  };
+  ASSERT_TRUE(core.on_feedback(frame(1, 0.10), 0.0, states, error, safe)) << error;
+  ASSERT_TRUE(core.on_feedback(frame(2, 0.13), 0.01, states, error, safe)) << error;
+  EXPECT_DOUBLE_EQ(states.effort[0], 1.25);                 // the module's own torque, not k * deflection
+  EXPECT_DOUBLE_EQ(states.effort[1], -1.0 * (1.25 - 0.5));  // direction and offset as for the spring's
+  EXPECT_NEAR(states.velocity[0], 3.0, 1e-9);               // (0.13 - 0.10) / 0.01 s
+  EXPECT_NEAR(states.velocity[1], -3.0, 1e-9);
+  EXPECT_EQ(states.imu_missing, kFieldImuOrientation | kFieldImuAccelerometer);
+  // No angle, or no torque of either kind: refused whole, counted.
+  auto no_angle = frame(3, 0.2);
+  no_angle.modules[1].reported &= ~kFieldOutputAngle;
+  EXPECT_FALSE(core.on_feedback(no_angle, 0.02, states, error, safe));
+  EXPECT_EQ(error, "module id 2 reports no output angle");
+  auto no_torque = frame(4, 0.2);
+  no_torque.modules[0].reported &= ~kFieldEffort;
+  EXPECT_FALSE(core.on_feedback(no_torque, 0.03, states, error, safe));
+  EXPECT_EQ(error, "module id 1 reports neither its effort nor its spring deflection");
+  auto nan_effort = frame(5, 0.2);
+  nan_effort.modules[0].effort = std::nan("");
+  EXPECT_FALSE(core.on_feedback(nan_effort, 0.04, states, error, safe));
+  EXPECT_EQ(error, "non-finite feedback from module id 1");
+  EXPECT_EQ(core.counters().rejected_feedback, 3u);
+}

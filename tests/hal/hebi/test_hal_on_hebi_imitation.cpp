@@ -8,13 +8,13 @@
 #include <mutex>
 
 #include "../../helpers/test_support.hpp"
+#include "diagnostic_msgs/msg/DiagnosticArrayPubSubTypes.h"
+#include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/controller/controller_component.hpp"
 #include "snake_dc/hal/hal_component.hpp"
 #include "snake_dc/hal/hebi_module_bus.hpp"
 #include "snake_dc/runtime/subscription.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
-#include "diagnostic_msgs/msg/DiagnosticArrayPubSubTypes.h"
-#include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_msgs/msg/JointCommandPubSubTypes.h"
 
 using namespace snake_dc;
@@ -33,7 +33,7 @@ LifecycleNode::Options hal_options(const std::string& ns, std::vector<std::strin
 /// What crossed the topics: joint states by stamp (in arrival order) and joint commands.
 struct Topics {
   std::mutex mutex;
-  std::vector<std::pair<std::int64_t, std::vector<double>>> states;   // stamp, positions
+  std::vector<std::pair<std::int64_t, std::vector<double>>> states;    // stamp, positions
   std::vector<std::pair<std::int64_t, std::vector<double>>> commands;  // answered stamp, positions
   Subscription<sensor_msgs::msg::JointStatePubSubType> state_sub;
   Subscription<snake_msgs::msg::JointCommandPubSubType> command_sub;
@@ -64,10 +64,12 @@ TEST(HalOnHebiImitation, TheControllersSetPointsComeBackAsJointStatesWithinAFeed
       << controller.last_error();
   ASSERT_EQ(hal.trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess) << hal.last_error();
   ASSERT_EQ(controller.trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
-  ASSERT_TRUE(wait_until([&] {
-    std::lock_guard<std::mutex> lock(topics.mutex);
-    return topics.commands.size() > 400;  // 2 s of the gait at 200 Hz
-  }, std::chrono::seconds(20)));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(topics.mutex);
+        return topics.commands.size() > 400;  // 2 s of the gait at 200 Hz
+      },
+      std::chrono::seconds(20)));
   controller.trigger(Transition::kDeactivate);
   hal.trigger(Transition::kDeactivate);
   std::lock_guard<std::mutex> lock(topics.mutex);
@@ -161,16 +163,15 @@ TEST(HalOnHebiImitation, MalformedHebiParametersAreRefusedNamingTheKey) {
     if (hal.trigger(Transition::kConfigure).callback_return == CallbackReturn::kSuccess) return std::string("accepted");
     return hal.last_error();
   };
-  EXPECT_NE(refused("hebi.feedback_frequency:=0").find(
-                "parameter 'hebi.feedback_frequency': expected a double in [1.0, 1000.0], got '0'"),
+  EXPECT_NE(refused("hebi.feedback_frequency:=0")
+                .find("parameter 'hebi.feedback_frequency': expected a double in [1.0, 1000.0], got '0'"),
             std::string::npos)
       << refused("hebi.feedback_frequency:=0");
-  EXPECT_NE(refused("hebi.command_lifetime:=-0.25").find(
-                "parameter 'hebi.command_lifetime': expected a double in [0.001, 60.0], got '-0.25'"),
+  EXPECT_NE(refused("hebi.command_lifetime:=-0.25")
+                .find("parameter 'hebi.command_lifetime': expected a double in [0.001, 60.0], got '-0.25'"),
             std::string::npos)
       << refused("hebi.command_lifetime:=-0.25");
-  EXPECT_NE(refused("bus:=can").find("parameter 'bus': expected a string in {dds, hebi}, got 'can'"),
-            std::string::npos)
+  EXPECT_NE(refused("bus:=can").find("parameter 'bus': expected a string in {dds, hebi}, got 'can'"), std::string::npos)
       << refused("bus:=can");
 }
 
@@ -188,10 +189,12 @@ TEST(HalOnHebiImitation, TheDiagnosticsNameTheBusAndTheLibrary) {
           if (status.name() == hal.fqn())
             for (const auto& kv : status.values()) values[kv.key()] = kv.value();
       });
-  ASSERT_TRUE(wait_until([&] {
-    std::lock_guard<std::mutex> lock(mutex);
-    return values.count("hebi_library") > 0;
-  }, std::chrono::seconds(10)));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return values.count("hebi_library") > 0;
+      },
+      std::chrono::seconds(10)));
   std::lock_guard<std::mutex> lock(mutex);
   EXPECT_EQ(values["bus"], "hebi");
   EXPECT_EQ(values["hebi_library"], hal::hebi_library_version());

@@ -14,9 +14,19 @@ namespace {
 
 /// The HAL on the HEBI bus looking up two named modules, configured at start (--autostart).
 std::vector<std::string> hal_lookup(const std::string& family, double timeout_s) {
-  return {built("snake_hal"), "--autostart", "--ros-args", "-p", "bus:=hebi", "-p", "module_count:=2",
-          "-p",               "hebi.family:=" + family,    "-p", "hebi.names:=[SA022, SA043]",
-          "-p",               "hebi.lookup_timeout:=" + std::to_string(timeout_s)};
+  return {built("snake_hal"),
+          "--autostart",
+          "--ros-args",
+          "-p",
+          "bus:=hebi",
+          "-p",
+          "module_count:=2",
+          "-p",
+          "hebi.family:=" + family,
+          "-p",
+          "hebi.names:=[SA022, SA043]",
+          "-p",
+          "hebi.lookup_timeout:=" + std::to_string(timeout_s)};
 }
 
 std::vector<std::string> in_namespace(const std::string& ns, std::vector<std::string> program) {
@@ -35,12 +45,12 @@ TEST(HebiLookup, AHostWithOnlyLoopbackFailsConfigureClearlyInsteadOfCrashingInLi
   std::string out;
   const int code = run_command(in_namespace(ns, hal_lookup("SEA-Snake", 0.5)), out, std::chrono::seconds(30));
   EXPECT_EQ(code, 1) << out;  // a clean failure, not 128 + SIGSEGV
-  EXPECT_NE(out.find("configure failed: cannot open the module bus: cannot look up HEBI modules: no network interface besides loopback is up "
+  EXPECT_NE(out.find("configure failed: cannot open the module bus: cannot look up HEBI modules: no network interface "
+                     "besides loopback is up "
                      "with an IPv4 address"),
             std::string::npos)
       << out;
-  const int lookup_code =
-      run_command(in_namespace(ns, {built("snakectl"), "hebi", "lookup", "--timeout", "0.5"}), out);
+  const int lookup_code = run_command(in_namespace(ns, {built("snakectl"), "hebi", "lookup", "--timeout", "0.5"}), out);
   EXPECT_EQ(lookup_code, 1) << out;
   EXPECT_NE(out.find("snakectl: no network interface besides loopback is up with an IPv4 address"), std::string::npos)
       << out;
@@ -56,7 +66,8 @@ TEST(HebiLookup, AFamilyThatIsNotThereFailsConfigureWithinItsTimeoutNamingIt) {
   const int code =
       run_command(in_namespace(hosts.a, hal_lookup("NoSuchFamily", timeout_s)), out, std::chrono::seconds(30));
   EXPECT_EQ(code, 1) << out;
-  EXPECT_NE(out.find("configure failed: cannot open the module bus: no HEBI modules of family 'NoSuchFamily' answered to every name within "
+  EXPECT_NE(out.find("configure failed: cannot open the module bus: no HEBI modules of family 'NoSuchFamily' answered "
+                     "to every name within "
                      "1.000000 s (hebi.lookup_timeout); not found: SA022, SA043"),
             std::string::npos)
       << out;
