@@ -203,7 +203,7 @@ snake_dc_add_test(test_video SOURCES video/test_run_video.cpp LIBS snake_dc::vid
 # the tests make): built and run where the build has the HEBI bus (CI: ../shared/vendor/hebi).
 if(SNAKE_DC_HAVE_HEBI)
   snake_dc_add_test(test_hal_hebi SOURCES hal/hebi/test_hebi_module_bus.cpp hal/hebi/test_hal_on_hebi_imitation.cpp
-    hal/hebi/test_hebi_lookup.cpp
+    hal/hebi/test_hebi_lookup.cpp ${PROJECT_SOURCE_DIR}/hal/component/src/hebi_bus_factory.cpp
     LIBS snake_dc::hal_hebi snake_dc::hal snake_dc::controller HEBI::hebi LABELS hebi)
   add_dependencies(test_hal_hebi snake_hal snakectl)
 endif()

@@ -35,7 +35,7 @@ def reaches(target):
     return seen
 
 
-hal = {"snake_dc_hal_core", "snake_dc_hal", "snake_hal"}
+hal = {"snake_dc_hal_core", "snake_dc_hal_hebi", "snake_dc_hal", "snake_hal"}
 sim = {"snake_dc_sim_core", "snake_dc_sim", "snake_sim"}
 middleware = {"fastrtps", "fastcdr", "snake_dc_interfaces", "snake_dc_runtime"}
 problems = []
