@@ -71,7 +71,8 @@ void report(const char* mode, double rate, const TimingBus& bus, std::uint64_t f
   }
   std::sort(latency_us.begin(), latency_us.end());
   auto at = [&](double q) {
-    return latency_us.empty() ? 0.0 : latency_us[static_cast<std::size_t>(q * static_cast<double>(latency_us.size() - 1))];
+    return latency_us.empty() ? 0.0
+                              : latency_us[static_cast<std::size_t>(q * static_cast<double>(latency_us.size() - 1))];
   };
   std::printf("%s, %.0f Hz: median %.0f us, p99 %.0f us, max %.0f us, missed %zu of %zu periods\n", mode, rate, at(0.5),
               at(0.99), latency_us.empty() ? 0.0 : latency_us.back(), missed, frames);
