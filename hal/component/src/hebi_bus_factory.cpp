@@ -4,8 +4,6 @@
 
 namespace snake_dc::hal {
 
-bool hebi_bus_built() { return true; }
-
 std::unique_ptr<ModuleBus> make_hebi_bus(const HebiBusSettings& settings, std::vector<std::uint16_t> ids) {
   return std::make_unique<HebiModuleBus>(settings, std::move(ids));
 }

@@ -5,11 +5,9 @@
 namespace snake_dc::hal {
 
 // Weak: a program that links hebi_bus_factory.cpp (snake_hal, where the build has the HEBI bus)
-// replaces both. Every other program (snake_launch --single-process, snake_experiment, the tests)
+// replaces it. Every other program (snake_launch --single-process, snake_experiment, the tests)
 // keeps libhebi out of its process: libhebi.so.2 exports its own instantiations of libstdc++'s
 // templates, which then stand in for DART's (std::regex: std::bad_cast in the simulator's configure).
-__attribute__((weak)) bool hebi_bus_built() { return false; }
-
 __attribute__((weak)) std::unique_ptr<ModuleBus> make_hebi_bus(const HebiBusSettings&, std::vector<std::uint16_t>) {
 #ifdef SNAKE_DC_HAVE_HEBI
   throw std::runtime_error(

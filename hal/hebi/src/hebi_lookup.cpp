@@ -12,7 +12,9 @@
 #include <thread>
 
 namespace snake_dc::hal {
+namespace {
 
+/// The host's network interfaces HEBI's lookup would use: up, not loopback, with an IPv4 address.
 std::vector<std::string> hebi_lookup_interfaces() {
   std::vector<std::string> names;
   ifaddrs* list = nullptr;
@@ -25,6 +27,8 @@ std::vector<std::string> hebi_lookup_interfaces() {
   ::freeifaddrs(list);
   return names;
 }
+
+}  // namespace
 
 std::string hebi_lookup_unavailable_reason() {
   if (!hebi_lookup_interfaces().empty()) return "";
@@ -53,6 +57,12 @@ std::vector<HebiModuleEntry> hebi_lookup(double timeout_s) {
   HebiLookupPtr lookup = hebiLookupCreate(nullptr, 0);
   if (!lookup) throw std::runtime_error("HEBI's lookup could not start");
   std::this_thread::sleep_for(std::chrono::duration<double>(timeout_s));  // modules answer its broadcasts
+  auto found = hebi_lookup_entries(lookup);
+  hebiLookupRelease(lookup);
+  return found;
+}
+
+std::vector<HebiModuleEntry> hebi_lookup_entries(HebiLookupPtr lookup) {
   std::vector<HebiModuleEntry> found;
   HebiLookupEntryListPtr list = hebiCreateLookupEntryList(lookup);
   for (std::size_t i = 0; list && i < hebiLookupEntryListGetSize(list); ++i) {
@@ -69,7 +79,6 @@ std::vector<HebiModuleEntry> hebi_lookup(double timeout_s) {
     found.push_back(std::move(e));
   }
   if (list) hebiLookupEntryListRelease(list);
-  hebiLookupRelease(lookup);
   return found;
 }
 

@@ -117,7 +117,6 @@ bool HebiModuleBus::open(FeedbackHandler handler, std::string& error) {
   close();
   std::int32_t major = 0, minor = 0, revision = 0;
   hebiGetLibraryVersion(&major, &minor, &revision);
-  version_ = hebi_library_version();
   error = hebi_version_problem(major, minor, revision);
   if (!error.empty()) return false;
   const std::size_t n = ids_.size();
@@ -149,18 +148,9 @@ bool HebiModuleBus::open(FeedbackHandler handler, std::string& error) {
     g->group = g->lookup ? hebiGroupCreateFromNames(g->lookup, &family, 1, name_ptrs.data(), n, timeout_ms) : nullptr;
     if (!g->group) {
       std::set<std::string> found;
-      HebiLookupEntryListPtr list = g->lookup ? hebiCreateLookupEntryList(g->lookup) : nullptr;
-      for (std::size_t i = 0; list && i < hebiLookupEntryListGetSize(list); ++i) {
-        char text[64] = {};
-        std::size_t length = sizeof(text);
-        char fam[64] = {};
-        std::size_t fam_length = sizeof(fam);
-        if (hebiLookupEntryListGetName(list, i, text, &length) == HebiStatusSuccess &&
-            hebiLookupEntryListGetFamily(list, i, fam, &fam_length) == HebiStatusSuccess &&
-            (settings_.family == "*" || settings_.family == fam))
-          found.insert(text);
-      }
-      if (list) hebiLookupEntryListRelease(list);
+      if (g->lookup)
+        for (const auto& e : hebi_lookup_entries(g->lookup))
+          if (settings_.family == "*" || settings_.family == e.family) found.insert(e.name);
       std::vector<std::string> missing;
       for (const auto& name : names)
         if (!found.count(name)) missing.push_back(name);
@@ -341,7 +331,7 @@ std::pair<double, double> HebiModuleBus::effort_limits(std::size_t index) const 
 std::vector<std::pair<std::string, std::string>> HebiModuleBus::describe() const {
   std::vector<std::pair<std::string, std::string>> d = {
       {"bus", "hebi"},
-      {"hebi_library", version_.empty() ? hebi_library_version() : version_},
+      {"hebi_library", hebi_library_version()},
       {"hebi_group", settings_.imitation ? "imitation of " + std::to_string(ids_.size()) + " modules"
                                          : "family " + settings_.family + ": " + join(settings_.names)}};
   d.emplace_back("hebi_feedback_frequency", std::to_string(feedback_frequency()));

@@ -11,8 +11,6 @@
 
 namespace snake_dc::hal {
 
-/// Whether this build has the HEBI bus.
-bool hebi_bus_built();
 /// A HebiModuleBus for `ids` (body order); throws std::runtime_error saying how to build it when
 /// this build left it out.
 std::unique_ptr<ModuleBus> make_hebi_bus(const HebiBusSettings& settings, std::vector<std::uint16_t> ids);

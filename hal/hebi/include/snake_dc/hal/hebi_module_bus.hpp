@@ -66,7 +66,6 @@ class HebiModuleBus : public ModuleBus {
   FeedbackHandler handler_;
   modules::FeedbackFrame frame_;  // reused by HEBI's feedback thread
   std::int64_t first_receive_us_ = -1, first_stamp_ns_ = 0;
-  std::string version_;
 };
 
 }  // namespace snake_dc::hal
