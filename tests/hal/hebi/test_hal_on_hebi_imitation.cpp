@@ -4,7 +4,6 @@
 
 #include <hebi.h>
 
-#include <algorithm>
 #include <map>
 #include <mutex>
 
@@ -103,48 +102,56 @@ TEST(HalOnHebiImitation, TheControllersSetPointsComeBackAsJointStatesWithinAFeed
 
 namespace {
 
-/// The HEBI bus with every frame the HAL writes kept (a decorator: HEBI's library still runs it).
+/// Every frame the HAL wrote, kept apart from the bus: the HAL destroys its bus when it faults.
+struct WrittenFrames {
+  std::mutex mutex;
+  std::vector<modules::CommandFrame> frames;
+  std::vector<modules::CommandFrame> copy() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return frames;
+  }
+};
+
+/// The HEBI bus with every frame the HAL writes recorded (a decorator: HEBI's library still runs it).
 class RecordingBus : public hal::ModuleBus {
  public:
-  explicit RecordingBus(std::unique_ptr<hal::HebiModuleBus> bus) : bus_(std::move(bus)) {}
+  RecordingBus(std::unique_ptr<hal::HebiModuleBus> bus, std::shared_ptr<WrittenFrames> written)
+      : bus_(std::move(bus)), written_(std::move(written)) {}
   bool open(FeedbackHandler handler, std::string& error) override { return bus_->open(std::move(handler), error); }
   void close() override { bus_->close(); }
   bool write(const modules::CommandFrame& frame) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    written_.push_back(frame);
+    {
+      std::lock_guard<std::mutex> lock(written_->mutex);
+      written_->frames.push_back(frame);
+    }
     return bus_->write(frame);
   }
   hal::HebiModuleBus& hebi() { return *bus_; }
-  std::vector<modules::CommandFrame> written() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return written_;
-  }
 
  private:
   std::unique_ptr<hal::HebiModuleBus> bus_;
-  std::mutex mutex_;
-  std::vector<modules::CommandFrame> written_;
+  std::shared_ptr<WrittenFrames> written_;
 };
 
 }  // namespace
 
 TEST(HalOnHebiImitation, FeedbackThatStopsFaultsTheHalWhichHoldsTheModules) {
   const std::string ns = "/" + fresh("hebi_stop");
-  RecordingBus* bus = nullptr;
-  std::shared_ptr<RecordingBus> keep;  // outlives the HAL's release, for the frames written
+  auto written = std::make_shared<WrittenFrames>();  // outlives the bus, which the fault releases
+  RecordingBus* bus = nullptr;                       // valid until the fault
   hal::HalComponent hal(hal_options(ns, {"module_timeout:=0.2"}), [&](hal::HalComponent&) {
     std::vector<std::uint16_t> ids;
     for (std::uint16_t id = 1; id <= 16; ++id) ids.push_back(id);
     hal::HebiBusSettings settings;
     settings.imitation = true;
-    auto b = std::make_unique<RecordingBus>(std::make_unique<hal::HebiModuleBus>(settings, ids));
+    auto b = std::make_unique<RecordingBus>(std::make_unique<hal::HebiModuleBus>(settings, ids), written);
     bus = b.get();
     return b;
   });
   ASSERT_EQ(hal.trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess) << hal.last_error();
   ASSERT_EQ(hal.trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess) << hal.last_error();
   ASSERT_TRUE(wait_until([&] { return hal.counters().feedback_frames > 100; }));
-  const auto written_before = bus->written().size();
+  const auto written_before = written->copy().size();
   // The group stops sending feedback (its rate set to 0 through HEBI's own call).
   const auto stopped = std::chrono::steady_clock::now();
   ASSERT_EQ(hebiGroupSetFeedbackFrequencyHz(bus->hebi().group(), 0.0f), HebiStatusSuccess);
@@ -152,11 +159,11 @@ TEST(HalOnHebiImitation, FeedbackThatStopsFaultsTheHalWhichHoldsTheModules) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped).count();
   EXPECT_LT(seconds, 0.2 + 0.3) << "the fault came " << seconds << " s after the feedback stopped";
   EXPECT_NE(hal.last_error().find("module fault: no module feedback for"), std::string::npos) << hal.last_error();
-  // Frames were written after the feedback stopped. (Which of them is the last hold is not asserted
-  // here: beside a parallel ctest run the last frame seen was once a position frame; open, see
-  // docs/hardware.md. The hold on a module timeout is asserted on the test double:
-  // HalComponent.ModuleTimeoutGoesThroughErrorProcessingToUnconfigured.)
-  EXPECT_GT(bus->written().size(), written_before);
+  // The HAL's last word to the modules, after the feedback stopped: hold, every module.
+  const auto frames = written->copy();
+  ASSERT_GT(frames.size(), written_before);
+  ASSERT_EQ(frames.back().modules.size(), 16u);
+  for (const auto& m : frames.back().modules) EXPECT_EQ(m.mode, modules::ModuleMode::kHold);
 }
 
 TEST(HalOnHebiImitation, MalformedHebiParametersAreRefusedNamingTheKey) {
