@@ -125,10 +125,14 @@ TEST(SnakeExperiment, AStudyWhoseWorkerWasKilledResumesWithoutRedoingItsTrials) 
         std::distance(fs::directory_iterator(fs::path(cut) / "records"), fs::directory_iterator()));
   };
   ASSERT_TRUE(wait_until([&] { return records() >= 1; }, std::chrono::seconds(60)));
-  std::ifstream children("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) + "/children");
-  pid_t worker = 0;
-  ASSERT_TRUE(children >> worker) << "no worker process";
-  ::kill(worker, SIGKILL);
+  // The worker's pid as the study printed it (not /proc: a CI sandbox may show another pid namespace's).
+  const std::string announced = "snake_experiment: worker processes: ";
+  const std::string log = file_text(cut + ".log");
+  const auto at = log.find(announced);
+  ASSERT_NE(at, std::string::npos) << log;
+  const pid_t worker = static_cast<pid_t>(std::stol(log.substr(at + announced.size())));
+  ASSERT_GT(worker, 0);
+  ASSERT_EQ(::kill(worker, SIGKILL), 0);
   EXPECT_EQ(runtime::wait_process(parent), 1);  // the killed worker's trials: "no result"
   const long kept = records();
   EXPECT_GE(kept, 1);

@@ -202,7 +202,14 @@ int run_study(const StudyRunOptions& options) {
         ran.push_back(std::move(r));
       }
     } else if (!todo.empty()) {
-      ran = run_trials_in_workers(config, todo, jobs, {start_printer, [&](double t) { progress.add_sim(t); }, keep});
+      auto workers_started = [&](const std::vector<pid_t>& pids) {
+        std::string list;  // so that one can watch (or stop) a worker from outside
+        for (const pid_t pid : pids) list += (list.empty() ? "" : " ") + std::to_string(pid);
+        std::printf("snake_experiment: worker processes: %s\n", list.c_str());
+        std::fflush(stdout);
+        start_printer();
+      };
+      ran = run_trials_in_workers(config, todo, jobs, {workers_started, [&](double t) { progress.add_sim(t); }, keep});
     }
   } catch (const std::exception& e) {
     throw StudyError(e.what());

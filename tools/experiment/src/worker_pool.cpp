@@ -96,7 +96,7 @@ std::vector<TrialResult> run_trials_in_workers(const ExperimentConfig& config, c
     pids.push_back(pid);
     pipes.push_back(fdopen(fds[0], "r"));
   }
-  if (callbacks.started) callbacks.started();
+  if (callbacks.started) callbacks.started(pids);
   std::vector<TrialResult> results(plan.size());
   std::mutex results_mutex;
   std::vector<std::thread> readers;

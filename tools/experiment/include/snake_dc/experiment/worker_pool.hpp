@@ -3,6 +3,8 @@
 /// trial from a counter in shared memory, run it in-process and send progress lines and exact
 /// result records back through a pipe.
 
+#include <sys/types.h>
+
 #include <functional>
 #include <vector>
 
@@ -11,7 +13,8 @@
 namespace snake_dc::experiment {
 
 struct WorkerCallbacks {
-  std::function<void()> started;          ///< after every worker is forked (start your threads here)
+  /// After every worker is forked, with their process ids (start your threads here).
+  std::function<void(const std::vector<pid_t>&)> started;
   std::function<void(double)> simulated;  ///< sim seconds done since the last call, any worker
   /// One per finished trial, with its result (metrics computed), from a reader thread per worker.
   std::function<void(const TrialResult&)> trial_done;
