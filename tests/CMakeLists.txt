@@ -31,7 +31,8 @@ snake_dc_add_test(test_controller_core
   SOURCES controller/test_activation_windows.cpp controller/test_shape_admittance.cpp
           controller/test_controller.cpp controller/test_controller_params.cpp
           controller/test_body_regions.cpp controller/test_joint_state_step.cpp controller/test_gait_transitions.cpp
-          controller/test_teleop.cpp controller/test_body_odometry.cpp controller/test_traverse_goal.cpp
+          controller/test_teleop.cpp controller/test_body_odometry.cpp controller/test_pose_filter.cpp
+          controller/test_traverse_goal.cpp
   LIBS snake_dc::controller_core snake_dc::robot_model snake_dc::runtime LABELS core)
 # Own executable: it replaces the global operator new.
 snake_dc_add_test(test_controller_step_allocation

@@ -2,6 +2,7 @@
 
 #include "snake_dc/geometry/body_attitude.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
@@ -158,7 +159,7 @@ class OdometryCheck {
   void update(double time, const hal::JointStates& states, const sim::SnakeSimulator& simulator) {
     std::vector<std::array<double, 4>> orientations(states.imu.size());
     for (std::size_t i = 0; i < states.imu.size(); ++i) orientations[i] = states.imu[i].orientation;
-    if (!odometry_.update(time, states.position, orientations)) return;
+    if (!odometry_.update(time, states.position, orientations, states.effort)) return;
     const sim::BodyTruth truth = simulator.body();
     std::vector<Eigen::Vector3d> points = {truth.link_positions[0]};
     for (std::size_t i = 0; i < chain_.size(); ++i) {
@@ -168,6 +169,11 @@ class OdometryCheck {
     }
     truth_ = geometry::virtual_chassis(points, have_truth_ ? &truth_ : nullptr);
     if (!have_truth_) start_ = truth_.origin;
+    if (time + 1e-9 >= next_check_) {  // the covariance's coverage, once a second
+      next_check_ += 1.0;
+      ++checks_;
+      covered_ += odometry_.filter().position_distance2((truth_.origin - start_).head<2>()) <= 4.0;
+    }
     if (have_truth_) travel_ += (truth_.origin - last_).head<2>().norm();
     last_ = truth_.origin;
     have_truth_ = true;
@@ -184,6 +190,9 @@ class OdometryCheck {
     const double yaw = std::atan2(truth_.rotation(1, 0), truth_.rotation(0, 0));
     out.odometry.heading_error = std::remainder(p.heading - yaw, 2.0 * M_PI);
     out.odometry.travel = travel_;
+    out.odometry.coverage = checks_ ? static_cast<double>(covered_) / static_cast<double>(checks_) : 0.0;
+    const Eigen::Matrix2d p2 = odometry_.filter().covariance().topLeftCorner<2, 2>();
+    out.odometry.sigma = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(p2).eigenvalues()[1]));
   }
 
  private:
@@ -199,6 +208,8 @@ class OdometryCheck {
   Eigen::Vector3d start_ = Eigen::Vector3d::Zero(), last_ = Eigen::Vector3d::Zero();
   double travel_ = 0;
   bool have_truth_ = false;
+  double next_check_ = 0.0;
+  long checks_ = 0, covered_ = 0;
 };
 
 /// The trial's Traverse goal (GoalTask), run as the controller component runs one: the

@@ -97,7 +97,7 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
          "path_length,jams,jammed_time,mode_switches,time_nc,time_pdc,time_ndc,lateral_offset,dorsal_offset,"
          "absition_peak_lateral,absition_peak_dorsal,mean_amplitude_lateral,mean_amplitude_dorsal,"
          "self_contact_time,self_contact_episodes,lift_time,roll_peak,roll_mean,amplitude_peak,heading_change,roll_"
-         "travel,odom_position_error,odom_heading_error,odom_travel,rejected_commands,"
+         "travel,odom_position_error,odom_heading_error,odom_travel,odom_coverage,odom_sigma,rejected_commands,"
          "goal_outcome,goal_distance,goal_bearing,goal_time,goal_odometry_remaining,goal_true_remaining,"
          "goal_true_closest,goal_true_path,sim_seconds,error\n";
   csv << std::setprecision(9);
@@ -111,7 +111,8 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
         << "," << r.mean_amplitude[1] << "," << r.self_contact_time << "," << r.body.self_contact_episodes << ","
         << r.body.lift_time << "," << r.body.roll_peak << "," << r.body.roll_mean << "," << r.body.amplitude_peak << ","
         << r.body.heading_change << "," << r.body.roll_travel << "," << r.odometry.position_error << ","
-        << r.odometry.heading_error << "," << r.odometry.travel << "," << r.rejected_commands << "," << r.goal.outcome
+        << r.odometry.heading_error << "," << r.odometry.travel << "," << r.odometry.coverage << ","
+        << r.odometry.sigma << "," << r.rejected_commands << "," << r.goal.outcome
         << "," << r.goal.distance << "," << r.goal.bearing << "," << r.goal.time << "," << r.goal.odometry_remaining
         << "," << r.goal.true_remaining << "," << r.goal.true_closest << "," << r.goal.true_path << "," << r.sim_seconds
         << "," << nlohmann::json(r.error).dump() << "\n";  // JSON-quoted

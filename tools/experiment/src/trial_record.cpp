@@ -21,7 +21,8 @@ std::string encode_trial_record(const TrialResult& r) {
   s << "body " << r.body.self_contact_episodes << " " << r.body.lift_time << " " << r.body.roll_peak << " "
     << r.body.roll_mean << " " << r.body.amplitude_peak << " " << r.body.heading_change << " " << r.body.roll_travel
     << "\n";
-  s << "odometry " << r.odometry.position_error << " " << r.odometry.heading_error << " " << r.odometry.travel << "\n";
+  s << "odometry " << r.odometry.position_error << " " << r.odometry.heading_error << " " << r.odometry.travel << " "
+    << r.odometry.coverage << " " << r.odometry.sigma << "\n";
   s << "goal " << r.goal.sent << " " << (r.goal.outcome.empty() ? "-" : r.goal.outcome) << " " << r.goal.distance << " "
     << r.goal.bearing << " " << r.goal.time << " " << r.goal.odometry_remaining << " " << r.goal.true_remaining << " "
     << r.goal.true_closest << " " << r.goal.true_path << "\n";
@@ -50,7 +51,9 @@ bool decode_trial_record(const std::string& first_line, std::istream& in, TrialR
         r.body.amplitude_peak >> r.body.heading_change >> r.body.roll_travel) ||
       tag != "body")
     return false;
-  if (!(in >> tag >> r.odometry.position_error >> r.odometry.heading_error >> r.odometry.travel) || tag != "odometry")
+  if (!(in >> tag >> r.odometry.position_error >> r.odometry.heading_error >> r.odometry.travel >>
+        r.odometry.coverage >> r.odometry.sigma) ||
+      tag != "odometry")
     return false;
   if (!(in >> tag >> r.goal.sent >> r.goal.outcome >> r.goal.distance >> r.goal.bearing >> r.goal.time >>
         r.goal.odometry_remaining >> r.goal.true_remaining >> r.goal.true_closest >> r.goal.true_path) ||

@@ -120,6 +120,44 @@ Table make_table() {
        "odometry_period", [](auto& s) -> auto& { return s.odometry_period; },
        "odom and the odom -> base_link transform every this, s of stamp time (0: every sample)")
       .range(0.0, 10.0);
+  t.add_enum(
+      "odometry.model", [](auto& s) -> auto& { return s.odometry.model; },
+      "the odometry's motion model: friction_balance (open ground), held_slide (links the torques say are "
+      "pushed sideways slide along themselves) or held_stance (they stay put)",
+      std::vector<OdometryModel>{OdometryModel::kFrictionBalance, OdometryModel::kHeldSlide,
+                                 OdometryModel::kHeldStance});
+  t.add(
+       "odometry.held_load", [](auto& s) -> auto& { return s.odometry.held_load; },
+       "held_slide: a link's sideways load from which it counts as held (fully at twice this), N")
+      .range(0.01, 1000.0);
+  t.add(
+       "odometry.held_contrast", [](auto& s) -> auto& { return s.odometry.held_contrast; },
+       "held_slide: nor below this many times the body's median sideways load (0: held_load only)")
+      .range(0.0, 100.0);
+  t.add(
+       "odometry.held_weight", [](auto& s) -> auto& { return s.odometry.held_weight; },
+       "held_slide: a held link's no-side-slip row against one sliding module's friction")
+      .range(0.0, 1e6);
+  t.add(
+       "odometry.filter.along_error", [](auto& s) -> auto& { return s.odometry.filter.along_error; },
+       "the pose filter's prior sigma of the motion model's relative error along the body")
+      .range(0.0, 100.0);
+  t.add(
+       "odometry.filter.across_error", [](auto& s) -> auto& { return s.odometry.filter.across_error; },
+       "the pose filter's prior sigma of the motion model's sideways error per metre of travel")
+      .range(0.0, 100.0);
+  t.add(
+       "odometry.filter.error_walk", [](auto& s) -> auto& { return s.odometry.filter.error_walk; },
+       "the pose filter's random walk of the model's errors, 1/sqrt(s)")
+      .range(0.0, 10.0);
+  t.add(
+       "odometry.filter.step_noise", [](auto& s) -> auto& { return s.odometry.filter.step_noise; },
+       "the pose filter's white position noise, m per sqrt(m) of travel")
+      .range(0.0, 10.0);
+  t.add(
+       "odometry.filter.position_floor", [](auto& s) -> auto& { return s.odometry.filter.position_floor; },
+       "the pose filter's sigma of the chassis from the measured shape against the true one, m")
+      .range(0.0, 10.0);
   t.add(
        "odometry.friction_ratio", [](auto& s) -> auto& { return s.odometry.friction_ratio; },
        "mu across / mu along the body the odometry assumes (the outdoor skin: 3)")

@@ -18,6 +18,11 @@ namespace snake_dc::controller {
 
 using namespace snake_dc::runtime;
 
+namespace {
+constexpr double kZVariance = 1e-4;     // m^2: the body's height above odom's plane, from the shape
+constexpr double kTiltVariance = 1e-4;  // rad^2: roll and pitch from the IMUs' gravity (about 0.6 degrees)
+}  // namespace
+
 struct OdometryPublisher::Endpoints {
   Publisher<nav_msgs::msg::OdometryPubSubType> odom;
   Publisher<tf2_msgs::msg::TFMessagePubSubType> tf;
@@ -56,6 +61,7 @@ OdometryPublisher::OdometryPublisher(DdsParticipant& participant,
         std::lock_guard<std::mutex> lock(mutex_);
         joint_stamp_ = to_ns(js.header().stamp());
         positions_ = js.position();
+        efforts_ = js.effort();
         on_sample();
       });
   e.imu = std::make_unique<Subscription<snake_msgs::msg::ImuArrayPubSubType>>(
@@ -86,7 +92,16 @@ OdometryPublisher::OdometryPublisher(DdsParticipant& participant,
           return;
         }
         const Eigen::Vector3d x_axis = rotation * Eigen::Vector3d::UnitX();
-        odometry_->correct({p.x(), p.y()}, std::atan2(x_axis.y(), x_axis.x()));
+        // x, y and yaw of ROS's row-major 6x6 (x y z roll pitch yaw); all zero: not given, a sure fix.
+        const auto& c = m.pose().covariance();
+        constexpr int kRows[3] = {0, 1, 5};
+        Eigen::Matrix3d covariance;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) covariance(i, j) = c[static_cast<std::size_t>(kRows[i] * 6 + kRows[j])];
+        if (!odometry_->correct({p.x(), p.y()}, std::atan2(x_axis.y(), x_axis.x()), covariance)) {
+          ++rejected_external_poses_;
+          return;
+        }
         ++external_poses_;
       });
 }
@@ -127,7 +142,10 @@ void OdometryPublisher::on_sample() {
   if (!odometry_ || joint_stamp_ != imu_stamp_ || joint_stamp_ == used_stamp_) return;
   used_stamp_ = joint_stamp_;
   const double t = static_cast<double>(joint_stamp_) * 1e-9;
-  if (!odometry_->update(t, positions_, orientations_)) return;
+  // A joint state without efforts (or not one per joint) moves the odometry without held links.
+  if (!odometry_->update(t, positions_, orientations_,
+                         efforts_.size() == positions_.size() ? efforts_ : std::vector<double>{}))
+    return;
   if (t - last_published_ < period_ - 1e-9) return;
   last_published_ = t;
   const BodyPose& p = odometry_->pose();
@@ -143,6 +161,16 @@ void OdometryPublisher::on_sample() {
   m.pose().pose().orientation().y(p.orientation.y());
   m.pose().pose().orientation().z(p.orientation.z());
   m.pose().pose().orientation().w(p.orientation.w());
+  // The filter's x, y and yaw block; z, roll and pitch (the IMUs' gravity: well known, not
+  // estimated here) and the twist get fixed variances.
+  const PoseFilter::Covariance& pc = odometry_->filter().covariance();
+  auto& cov = m.pose().covariance();
+  cov.fill(0.0);
+  constexpr int kRows[3] = {0, 1, 5};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) cov[static_cast<std::size_t>(kRows[i] * 6 + kRows[j])] = pc(i, j);
+  cov[2 * 6 + 2] = kZVariance;
+  cov[3 * 6 + 3] = cov[4 * 6 + 4] = kTiltVariance;
   m.twist().twist().linear().x(p.linear_velocity.x());
   m.twist().twist().linear().y(p.linear_velocity.y());
   m.twist().twist().linear().z(p.linear_velocity.z());

@@ -1,6 +1,7 @@
 #include "snake_dc/controller/body_odometry.hpp"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 namespace snake_dc::controller {
@@ -12,24 +13,67 @@ Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m) {
   return svd.matrixU() * d * svd.matrixV().transpose();
 }
 
+std::string_view to_string(OdometryModel model) {
+  switch (model) {
+    case OdometryModel::kHeldSlide: return "held_slide";
+    case OdometryModel::kHeldStance: return "held_stance";
+    default: return "friction_balance";
+  }
+}
+
+std::vector<double> sideways_loads(const std::vector<Eigen::Vector3d>& points,
+                                   const std::vector<Eigen::Vector3d>& axes_world, const std::vector<double>& effort) {
+  const std::size_t n = points.size();
+  std::vector<double> loads(n, 0.0);
+  if (axes_world.size() != n || effort.size() != n || n == 0) return loads;
+  struct Station {
+    std::size_t joint;
+    double s, moment;  // arc length, m; vertical bending moment, N·m
+  };
+  std::vector<Station> stations;
+  double s = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) s += (points[i] - points[i - 1]).norm();
+    if (std::abs(axes_world[i].z()) >= 0.5) stations.push_back({i, s, effort[i] * axes_world[i].z()});
+  }
+  if (stations.size() < 2) return loads;
+  auto shear = [&](std::size_t k) {  // between stations k and k + 1, N
+    return (stations[k + 1].moment - stations[k].moment) / std::max(1e-6, stations[k + 1].s - stations[k].s);
+  };
+  std::vector<double> at(stations.size());
+  for (std::size_t k = 0; k < stations.size(); ++k) {
+    const double before = k > 0 ? shear(k - 1) : 0.0, after = k + 1 < stations.size() ? shear(k) : 0.0;
+    at[k] = std::abs(after - before);
+  }
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (k + 1 < stations.size() &&
+           std::abs(static_cast<double>(stations[k + 1].joint) - static_cast<double>(i)) <=
+               std::abs(static_cast<double>(stations[k].joint) - static_cast<double>(i)))
+      ++k;
+    loads[i] = at[k];
+  }
+  return loads;
+}
+
 BodyOdometry::BodyOdometry(geometry::ChainModel chain, OdometryParams params)
-    : chain_(std::move(chain)), params_(params) {}
+    : chain_(std::move(chain)), params_(params), filter_(params.filter) {}
 
 void BodyOdometry::reset() {
   started_ = false;
   pose_ = internal_ = BodyPose{};
   last_offsets_.clear();
+  held_.clear();
   head_position_.setZero();
-  correction_yaw_ = 0.0;
-  correction_shift_.setZero();
+  filter_.reset(0.0);
 }
 
 bool BodyOdometry::update(double time, const std::vector<double>& q,
-                          const std::vector<std::array<double, 4>>& orientations) {
+                          const std::vector<std::array<double, 4>>& orientations, const std::vector<double>& effort) {
   const std::size_t n = chain_.size();
-  if (q.size() != n || orientations.size() != n || n < 2) return false;
+  if (q.size() != n || orientations.size() != n || n < 2 || (!effort.empty() && effort.size() != n)) return false;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(q[i])) return false;
+    if (!std::isfinite(q[i]) || (!effort.empty() && !std::isfinite(effort[i]))) return false;
     for (double v : orientations[i])
       if (!std::isfinite(v)) return false;
   }
@@ -51,6 +95,18 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
 
   std::vector<Eigen::Vector3d> offsets(n);
   for (std::size_t i = 0; i < n; ++i) offsets[i] = head * shape.module_positions[i];
+  held_.assign(n, 0.0);
+  if (params_.model != OdometryModel::kFrictionBalance && !effort.empty()) {
+    std::vector<Eigen::Vector3d> axes(n);
+    for (std::size_t i = 0; i < n; ++i)
+      axes[i] = head * (i == 0 ? Eigen::Matrix3d::Identity() : shape.link_rotations[i - 1]) * chain_.axes[i];
+    const std::vector<double> loads = sideways_loads(offsets, axes, effort);
+    // Against the body's median load too: friction loads every link alike, an obstacle a few.
+    std::vector<double> sorted = loads;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n / 2), sorted.end());
+    const double floor = std::max(params_.held_load, params_.held_contrast * sorted[n / 2]);
+    for (std::size_t i = 0; i < n; ++i) held_[i] = std::clamp(loads[i] / floor - 1.0, 0.0, 1.0);
+  }
   const double dt = started_ ? time - pose_.time : 0.0;
   if (started_) {
     // The head's ground-plane velocity v at which the friction forces of the modules in contact
@@ -60,26 +116,36 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
     for (const auto& o : offsets) lowest = std::min(lowest, o.z());
     struct Contact {
       Eigen::Matrix2d friction;  // mu_t t t^T + mu_n n n^T, mu_t = 1
+      Eigen::Matrix2d held;      // held_weight * held * n n^T: the no-side-slip row of a held link
       Eigen::Vector2d w;         // the module's velocity relative to the head's origin, m/s
     };
     std::vector<Contact> contacts;
     for (std::size_t i = 0; i < n; ++i) {
-      if (offsets[i].z() > lowest + params_.contact_height) continue;  // lifted: no weight on it
+      const bool lifted = offsets[i].z() > lowest + params_.contact_height;  // no weight on it
+      if (lifted && held_[i] == 0.0) continue;  // a held link is held by the obstacle, not the ground
       const Eigen::Vector3d along = head * shape.link_rotations[i].col(0);
       Eigen::Vector2d t(along.x(), along.y());
       if (t.norm() < 1e-6) continue;  // a link standing upright
       t.normalize();
       const Eigen::Vector2d nrm(-t.y(), t.x());
-      contacts.push_back({t * t.transpose() + params_.friction_ratio * nrm * nrm.transpose(),
+      const Eigen::Matrix2d across = nrm * nrm.transpose();
+      contacts.push_back({lifted ? Eigen::Matrix2d::Zero() : Eigen::Matrix2d(t * t.transpose() + params_.friction_ratio * across),
+                          params_.held_weight * held_[i] *
+                              (params_.model == OdometryModel::kHeldStance ? Eigen::Matrix2d::Identity() : across),
                           ((offsets[i] - last_offsets_[i]) / dt).head<2>()});
     }
     Eigen::Vector2d v = Eigen::Vector2d::Zero();
     constexpr double kSpeedFloor = 1e-4;  // m/s: below it a module counts as sticking
+    // A held row's weight is against a friction row at the typical sliding speed: friction rows
+    // are divided by the module's speed, so held rows are divided by the mean one.
     for (int iteration = 0; iteration < 12 && !contacts.empty(); ++iteration) {
       Eigen::Matrix2d a = 1e-9 * Eigen::Matrix2d::Identity();
       Eigen::Vector2d b = Eigen::Vector2d::Zero();
+      double mean_speed = 0.0;
+      for (const auto& c : contacts) mean_speed += (v + c.w).norm() / static_cast<double>(contacts.size());
       for (const auto& c : contacts) {
-        const Eigen::Matrix2d weighted = c.friction / std::max(kSpeedFloor, (v + c.w).norm());
+        const Eigen::Matrix2d weighted =
+            c.friction / std::max(kSpeedFloor, (v + c.w).norm()) + c.held / std::max(kSpeedFloor, mean_speed);
         a += weighted;
         b -= weighted * c.w;
       }
@@ -98,9 +164,14 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
     internal_ = BodyPose{};
     last_yaw_ = std::atan2(rotation(1, 0), rotation(0, 0));
     internal_.heading = last_yaw_;
+    filter_.reset(internal_.heading);
   } else {
     const double yaw = std::atan2(rotation(1, 0), rotation(0, 0));
-    internal_.heading += std::remainder(yaw - last_yaw_, 2.0 * M_PI);
+    const double dyaw = std::remainder(yaw - last_yaw_, 2.0 * M_PI);
+    // The step in base_link's ground-plane axes at its start, to the filter.
+    const Eigen::Vector2d step = Eigen::Rotation2Dd(-internal_.heading) * (position - last_position_).head<2>();
+    filter_.predict(step.x(), step.y(), dyaw, dt);
+    internal_.heading += dyaw;
     last_yaw_ = yaw;
     internal_.linear_velocity = rotation.transpose() * (position - last_position_) / dt;
     const Eigen::AngleAxisd turn(last_rotation_.transpose() * rotation);
@@ -113,26 +184,27 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
   last_rotation_ = rotation;
   last_position_ = position;
   started_ = true;
-  pose_ = corrected(internal_);
+  pose_ = filtered(internal_);
   return true;
 }
 
-void BodyOdometry::correct(const Eigen::Vector2d& position, double heading) {
-  if (!started_) return;
-  // The correction maps the internal estimate onto the given pose: yaw first, then the shift.
-  correction_yaw_ = heading - internal_.heading;
-  const Eigen::Rotation2Dd turn(correction_yaw_);
-  correction_shift_ = position - turn * internal_.position.head<2>();
-  pose_ = corrected(internal_);
+bool BodyOdometry::correct(const Eigen::Vector2d& position, double heading, const Eigen::Matrix3d& covariance) {
+  if (!started_) return false;
+  // The filter's yaw is unwrapped: the fix's heading is taken nearest to it.
+  const double yaw = filter_.state()[PoseFilter::kYaw];
+  if (!filter_.update_pose({position.x(), position.y(), yaw + std::remainder(heading - yaw, 2.0 * M_PI)}, covariance))
+    return false;
+  pose_ = filtered(internal_);
+  return true;
 }
 
-BodyPose BodyOdometry::corrected(const BodyPose& p) const {
-  if (correction_yaw_ == 0.0 && correction_shift_.isZero()) return p;
+BodyPose BodyOdometry::filtered(const BodyPose& p) const {
   BodyPose out = p;
-  const Eigen::Rotation2Dd turn(correction_yaw_);
-  out.position.head<2>() = turn * p.position.head<2>() + correction_shift_;
-  out.orientation = Eigen::AngleAxisd(correction_yaw_, Eigen::Vector3d::UnitZ()) * p.orientation;
-  out.heading = p.heading + correction_yaw_;
+  const PoseFilter::State& x = filter_.state();
+  const double turn = x[PoseFilter::kYaw] - p.heading;
+  out.position.head<2>() = x.head<2>();
+  out.orientation = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * p.orientation;
+  out.heading = x[PoseFilter::kYaw];
   return out;  // velocities are in base_link and the path length is the body's own: unchanged
 }
 

@@ -56,6 +56,10 @@ struct TrialResult {
     double position_error = 0;  ///< |estimated - true displacement| of base_link in the ground plane, m
     double heading_error = 0;   ///< estimated - true heading of base_link, wrapped, rad
     double travel = 0;          ///< the true base_link's path length in the ground plane, m
+    /// Of the samples (one per second), the share whose true position was inside the estimate's
+    /// 2-sigma ellipse (squared Mahalanobis distance <= 4).
+    double coverage = 0;
+    double sigma = 0;  ///< the estimate's position sigma at the end, sqrt of the largest eigenvalue, m
   } odometry;
   /// The trial's Traverse goal (GoalTask; in-process only), judged against the true chassis.
   struct Goal {

@@ -7,11 +7,13 @@
 ///               imu                snake_msgs/ImuArray (the sample with the joint state's stamp)
 ///               external_pose      geometry_msgs/PoseWithCovarianceStamped (optional: motion capture,
 ///                                  a localisation): base_link in odom (frame_id "odom"); each one
-///                                  moves the estimate onto it (BodyOdometry::correct); others,
+///                                  updates the pose filter with its x, y, yaw covariance (all
+///                                  zero: a sure fix) (BodyOdometry::correct); others,
 ///                                  non-finite ones and those before the first sample are refused
 ///                                  and counted
 ///   publishes   odom               nav_msgs/Odometry: pose of base_link (the virtual chassis) in
-///                                  odom, twist in base_link; covariances 0 (unknown)
+///                                  odom, twist in base_link; the pose's covariance
+///                                  the filter's (x, y, yaw; z, roll, pitch fixed), twist's 0
 ///               /tf                odom -> base_link, both every `period` s of stamp time
 /// Runs from configure to cleanup, whatever the lifecycle state (a robot pushed while inactive
 /// still moves). Threads: the DDS listener threads, under its own mutex.
@@ -55,7 +57,7 @@ class OdometryPublisher {
   double last_published_ = -1e300;
   std::int64_t joint_stamp_ = -1, imu_stamp_ = -2, used_stamp_ = -3;
   std::uint64_t external_poses_ = 0, rejected_external_poses_ = 0;
-  std::vector<double> positions_;
+  std::vector<double> positions_, efforts_;  // the last joint state's, chain order
   std::vector<std::array<double, 4>> orientations_;
   std::unique_ptr<Endpoints> endpoints_;
 };

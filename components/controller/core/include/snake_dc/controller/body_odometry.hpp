@@ -20,8 +20,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <string_view>
 #include <vector>
 
+#include "snake_dc/controller/pose_filter.hpp"
 #include "snake_dc/geometry/virtual_chassis.hpp"
 
 namespace snake_dc::controller {
@@ -37,45 +39,86 @@ struct BodyPose {
   double distance = 0.0;                                            ///< path length of base_link, m
 };
 
+/// How the odometry moves the chassis between samples.
+enum class OdometryModel {
+  /// "friction_balance": the quasi-static balance of anisotropic Coulomb friction (open ground).
+  kFrictionBalance,
+  /// "held_slide": the friction balance, plus: a link the joint torques say is pushed sideways
+  /// (an obstacle holds it across its axis) slides along itself, not across (the no-side-slip
+  /// constraint of serpentine locomotion among pegs: Transeth et al., IEEE T-RO 2008).
+  kHeldSlide,
+  /// "held_stance": as held_slide, but a held link does not move in the world while it pushes
+  /// (the stance legs of legged odometry).
+  kHeldStance,
+};
+/// "friction_balance", "held_slide" or "held_stance".
+std::string_view to_string(OdometryModel model);
+
 /// The ground the odometry assumes.
 struct OdometryParams {
   double friction_ratio = 3.0;  ///< mu across / mu along the body (the outdoor skin: 0.3 / 0.1)
   double contact_height =
       0.005;  ///< modules within this of the lowest carry weight, m (docs/performance.md "Odometry")
+  OdometryModel model = OdometryModel::kFrictionBalance;
+  /// held_slide: a link's sideways load (N, from the joint torques' second difference along the
+  /// body) at which it starts to count as held; at twice this it is fully held.
+  double held_load = 2.0;
+  /// held_slide: nor below this many times the body's median load (0: the absolute floor only).
+  double held_contrast = 0.0;
+  /// held_slide: weight of a fully held link's no-side-slip row against one sliding module's
+  /// friction row (dimensionless; large = the constraint wins).
+  double held_weight = 50.0;
+  PoseFilterParams filter;  ///< how sure the estimate is (pose_filter.hpp)
 };
+
+/// Each link's sideways load from the joint torques, magnitude (N, in the ground plane): the
+/// bending moment's second difference along the body is the load there (beam statics: dM/ds = V,
+/// dV/ds = -q). `effort` is per joint (N·m, chain order), its axis `axes_world[i]`, its station
+/// `points[i]` (m). Only joints whose axis is within 60 degrees of vertical carry a ground-plane
+/// moment; every link takes the load at the nearest such joint; an end joint's load is its shear.
+std::vector<double> sideways_loads(const std::vector<Eigen::Vector3d>& points,
+                                   const std::vector<Eigen::Vector3d>& axes_world, const std::vector<double>& effort);
 
 class BodyOdometry {
  public:
   explicit BodyOdometry(geometry::ChainModel chain, OdometryParams params = {});
 
-  /// One sample at `time` (s, increasing): joint angles (rad, chain order) and each module's IMU
-  /// orientation (world from module, x y z w). Returns false (nothing changes) when the sizes do
-  /// not fit the chain or a value is not finite.
-  bool update(double time, const std::vector<double>& q, const std::vector<std::array<double, 4>>& orientations);
+  /// One sample at `time` (s, increasing): joint angles (rad, chain order), each module's IMU
+  /// orientation (world from module, x y z w) and, for held_slide, the joint torques (N·m; empty:
+  /// no link held). Returns false (nothing changes) when the sizes do not fit the chain or a value
+  /// is not finite.
+  bool update(double time, const std::vector<double>& q, const std::vector<std::array<double, 4>>& orientations,
+              const std::vector<double>& effort = {});
+  /// Per link (chain order), how held across its axis the last sample found it: 0 free, 1 held.
+  const std::vector<double>& held() const { return held_; }
   const BodyPose& pose() const { return pose_; }
   bool started() const { return started_; }
   /// Starts again: the next sample is the origin.
   void reset();
-  /// An external pose of base_link in odom (motion capture, a localisation): from now on the
-  /// estimate is the odometry's motion carried from this pose (planar: position in the ground
-  /// plane, m, and heading, rad). Ignored before the first sample.
-  void correct(const Eigen::Vector2d& position, double heading);
+  /// An external pose of base_link in odom (motion capture, a localisation): planar position (m)
+  /// and heading (rad) with their covariance (x, y, yaw), an update of the filter: a sure fix
+  /// moves the estimate onto it and the odometry's motion carries on from there.
+  /// False (nothing changes) before the first sample or when the filter refuses it.
+  bool correct(const Eigen::Vector2d& position, double heading,
+               const Eigen::Matrix3d& covariance = Eigen::Matrix3d::Zero());
+  /// The filter over the pose (its covariance: how sure the estimate is).
+  const PoseFilter& filter() const { return filter_; }
 
  private:
   geometry::ChainModel chain_;
   OdometryParams params_;
   bool started_ = false;
   BodyPose internal_;                                           // the odometry's own estimate
-  BodyPose pose_;                                               // internal_ through the external correction
-  double correction_yaw_ = 0.0;                                 // rad
-  Eigen::Vector2d correction_shift_ = Eigen::Vector2d::Zero();  // m
-  BodyPose corrected(const BodyPose& p) const;
+  BodyPose pose_;                                               // internal_ with the filter's pose
+  PoseFilter filter_;
+  BodyPose filtered(const BodyPose& p) const;
   geometry::ChassisFrame chassis_;                           // in the head's frame, the last
   std::vector<Eigen::Vector3d> last_offsets_;                // module positions minus the head's, world axes
   Eigen::Vector3d head_position_ = Eigen::Vector3d::Zero();  // the head link's origin, odom
   Eigen::Matrix3d last_rotation_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
   double last_yaw_ = 0.0;
+  std::vector<double> held_;
 };
 
 /// The rotation nearest (Frobenius) to `m`.
