@@ -34,7 +34,10 @@
 ///   state_timeout (s, 0.1, wall clock), max_stamp_step (s, 1: a joint state stamped earlier than
 ///   the last step or further ahead is refused and counted; any jump is taken after activation
 ///   or a hold); odometry_period (s of stamp time, 0.02), odometry.friction_ratio (3),
-///   odometry.contact_height (m, 0.005): the ground the odometry assumes (body_odometry.hpp); gait (a gait of gait_file
+///   odometry.contact_height (m, 0.005): the ground the odometry assumes (body_odometry.hpp);
+///   odometry.model, odometry.held_* (the held-link models) and odometry.filter.* (the pose
+///   filter whose covariance odom carries: pose_filter.hpp), units and defaults in
+///   controller_settings.cpp's table; gait (a gait of gait_file
 ///   by name, "": the plane parameters as given), gait_file ("gaits/sea_snake.yaml"); cmd_vel_timeout (s of gait time,
 ///   0.5: the deadman), teleop.max_linear (m/s), teleop.max_angular (rad/s), teleop.max_offset (rad), teleop.ramp_time
 ///   (s), teleop.sidewind_gait, teleop.turn_gait, joy_file
