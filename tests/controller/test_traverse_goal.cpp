@@ -113,6 +113,44 @@ TEST(TraverseGoal, EndsJammedAfterJamAbortSecondsWithoutProgress) {
   EXPECT_NEAR(s.jammed_time, 3.0, 0.11);
 }
 
+// The progress rule (nav2's progress checker): a body that moves but gets no closer (circling at
+// 1 m from the target, 0.1 m/s: the displacement jam rule never fires) ends jammed
+// progress_window after its last progress_distance of gain; slow but steady gain never does.
+TEST(TraverseGoal, EndsJammedWhenItGainsNothingTowardTheTargetForTheProgressWindow) {
+  TraverseParams params;
+  params.jam_abort = 0.0;  // the displacement rule off: only the progress rule can end it
+  params.progress_window = 20.0;
+  params.progress_distance = 0.05;
+  // The target at the origin; the body starts 1.5 m away, is at 1.0 m at t = 2 s (progress: the
+  // new baseline), then circles at 1.0 m.
+  TraverseGoal goal(to(0.0, 0.0), params, {}, at(0, 1.5, 0, M_PI));
+  TraverseGoal::Step s;
+  for (int k = 1; k < 20; ++k) s = goal.update(at(0.1 * k, 1.5, 0, M_PI));
+  s = goal.update(at(2.0, 1.0, 0, M_PI));
+  double ended = -1;
+  for (int k = 21; k <= 400 && ended < 0; ++k) {
+    const double t = 0.1 * k, a = 0.1 * (t - 2.0);  // 0.1 m/s on the 1 m circle
+    s = goal.update(at(t, std::cos(a), std::sin(a), a + M_PI / 2));
+    EXPECT_FALSE(s.jammed) << "it moves: the displacement rule does not see it";
+    if (s.outcome == TraverseOutcome::kJammed) ended = t;
+  }
+  EXPECT_NEAR(ended, 22.0, 0.01) << "20 s after the last gain";
+  EXPECT_TRUE(s.no_progress);
+  // Steady gain of 0.05 m every 15 s: never.
+  TraverseGoal slow(to(0.0, 0.0), params, {}, at(0, 1.2, 0, M_PI));
+  for (int k = 1; k <= 600; ++k) {
+    s = slow.update(at(0.1 * k, 1.2 - 0.05 / 15.0 * 0.1 * k, 0, M_PI));
+    ASSERT_EQ(s.outcome, TraverseOutcome::kRunning) << 0.1 * k;
+  }
+  // Off (0): circling forever is not jammed.
+  params.progress_window = 0.0;
+  TraverseGoal off(to(0.0, 0.0), params, {}, at(0, 1.0, 0, M_PI / 2));
+  for (int k = 1; k <= 600; ++k) {
+    const double a = 0.01 * k;
+    ASSERT_EQ(off.update(at(0.1 * k, std::cos(a), std::sin(a), a + M_PI / 2)).outcome, TraverseOutcome::kRunning);
+  }
+}
+
 TEST(TraverseGoal, NamesWhatIsWrongWithARequest) {
   EXPECT_EQ(traverse_request_error(to(1, 0)), "");
   EXPECT_EQ(traverse_request_error(to(NAN, 0)), "target is not finite");

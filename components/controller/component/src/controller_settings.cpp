@@ -221,6 +221,14 @@ Table make_table() {
        "Traverse: jammed this long without a break ends the goal (JAMMED), s (0: never)")
       .range(0.0, 3600.0);
   t.add(
+       "traverse.progress_window", [](auto& s) -> auto& { return s.traverse.progress_window; },
+       "Traverse: no progress_distance gained toward the target in this ends the goal (JAMMED), s (0: never)")
+      .range(0.0, 3600.0);
+  t.add(
+       "traverse.progress_distance", [](auto& s) -> auto& { return s.traverse.progress_distance; },
+       "Traverse: see progress_window, m")
+      .range(0.0, 100.0);
+  t.add(
        "traverse.feedback_period", [](auto& s) -> auto& { return s.traverse_feedback_period; },
        "Traverse: feedback every this, s of stamp time")
       .range(0.0, 60.0);

@@ -42,6 +42,8 @@ TraverseGoal::TraverseGoal(const TraverseRequest& request, const TraverseParams&
     target_ = request.target;
   }
   start_distance_ = (target_ - start.position).norm();
+  best_remaining_ = start_distance_;
+  best_time_ = start.time;
   window_.push_back(start);
 }
 
@@ -68,12 +70,19 @@ TraverseGoal::Step TraverseGoal::update(const PlanarPose& pose) {
   }
   s.jammed_time = jammed_time_;
   last_time_ = pose.time;
+  // Progress: a new baseline whenever the body is progress_distance closer than the last one.
+  if (s.distance_remaining <= best_remaining_ - params_.progress_distance) {
+    best_remaining_ = s.distance_remaining;
+    best_time_ = pose.time;
+  }
+  s.no_progress = params_.progress_window > 0 && pose.time - best_time_ >= params_.progress_window;
 
   if (s.distance_remaining <= request_.tolerance) {
     s.outcome = TraverseOutcome::kReached;
   } else if (request_.timeout > 0 && s.elapsed > request_.timeout) {
     s.outcome = TraverseOutcome::kTimedOut;
-  } else if (params_.jam_abort > 0 && jammed_since_ >= 0 && pose.time - jammed_since_ >= params_.jam_abort) {
+  } else if ((params_.jam_abort > 0 && jammed_since_ >= 0 && pose.time - jammed_since_ >= params_.jam_abort) ||
+             s.no_progress) {
     s.outcome = TraverseOutcome::kJammed;
   } else {
     s.command.linear_x = params_.speed * teleop_.max_linear;

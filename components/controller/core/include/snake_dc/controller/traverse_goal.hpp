@@ -11,7 +11,10 @@
 /// rather than a gain: the snake's turn rate under an offset depends on the terrain, so the law
 /// only asks "full turn beyond the band, proportionally less inside it".
 /// Ends: reached (planar distance <= tolerance), jammed (moved less than jam_distance in every
-/// jam_window for jam_abort seconds), timed out (elapsed > timeout, when timeout > 0).
+/// jam_window for jam_abort seconds; or, nav2's progress checker on the distance to the target:
+/// not progress_distance closer than the best so far within progress_window), timed out
+/// (elapsed > timeout, when timeout > 0). The second jam rule sees a body that moves but gains
+/// nothing (swaying in place, circling a peg), which the first cannot.
 
 #include <deque>
 #include <optional>
@@ -30,6 +33,8 @@ struct TraverseParams {
   double jam_distance = 0.02;  ///< m (the experiments' jam criterion)
   double jam_abort =
       10.0;  ///< s jammed without a break: the goal ends jammed (0: never); nav2's movement_time_allowance
+  double progress_window = 20.0;    ///< s without progress_distance gained toward the target: jammed (0: never)
+  double progress_distance = 0.05;  ///< m (nav2's required_movement_radius, toward the target here)
 };
 
 /// What the client asks (odom frame).
@@ -72,6 +77,7 @@ class TraverseGoal {
     double elapsed = 0;             ///< s
     bool jammed = false;
     double jammed_time = 0;  ///< s jammed in all
+    bool no_progress = false;  ///< ended jammed by the progress rule
   };
   /// Advances to the odometry pose `pose` (time non-decreasing).
   Step update(const PlanarPose& pose);
@@ -90,6 +96,7 @@ class TraverseGoal {
   double last_time_ = 0;
   double jammed_since_ = -1;  // < 0: not jammed
   double jammed_time_ = 0;
+  double best_remaining_ = 0, best_time_ = 0;  // the progress rule's baseline
   Step last_;
 };
 
