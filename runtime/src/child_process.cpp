@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstring>
 
 namespace snake_dc::runtime {
 
@@ -37,6 +38,28 @@ pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log
   if (getppid() != parent) _exit(127);
   execv(args[0], args.data());
   _exit(127);
+}
+
+namespace {
+std::string describe(bool exited, int value) {
+  if (exited) return "exited with code " + std::to_string(value);
+  const char* name = sigabbrev_np(value);
+  return "killed by signal " + std::to_string(value) + (name ? " (SIG" + std::string(name) + ")" : std::string());
+}
+}  // namespace
+
+std::optional<std::string> child_ended(pid_t pid) {
+  if (pid <= 0) return std::nullopt;
+  siginfo_t info{};
+  if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) != 0 || info.si_pid == 0)
+    return std::nullopt;
+  return describe(info.si_code == CLD_EXITED, info.si_status);
+}
+
+std::string describe_wait_status(int status) {
+  if (WIFEXITED(status)) return describe(true, WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return describe(false, WTERMSIG(status));
+  return "stopped";
 }
 
 int wait_process(pid_t pid) {

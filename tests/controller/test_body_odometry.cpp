@@ -17,6 +17,14 @@ using namespace snake_dc::test;
 
 namespace {
 
+/// The lateral no-slip limit of the friction balance (friction ratio 1e4), contacts within 1 cm.
+OdometryParams no_slip() {
+  OdometryParams p;
+  p.friction_ratio = 1e4;
+  p.contact_height = 0.01;
+  return p;
+}
+
 geometry::ChainModel sea_snake() {
   return robot_model::read_urdf_chain(read_text(source("config/robots/sea_snake.urdf")), "sea_snake.urdf");
 }
@@ -100,7 +108,7 @@ TEST(BodyOdometry, ABodyStandingStillStaysAtTheOriginWithTheImusHeading) {
 TEST(BodyOdometry, ABodyFollowingItsOwnPathIsTrackedToAFewPercentOfTheDistance) {
   // Far more friction across the body than along it: the no-slip limit this motion obeys.
   const auto chain = sea_snake();
-  BodyOdometry odometry(chain, {1e4, 0.01});
+  BodyOdometry odometry(chain, no_slip());
   const double a = 0.12, wavelength = 0.9, speed = 0.05;  // m, m, m/s along x (head first: -x)
   const double dt = 0.005;
   Sample first, last;
@@ -126,8 +134,8 @@ TEST(BodyOdometry, ABodyFollowingItsOwnPathIsTrackedToAFewPercentOfTheDistance) 
 // motion from there, turned by the heading correction.
 TEST(BodyOdometry, AnExternalPoseCorrectsTheEstimateAndTheMotionContinuesFromIt) {
   const auto chain = sea_snake();
-  BodyOdometry odometry(chain, {1e4, 0.01});
-  BodyOdometry reference(chain, {1e4, 0.01});  // the same samples, never corrected
+  BodyOdometry odometry(chain, no_slip());
+  BodyOdometry reference(chain, no_slip());  // the same samples, never corrected
   const double dt = 0.005, speed = 0.05;
   double heading_at_fix = 0;
   Eigen::Vector2d at_fix;

@@ -126,12 +126,18 @@ TEST(OdometryPublisher, OdomAndItsTransformComeFromStampsBothTopicsCarryAtItsPer
   EXPECT_LT(pose.position.norm(), 1e-9);
   // base_link's x points toward the head: against the links' x, which points tailward.
   EXPECT_NEAR(std::remainder(pose.heading - (0.4 + M_PI), 2 * M_PI), 0.0, 1e-9);
+  // odom is best effort: what went out before this test's readers matched is gone, so samples
+  // keep coming while it waits (issue 46: waiting on samples already sent failed 3 times in 8).
   ASSERT_TRUE(wait_until(
       [&] {
-        std::lock_guard<std::mutex> lock(rig.m);
-        return !rig.odoms.empty() &&
-               to_ns(rig.odoms.back().header().stamp()) > static_cast<std::int64_t>(before * 1e9) &&
-               !rig.transforms.empty();
+        {
+          std::lock_guard<std::mutex> lock(rig.m);
+          if (!rig.odoms.empty() && to_ns(rig.odoms.back().header().stamp()) > static_cast<std::int64_t>(before * 1e9) &&
+              !rig.transforms.empty())
+            return true;
+        }
+        rig.send(t += 0.005, 0.4);
+        return false;
       },
       std::chrono::seconds(20)));
   std::lock_guard<std::mutex> lock(rig.m);

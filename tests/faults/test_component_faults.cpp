@@ -299,7 +299,8 @@ TEST(ComponentFaults, AKilledSimulatorWithoutRespawnEndsTheRunNamingIt) {
   ASSERT_TRUE(reached(*launch.process, 1.0)) << launch.process->output();
   ASSERT_EQ(::kill(sim, SIGKILL), 0);
   EXPECT_EQ(launch.process->wait(milliseconds(30000)), 1) << launch.process->output();
-  EXPECT_NE(launch.process->output().find("snake_launch: sim exited unexpectedly"), std::string::npos)
+  EXPECT_NE(launch.process->output().find("snake_launch: sim died while running: killed by signal 9 (SIGKILL)"),
+            std::string::npos)
       << launch.process->output();
   EXPECT_TRUE(processes_with(launch.ns).empty());
 }

@@ -1,8 +1,9 @@
 // Test component: a LifecycleNode whose callbacks do what its parameters say.
-//   configure_result, activate_result: success | failure | error | throw
+//   configure_result, activate_result: success | failure | error | throw | crash (SIGSEGV)
 //   configure_delay: seconds on_configure takes;  gain: bounded value [0, 10]
 // While active it publishes sensor_msgs/JointState on ~/heartbeat at 50 Hz.
 #include <atomic>
+#include <csignal>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -15,7 +16,7 @@ using namespace snake_dc::runtime;
 
 ParameterDeclarations LifecycleProbe::declare() {
   ParameterDeclarations d;
-  const std::vector<std::string> results = {"success", "failure", "error", "throw"};
+  const std::vector<std::string> results = {"success", "failure", "error", "throw", "crash"};
   d.add_string("configure_result", "success", "what on_configure returns").one_of(results);
   d.add_string("activate_result", "success", "what on_activate returns").one_of(results);
   d.add_double("configure_delay", 0.0, "time on_configure takes, s").range(0.0, 60.0);
@@ -30,6 +31,7 @@ CallbackReturn LifecycleProbe::result(const std::string& what) {
   if (what == "failure") return CallbackReturn::kFailure;
   if (what == "error") return CallbackReturn::kError;
   if (what == "throw") throw std::runtime_error("probe callback threw");
+  if (what == "crash") std::raise(SIGSEGV);  // what a null dereference would do
   return CallbackReturn::kSuccess;
 }
 

@@ -18,6 +18,7 @@
 #include "snake_dc/launch/node_supervisor.hpp"
 #include "snake_dc/launch/run_recorder.hpp"
 #include "snake_dc/launch/traverse_goal_sender.hpp"
+#include "snake_dc/runtime/child_process.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/run_folder.hpp"
 #include "snake_dc/runtime/subscription.hpp"
@@ -132,13 +133,14 @@ LaunchSession::~LaunchSession() = default;  // Parts goes in reverse: subscripti
 
 int LaunchSession::run(const std::atomic<bool>& stop) {
   Parts& p = *parts_;
+  p.driver->give_up_when(&stop);  // Ctrl-C ends a transition in progress too
   auto& nodes = p.supervisor->nodes();
   std::size_t failed = 0;
   std::string what;
   const bool up = p.driver->bring_up(failed, what, [&] {
     // The recording must see the run from t = 0: wait until it has matched every publisher.
     const auto deadline = Clock::now() + std::chrono::seconds(10);
-    while (Clock::now() < deadline && !p.recorder_matched(simulated_))
+    while (Clock::now() < deadline && !stop && !p.recorder_matched(simulated_))
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     if (!p.recorder_matched(simulated_))
       std::cerr << "snake_launch: warning: the recorder did not discover every topic within 10 s" << std::endl;
@@ -153,6 +155,13 @@ int LaunchSession::run(const std::atomic<bool>& stop) {
     }
   });
   if (!up) {
+    if (stop) {
+      std::cerr << "snake_launch: interrupted during bring-up (" << nodes[failed].spec.name << ": " << what
+                << "); stopping every node (" << nodes[failed].spec.name << ", mid-transition: SIGKILL)" << std::endl;
+      p.supervisor->kill_node(failed);
+      p.supervisor->stop_all();
+      return 130;  // as a shell reports SIGINT
+    }
     std::cerr << "snake_launch: " << nodes[failed].spec.name << " " << what << ":\n"
               << NodeSupervisor::errors_of(nodes[failed]) << std::endl;
     p.supervisor->stop_all();
@@ -177,7 +186,8 @@ int LaunchSession::run(const std::atomic<bool>& stop) {
   }
   const double wall_total = std::chrono::duration<double>(Clock::now() - wall_start).count();
   std::cout << "\nsnake_launch: " << (stop ? "interrupted" : "done") << ", deactivating" << std::endl;
-  p.driver->deactivate_all();  // simulator first: physics stops
+  p.driver->give_up_when(nullptr);  // the orderly end is not interrupted by the Ctrl-C that asked for it
+  p.driver->deactivate_all();       // simulator first: physics stops
   p.supervisor->stop_all();
   return write_artifacts(0, stop, wall_total);
 }
@@ -203,7 +213,8 @@ int LaunchSession::supervise(const std::atomic<bool>& stop, Clock::time_point wa
     }
     if (spec_.duration > 0 && (simulated_ ? progress.sim_time_s : wall) >= spec_.duration) break;
     if (const auto* gone = p.supervisor->exited()) {
-      std::cerr << "\nsnake_launch: " << gone->spec.name << " exited unexpectedly:\n"
+      std::cerr << "\nsnake_launch: " << gone->spec.name << " died while running: "
+                << runtime::describe_wait_status(gone->exit_status) << " (log: " << gone->log << "):\n"
                 << NodeSupervisor::errors_of(*gone) << std::endl;
       if (!gone->spec.respawn) return 1;
       respawn_due[static_cast<std::size_t>(gone - nodes.data())] = after_respawn_delay(*gone);

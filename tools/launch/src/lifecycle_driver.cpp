@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "lifecycle_msgs/srv/ChangeStatePubSubTypes.h"
+#include "snake_dc/runtime/child_process.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/service.hpp"
 
@@ -28,19 +29,42 @@ LifecycleDriver::~LifecycleDriver() = default;
 
 bool LifecycleDriver::transition(std::size_t index, runtime::Transition t) {
   RunningNode& n = nodes_.at(index);
+  problem_.clear();
   if (n.local) {
     const auto r = n.local->trigger(t);
     return r.accepted && r.callback_return == runtime::CallbackReturn::kSuccess;
   }
+  const std::string stage = std::string(runtime::label(t));
+  std::optional<std::string> ended;
+  auto give_up = [&] {
+    if (stop_ && *stop_) return true;
+    ended = runtime::child_ended(n.pid);
+    return ended.has_value();
+  };
+  auto explain = [&] {
+    if (ended)
+      problem_ = "died during " + stage + ": " + *ended + " (log: " + n.log + ")";
+    else if (stop_ && *stop_)
+      problem_ = "interrupted during " + stage;
+  };
   auto& client = *clients_->change_state.at(index);
-  if (!client.wait_for_service(std::chrono::milliseconds(10000))) return false;
+  const auto service_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!client.wait_for_service(std::chrono::milliseconds(50))) {
+    if (give_up() || std::chrono::steady_clock::now() >= service_deadline) {
+      explain();
+      return false;
+    }
+  }
   lifecycle_msgs::srv::ChangeState_Request request;
   request.transition().id(static_cast<std::uint8_t>(t));
   // Configure may load a world; deactivation must not hold up shutdown (SIGTERM follows).
   const auto timeout =
       t == runtime::Transition::kDeactivate ? std::chrono::milliseconds(5000) : std::chrono::milliseconds(120000);
-  auto reply = client.call(request, timeout);
-  if (!reply) std::cerr << "snake_launch: no reply from " << n.spec.name << " to " << runtime::label(t) << std::endl;
+  auto reply = client.call(request, timeout, give_up);
+  if (!reply) {
+    explain();
+    if (problem_.empty()) std::cerr << "snake_launch: no reply from " << n.spec.name << " to " << stage << std::endl;
+  }
   return reply && reply->success();
 }
 
@@ -51,7 +75,7 @@ bool LifecycleDriver::bring_up(std::size_t& failed, std::string& what, const std
     std::cout << (ok ? " ok" : " FAILED") << std::endl;
     if (!ok) {
       failed = i;
-      what = "failed to configure";
+      what = problem_.empty() ? "failed to configure" : problem_;
       return false;
     }
   }
@@ -59,7 +83,7 @@ bool LifecycleDriver::bring_up(std::size_t& failed, std::string& what, const std
   for (std::size_t i = nodes_.size(); i-- > 0;) {
     if (!transition(i, runtime::Transition::kActivate)) {
       failed = i;
-      what = "failed to activate";
+      what = problem_.empty() ? "failed to activate" : problem_;
       return false;
     }
   }

@@ -61,6 +61,7 @@ const RunningNode* NodeSupervisor::exited() {
     int status = 0;
     if (n.pid > 0 && waitpid(n.pid, &status, WNOHANG) == n.pid) {
       n.pid = -1;
+      n.exit_status = status;
       return &n;
     }
   }
@@ -86,6 +87,14 @@ std::string NodeSupervisor::errors_of(const RunningNode& n) {
   while (std::getline(in, line))
     if (line.find("[ERROR]") != std::string::npos) errors += line.substr(line.find("]: ") + 3) + "\n";
   return errors.empty() ? std::string("(see ") + n.log + ")" : errors;
+}
+
+void NodeSupervisor::kill_node(std::size_t index) {
+  RunningNode& n = nodes_.at(index);
+  if (n.pid <= 0) return;
+  kill(n.pid, SIGKILL);
+  waitpid(n.pid, &n.exit_status, 0);
+  n.pid = -1;
 }
 
 void NodeSupervisor::stop_all() {

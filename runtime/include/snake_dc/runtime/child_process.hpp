@@ -5,6 +5,7 @@
 
 #include <sys/types.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,5 +21,12 @@ pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log
 
 /// Waits for `pid`; its exit code, 128 + signal when a signal ended it, -1 on error.
 int wait_process(pid_t pid);
+
+/// How child `pid` ended, if it has, without reaping it: "exited with code 3", "killed by signal
+/// 11 (SIGSEGV)". nullopt while it runs (or when it is not our child).
+std::optional<std::string> child_ended(pid_t pid);
+
+/// A waitpid() status in the words of child_ended().
+std::string describe_wait_status(int status);
 
 }  // namespace snake_dc::runtime

@@ -8,6 +8,7 @@
 /// A server tells them apart by the related_sample_identity: rmw_fastrtps always sets it,
 /// rmw_cyclonedds never does. A client speaks the format it is given.
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -127,9 +128,11 @@ class ServiceClient {
     return true;
   }
 
-  /// Sends `request` and waits for its reply; nullopt on timeout. Not holding the lock while
-  /// writing matters: Fast DDS delivers to a server in this process synchronously, inside write().
-  std::optional<Reply> call(const Request& request, std::chrono::milliseconds timeout) {
+  /// Sends `request` and waits for its reply; nullopt on timeout, or as soon as `give_up` (asked
+  /// every 50 ms) says so. Not holding the lock while writing matters: Fast DDS delivers to a
+  /// server in this process synchronously, inside write().
+  std::optional<Reply> call(const Request& request, std::chrono::milliseconds timeout,
+                            const std::function<bool()>& give_up = {}) {
     std::int64_t sequence = 0;
     {
       std::lock_guard<std::mutex> write_lock(write_mutex_);
@@ -147,7 +150,21 @@ class ServiceClient {
       if (!header) sequence = static_cast<std::int64_t>(params.sample_identity().sequence_number().to64long());
     }
     std::unique_lock<std::mutex> lock(mutex_);
-    const bool done = cv_.wait_for(lock, timeout, [&] { return arrived_.count(sequence) > 0; });
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    bool done = false;
+    while (!done && std::chrono::steady_clock::now() < deadline) {
+      done = cv_.wait_until(lock, std::min(deadline, std::chrono::steady_clock::now() + kGiveUpPoll),
+                            [&] { return arrived_.count(sequence) > 0; });
+      if (!done && give_up) {
+        lock.unlock();  // give_up may take its time (waitid): replies keep arriving meanwhile
+        const bool stop = give_up();
+        lock.lock();
+        if (stop) {
+          done = arrived_.count(sequence) > 0;
+          break;
+        }
+      }
+    }
     if (!done) {
       abandoned_.insert(sequence);  // a late reply is dropped, not kept forever
       return std::nullopt;
@@ -180,6 +197,7 @@ class ServiceClient {
   }
 
   static constexpr std::chrono::milliseconds kSettle{100};
+  static constexpr std::chrono::milliseconds kGiveUpPoll{50};
   ServiceFormat format_;
   std::uint64_t client_id_ = 0;
   std::int64_t next_sequence_ = 0;

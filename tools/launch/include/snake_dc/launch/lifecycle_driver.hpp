@@ -3,6 +3,7 @@
 /// through their ~/change_state services (one client per node for the whole run: clients created
 /// at shutdown time, under full traffic, raced discovery and lost a request, seen in CI).
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -20,11 +21,17 @@ class LifecycleDriver {
   LifecycleDriver(runtime::DdsParticipant& participant, const std::string& ns, std::vector<RunningNode>& nodes);
   ~LifecycleDriver();
   /// Requests transition `t` of node `index`; true if it was accepted and succeeded. Waits up to
-  /// 10 s for the service and 120 s for configure (it may load a world), 5 s for deactivate.
+  /// 10 s for the service and 120 s for configure (it may load a world), 5 s for deactivate, and
+  /// no longer once the node's process has ended or a stop is asked (checked every 50 ms): then
+  /// problem() says which ("died during configure: killed by signal 11 (SIGSEGV)").
   bool transition(std::size_t index, runtime::Transition t);
+  /// From now on, a transition in progress gives up as soon as `*stop` is true (Ctrl-C).
+  void give_up_when(const std::atomic<bool>* stop) { stop_ = stop; }
+  /// Why the last failed transition failed, beyond a refusal ("" when the node answered).
+  const std::string& problem() const { return problem_; }
   /// Configures in order, runs `between`, then activates in reverse (controller, HAL, sim: physics
   /// starts when everybody listens). False at the first failure: `failed` is that node's index,
-  /// `what` says "failed to configure" or "failed to activate".
+  /// `what` says "failed to configure", "failed to activate", or problem() with the node's log.
   bool bring_up(std::size_t& failed, std::string& what, const std::function<void()>& between = {});
   /// Deactivates every node in order (simulator first: physics stops), ignoring failures.
   void deactivate_all();
@@ -33,6 +40,8 @@ class LifecycleDriver {
   struct Clients;
   std::vector<RunningNode>& nodes_;
   std::unique_ptr<Clients> clients_;
+  const std::atomic<bool>* stop_ = nullptr;
+  std::string problem_;
 };
 
 }  // namespace snake_dc::launch

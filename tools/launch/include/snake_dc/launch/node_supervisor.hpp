@@ -24,6 +24,7 @@ struct RunningNode {
   int respawns = 0;                               ///< times started again
   int faults = 0;                                 ///< times it entered error processing while running
   int reactivations = 0;                          ///< times driven back to active after a fault
+  int exit_status = 0;                            ///< waitpid() status of its last end (exited())
 };
 
 /// Builds an in-process node for a spec (nullptr: this executable cannot run in-process).
@@ -51,6 +52,9 @@ class NodeSupervisor {
   bool respawn(std::size_t index);
   /// Stops every node in reverse order (idempotent); a process that ignores SIGTERM for 5 s is killed.
   void stop_all();
+  /// Ends process node `index` with SIGKILL now and reaps it: a node abandoned in the middle of a
+  /// transition, which cannot take SIGTERM before its callback returns. No-op for others.
+  void kill_node(std::size_t index);
 
  private:
   std::vector<RunningNode> nodes_;

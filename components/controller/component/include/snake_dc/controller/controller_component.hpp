@@ -35,14 +35,17 @@
 ///   the last step or further ahead is refused and counted; any jump is taken after activation
 ///   or a hold); odometry_period (s of stamp time, 0.02), odometry.friction_ratio (3),
 ///   odometry.contact_height (m, 0.005): the ground the odometry assumes (body_odometry.hpp);
-///   odometry.model, odometry.held_* (the held-link models) and odometry.filter.* (the pose
-///   filter whose covariance odom carries: pose_filter.hpp), units and defaults in
+///   odometry.model, odometry.held_load, odometry.held_contrast, odometry.held_weight (the
+///   held-link models), odometry.filter.along_error, odometry.filter.across_error,
+///   odometry.filter.error_walk, odometry.filter.step_noise, odometry.filter.position_floor (the
+///   pose filter whose covariance odom carries: pose_filter.hpp), units and defaults in
 ///   controller_settings.cpp's table; gait (a gait of gait_file
 ///   by name, "": the plane parameters as given), gait_file ("gaits/sea_snake.yaml"); cmd_vel_timeout (s of gait time,
 ///   0.5: the deadman), teleop.max_linear (m/s), teleop.max_angular (rad/s), teleop.max_offset (rad), teleop.ramp_time
 ///   (s), teleop.sidewind_gait, teleop.turn_gait, joy_file
 ///   ("teleop/joy_logitech_dual_action.yaml"); traverse.heading_band (rad), traverse.speed,
 ///   traverse.jam_window (s), traverse.jam_distance (m), traverse.jam_abort (s),
+///   traverse.progress_window (s), traverse.progress_distance (m),
 ///   traverse.feedback_period (s): the Traverse action (traverse_goal.hpp); use_sim_time (every node).
 ///   Live (set_parameters while inactive or active, applied at once as a GaitCommand would be):
 ///   strategy, gait and each plane's amplitude, spatial_frequency, temporal_frequency, offset, phase
