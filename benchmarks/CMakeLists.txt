@@ -12,7 +12,8 @@ if(SNAKE_DC_BUILD_SIM)
   target_link_libraries(sim_vs_mujoco PRIVATE snake_dc::sim_core snake_dc::controller_core snake_dc::runtime ${MUJOCO_LIBRARY})
 endif()
 add_executable(control_step control_step.cpp)
-target_link_libraries(control_step PRIVATE snake_dc::controller_core benchmark::benchmark)
+target_link_libraries(control_step PRIVATE snake_dc::controller_core snake_dc::robot_model snake_dc::runtime
+                                           benchmark::benchmark)
 if(SNAKE_DC_HAVE_HEBI)
   # The loop through HEBI's imitation group (docs/performance.md, "Loop latency through HEBI").
   add_executable(hebi_loop_latency hebi_loop_latency.cpp ${PROJECT_SOURCE_DIR}/hal/component/src/hebi_bus_factory.cpp)

@@ -23,41 +23,51 @@ std::string_view to_string(OdometryModel model) {
 
 std::vector<double> sideways_loads(const std::vector<Eigen::Vector3d>& points,
                                    const std::vector<Eigen::Vector3d>& axes_world, const std::vector<double>& effort) {
-  const std::size_t n = points.size();
-  std::vector<double> loads(n, 0.0);
-  if (axes_world.size() != n || effort.size() != n || n == 0) return loads;
-  struct Station {
-    std::size_t joint;
-    double s, moment;  // arc length, m; vertical bending moment, N·m
-  };
-  std::vector<Station> stations;
-  double s = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0) s += (points[i] - points[i - 1]).norm();
-    if (std::abs(axes_world[i].z()) >= 0.5) stations.push_back({i, s, effort[i] * axes_world[i].z()});
-  }
-  if (stations.size() < 2) return loads;
-  auto shear = [&](std::size_t k) {  // between stations k and k + 1, N
-    return (stations[k + 1].moment - stations[k].moment) / std::max(1e-6, stations[k + 1].s - stations[k].s);
-  };
-  std::vector<double> at(stations.size());
-  for (std::size_t k = 0; k < stations.size(); ++k) {
-    const double before = k > 0 ? shear(k - 1) : 0.0, after = k + 1 < stations.size() ? shear(k) : 0.0;
-    at[k] = std::abs(after - before);
-  }
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    while (k + 1 < stations.size() &&
-           std::abs(static_cast<double>(stations[k + 1].joint) - static_cast<double>(i)) <=
-               std::abs(static_cast<double>(stations[k].joint) - static_cast<double>(i)))
-      ++k;
-    loads[i] = at[k];
-  }
+  std::vector<double> loads;
+  SidewaysLoadsScratch scratch;
+  sideways_loads(points, axes_world, effort, loads, scratch);
   return loads;
 }
 
+void sideways_loads(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& axes_world,
+                    const std::vector<double>& effort, std::vector<double>& loads, SidewaysLoadsScratch& scratch) {
+  const std::size_t n = points.size();
+  loads.assign(n, 0.0);
+  if (axes_world.size() != n || effort.size() != n || n == 0) return;
+  scratch.joint.clear();
+  scratch.arc.clear();
+  scratch.moment.clear();
+  double s = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) s += (points[i] - points[i - 1]).norm();
+    if (std::abs(axes_world[i].z()) < 0.5) continue;  // a joint bending out of the ground plane
+    scratch.joint.push_back(i);
+    scratch.arc.push_back(s);
+    scratch.moment.push_back(effort[i] * axes_world[i].z());  // the vertical bending moment, N·m
+  }
+  const std::size_t m = scratch.joint.size();
+  if (m < 2) return;
+  auto shear = [&](std::size_t k) {  // between stations k and k + 1, N
+    return (scratch.moment[k + 1] - scratch.moment[k]) / std::max(1e-6, scratch.arc[k + 1] - scratch.arc[k]);
+  };
+  scratch.load.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const double before = k > 0 ? shear(k - 1) : 0.0, after = k + 1 < m ? shear(k) : 0.0;
+    scratch.load[k] = std::abs(after - before);
+  }
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (k + 1 < m && std::abs(static_cast<double>(scratch.joint[k + 1]) - static_cast<double>(i)) <=
+                            std::abs(static_cast<double>(scratch.joint[k]) - static_cast<double>(i)))
+      ++k;
+    loads[i] = scratch.load[k];
+  }
+}
+
 BodyOdometry::BodyOdometry(geometry::ChainModel chain, OdometryParams params)
-    : chain_(std::move(chain)), params_(params), filter_(params.filter) {}
+    : chain_(std::move(chain)), params_(params), filter_(params.filter) {
+  contacts_.reserve(chain_.size());
+}
 
 void BodyOdometry::reset() {
   started_ = false;
@@ -78,7 +88,8 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
       if (!std::isfinite(v)) return false;
   }
   if (started_ && !(time > pose_.time)) return false;
-  const geometry::ChainPose shape = geometry::chain_pose(chain_, q);
+  geometry::chain_pose(chain_, q, shape_);
+  const geometry::ChainPose& shape = shape_;
 
   // The head's attitude, as each module's IMU and the chain say.
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
@@ -89,23 +100,26 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
   }
   const Eigen::Matrix3d head = nearest_rotation(sum);
 
-  std::vector<Eigen::Vector3d> points = shape.module_positions;
-  points.insert(points.begin(), Eigen::Vector3d::Zero());  // the head link itself
-  chassis_ = geometry::virtual_chassis(points, started_ ? &chassis_ : nullptr);
+  points_.resize(n + 1);
+  points_[0].setZero();  // the head link itself
+  for (std::size_t i = 0; i < n; ++i) points_[i + 1] = shape.module_positions[i];
+  chassis_ = geometry::virtual_chassis(points_, started_ ? &chassis_ : nullptr);
 
-  std::vector<Eigen::Vector3d> offsets(n);
-  for (std::size_t i = 0; i < n; ++i) offsets[i] = head * shape.module_positions[i];
+  offsets_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) offsets_[i] = head * shape.module_positions[i];
+  const std::vector<Eigen::Vector3d>& offsets = offsets_;
   held_.assign(n, 0.0);
   if (params_.model != OdometryModel::kFrictionBalance && !effort.empty()) {
-    std::vector<Eigen::Vector3d> axes(n);
+    axes_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
-      axes[i] = head * (i == 0 ? Eigen::Matrix3d::Identity() : shape.link_rotations[i - 1]) * chain_.axes[i];
-    const std::vector<double> loads = sideways_loads(offsets, axes, effort);
+      axes_[i] = head * (i == 0 ? Eigen::Matrix3d::Identity() : shape.link_rotations[i - 1]) * chain_.axes[i];
+    sideways_loads(offsets, axes_, effort, loads_, loads_scratch_);
     // Against the body's median load too: friction loads every link alike, an obstacle a few.
-    std::vector<double> sorted = loads;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n / 2), sorted.end());
-    const double floor = std::max(params_.held_load, params_.held_contrast * sorted[n / 2]);
-    for (std::size_t i = 0; i < n; ++i) held_[i] = std::clamp(loads[i] / floor - 1.0, 0.0, 1.0);
+    sorted_loads_ = loads_;
+    std::nth_element(sorted_loads_.begin(), sorted_loads_.begin() + static_cast<std::ptrdiff_t>(n / 2),
+                     sorted_loads_.end());
+    const double floor = std::max(params_.held_load, params_.held_contrast * sorted_loads_[n / 2]);
+    for (std::size_t i = 0; i < n; ++i) held_[i] = std::clamp(loads_[i] / floor - 1.0, 0.0, 1.0);
   }
   const double dt = started_ ? time - pose_.time : 0.0;
   if (started_) {
@@ -114,12 +128,8 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
     // module's velocity. Iteratively reweighted least squares from the no-slip solution.
     double lowest = offsets[0].z();
     for (const auto& o : offsets) lowest = std::min(lowest, o.z());
-    struct Contact {
-      Eigen::Matrix2d friction;  // mu_t t t^T + mu_n n n^T, mu_t = 1
-      Eigen::Matrix2d held;      // held_weight * held * n n^T: the no-side-slip row of a held link
-      Eigen::Vector2d w;         // the module's velocity relative to the head's origin, m/s
-    };
-    std::vector<Contact> contacts;
+    std::vector<Contact>& contacts = contacts_;
+    contacts.clear();
     for (std::size_t i = 0; i < n; ++i) {
       const bool lifted = offsets[i].z() > lowest + params_.contact_height;  // no weight on it
       if (lifted && held_[i] == 0.0) continue;  // a held link is held by the obstacle, not the ground

@@ -19,8 +19,9 @@ struct ChassisFrame {
 
 /// The virtual chassis of `points` (head first, at least 2). Without `previous`, x points toward
 /// the head (the first point) and y is the SVD's; with it, neither x nor y turns by more than 90
-/// degrees from the previous frame's.
+/// degrees from the previous frame's. No allocation for up to kMaxChassisPoints points.
 ChassisFrame virtual_chassis(const std::vector<Eigen::Vector3d>& points, const ChassisFrame* previous = nullptr);
+inline constexpr int kMaxChassisPoints = 128;
 
 /// A serial chain of revolute joints from link 0 (the head): joint i turns link i + 1 about
 /// `axes[i]` (unit, in link i's frame) at `joint_origins[i]` (m, link i's frame, no rotation:
@@ -38,5 +39,7 @@ struct ChainPose {
 
 /// Forward kinematics of `chain` at `q` (one angle per joint; throws std::invalid_argument if not).
 ChainPose chain_pose(const ChainModel& chain, const std::vector<double>& q);
+/// The same into `out`, reusing its storage (no allocation once it has held this chain's pose).
+void chain_pose(const ChainModel& chain, const std::vector<double>& q, ChainPose& out);
 
 }  // namespace snake_dc::geometry

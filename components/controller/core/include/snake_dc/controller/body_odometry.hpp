@@ -78,6 +78,14 @@ struct OdometryParams {
 /// moment; every link takes the load at the nearest such joint; an end joint's load is its shear.
 std::vector<double> sideways_loads(const std::vector<Eigen::Vector3d>& points,
                                    const std::vector<Eigen::Vector3d>& axes_world, const std::vector<double>& effort);
+/// Storage sideways_loads() reuses between calls.
+struct SidewaysLoadsScratch {
+  std::vector<std::size_t> joint;  // the vertical joints' indices
+  std::vector<double> arc, moment, load;
+};
+/// The same into `loads`, with `scratch`: no allocation once both have held this many joints.
+void sideways_loads(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& axes_world,
+                    const std::vector<double>& effort, std::vector<double>& loads, SidewaysLoadsScratch& scratch);
 
 class BodyOdometry {
  public:
@@ -119,6 +127,17 @@ class BodyOdometry {
   Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
   double last_yaw_ = 0.0;
   std::vector<double> held_;
+  // Storage reused by every update (no allocation in the loop once the first sample sized it).
+  struct Contact {
+    Eigen::Matrix2d friction;  // mu_t t t^T + mu_n n n^T, mu_t = 1
+    Eigen::Matrix2d held;      // held_weight * held * n n^T: the no-side-slip row of a held link
+    Eigen::Vector2d w;         // the module's velocity relative to the head's origin, m/s
+  };
+  geometry::ChainPose shape_;
+  std::vector<Eigen::Vector3d> points_, offsets_, axes_;
+  std::vector<double> loads_, sorted_loads_;
+  SidewaysLoadsScratch loads_scratch_;
+  std::vector<Contact> contacts_;
 };
 
 /// The rotation nearest (Frobenius) to `m`.
