@@ -79,6 +79,9 @@ snake_dc_add_test(test_hal_core
 add_test(NAME architecture_layers
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/layers_scratch)
 set_tests_properties(architecture_layers PROPERTIES TIMEOUT 120 LABELS architecture)
+# Every path the README and docs/ name exists in the repository; none points outside it.
+add_test(NAME doc_paths COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_doc_paths.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(doc_paths PROPERTIES TIMEOUT 60 LABELS architecture)
 
 if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_simulator SOURCES sim/test_snake_simulator.cpp sim/test_module_imu.cpp sim/test_sea_snake_robot.cpp sim/test_scene_messages.cpp sim/test_world_config.cpp sim/test_contact_geometry.cpp

@@ -5,7 +5,7 @@
 ///   subscribes  joint_states      sensor_msgs/JointState (effort = SEA torque, N·m)
 ///               gait              snake_msgs/GaitCommand (reliable, transient local)
 ///               cmd_vel           geometry_msgs/Twist (best effort: any writer matches): teleop
-///                                 (control/teleop.hpp; docs/gaits.md), from the first one taken
+///                                 (controller/teleop.hpp; docs/gaits.md), from the first one taken
 ///               joy               sensor_msgs/Joy: the same through joy_file's mapping while
 ///                                 its enable button is held
 ///   publishes   joint_commands    snake_msgs/JointCommand, stamped with the joint state it answers
