@@ -132,7 +132,8 @@ TEST(OdometryPublisher, OdomAndItsTransformComeFromStampsBothTopicsCarryAtItsPer
       [&] {
         {
           std::lock_guard<std::mutex> lock(rig.m);
-          if (!rig.odoms.empty() && to_ns(rig.odoms.back().header().stamp()) > static_cast<std::int64_t>(before * 1e9) &&
+          if (!rig.odoms.empty() &&
+              to_ns(rig.odoms.back().header().stamp()) > static_cast<std::int64_t>(before * 1e9) &&
               !rig.transforms.empty())
             return true;
         }

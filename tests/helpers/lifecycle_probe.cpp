@@ -3,8 +3,8 @@
 //   configure_delay: seconds on_configure takes;  gain: bounded value [0, 10]
 // While active it publishes sensor_msgs/JointState on ~/heartbeat at 50 Hz.
 #include <atomic>
-#include <csignal>
 #include <chrono>
+#include <csignal>
 #include <stdexcept>
 #include <thread>
 

@@ -25,8 +25,8 @@ struct ProbeLaunch {
   fs::path file = dir / "probes.yaml";
   ProbeLaunch() {
     fs::create_directories(dir);
-    std::ofstream(file) << "launch:\n  name: probes\n  namespace: " << ns << "\n  duration: 0.0\n  output_dir: "
-                        << dir.string()
+    std::ofstream(file) << "launch:\n  name: probes\n  namespace: " << ns
+                        << "\n  duration: 0.0\n  output_dir: " << dir.string()
                         << "\n  plots: false\n  nodes:\n    - {name: first, executable: lifecycle_probe}\n"
                            "    - {name: second, executable: lifecycle_probe}\n";
   }
@@ -40,8 +40,8 @@ struct ProbeLaunch {
 TEST(LaunchSession, ANodeThatCrashesInConfigureEndsTheLaunchAtOnceNamingTheSignal) {
   const ProbeLaunch probes;
   ChildProcess launch(probes.argv("configure_result:=crash"));
-  ASSERT_TRUE(wait_until([&] { return launch.output().find("configure second") != std::string::npos; },
-                         milliseconds(20000)))
+  ASSERT_TRUE(
+      wait_until([&] { return launch.output().find("configure second") != std::string::npos; }, milliseconds(20000)))
       << launch.output();
   const auto seen = std::chrono::steady_clock::now();
   EXPECT_EQ(launch.wait(milliseconds(20000)), 1) << launch.output();
@@ -56,8 +56,8 @@ TEST(LaunchSession, ANodeThatCrashesInConfigureEndsTheLaunchAtOnceNamingTheSigna
 TEST(LaunchSession, CtrlCDuringASlowConfigureEndsTheLaunchWithinTwoSeconds) {
   const ProbeLaunch probes;
   ChildProcess launch(probes.argv("configure_delay:=30"));
-  ASSERT_TRUE(wait_until([&] { return launch.output().find("configure second") != std::string::npos; },
-                         milliseconds(20000)))
+  ASSERT_TRUE(
+      wait_until([&] { return launch.output().find("configure second") != std::string::npos; }, milliseconds(20000)))
       << launch.output();
   ASSERT_TRUE(wait_until([&] { return processes_with(probes.ns).size() == 2; }, milliseconds(5000)));
   const auto interrupted = std::chrono::steady_clock::now();

@@ -28,13 +28,16 @@ FoxgloveBridgeComponent::Bridge::Bridge(FoxgloveBridgeComponent& node, FoxgloveB
       www_(std::move(www)),
       min_interval_ns_(settings_.max_rate > 0 ? static_cast<std::uint64_t>(1e9 / settings_.max_rate) : 0) {
   worker_ = std::thread([this] { work(); });
+  // Before the participant whose listener is this: its discovery callbacks (Fast DDS threads)
+  // start inside the participant's creation and hand every get_parameters reader to parameters_
+  // (made after it, a node discovered meanwhile crashed the bridge in configure: issue 46).
+  parameters_ = std::make_unique<ParameterBridge>(node_.participant());
   // Two participants: this one (with the discovery listener) holds only the channels' readers,
   // every topic on it registered as raw CDR; the node's holds what is typed (the clock, the
   // parameter clients, the client publishers). One topic cannot be both on one participant:
   // a raw reader on a topic first made typed is handed samples decoded as the typed message.
   participant_ =
       std::make_unique<DdsParticipant>(node_.fqn(), ParticipantOptions{domain_id_from_environment(), true, this});
-  parameters_ = std::make_unique<ParameterBridge>(node_.participant());
   // The clock too at most max_rate: it stamps what goes out at that rate (and the time messages).
   fdds::TopicDescription* clock = at_most_max_rate(
       node_.participant(), node_.participant().topic<rosgraph_msgs::msg::ClockPubSubType>(topic_to_dds("/clock")));
@@ -52,13 +55,13 @@ FoxgloveBridgeComponent::Bridge::~Bridge() {
   jobs_cv_.notify_all();
   worker_.join();
   clock_.reset();
-  parameters_.reset();
   {  // endpoints before the participant; the listener (this) outlives it
     std::lock_guard<std::mutex> lock(routes_mutex_);
     for (auto& [id, c] : channels_) c.subscription.reset();
   }
   client_topics_.clear();
   participant_.reset();
+  parameters_.reset();  // after the participant: its discovery callbacks use it until then
 }
 
 void FoxgloveBridgeComponent::Bridge::start_server() {

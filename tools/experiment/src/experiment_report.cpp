@@ -111,11 +111,11 @@ void write_report(const std::string& dir, const ExperimentConfig& config, const 
         << "," << r.mean_amplitude[1] << "," << r.self_contact_time << "," << r.body.self_contact_episodes << ","
         << r.body.lift_time << "," << r.body.roll_peak << "," << r.body.roll_mean << "," << r.body.amplitude_peak << ","
         << r.body.heading_change << "," << r.body.roll_travel << "," << r.odometry.position_error << ","
-        << r.odometry.heading_error << "," << r.odometry.travel << "," << r.odometry.coverage << ","
-        << r.odometry.sigma << "," << r.rejected_commands << "," << r.goal.outcome
-        << "," << r.goal.distance << "," << r.goal.bearing << "," << r.goal.time << "," << r.goal.odometry_remaining
-        << "," << r.goal.true_remaining << "," << r.goal.true_closest << "," << r.goal.true_path << "," << r.sim_seconds
-        << "," << nlohmann::json(r.error).dump() << "\n";  // JSON-quoted
+        << r.odometry.heading_error << "," << r.odometry.travel << "," << r.odometry.coverage << "," << r.odometry.sigma
+        << "," << r.rejected_commands << "," << r.goal.outcome << "," << r.goal.distance << "," << r.goal.bearing << ","
+        << r.goal.time << "," << r.goal.odometry_remaining << "," << r.goal.true_remaining << "," << r.goal.true_closest
+        << "," << r.goal.true_path << "," << r.sim_seconds << "," << nlohmann::json(r.error).dump()
+        << "\n";  // JSON-quoted
     std::ofstream traj(fs::path(dir) / "trajectories" / (trial_label(r.spec) + ".csv"));
     const bool amplitude = r.amplitude_trace.size() == r.trajectory.size();
     traj << std::setprecision(17) << (amplitude ? "t,cx,cy,cz,a_lateral\n" : "t,cx,cy,cz\n");

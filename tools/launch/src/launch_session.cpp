@@ -213,8 +213,9 @@ int LaunchSession::supervise(const std::atomic<bool>& stop, Clock::time_point wa
     }
     if (spec_.duration > 0 && (simulated_ ? progress.sim_time_s : wall) >= spec_.duration) break;
     if (const auto* gone = p.supervisor->exited()) {
-      std::cerr << "\nsnake_launch: " << gone->spec.name << " died while running: "
-                << runtime::describe_wait_status(gone->exit_status) << " (log: " << gone->log << "):\n"
+      std::cerr << "\nsnake_launch: " << gone->spec.name
+                << " died while running: " << runtime::describe_wait_status(gone->exit_status) << " (log: " << gone->log
+                << "):\n"
                 << NodeSupervisor::errors_of(*gone) << std::endl;
       if (!gone->spec.respawn) return 1;
       respawn_due[static_cast<std::size_t>(gone - nodes.data())] = after_respawn_delay(*gone);

@@ -15,9 +15,12 @@ Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m) {
 
 std::string_view to_string(OdometryModel model) {
   switch (model) {
-    case OdometryModel::kHeldSlide: return "held_slide";
-    case OdometryModel::kHeldStance: return "held_stance";
-    default: return "friction_balance";
+    case OdometryModel::kHeldSlide:
+      return "held_slide";
+    case OdometryModel::kHeldStance:
+      return "held_stance";
+    default:
+      return "friction_balance";
   }
 }
 
@@ -139,10 +142,11 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
       t.normalize();
       const Eigen::Vector2d nrm(-t.y(), t.x());
       const Eigen::Matrix2d across = nrm * nrm.transpose();
-      contacts.push_back({lifted ? Eigen::Matrix2d::Zero() : Eigen::Matrix2d(t * t.transpose() + params_.friction_ratio * across),
-                          params_.held_weight * held_[i] *
-                              (params_.model == OdometryModel::kHeldStance ? Eigen::Matrix2d::Identity() : across),
-                          ((offsets[i] - last_offsets_[i]) / dt).head<2>()});
+      contacts.push_back(
+          {lifted ? Eigen::Matrix2d::Zero() : Eigen::Matrix2d(t * t.transpose() + params_.friction_ratio * across),
+           params_.held_weight * held_[i] *
+               (params_.model == OdometryModel::kHeldStance ? Eigen::Matrix2d::Identity() : across),
+           ((offsets[i] - last_offsets_[i]) / dt).head<2>()});
     }
     Eigen::Vector2d v = Eigen::Vector2d::Zero();
     constexpr double kSpeedFloor = 1e-4;  // m/s: below it a module counts as sticking

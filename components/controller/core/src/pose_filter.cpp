@@ -19,8 +19,7 @@ void PoseFilter::reset(double yaw) {
 }
 
 void PoseFilter::predict(double along, double across, double dyaw, double dt) {
-  if (!std::isfinite(along) || !std::isfinite(across) || !std::isfinite(dyaw) || !std::isfinite(dt) || dt < 0.0)
-    return;
+  if (!std::isfinite(along) || !std::isfinite(across) || !std::isfinite(dyaw) || !std::isfinite(dt) || dt < 0.0) return;
   const double length = std::hypot(along, across);
   const double c = std::cos(x_[kYaw]), s = std::sin(x_[kYaw]);
   // The true step in base_link: the model's plus its relative errors.

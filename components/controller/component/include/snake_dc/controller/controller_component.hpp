@@ -84,6 +84,10 @@
 #include "snake_dc/controller/traverse_server.hpp"
 #include "snake_dc/runtime/lifecycle_node.hpp"
 
+namespace sensor_msgs::msg {
+class JointState;
+}  // namespace sensor_msgs::msg
+
 namespace snake_dc::controller {
 
 class ControllerComponent : public runtime::LifecycleNode {
@@ -108,6 +112,15 @@ class ControllerComponent : public runtime::LifecycleNode {
 
  private:
   struct Endpoints;
+  /// The loop, per joint state: take its stamp, update, publish the outputs.
+  void on_joint_state(const sensor_msgs::msg::JointState& js);
+  /// Checks a joint state and moves the gait clock to it (false: refused). Holds mutex_.
+  bool take_stamp(const sensor_msgs::msg::JointState& js, double& gait_time);
+  /// One control step at `gait_time` (s): Traverse, teleop, the core, the calibration (ros2_control's
+  /// update()). False when the core refused the state. Holds mutex_.
+  bool update(double gait_time, const sensor_msgs::msg::JointState& js);
+  /// The step's joint_commands and controller_state messages. Holds mutex_.
+  void fill_outputs(const sensor_msgs::msg::JointState& js, double gait_time);
   void watchdog_tick();
   /// Applies a gait (and strategy) after checking it whole; why not, or empty. Holds mutex_.
   std::string apply_gait(std::optional<controller::Strategy> strategy, const controller::GaitParams& lateral,
@@ -149,6 +162,7 @@ class ControllerComponent : public runtime::LifecycleNode {
   std::unique_ptr<controller::Teleop> teleop_;  // from the first cmd_vel taken
   bool started_teleop_ = false;
   std::atomic<std::uint32_t> rejected_cmd_vel_{0};
+  std::vector<std::uint8_t> lateral_modes_, dorsal_modes_;  // per region, for Traverse (sized at configure)
   // Friction calibration.
   std::string calibration_file_;
   controller::StartupCalibration calibration_;

@@ -116,8 +116,8 @@ class BodyOdometry {
   geometry::ChainModel chain_;
   OdometryParams params_;
   bool started_ = false;
-  BodyPose internal_;                                           // the odometry's own estimate
-  BodyPose pose_;                                               // internal_ with the filter's pose
+  BodyPose internal_;  // the odometry's own estimate
+  BodyPose pose_;      // internal_ with the filter's pose
   PoseFilter filter_;
   BodyPose filtered(const BodyPose& p) const;
   geometry::ChassisFrame chassis_;                           // in the head's frame, the last

@@ -21,11 +21,11 @@ namespace snake_dc::controller {
 
 /// The filter's noise, from the drift study (docs/performance.md "Odometry": the covariance).
 struct PoseFilterParams {
-  double along_error = 0.5;   ///< prior sigma of e_along (the model's relative error along the body)
-  double across_error = 0.5;  ///< prior sigma of e_across (sideways, relative to the step's length)
-  double error_walk = 0.01;   ///< e_along / e_across random walk, 1/sqrt(s): the terrain changes
-  double step_noise = 0.01;   ///< white position noise per metre of travel, m/sqrt(m)
-  double heading_noise = 2e-3;  ///< the IMUs' heading random walk, rad/sqrt(s) (about 1 degree per minute)
+  double along_error = 0.5;       ///< prior sigma of e_along (the model's relative error along the body)
+  double across_error = 0.5;      ///< prior sigma of e_across (sideways, relative to the step's length)
+  double error_walk = 0.01;       ///< e_along / e_across random walk, 1/sqrt(s): the terrain changes
+  double step_noise = 0.01;       ///< white position noise per metre of travel, m/sqrt(m)
+  double heading_noise = 2e-3;    ///< the IMUs' heading random walk, rad/sqrt(s) (about 1 degree per minute)
   double initial_heading = 1e-3;  ///< sigma of yaw at the start, rad (odom is where base_link starts)
   /// sigma of x and y from the start on, m: the chassis from the measured shape against the true
   /// one (the gait's sway, the links' offsets); no motion removes it.

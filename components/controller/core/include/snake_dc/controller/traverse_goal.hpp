@@ -76,7 +76,7 @@ class TraverseGoal {
     double distance_travelled = 0;  ///< m since the start
     double elapsed = 0;             ///< s
     bool jammed = false;
-    double jammed_time = 0;  ///< s jammed in all
+    double jammed_time = 0;    ///< s jammed in all
     bool no_progress = false;  ///< ended jammed by the progress rule
   };
   /// Advances to the odometry pose `pose` (time non-decreasing).
