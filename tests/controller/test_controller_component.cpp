@@ -246,13 +246,15 @@ TEST(ControllerComponent, CmdVelDrivesTheGaitRefusesBadTwistsAndTheDeadmanStops)
   ASSERT_TRUE(step_until([&] { return rig.gait == "paper_undulation" && rig.teleop_motion.empty(); }));
   const auto ahead = twist(0.025, 0.0);
   ASSERT_TRUE(step_until([&] { return rig.teleop_motion == "forward"; }, &ahead));
-  // Refused and counted, never applied: NaN, beyond max_linear, turning in place on a planar robot.
+  // Refused and counted, never applied: NaN, turning in place on a planar robot. Beyond
+  // max_linear: clamped, taken and counted.
   const auto bad = twist(std::nan(""), 0.0), fast = twist(1.0, 0.0), spin = twist(0.0, 0.2);
   cmd_vel.publish(bad);
   cmd_vel.publish(fast);
   cmd_vel.publish(spin);
-  ASSERT_TRUE(step_until([&] { return rig.rejected_cmd_vel >= 3u; }));
-  EXPECT_EQ(rig.node->rejected_cmd_vel(), 3u);
+  ASSERT_TRUE(step_until([&] { return rig.rejected_cmd_vel >= 2u && rig.node->clamped_cmd_vel() >= 1u; }));
+  EXPECT_EQ(rig.node->rejected_cmd_vel(), 2u);
+  EXPECT_EQ(rig.node->clamped_cmd_vel(), 1u);
   // No more cmd_vel: after cmd_vel_timeout (0.5 s of gait time) and the 1 s ramp the motion stops.
   const double silent_from = rig.stamp;
   ASSERT_TRUE(step_until([&] { return rig.teleop_motion == "stopped"; }));

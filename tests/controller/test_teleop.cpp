@@ -2,6 +2,7 @@
 // through a straight standstill, and refused commands.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -97,15 +98,54 @@ TEST(Teleop, AChangeOfMotionPassesThroughAStraightStandstill) {
   EXPECT_DOUBLE_EQ(turn.dorsal.temporal_frequency, -2.0);
 }
 
+// Beyond a limit: clamped to it, each component on its own, either sign (teleop_twist_keyboard's
+// defaults: 0.5 m/s and 1 rad/s against max_linear 0.05, max_angular 0.5); within: as asked.
+TEST(Teleop, ClampsEachComponentBeyondItsLimitAndTakesIt) {
+  struct Case {
+    TeleopCommand asked;
+    double speed_fraction;  // the forward motion's signed share of the gait's frequency once ramped
+    double offset_sign;     // a positive angular.z turns counter-clockwise: a negative offset forward
+  };
+  for (const auto& c :
+       {Case{{0.5, 0, 1.0}, 1.0, -1.0}, Case{{-0.5, 0, -1.0}, -1.0, -1.0}, Case{{0.051, 0, 0}, 1.0, 0.0}}) {
+    Teleop t(params(), kForward, kSide, kTurn);
+    ASSERT_EQ(t.command(0.0, c.asked), "") << c.asked.linear_x;
+    EXPECT_TRUE(t.clamped());
+    Teleop within(params(), kForward, kSide, kTurn);
+    ASSERT_EQ(
+        within.command(0.0, {std::clamp(c.asked.linear_x, -0.05, 0.05), 0, std::clamp(c.asked.angular_z, -0.5, 0.5)}),
+        "");
+    EXPECT_FALSE(within.clamped());
+    for (int k = 1; k <= 40; ++k) {  // 2 s: past the 1 s ramps; a command every 0.05 s
+      const double time = 0.05 * k;
+      ASSERT_EQ(t.command(time, c.asked), "");
+      ASSERT_EQ(within.command(
+                    time, {std::clamp(c.asked.linear_x, -0.05, 0.05), 0, std::clamp(c.asked.angular_z, -0.5, 0.5)}),
+                "");
+      const auto a = t.update(time, 0.05), b = within.update(time, 0.05);
+      EXPECT_EQ(a.lateral, b.lateral) << "the clamped command runs as the limit itself, t = " << time;
+    }
+    EXPECT_EQ(t.speed_fraction(), c.speed_fraction);
+    EXPECT_EQ(t.offset() > 0 ? 1.0 : t.offset() < 0 ? -1.0 : 0.0, c.offset_sign);
+  }
+  Teleop side(params(), kForward, kSide, kTurn);
+  Teleop::Output out;
+  for (int k = 0; k <= 60; ++k) {
+    ASSERT_EQ(side.command(0.05 * k, {0, -0.06, 0}), "");
+    EXPECT_TRUE(side.clamped());
+    out = side.update(0.05 * k, 0.05);
+  }
+  EXPECT_EQ(out.motion, TeleopMotion::kSidewind);
+  EXPECT_EQ(side.speed_fraction(), -1.0) << "-0.06 m/s sideways runs as -max_linear";
+}
+
 TEST(Teleop, RefusesBadCommandsAndKeepsTheLastGoodOne) {
   Teleop t(params(), kForward, kSide, kTurn);
   EXPECT_EQ(t.command(0.0, {std::numeric_limits<double>::quiet_NaN(), 0, 0}), "a non-finite velocity");
   EXPECT_EQ(t.command(0.0, {0, 0, std::numeric_limits<double>::infinity()}), "a non-finite velocity");
-  EXPECT_EQ(t.command(0.0, {0.051, 0, 0}), "linear speed beyond max_linear = 0.05 m/s");
-  EXPECT_EQ(t.command(0.0, {0, -0.06, 0}), "linear speed beyond max_linear = 0.05 m/s");
-  EXPECT_EQ(t.command(0.0, {0, 0, 0.6}), "angular.z beyond max_angular = 0.5 rad/s");
   ASSERT_EQ(t.command(0.0, {0.05, 0, 0}), "");
-  EXPECT_NE(t.command(0.3, {1.0, 0, 0}), "");
+  EXPECT_FALSE(t.clamped());
+  EXPECT_EQ(t.command(0.3, {std::numeric_limits<double>::quiet_NaN(), 0, 0}), "a non-finite velocity");
   EXPECT_TRUE(t.timed_out(0.51));  // the refused command did not feed the deadman
   Teleop planar(params(), kForward, std::nullopt, std::nullopt);
   EXPECT_EQ(planar.command(0.0, {0, 0.01, 0}),

@@ -313,7 +313,7 @@ TEST_F(CycloneddsClient, ReadsTheControllersDiagnostics) {
   EXPECT_EQ(values.count("rejected_joint_states"), 1u);
 }
 
-TEST(CycloneddsCmdVel, ATwistFromCycloneSteersTheSimulatedSnake) {
+TEST(CycloneddsCmdVel, ATwistFromCycloneSteersTheSimulatedSnakeClampedToItsLimits) {
   const std::string ns = unique("/cyclone_drive");
   const fs::path out = fs::temp_directory_path() / fresh("cyclone_drive");
   ChildProcess launch({built("snake_launch"), source("config/launch/teleop_demo.yaml"), "--duration", "11",
@@ -328,9 +328,11 @@ TEST(CycloneddsCmdVel, ATwistFromCycloneSteersTheSimulatedSnake) {
   ASSERT_GE(writer, 0);
   ASSERT_TRUE(wait_until([&] { return last_ground_truth_time(out) > 1.0; }, milliseconds(60000))) << launch.output();
   const double from = last_ground_truth_time(out);
+  // teleop_twist_keyboard's defaults (speed 0.5 m/s, turn 1.0 rad/s): clamped to the controller's
+  // teleop.max_linear 0.05 and max_angular 0.5, as diff_drive_controller would, and driven.
   geometry_msgs_msg_dds__Twist_ twist{};
-  twist.linear.x = 0.05;
-  twist.angular.z = 0.5;
+  twist.linear.x = 0.5;
+  twist.angular.z = 1.0;
   ASSERT_TRUE(wait_until(
       [&] {
         dds_write(writer, &twist);
@@ -341,6 +343,12 @@ TEST(CycloneddsCmdVel, ATwistFromCycloneSteersTheSimulatedSnake) {
   const double turn = turned(headings(out), from + 1.0, from + 8.0);
   std::printf("turned %.3f rad counter-clockwise in 7 s\n", turn);
   EXPECT_GT(turn, 0.5);
+  std::string controller_log;
+  for (const auto& run : fs::directory_iterator(out))
+    if (fs::exists(run.path() / "logs" / "controller.log"))
+      controller_log = read_text((run.path() / "logs" / "controller.log").string());
+  EXPECT_NE(controller_log.find("cmd_vel clamped to max_linear = 0.05 m/s, max_angular = 0.5 rad/s"), std::string::npos)
+      << controller_log;
   fs::remove_all(out);
 }
 

@@ -55,6 +55,7 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
     turn_gait_ = setup.turn_gait;
     teleop_.reset();
     rejected_cmd_vel_ = 0;
+    clamped_cmd_vel_ = 0;
     endpoints_ = std::move(endpoints);
   }
   // Readers are created outside mutex_: creating one matches the writers of this process, and a
@@ -192,6 +193,18 @@ void ControllerComponent::take_teleop_command(const controller::TeleopCommand& c
   }
   if (!started_teleop_) log_info("cmd_vel: teleoperation drives the gait (a GaitCommand or gait parameter ends it)");
   started_teleop_ = true;
+  if (teleop_->clamped()) {
+    ++clamped_cmd_vel_;
+    const double now = steady_seconds();
+    if (now - last_clamp_warning_ >= 1.0) {  // at most once a second: a joystick sends 20 a second
+      last_clamp_warning_ = now;
+      char limits[96];
+      std::snprintf(limits, sizeof limits, "max_linear = %g m/s, max_angular = %g rad/s", teleop_params_.max_linear,
+                    teleop_params_.max_angular);
+      log_warn("cmd_vel clamped to " + std::string(limits) + " (" + std::to_string(clamped_cmd_vel_.load()) +
+               " so far)");
+    }
+  }
 }
 
 void ControllerComponent::drive_teleop(double gait_time) {
@@ -215,6 +228,7 @@ void ControllerComponent::report_diagnostics(DiagnosticReport& report) const {
   report.add("rejected_joint_states", rejected_.load());
   report.add("ignored_joint_states", ignored_.load());
   report.add("rejected_cmd_vel", rejected_cmd_vel_.load());
+  report.add("clamped_cmd_vel", clamped_cmd_vel_.load());
   std::lock_guard<std::mutex> lock(mutex_);
   if (core_) {
     report.add("strategy", std::string(controller::to_string(core_->params().strategy)));

@@ -9,12 +9,6 @@ namespace {
 
 double approach(double value, double target, double step) { return value + std::clamp(target - value, -step, step); }
 
-std::string number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", x);
-  return text;
-}
-
 }  // namespace
 
 std::optional<TeleopCommand> joy_command(const JoyMapping& mapping, const TeleopParams& limits, const float* axes,
@@ -51,13 +45,13 @@ Teleop::Teleop(const TeleopParams& params, NamedGait forward, std::optional<Name
                std::optional<NamedGait> turn)
     : params_(params), forward_(std::move(forward)), sidewind_(std::move(sidewind)), turn_(std::move(turn)) {}
 
-std::string Teleop::command(double time, const TeleopCommand& c) {
-  if (!std::isfinite(c.linear_x) || !std::isfinite(c.linear_y) || !std::isfinite(c.angular_z))
+std::string Teleop::command(double time, const TeleopCommand& asked) {
+  if (!std::isfinite(asked.linear_x) || !std::isfinite(asked.linear_y) || !std::isfinite(asked.angular_z))
     return "a non-finite velocity";
-  if (std::abs(c.linear_x) > params_.max_linear || std::abs(c.linear_y) > params_.max_linear)
-    return "linear speed beyond max_linear = " + number(params_.max_linear) + " m/s";
-  if (std::abs(c.angular_z) > params_.max_angular)
-    return "angular.z beyond max_angular = " + number(params_.max_angular) + " rad/s";
+  const TeleopCommand c{std::clamp(asked.linear_x, -params_.max_linear, params_.max_linear),
+                        std::clamp(asked.linear_y, -params_.max_linear, params_.max_linear),
+                        std::clamp(asked.angular_z, -params_.max_angular, params_.max_angular)};
+  const bool clamped = c.linear_x != asked.linear_x || c.linear_y != asked.linear_y || c.angular_z != asked.angular_z;
   TeleopMotion wanted = TeleopMotion::kStopped;
   if (c.linear_y != 0.0 && std::abs(c.linear_y) >= std::abs(c.linear_x))
     wanted = TeleopMotion::kSidewind;
@@ -72,6 +66,7 @@ std::string Teleop::command(double time, const TeleopCommand& c) {
   target_ = c;
   wanted_ = wanted;
   last_command_ = time;
+  clamped_ = clamped;
   return {};
 }
 

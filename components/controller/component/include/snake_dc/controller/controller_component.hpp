@@ -5,13 +5,14 @@
 ///   subscribes  joint_states      sensor_msgs/JointState (effort = SEA torque, N·m)
 ///               gait              snake_msgs/GaitCommand (reliable, transient local)
 ///               cmd_vel           geometry_msgs/Twist (best effort: any writer matches): teleop
-///                                 (controller/teleop.hpp; docs/gaits.md), from the first one taken
+///                                 (controller/teleop.hpp; docs/gaits.md), from the first one taken;
+///                                 beyond teleop.max_* clamped (counted, warned once a second), NaN refused
 ///               joy               sensor_msgs/Joy: the same through joy_file's mapping while
 ///                                 its enable button is held
 ///   publishes   joint_commands    snake_msgs/JointCommand, stamped with the joint state it answers
 ///               controller_state  snake_msgs/ControllerState, every step
 ///               /diagnostics      diagnostic_msgs/DiagnosticArray, 1 Hz: rejected joint states and
-///                                 cmd_vel, strategy, gait, teleop, odometry; WARN while holding
+///                                 cmd_vel, clamped cmd_vel, strategy, gait, teleop, odometry; WARN while holding
 ///   and, from configure to cleanup, the odometry (odometry_publisher.hpp): robot_description,
 ///   joint_states, imu and (optional) external_pose in; odom (nav_msgs/Odometry) and /tf
 ///   odom -> base_link out
@@ -101,6 +102,8 @@ class ControllerComponent : public runtime::LifecycleNode {
   std::uint64_t ignored_joint_states() const { return ignored_.load(); }
   /// cmd_vel messages refused (non-finite, beyond limits, a motion without a gait).
   std::uint32_t rejected_cmd_vel() const { return rejected_cmd_vel_.load(); }
+  /// cmd_vel (and joystick) commands taken clamped to teleop.max_linear / max_angular.
+  std::uint32_t clamped_cmd_vel() const { return clamped_cmd_vel_.load(); }
 
  protected:
   runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
@@ -161,7 +164,8 @@ class ControllerComponent : public runtime::LifecycleNode {
   std::optional<controller::NamedGait> sidewind_gait_, turn_gait_;
   std::unique_ptr<controller::Teleop> teleop_;  // from the first cmd_vel taken
   bool started_teleop_ = false;
-  std::atomic<std::uint32_t> rejected_cmd_vel_{0};
+  std::atomic<std::uint32_t> rejected_cmd_vel_{0}, clamped_cmd_vel_{0};
+  double last_clamp_warning_ = -1e300;  // s, steady clock: the clamp is warned about at most once a second
   std::vector<std::uint8_t> lateral_modes_, dorsal_modes_;  // per region, for Traverse (sized at configure)
   // Friction calibration.
   std::string calibration_file_;

@@ -63,10 +63,15 @@ class Teleop {
   Teleop(const TeleopParams& params, NamedGait forward, std::optional<NamedGait> sidewind,
          std::optional<NamedGait> turn);
 
-  /// Takes a command at `time`; returns why not ("" when taken). Refused: non-finite values,
-  /// beyond max_linear / max_angular, or a motion this robot has no gait for. A refused command
-  /// changes nothing (the deadman keeps counting from the last one taken).
+  /// Takes a command at `time`; returns why not ("" when taken). A finite value beyond
+  /// max_linear / max_angular is clamped to it, each component on its own (as ROS's
+  /// diff_drive_controller and nav2's velocity smoother do: teleop_twist_keyboard sends 0.5 m/s
+  /// and 1 rad/s by default); clamped() says whether the last one taken was. Refused: non-finite
+  /// values, or a motion this robot has no gait for. A refused command changes nothing (the
+  /// deadman keeps counting from the last one taken).
   std::string command(double time, const TeleopCommand& c);
+  /// Whether the last command taken was clamped to the limits.
+  bool clamped() const { return clamped_; }
 
   /// The gait at `time`, `dt` after the previous update (ramps advance by dt).
   struct Output {
@@ -95,6 +100,7 @@ class Teleop {
   double last_command_ = -1e300;
   TeleopMotion motion_ = TeleopMotion::kStopped;
   double speed_ = 0.0, engage_ = 0.0, offset_ = 0.0;
+  bool clamped_ = false;
 };
 
 }  // namespace snake_dc::controller
