@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "../helpers/test_support.hpp"
+#include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "snake_dc/controller/controller_component.hpp"
@@ -164,4 +165,70 @@ TEST(TraverseServer, RefusesPreemptsCancelsAndStopsGoalsByTheRules) {
   sent = client.send_goal(goal(1.0), kWait);
   ASSERT_TRUE(sent);
   EXPECT_FALSE(sent->accepted) << "inactive again";
+}
+
+namespace {
+/// The id TraverseServer::submit gives its n-th goal: "goal_pose", then n.
+GoalId goal_pose_id(std::uint64_t n) {
+  GoalId id{};
+  const char tag[] = "goal_pose";
+  std::copy(tag, tag + sizeof tag - 1, id.begin());
+  for (int k = 0; k < 7; ++k) id[static_cast<std::size_t>(9 + k)] = static_cast<std::uint8_t>(n >> (8 * k));
+  return id;
+}
+}  // namespace
+
+// goal_pose (RViz's "2D Goal Pose", nav2's topic): a pose in odom starts a Traverse goal that
+// drives the teleop, a second one preempts it (as a newer action goal does), one in another
+// frame or not finite is refused and counted; the goals are on the action's protocol.
+TEST(TraverseServer, AGoalPoseStartsAGoalAndANewerOnePreemptsIt) {
+  Rig rig;
+  ActionClient<TraverseAction> client(rig.peer, rig.ns + "/traverse");
+  Publisher<geometry_msgs::msg::PoseStampedPubSubType> goal_pose(rig.peer, topic_to_dds(rig.ns + "/goal_pose"),
+                                                                 QosProfile::reliable_default());
+  ASSERT_EQ(rig.node->trigger(Transition::kConfigure).callback_return, CallbackReturn::kSuccess);
+  ASSERT_EQ(rig.node->trigger(Transition::kActivate).callback_return, CallbackReturn::kSuccess);
+  ASSERT_TRUE(client.wait_for_server(kWait));
+  ASSERT_TRUE(wait_until([&] { return rig.states.matched() > 0 && rig.imu.matched() > 0 && goal_pose.matched() > 0; }));
+  auto pose = [](const std::string& frame, double x, double y) {
+    geometry_msgs::msg::PoseStamped m;
+    m.header().frame_id(frame);
+    m.pose().position().x(x);
+    m.pose().position().y(y);
+    m.pose().orientation().w(1.0);
+    return m;
+  };
+  goal_pose.publish(pose("map", 1.0, 0.0));
+  goal_pose.publish(pose("odom", std::nan(""), 0.0));
+  ASSERT_TRUE(rig.step_until([&] { return rig.node->rejected_goal_poses() >= 2u; }));
+  // The odometry runs once a sample is in; the first goal_pose taken then drives the teleop.
+  ASSERT_TRUE(rig.step_until([&] {
+    goal_pose.publish(pose("odom", 5.0, 0.0));
+    std::lock_guard<std::mutex> lock(rig.m);
+    return rig.teleop_motion == "forward";
+  }));
+  const std::uint32_t refused_before = rig.node->rejected_goal_poses();  // those before the odometry ran
+  // Of the goals taken so far (one per publication while the odometry started), the last runs:
+  // the earlier ones answer get_result at once (preempted), the running one only when it ends.
+  std::uint64_t n = 1;
+  for (;; ++n) {
+    const auto r = client.get_result(goal_pose_id(n), milliseconds(300));
+    if (!r) break;  // still running
+    ASSERT_EQ(r->status, GoalStatus::kAborted) << "goal " << n;
+  }
+  goal_pose.publish(pose("odom", -5.0, 1.0));
+  const auto preempted = client.get_result(goal_pose_id(n), kWait);
+  ASSERT_TRUE(preempted);
+  EXPECT_EQ(preempted->status, GoalStatus::kAborted);
+  EXPECT_EQ(preempted->result.outcome(), Outcomes::OUTCOME_PREEMPTED);
+  EXPECT_EQ(preempted->result.message(), "preempted by goal " + to_string(goal_pose_id(n + 1)));
+  EXPECT_EQ(rig.node->rejected_goal_poses(), refused_before);
+  // An action client cancels a goal_pose goal as any other.
+  const auto c = client.cancel(goal_pose_id(n + 1), kWait);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->return_code(), 0);
+  rig.send();
+  const auto canceled = client.get_result(goal_pose_id(n + 1), kWait);
+  ASSERT_TRUE(canceled);
+  EXPECT_EQ(canceled->status, GoalStatus::kCanceled);
 }

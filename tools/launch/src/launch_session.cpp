@@ -171,6 +171,13 @@ int LaunchSession::run(const std::atomic<bool>& stop) {
     std::cout << "snake_launch: live view: http://127.0.0.1:" << options_.viewer_port
               << "/ (Foxglove or Lichtblick: Foxglove WebSocket ws://127.0.0.1:" << options_.viewer_port << ")"
               << std::endl;
+  for (const auto& n : spec_.nodes)
+    if (n.executable == "snake_controller")  // how to drive what runs (issue 45)
+      std::cout << "snake_launch: drive it with the live page's pad, snakectl teleop, or any geometry_msgs/Twist on "
+                << ns_ << "/cmd_vel (clamped to " << n.name << "'s teleop.max_linear and teleop.max_angular: "
+                << "snakectl param get " << ns_ << "/" << n.name << " teleop.max_linear); send it to a point with "
+                << "geometry_msgs/PoseStamped on " << ns_ << "/goal_pose (frame odom) or the " << ns_
+                << "/traverse action" << std::endl;
   std::cout << "snake_launch: all active; running "
             << (spec_.duration > 0 ? std::to_string(spec_.duration) + (simulated_ ? " s of sim time" : " s")
                                    : std::string("until Ctrl-C"))

@@ -110,6 +110,12 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
   hooks.log = [this](const std::string& line) { log_info(line); };
   traverse_ = std::make_unique<TraverseServer>(participant(), resolve("traverse"), setup.traverse, setup.teleop,
                                                setup.traverse_feedback_period, std::move(hooks));
+  goal_pose_tolerance_ = setup.traverse.goal_pose_tolerance;
+  rejected_goal_poses_ = 0;
+  // Best effort: matches RViz's reliable "2D Goal Pose" and Foxglove's publish tools alike.
+  endpoints_->goal_pose = std::make_unique<Subscription<geometry_msgs::msg::PoseStampedPubSubType>>(
+      participant(), topic_to_dds(resolve("goal_pose")), QosProfile::sensor_data(),
+      [this](const geometry_msgs::msg::PoseStamped& m, const auto&) { on_goal_pose(m); });
   watchdog_ = std::make_unique<RateLoop>(0.01, [this](double) { watchdog_tick(); });
   return CallbackReturn::kSuccess;
 }
@@ -171,6 +177,21 @@ void ControllerComponent::on_teleop_command(const controller::TeleopCommand& com
   take_teleop_command(command);
 }
 
+void ControllerComponent::on_goal_pose(const geometry_msgs::msg::PoseStamped& m) {
+  // Not under mutex_: the server's acceptance takes it (why_traverse_cannot_start).
+  const auto& p = m.pose().position();
+  std::string why;
+  if (m.header().frame_id() != "odom")
+    why = "frame '" + m.header().frame_id() + "' is not odom (the controller knows no other frame)";
+  else if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
+    why = "a non-finite position";
+  else if (traverse_)
+    why = traverse_->submit({{p.x(), p.y()}, false, goal_pose_tolerance_, 0.0});
+  if (why.empty()) return;
+  ++rejected_goal_poses_;
+  log_warn("goal_pose refused: " + why);
+}
+
 std::string ControllerComponent::why_traverse_cannot_start() const {
   std::lock_guard<std::mutex> guard(mutex_);
   if (!core_ || state() != State::kActive) return "the controller is not active";
@@ -229,6 +250,7 @@ void ControllerComponent::report_diagnostics(DiagnosticReport& report) const {
   report.add("ignored_joint_states", ignored_.load());
   report.add("rejected_cmd_vel", rejected_cmd_vel_.load());
   report.add("clamped_cmd_vel", clamped_cmd_vel_.load());
+  report.add("rejected_goal_poses", rejected_goal_poses_.load());
   std::lock_guard<std::mutex> lock(mutex_);
   if (core_) {
     report.add("strategy", std::string(controller::to_string(core_->params().strategy)));
@@ -281,7 +303,8 @@ CallbackReturn ControllerComponent::on_deactivate() {
 }
 
 void ControllerComponent::release() {
-  watchdog_.reset();  // stops and joins
+  watchdog_.reset();                              // stops and joins
+  if (endpoints_) endpoints_->goal_pose.reset();  // its callback uses traverse_
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (traverse_) traverse_->stop("the controller was cleaned up");

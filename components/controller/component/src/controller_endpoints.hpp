@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 #include "sensor_msgs/msg/JoyPubSubTypes.h"
@@ -30,6 +31,7 @@ struct ControllerComponent::Endpoints {
   std::unique_ptr<Subscription<snake_msgs::msg::GaitCommandPubSubType>> gait;
   std::unique_ptr<Subscription<geometry_msgs::msg::TwistPubSubType>> cmd_vel;
   std::unique_ptr<Subscription<sensor_msgs::msg::JoyPubSubType>> joy;
+  std::unique_ptr<Subscription<geometry_msgs::msg::PoseStampedPubSubType>> goal_pose;  // reset before traverse_
   snake_msgs::msg::JointCommand command_msg;
   snake_msgs::msg::ControllerState state_msg;
   Eigen::VectorXd angles, torques;

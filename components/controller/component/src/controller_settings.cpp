@@ -229,6 +229,10 @@ Table make_table() {
        "Traverse: see progress_window, m")
       .range(0.0, 100.0);
   t.add(
+       "traverse.goal_pose_tolerance", [](auto& s) -> auto& { return s.traverse.goal_pose_tolerance; },
+       "Traverse: tolerance of a goal from goal_pose (geometry_msgs/PoseStamped in odom), m")
+      .range(0.01, 10.0);
+  t.add(
        "traverse.feedback_period", [](auto& s) -> auto& { return s.traverse_feedback_period; },
        "Traverse: feedback every this, s of stamp time")
       .range(0.0, 60.0);

@@ -95,14 +95,36 @@ std::optional<TeleopCommand> TraverseServer::step(const std::optional<BodyPose>&
       break;
     case TraverseOutcome::kJammed:
       finish(r, Outcomes::OUTCOME_JAMMED,
-             "jammed: moved less than " + std::to_string(params_.jam_distance) + " m per " +
-                 std::to_string(params_.jam_window) + " s for " + std::to_string(params_.jam_abort) + " s");
+             r.last.no_progress
+                 ? "jammed: gained less than " + std::to_string(params_.progress_distance) +
+                       " m toward the target in " + std::to_string(params_.progress_window) + " s"
+                 : "jammed: moved less than " + std::to_string(params_.jam_distance) + " m per " +
+                       std::to_string(params_.jam_window) + " s for " + std::to_string(params_.jam_abort) + " s");
       break;
     case TraverseOutcome::kTimedOut:
       finish(r, Outcomes::OUTCOME_TIMED_OUT, "timed out");
       break;
   }
   return TeleopCommand{};
+}
+
+std::string TraverseServer::submit(const TraverseRequest& request) {
+  GoalId id{};
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // "goal_pose" and a count: unique in this server, reproducible in a lockstep run.
+    const std::uint64_t n = ++submitted_;
+    const char tag[] = "goal_pose";
+    std::copy(tag, tag + sizeof tag - 1, id.begin());
+    for (int k = 0; k < 7; ++k) id[static_cast<std::size_t>(9 + k)] = static_cast<std::uint8_t>(n >> (8 * k));
+  }
+  TraverseAction::Goal goal;
+  goal.target().x(request.target.x());
+  goal.target().y(request.target.y());
+  goal.relative(request.relative);
+  goal.tolerance(request.tolerance);
+  goal.timeout(request.timeout);
+  return server_->submit(id, goal);  // its callbacks take mutex_
 }
 
 void TraverseServer::stop(const std::string& why) {

@@ -123,6 +123,18 @@ class ActionServer {
     std::lock_guard<std::mutex> lock(mutex_);
     return goals_.status(id);
   }
+  /// A goal from inside the process, taken as a client's would be (nav2's goal_pose: its navigator
+  /// sends itself a NavigateToPose goal): the same checks, status and callbacks, no reply to send.
+  /// "" when accepted, else why not.
+  std::string submit(const GoalId& id, const Goal& goal) {
+    const std::string why = admit(id, goal, now_ns_());
+    if (why.empty()) {
+      publish_status();
+      callbacks_.accepted(id, goal);
+    }
+    return why;
+  }
+
   /// Requests that could not be read, per service (send_goal + cancel_goal + get_result).
   std::uint64_t malformed_requests() const {
     return send_goal_.malformed_requests() + cancel_goal_.malformed_requests() + get_result_.malformed_requests();
@@ -138,23 +150,28 @@ class ActionServer {
     return true;
   }
 
-  void on_send_goal(const typename Action::SendGoalRequestPST::type& request, const RequestId& rid) {
-    const GoalId id = request.goal_id().uuid();
+  /// The owner's check, then the goal into the table (ACCEPTED); why not, or "".
+  std::string admit(const GoalId& id, const Goal& goal, std::int64_t now) {
     std::string why;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (goals_.status(id) != GoalStatus::kUnknown) why = "goal id " + to_string(id) + " is already known";
     }
-    if (why.empty()) why = callbacks_.goal(id, request.goal());
-    typename Action::SendGoalResponsePST::type response;
+    if (why.empty()) why = callbacks_.goal(id, goal);
+    if (!why.empty()) return why;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!goals_.accept(id, now)) why = "goal id " + to_string(id) + " could not be accepted";
+    goals_.expire(now);
+    for (auto it = results_.begin(); it != results_.end();)  // drop results of expired goals
+      it = goals_.status(it->first) == GoalStatus::kUnknown ? results_.erase(it) : std::next(it);
+    return why;
+  }
+
+  void on_send_goal(const typename Action::SendGoalRequestPST::type& request, const RequestId& rid) {
+    const GoalId id = request.goal_id().uuid();
     const std::int64_t now = now_ns_();
-    if (why.empty()) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      response.accepted(goals_.accept(id, now));
-      goals_.expire(now);
-      for (auto it = results_.begin(); it != results_.end();)  // drop results of expired goals
-        it = goals_.status(it->first) == GoalStatus::kUnknown ? results_.erase(it) : std::next(it);
-    }
+    typename Action::SendGoalResponsePST::type response;
+    response.accepted(admit(id, request.goal(), now).empty());
     response.stamp(action_stamp(now));
     send_goal_.reply(rid, response);
     if (!response.accepted()) return;

@@ -9,6 +9,9 @@
 ///                                 beyond teleop.max_* clamped (counted, warned once a second), NaN refused
 ///               joy               sensor_msgs/Joy: the same through joy_file's mapping while
 ///                                 its enable button is held
+///               goal_pose         geometry_msgs/PoseStamped in odom (RViz's "2D Goal Pose", best
+///                                 effort): a Traverse goal to it, preempting the running one, as
+///                                 nav2 does; other frames and non-finite ones refused and counted
 ///   publishes   joint_commands    snake_msgs/JointCommand, stamped with the joint state it answers
 ///               controller_state  snake_msgs/ControllerState, every step
 ///               /diagnostics      diagnostic_msgs/DiagnosticArray, 1 Hz: rejected joint states and
@@ -46,7 +49,7 @@
 ///   (s), teleop.sidewind_gait, teleop.turn_gait, joy_file
 ///   ("teleop/joy_logitech_dual_action.yaml"); traverse.heading_band (rad), traverse.speed,
 ///   traverse.jam_window (s), traverse.jam_distance (m), traverse.jam_abort (s),
-///   traverse.progress_window (s), traverse.progress_distance (m),
+///   traverse.progress_window (s), traverse.progress_distance (m), traverse.goal_pose_tolerance (m),
 ///   traverse.feedback_period (s): the Traverse action (traverse_goal.hpp); use_sim_time (every node).
 ///   Live (set_parameters while inactive or active, applied at once as a GaitCommand would be):
 ///   strategy, gait and each plane's amplitude, spatial_frequency, temporal_frequency, offset, phase
@@ -88,6 +91,9 @@
 namespace sensor_msgs::msg {
 class JointState;
 }  // namespace sensor_msgs::msg
+namespace geometry_msgs::msg {
+class PoseStamped;
+}  // namespace geometry_msgs::msg
 
 namespace snake_dc::controller {
 
@@ -102,6 +108,8 @@ class ControllerComponent : public runtime::LifecycleNode {
   std::uint64_t ignored_joint_states() const { return ignored_.load(); }
   /// cmd_vel messages refused (non-finite, beyond limits, a motion without a gait).
   std::uint32_t rejected_cmd_vel() const { return rejected_cmd_vel_.load(); }
+  /// goal_pose messages refused (another frame, not finite, or a goal that cannot start now).
+  std::uint32_t rejected_goal_poses() const { return rejected_goal_poses_.load(); }
   /// cmd_vel (and joystick) commands taken clamped to teleop.max_linear / max_angular.
   std::uint32_t clamped_cmd_vel() const { return clamped_cmd_vel_.load(); }
 
@@ -133,6 +141,9 @@ class ControllerComponent : public runtime::LifecycleNode {
   void on_teleop_command(const controller::TeleopCommand& command);
   /// The same for a command of the Traverse goal or a client's. Holds mutex_.
   void take_teleop_command(const controller::TeleopCommand& command);
+  /// A goal_pose (RViz's "2D Goal Pose"): a Traverse goal to its position, preempting the running
+  /// one, as nav2 takes it; other frames and non-finite positions refused and counted.
+  void on_goal_pose(const geometry_msgs::msg::PoseStamped& m);
   /// Why a Traverse goal cannot start now ("" when it can).
   std::string why_traverse_cannot_start() const;
   /// Sets the teleop's gait for this step. Holds mutex_.
@@ -164,7 +175,8 @@ class ControllerComponent : public runtime::LifecycleNode {
   std::optional<controller::NamedGait> sidewind_gait_, turn_gait_;
   std::unique_ptr<controller::Teleop> teleop_;  // from the first cmd_vel taken
   bool started_teleop_ = false;
-  std::atomic<std::uint32_t> rejected_cmd_vel_{0}, clamped_cmd_vel_{0};
+  std::atomic<std::uint32_t> rejected_cmd_vel_{0}, clamped_cmd_vel_{0}, rejected_goal_poses_{0};
+  double goal_pose_tolerance_ = 0.0;    // m, from traverse.goal_pose_tolerance at configure
   double last_clamp_warning_ = -1e300;  // s, steady clock: the clamp is warned about at most once a second
   std::vector<std::uint8_t> lateral_modes_, dorsal_modes_;  // per region, for Traverse (sized at configure)
   // Friction calibration.

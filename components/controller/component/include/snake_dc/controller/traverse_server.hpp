@@ -54,6 +54,9 @@ class TraverseServer {
   /// the teleop command of the running goal, or nullopt when none runs.
   std::optional<TeleopCommand> step(const std::optional<BodyPose>& pose, const std::vector<std::uint8_t>& lateral_modes,
                                     const std::vector<std::uint8_t>& dorsal_modes);
+  /// A goal from inside the process (goal_pose), run as a client's: the same checks, preempting
+  /// the running goal, on the action's status topic under its own goal id. "" when accepted.
+  std::string submit(const TraverseRequest& request);
   /// Ends the running goal (ABORTED, outcome STOPPED): the controller left active.
   void stop(const std::string& why);
   /// Whether a goal is running (accepted, not yet finished).
@@ -72,6 +75,7 @@ class TraverseServer {
   mutable std::mutex mutex_;
   std::optional<TraverseRun> running_;
   std::uint64_t accepted_ = 0, refused_ = 0;
+  std::uint64_t submitted_ = 0;                                    // goals of submit(): their ids count up
   std::unique_ptr<runtime::ActionServer<TraverseAction>> server_;  // last: its callbacks use the above
 };
 

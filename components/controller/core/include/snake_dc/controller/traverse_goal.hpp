@@ -35,6 +35,9 @@ struct TraverseParams {
       10.0;  ///< s jammed without a break: the goal ends jammed (0: never); nav2's movement_time_allowance
   double progress_window = 20.0;    ///< s without progress_distance gained toward the target: jammed (0: never)
   double progress_distance = 0.05;  ///< m (nav2's required_movement_radius, toward the target here)
+  /// m: the tolerance of a goal that comes as a pose on goal_pose (RViz's "2D Goal Pose"), which
+  /// carries none (the goal-reaching study's: about one and a half body widths)
+  double goal_pose_tolerance = 0.15;
 };
 
 /// What the client asks (odom frame).
