@@ -56,7 +56,10 @@ class LifecycleEndpoints {
  public:
   explicit LifecycleEndpoints(LifecycleNode& node)
       : node_(node),
-        events_(node.participant(), topic_to_dds(node.fqn() + "/transition_event"), QosProfile::reliable_default()),
+        // Transient local, the last ten: a reader that matches late (a launcher's monitor after it
+        // respawned this node, which configured itself meanwhile) still hears them. ROS 2's
+        // volatile readers match it as well (the writer offers more than they ask).
+        events_(node.participant(), topic_to_dds(node.fqn() + "/transition_event"), QosProfile{true, true, 10}),
         change_state_(node.participant(), node.fqn() + "/change_state",
                       [this](const ls::ChangeState_Request& request, const RequestId& id) {
                         node_.enqueue_change_state(request.transition().id(), request.transition().label(),

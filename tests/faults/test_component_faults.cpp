@@ -91,8 +91,9 @@ StoppedRun stopped_for(const std::string& executable, double stop_s, const std::
 
 /// One row of transitions.csv.
 struct TransitionRow {
-  double unix_time_s = 0.0;
+  double unix_time_s = 0.0;  // when snake_launch heard it
   std::string node, transition, start, goal;
+  double sent_unix_time_s = 0.0;  // when the node sent it
 };
 
 std::vector<TransitionRow> transitions_of(const fs::path& run) {
@@ -110,6 +111,8 @@ std::vector<TransitionRow> transitions_of(const fs::path& run) {
     std::getline(cells, r.transition, ',');
     std::getline(cells, r.start, ',');
     std::getline(cells, r.goal, ',');
+    std::getline(cells, t, ',');
+    r.sent_unix_time_s = std::stod(t);
     rows.push_back(r);
   }
   return rows;
@@ -158,10 +161,20 @@ TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResu
   EXPECT_TRUE(processes_with(launch.ns).empty());
   const fs::path run = launch.run_dir();
   // The outage in wall time: the launcher waited respawn_delay, then the new HAL activated itself
-  // (autostart: its own log's stamp; transitions.csv misses a respawned node's transitions, made
-  // before the launcher's monitor matched its new transition_event writer).
+  // (autostart: its own log's stamp).
   const auto back = log_stamp(run / "logs" / "hal.respawn1.log", "autostart: active");
   ASSERT_TRUE(back) << "the respawned HAL never became active\n" << launch.process->output();
+  // transitions.csv has the respawned HAL's own configure and activate, made before the launcher's
+  // monitor matched its new writer (they come as that writer's transient-local history), sent
+  // when its log says.
+  const auto transitions = transitions_of(run);
+  const auto configured = first_reaching(transitions, "hal", "inactive", killed_at);
+  const auto activated = first_reaching(transitions, "hal", "active", killed_at);
+  ASSERT_TRUE(configured && activated) << "the respawned HAL's transitions are not in transitions.csv";
+  EXPECT_EQ(configured->start, "configuring");
+  EXPECT_EQ(activated->start, "activating");
+  EXPECT_LE(configured->sent_unix_time_s, activated->sent_unix_time_s);
+  EXPECT_NEAR(activated->sent_unix_time_s, *back, 0.05) << "sent when its log says it became active";
   const double outage = *back - killed_at;
   EXPECT_GT(outage, respawn_delay);
   EXPECT_LT(outage, respawn_delay + 10.0);

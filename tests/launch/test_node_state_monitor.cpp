@@ -36,22 +36,11 @@ TEST(NodeStateMonitor, RecordsEveryTransitionAndReportsAnErrorWhileActiveOnce) {
   runtime::DdsParticipant participant("/snake/" + test::unique("monitor"));
   launch::NodeStateMonitor monitor(participant, o.ns, nodes, csv.string());
   FaultingProbe node(o);
-  // Transition events are reliable but volatile: configure (cleaning up first) every 100 ms until
-  // the monitor has heard the node, then configure for good. Discovery on a loaded machine can
-  // take seconds: a minute's deadline.
-  auto next_try = std::chrono::steady_clock::now();
-  ASSERT_TRUE(test::wait_until(
-      [&] {
-        if (monitor.events_from(0) > 0) return true;
-        if (std::chrono::steady_clock::now() >= next_try) {
-          if (node.state() == State::kInactive) node.trigger(Transition::kCleanup);
-          node.trigger(Transition::kConfigure);
-          next_try += milliseconds(100);
-        }
-        return false;
-      },
-      milliseconds(60000)));
-  if (node.state() == State::kUnconfigured) node.trigger(Transition::kConfigure);
+  // Configured at once, before the monitor can have matched the node's writer: transition events
+  // are transient local, so the monitor hears them when it matches (discovery on a loaded
+  // machine can take seconds: a minute's deadline).
+  ASSERT_EQ(node.trigger(Transition::kConfigure).callback_return, runtime::CallbackReturn::kSuccess);
+  ASSERT_TRUE(test::wait_until([&] { return monitor.events_from(0) >= 2; }, milliseconds(60000)));
   ASSERT_EQ(node.state(), State::kInactive);
   ASSERT_EQ(node.trigger(Transition::kActivate).callback_return, runtime::CallbackReturn::kSuccess);
   EXPECT_FALSE(monitor.next_fault().has_value());  // configure and activate are not faults
@@ -61,17 +50,24 @@ TEST(NodeStateMonitor, RecordsEveryTransitionAndReportsAnErrorWhileActiveOnce) {
   ASSERT_TRUE(test::wait_until([&] { return (fault = monitor.next_fault()).has_value(); }, milliseconds(5000)));
   EXPECT_EQ(*fault, 0u);
   EXPECT_FALSE(monitor.next_fault().has_value());  // once
-  // The file: header, then the edges in order (configure's two may be before the monitor matched).
-  ASSERT_TRUE(test::wait_until([&] { return monitor.events_from(0) >= 6; }, milliseconds(5000)));
+  // The file: header, then every edge in order, configure's two included even when they were
+  // made before the monitor matched (the writer's transient-local history), each sent before it
+  // was heard.
+  ASSERT_TRUE(test::wait_until([&] { return monitor.events_from(0) >= 7; }, milliseconds(5000)));
   std::ifstream in(csv);
   std::string header, line, text;
   std::getline(in, header);
-  EXPECT_EQ(header, "unix_time_s,node,transition,start,goal");
-  while (std::getline(in, line)) text += line.substr(line.find(',') + 1) + "\n";
-  const std::string tail = o.name + ",activate,inactive,activating\n" + o.name +
-                           ",transition_success,activating,active\n" + o.name + ",deactivate,active,deactivating\n" +
-                           o.name + ",transition_error,deactivating,errorprocessing\n" + o.name +
-                           ",transition_success,errorprocessing,unconfigured\n";
-  ASSERT_GE(text.size(), tail.size()) << text;
-  EXPECT_EQ(text.substr(text.size() - tail.size()), tail) << text;
+  EXPECT_EQ(header, "unix_time_s,node,transition,start,goal,sent_unix_time_s");
+  while (std::getline(in, line)) {
+    const auto first = line.find(','), last = line.rfind(',');
+    text += line.substr(first + 1, last - first - 1) + "\n";
+    EXPECT_LE(std::stod(line.substr(last + 1)), std::stod(line.substr(0, first)) + 1e-3) << line;
+  }
+  const std::string all = o.name + ",configure,unconfigured,configuring\n" + o.name +
+                          ",transition_success,configuring,inactive\n" + o.name + ",activate,inactive,activating\n" +
+                          o.name + ",transition_success,activating,active\n" + o.name +
+                          ",deactivate,active,deactivating\n" + o.name +
+                          ",transition_error,deactivating,errorprocessing\n" + o.name +
+                          ",transition_success,errorprocessing,unconfigured\n";
+  EXPECT_EQ(text, all);
 }

@@ -2,7 +2,8 @@
 /// A ROS 2-style managed node over Fast DDS: the base class of every snake_dc component.
 ///
 /// DDS endpoints (as rclcpp_lifecycle names them, <node> = fully qualified name):
-///   publishes  <node>/transition_event   lifecycle_msgs/msg/TransitionEvent (reliable)
+///   publishes  <node>/transition_event   lifecycle_msgs/msg/TransitionEvent (reliable, transient local,
+///                                        the last 10: a late reader hears the recent ones)
 ///   services   <node>/change_state, <node>/get_state, <node>/get_available_states,
 ///              <node>/get_available_transitions (lifecycle_msgs/srv/*)
 ///   services   <node>/list_parameters, ... and /parameter_events (parameter_services.hpp)

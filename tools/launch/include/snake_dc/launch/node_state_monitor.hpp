@@ -1,7 +1,8 @@
 #pragma once
 /// What snake_launch hears of its nodes' lifecycles: every <node>/transition_event, written to
 /// transitions.csv in the run folder (the wall time it arrived, so fault tests can measure
-/// detection times), and the nodes that entered error processing (a component that raises an
+/// detection times, and the wall time the node sent it: a respawned node's own configure and
+/// activate arrive late, as its writer's transient-local history), and the nodes that entered error processing (a component that raises an
 /// error while active deactivates into it, then ends unconfigured). Fast DDS delivers on its threads; the launch's loop
 /// polls next_fault().
 
@@ -21,7 +22,8 @@ namespace snake_dc::launch {
 class NodeStateMonitor {
  public:
   /// Subscribes to the transition events of every node of `nodes` (in namespace `ns`) and
-  /// writes them to `csv_path` (columns unix_time_s, node, transition, start, goal). Throws
+  /// writes them to `csv_path` (columns unix_time_s, node, transition, start, goal,
+  /// sent_unix_time_s). Throws
   /// std::runtime_error naming the file if it cannot be written.
   NodeStateMonitor(runtime::DdsParticipant& participant, const std::string& ns, const std::vector<RunningNode>& nodes,
                    const std::string& csv_path);
@@ -32,7 +34,7 @@ class NodeStateMonitor {
   std::size_t events_from(std::size_t index) const;
 
  private:
-  void on_event(std::size_t index, std::uint8_t transition, std::uint8_t start, std::uint8_t goal);
+  void on_event(std::size_t index, std::uint8_t transition, std::uint8_t start, std::uint8_t goal, double sent);
 
   struct Subscriptions;
   mutable std::mutex mutex_;
