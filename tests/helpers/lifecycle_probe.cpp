@@ -1,6 +1,6 @@
 // Test component: a LifecycleNode whose callbacks do what its parameters say.
 //   configure_result, activate_result: success | failure | error | throw | crash (SIGSEGV)
-//   configure_delay: seconds on_configure takes;  gain: bounded value [0, 10]
+//   configure_delay, deactivate_delay: seconds on_configure / on_deactivate take;  gain: bounded value [0, 10]
 // While active it publishes sensor_msgs/JointState on ~/heartbeat at 50 Hz.
 #include <atomic>
 #include <chrono>
@@ -20,6 +20,7 @@ ParameterDeclarations LifecycleProbe::declare() {
   d.add_string("configure_result", "success", "what on_configure returns").one_of(results);
   d.add_string("activate_result", "success", "what on_activate returns").one_of(results);
   d.add_double("configure_delay", 0.0, "time on_configure takes, s").range(0.0, 60.0);
+  d.add_double("deactivate_delay", 0.0, "time on_deactivate takes, s").range(0.0, 60.0);
   d.add_double("gain", 1.0, "a bounded test value").range(0.0, 10.0);
   return d;
 }
@@ -38,6 +39,7 @@ CallbackReturn LifecycleProbe::result(const std::string& what) {
 CallbackReturn LifecycleProbe::on_configure(const Parameters& p) {
   std::this_thread::sleep_for(std::chrono::duration<double>(p.get_double("configure_delay")));
   activate_result_ = p.get_string("activate_result");
+  deactivate_delay_ = p.get_double("deactivate_delay");
   heartbeat_ = std::make_unique<Publisher<sensor_msgs::msg::JointStatePubSubType>>(
       participant(), topic_to_dds(resolve("~/heartbeat")), QosProfile::sensor_data());
   configured_count++;
@@ -62,6 +64,7 @@ CallbackReturn LifecycleProbe::on_activate() {
 }
 
 CallbackReturn LifecycleProbe::on_deactivate() {
+  std::this_thread::sleep_for(std::chrono::duration<double>(deactivate_delay_));
   beating_ = false;
   if (beat_thread_.joinable()) beat_thread_.join();
   return CallbackReturn::kSuccess;

@@ -27,6 +27,7 @@ class LifecycleProbe : public runtime::LifecycleNode {
  private:
   static runtime::CallbackReturn result(const std::string& what);
   std::string activate_result_ = "success";
+  double deactivate_delay_ = 0.0;  // s
   std::unique_ptr<runtime::Publisher<sensor_msgs::msg::JointStatePubSubType>> heartbeat_;
   std::atomic<bool> beating_{false};
   std::thread beat_thread_;

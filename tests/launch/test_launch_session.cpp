@@ -69,3 +69,21 @@ TEST(LaunchSession, CtrlCDuringASlowConfigureEndsTheLaunchWithinTwoSeconds) {
       << launch.output();
   EXPECT_TRUE(processes_with(probes.ns).empty()) << "a node outlived its launch";
 }
+
+TEST(LaunchSession, ASecondCtrlCKillsEveryComponentAtOnce) {
+  const ProbeLaunch probes;
+  ChildProcess launch(probes.argv("deactivate_delay:=30"));  // the orderly end would take 10 s
+  ASSERT_TRUE(wait_until([&] { return launch.output().find("all active") != std::string::npos; }, milliseconds(20000)))
+      << launch.output();
+  launch.signal(SIGINT);
+  ASSERT_TRUE(wait_until([&] { return launch.output().find("deactivating") != std::string::npos; }, milliseconds(5000)))
+      << launch.output();
+  const auto again = std::chrono::steady_clock::now();
+  launch.signal(SIGINT);
+  EXPECT_EQ(launch.wait(milliseconds(10000)), 130) << launch.output();
+  EXPECT_LT(std::chrono::steady_clock::now() - again, milliseconds(2000)) << launch.output();
+  EXPECT_NE(launch.output().find("snake_launch: second interrupt: killing every component now"), std::string::npos)
+      << launch.output();
+  EXPECT_TRUE(wait_until([&] { return processes_with(probes.ns).empty(); }, milliseconds(2000)))
+      << "a node outlived its launch";
+}

@@ -63,11 +63,10 @@ TEST(NodeStateMonitor, RecordsEveryTransitionAndReportsAnErrorWhileActiveOnce) {
     text += line.substr(first + 1, last - first - 1) + "\n";
     EXPECT_LE(std::stod(line.substr(last + 1)), std::stod(line.substr(0, first)) + 1e-3) << line;
   }
-  const std::string all = o.name + ",configure,unconfigured,configuring\n" + o.name +
-                          ",transition_success,configuring,inactive\n" + o.name + ",activate,inactive,activating\n" +
-                          o.name + ",transition_success,activating,active\n" + o.name +
-                          ",deactivate,active,deactivating\n" + o.name +
-                          ",transition_error,deactivating,errorprocessing\n" + o.name +
-                          ",transition_success,errorprocessing,unconfigured\n";
+  const std::string all =
+      o.name + ",configure,unconfigured,configuring\n" + o.name + ",transition_success,configuring,inactive\n" +
+      o.name + ",activate,inactive,activating\n" + o.name + ",transition_success,activating,active\n" + o.name +
+      ",deactivate,active,deactivating\n" + o.name + ",transition_error,deactivating,errorprocessing\n" + o.name +
+      ",transition_success,errorprocessing,unconfigured\n";
   EXPECT_EQ(text, all);
 }

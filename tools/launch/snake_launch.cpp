@@ -42,11 +42,17 @@ int main(int argc, char** argv) {
     std::cerr << "snake_launch: " << e.what() << std::endl;
     return 1;
   }
-  // Signals: a watcher thread turns SIGINT/SIGTERM into a stop request.
+  // Signals: a watcher thread turns SIGINT/SIGTERM into a stop request (an orderly end); a second
+  // one escalates: every component killed at once, exit 130.
   static std::atomic<bool> stop{false};
-  std::thread([] {
+  launch::LaunchSession* running = session.get();
+  std::thread([running] {
     runtime::wait_for_termination_signal();
     stop = true;
+    runtime::wait_for_termination_signal();
+    std::cerr << "\nsnake_launch: second interrupt: killing every component now" << std::endl;
+    running->kill_all_now();
+    std::_Exit(130);
   }).detach();
   return session->run(stop);
 }

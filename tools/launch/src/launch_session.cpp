@@ -131,6 +131,8 @@ LaunchSession::LaunchSession(const ResolvedLaunch& launch, const LaunchOptions& 
 
 LaunchSession::~LaunchSession() = default;  // Parts goes in reverse: subscriptions first, nodes last
 
+void LaunchSession::kill_all_now() const { parts_->supervisor->kill_all_now(); }
+
 int LaunchSession::run(const std::atomic<bool>& stop) {
   Parts& p = *parts_;
   p.driver->give_up_when(&stop);  // Ctrl-C ends a transition in progress too

@@ -32,7 +32,8 @@ NodeStateMonitor::NodeStateMonitor(runtime::DdsParticipant& participant, const s
         participant, runtime::topic_to_dds(runtime::node_fqn(ns, nodes[i].spec.name) + "/transition_event"),
         // Transient local: a respawned node's transitions, made before this reader matched its
         // new writer (it configures itself), come as the writer's history.
-        runtime::QosProfile{true, true, 10}, [this, i](const lifecycle_msgs::msg::TransitionEvent& e, const auto& info) {
+        runtime::QosProfile{true, true, 10},
+        [this, i](const lifecycle_msgs::msg::TransitionEvent& e, const auto& info) {
           on_event(i, e.transition().id(), e.start_state().id(), e.goal_state().id(),
                    static_cast<double>(info.source_timestamp.to_ns()) * 1e-9);
         }));

@@ -97,6 +97,11 @@ void NodeSupervisor::kill_node(std::size_t index) {
   n.pid = -1;
 }
 
+void NodeSupervisor::kill_all_now() const {
+  for (const auto& n : nodes_)
+    if (const pid_t pid = n.pid; pid > 0) kill(pid, SIGKILL);
+}
+
 void NodeSupervisor::stop_all() {
   for (auto it = nodes_.rbegin(); it != nodes_.rend(); ++it) {
     if (it->local)

@@ -31,6 +31,9 @@ class LaunchSession {
   /// writes the artifacts. The exit code: 0, or 1 when a node failed to come up, exited or
   /// faulted without respawn, or the summary could not be written.
   int run(const std::atomic<bool>& stop);
+  /// A second Ctrl-C (or SIGTERM) while run() is ending: SIGKILL to every component now, from the
+  /// signal watcher's thread; the process exits right after (130).
+  void kill_all_now() const;
 
   /// The run folder.
   const std::filesystem::path& run_dir() const { return run_dir_; }

@@ -2,9 +2,9 @@
 /// What snake_launch hears of its nodes' lifecycles: every <node>/transition_event, written to
 /// transitions.csv in the run folder (the wall time it arrived, so fault tests can measure
 /// detection times, and the wall time the node sent it: a respawned node's own configure and
-/// activate arrive late, as its writer's transient-local history), and the nodes that entered error processing (a component that raises an
-/// error while active deactivates into it, then ends unconfigured). Fast DDS delivers on its threads; the launch's loop
-/// polls next_fault().
+/// activate arrive late, as its writer's transient-local history), and the nodes that entered error processing (a
+/// component that raises an error while active deactivates into it, then ends unconfigured). Fast DDS delivers on its
+/// threads; the launch's loop polls next_fault().
 
 #include <deque>
 #include <fstream>

@@ -55,6 +55,10 @@ class NodeSupervisor {
   /// Ends process node `index` with SIGKILL now and reaps it: a node abandoned in the middle of a
   /// transition, which cannot take SIGTERM before its callback returns. No-op for others.
   void kill_node(std::size_t index);
+  /// SIGKILL to every process node now, from any thread (a second Ctrl-C): no waiting, no
+  /// reaping; the caller exits right after. A pid read as another thread reaps it is harmless
+  /// here (a reaped pid is not reused within the microseconds between).
+  void kill_all_now() const;
 
  private:
   std::vector<RunningNode> nodes_;
