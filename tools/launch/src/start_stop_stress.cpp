@@ -1,0 +1,149 @@
+#include "snake_dc/launch/start_stop_stress.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include "snake_dc/launch/lifecycle_driver.hpp"
+#include "snake_dc/launch/node_supervisor.hpp"
+#include "snake_dc/runtime/child_process.hpp"
+#include "snake_dc/runtime/dds_participant.hpp"
+
+namespace snake_dc::launch {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// SIGTERM, then up to 5 s for the process to end; its status, or nullopt (then SIGKILLed).
+std::optional<int> terminate(pid_t pid) {
+  kill(pid, SIGTERM);
+  const auto deadline = Clock::now() + std::chrono::seconds(5);
+  int status = 0;
+  while (Clock::now() < deadline) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return status;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<int> processes_with_argument(const std::string& argument) {
+  const std::string needle = std::string(1, '\0') + argument + std::string(1, '\0');
+  std::vector<int> out;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos || std::stoi(name) == ::getpid()) continue;
+    std::ifstream cmd(e.path() / "cmdline");
+    const std::string line = std::string(1, '\0') + std::string(std::istreambuf_iterator<char>(cmd), {});
+    if (line.find(needle) == std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    const std::string text(std::istreambuf_iterator<char>(stat), {});
+    const auto close = text.rfind(')');
+    if (close != std::string::npos && close + 2 < text.size() && text[close + 2] == 'Z') continue;
+    out.push_back(std::stoi(name));
+  }
+  return out;
+}
+
+StressReport stress_nodes(const LaunchSpec& spec, int cycles, const std::string& log_dir) {
+  using runtime::Transition;
+  StressReport report;
+  runtime::DdsParticipant participant(spec.ns + "/lifecycle_stress");
+  for (int cycle = 1; cycle <= cycles; ++cycle) {
+    const std::string dir = log_dir + "/cycle" + std::to_string(cycle);
+    std::filesystem::create_directories(dir);
+    NodeSupervisor supervisor(spec, dir, nullptr);
+    auto& nodes = supervisor.nodes();
+    LifecycleDriver driver(participant, spec.ns, nodes);
+    auto request = [&](std::size_t i, Transition t) {
+      ++report.transitions;
+      const auto start = Clock::now();
+      const bool ok = driver.transition(i, t);
+      const double took = std::chrono::duration<double>(Clock::now() - start).count();
+      const std::string what = nodes[i].spec.name + " " + runtime::label(t) + ", cycle " + std::to_string(cycle);
+      if (took > report.slowest_s) {
+        report.slowest_s = took;
+        report.slowest = what;
+      }
+      if (!ok) report.problems.push_back(what + ": " + (driver.problem().empty() ? "failed" : driver.problem()));
+      return ok;
+    };
+    bool up = true;
+    for (std::size_t i = 0; i < nodes.size() && up; ++i) up = request(i, Transition::kConfigure);
+    for (std::size_t i = nodes.size(); i-- > 0 && up;) up = request(i, Transition::kActivate);
+    if (up) {
+      for (std::size_t i = 0; i < nodes.size(); ++i) request(i, Transition::kDeactivate);
+      for (std::size_t i = 0; i < nodes.size(); ++i) request(i, Transition::kCleanup);
+      for (std::size_t i = 0; i < nodes.size(); ++i) request(i, Transition::kUnconfiguredShutdown);
+    }
+    for (auto& n : nodes) {
+      if (n.pid <= 0) continue;
+      if (const auto ended = runtime::child_ended(n.pid)) {
+        report.problems.push_back(n.spec.name + " " + *ended + " before its SIGTERM, cycle " + std::to_string(cycle));
+        runtime::wait_process(n.pid);
+        n.pid = -1;
+        continue;
+      }
+      const auto status = terminate(n.pid);
+      if (!status)
+        report.problems.push_back(n.spec.name + " did not end within 5 s of SIGTERM, cycle " + std::to_string(cycle));
+      else if (!WIFEXITED(*status) || WEXITSTATUS(*status) != 0)
+        report.problems.push_back(n.spec.name + " ended " + runtime::describe_wait_status(*status) + ", cycle " +
+                                  std::to_string(cycle) + " (log: " + n.log + ")");
+      n.pid = -1;
+    }
+    if (!processes_with_argument(spec.ns).empty())
+      report.problems.push_back("processes left under " + spec.ns + " after cycle " + std::to_string(cycle));
+    ++report.cycles;
+  }
+  return report;
+}
+
+StressReport stress_launcher(const std::string& snake_launch, const std::vector<std::string>& launch_args,
+                             const std::string& ns, int cycles, const std::string& log_dir) {
+  StressReport report;
+  for (int cycle = 1; cycle <= cycles; ++cycle) {
+    std::vector<std::string> argv = {snake_launch};
+    argv.insert(argv.end(), launch_args.begin(), launch_args.end());
+    argv.insert(argv.end(), {"--duration", "1", "--no-bag", "--no-video", "--no-plots", "--output", log_dir});
+    const std::string log = log_dir + "/snake_launch" + std::to_string(cycle) + ".log";
+    const auto start = Clock::now();
+    const pid_t pid = runtime::spawn_process(argv, log);
+    int status = 0;
+    bool done = false;
+    while (!done && Clock::now() - start < std::chrono::seconds(120)) {
+      done = waitpid(pid, &status, WNOHANG) == pid;
+      if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    const double took = std::chrono::duration<double>(Clock::now() - start).count();
+    ++report.transitions;
+    if (took > report.slowest_s) {
+      report.slowest_s = took;
+      report.slowest = "snake_launch up and down, cycle " + std::to_string(cycle);
+    }
+    if (!done) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      report.problems.push_back("snake_launch hung (120 s), cycle " + std::to_string(cycle) + " (log: " + log + ")");
+    } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      report.problems.push_back("snake_launch " + runtime::describe_wait_status(status) + ", cycle " +
+                                std::to_string(cycle) + " (log: " + log + ")");
+    }
+    if (!processes_with_argument(ns).empty())
+      report.problems.push_back("processes left under " + ns + " after cycle " + std::to_string(cycle));
+    ++report.cycles;
+  }
+  return report;
+}
+
+}  // namespace snake_dc::launch
