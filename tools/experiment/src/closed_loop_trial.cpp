@@ -237,13 +237,13 @@ class GoalRun {
       request.target = {distance_ * std::cos(b), distance_ * std::sin(b)};
       request.relative = true;
       request.tolerance = task_.tolerance;
-      goal_.emplace(request, cs_.traverse, cs_.teleop, pose);
+      goal_.emplace(request, cs_.settings.traverse, cs_.settings.teleop, pose);
       const double h = odometry.true_heading();
       true_target_ = odometry.true_position() + distance_ * Eigen::Vector2d(std::cos(h + b), std::sin(h + b));
       controller::NamedGait forward;
       forward.lateral = core.params().lateral.gait;
       forward.dorsal = core.params().dorsal.gait;
-      teleop_.emplace(cs_.teleop, forward, cs_.sidewind_gait, cs_.turn_gait);
+      teleop_.emplace(cs_.settings.teleop, forward, cs_.sidewind_gait, cs_.turn_gait);
       out.goal.sent = true;
       out.goal.distance = distance_;
       out.goal.bearing = bearing_;
@@ -329,7 +329,7 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
     std::string error;
     WindowStatistics modes;
     BodyMotionStatistics motion;
-    OdometryCheck odometry(ss.params.robot_urdf, cs.odometry);
+    OdometryCheck odometry(ss.params.robot_urdf, cs.settings.odometry);
     GoalRun goal(config.goal, cs, trial.noise_seed);
     double next_sample = 0.0, last_time = 0.0, last_report = 0.0;
     result.trajectory.reserve(static_cast<std::size_t>(config.duration / config.sample_period) + 2);

@@ -32,9 +32,9 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
     return CallbackReturn::kFailure;
   }
   const controller::ControllerParams& params = setup.params;
-  calibration_file_ = setup.calibration_mode == "startup" ? setup.calibration_file : "";
-  state_timeout_ = setup.state_timeout;
-  max_stamp_step_ = setup.max_stamp_step;
+  calibration_file_ = setup.settings.friction_calibration == "startup" ? setup.settings.calibration_file : "";
+  state_timeout_ = setup.settings.state_timeout;
+  max_stamp_step_ = setup.settings.max_stamp_step;
   auto endpoints = std::make_unique<Endpoints>(*this);
   const auto n = static_cast<Eigen::Index>(params.module_count);
   endpoints->angles = Eigen::VectorXd::Zero(n);
@@ -48,8 +48,8 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
     dorsal_modes_.assign(static_cast<std::size_t>(core_->region_count()), 0);
     calibration_ = controller::StartupCalibration(setup.calibration_duration);
     gaits_ = setup.gaits;
-    gait_name_ = setup.gait;
-    teleop_params_ = setup.teleop;
+    gait_name_ = setup.settings.gait;
+    teleop_params_ = setup.settings.teleop;
     joy_mapping_ = setup.joy;
     sidewind_gait_ = setup.sidewind_gait;
     turn_gait_ = setup.turn_gait;
@@ -103,14 +103,16 @@ CallbackReturn ControllerComponent::on_configure(const Parameters& p) {
         if (c) on_teleop_command(*c);
       });
   odometry_ = std::make_unique<OdometryPublisher>(
-      participant(), [this](const std::string& name) { return resolve(name); }, setup.odometry_period, setup.odometry);
+      participant(), [this](const std::string& name) { return resolve(name); }, setup.settings.odometry_period,
+      setup.settings.odometry);
   TraverseServer::Hooks hooks;
   hooks.why_not_ready = [this] { return why_traverse_cannot_start(); };
   hooks.now_ns = [this] { return now_ns(); };
   hooks.log = [this](const std::string& line) { log_info(line); };
-  traverse_ = std::make_unique<TraverseServer>(participant(), resolve("traverse"), setup.traverse, setup.teleop,
-                                               setup.traverse_feedback_period, std::move(hooks));
-  goal_pose_tolerance_ = setup.traverse.goal_pose_tolerance;
+  traverse_ = std::make_unique<TraverseServer>(participant(), resolve("traverse"), setup.settings.traverse,
+                                               setup.settings.teleop, setup.settings.traverse_feedback_period,
+                                               std::move(hooks));
+  goal_pose_tolerance_ = setup.settings.traverse.goal_pose_tolerance;
   rejected_goal_poses_ = 0;
   // Best effort: matches RViz's reliable "2D Goal Pose" and Foxglove's publish tools alike.
   endpoints_->goal_pose = std::make_unique<Subscription<geometry_msgs::msg::PoseStampedPubSubType>>(

@@ -12,16 +12,15 @@ using namespace snake_dc::runtime;
 using controller::Plane;
 
 ControllerSetup controller_setup_from(const Parameters& p) {
-  const ControllerSettings settings = controller_settings_from(p);
   ControllerSetup setup;
+  setup.settings = controller_settings_from(p);
+  const ControllerSettings& settings = setup.settings;
   setup.params = settings.core;
   setup.gaits = load_gait_library(settings.gait_file);
-  setup.gait = settings.gait;
-  setup.teleop = settings.teleop;
-  if (!setup.gait.empty()) {
-    const controller::NamedGait* gait = setup.gaits.find(setup.gait);
+  if (!settings.gait.empty()) {
+    const controller::NamedGait* gait = setup.gaits.find(settings.gait);
     if (!gait)
-      throw std::runtime_error("parameter 'gait': unknown gait '" + setup.gait + "' (known: " + setup.gaits.names() +
+      throw std::runtime_error("parameter 'gait': unknown gait '" + settings.gait + "' (known: " + setup.gaits.names() +
                                ")");
     if (const std::string why = controller::why_not_runnable(*gait, setup.params); !why.empty())
       throw std::runtime_error("parameter 'gait': " + why);
@@ -47,21 +46,13 @@ ControllerSetup controller_setup_from(const Parameters& p) {
     for (const auto& e : errors) text += (text.empty() ? "" : "\n") + ("parameter '" + e.parameter + "': " + e.message);
     throw std::runtime_error(text);
   }
-  setup.calibration_mode = settings.friction_calibration;
-  setup.calibration_file = settings.calibration_file;
-  setup.state_timeout = settings.state_timeout;
-  setup.max_stamp_step = settings.max_stamp_step;
-  setup.odometry_period = settings.odometry_period;
-  setup.odometry = settings.odometry;
-  setup.traverse = settings.traverse;
-  setup.traverse_feedback_period = settings.traverse_feedback_period;
-  if (setup.calibration_mode == "startup")
+  if (settings.friction_calibration == "startup")
     setup.calibration_duration = settings.calibration_cycles * 2.0 * M_PI /
                                  std::max(1e-6, std::abs(setup.params.lateral.gait.temporal_frequency));
-  if (setup.calibration_mode == "file") {
-    const std::string path = find_config_file(setup.calibration_file);
+  if (settings.friction_calibration == "file") {
+    const std::string path = find_config_file(settings.calibration_file);
     if (path.empty())
-      throw std::runtime_error("parameter 'calibration_file': no such file '" + setup.calibration_file +
+      throw std::runtime_error("parameter 'calibration_file': no such file '" + settings.calibration_file +
                                "' (expected 'lateral: <rad>', optional 'dorsal: <rad>' and "
                                "'lateral_regions'/'dorsal_regions': [<rad> per region])");
     using Reader = yaml::YamlReader<std::runtime_error>;
@@ -104,7 +95,7 @@ void write_friction_offsets(const std::string& path, const controller::Direction
 
 std::unique_ptr<controller::DirectionalComplianceController> make_controller_core(const ControllerSetup& setup) {
   auto core = std::make_unique<controller::DirectionalComplianceController>(setup.params);
-  if (setup.calibration_mode == "file") {
+  if (setup.settings.friction_calibration == "file") {
     core->set_friction_offset(Plane::kLateral, setup.lateral_offset);
     core->set_friction_offset(Plane::kDorsal, setup.dorsal_offset);
     for (std::size_t r = 0; r < setup.lateral_region_offsets.size(); ++r)

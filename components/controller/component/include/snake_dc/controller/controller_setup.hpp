@@ -16,25 +16,18 @@
 
 namespace snake_dc::controller {
 
-/// Everything the controller's parameters describe: the core's parameters, validated, and the
-/// friction calibration (a "file" calibration is read here).
+/// Everything the controller's parameters describe: the settings as the table read them (each
+/// value said once, there), and what is made of them: the core's parameters with the named gait
+/// applied and validated, the gait library and joystick mapping loaded, the friction calibration
+/// (a "file" calibration is read here).
 struct ControllerSetup {
-  controller::ControllerParams params;
-  std::string calibration_mode = "none";  ///< none | startup | file
-  std::string calibration_file;           ///< as given (written after "startup" when set)
-  double calibration_duration = 0.0;      ///< startup calibration, s of gait time
-  double state_timeout = 0.1;             ///< no joint state this long -> holding, s (wall clock)
-  double max_stamp_step = 1.0;            ///< largest forward jump of joint-state stamps taken, s
-  double odometry_period = 0.02;          ///< s of stamp time between odom samples
-  controller::OdometryParams odometry;    ///< the ground the odometry assumes
-  controller::GaitLibrary gaits;          ///< gait_file's gaits
-  std::string gait;                       ///< the named gait in params ("" none)
-  controller::TeleopParams teleop;
+  ControllerSettings settings;          ///< the parameters as read (controller_settings.hpp's table)
+  controller::ControllerParams params;  ///< settings.core with the named gait, validated
+  double calibration_duration = 0.0;    ///< startup calibration, s of gait time (0 unless "startup")
+  controller::GaitLibrary gaits;        ///< gait_file's gaits
   /// The gaits cmd_vel's linear.y and turn in place run (absent when planar).
   std::optional<controller::NamedGait> sidewind_gait, turn_gait;
   controller::JoyMapping joy;                        ///< joy_file's mapping
-  controller::TraverseParams traverse;               ///< the Traverse action's
-  double traverse_feedback_period = 0.1;             ///< s of stamp time
   double lateral_offset = 0.0, dorsal_offset = 0.0;  ///< read from the file for "file", rad
   /// Per-region offsets from the file (empty: the plane's offset for every region), rad.
   std::vector<double> lateral_region_offsets, dorsal_region_offsets;
