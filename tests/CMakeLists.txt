@@ -107,7 +107,8 @@ if(SNAKE_DC_BUILD_SIM)
   endif()
   snake_dc_add_test(test_faults SOURCES faults/test_process_lifetimes.cpp faults/test_component_faults.cpp
     faults/test_hostile_input.cpp
-    LIBS snake_dc::sim snake_dc::hal snake_dc::controller nlohmann_json::nlohmann_json LABELS faults TIMEOUT 200)
+    LIBS snake_dc::sim snake_dc::hal snake_dc::controller snake_dc::launch nlohmann_json::nlohmann_json LABELS faults
+    TIMEOUT 200)
   add_dependencies(test_faults snake_launch snake_sim snake_hal snake_controller)
   snake_dc_add_test(test_launch SOURCES launch/test_launch_spec.cpp launch/test_run_summary.cpp
     launch/test_run_recorder.cpp launch/test_node_supervisor.cpp launch/test_node_state_monitor.cpp

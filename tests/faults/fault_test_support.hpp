@@ -18,30 +18,18 @@
 #include <nlohmann/json.hpp>
 
 #include "../helpers/test_support.hpp"
+#include "snake_dc/launch/start_stop_stress.hpp"
 
 namespace snake_dc::test::faults {
 
 namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 
-/// Live (not zombie) processes with `argument` as one whole argument of their command line.
+/// Live (not zombie) processes with `argument` as one whole argument of their command line (the
+/// launch library's, which snake_lifecycle_stress uses too).
 inline std::vector<pid_t> processes_with(const std::string& argument) {
-  const std::string needle = std::string(1, '\0') + argument + std::string(1, '\0');
-  std::vector<pid_t> out;
-  for (const auto& e : fs::directory_iterator("/proc")) {
-    const std::string name = e.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream cmd(e.path() / "cmdline");
-    const std::string line =
-        std::string(1, '\0') + std::string((std::istreambuf_iterator<char>(cmd)), std::istreambuf_iterator<char>());
-    if (line.find(needle) == std::string::npos) continue;
-    std::ifstream stat(e.path() / "stat");
-    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
-    const auto close = text.rfind(')');
-    if (close != std::string::npos && close + 2 < text.size() && text[close + 2] == 'Z') continue;
-    out.push_back(static_cast<pid_t>(std::stol(name)));
-  }
-  return out;
+  const std::vector<int> found = launch::processes_with_argument(argument);
+  return {found.begin(), found.end()};
 }
 
 /// The pid of the live process running `executable` under namespace `ns`, or -1.

@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "../faults/fault_test_support.hpp"
 #include "../helpers/test_support.hpp"
+#include "snake_dc/launch/start_stop_stress.hpp"
 
 using namespace snake_dc::test;
-using snake_dc::test::faults::processes_with;
+using snake_dc::launch::processes_with_argument;
 using std::chrono::milliseconds;
 namespace fs = std::filesystem;
 
@@ -50,7 +50,7 @@ TEST(LaunchSession, ANodeThatCrashesInConfigureEndsTheLaunchAtOnceNamingTheSigna
   EXPECT_NE(launch.output().find("snake_launch: second died during configure: killed by signal 11 (SIGSEGV) (log: "),
             std::string::npos)
       << launch.output();
-  EXPECT_TRUE(processes_with(probes.ns).empty()) << "a node outlived its launch";
+  EXPECT_TRUE(processes_with_argument(probes.ns).empty()) << "a node outlived its launch";
 }
 
 TEST(LaunchSession, CtrlCDuringASlowConfigureEndsTheLaunchWithinTwoSeconds) {
@@ -59,7 +59,7 @@ TEST(LaunchSession, CtrlCDuringASlowConfigureEndsTheLaunchWithinTwoSeconds) {
   ASSERT_TRUE(
       wait_until([&] { return launch.output().find("configure second") != std::string::npos; }, milliseconds(20000)))
       << launch.output();
-  ASSERT_TRUE(wait_until([&] { return processes_with(probes.ns).size() == 2; }, milliseconds(5000)));
+  ASSERT_TRUE(wait_until([&] { return processes_with_argument(probes.ns).size() == 2; }, milliseconds(5000)));
   const auto interrupted = std::chrono::steady_clock::now();
   launch.signal(SIGINT);
   EXPECT_EQ(launch.wait(milliseconds(10000)), 130) << launch.output();
@@ -67,7 +67,7 @@ TEST(LaunchSession, CtrlCDuringASlowConfigureEndsTheLaunchWithinTwoSeconds) {
   EXPECT_NE(launch.output().find("snake_launch: interrupted during bring-up (second: interrupted during configure)"),
             std::string::npos)
       << launch.output();
-  EXPECT_TRUE(processes_with(probes.ns).empty()) << "a node outlived its launch";
+  EXPECT_TRUE(processes_with_argument(probes.ns).empty()) << "a node outlived its launch";
 }
 
 TEST(LaunchSession, ASecondCtrlCKillsEveryComponentAtOnce) {
@@ -84,6 +84,6 @@ TEST(LaunchSession, ASecondCtrlCKillsEveryComponentAtOnce) {
   EXPECT_LT(std::chrono::steady_clock::now() - again, milliseconds(2000)) << launch.output();
   EXPECT_NE(launch.output().find("snake_launch: second interrupt: killing every component now"), std::string::npos)
       << launch.output();
-  EXPECT_TRUE(wait_until([&] { return processes_with(probes.ns).empty(); }, milliseconds(2000)))
+  EXPECT_TRUE(wait_until([&] { return processes_with_argument(probes.ns).empty(); }, milliseconds(2000)))
       << "a node outlived its launch";
 }

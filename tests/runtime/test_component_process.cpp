@@ -127,7 +127,8 @@ TEST(ComponentProcess, SnakectlNodeAndParamVerbsWithEitherRmw) {
   for (const std::string rmw : {"fastrtps", "cyclonedds"}) {
     SCOPED_TRACE(rmw);
     ASSERT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "list", fqn}, out), 0) << out;
-    EXPECT_EQ(out, "  activate_result\n  configure_delay\n  configure_result\n  gain\n  use_sim_time\n");
+    EXPECT_EQ(out,
+              "  activate_result\n  configure_delay\n  configure_result\n  deactivate_delay\n  gain\n  use_sim_time\n");
     ASSERT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "get", fqn, "gain"}, out), 0) << out;
     EXPECT_EQ(out, rmw == "fastrtps" ? "Double value is: 1.0\n" : "Double value is: 2.5\n");
     ASSERT_EQ(run_command({snakectl(), "--rmw", rmw, "param", "set", fqn, "gain", "2.5"}, out), 0) << out;
@@ -146,9 +147,10 @@ TEST(ComponentProcess, SnakectlNodeAndParamVerbsWithEitherRmw) {
     EXPECT_EQ(out, "unconfigured [1]\n");
   }
   ASSERT_EQ(run_command({snakectl(), "param", "dump", fqn}, out), 0) << out;
-  EXPECT_EQ(out, fqn +
-                     ":\n  ros__parameters:\n    activate_result: \"success\"\n    configure_delay: 0\n"
-                     "    configure_result: \"success\"\n    gain: 2.5\n    use_sim_time: false\n");
+  EXPECT_EQ(out,
+            fqn +
+                ":\n  ros__parameters:\n    activate_result: \"success\"\n    configure_delay: 0\n"
+                "    configure_result: \"success\"\n    deactivate_delay: 0\n    gain: 2.5\n    use_sim_time: false\n");
   EXPECT_EQ(run_command({snakectl(), "param", "get", fqn, "nope"}, out), 1);
   EXPECT_EQ(out, "Parameter not set.\n");
   EXPECT_EQ(run_command({snakectl(), "node", "info", "/snake/" + unique("nobody"), "--timeout", "1"}, out), 1);
