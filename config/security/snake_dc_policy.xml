@@ -40,6 +40,7 @@
             <topic>cmd_vel</topic>
             <topic>external_pose</topic>
             <topic>gait</topic>
+            <topic>goal_pose</topic>
             <topic>imu</topic>
             <topic>joint_states</topic>
             <topic>joy</topic>
