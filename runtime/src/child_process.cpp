@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <thread>
 
 namespace snake_dc::runtime {
 
@@ -60,6 +61,16 @@ std::string describe_wait_status(int status) {
   if (WIFEXITED(status)) return describe(true, WEXITSTATUS(status));
   if (WIFSIGNALED(status)) return describe(false, WTERMSIG(status));
   return "stopped";
+}
+
+std::optional<int> wait_process_for(pid_t pid, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return status;
+    if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
 }
 
 int wait_process(pid_t pid) {

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
-#include <thread>
 
 #include "snake_dc/launch/component_executables.hpp"
 #include "snake_dc/runtime/child_process.hpp"
@@ -111,13 +110,9 @@ void NodeSupervisor::stop_all() {
   }
   for (auto& n : nodes_) {
     if (n.pid <= 0) continue;
-    int status = 0;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-    while (waitpid(n.pid, &status, WNOHANG) == 0 && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling a child: no event to wait on
-    if (waitpid(n.pid, &status, WNOHANG) == 0) {
+    if (!runtime::wait_process_for(n.pid, std::chrono::seconds(5))) {
       kill(n.pid, SIGKILL);
-      waitpid(n.pid, &status, 0);
+      runtime::wait_process(n.pid);
       std::cerr << "snake_launch: " << n.spec.name << " did not stop within 5 s: killed" << std::endl;
     }
     n.pid = -1;

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <thread>
 
 #include "snake_dc/launch/lifecycle_driver.hpp"
 #include "snake_dc/launch/node_supervisor.hpp"
@@ -24,15 +23,12 @@ using Clock = std::chrono::steady_clock;
 /// SIGTERM, then up to 5 s for the process to end; its status, or nullopt (then SIGKILLed).
 std::optional<int> terminate(pid_t pid) {
   kill(pid, SIGTERM);
-  const auto deadline = Clock::now() + std::chrono::seconds(5);
-  int status = 0;
-  while (Clock::now() < deadline) {
-    if (waitpid(pid, &status, WNOHANG) == pid) return status;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const auto status = runtime::wait_process_for(pid, std::chrono::seconds(5));
+  if (!status) {
+    kill(pid, SIGKILL);
+    runtime::wait_process(pid);
   }
-  kill(pid, SIGKILL);
-  waitpid(pid, &status, 0);
-  return std::nullopt;
+  return status;
 }
 
 }  // namespace
@@ -119,24 +115,19 @@ StressReport stress_launcher(const std::string& snake_launch, const std::vector<
     const std::string log = log_dir + "/snake_launch" + std::to_string(cycle) + ".log";
     const auto start = Clock::now();
     const pid_t pid = runtime::spawn_process(argv, log);
-    int status = 0;
-    bool done = false;
-    while (!done && Clock::now() - start < std::chrono::seconds(120)) {
-      done = waitpid(pid, &status, WNOHANG) == pid;
-      if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
+    const std::optional<int> ended = runtime::wait_process_for(pid, std::chrono::seconds(120));
     const double took = std::chrono::duration<double>(Clock::now() - start).count();
     ++report.transitions;
     if (took > report.slowest_s) {
       report.slowest_s = took;
       report.slowest = "snake_launch up and down, cycle " + std::to_string(cycle);
     }
-    if (!done) {
+    if (!ended) {
       kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
+      runtime::wait_process(pid);
       report.problems.push_back("snake_launch hung (120 s), cycle " + std::to_string(cycle) + " (log: " + log + ")");
-    } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      report.problems.push_back("snake_launch " + runtime::describe_wait_status(status) + ", cycle " +
+    } else if (!WIFEXITED(*ended) || WEXITSTATUS(*ended) != 0) {
+      report.problems.push_back("snake_launch " + runtime::describe_wait_status(*ended) + ", cycle " +
                                 std::to_string(cycle) + " (log: " + log + ")");
     }
     if (!processes_with_argument(ns).empty())

@@ -5,6 +5,7 @@
 
 #include <sys/types.h>
 
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,10 @@ pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log
 
 /// Waits for `pid`; its exit code, 128 + signal when a signal ended it, -1 on error.
 int wait_process(pid_t pid);
+
+/// Waits up to `timeout` for child `pid` to end and reaps it: its waitpid() status, or nullopt
+/// while it still runs (a child gives no event to wait on: polled every 10 ms).
+std::optional<int> wait_process_for(pid_t pid, std::chrono::milliseconds timeout);
 
 /// How child `pid` ended, if it has, without reaping it: "exited with code 3", "killed by signal
 /// 11 (SIGSEGV)". nullopt while it runs (or when it is not our child).
