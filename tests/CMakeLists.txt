@@ -89,6 +89,8 @@ if(SNAKE_DC_BUILD_SIM)
     LIBS snake_dc::sim snake_dc::controller_core snake_dc::robot_model LABELS sim TIMEOUT 300)
 endif()
 
+snake_dc_add_test(test_controller_loop SOURCES controller/test_controller_loop.cpp LIBS snake_dc::controller
+  LABELS controller)
 snake_dc_add_test(test_controller_component SOURCES controller/test_controller_component.cpp
   controller/test_gait_library_file.cpp controller/test_joy_mapping_file.cpp controller/test_odometry_publisher.cpp
   controller/test_traverse_server.cpp

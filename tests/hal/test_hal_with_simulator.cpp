@@ -90,8 +90,8 @@ TEST(HalWithSimulator, ConfigureFailsWhenNoModuleAnswers) {
 TEST(HalWithSimulator, ThePublishedRobotPresetHasTheRealJointStiffnessAndOneSpringOnBothSides) {
   // params/sim_sea_snake_actuator.yaml claims: spring 8 N·m/rad and a joint stiffness of 5 N·m/rad
   // (HEBI's strategy-3 positionKp) from a motor loop in series with the spring.
-  const auto sim_setup = sim::simulation_setup_from(Parameters::load(
-      sim::SimulatorComponent::declare(), {test::source("config/params/sim_sea_snake_actuator.yaml")}, "/snake/sim"));
+  const auto sim_setup = sim::simulator_setup_from(Parameters::load(
+      sim::declare_simulator_parameters(), {test::source("config/params/sim_sea_snake_actuator.yaml")}, "/snake/sim"));
   const modules::SeaActuatorParams& a = sim_setup.params.actuator;
   EXPECT_EQ(a.spring_stiffness, 8.0);
   modules::SeaActuatorState s;
@@ -101,7 +101,7 @@ TEST(HalWithSimulator, ThePublishedRobotPresetHasTheRealJointStiffnessAndOneSpri
   EXPECT_NEAR(torque / -0.1, 5.0, 1e-6);
   // The HAL reads torque with the same spring.
   const auto hal_setup = hal::hal_setup_from(Parameters::load(
-      hal::HalComponent::declare(), {}, "/snake/hal", {"calibration_file:=calibration/sea_snake_spring8.yaml"}));
+      hal::declare_hal_parameters(), {}, "/snake/hal", {"calibration_file:=calibration/sea_snake_spring8.yaml"}));
   ASSERT_EQ(hal_setup.calibration.modules.size(), 16u);
   for (const auto& m : hal_setup.calibration.modules) EXPECT_EQ(m.spring_stiffness, a.spring_stiffness);
   // The published totals: 1.174 m and 3.657 kg (CMU SEA Snake specification), read off the URDF

@@ -9,9 +9,8 @@ namespace snake_dc::foxglove {
 
 using namespace snake_dc::runtime;
 
-ParameterDeclarations FoxgloveBridgeComponent::declare() { return foxglove_bridge_parameter_table().declarations(); }
-
-FoxgloveBridgeComponent::FoxgloveBridgeComponent(Options options) : LifecycleNode(std::move(options), declare()) {
+FoxgloveBridgeComponent::FoxgloveBridgeComponent(Options options)
+    : LifecycleNode(std::move(options), declare_foxglove_bridge_parameters()) {
   serve();
 }
 

@@ -76,19 +76,17 @@ void fill_imu_message(const JointStates& states, snake_msgs::msg::ImuArray& m) {
 
 }  // namespace
 
-ParameterDeclarations HalComponent::declare() { return hal_parameter_table().declarations(); }
-
 HalComponent::HalComponent(Options options, BusFactory bus_factory)
-    : LifecycleNode(std::move(options), declare()), bus_factory_(std::move(bus_factory)) {
+    : LifecycleNode(std::move(options), declare_hal_parameters()), bus_factory_(std::move(bus_factory)) {
   serve();
 }
 
 std::unique_ptr<ModuleBus> HalComponent::make_bus(const HalSetup& setup) {
   if (bus_factory_) return bus_factory_(*this);
-  if (setup.bus == ModuleBusKind::kHebi) {
+  if (setup.settings.bus == ModuleBusKind::kHebi) {
     std::vector<std::uint16_t> ids;  // the group's modules in body order
     for (const auto& m : setup.calibration.modules) ids.push_back(m.id);
-    return make_hebi_bus(setup.hebi, std::move(ids));
+    return make_hebi_bus(setup.settings.hebi, std::move(ids));
   }
   return std::make_unique<DdsModuleBus>(participant(), resolve("module_feedback"), resolve("module_commands"));
 }
@@ -131,21 +129,6 @@ void HalComponent::report_diagnostics(DiagnosticReport& report) const {
     report.raise(DiagnosticReport::Level::kWarn, now);
 }
 
-HalSetup hal_setup_from(const Parameters& p) {
-  const HalSettings settings = hal_parameter_table().read(p);
-  HalSetup setup;
-  const std::string& file = settings.calibration_file;
-  // Found like every other config file (the run folder, then the installed config/).
-  const std::string found = file.empty() ? "" : runtime::find_config_file(file);
-  setup.calibration =
-      file.empty() ? default_calibration(settings.module_count) : load_calibration(found.empty() ? file : found);
-  setup.params = settings.core;
-  setup.configure_timeout = settings.configure_timeout;
-  setup.bus = settings.bus;
-  setup.hebi = settings.hebi;
-  return setup;
-}
-
 CallbackReturn HalComponent::on_configure(const Parameters& p) {
   HalSetup setup;
   try {
@@ -155,9 +138,9 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
     return CallbackReturn::kFailure;
   }
   RobotCalibration calibration = setup.calibration;
-  const HalParams params = setup.params;
+  const HalParams params = setup.settings.core;
   safe_mode_ = params.safe_mode;
-  configure_timeout_ = setup.configure_timeout;
+  configure_timeout_ = setup.settings.configure_timeout;
   {
     auto endpoints = std::make_unique<Endpoints>(*this);
     auto& names = endpoints->state_msg.name();
@@ -202,7 +185,8 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
     if (!endpoints_->first_cv.wait_for(lock, std::chrono::duration<double>(configure_timeout_),
                                        [&] { return endpoints_->first_seen; })) {
       lock.unlock();
-      const std::string where = setup.bus == ModuleBusKind::kHebi ? "the HEBI bus" : resolve("module_feedback");
+      const std::string where =
+          setup.settings.bus == ModuleBusKind::kHebi ? "the HEBI bus" : resolve("module_feedback");
       set_error("no module answered on " + where + " within " + std::to_string(configure_timeout_) + " s (expected " +
                 std::to_string(calibration.modules.size()) + " modules)");
       release();

@@ -53,9 +53,10 @@ struct SimulatorComponent::Endpoints {
   snake_msgs::msg::ModuleFeedbackArray feedback_msg;
 };
 
-ParameterDeclarations SimulatorComponent::declare() { return simulator_parameter_table().declarations(); }
-
-SimulatorComponent::SimulatorComponent(Options options) : LifecycleNode(std::move(options), declare()) { serve(); }
+SimulatorComponent::SimulatorComponent(Options options)
+    : LifecycleNode(std::move(options), declare_simulator_parameters()) {
+  serve();
+}
 SimulatorComponent::~SimulatorComponent() { stop(); }
 
 void SimulatorComponent::report_diagnostics(DiagnosticReport& report) const {
@@ -63,62 +64,20 @@ void SimulatorComponent::report_diagnostics(DiagnosticReport& report) const {
   report.add("rejected_commands", rejected_commands());
 }
 
-SimulationSetup simulation_setup_from(const Parameters& p) {
-  const SimulatorSettings settings = simulator_parameter_table().read(p);
-  SimulationSetup setup;
-  const std::string world_file = find_config_file(settings.world_file);
-  const std::string robot_file = find_config_file(settings.robot_file);
-  if (world_file.empty())
-    throw std::runtime_error("parameter 'world_file': no such file '" + settings.world_file + "'");
-  if (robot_file.empty())
-    throw std::runtime_error("parameter 'robot_file': no such file '" + settings.robot_file + "'");
-  setup.world_file = world_file;
-  setup.control_period = settings.control_period;
-  const double physics_step = settings.sim.physics_step;
-  const double ratio = setup.control_period / physics_step;
-  if (std::abs(ratio - std::round(ratio)) > 1e-6)
-    throw std::runtime_error("parameter 'control_period': expected a whole multiple of physics_step (" +
-                             std::to_string(physics_step) + " s), got " + std::to_string(setup.control_period) + " s");
-  setup.steps_per_period = static_cast<int>(std::lround(ratio));
-  setup.ground_truth_period = settings.ground_truth_period;
-  setup.world = load_world_config(world_file);
-  if (settings.seed >= 0) setup.world.seed = static_cast<std::uint64_t>(settings.seed);
-  if (settings.random_start) setup.world.start.random = true;
-  if (settings.start_seed >= 0) setup.world.start.seed = static_cast<std::uint64_t>(settings.start_seed);
-  setup.params = settings.sim;
-  setup.params.robot_urdf = robot_file;
-  setup.lockstep = settings.mode == "lockstep";
-  setup.idle_feedback_period = 1.0 / settings.idle_feedback_rate;
-  setup.latency_report = settings.latency_report;
-  setup.latency_warmup = settings.latency_warmup;
-  return setup;
-}
-
 CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
-  SimulationSetup setup;
   try {
-    setup = simulation_setup_from(p);
-    control_period_ = setup.control_period;
-    steps_per_period_ = setup.steps_per_period;
-    simulator_ = std::make_unique<SnakeSimulator>(setup.world, setup.params);
+    setup_ = simulator_setup_from(p);
+    simulator_ = std::make_unique<SnakeSimulator>(setup_.world, setup_.params);
     module_count_ = static_cast<std::size_t>(simulator_->module_count());
     rejected_on_arrival_ = 0;
-    world_ = setup.world;
-    sim_params_ = setup.params;
-    world_file_ = setup.world_file;
   } catch (const std::exception& e) {
     set_error(e.what());
     return CallbackReturn::kFailure;
   }
-  lockstep_ = setup.lockstep;
-  latency_report_ = setup.latency_report;
-  latency_warmup_ = setup.latency_warmup;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    latency_.restart(latency_warmup_);
+    latency_.restart(setup_.settings.latency_warmup);
   }
-  ground_truth_period_ = setup.ground_truth_period;
-  idle_period_ = setup.idle_feedback_period;
   next_ground_truth_ = 0.0;
   endpoints_ = std::make_unique<Endpoints>(*this);
   endpoints_->commands = std::make_unique<Subscription<snake_msgs::msg::ModuleCommandArrayPubSubType>>(
@@ -170,9 +129,9 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
     std::lock_guard<std::mutex> lock(reset_mutex_);
     accepting_resets_ = true;
   }
-  log_info("world '" + simulator_->world().name + "' (" + world_file_ +
+  log_info("world '" + simulator_->world().name + "' (" + setup_.world_file +
            "): " + std::to_string(simulator_->obstacles().size()) + " obstacles, " + start_text() + ", " +
-           (lockstep_ ? "lockstep" : "realtime"));
+           (setup_.lockstep ? "lockstep" : "realtime"));
   publish_scene();
   looping_ = true;
   thread_ = std::thread([this] { loop(); });
@@ -181,10 +140,10 @@ CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
 
 std::string SimulatorComponent::reset(std::int64_t seed, bool random_start, double pose_jitter,
                                       std::int64_t noise_seed) {
-  WorldConfig world = world_;
+  WorldConfig world = setup_.world;
   if (seed >= 0) world.seed = static_cast<std::uint64_t>(seed);
-  world.start.random = random_start || world_.start.random;
-  SimParams params = sim_params_;
+  world.start.random = random_start || setup_.world.start.random;
+  SimParams params = setup_.params;
   params.pose_jitter = pose_jitter;
   params.noise_seed = noise_seed > 0 ? static_cast<std::uint64_t>(noise_seed) : 0;
   std::unique_ptr<SnakeSimulator> fresh;
@@ -224,8 +183,8 @@ void SimulatorComponent::publish_feedback() {
   sim_time_ = simulator_->time();
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    latency_.published(e.frame.sequence, steady_seconds(), sim_time_.load(), running_ && !lockstep_,
-                       static_cast<std::uint64_t>(steps_per_period_));
+    latency_.published(e.frame.sequence, steady_seconds(), sim_time_.load(), running_ && !setup_.lockstep,
+                       static_cast<std::uint64_t>(setup_.steps_per_period));
   }
   e.feedback.publish(m);
 }
@@ -237,13 +196,13 @@ void SimulatorComponent::publish_ground_truth() {
 }
 
 void SimulatorComponent::publish_scene() {
-  std::ifstream urdf(sim_params_.robot_urdf);
+  std::ifstream urdf(setup_.params.robot_urdf);
   std::stringstream text;
   text << urdf.rdbuf();
   std_msgs::msg::String description;
   description.data(text.str());
   endpoints_->robot_description.publish(description);
-  endpoints_->obstacles.publish(obstacle_markers(simulator_->obstacles(), world_));
+  endpoints_->obstacles.publish(obstacle_markers(simulator_->obstacles(), setup_.world));
 }
 
 void SimulatorComponent::loop() {
@@ -255,19 +214,20 @@ void SimulatorComponent::loop() {
       publish_feedback();
       sim_lock.unlock();
       std::unique_lock<std::mutex> lock(mutex_);
-      cv_.wait_for(lock, std::chrono::duration<double>(idle_period_), [&] { return running_ || !looping_; });
+      cv_.wait_for(lock, std::chrono::duration<double>(setup_.idle_feedback_period),
+                   [&] { return running_ || !looping_; });
       next_wall = Clock::now();
       continue;
     }
     if (simulator_->time() + 1e-12 >= next_ground_truth_) {
       publish_ground_truth();
-      next_ground_truth_ += ground_truth_period_;
+      next_ground_truth_ += setup_.settings.ground_truth_period;
     }
     const SnakeSimulator* world = simulator_.get();
     const std::uint64_t sequence = simulator_->steps();
     publish_feedback();
     std::vector<modules::RawCommand> commands;
-    if (lockstep_) {
+    if (setup_.lockstep) {
       // Wait for the answer to this feedback without holding the world (a reset may come), and
       // re-send it when it got lost (best effort).
       sim_lock.unlock();
@@ -295,10 +255,11 @@ void SimulatorComponent::loop() {
       have_pending_ = false;
     }
     if (!commands.empty()) simulator_->apply_commands(commands);
-    for (int k = 0; k < steps_per_period_; ++k) simulator_->step();
+    for (int k = 0; k < setup_.steps_per_period; ++k) simulator_->step();
     sim_lock.unlock();
-    if (!lockstep_) {
-      next_wall += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(control_period_));
+    if (!setup_.lockstep) {
+      next_wall +=
+          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(setup_.settings.control_period));
       std::this_thread::sleep_until(next_wall);
     }
   }
@@ -345,9 +306,9 @@ CallbackReturn SimulatorComponent::on_deactivate() {
   char text[256];
   std::snprintf(text, sizeof(text),
                 "loop latency over %zu cycles: median %.1f us, p99 %.1f us, max %.1f us, missed %zu (%s)", s.cycles,
-                s.median_us, s.p99_us, s.max_us, s.missed, lockstep_ ? "lockstep" : "realtime");
+                s.median_us, s.p99_us, s.max_us, s.missed, setup_.lockstep ? "lockstep" : "realtime");
   log_info(text);
-  if (!latency_report_.empty()) std::ofstream(latency_report_) << text << "\n";
+  if (!setup_.settings.latency_report.empty()) std::ofstream(setup_.settings.latency_report) << text << "\n";
   return CallbackReturn::kSuccess;
 }
 

@@ -34,6 +34,31 @@ double peg_count(const PegArrayConfig& p) {
   return (std::floor(w / p.spacing + 1e-9) + 1) * (std::floor(h / p.spacing + 1e-9) + 1);
 }
 
+/// world.pegs: the field's layout, sizes and region (at most kMaxPegs pegs).
+void read_pegs(const Reader& r, const YAML::Node& p, PegArrayConfig& pegs) {
+  r.only(p, "pegs", {"layout", "radius", "height", "spacing", "density", "min_gap", "region"});
+  if (p["layout"]) {
+    const std::string l = p["layout"].Scalar();
+    if (l != "grid" && l != "random") r.fail(p["layout"], "pegs.layout", "expected grid or random, got '" + l + "'");
+    pegs.random = l == "random";
+  }
+  if (p["radius"]) pegs.radius = r.number(p["radius"], "pegs.radius", 0.001, 1.0);
+  if (p["height"]) pegs.height = r.number(p["height"], "pegs.height", 0.01, 5.0);
+  if (p["spacing"]) pegs.spacing = r.number(p["spacing"], "pegs.spacing", 0.01, 10.0);
+  if (p["density"]) pegs.density = r.number(p["density"], "pegs.density", 0.0, 1000.0);
+  if (p["min_gap"]) pegs.min_gap = r.number(p["min_gap"], "pegs.min_gap", 0.0, 10.0);
+  if (p["region"]) read_region(r, p["region"], "pegs.region", pegs.region);
+  if (!pegs.random && pegs.spacing <= 2 * pegs.radius)
+    r.fail(p["spacing"] ? p["spacing"] : p, "pegs.spacing", "expected more than 2 x radius so pegs do not overlap");
+  // A field of millions of pegs is a typo, and would take hours to place and build (found by fuzz_world_config).
+  if (const double n = peg_count(pegs); n > kMaxPegs) {
+    const char* key = pegs.random ? "pegs.density" : "pegs.spacing";
+    r.fail(p[pegs.random ? "density" : "spacing"] ? p[pegs.random ? "density" : "spacing"] : p, key,
+           "expected at most " + std::to_string(static_cast<int>(kMaxPegs)) + " pegs over pegs.region, got " +
+               std::to_string(std::llround(n)));
+  }
+}
+
 }  // namespace
 
 WorldConfig load_world_config(const std::string& path) {
@@ -74,29 +99,7 @@ WorldConfig load_world_config(const std::string& path) {
   c.lateral_friction = c.ground_friction;
   if (w["lateral_friction"]) c.lateral_friction = r.number(w["lateral_friction"], "world.lateral_friction", 0, 5);
   if (w["obstacle_friction"]) c.obstacle_friction = r.number(w["obstacle_friction"], "world.obstacle_friction", 0, 5);
-  if (const auto p = w["pegs"]) {
-    r.only(p, "pegs", {"layout", "radius", "height", "spacing", "density", "min_gap", "region"});
-    if (p["layout"]) {
-      const std::string l = p["layout"].Scalar();
-      if (l != "grid" && l != "random") r.fail(p["layout"], "pegs.layout", "expected grid or random, got '" + l + "'");
-      c.pegs.random = l == "random";
-    }
-    if (p["radius"]) c.pegs.radius = r.number(p["radius"], "pegs.radius", 0.001, 1.0);
-    if (p["height"]) c.pegs.height = r.number(p["height"], "pegs.height", 0.01, 5.0);
-    if (p["spacing"]) c.pegs.spacing = r.number(p["spacing"], "pegs.spacing", 0.01, 10.0);
-    if (p["density"]) c.pegs.density = r.number(p["density"], "pegs.density", 0.0, 1000.0);
-    if (p["min_gap"]) c.pegs.min_gap = r.number(p["min_gap"], "pegs.min_gap", 0.0, 10.0);
-    if (p["region"]) read_region(r, p["region"], "pegs.region", c.pegs.region);
-    if (!c.pegs.random && c.pegs.spacing <= 2 * c.pegs.radius)
-      r.fail(p["spacing"] ? p["spacing"] : p, "pegs.spacing", "expected more than 2 x radius so pegs do not overlap");
-    // A field of millions of pegs is a typo, and would take hours to place and build (found by fuzz_world_config).
-    if (const double n = peg_count(c.pegs); n > kMaxPegs) {
-      const char* key = c.pegs.random ? "pegs.density" : "pegs.spacing";
-      r.fail(p[c.pegs.random ? "density" : "spacing"] ? p[c.pegs.random ? "density" : "spacing"] : p, key,
-             "expected at most " + std::to_string(static_cast<int>(kMaxPegs)) + " pegs over pegs.region, got " +
-                 std::to_string(std::llround(n)));
-    }
-  }
+  if (const auto p = w["pegs"]) read_pegs(r, p, c.pegs);
   if (const auto k = w["rocks"]) {
     r.only(k, "rocks", {"count", "size_min", "size_max", "pile_height", "region"});
     if (k["count"]) c.rocks.count = static_cast<int>(r.number(k["count"], "rocks.count", 0, 5000));

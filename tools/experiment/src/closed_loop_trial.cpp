@@ -1,9 +1,5 @@
 #include "snake_dc/experiment/closed_loop_trial.hpp"
 
-#include "snake_dc/geometry/body_attitude.hpp"
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -14,19 +10,19 @@
 #include <random>
 #include <sstream>
 
-#include "snake_dc/controller/body_odometry.hpp"
-#include "snake_dc/controller/controller_component.hpp"
-#include "snake_dc/controller/joint_state_step.hpp"
-#include "snake_dc/controller/teleop.hpp"
+#include "body_motion_statistics.hpp"
+#include "goal_run.hpp"
+#include "odometry_check.hpp"
+#include "snake_dc/controller/controller_loop.hpp"
+#include "snake_dc/controller/controller_settings.hpp"
 #include "snake_dc/controller/traverse_goal.hpp"
-#include "snake_dc/geometry/virtual_chassis.hpp"
-#include "snake_dc/hal/hal_component.hpp"
-#include "snake_dc/robot_model/urdf_chain.hpp"
+#include "snake_dc/hal/hal_setup.hpp"
 #include "snake_dc/runtime/child_process.hpp"
 #include "snake_dc/runtime/parameters.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
-#include "snake_dc/sim/simulator_component.hpp"
+#include "snake_dc/sim/simulator_setup.hpp"
+#include "window_statistics.hpp"
 
 namespace snake_dc::experiment {
 namespace {
@@ -53,243 +49,6 @@ runtime::Parameters trial_parameters(const ExperimentConfig& config, const Trial
                                    overrides);
 }
 
-/// Window mode changes, time per mode, peak absitions and mean amplitudes; windows followed by id.
-/// In the region frame the switches are counted on the regions (a window crossing into a region
-/// of another mode is no switch).
-class WindowStatistics {
- public:
-  void update(const controller::DirectionalComplianceController& core, Plane p, double dt, TrialResult& out) {
-    const controller::ActivationWindows& windows = core.windows(p);
-    const auto plane = static_cast<std::size_t>(p);
-    const bool by_region = core.params().absition_frame == controller::AbsitionFrame::kRegion;
-    if (by_region) {
-      region_peak_[plane].resize(static_cast<std::size_t>(core.region_count()), 0.0);
-      for (int r = 0; r < core.region_count(); ++r) {
-        const controller::BodyRegion& region = core.region(p, r);
-        auto& last = region_mode_[plane][static_cast<std::size_t>(r)];
-        if (last && region.mode != *last) ++out.mode_switches;
-        last = region.mode;
-        region_peak_[plane][static_cast<std::size_t>(r)] =
-            std::max(region_peak_[plane][static_cast<std::size_t>(r)], std::abs(region.absition));
-      }
-    }
-    for (std::size_t j = 0; j < windows.size(); ++j) {
-      const controller::Window& w = windows[j];
-      auto& slot = last_[plane][w.id % kSlots];
-      if (!by_region && slot.first == w.id && slot.second != w.mode) ++out.mode_switches;
-      slot = {w.id, w.mode};
-      out.mode_time[static_cast<int>(w.mode)] += dt * w.presence;
-      out.absition_peak[plane] = std::max(out.absition_peak[plane], std::abs(w.absition));
-      if (p == Plane::kLateral && w.presence > 0)
-        out.body.amplitude_peak = std::max(out.body.amplitude_peak, w.amplitude);
-      amplitude_sum_[plane] += dt * w.presence * w.amplitude;
-      weight_[plane] += dt * w.presence;
-    }
-  }
-  /// Writes the mean amplitudes into `out`.
-  void finish(TrialResult& out) const {
-    for (std::size_t p = 0; p < 2; ++p) out.mean_amplitude[p] = weight_[p] > 0 ? amplitude_sum_[p] / weight_[p] : 0.0;
-  }
-  /// Peak |absition| per region (region frame), per plane.
-  const std::vector<double>& region_peak(std::size_t plane) const { return region_peak_[plane]; }
-
- private:
-  std::array<std::array<std::optional<controller::ComplianceMode>, controller::kMaxBodyRegions>, 2> region_mode_{};
-  std::array<std::vector<double>, 2> region_peak_{};
-  static constexpr std::size_t kSlots = 64;  // more than ever alive at once
-  // Slots start with an id no window has (id 0 is the first window born).
-  static constexpr std::pair<std::uint32_t, controller::ComplianceMode> kEmpty{UINT32_MAX,
-                                                                               controller::ComplianceMode::kNominal};
-  std::array<std::array<std::pair<std::uint32_t, controller::ComplianceMode>, kSlots>, 2> last_ = [] {
-    std::array<std::array<std::pair<std::uint32_t, controller::ComplianceMode>, kSlots>, 2> slots{};
-    for (auto& plane : slots) plane.fill(kEmpty);
-    return slots;
-  }();
-  std::array<double, 2> amplitude_sum_{}, weight_{};
-};
-
-/// Roll, lift and self-contact of the body, sampled once per control period.
-class BodyMotionStatistics {
- public:
-  void update(const sim::SnakeSimulator& simulator, double dt, TrialResult& out) {
-    const bool touching = simulator.self_contact_count() > 0;
-    if (touching) out.self_contact_time += dt;
-    if (touching && !touching_) ++out.body.self_contact_episodes;
-    touching_ = touching;
-    if (simulator.planar()) return;
-    const sim::BodyTruth truth = simulator.body();
-    const std::vector<double> clearance = simulator.link_clearances();
-    bool lifted = false;
-    double twist_step = 0;
-    const bool have_twist = twist_.size() == truth.link_orientations.size();
-    twist_.resize(truth.link_orientations.size());
-    for (std::size_t i = 0; i < truth.link_orientations.size(); ++i) {
-      const double roll = geometry::link_roll(truth.link_orientations[i]);
-      out.body.roll_peak = std::max(out.body.roll_peak, std::abs(roll));
-      roll_sum_ += std::abs(roll) * dt;
-      weight_ += dt;
-      lifted |= clearance[i] > kLiftHeight;
-      const double twist = geometry::link_twist(truth.link_orientations[i]);
-      if (have_twist) twist_step += geometry::angle_step(twist_[i], twist);
-      twist_[i] = twist;
-    }
-    out.body.roll_travel += twist_step / static_cast<double>(std::max<std::size_t>(1, twist_.size()));
-    const double heading = geometry::body_heading(truth.link_positions);
-    if (have_heading_) out.body.heading_change += geometry::angle_step(heading_, heading);
-    heading_ = heading;
-    have_heading_ = true;
-    if (lifted) out.body.lift_time += dt;
-  }
-  void finish(TrialResult& out) const { out.body.roll_mean = weight_ > 0 ? roll_sum_ / weight_ : 0.0; }
-
- private:
-  bool touching_ = false;
-  double roll_sum_ = 0, weight_ = 0;
-  std::vector<double> twist_;  // each link's last twist, rad
-  double heading_ = 0;
-  bool have_heading_ = false;
-};
-
-/// The controller's odometry beside the truth: the estimate from what the HAL reports, the truth
-/// from the same virtual chassis of the true link poses, compared at the end.
-class OdometryCheck {
- public:
-  OdometryCheck(const std::string& urdf_file, const controller::OdometryParams& params)
-      : chain_(read_chain(urdf_file)), odometry_(chain_, params) {}
-  void update(double time, const hal::JointStates& states, const sim::SnakeSimulator& simulator) {
-    std::vector<std::array<double, 4>> orientations(states.imu.size());
-    for (std::size_t i = 0; i < states.imu.size(); ++i) orientations[i] = states.imu[i].orientation;
-    if (!odometry_.update(time, states.position, orientations, states.effort)) return;
-    const sim::BodyTruth truth = simulator.body();
-    std::vector<Eigen::Vector3d> points = {truth.link_positions[0]};
-    for (std::size_t i = 0; i < chain_.size(); ++i) {
-      const Eigen::Vector4d& q = truth.link_orientations[i + 1];
-      points.push_back(truth.link_positions[i + 1] +
-                       Eigen::Quaterniond(q[3], q[0], q[1], q[2]) * chain_.module_centres[i]);
-    }
-    truth_ = geometry::virtual_chassis(points, have_truth_ ? &truth_ : nullptr);
-    if (!have_truth_) start_ = truth_.origin;
-    if (time + 1e-9 >= next_check_) {  // the covariance's coverage, once a second
-      next_check_ += 1.0;
-      ++checks_;
-      covered_ += odometry_.filter().position_distance2((truth_.origin - start_).head<2>()) <= 4.0;
-    }
-    if (have_truth_) travel_ += (truth_.origin - last_).head<2>().norm();
-    last_ = truth_.origin;
-    have_truth_ = true;
-  }
-  /// The estimate (valid after the first update) and the true chassis (valid once have_truth()).
-  const controller::BodyPose& pose() const { return odometry_.pose(); }
-  bool have_truth() const { return have_truth_; }
-  Eigen::Vector2d true_position() const { return truth_.origin.head<2>(); }
-  double true_heading() const { return std::atan2(truth_.rotation(1, 0), truth_.rotation(0, 0)); }
-  void finish(TrialResult& out) const {
-    if (!have_truth_) return;
-    const controller::BodyPose& p = odometry_.pose();
-    out.odometry.position_error = (p.position.head<2>() - (truth_.origin - start_).head<2>()).norm();
-    const double yaw = std::atan2(truth_.rotation(1, 0), truth_.rotation(0, 0));
-    out.odometry.heading_error = std::remainder(p.heading - yaw, 2.0 * M_PI);
-    out.odometry.travel = travel_;
-    out.odometry.coverage = checks_ ? static_cast<double>(covered_) / static_cast<double>(checks_) : 0.0;
-    const Eigen::Matrix2d p2 = odometry_.filter().covariance().topLeftCorner<2, 2>();
-    out.odometry.sigma = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(p2).eigenvalues()[1]));
-  }
-
- private:
-  static geometry::ChainModel read_chain(const std::string& file) {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    return robot_model::read_urdf_chain(text.str(), file);
-  }
-  geometry::ChainModel chain_;
-  controller::BodyOdometry odometry_;
-  geometry::ChassisFrame truth_;
-  Eigen::Vector3d start_ = Eigen::Vector3d::Zero(), last_ = Eigen::Vector3d::Zero();
-  double travel_ = 0;
-  bool have_truth_ = false;
-  double next_check_ = 0.0;
-  long checks_ = 0, covered_ = 0;
-};
-
-/// The trial's Traverse goal (GoalTask), run as the controller component runs one: the
-/// TraverseGoal on the odometry's pose, its command through a Teleop onto the core's gait.
-class GoalRun {
- public:
-  GoalRun(const GoalTask& task, const controller::ControllerSetup& cs, std::uint64_t seed) : task_(task), cs_(cs) {
-    std::mt19937_64 random(seed ^ 0x9e3779b97f4a7c15ull);  // its own stream: the noise draws are unchanged
-    distance_ = std::uniform_real_distribution<double>(task.distance_min, task.distance_max)(random);
-    bearing_ = std::uniform_real_distribution<double>(task.bearing_min, task.bearing_max)(random);
-  }
-  /// One control step at `time` (dt after the last); true once the goal has ended.
-  bool update(double time, double dt, const OdometryCheck& odometry, controller::DirectionalComplianceController& core,
-              TrialResult& out) {
-    if (!task_.enabled || ended_ || time + 1e-9 < task_.start || !odometry.have_truth()) return ended_;
-    const controller::BodyPose& p = odometry.pose();
-    controller::PlanarPose pose{p.time, p.position.head<2>(), p.heading, p.distance};
-    if (task_.pose_source == "truth") {  // motion capture: the true chassis in the odom frame's axes
-      pose.position = odometry.true_position();
-      pose.heading = odometry.true_heading();
-    }
-    if (!goal_) {
-      controller::TraverseRequest request;
-      const double b = bearing_ * M_PI / 180.0;
-      request.target = {distance_ * std::cos(b), distance_ * std::sin(b)};
-      request.relative = true;
-      request.tolerance = task_.tolerance;
-      goal_.emplace(request, cs_.settings.traverse, cs_.settings.teleop, pose);
-      const double h = odometry.true_heading();
-      true_target_ = odometry.true_position() + distance_ * Eigen::Vector2d(std::cos(h + b), std::sin(h + b));
-      controller::NamedGait forward;
-      forward.lateral = core.params().lateral.gait;
-      forward.dorsal = core.params().dorsal.gait;
-      teleop_.emplace(cs_.settings.teleop, forward, cs_.sidewind_gait, cs_.turn_gait);
-      out.goal.sent = true;
-      out.goal.distance = distance_;
-      out.goal.bearing = bearing_;
-      out.goal.true_closest = (odometry.true_position() - true_target_).norm();
-      start_ = time;
-      last_true_ = odometry.true_position();
-      last_path_time_ = time;
-    }
-    const controller::TraverseGoal::Step step = goal_->update(pose);
-    if (const std::string why = teleop_->command(time, step.command); !why.empty())
-      throw std::runtime_error("the goal's command was refused by the teleop: " + why);
-    const controller::Teleop::Output drive = teleop_->update(time, dt);
-    // As the component's drive_teleop: a gait that changed is set (each set starts a blend).
-    if (!(drive.lateral == core.params().lateral.gait)) core.set_gait(Plane::kLateral, drive.lateral);
-    if (!core.params().planar && !(drive.dorsal == core.params().dorsal.gait))
-      core.set_gait(Plane::kDorsal, drive.dorsal);
-    const Eigen::Vector2d truth = odometry.true_position();
-    if (time - last_path_time_ >= kPathPeriod) {  // the chassis sways with the gait: sample the path at 1 s
-      out.goal.true_path += (truth - last_true_).norm();
-      last_true_ = truth;
-      last_path_time_ = time;
-    }
-    out.goal.true_remaining = (truth - true_target_).norm();
-    out.goal.true_closest = std::min(out.goal.true_closest, out.goal.true_remaining);
-    out.goal.odometry_remaining = step.distance_remaining;
-    out.goal.time = time - start_;
-    out.goal.outcome = controller::to_string(step.outcome);
-    ended_ = step.outcome != controller::TraverseOutcome::kRunning;
-    return ended_;
-  }
-  /// At the trial's end: a goal still running has timed out (the trial's duration).
-  void finish(TrialResult& out) const {
-    if (out.goal.sent && !ended_) out.goal.outcome = controller::to_string(controller::TraverseOutcome::kTimedOut);
-  }
-
- private:
-  GoalTask task_;
-  const controller::ControllerSetup& cs_;
-  static constexpr double kPathPeriod = 1.0;  // s
-  double distance_ = 0, bearing_ = 0, start_ = 0, last_path_time_ = 0;
-  std::optional<controller::TraverseGoal> goal_;
-  std::optional<controller::Teleop> teleop_;
-  Eigen::Vector2d true_target_ = Eigen::Vector2d::Zero(), last_true_ = Eigen::Vector2d::Zero();
-  bool ended_ = false;
-};
-
 /// Called once a trial ends, with its controller and statistics.
 using TrialFinish = std::function<void(const controller::DirectionalComplianceController&, const WindowStatistics&)>;
 
@@ -301,10 +60,10 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
   TrialResult result;
   result.spec = trial;
   try {
-    const sim::SimulationSetup ss = sim::simulation_setup_from(
-        trial_parameters(config, trial, "snake_sim", sim::SimulatorComponent::declare(), last));
+    const sim::SimulatorSetup ss = sim::simulator_setup_from(
+        trial_parameters(config, trial, "snake_sim", sim::declare_simulator_parameters(), last));
     const hal::HalSetup hs =
-        hal::hal_setup_from(trial_parameters(config, trial, "snake_hal", hal::HalComponent::declare(), last));
+        hal::hal_setup_from(trial_parameters(config, trial, "snake_hal", hal::declare_hal_parameters(), last));
     const controller::ControllerSetup cs = controller::controller_setup_from(
         trial_parameters(config, trial, "snake_controller", controller::declare_controller_parameters(), last));
 
@@ -312,15 +71,13 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
     result.start_x = simulator.start().x;
     result.start_y = simulator.start().y;
     result.start_heading = simulator.start().heading;
-    hal::HalCore hal(hs.calibration, hs.params);
+    hal::HalCore hal(hs.calibration, hs.settings.core);
     hal.reset(0.0);
     hal.set_active(true, 0.0);
-    const auto core_owner = controller::make_controller_core(cs);
-    controller::DirectionalComplianceController& core = *core_owner;
-    controller::StartupCalibration calibration(cs.calibration_duration);
+    controller::ControllerLoop loop(cs);  // the controller component's step
+    const controller::DirectionalComplianceController& core = loop.core();
 
     const auto n = static_cast<Eigen::Index>(cs.params.module_count);
-    Eigen::VectorXd angles(n), torques(n);
     std::vector<double> setpoints(static_cast<std::size_t>(n));
     modules::FeedbackFrame feedback;
     hal::JointStates states;
@@ -352,25 +109,29 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
       if (!hal.on_feedback(feedback, simulator.time(), states, error, immediate))
         throw std::runtime_error("HAL refused the feedback: " + error);
       // As the controller component: the stamp through a message, the step from the joint state.
-      const double time = runtime::to_seconds(runtime::from_ns(states.stamp_ns));
-      odometry.update(time, states, simulator);
-      if (goal.update(time, time - last_time, odometry, core, result)) break;  // the trial ends with its goal
-      while (next_switch < config.schedule.size() && time + 1e-9 >= config.schedule[next_switch].time)
-        core.set_strategy(config.schedule[next_switch++].strategy);
-      if (controller::step_from_joint_state(core, calibration, time, states.position.data(), states.effort.data(),
-                                            angles, torques)
-              .status != controller::StepStatus::kOk)
-        throw std::runtime_error("the controller refused the joint state at t = " + std::to_string(time));
+      const std::optional<double> time =
+          loop.take_joint_state(runtime::to_seconds(runtime::from_ns(states.stamp_ns)), states.position.data(),
+                                states.position.size(), states.effort.data(), states.effort.size(), false);
+      if (!time)
+        throw std::runtime_error("the controller refused the joint state at t = " + std::to_string(simulator.time()));
+      odometry.update(*time, states, simulator);
+      const std::optional<controller::TeleopCommand> goal_command = goal.update(*time, odometry, result);
+      if (goal.ended()) break;  // the trial ends with its goal
+      while (next_switch < config.schedule.size() && *time + 1e-9 >= config.schedule[next_switch].time)
+        loop.core().set_strategy(config.schedule[next_switch++].strategy);
+      if (loop.update(*time, states.position.data(), states.effort.data(), goal_command) != controller::StepStatus::kOk)
+        throw std::runtime_error("the controller refused the joint state at t = " + std::to_string(*time));
+      if (loop.rejected_commands() > 0) throw std::runtime_error("the goal's command was refused by the teleop");
       for (Eigen::Index i = 0; i < n; ++i) setpoints[static_cast<std::size_t>(i)] = core.setpoints()[i];
       if (hal.on_command(states.stamp_ns, setpoints, {}, simulator.time(), command) == hal::CommandResult::kForwarded)
         simulator.apply_commands(command.modules);
       if (!core.calibrating()) {
-        modes.update(core, Plane::kLateral, time - last_time, result);
-        modes.update(core, Plane::kDorsal, time - last_time, result);
+        modes.update(core, Plane::kLateral, *time - last_time, result);
+        modes.update(core, Plane::kDorsal, *time - last_time, result);
       }
-      last_time = time;
+      last_time = *time;
       for (int k = 0; k < ss.steps_per_period; ++k) simulator.step();
-      motion.update(simulator, ss.control_period, result);
+      motion.update(simulator, ss.settings.control_period, result);
       if (progress && simulator.time() - last_report >= 1.0) {
         progress(simulator.time());
         last_report = simulator.time();

@@ -12,18 +12,10 @@ namespace snake_dc::experiment {
 
 using Reader = yaml::YamlReader<ExperimentConfigError>;
 
-ExperimentConfig load_experiment_config(const std::string& path) {
-  const YAML::Node root = Reader::load(path, "experiment file");
-  const Reader r{path};
-  const YAML::Node x = root["experiment"];
-  if (!x || !x.IsMap()) throw ExperimentConfigError(path + ": expected a top-level 'experiment:' map");
-  r.only(x, "experiment",
-         {"name", "launch", "overrides", "duration", "strategies", "poses", "pose_seed", "trials", "trial_seed",
-          "perturbation", "jam", "sample_period", "calibration", "schedule", "goal"});
-  ExperimentConfig c;
-  c.file = path;
-  if (!x["name"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.name' is required");
-  c.name = r.string(x["name"], "experiment.name");
+namespace {
+
+/// experiment.launch and its overrides: the launch file, which must run the simulator, HAL and controller.
+void read_launch(const YAML::Node& x, const Reader& r, ExperimentConfig& c) {
   if (!x["launch"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.launch' is required (a launch file)");
   const std::string launch = r.string(x["launch"], "experiment.launch");
   c.launch_file = runtime::find_config_file(launch);
@@ -44,8 +36,11 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   }
   for (const char* exe : {"snake_sim", "snake_hal", "snake_controller"})
     if (!c.launch.node_running(exe))
-      throw ExperimentConfigError(path + ": launch file " + c.launch_file + " has no node running " + exe);
-  if (x["duration"]) c.duration = r.number(x["duration"], "experiment.duration", 0.01, 1e5);
+      throw ExperimentConfigError(r.path + ": launch file " + c.launch_file + " has no node running " + exe);
+}
+
+/// experiment.strategies (at least one).
+void read_strategies(const YAML::Node& x, const Reader& r, ExperimentConfig& c) {
   if (!x["strategies"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.strategies' is required");
   for (const auto& s : x["strategies"]) {
     const auto strategy = controller::strategy_from_string(r.string(s, "experiment.strategies"));
@@ -55,12 +50,10 @@ ExperimentConfig load_experiment_config(const std::string& path) {
     c.strategies.push_back(*strategy);
   }
   if (c.strategies.empty()) r.fail(x["strategies"], "experiment.strategies", "expected at least one strategy");
-  if (x["poses"]) c.poses = static_cast<int>(r.integer(x["poses"], "experiment.poses", 1, 1000));
-  if (x["pose_seed"])
-    c.pose_seed = static_cast<std::uint64_t>(r.integer(x["pose_seed"], "experiment.pose_seed", 1, 4000000000LL));
-  if (x["trials"]) c.trials = static_cast<int>(r.integer(x["trials"], "experiment.trials", 1, 1000));
-  if (x["trial_seed"])
-    c.trial_seed = static_cast<std::uint64_t>(r.integer(x["trial_seed"], "experiment.trial_seed", 1, 4000000000LL));
+}
+
+/// experiment.perturbation, .jam and .calibration.
+void read_perturbation(const YAML::Node& x, const Reader& r, ExperimentConfig& c) {
   if (const auto p = x["perturbation"]) {
     r.only(p, "experiment.perturbation", {"pose_jitter", "angle_noise", "torque_noise"});
     if (p["pose_jitter"])
@@ -86,6 +79,10 @@ ExperimentConfig load_experiment_config(const std::string& path) {
     if (k["cycles"]) c.calibration.cycles = r.number(k["cycles"], "experiment.calibration.cycles", 0.5, 100);
     if (k["drift"]) c.calibration.drift = r.number(k["drift"], "experiment.calibration.drift", 0, 1e4);
   }
+}
+
+/// experiment.schedule: strategy switches in increasing time.
+void read_schedule(const YAML::Node& x, const Reader& r, ExperimentConfig& c) {
   if (const auto list = x["schedule"]) {
     if (!list.IsSequence()) r.fail(list, "experiment.schedule", "expected a list of {time: s, strategy: name}");
     for (const auto& e : list) {
@@ -103,7 +100,10 @@ ExperimentConfig load_experiment_config(const std::string& path) {
       c.schedule.push_back(w);
     }
   }
-  if (x["sample_period"]) c.sample_period = r.number(x["sample_period"], "experiment.sample_period", 0.001, 10);
+}
+
+/// experiment.goal: the Traverse goal of each trial.
+void read_goal(const YAML::Node& x, const Reader& r, ExperimentConfig& c) {
   if (const auto g = x["goal"]) {
     r.only(g, "experiment.goal", {"distance", "bearing", "tolerance", "start", "pose_source"});
     c.goal.enabled = true;
@@ -128,6 +128,35 @@ ExperimentConfig load_experiment_config(const std::string& path) {
     }
     if (c.goal.start >= c.duration) r.fail(g, "experiment.goal.start", "expected a start before the duration");
   }
+}
+
+}  // namespace
+
+ExperimentConfig load_experiment_config(const std::string& path) {
+  const YAML::Node root = Reader::load(path, "experiment file");
+  const Reader r{path};
+  const YAML::Node x = root["experiment"];
+  if (!x || !x.IsMap()) throw ExperimentConfigError(path + ": expected a top-level 'experiment:' map");
+  r.only(x, "experiment",
+         {"name", "launch", "overrides", "duration", "strategies", "poses", "pose_seed", "trials", "trial_seed",
+          "perturbation", "jam", "sample_period", "calibration", "schedule", "goal"});
+  ExperimentConfig c;
+  c.file = path;
+  if (!x["name"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.name' is required");
+  c.name = r.string(x["name"], "experiment.name");
+  read_launch(x, r, c);
+  if (x["duration"]) c.duration = r.number(x["duration"], "experiment.duration", 0.01, 1e5);
+  read_strategies(x, r, c);
+  if (x["poses"]) c.poses = static_cast<int>(r.integer(x["poses"], "experiment.poses", 1, 1000));
+  if (x["pose_seed"])
+    c.pose_seed = static_cast<std::uint64_t>(r.integer(x["pose_seed"], "experiment.pose_seed", 1, 4000000000LL));
+  if (x["trials"]) c.trials = static_cast<int>(r.integer(x["trials"], "experiment.trials", 1, 1000));
+  if (x["trial_seed"])
+    c.trial_seed = static_cast<std::uint64_t>(r.integer(x["trial_seed"], "experiment.trial_seed", 1, 4000000000LL));
+  read_perturbation(x, r, c);
+  read_schedule(x, r, c);
+  if (x["sample_period"]) c.sample_period = r.number(x["sample_period"], "experiment.sample_period", 0.001, 10);
+  read_goal(x, r, c);
   return c;
 }
 

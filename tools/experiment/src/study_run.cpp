@@ -103,6 +103,106 @@ void add_study_run_options(CLI::App& app, StudyRunOptions& r) {
   app.add_flag("--calibrate-only", r.calibrate_only, "Write friction_offsets_<mode>.yaml and run no trial");
 }
 
+namespace {
+
+/// The trials of this run: the experiment's plan, or the shard of it, or the one trial asked for.
+std::vector<TrialSpec> study_plan(const ExperimentConfig& config, const std::string& shard_text, int only) {
+  std::vector<TrialSpec> plan = trial_plan(config);
+  if (!shard_text.empty()) {
+    if (only >= 0) throw StudyError("--shard and --only exclude each other");
+    try {
+      plan = shard_of(plan, parse_shard(shard_text));
+    } catch (const std::exception& e) {
+      throw StudyError(e.what());
+    }
+  }
+  if (only >= 0) {
+    if (only >= static_cast<int>(plan.size()))
+      throw StudyError("--only: the plan has " + std::to_string(plan.size()) + " trials");
+    plan = {plan[static_cast<std::size_t>(only)]};
+  }
+  return plan;
+}
+
+/// Runs `todo` (of the `planned` trials), through snake_launch one by one or in `jobs` worker
+/// processes, saving each record in `dir` as it ends and printing the progress.
+std::vector<TrialResult> run_todo(const ExperimentConfig& config, const StudyOptions& o, const fs::path& dir,
+                                  std::size_t planned, const std::vector<TrialSpec>& todo, int jobs, bool video) {
+  StudyProgress progress(planned, config.duration * static_cast<double>(planned));
+  progress.already_done(planned - todo.size(), config.duration * static_cast<double>(planned - todo.size()));
+  auto keep = [&](const TrialResult& r) {  // as soon as a trial ends: an interrupted study keeps it
+    save_trial_record(dir.string(), r);
+    progress.trial_done();
+  };
+  std::vector<TrialResult> ran;
+  const std::string launcher = (fs::path(runtime::executable_dir()) / "snake_launch").string();
+  if (o.dds && !fs::exists(launcher))
+    throw StudyError("--dds: snake_launch not found next to snake_experiment (" + launcher + ")");
+  std::atomic<bool> finished{false};
+  std::thread printer;
+  auto start_printer = [&] {
+    printer = std::thread([&] {
+      while (!finished) {
+        progress.print();
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      }
+    });
+  };
+  try {
+    if (o.dds) {
+      start_printer();
+      for (const auto& t : todo) {
+        const fs::path trial_dir = dir / "dds" / trial_label(t);
+        TrialResult r = run_trial_through_dds(config, t, launcher, trial_dir.string(),
+                                              "/snake_experiment_" + std::to_string(::getpid()), video);
+        if (video)
+          for (const auto& run : fs::directory_iterator(trial_dir))
+            if (fs::exists(run.path() / "run.mp4"))
+              std::printf("snake_experiment: video %s\n", (run.path() / "run.mp4").c_str());
+        progress.add_sim(config.duration);
+        keep(r);
+        ran.push_back(std::move(r));
+      }
+    } else if (!todo.empty()) {
+      auto workers_started = [&](const std::vector<pid_t>& pids) {
+        std::string list;  // so that one can watch (or stop) a worker from outside
+        for (const pid_t pid : pids) list += (list.empty() ? "" : " ") + std::to_string(pid);
+        std::printf("snake_experiment: worker processes: %s\n", list.c_str());
+        std::fflush(stdout);
+        start_printer();
+      };
+      ran = run_trials_in_workers(config, todo, jobs, {workers_started, [&](double t) { progress.add_sim(t); }, keep});
+    }
+  } catch (const std::exception& e) {
+    throw StudyError(e.what());
+  }
+  finished = true;
+  if (printer.joinable()) printer.join();
+  progress.print(true);
+  return ran;
+}
+
+/// The plan's results in plan order: the folder's earlier records (their metrics recomputed) and this run's.
+std::vector<TrialResult> in_plan_order(const ExperimentConfig& config, const std::vector<TrialSpec>& plan,
+                                       const std::map<int, TrialResult>& done, const std::vector<TrialResult>& ran) {
+  std::vector<TrialResult> results;
+  for (const auto& t : plan) {
+    auto it = done.find(t.index);
+    if (it != done.end()) {
+      TrialResult r = it->second;
+      r.spec = t;
+      r.metrics = trial_metrics(r.trajectory, config.jam, config.duration);
+      results.push_back(std::move(r));
+    } else {
+      results.push_back(
+          *std::find_if(ran.begin(), ran.end(), [&](const TrialResult& r) { return r.spec.index == t.index; }));
+    }
+  }
+  return results;
+}
+
+}  // namespace
+
 int run_study(const StudyRunOptions& options) {
   StudyOptions o = options.study;
   int jobs = options.jobs, only = options.only;
@@ -118,20 +218,7 @@ int run_study(const StudyRunOptions& options) {
   ExperimentConfig config = resolve_study(o);
   if (calibrate_only && !config.calibration.enabled)
     throw StudyError("--calibrate-only: the experiment has no 'calibration:' (or give --calibrate-on WORLD)");
-  std::vector<TrialSpec> plan = trial_plan(config);
-  if (!shard_text.empty()) {
-    if (only >= 0) throw StudyError("--shard and --only exclude each other");
-    try {
-      plan = shard_of(plan, parse_shard(shard_text));
-    } catch (const std::exception& e) {
-      throw StudyError(e.what());
-    }
-  }
-  if (only >= 0) {
-    if (only >= static_cast<int>(plan.size()))
-      throw StudyError("--only: the plan has " + std::to_string(plan.size()) + " trials");
-    plan = {plan[static_cast<std::size_t>(only)]};
-  }
+  const std::vector<TrialSpec> plan = study_plan(config, shard_text, only);
   if (o.dds) jobs = 1;  // each DDS trial is three processes already
 
   fs::path dir = !resume.empty()  ? fs::path(resume)
@@ -166,72 +253,10 @@ int run_study(const StudyRunOptions& options) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  StudyProgress progress(plan.size(), config.duration * static_cast<double>(plan.size()));
-  progress.already_done(plan.size() - todo.size(), config.duration * static_cast<double>(plan.size() - todo.size()));
-  auto keep = [&](const TrialResult& r) {  // as soon as a trial ends: an interrupted study keeps it
-    save_trial_record(dir.string(), r);
-    progress.trial_done();
-  };
-  std::vector<TrialResult> ran;
-  const std::string launcher = (fs::path(runtime::executable_dir()) / "snake_launch").string();
-  if (o.dds && !fs::exists(launcher))
-    throw StudyError("--dds: snake_launch not found next to snake_experiment (" + launcher + ")");
-  std::atomic<bool> finished{false};
-  std::thread printer;
-  auto start_printer = [&] {
-    printer = std::thread([&] {
-      while (!finished) {
-        progress.print();
-        std::this_thread::sleep_for(std::chrono::milliseconds(500));
-      }
-    });
-  };
-  try {
-    if (o.dds) {
-      start_printer();
-      for (const auto& t : todo) {
-        const fs::path trial_dir = dir / "dds" / trial_label(t);
-        TrialResult r = run_trial_through_dds(config, t, launcher, trial_dir.string(),
-                                              "/snake_experiment_" + std::to_string(::getpid()), video >= 0);
-        if (video >= 0)
-          for (const auto& run : fs::directory_iterator(trial_dir))
-            if (fs::exists(run.path() / "run.mp4"))
-              std::printf("snake_experiment: video %s\n", (run.path() / "run.mp4").c_str());
-        progress.add_sim(config.duration);
-        keep(r);
-        ran.push_back(std::move(r));
-      }
-    } else if (!todo.empty()) {
-      auto workers_started = [&](const std::vector<pid_t>& pids) {
-        std::string list;  // so that one can watch (or stop) a worker from outside
-        for (const pid_t pid : pids) list += (list.empty() ? "" : " ") + std::to_string(pid);
-        std::printf("snake_experiment: worker processes: %s\n", list.c_str());
-        std::fflush(stdout);
-        start_printer();
-      };
-      ran = run_trials_in_workers(config, todo, jobs, {workers_started, [&](double t) { progress.add_sim(t); }, keep});
-    }
-  } catch (const std::exception& e) {
-    throw StudyError(e.what());
-  }
-  finished = true;
-  if (printer.joinable()) printer.join();
-  progress.print(true);
+  const std::vector<TrialResult> ran = run_todo(config, o, dir, plan.size(), todo, jobs, video >= 0);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  std::vector<TrialResult> results;  // the plan's, in plan order: earlier records and this run's
-  for (const auto& t : plan) {
-    auto it = done.find(t.index);
-    if (it != done.end()) {
-      TrialResult r = it->second;
-      r.spec = t;
-      r.metrics = trial_metrics(r.trajectory, config.jam, config.duration);
-      results.push_back(std::move(r));
-    } else {
-      results.push_back(
-          *std::find_if(ran.begin(), ran.end(), [&](const TrialResult& r) { return r.spec.index == t.index; }));
-    }
-  }
+  const std::vector<TrialResult> results = in_plan_order(config, plan, done, ran);
   const int failed = report(dir, config, results, plots && shard_text.empty());
   write_timing(dir.string(), results, wall, jobs);
   std::printf("snake_experiment: %zu trials in %s wall (%.0f s of sim time, %d job%s); results in %s\n", todo.size(),

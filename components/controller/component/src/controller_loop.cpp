@@ -1,148 +1,178 @@
-// The controller component's loop: per joint state, its stamp taken, one control step
-// (update(): Traverse, teleop, the core, the calibration), the outputs filled and published.
-// Everything here runs under mutex_ but the publishing.
-#include <cmath>
+#include "snake_dc/controller/controller_loop.hpp"
 
-#include "controller_endpoints.hpp"
-#include "snake_dc/controller/controller_component.hpp"
+#include <cmath>
+#include <cstdio>
+
 #include "snake_dc/controller/joint_state_step.hpp"
-#include "snake_dc/runtime/steady_clock.hpp"
-#include "snake_dc/runtime/time_conversions.hpp"
 
 namespace snake_dc::controller {
 
-using controller::Plane;
+ControllerLoop::ControllerLoop(const ControllerSetup& setup, Log log, std::string calibration_source)
+    : log_(std::move(log)),
+      core_(make_controller_core(setup)),
+      calibration_(setup.calibration_duration),
+      calibration_file_(setup.settings.friction_calibration == "startup" ? setup.settings.calibration_file : ""),
+      calibration_source_(std::move(calibration_source)),
+      gaits_(setup.gaits),
+      gait_name_(setup.settings.gait),
+      teleop_params_(setup.settings.teleop),
+      sidewind_gait_(setup.sidewind_gait),
+      turn_gait_(setup.turn_gait),
+      max_stamp_step_(setup.settings.max_stamp_step),
+      angles_(Eigen::VectorXd::Zero(setup.params.module_count)),
+      torques_(Eigen::VectorXd::Zero(setup.params.module_count)),
+      lateral_modes_(static_cast<std::size_t>(core_->region_count()), 0),
+      dorsal_modes_(static_cast<std::size_t>(core_->region_count()), 0) {}
 
-namespace {
-
-void fill_plane(const controller::DirectionalComplianceController& core, Plane plane,
-                snake_msgs::msg::PlaneState& out) {
-  const auto& windows = core.windows(plane);
-  out.friction_offset(core.friction_offset(plane));
-  out.windows().resize(windows.size());
-  const double a0 = core.params().plane(plane).gait.amplitude;
-  for (std::size_t j = 0; j < windows.size(); ++j) {
-    const auto& w = windows[j];
-    auto& m = out.windows()[j];
-    m.id(w.id);
-    m.s_left(w.s_left);
-    m.s_right(w.s_right);
-    m.nominal_amplitude(a0);
-    m.amplitude(w.amplitude);
-    m.amplitude_rate(w.rate);
-    m.force(w.force);
-    m.absition(w.absition);
-    m.mode(static_cast<std::uint8_t>(w.mode));
-  }
-  out.absition_frame(std::string(controller::to_string(core.params().absition_frame)));
-  out.regions().resize(windows.size() > 0 ? static_cast<std::size_t>(core.region_count()) : 0);
-  for (std::size_t r = 0; r < out.regions().size(); ++r) {
-    const controller::BodyRegion& region = core.region(plane, static_cast<int>(r));
-    auto& m = out.regions()[r];
-    m.s_begin(static_cast<double>(r) / core.region_count());
-    m.s_end(static_cast<double>(r + 1) / core.region_count());
-    m.deviation(region.deviation);
-    m.friction_offset(region.friction_offset);
-    m.absition(region.absition);
-    m.mode(static_cast<std::uint8_t>(region.mode));
-  }
-}
-
-}  // namespace
-
-void ControllerComponent::on_joint_state(const sensor_msgs::msg::JointState& js) {
-  std::unique_lock<std::mutex> guard(mutex_);
-  if (!core_ || state() != State::kActive) {
-    ++ignored_;
-    return;
-  }
-  double gait_time = 0.0;
-  if (!take_stamp(js, gait_time) || !update(gait_time, js)) {
-    ++rejected_;
-    return;
-  }
-  fill_outputs(js, gait_time);
-  guard.unlock();
-  // Publish outside the lock: an in-process HAL answers synchronously.
-  endpoints_->commands.publish(endpoints_->command_msg);
-  endpoints_->state.publish(endpoints_->state_msg);
-}
-
-bool ControllerComponent::take_stamp(const sensor_msgs::msg::JointState& js, double& gait_time) {
-  const auto n_modules = static_cast<std::size_t>(core_->params().module_count);
-  bool ok = js.position().size() == n_modules && js.effort().size() == n_modules;
-  for (std::size_t i = 0; ok && i < n_modules; ++i)
-    ok = std::isfinite(js.position()[i]) && std::isfinite(js.effort()[i]);
-  const double stamp = to_seconds(js.header().stamp());
-  // A stamp earlier than the last step, or far ahead of it, is refused (and does not count as a
-  // live state): one hostile future stamp would otherwise move the gait clock and make every
-  // real state "from the past". After activation or a hold any jump is taken.
-  if (ok && !resync_ && !holding_) {
+std::optional<double> ControllerLoop::take_joint_state(double stamp, const double* positions, std::size_t n_positions,
+                                                       const double* efforts, std::size_t n_efforts, bool any_jump) {
+  const auto n = static_cast<std::size_t>(core_->params().module_count);
+  bool ok = n_positions == n && n_efforts == n;
+  for (std::size_t i = 0; ok && i < n; ++i) ok = std::isfinite(positions[i]) && std::isfinite(efforts[i]);
+  // A stamp earlier than the last step, or far ahead of it, is refused: one hostile future stamp
+  // would otherwise move the gait clock and make every real state "from the past".
+  if (ok && !resync_ && !any_jump) {
     const double ahead = stamp - gait_offset_ - last_gait_time_;
     ok = std::isfinite(stamp) && ahead >= 0.0 && ahead <= max_stamp_step_;
   }
-  if (!ok) return false;
-  last_state_wall_ = steady_seconds();
-  if (holding_.exchange(false)) log_info("joint states are back: resuming");
+  if (!ok) return std::nullopt;
   if (resync_) {  // resume the gait clock where it stopped
     gait_offset_ = stamp - last_gait_time_;
     resync_ = false;
   }
-  gait_time = stamp - gait_offset_;
-  return true;
+  return stamp - gait_offset_;
 }
 
-bool ControllerComponent::update(double gait_time, const sensor_msgs::msg::JointState& js) {
-  if (traverse_ && traverse_->running()) {  // no pose copy on steps without a goal
-    for (int r = 0; r < core_->region_count(); ++r) {
-      lateral_modes_[static_cast<std::size_t>(r)] = static_cast<std::uint8_t>(core_->region(Plane::kLateral, r).mode);
-      dorsal_modes_[static_cast<std::size_t>(r)] = static_cast<std::uint8_t>(core_->region(Plane::kDorsal, r).mode);
-    }
-    if (const auto c = traverse_->step(odometry_->pose(), lateral_modes_, dorsal_modes_)) take_teleop_command(*c);
-  }
+StepStatus ControllerLoop::update(double gait_time, const double* positions, const double* efforts,
+                                  const std::optional<TeleopCommand>& goal_command) {
+  if (goal_command) take_teleop_command(*goal_command);
   if (teleop_) drive_teleop(gait_time);
-  Endpoints& e = *endpoints_;
-  const controller::JointStateStepResult step = controller::step_from_joint_state(
-      *core_, calibration_, gait_time, js.position().data(), js.effort().data(), e.angles, e.torques);
+  const JointStateStepResult step =
+      step_from_joint_state(*core_, calibration_, gait_time, positions, efforts, angles_, torques_);
   if (step.calibration_began)
-    log_info("friction calibration for " + std::to_string(calibration_.duration()) + " s of gait");
-  if (step.status != controller::StepStatus::kOk) return false;
+    say(log_.info, "friction calibration for " + std::to_string(calibration_.duration()) + " s of gait");
+  if (step.status != StepStatus::kOk) return step.status;
   last_gait_time_ = gait_time;
   if (step.calibration_ended) {
-    log_info("friction offset: lateral " + std::to_string(core_->friction_offset(Plane::kLateral)) + " rad, dorsal " +
-             std::to_string(core_->friction_offset(Plane::kDorsal)) + " rad");
+    say(log_.info, "friction offset: lateral " + std::to_string(core_->friction_offset(Plane::kLateral)) +
+                       " rad, dorsal " + std::to_string(core_->friction_offset(Plane::kDorsal)) + " rad");
     if (!calibration_file_.empty()) {
       try {
-        write_friction_offsets(calibration_file_, *core_, fqn());
+        write_friction_offsets(calibration_file_, *core_, calibration_source_);
       } catch (const std::exception& ex) {
-        log_error(ex.what());
+        say(log_.error, ex.what());
       }
     }
   }
-  return true;
+  return StepStatus::kOk;
 }
 
-void ControllerComponent::fill_outputs(const sensor_msgs::msg::JointState& js, double gait_time) {
-  Endpoints& e = *endpoints_;
-  auto& cmd = e.command_msg;
-  cmd.header(js.header());
-  cmd.name(js.name());
-  cmd.position().assign(core_->setpoints().data(), core_->setpoints().data() + core_->setpoints().size());
-  auto& st = e.state_msg;
-  st.header(js.header());
-  st.strategy(std::string(controller::to_string(core_->params().strategy)) +
-              (core_->calibrating() ? " (calibrating)" : ""));
-  st.gait_time(gait_time);
-  st.holding(false);
-  st.rejected_joint_states(rejected_.load());
-  st.gait(gait_name_);
-  st.teleop_motion(teleop_ ? controller::to_string(teleop_->motion()) : "");
-  st.rejected_cmd_vel(rejected_cmd_vel_.load());
-  fill_plane(*core_, Plane::kLateral, st.lateral());
-  fill_plane(*core_, Plane::kDorsal, st.dorsal());
-  for (std::size_t i = 0; i < st.position_setpoints().size(); ++i) {
-    st.position_setpoints()[i] = core_->setpoints()[static_cast<Eigen::Index>(i)];
-    st.external_torque()[i] = core_->used_torque()[static_cast<Eigen::Index>(i)];
+ControllerLoop::CommandTaken ControllerLoop::take_teleop_command(const TeleopCommand& command) {
+  if (!teleop_) {
+    NamedGait forward;
+    forward.name = gait_name_;
+    forward.lateral = core_->params().lateral.gait;
+    forward.dorsal = core_->params().dorsal.gait;
+    teleop_ = std::make_unique<Teleop>(teleop_params_, forward, sidewind_gait_, turn_gait_);
+  }
+  CommandTaken taken;
+  taken.refused = teleop_->command(last_gait_time_, command);
+  if (!taken.refused.empty()) {
+    if (rejected_commands_++ == 0 || !started_teleop_) say(log_.warn, "cmd_vel refused: " + taken.refused);
+    return taken;
+  }
+  if (!started_teleop_)
+    say(log_.info, "cmd_vel: teleoperation drives the gait (a GaitCommand or gait parameter ends it)");
+  started_teleop_ = true;
+  taken.clamped = teleop_->clamped();
+  if (taken.clamped) {
+    ++clamped_commands_;
+    if (last_gait_time_ - last_clamp_warning_ >= 1.0) {  // at most once a second: a joystick sends 20 a second
+      last_clamp_warning_ = last_gait_time_;
+      char limits[96];
+      std::snprintf(limits, sizeof limits, "max_linear = %g m/s, max_angular = %g rad/s", teleop_params_.max_linear,
+                    teleop_params_.max_angular);
+      say(log_.warn,
+          "cmd_vel clamped to " + std::string(limits) + " (" + std::to_string(clamped_commands_.load()) + " so far)");
+    }
+  }
+  return taken;
+}
+
+void ControllerLoop::count_rejected_command(const std::string& why) {
+  if (rejected_commands_++ == 0) say(log_.warn, "cmd_vel refused: " + why);
+}
+
+std::string ControllerLoop::apply_gait(std::optional<Strategy> strategy, const GaitParams& lateral,
+                                       const GaitParams& dorsal) {
+  // Check both planes before changing either: a refused command changes nothing.
+  ControllerParams trial = core_->params();
+  trial.lateral.gait = lateral;
+  if (!trial.planar) trial.dorsal.gait = dorsal;
+  std::string why;
+  for (const auto& e : validate(trial)) why += (why.empty() ? "" : "; ") + e.parameter + ": " + e.message;
+  if (!why.empty()) return why;
+  core_->set_gait(Plane::kLateral, lateral);
+  if (!trial.planar) core_->set_gait(Plane::kDorsal, dorsal);
+  if (strategy) core_->set_strategy(*strategy);
+  return {};
+}
+
+std::string ControllerLoop::apply_gait_command(std::optional<Strategy> strategy, const GaitParams& lateral,
+                                               const GaitParams& dorsal) {
+  if (std::string why = apply_gait(strategy, lateral, dorsal); !why.empty()) return why;
+  end_teleop("a gait command");
+  gait_name_.clear();
+  return {};
+}
+
+std::string ControllerLoop::apply_live_parameters(const std::map<std::string, runtime::ParameterValue>& changes) {
+  ControllerSettings settings;
+  settings.core = core_->params();
+  try {
+    controller_parameter_table().apply_live(changes, settings);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  if (settings.gait != gait_name_ && !settings.gait.empty()) {
+    const NamedGait* gait = gaits_.find(settings.gait);
+    if (!gait) return "unknown gait '" + settings.gait + "' (known: " + gaits_.names() + ")";
+    if (const std::string why = why_not_runnable(*gait, settings.core); !why.empty()) return why;
+    settings.core = with_gait(settings.core, *gait);
+  }
+  // Only a changed strategy resets the windows' modes (as a GaitCommand naming one does).
+  std::optional<Strategy> strategy;
+  if (settings.core.strategy != core_->params().strategy) strategy = settings.core.strategy;
+  if (const auto why = apply_gait(strategy, settings.core.lateral.gait, settings.core.dorsal.gait); !why.empty())
+    return why;
+  end_teleop("a parameter change");
+  // The name stays only while the planes are the named gait's (a live amplitude makes it another).
+  const NamedGait* named = settings.gait.empty() ? nullptr : gaits_.find(settings.gait);
+  gait_name_ = named && runs(core_->params(), *named) ? settings.gait : "";
+  return {};
+}
+
+void ControllerLoop::end_teleop(const std::string& by) {
+  if (!teleop_) return;
+  teleop_.reset();
+  started_teleop_ = false;
+  say(log_.info, by + " ends teleoperation");
+}
+
+const std::vector<std::uint8_t>& ControllerLoop::region_modes(Plane plane) {
+  std::vector<std::uint8_t>& modes = plane == Plane::kLateral ? lateral_modes_ : dorsal_modes_;
+  for (int r = 0; r < core_->region_count(); ++r)
+    modes[static_cast<std::size_t>(r)] = static_cast<std::uint8_t>(core_->region(plane, r).mode);
+  return modes;
+}
+
+void ControllerLoop::drive_teleop(double gait_time) {
+  const Teleop::Output out = teleop_->update(gait_time, gait_time - last_gait_time_);
+  const auto& now = core_->params();
+  if (out.lateral == now.lateral.gait && (now.planar || out.dorsal == now.dorsal.gait)) return;
+  if (const std::string why = apply_gait(std::nullopt, out.lateral, out.dorsal); !why.empty()) {
+    say(log_.error, "teleop gait refused: " + why + "; teleoperation ends");
+    teleop_.reset();
   }
 }
 

@@ -58,6 +58,7 @@ TraverseGoal::Step TraverseGoal::update(const PlanarPose& pose) {
   s.elapsed = pose.time - start_.time;
 
   // Jam: the planar displacement over the last jam_window, once a full window has passed.
+  if (window_.full()) window_.set_capacity(2 * window_.capacity());
   window_.push_back(pose);
   while (window_.size() > 2 && pose.time - window_[1].time >= params_.jam_window) window_.pop_front();
   const bool full = pose.time - window_.front().time >= params_.jam_window;

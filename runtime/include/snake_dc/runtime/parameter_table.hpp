@@ -6,13 +6,13 @@
 /// changes all come from the table, so a parameter is written once:
 ///
 ///   ParameterTable<HalSettings> t;
-///   t.add("module_timeout", [](auto& s) -> auto& { return s.module_timeout; },
+///   t.add("module_timeout", member(&HalSettings::core, &HalParams::module_timeout),
 ///         "no module feedback for this long is a fault, s").range(0.001, 60.0);
 ///
-/// A field is a generic lambda returning a reference to the member (so it serves const and
-/// mutable settings alike). Members may be bool, any integer (an `integer` parameter), double,
-/// std::string, std::vector<double>, std::optional<double> (a double whose .nan means unset) or,
-/// through add_enum(), an enum named by strings.
+/// A field is a generic callable returning a reference to the member (so it serves const and
+/// mutable settings alike): member()'s path of member pointers, or a lambda. Members may be bool, any integer (an
+/// `integer` parameter), double, std::string, std::vector<double>, std::optional<double> (a double whose .nan means
+/// unset) or, through add_enum(), an enum named by strings.
 
 #include <cmath>
 #include <cstdint>
@@ -29,6 +29,13 @@
 #include "snake_dc/runtime/parameters.hpp"
 
 namespace snake_dc::runtime {
+
+/// A table row's field by its members' path: member(&Settings::core, &Core::mass) picks
+/// s.core.mass, of const and mutable settings alike (one row, one or two lines).
+template <class... Path>
+auto member(Path... path) {
+  return [path...](auto& s) -> auto& { return (s.*....*path); };  // ((s.*p1).*p2)...
+}
 
 template <class Settings>
 class ParameterTable {

@@ -38,7 +38,6 @@ class FoxgloveBridgeComponent : public runtime::LifecycleNode {
  public:
   explicit FoxgloveBridgeComponent(Options options);
   ~FoxgloveBridgeComponent() override;
-  static runtime::ParameterDeclarations declare();
 
   /// The port listened on while active (0 otherwise).
   std::uint16_t port() const;

@@ -20,4 +20,7 @@ struct FoxgloveBridgeSettings {
 /// Name, member, description (units), range and liveness of every bridge parameter.
 const runtime::ParameterTable<FoxgloveBridgeSettings>& foxglove_bridge_parameter_table();
 
+/// The bridge's parameter declarations (the table's).
+runtime::ParameterDeclarations declare_foxglove_bridge_parameters();
+
 }  // namespace snake_dc::foxglove

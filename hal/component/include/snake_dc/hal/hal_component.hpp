@@ -46,23 +46,11 @@
 
 #include "snake_dc/hal/hal_core.hpp"
 #include "snake_dc/hal/hal_settings.hpp"
+#include "snake_dc/hal/hal_setup.hpp"
 #include "snake_dc/hal/module_bus.hpp"
 #include "snake_dc/runtime/lifecycle_node.hpp"
 
 namespace snake_dc::hal {
-
-/// What the HAL's parameters describe.
-struct HalSetup {
-  RobotCalibration calibration;
-  HalParams params;
-  double configure_timeout = 2.0;           ///< how long configure waits for the modules, s
-  ModuleBusKind bus = ModuleBusKind::kDds;  ///< which module bus configure opens
-  HebiBusSettings hebi;                     ///< its group and rates, for bus hebi
-};
-
-/// Builds the setup from validated parameters (the component's and snake_experiment's one way).
-/// Throws CalibrationError for a bad calibration file.
-HalSetup hal_setup_from(const runtime::Parameters& parameters);
 
 class HalComponent : public runtime::LifecycleNode {
  public:
@@ -71,8 +59,6 @@ class HalComponent : public runtime::LifecycleNode {
 
   explicit HalComponent(Options options, BusFactory bus_factory = {});
   ~HalComponent() override;
-  static runtime::ParameterDeclarations declare();
-
   /// Counters and status (thread safe copy).
   HalCounters counters() const;
   std::string status() const;

@@ -27,4 +27,7 @@ struct HalSettings {
 /// Name, member, description (units), range and liveness of every HAL parameter.
 const runtime::ParameterTable<HalSettings>& hal_parameter_table();
 
+/// The HAL's parameter declarations (the table's).
+runtime::ParameterDeclarations declare_hal_parameters();
+
 }  // namespace snake_dc::hal

@@ -59,34 +59,15 @@
 
 #include "snake_dc/runtime/lifecycle_node.hpp"
 #include "snake_dc/sim/loop_latency_meter.hpp"
+#include "snake_dc/sim/simulator_setup.hpp"
 #include "snake_dc/sim/snake_simulator.hpp"
 
 namespace snake_dc::sim {
-
-/// What the simulator's parameters describe: the world, the simulator settings and the loop timing.
-struct SimulationSetup {
-  WorldConfig world;
-  SimParams params;
-  std::string world_file;              ///< resolved path
-  double control_period = 0.005;       ///< s between module feedbacks
-  int steps_per_period = 5;            ///< physics steps per control period
-  double ground_truth_period = 0.02;   ///< s of sim time
-  bool lockstep = true;                ///< one control period per answered feedback
-  double idle_feedback_period = 0.02;  ///< s (wall clock) between feedbacks while paused
-  std::string latency_report;          ///< file for loop-latency statistics ("" none)
-  double latency_warmup = 1.0;         ///< s of sim time before latency counts
-};
-
-/// Builds the setup from validated parameters (the component's and snake_experiment's one way).
-/// Throws std::runtime_error naming the parameter or the world file's key.
-SimulationSetup simulation_setup_from(const runtime::Parameters& parameters);
 
 class SimulatorComponent : public runtime::LifecycleNode {
  public:
   explicit SimulatorComponent(Options options);
   ~SimulatorComponent() override;
-  static runtime::ParameterDeclarations declare();
-
   /// Sim time of the last published feedback, s.
   double sim_time() const { return sim_time_.load(); }
   /// Module commands rejected so far in this world (NaN/inf, unknown id, bad mode, torque limit <= 0).
@@ -119,16 +100,9 @@ class SimulatorComponent : public runtime::LifecycleNode {
   std::string start_text() const;
 
   std::unique_ptr<SnakeSimulator> simulator_;
-  WorldConfig world_;
-  SimParams sim_params_;
-  std::string world_file_;
+  SimulatorSetup setup_;          // from configure: the world, physics and loop timing
   mutable std::mutex sim_mutex_;  // the loop thread vs. reset and the readers above
   std::unique_ptr<Endpoints> endpoints_;
-  bool lockstep_ = true;
-  double control_period_ = 0.005;
-  double ground_truth_period_ = 0.02;
-  double idle_period_ = 0.02;
-  int steps_per_period_ = 5;
 
   mutable std::mutex mutex_;
   std::condition_variable cv_;
@@ -147,8 +121,6 @@ class SimulatorComponent : public runtime::LifecycleNode {
   std::atomic<bool> resetting_{false};
   bool accepting_resets_ = false;
   LoopLatencyMeter latency_;  // guarded by mutex_
-  std::string latency_report_;
-  double latency_warmup_ = 1.0;  // s of sim time
 };
 
 }  // namespace snake_dc::sim

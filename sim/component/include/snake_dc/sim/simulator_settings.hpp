@@ -9,7 +9,7 @@
 
 namespace snake_dc::sim {
 
-/// Everything the simulator's parameters set, as given (simulation_setup_from derives the rest).
+/// Everything the simulator's parameters set, as given (simulator_setup_from derives the rest).
 struct SimulatorSettings {
   std::string world_file = "worlds/peg_array.yaml";  ///< found under config/
   std::string robot_file = "robots/sea_snake.urdf";  ///< found under config/
@@ -27,5 +27,8 @@ struct SimulatorSettings {
 
 /// Name, member, description (units), range and liveness of every simulator parameter.
 const runtime::ParameterTable<SimulatorSettings>& simulator_parameter_table();
+
+/// The simulator's parameter declarations (the table's).
+runtime::ParameterDeclarations declare_simulator_parameters();
 
 }  // namespace snake_dc::sim

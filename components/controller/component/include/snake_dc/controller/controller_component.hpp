@@ -24,6 +24,8 @@
 ///   the running gait through the teleop on the odometry heading; cmd_vel is refused meanwhile.
 /// The controller steps once per joint state (the HAL publishes one per module feedback), with
 /// the state's stamp as time, so a lockstep run is deterministic. External torque = -effort.
+/// The step itself is ControllerLoop's (controller_loop.hpp: the same one snake_experiment's
+/// in-process trial runs); this class is its DDS side.
 /// Parameters: every field of controller::ControllerParams under the same dotted names
 ///   (--print-parameters gives types, defaults and ranges):
 ///   strategy, planar, module_count, window_slope, window_margin, centralised, control_period,
@@ -79,6 +81,7 @@
 #include <thread>
 #include <vector>
 
+#include "snake_dc/controller/controller_loop.hpp"
 #include "snake_dc/controller/controller_settings.hpp"
 #include "snake_dc/controller/controller_setup.hpp"
 #include "snake_dc/controller/directional_compliance_controller.hpp"
@@ -91,6 +94,9 @@
 namespace sensor_msgs::msg {
 class JointState;
 }  // namespace sensor_msgs::msg
+namespace snake_msgs::msg {
+class GaitCommand;
+}  // namespace snake_msgs::msg
 namespace geometry_msgs::msg {
 class PoseStamped;
 }  // namespace geometry_msgs::msg
@@ -106,12 +112,12 @@ class ControllerComponent : public runtime::LifecycleNode {
   bool holding() const { return holding_.load(); }
   /// Joint states that arrived while not active (not stepped, not answered).
   std::uint64_t ignored_joint_states() const { return ignored_.load(); }
-  /// cmd_vel messages refused (non-finite, beyond limits, a motion without a gait).
-  std::uint32_t rejected_cmd_vel() const { return rejected_cmd_vel_.load(); }
+  /// cmd_vel messages refused (non-finite, a motion without a gait, a goal running), since configure.
+  std::uint32_t rejected_cmd_vel() const;
   /// goal_pose messages refused (another frame, not finite, or a goal that cannot start now).
   std::uint32_t rejected_goal_poses() const { return rejected_goal_poses_.load(); }
   /// cmd_vel (and joystick) commands taken clamped to teleop.max_linear / max_angular.
-  std::uint32_t clamped_cmd_vel() const { return clamped_cmd_vel_.load(); }
+  std::uint32_t clamped_cmd_vel() const;
 
  protected:
   runtime::CallbackReturn on_configure(const runtime::Parameters& p) override;
@@ -123,36 +129,25 @@ class ControllerComponent : public runtime::LifecycleNode {
 
  private:
   struct Endpoints;
-  /// The loop, per joint state: take its stamp, update, publish the outputs.
+  /// The loop, per joint state: ControllerLoop's stamp check and update (with the Traverse
+  /// goal's command), then the outputs published (controller_state_message.cpp fills them).
   void on_joint_state(const sensor_msgs::msg::JointState& js);
-  /// Checks a joint state and moves the gait clock to it (false: refused). Holds mutex_.
-  bool take_stamp(const sensor_msgs::msg::JointState& js, double& gait_time);
-  /// One control step at `gait_time` (s): Traverse, teleop, the core, the calibration (ros2_control's
-  /// update()). False when the core refused the state. Holds mutex_.
-  bool update(double gait_time, const sensor_msgs::msg::JointState& js);
   /// The step's joint_commands and controller_state messages. Holds mutex_.
   void fill_outputs(const sensor_msgs::msg::JointState& js, double gait_time);
   void watchdog_tick();
-  /// Applies a gait (and strategy) after checking it whole; why not, or empty. Holds mutex_.
-  std::string apply_gait(std::optional<controller::Strategy> strategy, const controller::GaitParams& lateral,
-                         const controller::GaitParams& dorsal);
-  /// A cmd_vel (or a joystick's): checked and taken by the teleop (created on the first one), or
-  /// refused and counted (also while a Traverse goal drives the teleop).
+  /// A GaitCommand: checked whole, then applied (teleop ends), or refused and logged.
+  void on_gait_command(const snake_msgs::msg::GaitCommand& g);
+  /// A cmd_vel (or a joystick's): handed to the loop, or refused and counted while a Traverse
+  /// goal drives the teleop.
   void on_teleop_command(const controller::TeleopCommand& command);
-  /// The same for a command of the Traverse goal or a client's. Holds mutex_.
-  void take_teleop_command(const controller::TeleopCommand& command);
   /// A goal_pose (RViz's "2D Goal Pose"): a Traverse goal to its position, preempting the running
   /// one, as nav2 takes it; other frames and non-finite positions refused and counted.
   void on_goal_pose(const geometry_msgs::msg::PoseStamped& m);
   /// Why a Traverse goal cannot start now ("" when it can).
   std::string why_traverse_cannot_start() const;
-  /// Sets the teleop's gait for this step. Holds mutex_.
-  void drive_teleop(double gait_time);
-  /// Hands the gait back from teleop (a GaitCommand or a gait parameter); `by` is logged. Holds mutex_.
-  void end_teleop(const std::string& by);
 
   mutable std::mutex mutex_;
-  std::unique_ptr<controller::DirectionalComplianceController> core_;
+  std::unique_ptr<ControllerLoop> loop_;  // configure to cleanup: the per-step logic
   std::unique_ptr<Endpoints> endpoints_;
   std::unique_ptr<OdometryPublisher> odometry_;  // configure to cleanup, its own threads and mutex
   std::unique_ptr<TraverseServer> traverse_;     // configure to cleanup, its own mutex (after mutex_)
@@ -161,27 +156,11 @@ class ControllerComponent : public runtime::LifecycleNode {
   std::atomic<std::uint64_t> ignored_{0};
   std::unique_ptr<runtime::RateLoop> watchdog_;  // state timeout, every 10 ms of wall time
   std::atomic<double> last_state_wall_{0.0};
-  double state_timeout_ = 0.1;
-  double max_stamp_step_ = 1.0;
-  // Gait clock: state stamp minus the time spent inactive, so a re-activation resumes the phase.
-  double gait_offset_ = 0.0;
-  double last_gait_time_ = 0.0;
-  bool resync_ = true;
-  // Gaits and teleoperation.
-  controller::GaitLibrary gaits_;
-  std::string gait_name_;
-  controller::TeleopParams teleop_params_;
+  double state_timeout_ = 0.0;  // s, from state_timeout at configure
   controller::JoyMapping joy_mapping_;
-  std::optional<controller::NamedGait> sidewind_gait_, turn_gait_;
-  std::unique_ptr<controller::Teleop> teleop_;  // from the first cmd_vel taken
-  bool started_teleop_ = false;
-  std::atomic<std::uint32_t> rejected_cmd_vel_{0}, clamped_cmd_vel_{0}, rejected_goal_poses_{0};
-  double goal_pose_tolerance_ = 0.0;    // m, from traverse.goal_pose_tolerance at configure
-  double last_clamp_warning_ = -1e300;  // s, steady clock: the clamp is warned about at most once a second
-  std::vector<std::uint8_t> lateral_modes_, dorsal_modes_;  // per region, for Traverse (sized at configure)
-  // Friction calibration.
-  std::string calibration_file_;
-  controller::StartupCalibration calibration_;
+  controller::TeleopParams teleop_limits_;  // the joystick's axes scale to these
+  std::atomic<std::uint32_t> rejected_goal_poses_{0};
+  double goal_pose_tolerance_ = 0.0;  // m, from traverse.goal_pose_tolerance at configure
 };
 
 }  // namespace snake_dc::controller

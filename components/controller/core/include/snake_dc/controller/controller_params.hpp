@@ -102,5 +102,9 @@ int max_windows_alive(const ControllerParams& params, Plane plane);
 inline constexpr int kMaxWindowsPerPlane = 32;
 /// Capacity of the fixed region storage of one plane.
 inline constexpr int kMaxBodyRegions = 8;
+/// Bounds validate() holds module_count and transition_rate (rad/s) to; the parameter table's
+/// ranges are these (said once).
+inline constexpr int kMinModules = 2, kMaxModules = 256;
+inline constexpr double kMinTransitionRate = 0.01, kMaxTransitionRate = 100.0;
 
 }  // namespace snake_dc::controller

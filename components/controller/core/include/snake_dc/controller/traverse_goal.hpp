@@ -16,7 +16,7 @@
 /// (elapsed > timeout, when timeout > 0). The second jam rule sees a body that moves but gains
 /// nothing (swaying in place, circling a peg), which the first cannot.
 
-#include <deque>
+#include <boost/circular_buffer.hpp>
 #include <optional>
 #include <string>
 
@@ -95,7 +95,8 @@ class TraverseGoal {
   PlanarPose start_;
   Eigen::Vector2d target_;
   double start_distance_ = 0;
-  std::deque<PlanarPose> window_;  // poses of the last jam_window
+  // Poses of the last jam_window: a ring that grows only when full, so steps do not allocate.
+  boost::circular_buffer<PlanarPose> window_{64};
   double last_time_ = 0;
   double jammed_since_ = -1;  // < 0: not jammed
   double jammed_time_ = 0;
