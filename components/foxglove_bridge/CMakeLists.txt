@@ -4,7 +4,8 @@ find_package(Boost 1.74 REQUIRED)
 
 # The page: www/src/app.js bundled with its npm packages (three.js, Foxglove's ws-protocol client
 # and CDR reader, pinned in www/package-lock.json, installed by ./run setup) by esbuild into
-# <build>/www beside index.html and the gait library it lists; served from there or the install.
+# <build>/www beside index.html; served from there or the install (the gait library it lists comes
+# from the bridge's /api/config/, the file the controller's gait_file names).
 set(www_out ${CMAKE_CURRENT_BINARY_DIR}/www)
 set(esbuild ${CMAKE_CURRENT_SOURCE_DIR}/www/node_modules/.bin/esbuild)
 if(NOT EXISTS ${esbuild})
@@ -16,11 +17,10 @@ add_custom_command(OUTPUT ${www_out}/app.js
           --log-level=warning --outfile=${www_out}/app.js
   DEPENDS www/src/app.js www/package-lock.json
   COMMENT "Bundling the live page (esbuild)")
-add_custom_command(OUTPUT ${www_out}/index.html ${www_out}/gaits/sea_snake.yaml
+add_custom_command(OUTPUT ${www_out}/index.html
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/www/index.html ${www_out}/index.html
-  COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/config/gaits/sea_snake.yaml ${www_out}/gaits/sea_snake.yaml
-  DEPENDS www/index.html ${PROJECT_SOURCE_DIR}/config/gaits/sea_snake.yaml)
-add_custom_target(foxglove_page ALL DEPENDS ${www_out}/app.js ${www_out}/index.html ${www_out}/gaits/sea_snake.yaml)
+  DEPENDS www/index.html)
+add_custom_target(foxglove_page ALL DEPENDS ${www_out}/app.js ${www_out}/index.html)
 install(DIRECTORY ${www_out}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/snake_dc/www)
 
 snake_dc_add_library(foxglove_bridge

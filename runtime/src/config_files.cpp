@@ -20,12 +20,10 @@ std::string installed_config_dir() {
   return (fs::path(bin).parent_path() / "share" / "snake_dc" / "config").string();
 }
 
-std::string find_config_file(const std::string& path) {
+namespace {
+/// `path` under the installed or the source tree's config directory, or "".
+std::string find_in_config_dirs(const fs::path& p) {
   std::error_code ec;
-  if (path.empty()) return {};
-  if (fs::exists(path, ec)) return path;
-  const fs::path p(path);
-  if (p.is_absolute()) return {};
   for (const fs::path& base : {fs::path(installed_config_dir()), fs::path(SNAKE_DC_SOURCE_CONFIG_DIR)}) {
     // Accept both "worlds/x.yaml" and "config/worlds/x.yaml".
     for (const fs::path& candidate : {base / p, base.parent_path() / p}) {
@@ -33,6 +31,22 @@ std::string find_config_file(const std::string& path) {
     }
   }
   return {};
+}
+}  // namespace
+
+std::string find_config_file(const std::string& path) {
+  std::error_code ec;
+  if (path.empty()) return {};
+  if (fs::exists(path, ec)) return path;
+  const fs::path p(path);
+  if (p.is_absolute()) return {};
+  return find_in_config_dirs(p);
+}
+
+std::string find_shipped_config_file(const std::string& path) {
+  const fs::path p(path);
+  if (path.empty() || p.is_absolute() || path.find("..") != std::string::npos) return {};
+  return find_in_config_dirs(p);
 }
 
 }  // namespace snake_dc::runtime

@@ -1,7 +1,10 @@
 // The live page in a real browser: Debian's chromium, headless, driven by npm's puppeteer-core.
 // Opens the page the bridge serves, waits until the sim time it shows advances, then clicks the
 // page's NC and PDC buttons in turn and, after each, counts the snake's pixels in each mode colour
-// in the rendered scene (the WebGL canvas) and saves a screenshot. Prints one JSON object.
+// in the rendered scene (the WebGL canvas) and saves a screenshot; checks that the strategy buttons
+// and gait list are the controller's (its parameter descriptors, its gait file), and double-clicks
+// the ground ahead of the body: a goal_pose, whose Traverse goal's feedback the page then shows.
+// Prints one JSON object.
 //   node browser_check.mjs http://127.0.0.1:PORT/ OUT_DIR
 import puppeteer from "puppeteer-core";
 
@@ -35,6 +38,11 @@ try {
   result.simTimeLater = await page.evaluate(() => window.snakeView.simTime);
   result.shown = await page.$eval("#sim-time", (e) => e.textContent);
   result.obstacles = await page.evaluate(() => window.snakeView.obstacles);
+  await waitFor(page, "strategy buttons and gaits from the controller",
+    () => window.snakeView.strategyChoices?.length && window.snakeView.gaitChoices?.length);
+  result.strategyChoices = await page.evaluate(() => window.snakeView.strategyChoices);
+  result.gaitChoices = await page.evaluate(() => window.snakeView.gaitChoices);
+  result.strategyButtons = await page.$$eval("#strategies button", (bs) => bs.map((b) => b.id));
 
   // The scene's pixels in each mode colour (run.mp4's), within a small tolerance.
   const count = () => page.evaluate(() => {
@@ -65,6 +73,22 @@ try {
     result[strategy] = { strategy: await page.evaluate(() => window.snakeView.strategy), pixels: await count() };
     await page.screenshot({ path: `${outDir}/live_${strategy}.png` });
   }
+  // A goal 0.3 m ahead of the body (world), by a double click where the page draws that ground.
+  await page.click("#strategy-ds"); // the demo's strategy again
+  await waitFor(page, "the body and the odometry", () => window.snakeView.bodyInWorld() && window.snakeView.odomSeen);
+  const target = await page.evaluate(() => {
+    const b = window.snakeView.bodyInWorld();
+    return { x: b.x + 0.3 * Math.cos(b.heading), y: b.y + 0.3 * Math.sin(b.heading) };
+  });
+  const at = await page.evaluate((t) => window.snakeView.screenOf(t.x, t.y), target);
+  await page.mouse.click(at.x, at.y, { clickCount: 2 });
+  await waitFor(page, "the goal sent", () => window.snakeView.goal);
+  result.goal = await page.evaluate(() => window.snakeView.goal);
+  result.goalTarget = target;
+  await waitFor(page, "the Traverse goal's feedback", () => window.snakeView.goalFeedback);
+  result.goalFeedback = await page.evaluate(() => window.snakeView.goalFeedback);
+  result.goalText = await page.$eval("#goal", (e) => e.textContent);
+  await page.screenshot({ path: `${outDir}/live_goal.png` });
 } catch (e) {
   result.error = String(e?.message ?? e);
 } finally {

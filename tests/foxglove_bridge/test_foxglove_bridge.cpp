@@ -6,11 +6,13 @@
 // the controller, refusals of what clients may not do; and the page it serves, in a real browser
 // (Debian's chromium, headless, driven by npm's puppeteer-core: browser_check.mjs): the sim time
 // it shows advances, and after its NC and then its PDC button the snake's pixels are in that
-// mode's colour (the controller's state confirming the strategy each time).
+// mode's colour (the controller's state confirming the strategy each time); its strategy buttons
+// and gaits are the controller's; a double click on the ground starts a Traverse goal.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -150,6 +152,16 @@ TEST(FoxgloveBridge, AnIndependentClientAndARealBrowserSeeTheRunningSystemAndSte
   EXPECT_GT(page["pdc"]["pixels"]["pdc"].get<int>(), 2000) << text;  // and now all in PDC's
   EXPECT_LT(page["pdc"]["pixels"]["nc"].get<int>(), 20) << text;
   EXPECT_TRUE(fs::exists(shots / "live_pdc.png"));
+  // The buttons are the strategy parameter's choices (ds_pdc too), the gaits those of gait_file.
+  EXPECT_EQ(page["strategyChoices"], json::array({"nc", "pdc", "ndc", "ds", "ds_pdc"})) << text;
+  EXPECT_EQ(page["strategyButtons"].size(), 5u) << text;
+  EXPECT_NE(std::find(page["gaitChoices"].begin(), page["gaitChoices"].end(), "sidewinding"), page["gaitChoices"].end())
+      << text;
+  // The double click sent a goal_pose in odom that the controller made a Traverse goal of: its
+  // feedback came back, some 0.3 m to go (the click was 0.3 m ahead of the body).
+  const double to_go = page["goalFeedback"]["distance_remaining"].get<double>();
+  EXPECT_GT(to_go, 0.1) << text;
+  EXPECT_LT(to_go, 0.5) << text;
 
   launch.signal(SIGTERM);
   ASSERT_EQ(launch.wait(milliseconds(60000)), 0) << launch.output();

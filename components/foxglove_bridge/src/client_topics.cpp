@@ -1,5 +1,6 @@
 #include "client_topics.hpp"
 
+#include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "sensor_msgs/msg/JoyPubSubTypes.h"
 #include "snake_dc/runtime/publisher.hpp"
@@ -40,6 +41,12 @@ const std::map<std::string, ClientTopicKind>& client_topic_kinds() {
         [](DdsParticipant& p, const std::string& t) -> std::unique_ptr<ClientTopic> {
           return std::make_unique<TypedClientTopic<snake_msgs::msg::GaitCommandPubSubType>>(p, t,
                                                                                             QosProfile::latched());
+        }}},
+      {"goal_pose",  // RViz's "2D Goal Pose", the page's double click
+       {"geometry_msgs/msg/PoseStamped",
+        [](DdsParticipant& p, const std::string& t) -> std::unique_ptr<ClientTopic> {
+          return std::make_unique<TypedClientTopic<geometry_msgs::msg::PoseStampedPubSubType>>(
+              p, t, QosProfile::reliable_default());
         }}},
       {"joy", {"sensor_msgs/msg/Joy", [](DdsParticipant& p, const std::string& t) -> std::unique_ptr<ClientTopic> {
                  return std::make_unique<TypedClientTopic<sensor_msgs::msg::JoyPubSubType>>(

@@ -1,8 +1,11 @@
 #include "foxglove_bridge.hpp"
 
 #include <chrono>
+#include <fstream>
+#include <iterator>
 
 #include "snake_dc/interfaces/message_definitions.hpp"
+#include "snake_dc/runtime/config_files.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/service_wire.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
@@ -71,6 +74,7 @@ void FoxgloveBridgeComponent::Bridge::start_server() {
   o.subprotocol = kSubprotocol;
   o.http_root = www_;
   o.queue_limit = static_cast<std::size_t>(settings_.client_queue);
+  o.api = [this](const std::string& target) { return api(target); };
   WebSocketServer::Handlers h;
   h.on_open = [this](ClientId c) { post([this, c] { opened(c); }); };
   h.on_close = [this](ClientId c) { post([this, c] { closed(c); }); };
@@ -80,6 +84,26 @@ void FoxgloveBridgeComponent::Bridge::start_server() {
   time_loop_ = std::make_unique<RateLoop>(1.0 / settings_.time_rate, [this](double) { send_time(); });
   node_.log_info("Foxglove WebSocket (" + std::string(kSubprotocol) + ") and the page on http://" + settings_.address +
                  ":" + std::to_string(server_->port()) + "/");
+}
+
+ApiReply FoxgloveBridgeComponent::Bridge::api(const std::string& target) {
+  const std::string path = target.substr(0, target.find('?'));
+  auto starts = [&](const char* prefix) { return path.rfind(prefix, 0) == 0; };
+  if (path.find("..") != std::string::npos) return {};
+  if (starts("/api/parameters/")) {
+    const std::string node = path.substr(std::string("/api/parameters").size());
+    // On the server's thread: a short timeout (an answering node replies in milliseconds).
+    const auto described = parameters_->describe(node, std::chrono::milliseconds(1000));
+    if (!described) return {503, "text/plain", "node " + node + " does not answer describe_parameters\n"};
+    return {200, "application/json", described->dump()};
+  }
+  if (starts("/api/config/") && path.size() > 5 && path.compare(path.size() - 5, 5, ".yaml") == 0) {
+    const std::string found = runtime::find_shipped_config_file(path.substr(std::string("/api/config/").size()));
+    std::ifstream in(found);
+    if (found.empty() || !in) return {};
+    return {200, "text/plain", std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>())};
+  }
+  return {};
 }
 
 void FoxgloveBridgeComponent::Bridge::stop_server() {

@@ -43,6 +43,9 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
   Bridge(FoxgloveBridgeComponent& node, FoxgloveBridgeSettings settings, std::string www);
   ~Bridge() override;
   void start_server();
+  /// GET /api/parameters/<node fqn>: the node's parameter descriptors (JSON: the page's choices);
+  /// GET /api/config/<file>: a config file as the nodes find it (a gait library the controller names).
+  ApiReply api(const std::string& target);
   void stop_server();
   std::uint16_t port() const;
   void report(runtime::DiagnosticReport& r) const;

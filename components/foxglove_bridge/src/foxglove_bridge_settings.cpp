@@ -19,7 +19,8 @@ runtime::ParameterTable<FoxgloveBridgeSettings> make_table() {
         "outpaces any screen")
       .range(0.0, 100000.0);
   t.add("client_publish", member(&S::client_publish),
-        "clients may publish cmd_vel, gait and joy (Foxglove's Teleop panel, the page's controls)");
+        "clients may publish cmd_vel, gait, goal_pose and joy (Foxglove's Teleop panel and publish tools, the page's "
+        "controls)");
   return t;
 }
 

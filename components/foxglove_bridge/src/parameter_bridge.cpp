@@ -1,9 +1,11 @@
 #include "snake_dc/foxglove_bridge/parameter_bridge.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 
 #include "rcl_interfaces/msg/ParameterType.h"
+#include "rcl_interfaces/srv/DescribeParametersPubSubTypes.h"
 #include "rcl_interfaces/srv/GetParametersPubSubTypes.h"
 #include "rcl_interfaces/srv/ListParametersPubSubTypes.h"
 #include "rcl_interfaces/srv/SetParametersPubSubTypes.h"
@@ -87,6 +89,13 @@ struct ParameterBridge::Clients {
   ServiceClient<rs::ListParameters_RequestPubSubType, rs::ListParameters_ResponsePubSubType> list;
   ServiceClient<rs::GetParameters_RequestPubSubType, rs::GetParameters_ResponsePubSubType> get;
   ServiceClient<rs::SetParameters_RequestPubSubType, rs::SetParameters_ResponsePubSubType> set;
+};
+
+struct ParameterBridge::DescribeClients {
+  DescribeClients(runtime::DdsParticipant& p, const std::string& node)
+      : list(p, node + "/list_parameters"), describe(p, node + "/describe_parameters") {}
+  ServiceClient<rs::ListParameters_RequestPubSubType, rs::ListParameters_ResponsePubSubType> list;
+  ServiceClient<rs::DescribeParameters_RequestPubSubType, rs::DescribeParameters_ResponsePubSubType> describe;
 };
 
 ParameterBridge::ParameterBridge(runtime::DdsParticipant& participant, std::chrono::milliseconds timeout)
@@ -183,6 +192,42 @@ std::pair<json, std::string> ParameterBridge::set(const std::vector<ParameterSet
     names.push_back(name);
   }
   return {get(names), errors};
+}
+
+std::optional<json> ParameterBridge::describe(const std::string& node, std::chrono::milliseconds timeout) {
+  auto& c = describe_clients_[node];
+  if (!c) c = std::make_unique<DescribeClients>(participant_, node);
+  if (!c->list.wait_for_service(timeout) || !c->describe.wait_for_service(timeout)) return std::nullopt;
+  const auto names = c->list.call({}, timeout);
+  if (!names) return std::nullopt;
+  rs::DescribeParameters_Request request;
+  request.names(names->result().names());
+  const auto reply = c->describe.call(request, timeout);
+  if (!reply) return std::nullopt;
+  static const std::map<std::uint8_t, std::string> types = {{pt::PARAMETER_BOOL, "bool"},
+                                                            {pt::PARAMETER_INTEGER, "int64"},
+                                                            {pt::PARAMETER_DOUBLE, "float64"},
+                                                            {pt::PARAMETER_STRING, "string"},
+                                                            {pt::PARAMETER_DOUBLE_ARRAY, "float64_array"}};
+  json out = json::array();
+  for (const auto& d : reply->descriptors()) {
+    json e = {{"name", d.name()}, {"description", d.description()}, {"read_only", d.read_only()}};
+    if (const auto t = types.find(d.type()); t != types.end()) e["type"] = t->second;
+    // "one of: a b c; ..." (runtime::to_msg's form, as ROS tools show additional_constraints).
+    const std::string& constraints = d.additional_constraints();
+    if (constraints.rfind("one of:", 0) == 0) {
+      json choices = json::array();
+      std::istringstream words(constraints.substr(7, constraints.find(';') - 7));
+      for (std::string w; words >> w;) choices.push_back(w);
+      e["choices"] = choices;
+    }
+    if (!d.floating_point_range().empty())
+      e["range"] = {d.floating_point_range()[0].from_value(), d.floating_point_range()[0].to_value()};
+    else if (!d.integer_range().empty())
+      e["range"] = {d.integer_range()[0].from_value(), d.integer_range()[0].to_value()};
+    out.push_back(e);
+  }
+  return out;
 }
 
 }  // namespace snake_dc::foxglove

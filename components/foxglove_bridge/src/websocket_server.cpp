@@ -164,6 +164,10 @@ class WebSocketServer::Session : public std::enable_shared_from_this<Session> {
 
   void serve_file() {
     const std::string target(request_.target());
+    if (target.rfind("/api/", 0) == 0 && request_.method() == http::verb::get && server_.options_.api) {
+      ApiReply r = server_.options_.api(target);
+      return respond(static_cast<http::status>(r.status), r.type, std::move(r.body));
+    }
     std::filesystem::path rel = target.substr(0, target.find('?'));
     if (rel == "/" || rel.empty()) rel = "/index.html";
     const std::string root = server_.options_.http_root;

@@ -1,7 +1,9 @@
 // The live page of snake_dc's Foxglove bridge: the snake in 3D from /tf and robot_description,
 // the obstacles from <ns>/obstacles, each link in its window's mode colour (as run.mp4), the
 // regions' absition with the thresholds and DC episodes (the paper's Figs. 2 and 5), sim time,
-// displacement and velocity; strategy and gait controls (parameters) and a drive pad (cmd_vel).
+// displacement and velocity; strategy and gait controls (parameters: the choices the controller's
+// parameter descriptions and gait library give), a drive pad (cmd_vel) and a goal by a double
+// click on the ground (goal_pose, shown with the path since and the Traverse goal's feedback).
 // Talks the Foxglove WebSocket protocol with Foxglove's own client and CDR reader and writer.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
@@ -15,6 +17,12 @@ const BACKGROUND = 0xf5f3ec;
 // geometry_msgs/msg/Twist as ROS 2 defines it, to write cmd_vel (no channel advertises it).
 const TWIST = "geometry_msgs/Vector3 linear\ngeometry_msgs/Vector3 angular\n" + "=".repeat(80) +
   "\nMSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n";
+const POSE_STAMPED = "std_msgs/Header header\ngeometry_msgs/Pose pose\n" + "=".repeat(80) +
+  "\nMSG: std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n" + "=".repeat(80) +
+  "\nMSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n" + "=".repeat(80) +
+  "\nMSG: geometry_msgs/Pose\ngeometry_msgs/Point position\ngeometry_msgs/Quaternion orientation\n" + "=".repeat(80) +
+  "\nMSG: geometry_msgs/Point\nfloat64 x\nfloat64 y\nfloat64 z\n" + "=".repeat(80) +
+  "\nMSG: geometry_msgs/Quaternion\nfloat64 x\nfloat64 y\nfloat64 z\nfloat64 w\n";
 const HISTORY_S = 30;
 
 const $ = (id) => document.getElementById(id);
@@ -146,6 +154,7 @@ const client = new FoxgloveClient({ ws: new WebSocket(`ws://${location.host}`, [
 const handlers = new Map(); // subscription id -> (message) => void
 let twistChannel = null;
 const twistWriter = new MessageWriter(parse(TWIST, { ros2: true }));
+const poseWriter = new MessageWriter(parse(POSE_STAMPED, { ros2: true }));
 let firstCentre = null;
 
 function status(text) { $("status").textContent = text; }
@@ -157,7 +166,7 @@ client.on("time", ({ timestamp }) => {
   $("sim-time").textContent = `${view.simTime.toFixed(2)} s`;
 });
 client.on("serverInfo", (info) => {
-  if (info.capabilities.includes("clientPublish")) twistChannel = null; // advertised once the namespace is known
+  if (info.capabilities.includes("clientPublish")) twistChannel = goalChannel = null; // advertised once the namespace is known
 });
 client.on("advertise", (channels) => {
   for (const c of channels) {
@@ -174,6 +183,7 @@ client.on("message", ({ subscriptionId, data }) => {
 });
 client.on("parameterValues", ({ parameters }) => {
   for (const p of parameters) {
+    if (p.name.endsWith(".gait_file")) loadGaits(p.value);
     if (p.name.endsWith(".threshold_upper")) thresholds.upper = p.value ?? NaN;
     if (p.name.endsWith(".threshold_lower")) thresholds.lower = p.value ?? NaN;
     if (p.name.endsWith(".threshold_scale")) thresholds.scale = p.value;
@@ -200,7 +210,13 @@ function subscribeIfWanted(c) {
   const ns = view.ns;
   if (c.topic === "/tf") decode((m) => {
     for (const t of m.transforms) {
-      const f = frameOf(t.child_frame_id), tr = t.transform.translation, r = t.transform.rotation;
+      const tr = t.transform.translation, r = t.transform.rotation;
+      if (t.header.frame_id === "odom") { // the controller's estimate, not a place in the world
+        view.odomSeen = true;
+        odomPose = { x: tr.x, y: tr.y, yaw: Math.atan2(2 * (r.w * r.z + r.x * r.y), 1 - 2 * (r.y * r.y + r.z * r.z)) };
+        continue;
+      }
+      const f = frameOf(t.child_frame_id);
       f.position.set(tr.x, tr.y, tr.z);
       f.quaternion.set(r.x, r.y, r.z, r.w);
     }
@@ -216,12 +232,30 @@ function subscribeIfWanted(c) {
     firstCentre ??= centre.clone();
     $("displacement").textContent = `${Math.hypot(p.x - firstCentre.x, p.y - firstCentre.y).toFixed(3)} m`;
     $("velocity").textContent = `${(Math.hypot(v.x, v.y) * 1000).toFixed(1)} mm/s`;
+    if (goal) addToPath(p);
+  });
+  else if (c.topic === `${ns}/traverse/_action/feedback`) decode((m) => {
+    view.goalFeedback = { distance_remaining: m.feedback.distance_remaining, progress: m.feedback.progress };
+    $("goal").textContent = `${m.feedback.distance_remaining.toFixed(2)} m to go, ${(m.feedback.progress * 100).toFixed(0)} %`;
   });
   else if (c.topic === `${ns}/controller_state`) decode(onControllerState);
 }
 
 function onNamespace() {
   const ctl = `${view.ns}/controller`;
+  // The strategy buttons from the choices the controller's parameter table declares.
+  fetch(`api/parameters${ctl}`).then((r) => (r.ok ? r.json() : [])).then((descriptors) => {
+    const strategy = descriptors.find((d) => d.name === "strategy");
+    view.strategyChoices = strategy?.choices ?? [];
+    for (const s of view.strategyChoices) {
+      const b = document.createElement("button");
+      b.id = `strategy-${s}`;
+      b.textContent = s.toUpperCase().replace("_", "+");
+      b.onclick = () => setParameter("strategy", s);
+      $("strategies").append(b);
+    }
+  });
+  client.getParameters([`${ctl}.gait_file`], "gait_file");
   client.getParameters([`${ctl}.lateral.amplitude`, `${ctl}.lateral.threshold_scale`, `${ctl}.lateral.threshold_upper`, `${ctl}.lateral.threshold_lower`], "thresholds");
   for (const c of pendingChannels.splice(0)) subscribeIfWanted(c);
 }
@@ -231,7 +265,7 @@ function onControllerState(m) {
   view.gait = m.gait;
   $("strategy").textContent = m.strategy;
   $("gait").textContent = m.gait || "(parameters)";
-  for (const s of ["nc", "pdc", "ndc", "ds"]) $(`strategy-${s}`).classList.toggle("on", s === m.strategy);
+  for (const s of view.strategyChoices ?? []) $(`strategy-${s}`)?.classList.toggle("on", s === m.strategy);
   // Each link's colour: the mode of the lateral window over it (link i spans body length i/(N-1)).
   const n = linkMaterials.length, windows = m.lateral.windows;
   view.linkModes = [];
@@ -255,12 +289,71 @@ function setParameter(name, value) {
   if (!view.ns) return;
   client.setParameters([{ name: `${view.ns}/controller.${name}`, value }], name);
 }
-for (const s of ["nc", "pdc", "ndc", "ds"]) $(`strategy-${s}`).onclick = () => setParameter("strategy", s);
 $("gait-apply").onclick = () => setParameter("gait", $("gait-select").value);
-// The gait library's names, from the file the controller reads (served beside the page).
-fetch("gaits/sea_snake.yaml").then((r) => (r.ok ? r.text() : "")).then((text) => {
-  const names = [...text.matchAll(/^ {2}([a-z_]+):\s*$/gm)].map((m) => m[1]);
-  for (const n of names) $("gait-select").append(new Option(n, n));
+// The gait library's names, from the file the controller's gait_file names (the bridge serves it).
+function loadGaits(file) {
+  fetch(`api/config/${file}`).then((r) => (r.ok ? r.text() : "")).then((text) => {
+    view.gaitChoices = [...text.matchAll(/^ {2}([a-z_]+):\s*$/gm)].map((m) => m[1]);
+    $("gait-select").replaceChildren(...view.gaitChoices.map((n) => new Option(n, n)));
+  });
+}
+
+// --- a goal by a double click on the ground ---
+let odomPose = null; // base_link in odom (the controller's /tf)
+let goal = null, goalChannel = null, pathLine = null;
+const goalMarker = new THREE.Mesh(new THREE.RingGeometry(0.05, 0.07, 32), new THREE.MeshBasicMaterial({ color: 0xe08a00 }));
+goalMarker.visible = false;
+world.add(goalMarker);
+const path = [];
+function addToPath(p) {
+  const last = path[path.length - 1];
+  if (last && Math.hypot(p.x - last.x, p.y - last.y) < 0.01) return;
+  path.push(new THREE.Vector3(p.x, p.y, 0.002));
+  if (pathLine) world.remove(pathLine);
+  pathLine = new THREE.Line(new THREE.BufferGeometry().setFromPoints(path), new THREE.LineBasicMaterial({ color: 0xe08a00 }));
+  world.add(pathLine);
+}
+// The body's place in the world (ROS axes): the links' mean, heading from the tail half to the head half.
+function bodyInWorld() {
+  const links = [...frames.entries()].filter(([n]) => /^link_\d+$/.test(n)).sort().map(([, f]) => f.position);
+  if (links.length < 2) return null;
+  const mean = (ps) => ps.reduce((a, p) => a.add(p), new THREE.Vector3()).multiplyScalar(1 / ps.length);
+  const head = mean(links.slice(0, links.length >> 1)), tail = mean(links.slice(links.length >> 1));
+  const c = mean(links);
+  return { x: c.x, y: c.y, heading: Math.atan2(head.y - tail.y, head.x - tail.x) };
+}
+// A point of the world (ROS axes) in odom: where it lies from the body, from base_link's pose in odom.
+function worldToOdom(p) {
+  const body = bodyInWorld();
+  if (!body || !odomPose) return null;
+  const dx = p.x - body.x, dy = p.y - body.y, a = odomPose.yaw - body.heading;
+  return { x: odomPose.x + Math.cos(a) * dx - Math.sin(a) * dy, y: odomPose.y + Math.sin(a) * dx + Math.cos(a) * dy };
+}
+// For the browser test: where a ground point (ROS axes) is on the screen, and the body.
+view.screenOf = (x, y) => {
+  const v = new THREE.Vector3(x, 0, -y).project(camera), r = renderer.domElement.getBoundingClientRect();
+  return { x: r.left + ((v.x + 1) / 2) * r.width, y: r.top + ((1 - v.y) / 2) * r.height };
+};
+view.bodyInWorld = bodyInWorld;
+const raycaster = new THREE.Raycaster(), ground = new THREE.Plane(new THREE.Vector3(0, 1, 0), 0);
+renderer.domElement.addEventListener("dblclick", (e) => {
+  const rect = renderer.domElement.getBoundingClientRect();
+  raycaster.setFromCamera(new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1), camera);
+  const hit = raycaster.ray.intersectPlane(ground, new THREE.Vector3());
+  if (!hit || !view.ns) return;
+  const p = { x: hit.x, y: -hit.z }; // three.js -> ROS axes
+  const target = worldToOdom(p);
+  if (!target) return status("no goal: the controller's odometry (odom -> base_link) is not here yet");
+  goalChannel ??= client.advertise({ topic: `${view.ns}/goal_pose`, encoding: "cdr", schemaName: "geometry_msgs/msg/PoseStamped" });
+  const sec = Math.floor(view.simTime), nanosec = Math.round((view.simTime - sec) * 1e9);
+  client.sendMessage(goalChannel, poseWriter.writeMessage({ header: { stamp: { sec, nanosec }, frame_id: "odom" },
+    pose: { position: { x: target.x, y: target.y, z: 0 }, orientation: { x: 0, y: 0, z: 0, w: 1 } } }));
+  goal = { world: p, odom: target };
+  view.goal = goal;
+  path.length = 0;
+  goalMarker.position.set(p.x, p.y, 0.003);
+  goalMarker.visible = true;
+  $("goal").textContent = `sent (${target.x.toFixed(2)}, ${target.y.toFixed(2)}) m in odom`;
 });
 
 let driving = null;

@@ -10,6 +10,10 @@ namespace snake_dc::runtime {
 /// The path to use for `path`, or "" when it exists nowhere (see the file comment).
 std::string find_config_file(const std::string& path);
 
+/// The shipped config file `path` names (relative, without ".."), looked up only in the config
+/// directories, never as given: what may be served to others (the live page); "" otherwise.
+std::string find_shipped_config_file(const std::string& path);
+
 /// The installed config directory next to the running executable (may not exist).
 std::string installed_config_dir();
 

@@ -3,14 +3,17 @@
 /// fork Lichtblick: "Open connection" -> Foxglove WebSocket -> ws://127.0.0.1:8765) and in the
 /// page it serves at http://127.0.0.1:8765/, as foxglove_bridge does for a ROS 2 system.
 /// Protocol: foxglove_protocol.hpp (foxglove.websocket.v1); capabilities time, clientPublish,
-/// parameters.
+/// parameters. HTTP beside it (for the page): GET / the page's files; GET
+/// /api/parameters/<node fqn> the node's parameter descriptors (JSON: types, choices, ranges);
+/// GET /api/config/<file>.yaml a shipped config file (the gait library the controller names).
 ///
 /// Topics:
 ///   subscribes  every topic a writer is discovered on whose type has a ros2msg definition (the
 ///               topics run.mcap records), each only while a client is subscribed to it, with the
 ///               writer's reliability and durability; /clock always (the time capability)
 ///   publishes   for clients, when client_publish: cmd_vel (geometry_msgs/Twist), gait
-///               (snake_msgs/GaitCommand), joy (sensor_msgs/Joy) in the node's namespace; every
+///               (snake_msgs/GaitCommand), goal_pose (geometry_msgs/PoseStamped), joy
+///               (sensor_msgs/Joy) in the node's namespace; every
 ///               client message is decoded before it is published (undecodable ones are refused
 ///               and counted); /diagnostics (clients, channels, dropped frames, refused messages)
 /// Parameters: address (127.0.0.1), port (8765; 0 any), www_dir (the page; "" installed),

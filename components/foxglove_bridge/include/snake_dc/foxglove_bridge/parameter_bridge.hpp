@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -39,9 +40,15 @@ class ParameterBridge {
   /// Sets each parameter through its node's set_parameters; the values after, and the
   /// reasons of those refused ("" when all were set).
   std::pair<nlohmann::json, std::string> set(const std::vector<ParameterSetting>& parameters);
+  /// Every parameter of `node` as its describe_parameters gives it: [{name, type (the protocol's
+  /// type names), description, read_only, choices (from "one of: ..."), range [from, to]?}];
+  /// nullopt when the node does not answer within `timeout`. Its own service clients: safe
+  /// beside get() and set() on another thread.
+  std::optional<nlohmann::json> describe(const std::string& node, std::chrono::milliseconds timeout);
 
  private:
   struct Clients;
+  struct DescribeClients;
   Clients* clients_of(const std::string& node);
 
   runtime::DdsParticipant& participant_;
@@ -49,6 +56,7 @@ class ParameterBridge {
   std::mutex mutex_;
   std::set<std::string> nodes_;
   std::map<std::string, std::unique_ptr<Clients>> clients_;  // made on first use, by the caller's thread
+  std::map<std::string, std::unique_ptr<DescribeClients>> describe_clients_;  // describe()'s, its thread's
 };
 
 }  // namespace snake_dc::foxglove

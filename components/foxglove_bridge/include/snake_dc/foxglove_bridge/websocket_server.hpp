@@ -17,6 +17,13 @@
 
 namespace snake_dc::foxglove {
 
+/// An answer to GET /api/... (HTTP status, content type, body).
+struct ApiReply {
+  int status = 404;
+  std::string type = "text/plain";
+  std::string body = "not found\n";
+};
+
 class WebSocketServer {
  public:
   using ClientId = std::uint64_t;
@@ -32,6 +39,9 @@ class WebSocketServer {
     std::string subprotocol;         ///< a client must offer it (Sec-WebSocket-Protocol)
     std::string http_root;           ///< GET /x serves http_root/x ("/" -> index.html); "" = no files
     std::size_t queue_limit = 1024;  ///< frames queued per client before the oldest droppable goes
+    /// GET /api/...: answered by this (the target with its query), on the server's thread, so it
+    /// must be quick (a local file, a loopback service call with a short timeout); unset: 404.
+    std::function<ApiReply(const std::string& target)> api;
   };
 
   /// Listens (throws std::runtime_error "cannot listen on ADDRESS:PORT: why") and serves.
