@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -83,6 +84,35 @@ TEST(FoxgloveBridge, AnIndependentClientAndARealBrowserSeeTheRunningSystemAndSte
     EXPECT_EQ(a["channels"][topic]["encoding"], "cdr");
     EXPECT_EQ(a["channels"][topic]["schemaEncoding"], "ros2msg");
     EXPECT_EQ(a["channels"][topic]["schema"], *snake_dc::interfaces::ros2_message_definition(type));
+  }
+  // The Foxglove layout we ship (config/foxglove/snake_dc.json): every topic it shows is one the
+  // demo publishes, every topic it publishes on one the controller reads through the bridge.
+  const json layout = json::parse(std::ifstream(source("config/foxglove/snake_dc.json")));
+  std::vector<std::pair<std::string, bool>> named;  // topic, published by the layout
+  const std::function<void(const json&)> walk = [&](const json& j) {
+    if (!j.is_object() && !j.is_array()) return;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string key = j.is_object() ? it.key() : "";
+      if (it->is_string() && (key == "topic" || key == "topicPath" || key == "value" ||
+                              key.size() > 5 && key.compare(key.size() - 5, 5, "Topic") == 0)) {
+        const std::string path = it->get<std::string>();
+        const bool published = key != "topicPath" && key != "value" && j.contains("layerId") == false &&
+                               (key != "topic" || j.contains("publishRate"));
+        named.emplace_back(path.substr(0, path.find('.')), published);
+      }
+      if (key == "topics")
+        for (const auto& [topic, ignored] : it->items()) named.emplace_back(topic, false);
+      walk(*it);
+    }
+  };
+  walk(layout["configById"]);
+  ASSERT_GT(named.size(), 8u);
+  for (auto [topic, published] : named) {
+    if (topic.rfind("/snake/", 0) == 0) topic = ns + topic.substr(6);
+    if (published)
+      EXPECT_TRUE(topic == ns + "/cmd_vel" || topic == ns + "/goal_pose") << "the layout publishes on " << topic;
+    else
+      EXPECT_TRUE(a["channels"].contains(topic)) << "the layout shows " << topic << ", which the demo does not publish";
   }
   ASSERT_EQ(a["messages"][ns + "/joint_states"].size(), 40u);
   ASSERT_EQ(a["messages"][ns + "/controller_state"].size(), 40u);
