@@ -216,3 +216,7 @@ if(SNAKE_DC_HAVE_HEBI)
     LIBS snake_dc::hal_hebi snake_dc::hal snake_dc::controller HEBI::hebi LABELS hebi)
   add_dependencies(test_hal_hebi snake_hal snakectl)
 endif()
+# The 3D run video (snake_launch --video-3d): frames per sim time, the body where the ground truth is.
+add_test(NAME run_video_3d COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/check_run_video_3d.py
+         $<TARGET_FILE_DIR:snake_launch> ${PROJECT_SOURCE_DIR})
+set_tests_properties(run_video_3d PROPERTIES LABELS "video;e2e" TIMEOUT 900)

@@ -15,12 +15,21 @@ endif()
 add_custom_command(OUTPUT ${www_out}/app.js
   COMMAND ${esbuild} ${CMAKE_CURRENT_SOURCE_DIR}/www/src/app.js --bundle --format=esm --minify
           --log-level=warning --outfile=${www_out}/app.js
-  DEPENDS www/src/app.js www/package-lock.json
+  DEPENDS www/src/app.js www/src/scene.js www/package-lock.json
   COMMENT "Bundling the live page (esbuild)")
-add_custom_command(OUTPUT ${www_out}/index.html
+# render.js + render.html: the same scene drawing a recording frame by frame (the 3D run.mp4,
+# tools/video/render_run_3d.mjs).
+add_custom_command(OUTPUT ${www_out}/render.js
+  COMMAND ${esbuild} ${CMAKE_CURRENT_SOURCE_DIR}/www/src/render.js --bundle --format=esm --minify
+          --log-level=warning --outfile=${www_out}/render.js
+  DEPENDS www/src/render.js www/src/scene.js www/package-lock.json
+  COMMENT "Bundling the 3D run video's page (esbuild)")
+add_custom_command(OUTPUT ${www_out}/index.html ${www_out}/render.html
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/www/index.html ${www_out}/index.html
-  DEPENDS www/index.html)
-add_custom_target(foxglove_page ALL DEPENDS ${www_out}/app.js ${www_out}/index.html)
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/www/render.html ${www_out}/render.html
+  DEPENDS www/index.html www/render.html)
+add_custom_target(foxglove_page ALL DEPENDS ${www_out}/app.js ${www_out}/render.js ${www_out}/index.html
+                                            ${www_out}/render.html)
 install(DIRECTORY ${www_out}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/snake_dc/www)
 
 snake_dc_add_library(foxglove_bridge

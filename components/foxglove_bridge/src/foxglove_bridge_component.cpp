@@ -18,14 +18,16 @@ FoxgloveBridgeComponent::~FoxgloveBridgeComponent() { stop(); }
 
 std::uint16_t FoxgloveBridgeComponent::port() const { return bridge_ ? bridge_->port() : 0; }
 
+std::string page_dir(const std::string& www_dir) {
+  if (!www_dir.empty()) return www_dir;
+  const std::string installed = find_config_file("www/index.html");
+  return installed.empty() ? std::string(SNAKE_DC_FOXGLOVE_WWW_DIR)
+                           : std::filesystem::path(installed).parent_path().string();
+}
+
 CallbackReturn FoxgloveBridgeComponent::on_configure(const Parameters& p) {
   const FoxgloveBridgeSettings settings = foxglove_bridge_parameter_table().read(p);
-  std::string www = settings.www_dir;
-  if (www.empty()) {
-    const std::string installed = find_config_file("www/index.html");
-    www = installed.empty() ? std::string(SNAKE_DC_FOXGLOVE_WWW_DIR)
-                            : std::filesystem::path(installed).parent_path().string();
-  }
+  const std::string www = page_dir(settings.www_dir);
   if (!std::filesystem::exists(std::filesystem::path(www) / "index.html")) {
     set_error("www_dir: no index.html in '" + www + "'");
     return CallbackReturn::kFailure;

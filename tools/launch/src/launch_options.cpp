@@ -19,6 +19,11 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
       ->allow_extra_args(false);
   app.add_flag("--no-bag", o.no_bag, "Do not write run.mcap");
   app.add_flag("--no-video", o.no_video, "Do not render run.mp4");
+  app.add_flag("--video-3d", o.video_3d,
+               "Render run.mp4 from run.mcap with the live page's 3D scene in headless Chromium instead of the top "
+               "view (slower: docs/performance.md)")
+      ->excludes("--no-video")
+      ->excludes("--no-bag");
   app.add_option("--viewer", o.viewer_port,
                  "Also run the Foxglove bridge on this port (8765 is foxglove_bridge's): Foxglove at "
                  "ws://127.0.0.1:PORT, the live page at http://127.0.0.1:PORT/")

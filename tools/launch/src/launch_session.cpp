@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <thread>
@@ -50,6 +51,23 @@ std::unique_ptr<LifecycleNode> in_process_node(const NodeSpec& n, LifecycleNode:
 Clock::time_point after_respawn_delay(const RunningNode& n) {
   return Clock::now() +
          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(n.spec.respawn_delay));
+}
+
+/// run.mp4 drawn from run.mcap by the live page's 3D scene (tools/video/render_run_3d.mjs, in
+/// headless Chromium); "" or why not. Prints the renderer's frame count and time.
+std::string render_video_3d(const fs::path& run_dir) {
+  const std::string script = find_tool_script("video/render_run_3d.mjs");
+  if (script.empty()) return "video/render_run_3d.mjs not found";
+  const std::string page = (fs::path(foxglove::page_dir()) / "render.html").string();
+  const fs::path log = run_dir / "logs" / "run_video_3d.log";
+  const pid_t pid = spawn_process({"/usr/bin/env", "node", script, run_dir.string(), page}, log.string());
+  if (pid < 0 || wait_process(pid) != 0) return "render_run_3d.mjs failed (see " + log.string() + ")";
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.rfind("frames ", 0) == 0) last = line;
+  std::printf("snake_launch: run.mp4 (3D): %s\n", last.c_str());
+  return {};
 }
 
 }  // namespace
@@ -311,7 +329,10 @@ int LaunchSession::write_artifacts(int code, bool interrupted, double wall_s) {
                 summary.displacement_m(), summary.sim_time_s, summary.mean_velocity_m_s(), summary.real_time_factor());
   else
     std::printf("snake_launch: %.1f s; no simulator, so no ground truth (displacement) and no run.mp4\n", wall_s);
-  if (!options_.no_video && simulated_) {
+  if (!options_.no_video && simulated_ && options_.video_3d) {
+    const std::string error = render_video_3d(run_dir_);
+    if (!error.empty()) std::cerr << "snake_launch: " << error << "; no run.mp4" << std::endl;
+  } else if (!options_.no_video && simulated_) {
     try {
       const auto started = Clock::now();
       const int frames = video::render_run_video(run_dir_.string());

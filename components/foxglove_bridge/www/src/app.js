@@ -6,14 +6,12 @@
 // click on the ground (goal_pose, shown with the path since and the Traverse goal's feedback).
 // Talks the Foxglove WebSocket protocol with Foxglove's own client and CDR reader and writer.
 import * as THREE from "three";
+import { SnakeScene } from "./scene.js";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { FoxgloveClient } from "@foxglove/ws-protocol";
 import { parse } from "@foxglove/rosmsg";
 import { MessageReader, MessageWriter } from "@foxglove/rosmsg2-serialization";
 
-// The mode colours of run.mp4 (tools/video/include/snake_dc/video/run_video.hpp).
-const MODE_COLOURS = [0x3c5aaa, 0x28a03c, 0xd23228]; // NC, PDC, NDC
-const BACKGROUND = 0xf5f3ec;
 // geometry_msgs/msg/Twist as ROS 2 defines it, to write cmd_vel (no channel advertises it).
 const TWIST = "geometry_msgs/Vector3 linear\ngeometry_msgs/Vector3 angular\n" + "=".repeat(80) +
   "\nMSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n";
@@ -29,90 +27,13 @@ const $ = (id) => document.getElementById(id);
 // What the page shows, for people and for the browser test.
 const view = (window.snakeView = { connected: false, simTime: 0, strategy: "", gait: "", ns: "", links: 0, obstacles: 0, messages: 0 });
 
-// --- scene ---
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-renderer.setPixelRatio(1);
-$("scene").appendChild(renderer.domElement);
-const scene = new THREE.Scene();
-scene.background = new THREE.Color(BACKGROUND);
-const camera = new THREE.PerspectiveCamera(45, 1, 0.01, 100);
-camera.position.set(0.6, 1.4, 1.2);
+// --- scene (scene.js: the same one the 3D run video draws) ---
+const snake = new SnakeScene($("scene").clientWidth, $("scene").clientHeight);
+$("scene").appendChild(snake.canvas);
+const { renderer, camera, world, frames } = snake;
 const controls = new OrbitControls(camera, renderer.domElement);
-scene.add(new THREE.HemisphereLight(0xffffff, 0x888888, 2.0));
-const sun = new THREE.DirectionalLight(0xffffff, 1.5);
-sun.position.set(2, 5, 3);
-scene.add(sun);
-const world = new THREE.Group(); // ROS: z up; three.js: y up
-world.rotation.x = -Math.PI / 2;
-scene.add(world);
-const grid = new THREE.GridHelper(20, 80, 0xcccccc, 0xdddddd);
-grid.rotation.x = Math.PI / 2;
-world.add(grid);
-const frames = new Map(); // link name -> Object3D placed from /tf
-const linkMaterials = []; // by link index, head first
 let centre = null;
-
-function resize() {
-  const el = $("scene");
-  renderer.setSize(el.clientWidth, el.clientHeight);
-  camera.aspect = el.clientWidth / el.clientHeight;
-  camera.updateProjectionMatrix();
-}
-window.addEventListener("resize", resize);
-resize();
-
-function frameOf(name) {
-  let f = frames.get(name);
-  if (!f) {
-    f = new THREE.Group();
-    world.add(f);
-    frames.set(name, f);
-  }
-  return f;
-}
-
-// The links' cylinders from the URDF, each in its link's frame (URDF rpy: fixed-axis, Rz Ry Rx).
-function buildRobot(urdf) {
-  const doc = new DOMParser().parseFromString(urdf, "application/xml");
-  const links = [...doc.querySelectorAll("robot > link")];
-  links.forEach((link, i) => {
-    const cylinder = link.querySelector("visual geometry cylinder");
-    if (!cylinder) return;
-    const r = Number(cylinder.getAttribute("radius")), l = Number(cylinder.getAttribute("length"));
-    const geometry = new THREE.CylinderGeometry(r, r, l, 20).rotateX(Math.PI / 2); // axis y -> z, as URDF's
-    const material = new THREE.MeshBasicMaterial({ color: MODE_COLOURS[0] });
-    linkMaterials[i] = material;
-    const mesh = new THREE.Mesh(geometry, material);
-    const origin = link.querySelector("visual origin");
-    const xyz = (origin?.getAttribute("xyz") ?? "0 0 0").split(/\s+/).map(Number);
-    const rpy = (origin?.getAttribute("rpy") ?? "0 0 0").split(/\s+/).map(Number);
-    mesh.position.set(...xyz);
-    mesh.rotation.set(rpy[0], rpy[1], rpy[2], "ZYX");
-    frameOf(link.getAttribute("name")).add(mesh);
-  });
-  view.links = linkMaterials.filter(Boolean).length;
-}
-
-// Pegs (CYLINDER) and rocks (CUBE) as two instanced meshes.
-function buildObstacles(markers) {
-  const byType = { 3: [], 1: [] };
-  for (const m of markers) byType[m.type]?.push(m);
-  const material = new THREE.MeshLambertMaterial({ color: 0x78787f });
-  const shapes = { 3: new THREE.CylinderGeometry(0.5, 0.5, 1, 24).rotateX(Math.PI / 2), 1: new THREE.BoxGeometry(1, 1, 1) };
-  const m4 = new THREE.Matrix4(), q = new THREE.Quaternion(), p = new THREE.Vector3(), s = new THREE.Vector3();
-  for (const [type, list] of Object.entries(byType)) {
-    if (!list.length) continue;
-    const mesh = new THREE.InstancedMesh(shapes[type], material, list.length);
-    list.forEach((m, i) => {
-      p.set(m.pose.position.x, m.pose.position.y, m.pose.position.z);
-      q.set(m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w);
-      s.set(m.scale.x, m.scale.y, m.scale.z);
-      mesh.setMatrixAt(i, m4.compose(p, q, s));
-    });
-    world.add(mesh);
-  }
-  view.obstacles = markers.length;
-}
+window.addEventListener("resize", () => snake.resize($("scene").clientWidth, $("scene").clientHeight));
 
 // --- absition plot ---
 const history = []; // {t, regions: [{absition, mode}]}
@@ -216,16 +137,14 @@ function subscribeIfWanted(c) {
         odomPose = { x: tr.x, y: tr.y, yaw: Math.atan2(2 * (r.w * r.z + r.x * r.y), 1 - 2 * (r.y * r.y + r.z * r.z)) };
         continue;
       }
-      const f = frameOf(t.child_frame_id);
-      f.position.set(tr.x, tr.y, tr.z);
-      f.quaternion.set(r.x, r.y, r.z, r.w);
+      snake.place(t.child_frame_id, tr, r);
     }
   });
   else if (c.topic === `${ns}/robot_description`) decode((m) => {
     view.robotDescription = m.data.length;
-    if (!view.links) buildRobot(m.data);
+    if (!view.links) view.links = (snake.buildRobot(m.data), snake.links);
   });
-  else if (c.topic === `${ns}/obstacles`) decode((m) => { if (!view.obstacles) buildObstacles(m.markers); });
+  else if (c.topic === `${ns}/obstacles`) decode((m) => { if (!view.obstacles) view.obstacles = (snake.buildObstacles(m.markers), snake.obstacles); });
   else if (c.topic === `${ns}/ground_truth`) decode((m) => {
     const p = m.geometric_center, v = m.center_velocity;
     centre = new THREE.Vector3(p.x, p.y, p.z);
@@ -266,16 +185,7 @@ function onControllerState(m) {
   $("strategy").textContent = m.strategy;
   $("gait").textContent = m.gait || "(parameters)";
   for (const s of view.strategyChoices ?? []) $(`strategy-${s}`)?.classList.toggle("on", s === m.strategy);
-  // Each link's colour: the mode of the lateral window over it (link i spans body length i/(N-1)).
-  const n = linkMaterials.length, windows = m.lateral.windows;
-  view.linkModes = [];
-  for (let i = 0; i < n; i++) {
-    const s = Math.max(0, (i - 0.5) / (n - 1));
-    const w = windows.find((w) => s >= w.s_left && s < w.s_right);
-    const mode = w ? w.mode : 0;
-    view.linkModes.push(mode);
-    linkMaterials[i]?.color.setHex(MODE_COLOURS[mode] ?? MODE_COLOURS[0]);
-  }
+  view.linkModes = snake.colourByWindows(m.lateral.windows); // each link in its window's mode colour
   const stamp = m.header.stamp; // Foxglove's reader names builtin_interfaces/Time's fields sec, nsec
   const t = stamp.sec + (stamp.nsec ?? stamp.nanosec) * 1e-9;
   if (!history.length || t > history[history.length - 1].t + 0.04) {
@@ -331,8 +241,8 @@ function worldToOdom(p) {
 }
 // For the browser test: where a ground point (ROS axes) is on the screen, and the body.
 view.screenOf = (x, y) => {
-  const v = new THREE.Vector3(x, 0, -y).project(camera), r = renderer.domElement.getBoundingClientRect();
-  return { x: r.left + ((v.x + 1) / 2) * r.width, y: r.top + ((1 - v.y) / 2) * r.height };
+  const p = snake.project({ x, y }), r = renderer.domElement.getBoundingClientRect();
+  return { x: r.left + p.x, y: r.top + p.y };
 };
 view.bodyInWorld = bodyInWorld;
 const raycaster = new THREE.Raycaster(), ground = new THREE.Plane(new THREE.Vector3(0, 1, 0), 0);
@@ -374,15 +284,10 @@ for (const [id, [v, w]] of Object.entries(pad)) {
 $("drive-stop").onclick = () => drive(0, 0);
 
 // --- render loop ---
-const follow = new THREE.Vector3();
 function animate() {
-  if (centre) {
-    follow.set(centre.x, centre.z, -centre.y); // ROS -> three.js axes
-    camera.position.add(follow.clone().sub(controls.target));
-    controls.target.copy(follow);
-  }
+  if (centre) snake.follow(centre, controls.target);
   controls.update();
-  renderer.render(scene, camera);
+  snake.render();
   view.frames = (view.frames ?? 0) + 1;
   drawAbsition();
   requestAnimationFrame(animate);

@@ -37,6 +37,10 @@
 
 namespace snake_dc::foxglove {
 
+/// The page's folder: `www_dir` when given, else the installed one (share/snake_dc/www), else the
+/// build tree's. Also where the 3D run video's render.html is.
+std::string page_dir(const std::string& www_dir = "");
+
 class FoxgloveBridgeComponent : public runtime::LifecycleNode {
  public:
   explicit FoxgloveBridgeComponent(Options options);
