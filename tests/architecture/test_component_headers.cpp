@@ -94,9 +94,10 @@ TEST(ComponentHeaders, FollowTheTemplateAndNameEveryDeclaredParameter) {
       const auto eq = line.find(" = ");
       const std::string value = eq == std::string::npos ? "" : line.substr(eq + 3, line.find("  ", eq + 3) - eq - 3);
       const std::string stated = stated_default(comment, parameter);
-      if (!stated.empty())
+      if (!stated.empty()) {
         EXPECT_TRUE(same_default(stated, value))
             << header << " says parameter '" << parameter << "' defaults to " << stated << ", the table to " << value;
+      }
     }
     EXPECT_GT(declared, 5) << exe;
   }

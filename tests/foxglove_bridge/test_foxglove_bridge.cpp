@@ -94,7 +94,7 @@ TEST(FoxgloveBridge, AnIndependentClientAndARealBrowserSeeTheRunningSystemAndSte
     for (auto it = j.begin(); it != j.end(); ++it) {
       const std::string key = j.is_object() ? it.key() : "";
       if (it->is_string() && (key == "topic" || key == "topicPath" || key == "value" ||
-                              key.size() > 5 && key.compare(key.size() - 5, 5, "Topic") == 0)) {
+                              (key.size() > 5 && key.compare(key.size() - 5, 5, "Topic") == 0))) {
         const std::string path = it->get<std::string>();
         const bool published = key != "topicPath" && key != "value" && j.contains("layerId") == false &&
                                (key != "topic" || j.contains("publishRate"));

@@ -111,18 +111,26 @@ try {
   const tfAt = cursor(tf), stateAt = cursor(states), truthAt = cursor(truth);
   const start = truth.length ? truth[0].centre : null;
   const frames = Math.floor(duration * fps + 1e-6) + 1;
-  for (let k = 0; k < frames; k++) {
-    const t = k / fps;
-    const pose = tfAt(t), state = stateAt(t), here = truthAt(t);
-    const lines = [`t = ${t.toFixed(1)} s`, `strategy ${state?.strategy ?? "-"}`];
-    if (here && start) lines.push(`distance ${Math.hypot(here.centre.x - start.x, here.centre.y - start.y).toFixed(2)} m`);
-    const r = await page.evaluate((f) => window.snakeRender.frame(f), {
-      transforms: (pose?.transforms ?? []).map((x) => ({ child: x.child_frame_id, translation: x.transform.translation, rotation: x.transform.rotation })),
-      windows: state?.windows, centre: here?.centre, lines,
-    });
-    cameras.push({ t, camera: r.camera });
-    if (!ffmpeg.stdin.write(Buffer.from(r.jpeg.slice(r.jpeg.indexOf(",") + 1), "base64")))
-      await new Promise((resolve) => ffmpeg.stdin.once("drain", resolve));
+  const batch = 10; // frames per round trip to the page
+  for (let first = 0; first < frames; first += batch) {
+    const inputs = [];
+    for (let k = first; k < Math.min(frames, first + batch); k++) {
+      const t = k / fps;
+      const pose = tfAt(t), state = stateAt(t), here = truthAt(t);
+      const lines = [`t = ${t.toFixed(1)} s`, `strategy ${state?.strategy ?? "-"}`];
+      if (here && start) lines.push(`distance ${Math.hypot(here.centre.x - start.x, here.centre.y - start.y).toFixed(2)} m`);
+      inputs.push({
+        t,
+        transforms: (pose?.transforms ?? []).map((x) => ({ child: x.child_frame_id, translation: x.transform.translation, rotation: x.transform.rotation })),
+        windows: state?.windows, centre: here?.centre, lines,
+      });
+    }
+    const drawn = await page.evaluate((fs) => fs.map((f) => window.snakeRender.frame(f)), inputs);
+    for (let j = 0; j < drawn.length; j++) {
+      cameras.push({ t: inputs[j].t, camera: drawn[j].camera });
+      if (!ffmpeg.stdin.write(Buffer.from(drawn[j].jpeg.slice(drawn[j].jpeg.indexOf(",") + 1), "base64")))
+        await new Promise((resolve) => ffmpeg.stdin.once("drain", resolve));
+    }
   }
 } finally {
   ffmpeg.stdin.end();
