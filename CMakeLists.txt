@@ -10,6 +10,7 @@ option(BUILD_TESTING "Build the tests" ON)
 option(SNAKE_DC_BUILD_SIM "Build the DART simulator component" ON)
 option(SNAKE_DC_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 option(SNAKE_DC_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" OFF)
+option(SNAKE_DC_BUILD_PYTHON "Build the Python module (import snake_dc; pybind11-dev)" ON)
 option(SNAKE_DC_BUILD_FUZZERS "Build the libFuzzer targets with ASan + UBSan (clang; a separate build)" OFF)
 # The HAL's HEBI bus (real SEA Snake modules) needs HEBI's C API, which is not a Debian package:
 # AUTO builds it when the API is found (HEBI_ROOT or CMAKE_PREFIX_PATH), ON requires it, OFF leaves it out.
@@ -84,6 +85,9 @@ if(SNAKE_DC_BUILD_SIM)
   add_subdirectory(sim)
 endif()
 add_subdirectory(tools)
+if(SNAKE_DC_BUILD_PYTHON AND SNAKE_DC_BUILD_SIM)
+  add_subdirectory(python)
+endif()
 # What ./run says after a build: whether this build has the HEBI bus.
 if(SNAKE_DC_HAVE_HEBI)
   file(WRITE ${PROJECT_BINARY_DIR}/hebi_bus.txt "built\n")

@@ -220,3 +220,9 @@ endif()
 add_test(NAME run_video_3d COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/check_run_video_3d.py
          $<TARGET_FILE_DIR:snake_launch> ${PROJECT_SOURCE_DIR})
 set_tests_properties(run_video_3d PROPERTIES LABELS "video;e2e" TIMEOUT 900)
+# The Python module (import snake_dc): pytest from Debian, on the package as built.
+if(TARGET _snake_dc)
+  add_test(NAME python_module COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES LABELS "python;experiment" TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SNAKE_DC_BIN=$<TARGET_FILE_DIR:snake_experiment>")
+endif()

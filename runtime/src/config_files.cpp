@@ -7,7 +7,17 @@ namespace snake_dc::runtime {
 
 namespace fs = std::filesystem;
 
+namespace {
+std::string& embedded_executable_dir() {  // set_executable_dir()'s: one per process
+  static std::string dir;
+  return dir;
+}
+}  // namespace
+
+void set_executable_dir(const std::string& dir) { embedded_executable_dir() = dir; }
+
 std::string executable_dir() {
+  if (!embedded_executable_dir().empty()) return embedded_executable_dir();
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) return {};

@@ -66,8 +66,12 @@ void SimulatorComponent::report_diagnostics(DiagnosticReport& report) const {
 
 CallbackReturn SimulatorComponent::on_configure(const Parameters& p) {
   try {
-    setup_ = simulator_setup_from(p);
-    simulator_ = std::make_unique<SnakeSimulator>(setup_.world, setup_.params);
+    SimulatorSetup setup = simulator_setup_from(p);
+    auto simulator = std::make_unique<SnakeSimulator>(setup.world, setup.params);
+    // Under sim_mutex_: /diagnostics reads simulator_ on its own thread (found by ThreadSanitizer).
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    setup_ = std::move(setup);
+    simulator_ = std::move(simulator);
     module_count_ = static_cast<std::size_t>(simulator_->module_count());
     rejected_on_arrival_ = 0;
   } catch (const std::exception& e) {
@@ -326,6 +330,7 @@ void SimulatorComponent::release() {
   if (thread_.joinable()) thread_.join();
   if (reset_worker_.joinable()) reset_worker_.join();
   endpoints_.reset();
+  std::lock_guard<std::mutex> lock(sim_mutex_);  // /diagnostics may be reading it
   simulator_.reset();
 }
 

@@ -40,13 +40,10 @@ using NodeOverrides = std::map<std::string, std::vector<std::string>>;
 runtime::Parameters trial_parameters(const ExperimentConfig& config, const TrialSpec& trial,
                                      const std::string& executable, const runtime::ParameterDeclarations& declarations,
                                      const NodeOverrides& last) {
-  const launch::NodeSpec& node = *config.launch.node_running(executable);
-  std::vector<std::string> overrides = node.overrides;
-  for (const NodeOverrides& extra : {trial_overrides(config, trial), last})
-    if (auto it = extra.find(node.name); it != extra.end())
-      overrides.insert(overrides.end(), it->second.begin(), it->second.end());
-  return runtime::Parameters::load(declarations, node.params, runtime::node_fqn(config.launch.ns, node.name),
-                                   overrides);
+  NodeParameters node = trial_node_parameters(config, trial, executable);
+  if (auto it = last.find(config.launch.node_running(executable)->name); it != last.end())
+    node.overrides.insert(node.overrides.end(), it->second.begin(), it->second.end());
+  return runtime::Parameters::load(declarations, node.files, node.fqn, node.overrides);
 }
 
 /// Called once a trial ends, with its controller and statistics.

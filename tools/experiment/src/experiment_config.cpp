@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "snake_dc/runtime/config_files.hpp"
+#include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/yaml/yaml_reader.hpp"
 
 namespace snake_dc::experiment {
@@ -197,6 +198,17 @@ std::map<std::string, std::vector<std::string>> trial_overrides(const Experiment
   sim.push_back("mode:=lockstep");
   out[config.launch.node_running("snake_controller")->name].push_back(
       "strategy:=" + std::string(controller::to_string(trial.strategy)));
+  return out;
+}
+
+NodeParameters trial_node_parameters(const ExperimentConfig& config, const TrialSpec& trial,
+                                     const std::string& executable) {
+  const launch::NodeSpec* node = config.launch.node_running(executable);
+  if (!node) throw ExperimentConfigError(config.launch_file + ": no node runs " + executable);
+  NodeParameters out{runtime::node_fqn(config.launch.ns, node->name), node->params, node->overrides};
+  const auto extra = trial_overrides(config, trial);
+  if (auto it = extra.find(node->name); it != extra.end())
+    out.overrides.insert(out.overrides.end(), it->second.begin(), it->second.end());
   return out;
 }
 

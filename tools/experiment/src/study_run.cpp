@@ -30,42 +30,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The open-ground calibration before the trials (one per resting mode in the plan); the trials
-/// of each strategy then load its offsets.
-void calibrate(ExperimentConfig& config, const fs::path& dir) {
-  // The paper's protocol: calibrate on open ground first; every trial then loads the offsets.
-  // One calibration per resting mode in the plan (NC for nc and ds, PDC for pdc and ds_pdc, NDC
-  // for ndc): the offset is what that mode shows on open ground.
-  std::map<controller::ComplianceMode, std::vector<controller::Strategy>> by_rest;
-  for (const auto s : config.strategies) by_rest[controller::initial_mode(s)].push_back(s);
-  std::ofstream drift(dir / "open_ground.csv");
-  drift << "resting_mode,plane,region,peak_abs_absition\n";
-  for (const auto& [rest, resting] : by_rest) {
-    const std::string mode_name = controller::to_string(rest).data();
-    std::string lower = mode_name;
-    for (auto& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    const std::string offsets_file = fs::absolute(dir / ("friction_offsets_" + lower + ".yaml")).string();
-    try {
-      const CalibrationRun cal = run_open_ground_calibration(config, offsets_file, resting.front());
-      for (const auto s : resting) use_calibration_file(config, s, offsets_file);
-      for (int p = 0; p < 2; ++p) {
-        const char* plane = p == 0 ? "lateral" : "dorsal";
-        drift << mode_name << "," << plane << ",window," << cal.run.absition_peak[p] << "\n";
-        for (std::size_t r = 0; r < cal.region_drift[p].size(); ++r)
-          drift << mode_name << "," << plane << "," << r << "," << cal.region_drift[p][r] << "\n";
-      }
-      std::printf(
-          "snake_experiment: open-ground calibration (%s) on %s: lateral offset %.4f rad; drift over %.0f s: peak "
-          "|absition| %.3f rad·s (lateral), %.3f (dorsal); %.2f cm/s -> %s\n",
-          mode_name.c_str(), config.calibration.world.c_str(), cal.run.lateral_offset, config.calibration.drift,
-          cal.run.absition_peak[0], cal.run.absition_peak[1], 100.0 * cal.run.metrics.mean_velocity,
-          offsets_file.c_str());
-    } catch (const std::exception& e) {
-      throw StudyError(e.what());
-    }
-  }
-}
-
 /// trials.csv, summary.json, the table, fig6.png. Returns how many trials failed.
 int report(const fs::path& dir, const ExperimentConfig& config, const std::vector<TrialResult>& results, bool plots) {
   write_report(dir.string(), config, results);
@@ -203,6 +167,41 @@ std::vector<TrialResult> in_plan_order(const ExperimentConfig& config, const std
 
 }  // namespace
 
+void calibrate_study(ExperimentConfig& config, const fs::path& dir) {
+  // The paper's protocol: calibrate on open ground first; every trial then loads the offsets.
+  // One calibration per resting mode in the plan (NC for nc and ds, PDC for pdc and ds_pdc, NDC
+  // for ndc): the offset is what that mode shows on open ground.
+  std::map<controller::ComplianceMode, std::vector<controller::Strategy>> by_rest;
+  for (const auto s : config.strategies) by_rest[controller::initial_mode(s)].push_back(s);
+  std::ofstream drift(dir / "open_ground.csv");
+  drift << "resting_mode,plane,region,peak_abs_absition\n";
+  for (const auto& [rest, resting] : by_rest) {
+    const std::string mode_name = controller::to_string(rest).data();
+    std::string lower = mode_name;
+    for (auto& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    const std::string offsets_file = fs::absolute(dir / ("friction_offsets_" + lower + ".yaml")).string();
+    try {
+      const CalibrationRun cal = run_open_ground_calibration(config, offsets_file, resting.front());
+      for (const auto s : resting) use_calibration_file(config, s, offsets_file);
+      for (int p = 0; p < 2; ++p) {
+        const char* plane = p == 0 ? "lateral" : "dorsal";
+        drift << mode_name << "," << plane << ",window," << cal.run.absition_peak[p] << "\n";
+        for (std::size_t r = 0; r < cal.region_drift[p].size(); ++r)
+          drift << mode_name << "," << plane << "," << r << "," << cal.region_drift[p][r] << "\n";
+      }
+      std::printf(
+          "snake_experiment: open-ground calibration (%s) on %s: lateral offset %.4f rad; drift over %.0f s: peak "
+          "|absition| %.3f rad·s (lateral), %.3f (dorsal); %.2f cm/s -> %s\n",
+          mode_name.c_str(), config.calibration.world.c_str(), cal.run.lateral_offset, config.calibration.drift,
+          cal.run.absition_peak[0], cal.run.absition_peak[1], 100.0 * cal.run.metrics.mean_velocity,
+          offsets_file.c_str());
+    } catch (const std::exception& e) {
+      throw StudyError(e.what());
+    }
+  }
+}
+
+
 int run_study(const StudyRunOptions& options) {
   StudyOptions o = options.study;
   int jobs = options.jobs, only = options.only;
@@ -248,7 +247,7 @@ int run_study(const StudyRunOptions& options) {
   std::fflush(stdout);
 
   if (config.calibration.enabled) {
-    calibrate(config, dir);
+    calibrate_study(config, dir);
     if (calibrate_only) return 0;
   }
 

@@ -17,7 +17,12 @@ std::string find_shipped_config_file(const std::string& path);
 /// The installed config directory next to the running executable (may not exist).
 std::string installed_config_dir();
 
-/// The directory of the running executable ("" if /proc/self/exe cannot be read).
+/// The directory of the running executable ("" if /proc/self/exe cannot be read), or the one
+/// set_executable_dir() gave.
 std::string executable_dir();
+/// For code embedded in another program (the Python module inside python3): the directory that
+/// holds snake_dc's executables (<prefix>/bin), so config files and sibling programs are found
+/// as from one of them.
+void set_executable_dir(const std::string& dir);
 
 }  // namespace snake_dc::runtime

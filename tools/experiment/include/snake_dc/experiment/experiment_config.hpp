@@ -116,6 +116,17 @@ std::vector<TrialSpec> trial_plan(const ExperimentConfig& config);
 /// ground_truth_period; controller: strategy). Both the in-process and the DDS paths use these.
 std::map<std::string, std::vector<std::string>> trial_overrides(const ExperimentConfig& config, const TrialSpec& trial);
 
+/// What node `executable` of the experiment's launch reads in `trial`: its parameter files and
+/// its overrides (the launch file's, the experiment's, the trial's), under its full name.
+struct NodeParameters {
+  std::string fqn;                     ///< "/snake/controller"
+  std::vector<std::string> files;      ///< parameter files, as the launch file names them
+  std::vector<std::string> overrides;  ///< "key:=value", later ones win
+};
+/// Throws ExperimentConfigError when no node of the launch runs `executable`.
+NodeParameters trial_node_parameters(const ExperimentConfig& config, const TrialSpec& trial,
+                                     const std::string& executable);
+
 /// A double as an override value: every bit kept, always read back as a double ("5.0", not "5").
 std::string override_number(double value);
 

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,12 @@ void add_study_run_options(CLI::App& app, StudyRunOptions& o);
 
 /// Runs the study. 0, or 1 when a trial failed; throws StudyError when it cannot run as asked.
 int run_study(const StudyRunOptions& options);
+
+/// The experiment's open-ground calibration before its trials (one per resting mode in the plan:
+/// NC for nc and ds, PDC for pdc and ds_pdc, NDC for ndc), written into `dir`
+/// (friction_offsets_<mode>.yaml, open_ground.csv); the trials of each strategy then load its
+/// offsets (`config` is changed so). Throws StudyError when a calibration fails.
+void calibrate_study(ExperimentConfig& config, const std::filesystem::path& dir);
 
 /// snake_experiment merge's command line.
 struct MergeOptions {
