@@ -20,3 +20,8 @@ if(SNAKE_DC_HAVE_HEBI)
   target_link_libraries(hebi_loop_latency PRIVATE snake_dc::hal snake_dc::hal_hebi snake_dc::controller)
   add_dependencies(hebi_loop_latency snake_controller)
 endif()
+if(SNAKE_DC_BUILD_SIM)
+  # The C++ side of python_binding.py (the same calls the Python module makes).
+  add_executable(loop_pieces loop_pieces.cpp)
+  target_link_libraries(loop_pieces PRIVATE snake_dc::controller snake_dc::sim snake_dc::hal snake_dc::runtime)
+endif()

@@ -226,3 +226,10 @@ if(TARGET _snake_dc)
   set_tests_properties(python_module PROPERTIES LABELS "python;experiment" TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SNAKE_DC_BIN=$<TARGET_FILE_DIR:snake_experiment>")
 endif()
+# `source install/setup.bash` is all a new shell needs for `import snake_dc` (skipped without a
+# colcon install beside the build).
+if(TARGET _snake_dc)
+  add_test(NAME python_from_setup_bash COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/import_after_setup_bash.sh
+                                               ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_from_setup_bash PROPERTIES LABELS python SKIP_RETURN_CODE 77)
+endif()

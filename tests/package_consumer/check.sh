@@ -10,3 +10,9 @@ cmake --build "$work" -j2 > /dev/null
 out=$("$work/consumer")
 echo "$out"
 [ "$out" = "sensor_msgs::msg::dds_::JointState_ rt/snake/joint_states 16" ]
+# The Python module from the installed tree alone, in a clean environment (no build tree on any path).
+site=$(ls -d "$prefix"/lib/python3*/site-packages)
+py=$(cd "$work" && env -i PATH=/usr/bin:/bin PYTHONPATH="$site" /usr/bin/python3 -c \
+  'import snake_dc; c = snake_dc.Controller(parameters={"friction_calibration": "none"}); print(c.module_count, snake_dc.__file__.startswith("'"$prefix"'"))')
+echo "python: $py"
+[ "$py" = "16 True" ]
