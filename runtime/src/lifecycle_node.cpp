@@ -135,7 +135,10 @@ void LifecycleNode::stop() {
     stopped_ = true;
     stopping_ = true;
   }
-  diagnostics_.reset();  // first: it calls the derived component, which is being destroyed
+  // First: it calls the derived component, which is being destroyed. Its loop is stopped (joined)
+  // before the pointer goes: a tick running meanwhile reads diagnostics_ (ThreadSanitizer found it).
+  if (diagnostics_) diagnostics_->loop.reset();
+  diagnostics_.reset();
   jobs_cv_.notify_all();
   if (worker_.joinable()) worker_.join();
   shutdown();  // transition events still go out

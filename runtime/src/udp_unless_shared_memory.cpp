@@ -1,5 +1,7 @@
 #include "snake_dc/runtime/udp_unless_shared_memory.hpp"
 
+#include "snake_dc/runtime/thread_handover.hpp"
+
 #include <fastdds/rtps/network/SenderResource.h>
 #include <fastdds/rtps/transport/TransportReceiverInterface.h>
 #include <fastdds/rtps/common/LocatorSelector.hpp>
@@ -20,7 +22,9 @@ transport::TransportInterface* UdpUnlessSharedMemoryDescriptor::create_transport
 }
 
 UdpUnlessSharedMemoryTransport::UdpUnlessSharedMemoryTransport(const UdpUnlessSharedMemoryDescriptor& descriptor)
-    : transport::ChainingTransport(descriptor), datagrams_received_(descriptor.datagrams_received) {}
+    : transport::ChainingTransport(descriptor), datagrams_received_(descriptor.datagrams_received) {
+  runtime::handed_over(this);  // Fast DDS's threads (already running) select and receive through it
+}
 
 namespace {
 // Discovery's own endpoints (SPDP, SEDP, liveliness): entity kinds 0xC0-0xC7 (RTPS 9.3.1.2).
@@ -47,6 +51,7 @@ bool UdpUnlessSharedMemoryTransport::reached_by_shared_memory(const rtps::Locato
 }
 
 void UdpUnlessSharedMemoryTransport::select_locators(rtps::LocatorSelector& selector) const {
+  runtime::taken_over(this);
   // The UDP transport's own selection (its multicast rules included) on the other endpoints: it
   // starts with LocatorSelector::transport_starts(), which processes the enabled entries only, so
   // the shared-memory ones are disabled for the call and enabled again after it. The selector is
@@ -79,6 +84,7 @@ void UdpUnlessSharedMemoryTransport::receive(transport::TransportReceiverInterfa
                                              const rtps::octet* receive_buffer, std::uint32_t receive_buffer_size,
                                              const rtps::Locator_t& local_locator,
                                              const rtps::Locator_t& remote_locator) {
+  runtime::taken_over(this);
   datagrams_received_->fetch_add(1, std::memory_order_relaxed);
   next_receiver->OnDataReceived(receive_buffer, receive_buffer_size, local_locator, remote_locator);
 }

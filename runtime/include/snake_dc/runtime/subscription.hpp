@@ -6,12 +6,12 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <functional>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 
 #include "snake_dc/runtime/dds_participant.hpp"
 #include "snake_dc/runtime/qos.hpp"
+#include "snake_dc/runtime/thread_handover.hpp"
 
 namespace snake_dc::runtime {
 
@@ -30,10 +30,7 @@ class Subscription : private eprosima::fastdds::dds::DataReaderListener {
                Callback callback)
       : participant_(participant), callback_(std::move(callback)) {
     const std::string dds_topic = topic->get_name();
-    // The listener thread takes sample_ under sample_mutex_: this empty section after its
-    // construction is the hand-over ThreadSanitizer sees (Fast DDS's own, in its uninstrumented
-    // library, it does not).
-    { std::lock_guard<std::mutex> handed_over(sample_mutex_); }
+    handed_over(this);  // to Fast DDS's listener thread, by the reader made below
     subscriber_ = participant.get()->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
     reader_ = subscriber_ ? subscriber_->create_datareader(topic, reader_qos(qos), this) : nullptr;
     if (reader_ == nullptr) throw std::runtime_error("cannot create DDS reader on " + dds_topic);
@@ -58,8 +55,8 @@ class Subscription : private eprosima::fastdds::dds::DataReaderListener {
 
  private:
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    taken_over(this);
     eprosima::fastdds::dds::SampleInfo info;
-    std::lock_guard<std::mutex> lock(sample_mutex_);
     while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data && callback_) callback_(sample_, info);
     }
@@ -67,8 +64,7 @@ class Subscription : private eprosima::fastdds::dds::DataReaderListener {
 
   DdsParticipant& participant_;
   Callback callback_;
-  std::mutex sample_mutex_;  // the listener's (one thread at a time takes into sample_)
-  Message sample_;           // reused: sequences keep their capacity between samples
+  Message sample_;  // reused: sequences keep their capacity between samples
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
