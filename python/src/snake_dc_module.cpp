@@ -19,6 +19,7 @@
 #include "snake_dc/controller/controller_loop.hpp"
 #include "snake_dc/controller/controller_settings.hpp"
 #include "snake_dc/controller/controller_setup.hpp"
+#include "snake_dc/controller/traverse_goal.hpp"
 #include "snake_dc/experiment/closed_loop_trial.hpp"
 #include "snake_dc/experiment/experiment_config.hpp"
 #include "snake_dc/experiment/study_options.hpp"
@@ -111,22 +112,32 @@ class Controller {
  public:
   Controller(const std::vector<std::string>& files, const py::dict& kwargs, const std::vector<std::string>& overrides,
              const std::string& fqn)
-      : setup_(build("controller", [&] {
-          return controller::controller_setup_from(runtime::Parameters::load(
-              controller::declare_controller_parameters(), found(files), fqn, overrides_of(kwargs, overrides)));
-        })),
+      : setup_(build("controller",
+                     [&] {
+                       return controller::controller_setup_from(
+                           runtime::Parameters::load(controller::declare_controller_parameters(), found(files), fqn,
+                                                     overrides_of(kwargs, overrides)));
+                     })),
         loop_(setup_),
         n_(static_cast<std::size_t>(setup_.params.module_count)) {}
 
-  /// One step at joint-state stamp `t` (s): the gait time it gives, then the set points.
-  Array step(double t, const Array& q, const Array& tau) {
+  /// One step at joint-state stamp `t` (s): the gait time it gives, then the set points. With a
+  /// Traverse goal running, `pose` (t s, x m, y m, heading rad, in the goal's frame) advances it
+  /// and its command drives the gait, as the component's action does on its odometry.
+  Array step(double t, const Array& q, const Array& tau, const std::optional<std::vector<double>>& pose) {
     const double* position = checked(q, n_, "q");
     const double* effort = checked(tau, n_, "tau");
     const std::optional<double> gait_time = loop_.take_joint_state(t, position, n_, effort, n_, false);
     if (!gait_time)
       throw py::value_error("joint state refused: stamp " + std::to_string(t) +
                             " s is before the last step or more than max_stamp_step ahead, or a value is not finite");
-    if (loop_.update(*gait_time, position, effort, goal_) != controller::StepStatus::kOk)
+    std::optional<controller::TeleopCommand> command;
+    if (goal_ && last_.outcome == controller::TraverseOutcome::kRunning) {
+      if (!pose) throw py::value_error("a Traverse goal runs: step() needs pose=(t, x, y, heading)");
+      last_ = goal_->update(planar(*pose));
+      command = last_.command;  // zero once ended: the teleop ramps the gait to a stop
+    }
+    if (loop_.update(*gait_time, position, effort, command) != controller::StepStatus::kOk)
       throw py::value_error("the controller refused the joint state at t = " + std::to_string(t));
     return vector_array(loop_.core().setpoints());
   }
@@ -196,6 +207,28 @@ class Controller {
     if (!taken.refused.empty()) throw py::value_error("cmd_vel refused: " + taken.refused);
     return taken.clamped;
   }
+  /// Starts a Traverse goal (traverse_goal.hpp, the controller's traverse.* and teleop.*
+  /// parameters) at `pose`; a newer one replaces it, as a preempting action goal does.
+  void traverse(double x, double y, bool relative, double tolerance, double timeout, const std::vector<double>& pose) {
+    const controller::TraverseRequest request{{x, y}, relative, tolerance, timeout};
+    if (const std::string why = controller::traverse_request_error(request); !why.empty()) throw py::value_error(why);
+    goal_.emplace(request, setup_.settings.traverse, setup_.settings.teleop, planar(pose));
+    last_ = {};
+  }
+  /// The goal's state: outcome (running, reached, jammed, timed_out), distance_remaining (m),
+  /// progress, heading_error (rad), distance_travelled (m), elapsed (s); None without a goal.
+  std::optional<py::dict> goal() const {
+    if (!goal_) return std::nullopt;
+    py::dict d;
+    d["outcome"] = std::string(controller::to_string(last_.outcome));
+    d["distance_remaining"] = last_.distance_remaining;
+    d["progress"] = last_.progress;
+    d["heading_error"] = last_.heading_error;
+    d["distance_travelled"] = last_.distance_travelled;
+    d["elapsed"] = last_.elapsed;
+    d["target"] = py::make_tuple(goal_->target().x(), goal_->target().y());
+    return d;
+  }
   bool calibrating() const { return loop_.core().calibrating(); }
   double friction_offset(const std::string& plane) const { return loop_.core().friction_offset(plane_of(plane)); }
   std::string gait() const { return loop_.gait_name(); }
@@ -205,7 +238,12 @@ class Controller {
   controller::ControllerSetup setup_;
   controller::ControllerLoop loop_;
   std::size_t n_;
-  std::optional<controller::TeleopCommand> goal_;  // no Traverse goal from Python yet
+  static controller::PlanarPose planar(const std::vector<double>& p) {
+    if (p.size() != 4) throw py::value_error("pose: expected (t, x, y, heading)");
+    return controller::PlanarPose{p[0], {p[1], p[2]}, p[3], 0.0};
+  }
+  std::optional<controller::TraverseGoal> goal_;  // traverse()'s, driven by step()'s pose
+  controller::TraverseGoal::Step last_;
 };
 
 /// The simulator with the HAL core in front of it, as in the trials: the HAL's joint states out,
@@ -215,17 +253,20 @@ class Simulator {
   Simulator(const std::vector<std::string>& sim_files, const py::dict& sim_kwargs,
             const std::vector<std::string>& sim_overrides, const std::vector<std::string>& hal_files,
             const py::dict& hal_kwargs, const std::vector<std::string>& hal_overrides)
-      : sim_setup_(build("simulator", [&] {
-          return sim::simulator_setup_from(runtime::Parameters::load(sim::declare_simulator_parameters(),
-                                                                     found(sim_files), "/snake/sim",
-                                                                     overrides_of(sim_kwargs, sim_overrides)));
-        })),
-        hal_setup_(build("hal", [&] {
-          return hal::hal_setup_from(runtime::Parameters::load(hal::declare_hal_parameters(), found(hal_files),
-                                                               "/snake/hal", overrides_of(hal_kwargs, hal_overrides)));
-        })),
-        simulator_(build("simulator", [&] { return std::make_unique<sim::SnakeSimulator>(sim_setup_.world,
-                                                                                          sim_setup_.params); })),
+      : sim_setup_(build("simulator",
+                         [&] {
+                           return sim::simulator_setup_from(
+                               runtime::Parameters::load(sim::declare_simulator_parameters(), found(sim_files),
+                                                         "/snake/sim", overrides_of(sim_kwargs, sim_overrides)));
+                         })),
+        hal_setup_(build("hal",
+                         [&] {
+                           return hal::hal_setup_from(
+                               runtime::Parameters::load(hal::declare_hal_parameters(), found(hal_files), "/snake/hal",
+                                                         overrides_of(hal_kwargs, hal_overrides)));
+                         })),
+        simulator_(build("simulator",
+                         [&] { return std::make_unique<sim::SnakeSimulator>(sim_setup_.world, sim_setup_.params); })),
         hal_(hal_setup_.calibration, hal_setup_.settings.core) {
     hal_.reset(0.0);
     hal_.set_active(true, 0.0);
@@ -257,6 +298,23 @@ class Simulator {
     for (int k = 0; k < sim_setup_.steps_per_period; ++k) simulator_->step();
   }
 
+  /// A new start and noise draw: the world rebuilt with start_seed (a random start over the same
+  /// obstacles) and noise_seed (-1: keep), the HAL reset; sim time back to 0.
+  void reset(long long start_seed, long long noise_seed) {
+    if (start_seed >= 0) {
+      sim_setup_.world.start.random = true;
+      sim_setup_.world.start.seed = static_cast<std::uint64_t>(start_seed);
+    }
+    if (noise_seed >= 0) sim_setup_.params.noise_seed = static_cast<std::uint64_t>(noise_seed);
+    {
+      py::gil_scoped_release release;
+      simulator_ = build("simulator",
+                         [&] { return std::make_unique<sim::SnakeSimulator>(sim_setup_.world, sim_setup_.params); });
+    }
+    hal_ = hal::HalCore(hal_setup_.calibration, hal_setup_.settings.core);
+    hal_.reset(0.0);
+    hal_.set_active(true, 0.0);
+  }
   double time() const { return simulator_->time(); }
   double control_period() const { return sim_setup_.settings.control_period; }
   py::dict body() const {
@@ -264,9 +322,14 @@ class Simulator {
     Array links({static_cast<py::ssize_t>(truth.link_positions.size()), py::ssize_t{3}});
     for (std::size_t i = 0; i < truth.link_positions.size(); ++i)
       for (int k = 0; k < 3; ++k) links.mutable_at(static_cast<py::ssize_t>(i), k) = truth.link_positions[i][k];
+    Array orientations({static_cast<py::ssize_t>(truth.link_orientations.size()), py::ssize_t{4}});
+    for (std::size_t i = 0; i < truth.link_orientations.size(); ++i)
+      for (int k = 0; k < 4; ++k)
+        orientations.mutable_at(static_cast<py::ssize_t>(i), k) = truth.link_orientations[i][k];
     py::dict d;
     d["time"] = simulator_->time();
     d["centre"] = vector_array(truth.geometric_center);
+    d["orientations"] = orientations;
     d["velocity"] = vector_array(truth.center_velocity);
     d["links"] = links;
     d["contacts"] = truth.contact_count;
@@ -358,9 +421,8 @@ class Experiment {
   }
   /// (fqn, files, overrides) of node `executable` in trial `index`.
   py::tuple node_parameters(int index, const std::string& executable) const {
-    const experiment::NodeParameters n = build("experiment", [&] {
-      return experiment::trial_node_parameters(config_, spec(index), executable);
-    });
+    const experiment::NodeParameters n =
+        build("experiment", [&] { return experiment::trial_node_parameters(config_, spec(index), executable); });
     return py::make_tuple(n.fqn, n.files, n.overrides);
   }
   double duration() const { return config_.duration; }
@@ -417,9 +479,15 @@ PYBIND11_MODULE(_snake_dc, m) {
            py::arg("overrides") = std::vector<std::string>{}, py::arg("fqn") = "/snake/controller",
            "files: parameter files (a path, or one under config/); parameters: {name: value}; overrides: "
            "['name:=value'] (as snake_launch's -p), applied before `parameters`")
-      .def("step", &Controller::step, py::arg("t"), py::arg("q"), py::arg("tau"),
+      .def("step", &Controller::step, py::arg("t"), py::arg("q"), py::arg("tau"), py::arg("pose") = py::none(),
            "One control step at joint-state stamp t (s) with joint angles q (rad) and SEA efforts tau "
-           "(N·m, external torque = -tau); returns the position set points (rad)")
+           "(N·m, external torque = -tau); returns the position set points (rad). pose=(t s, x m, y m, "
+           "heading rad) drives a Traverse goal")
+      .def("traverse", &Controller::traverse, py::arg("x"), py::arg("y"), py::arg("relative") = false,
+           py::arg("tolerance") = 0.1, py::arg("timeout") = 0.0, py::arg("pose"),
+           "Starts a Traverse goal to (x, y) m (relative: in the body's frame at `pose`), tolerance m, "
+           "timeout s (0 none); pose=(t, x, y, heading)")
+      .def("goal", &Controller::goal, "The Traverse goal's state (outcome, distance_remaining m, ...) or None")
       .def("windows", &Controller::windows, py::arg("plane") = "lateral",
            "The activation windows: s_left, s_right (body lengths), amplitude (rad), absition (rad·s), "
            "presence, mode (0 NC, 1 PDC, 2 NDC)")
@@ -447,9 +515,14 @@ PYBIND11_MODULE(_snake_dc, m) {
       .def("command", &Simulator::command, py::arg("setpoints"),
            "Position set points (rad) answering the last joint state, through the HAL's limits")
       .def("advance", &Simulator::advance, "One control period of physics (the GIL released)")
+      .def("reset", &Simulator::reset, py::arg("start_seed") = -1, py::arg("noise_seed") = -1,
+           "The world rebuilt: a random start drawn from start_seed over the same obstacles, sensor noise "
+           "from noise_seed (-1: keep either); sim time 0; deterministic as in C++")
       .def_property_readonly("time", &Simulator::time, "sim time, s")
       .def_property_readonly("control_period", &Simulator::control_period, "s")
-      .def("body", &Simulator::body, "The body's truth: centre, velocity, links (N x 3, m), contacts, self_contacts")
+      .def("body", &Simulator::body,
+           "The body's truth: centre, velocity, links (N x 3, m), orientations (N x 4, x y z w), "
+           "contacts, self_contacts")
       .def("start", &Simulator::start, "The start pose used (head): x, y (m), heading (rad)")
       .def_property_readonly("module_count", &Simulator::module_count);
 

@@ -101,3 +101,60 @@ def test_a_study_runs_in_worker_processes_as_snake_experiments(tmp_path):
         rows = list(csv.DictReader(f))
     assert [r["strategy"] for r in rows] == ["nc", "nc", "ds", "ds"]
     assert all(float(r["displacement"]) > 0 for r in rows)
+
+
+def body_pose(simulator):
+    """(t, x, y, heading) of the body from the simulator's truth: the links' mean, heading from
+    the tail half to the head half (motion capture, as the experiments' pose_source: truth)."""
+    body = simulator.body()
+    links = body["links"][:, :2]
+    half = len(links) // 2
+    d = links[:half].mean(axis=0) - links[half:].mean(axis=0)
+    return (body["time"], *body["centre"][:2], float(np.arctan2(d[1], d[0])))
+
+
+def test_a_traverse_goal_from_python_is_reached_on_open_ground():
+    simulator = snake_dc.Simulator(parameters={"world_file": "worlds/flat.yaml"})
+    controller = snake_dc.Controller(parameters={"friction_calibration": "none", "gait": "paper_undulation"})
+    assert controller.goal() is None
+    controller.traverse(0.3, 0.0, relative=True, tolerance=0.1, pose=body_pose(simulator))
+    start = simulator.body()["centre"][:2]
+    while simulator.time < 60.0 and controller.goal()["outcome"] == "running":
+        t, q, tau = simulator.joint_state()
+        simulator.command(controller.step(t, q, tau, pose=body_pose(simulator)))
+        simulator.advance()
+    goal = controller.goal()
+    assert goal["outcome"] == "reached", goal
+    assert goal["distance_remaining"] <= 0.1
+    target = np.array(goal["target"])
+    assert abs(np.linalg.norm(target - start) - 0.3) < 0.05  # 0.3 m from where the body was
+    assert np.linalg.norm(simulator.body()["centre"][:2] - target) < 0.15
+    with pytest.raises(ValueError) as e:
+        controller.traverse(1.0, 0.0, tolerance=0.0, pose=body_pose(simulator))
+    assert "tolerance" in str(e.value)
+
+
+def run_for(simulator, controller, seconds):
+    trajectory = []
+    while simulator.time < seconds - 1e-9:
+        t, q, tau = simulator.joint_state()
+        simulator.command(controller.step(t, q, tau))
+        simulator.advance()
+        trajectory.append(simulator.body()["centre"].copy())
+    return np.array(trajectory)
+
+
+def test_a_reset_with_a_seed_gives_the_same_run_as_a_new_simulator_with_it():
+    parameters = {"friction_calibration": "none", "strategy": "ds"}
+    first = snake_dc.Simulator(parameters={"angle_noise": 0.002, "torque_noise": 0.05})
+    run_for(first, snake_dc.Controller(parameters=parameters), 1.0)
+    first.reset(start_seed=7, noise_seed=11)
+    assert first.time == 0.0
+    a = run_for(first, snake_dc.Controller(parameters=parameters), 2.0)
+    second = snake_dc.Simulator(parameters={"angle_noise": 0.002, "torque_noise": 0.05})
+    second.reset(start_seed=7, noise_seed=11)
+    b = run_for(second, snake_dc.Controller(parameters=parameters), 2.0)
+    np.testing.assert_array_equal(a, b)
+    second.reset(start_seed=8, noise_seed=11)
+    c = run_for(second, snake_dc.Controller(parameters=parameters), 2.0)
+    assert np.abs(a - c).max() > 1e-3  # another start
