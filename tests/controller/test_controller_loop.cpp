@@ -5,27 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
+#include "../helpers/allocation_counter.hpp"
+
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
 #include "snake_dc/controller/traverse_goal.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+using snake_dc::test::allocations;
 
 using namespace snake_dc;
 using controller::ControllerLoop;
@@ -109,9 +95,9 @@ TEST(ControllerLoop, AStepWithATraverseGoalRunningDoesNotAllocate) {
   };
   // The first command makes the teleop; by 10 s the goal's jam window (5 s of poses) is full.
   for (int k = 0; k < 1000; ++k) step(k);
-  const long before = g_allocations.load();
+  const long before = allocations();
   for (int k = 1000; k < 4000; ++k) step(k);  // 30 s more: the teleop steers, gaits change, windows come and go
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(allocations(), before);
   EXPECT_EQ(loop.rejected_commands(), 0u);
   EXPECT_EQ(loop.teleop()->motion(), controller::TeleopMotion::kForward);
 }
