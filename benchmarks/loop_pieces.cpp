@@ -33,9 +33,9 @@ int main(int argc, char** argv) {
   const int steps = argc > 1 ? std::stoi(argv[1]) : 200000;
   const int periods = argc > 2 ? std::stoi(argv[2]) : 4000;
   {
-    const auto setup = controller::controller_setup_from(runtime::Parameters::load(
-        controller::declare_controller_parameters(), {}, "/snake/controller",
-        {"strategy:=ds", "friction_calibration:=none"}));
+    const auto setup = controller::controller_setup_from(
+        runtime::Parameters::load(controller::declare_controller_parameters(), {}, "/snake/controller",
+                                  {"strategy:=ds", "friction_calibration:=none"}));
     controller::ControllerLoop loop(setup);
     std::vector<double> q(16, 0.0), tau(16), ns;
     ns.reserve(static_cast<std::size_t>(steps));
@@ -51,8 +51,8 @@ int main(int argc, char** argv) {
     print("controller_step", ns);
   }
   {
-    const auto ss = sim::simulator_setup_from(
-        runtime::Parameters::load(sim::declare_simulator_parameters(), {}, "/snake/sim", {}));
+    const auto ss =
+        sim::simulator_setup_from(runtime::Parameters::load(sim::declare_simulator_parameters(), {}, "/snake/sim", {}));
     const auto hs = hal::hal_setup_from(runtime::Parameters::load(hal::declare_hal_parameters(), {}, "/snake/hal", {}));
     sim::SnakeSimulator simulator(ss.world, ss.params);
     hal::HalCore hal(hs.calibration, hs.settings.core);
