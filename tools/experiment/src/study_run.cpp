@@ -201,7 +201,6 @@ void calibrate_study(ExperimentConfig& config, const fs::path& dir) {
   }
 }
 
-
 int run_study(const StudyRunOptions& options) {
   StudyOptions o = options.study;
   int jobs = options.jobs, only = options.only;
