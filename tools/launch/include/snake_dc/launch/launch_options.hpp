@@ -17,8 +17,8 @@ struct LaunchOptions {
   std::string launch_file;
   double duration = -1.0;  ///< seconds of sim time, 0 until stopped; < 0: the file's
   bool single_process = false, no_plots = false, no_bag = false, no_video = false;
-  bool video_3d = false;  ///< run.mp4 drawn by the live page's 3D scene (tools/video/render_run_3d.mjs)
-  std::string output, ns;                   ///< "" : the file's
+  bool video_3d = false;   ///< run.mp4 drawn by the live page's 3D scene (tools/video/render_run_3d.mjs)
+  std::string output, ns;  ///< "" : the file's
   std::vector<std::string> node_overrides;  ///< NODE:key:=value
   std::vector<std::string> record_topics;   ///< for run.mcap; empty: every topic
   int viewer_port = -1;                     ///< > 0: run the Foxglove bridge on it
