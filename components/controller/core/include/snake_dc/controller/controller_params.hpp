@@ -103,8 +103,8 @@ inline constexpr int kMaxWindowsPerPlane = 32;
 /// Capacity of the fixed region storage of one plane.
 inline constexpr int kMaxBodyRegions = 8;
 /// Bounds validate() holds module_count and transition_rate (rad/s) to; the parameter table's
-/// ranges are these (said once).
+/// ranges are these (said once). 1e6 rad/s: no limit in effect (a gait change taken at once).
 inline constexpr int kMinModules = 2, kMaxModules = 256;
-inline constexpr double kMinTransitionRate = 0.01, kMaxTransitionRate = 100.0;
+inline constexpr double kMinTransitionRate = 0.01, kMaxTransitionRate = 1e6;
 
 }  // namespace snake_dc::controller
