@@ -59,17 +59,16 @@ std::vector<std::string> overrides_of(const py::dict& kwargs, std::vector<std::s
   return out;
 }
 
-/// Loads parameters as a component does (files found as the nodes find them, then overrides);
-/// every error of the C++ loader becomes a ValueError with its message.
+/// Runs `f` (a setup, a load, a study); every C++ error becomes a ValueError with its message as
+/// it is.
 template <class Build>
-auto build(const char* what, Build f) {
+auto build(Build f) {
   try {
     return f();
   } catch (const py::error_already_set&) {
     throw;
   } catch (const std::exception& e) {
-    (void)what;
-    throw py::value_error(e.what());  // the C++ message as it is
+    throw py::value_error(e.what());
   }
 }
 
@@ -112,12 +111,10 @@ class Controller {
  public:
   Controller(const std::vector<std::string>& files, const py::dict& kwargs, const std::vector<std::string>& overrides,
              const std::string& fqn)
-      : setup_(build("controller",
-                     [&] {
-                       return controller::controller_setup_from(
-                           runtime::Parameters::load(controller::declare_controller_parameters(), found(files), fqn,
-                                                     overrides_of(kwargs, overrides)));
-                     })),
+      : setup_(build([&] {
+          return controller::controller_setup_from(runtime::Parameters::load(
+              controller::declare_controller_parameters(), found(files), fqn, overrides_of(kwargs, overrides)));
+        })),
         loop_(setup_),
         n_(static_cast<std::size_t>(setup_.params.module_count)) {}
 
@@ -253,20 +250,16 @@ class Simulator {
   Simulator(const std::vector<std::string>& sim_files, const py::dict& sim_kwargs,
             const std::vector<std::string>& sim_overrides, const std::vector<std::string>& hal_files,
             const py::dict& hal_kwargs, const std::vector<std::string>& hal_overrides)
-      : sim_setup_(build("simulator",
-                         [&] {
-                           return sim::simulator_setup_from(
-                               runtime::Parameters::load(sim::declare_simulator_parameters(), found(sim_files),
-                                                         "/snake/sim", overrides_of(sim_kwargs, sim_overrides)));
-                         })),
-        hal_setup_(build("hal",
-                         [&] {
-                           return hal::hal_setup_from(
-                               runtime::Parameters::load(hal::declare_hal_parameters(), found(hal_files), "/snake/hal",
-                                                         overrides_of(hal_kwargs, hal_overrides)));
-                         })),
-        simulator_(build("simulator",
-                         [&] { return std::make_unique<sim::SnakeSimulator>(sim_setup_.world, sim_setup_.params); })),
+      : sim_setup_(build([&] {
+          return sim::simulator_setup_from(runtime::Parameters::load(sim::declare_simulator_parameters(),
+                                                                     found(sim_files), "/snake/sim",
+                                                                     overrides_of(sim_kwargs, sim_overrides)));
+        })),
+        hal_setup_(build([&] {
+          return hal::hal_setup_from(runtime::Parameters::load(hal::declare_hal_parameters(), found(hal_files),
+                                                               "/snake/hal", overrides_of(hal_kwargs, hal_overrides)));
+        })),
+        simulator_(build([&] { return std::make_unique<sim::SnakeSimulator>(sim_setup_.world, sim_setup_.params); })),
         hal_(hal_setup_.calibration, hal_setup_.settings.core) {
     hal_.reset(0.0);
     hal_.set_active(true, 0.0);
@@ -308,8 +301,7 @@ class Simulator {
     if (noise_seed >= 0) sim_setup_.params.noise_seed = static_cast<std::uint64_t>(noise_seed);
     {
       py::gil_scoped_release release;
-      simulator_ = build("simulator",
-                         [&] { return std::make_unique<sim::SnakeSimulator>(sim_setup_.world, sim_setup_.params); });
+      simulator_ = build([&] { return std::make_unique<sim::SnakeSimulator>(sim_setup_.world, sim_setup_.params); });
     }
     hal_ = hal::HalCore(hal_setup_.calibration, hal_setup_.settings.core);
     hal_.reset(0.0);
@@ -396,10 +388,10 @@ class Experiment {
     if (options.contains("poses")) o.poses = options["poses"].cast<int>();
     if (options.contains("trials")) o.trials = options["trials"].cast<int>();
     if (options.contains("strategies")) o.strategies = options["strategies"].cast<std::string>();
-    config_ = build("experiment", [&] { return experiment::resolve_study(o); });
+    config_ = build([&] { return experiment::resolve_study(o); });
     if (config_.calibration.enabled && !calibration_dir.empty()) {
       py::gil_scoped_release release;
-      build("calibration", [&] {
+      build([&] {
         experiment::calibrate_study(config_, calibration_dir);
         return 0;
       });
@@ -422,7 +414,7 @@ class Experiment {
   /// (fqn, files, overrides) of node `executable` in trial `index`.
   py::tuple node_parameters(int index, const std::string& executable) const {
     const experiment::NodeParameters n =
-        build("experiment", [&] { return experiment::trial_node_parameters(config_, spec(index), executable); });
+        build([&] { return experiment::trial_node_parameters(config_, spec(index), executable); });
     return py::make_tuple(n.fqn, n.files, n.overrides);
   }
   double duration() const { return config_.duration; }
@@ -460,7 +452,7 @@ int run_study(const std::string& file, const std::string& folder, int jobs, cons
   if (options.contains("trials")) o.study.trials = options["trials"].cast<int>();
   if (options.contains("strategies")) o.study.strategies = options["strategies"].cast<std::string>();
   py::gil_scoped_release release;
-  return build("study", [&] { return experiment::run_study(o); });
+  return build([&] { return experiment::run_study(o); });
 }
 
 }  // namespace
