@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "controller_endpoints.hpp"
@@ -122,10 +123,18 @@ std::string ControllerComponent::on_live_parameters(const std::map<std::string, 
 void ControllerComponent::on_teleop_command(const controller::TeleopCommand& command) {
   std::lock_guard<std::mutex> guard(mutex_);
   if (!loop_ || state() != State::kActive) return;  // taken only while active
-  if (traverse_ && traverse_->running())
+  if (traverse_ && traverse_->running()) {
     loop_->count_rejected_command("a Traverse goal is running (cancel it first)");
-  else
-    loop_->take_teleop_command(command);
+    return;
+  }
+  if (!loop_->take_teleop_command(command).clamped) return;
+  const double now = steady_seconds();
+  if (now - last_clamp_warning_ < 1.0) return;  // at most once a second: a joystick sends 20 a second
+  last_clamp_warning_ = now;
+  char limits[96];
+  std::snprintf(limits, sizeof limits, "max_linear = %g m/s, max_angular = %g rad/s", teleop_limits_.max_linear,
+                teleop_limits_.max_angular);
+  log_warn("cmd_vel clamped to " + std::string(limits) + " (" + std::to_string(loop_->clamped_commands()) + " so far)");
 }
 
 std::uint32_t ControllerComponent::rejected_cmd_vel() const {

@@ -1,7 +1,6 @@
 #include "snake_dc/controller/controller_loop.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "snake_dc/controller/joint_state_step.hpp"
 
@@ -85,17 +84,7 @@ ControllerLoop::CommandTaken ControllerLoop::take_teleop_command(const TeleopCom
     say(log_.info, "cmd_vel: teleoperation drives the gait (a GaitCommand or gait parameter ends it)");
   started_teleop_ = true;
   taken.clamped = teleop_->clamped();
-  if (taken.clamped) {
-    ++clamped_commands_;
-    if (last_gait_time_ - last_clamp_warning_ >= 1.0) {  // at most once a second: a joystick sends 20 a second
-      last_clamp_warning_ = last_gait_time_;
-      char limits[96];
-      std::snprintf(limits, sizeof limits, "max_linear = %g m/s, max_angular = %g rad/s", teleop_params_.max_linear,
-                    teleop_params_.max_angular);
-      say(log_.warn,
-          "cmd_vel clamped to " + std::string(limits) + " (" + std::to_string(clamped_commands_.load()) + " so far)");
-    }
-  }
+  if (taken.clamped) ++clamped_commands_;
   return taken;
 }
 

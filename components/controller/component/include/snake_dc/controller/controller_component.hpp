@@ -158,7 +158,8 @@ class ControllerComponent : public runtime::LifecycleNode {
   std::atomic<double> last_state_wall_{0.0};
   double state_timeout_ = 0.0;  // s, from state_timeout at configure
   controller::JoyMapping joy_mapping_;
-  controller::TeleopParams teleop_limits_;  // the joystick's axes scale to these
+  controller::TeleopParams teleop_limits_;  // the joystick's axes scale to these; clamps warn of them
+  double last_clamp_warning_ = -1e300;      // s, steady clock: clamps are warned about at most once a second
   std::atomic<std::uint32_t> rejected_goal_poses_{0};
   double goal_pose_tolerance_ = 0.0;  // m, from traverse.goal_pose_tolerance at configure
 };

@@ -8,7 +8,6 @@
 /// Not thread-safe: the component calls it under its lock.
 
 #include <Eigen/Core>
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -55,8 +54,8 @@ class ControllerLoop {
     bool clamped = false;
   };
   /// A cmd_vel (or a joystick's, or a goal's): taken by the teleop (made on the first one from
-  /// the running gait), or refused and counted. Clamps are counted and warned about at most once a
-  /// second of gait time.
+  /// the running gait), or refused and counted. Clamps are counted (warning of them, at most once
+  /// a second of wall time, is the caller's: the loop knows no clock).
   CommandTaken take_teleop_command(const TeleopCommand& command);
   /// Applies a gait (and strategy) after checking it whole: why not, or "" (nothing changed then).
   std::string apply_gait(std::optional<Strategy> strategy, const GaitParams& lateral, const GaitParams& dorsal);
@@ -78,9 +77,9 @@ class ControllerLoop {
   const Teleop* teleop() const { return teleop_.get(); }
   /// Gait time of the last step, s.
   double last_gait_time() const { return last_gait_time_; }
-  /// Teleop commands refused, and taken clamped, since construction (read from any thread).
-  std::uint32_t rejected_commands() const { return rejected_commands_.load(); }
-  std::uint32_t clamped_commands() const { return clamped_commands_.load(); }
+  /// Teleop commands refused, and taken clamped, since construction.
+  std::uint32_t rejected_commands() const { return rejected_commands_; }
+  std::uint32_t clamped_commands() const { return clamped_commands_; }
   /// Counts a command refused before it reached the loop (one the component will not hand over).
   void count_rejected_command(const std::string& why);
 
@@ -100,8 +99,7 @@ class ControllerLoop {
   std::optional<NamedGait> sidewind_gait_, turn_gait_;
   std::unique_ptr<Teleop> teleop_;
   bool started_teleop_ = false;
-  double last_clamp_warning_ = -1e300;  // s of gait time
-  std::atomic<std::uint32_t> rejected_commands_{0}, clamped_commands_{0};
+  std::uint32_t rejected_commands_ = 0, clamped_commands_ = 0;
   // Gait clock: stamp minus the time spent inactive, so a re-activation resumes the phase.
   double max_stamp_step_ = 1.0;
   double gait_offset_ = 0.0, last_gait_time_ = 0.0;
