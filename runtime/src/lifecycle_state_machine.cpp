@@ -146,6 +146,13 @@ std::vector<TransitionDescription> transition_graph() {
   return graph;
 }
 
+std::optional<TransitionDescription> when_it_succeeds(Transition transition) {
+  for (State s : {State::kUnconfigured, State::kInactive, State::kActive})
+    for (const auto& d : available_transitions(s))
+      if (d.transition == transition) return TransitionDescription{transition, s, step_of(transition)->on_success};
+  return std::nullopt;
+}
+
 LifecycleStateMachine::LifecycleStateMachine(Callbacks callbacks, EventSink events)
     : callbacks_(std::move(callbacks)), events_(std::move(events)) {}
 

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "snake_dc/runtime/lifecycle_state_machine.hpp"
@@ -158,4 +159,23 @@ TEST(LifecycleStateMachine, ResolveByIdOrLabelFromCurrentState) {
   EXPECT_FALSE(m.resolve(0, "activate").has_value());
   m.trigger(Transition::kConfigure);
   EXPECT_EQ(m.resolve(0, "shutdown"), Transition::kInactiveShutdown);
+}
+
+TEST(LifecycleStateMachine, WhenItSucceedsGivesEveryPublicTransitionsStartAndGoal) {
+  using E = std::tuple<Transition, State, State>;
+  const std::vector<E> table = {{Transition::kConfigure, State::kUnconfigured, State::kInactive},
+                                {Transition::kCleanup, State::kInactive, State::kUnconfigured},
+                                {Transition::kActivate, State::kInactive, State::kActive},
+                                {Transition::kDeactivate, State::kActive, State::kInactive},
+                                {Transition::kUnconfiguredShutdown, State::kUnconfigured, State::kFinalized},
+                                {Transition::kInactiveShutdown, State::kInactive, State::kFinalized},
+                                {Transition::kActiveShutdown, State::kActive, State::kFinalized}};
+  for (const auto& [t, start, goal] : table) {
+    const auto edge = when_it_succeeds(t);
+    ASSERT_TRUE(edge) << label(t);
+    EXPECT_EQ(edge->start, start) << label(t);
+    EXPECT_EQ(edge->goal, goal) << label(t);
+  }
+  EXPECT_FALSE(when_it_succeeds(Transition::kOnConfigureSuccess));
+  EXPECT_FALSE(when_it_succeeds(Transition::kCreate));
 }

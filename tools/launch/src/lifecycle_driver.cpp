@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "lifecycle_msgs/srv/ChangeStatePubSubTypes.h"
+#include "lifecycle_msgs/srv/GetStatePubSubTypes.h"
 #include "snake_dc/runtime/child_process.hpp"
 #include "snake_dc/runtime/ros_names.hpp"
 #include "snake_dc/runtime/service.hpp"
@@ -11,18 +12,42 @@ namespace snake_dc::launch {
 
 using ChangeStateClient = runtime::ServiceClient<lifecycle_msgs::srv::ChangeState_RequestPubSubType,
                                                  lifecycle_msgs::srv::ChangeState_ResponsePubSubType>;
+using GetStateClient = runtime::ServiceClient<lifecycle_msgs::srv::GetState_RequestPubSubType,
+                                              lifecycle_msgs::srv::GetState_ResponsePubSubType>;
+
+namespace {
+
+/// How long a transition goes unanswered before the node's state is asked, and how often then.
+constexpr auto kStateCheck = std::chrono::seconds(2);
+/// Sends of one transition request at most (the first and the ones after a request was lost).
+constexpr int kSends = 3;
+
+}  // namespace
 
 struct LifecycleDriver::Clients {
-  std::vector<std::unique_ptr<ChangeStateClient>> change_state;  // per node; null for in-process
+  // Per node; null for in-process nodes.
+  std::vector<std::unique_ptr<ChangeStateClient>> change_state;
+  std::vector<std::unique_ptr<GetStateClient>> get_state;
 };
 
 LifecycleDriver::LifecycleDriver(runtime::DdsParticipant& participant, const std::string& ns,
                                  std::vector<RunningNode>& nodes)
     : nodes_(nodes), clients_(std::make_unique<Clients>()) {
-  for (const auto& n : nodes_)
+  for (const auto& n : nodes_) {
+    const std::string fqn = runtime::node_fqn(ns, n.spec.name);
     clients_->change_state.push_back(n.local ? nullptr
-                                             : std::make_unique<ChangeStateClient>(
-                                                   participant, runtime::node_fqn(ns, n.spec.name) + "/change_state"));
+                                             : std::make_unique<ChangeStateClient>(participant, fqn + "/change_state"));
+    clients_->get_state.push_back(n.local ? nullptr
+                                          : std::make_unique<GetStateClient>(participant, fqn + "/get_state"));
+  }
+}
+
+std::optional<runtime::State> LifecycleDriver::state_of(std::size_t index) {
+  auto& client = *clients_->get_state.at(index);
+  if (!client.wait_for_service(std::chrono::milliseconds(200))) return std::nullopt;
+  const auto reply = client.call({}, std::chrono::milliseconds(500));
+  if (!reply) return std::nullopt;
+  return static_cast<runtime::State>(reply->current_state().id());
 }
 
 LifecycleDriver::~LifecycleDriver() = default;
@@ -58,14 +83,46 @@ bool LifecycleDriver::transition(std::size_t index, runtime::Transition t) {
   lifecycle_msgs::srv::ChangeState_Request request;
   request.transition().id(static_cast<std::uint8_t>(t));
   // Configure may load a world; deactivation must not hold up shutdown (SIGTERM follows).
-  const auto timeout =
-      t == runtime::Transition::kDeactivate ? std::chrono::milliseconds(5000) : std::chrono::milliseconds(120000);
-  auto reply = client.call(request, timeout, give_up);
-  if (!reply) {
-    explain();
-    if (problem_.empty()) std::cerr << "snake_launch: no reply from " << n.spec.name << " to " << stage << std::endl;
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      (t == runtime::Transition::kDeactivate ? std::chrono::milliseconds(5000) : std::chrono::milliseconds(120000));
+  // A request or its reply can be lost to discovery racing under load (a server that has not yet
+  // matched us). Unanswered for kStateCheck, the node's state says which: at the goal, the reply
+  // was lost; still at the start, the request was (resent); in the transition state, it works.
+  const auto edge = runtime::when_it_succeeds(t);
+  enum class Seen { kNothing, kReached, kNotReceived } seen = Seen::kNothing;
+  for (int send = 1; send <= kSends; ++send) {
+    const auto sent = std::chrono::steady_clock::now();
+    auto next_check = sent + kStateCheck;
+    auto give_up_or_seen = [&] {
+      if (give_up()) return true;
+      if (!edge || std::chrono::steady_clock::now() < next_check) return false;
+      next_check = std::chrono::steady_clock::now() + kStateCheck;
+      const auto state = state_of(index);
+      if (state == edge->goal) seen = Seen::kReached;
+      if (state == edge->start) seen = Seen::kNotReceived;
+      return seen != Seen::kNothing;
+    };
+    seen = Seen::kNothing;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - sent);
+    const auto reply = client.call(request, std::max(left, std::chrono::milliseconds(0)), give_up_or_seen);
+    // A refusal can be the answer to a second send when the first arrived late and succeeded.
+    if (reply && (reply->success() || send == 1)) return reply->success();
+    if (reply || seen == Seen::kReached) {
+      if (edge && (seen == Seen::kReached || state_of(index) == edge->goal)) {
+        std::cerr << "snake_launch: " << n.spec.name << " reached " << runtime::label(edge->goal)
+                  << " but its reply to " << stage << " was lost" << std::endl;
+        return true;
+      }
+      return false;
+    }
+    if (seen != Seen::kNotReceived) break;
+    std::cerr << "snake_launch: " << n.spec.name << " did not receive " << stage << " (still "
+              << runtime::label(edge->start) << " after " << kStateCheck.count() << " s): sent again" << std::endl;
   }
-  return reply && reply->success();
+  explain();
+  if (problem_.empty()) std::cerr << "snake_launch: no reply from " << n.spec.name << " to " << stage << std::endl;
+  return false;
 }
 
 bool LifecycleDriver::bring_up(std::size_t& failed, std::string& what, const std::function<void()>& between) {

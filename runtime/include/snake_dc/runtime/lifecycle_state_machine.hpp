@@ -79,6 +79,9 @@ std::vector<State> all_states();
 std::vector<TransitionDescription> available_transitions(State state);
 /// Every edge of the machine, public and callback-result ones (for get_transition_graph).
 std::vector<TransitionDescription> transition_graph();
+/// A public transition from its start state to the primary state it ends in when it succeeds
+/// ({configure, unconfigured, inactive}); nullopt for callback-result ids.
+std::optional<TransitionDescription> when_it_succeeds(Transition transition);
 
 /// Result of asking for a transition.
 struct TransitionResult {

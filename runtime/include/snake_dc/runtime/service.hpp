@@ -54,8 +54,14 @@ class ServiceServer {
                     on_request(sample, info);
                   }) {}
 
-  /// Sends the reply to request `id`, in the format the request came in.
+  /// Sends the reply to request `id`, in the format the request came in. First waits (up to
+  /// kReplyMatch) until the reply writer has matched as many readers as the request reader has
+  /// writers: a request can arrive before this server has discovered the client's reply reader,
+  /// and a reply written then is lost (rmw_fastrtps and rmw_cyclonedds wait likewise).
   bool reply(const RequestId& id, const Reply& reply) {
+    const auto match_deadline = std::chrono::steady_clock::now() + kReplyMatch;
+    while (replies_.matched() < requests_.matched() && std::chrono::steady_clock::now() < match_deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
     SerializedSample sample{encode_cdr(reply, id.cyclone)};
     eprosima::fastrtps::rtps::WriteParams params;
     if (!id.cyclone) params.related_sample_identity(id.identity);
@@ -84,6 +90,7 @@ class ServiceServer {
     handler_(request_, id);
   }
 
+  static constexpr std::chrono::milliseconds kReplyMatch{1000};
   Handler handler_;
   Request request_;  // listener thread only
   std::atomic<std::uint64_t> malformed_{0};

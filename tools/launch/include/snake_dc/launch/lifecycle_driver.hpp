@@ -6,6 +6,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,9 @@ class LifecycleDriver {
   /// Requests transition `t` of node `index`; true if it was accepted and succeeded. Waits up to
   /// 10 s for the service and 120 s for configure (it may load a world), 5 s for deactivate, and
   /// no longer once the node's process has ended or a stop is asked (checked every 50 ms): then
-  /// problem() says which ("died during configure: killed by signal 11 (SIGSEGV)").
+  /// problem() says which ("died during configure: killed by signal 11 (SIGSEGV)"). Unanswered
+  /// for 2 s, it asks the node's state: a lost reply (the node at the goal) is a success, a lost
+  /// request (the node still at the start) is sent again, up to three sends.
   bool transition(std::size_t index, runtime::Transition t);
   /// From now on, a transition in progress gives up as soon as `*stop` is true (Ctrl-C).
   void give_up_when(const std::atomic<bool>* stop) { stop_ = stop; }
@@ -37,6 +40,9 @@ class LifecycleDriver {
   void deactivate_all();
 
  private:
+  /// The node's state from its ~/get_state (a short wait), nullopt without an answer.
+  std::optional<runtime::State> state_of(std::size_t index);
+
   struct Clients;
   std::vector<RunningNode>& nodes_;
   std::unique_ptr<Clients> clients_;

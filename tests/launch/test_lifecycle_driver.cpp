@@ -1,0 +1,87 @@
+// The lifecycle driver against a node whose first request or whose reply is lost, as discovery
+// racing under load loses them: a lost request is sent again, a lost reply is read from the state.
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+#include "../helpers/test_support.hpp"
+#include "lifecycle_msgs/srv/ChangeStatePubSubTypes.h"
+#include "lifecycle_msgs/srv/GetStatePubSubTypes.h"
+#include "snake_dc/launch/lifecycle_driver.hpp"
+#include "snake_dc/runtime/service.hpp"
+
+using namespace snake_dc;
+using runtime::State;
+using runtime::Transition;
+namespace ls = lifecycle_msgs::srv;
+
+namespace {
+
+/// A node's change_state and get_state that lose what they are told to: the first request
+/// (dropped unseen) or every reply (the transition is made, nothing is answered).
+class LossyNode {
+ public:
+  enum class Loses { kFirstRequest, kReplies };
+
+  LossyNode(runtime::DdsParticipant& participant, const std::string& fqn, Loses loses)
+      : loses_(loses),
+        change_state_(participant, fqn + "/change_state",
+                      [this](const ls::ChangeState_Request& request, const runtime::RequestId& id) {
+                        if (++requests_ == 1 && loses_ == Loses::kFirstRequest) return;
+                        const auto edge = runtime::when_it_succeeds(Transition(request.transition().id()));
+                        const bool ok = edge && edge->start == state_;
+                        if (ok) state_ = edge->goal;
+                        if (loses_ == Loses::kReplies) return;
+                        ls::ChangeState_Response reply;
+                        reply.success(ok);
+                        change_state_.reply(id, reply);
+                      }),
+        get_state_(participant, fqn + "/get_state", [this](const ls::GetState_Request&, const runtime::RequestId& id) {
+          ls::GetState_Response reply;
+          reply.current_state().id(static_cast<std::uint8_t>(state_.load()));
+          get_state_.reply(id, reply);
+        }) {}
+
+  int requests() const { return requests_; }
+  State state() const { return state_; }
+
+ private:
+  Loses loses_;
+  std::atomic<int> requests_{0};
+  std::atomic<State> state_{State::kUnconfigured};
+  runtime::ServiceServer<ls::ChangeState_RequestPubSubType, ls::ChangeState_ResponsePubSubType> change_state_;
+  runtime::ServiceServer<ls::GetState_RequestPubSubType, ls::GetState_ResponsePubSubType> get_state_;
+};
+
+std::vector<launch::RunningNode> one_node(const std::string& name) {
+  std::vector<launch::RunningNode> nodes(1);
+  nodes[0].spec.name = name;
+  return nodes;
+}
+
+}  // namespace
+
+TEST(LifecycleDriver, ALostRequestIsSentAgainWhenTheNodeIsStillAtTheStart) {
+  const std::string ns = "/" + test::fresh("driver_lost_request");
+  runtime::DdsParticipant server(ns + "/server"), client(ns + "/client");
+  LossyNode node(server, ns + "/probe", LossyNode::Loses::kFirstRequest);
+  auto nodes = one_node("probe");
+  launch::LifecycleDriver driver(client, ns, nodes);
+  EXPECT_TRUE(driver.transition(0, Transition::kConfigure));
+  EXPECT_EQ(node.requests(), 2);
+  EXPECT_EQ(node.state(), State::kInactive);
+  EXPECT_FALSE(driver.transition(0, Transition::kConfigure));  // a refusal is not sent again
+  EXPECT_EQ(node.requests(), 3);
+}
+
+TEST(LifecycleDriver, ALostReplyIsASuccessWhenTheNodeReachedTheGoal) {
+  const std::string ns = "/" + test::fresh("driver_lost_reply");
+  runtime::DdsParticipant server(ns + "/server"), client(ns + "/client");
+  LossyNode node(server, ns + "/probe", LossyNode::Loses::kReplies);
+  auto nodes = one_node("probe");
+  launch::LifecycleDriver driver(client, ns, nodes);
+  EXPECT_TRUE(driver.transition(0, Transition::kConfigure));
+  EXPECT_TRUE(driver.transition(0, Transition::kActivate));
+  EXPECT_EQ(node.requests(), 2);
+  EXPECT_EQ(node.state(), State::kActive);
+}
