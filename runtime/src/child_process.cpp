@@ -12,7 +12,8 @@
 
 namespace snake_dc::runtime {
 
-pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log_path, int stdin_fd) {
+pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log_path, int stdin_fd,
+                    const std::vector<std::string>& environment) {
   if (argv.empty()) return -1;
   // Everything the child needs is prepared before fork(): between fork and exec only
   // async-signal-safe calls (the parent has DDS threads).
@@ -20,6 +21,17 @@ pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log
   std::vector<char*> args;
   for (auto& a : copy) args.push_back(a.data());
   args.push_back(nullptr);
+  std::vector<std::string> env_copy = environment;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry = *e;
+    const std::string name = entry.substr(0, entry.find('=') + 1);
+    bool replaced = false;
+    for (const auto& added : environment) replaced = replaced || added.rfind(name, 0) == 0;
+    if (!replaced) env_copy.push_back(entry);
+  }
+  std::vector<char*> env;
+  for (auto& e : env_copy) env.push_back(e.data());
+  env.push_back(nullptr);
   const std::string log = log_path;
   const pid_t parent = getpid();
   const pid_t pid = fork();
@@ -37,7 +49,7 @@ pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log
   // SIGTERM when the thread that spawned it exits; a parent already gone means exit now.
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (getppid() != parent) _exit(127);
-  execv(args[0], args.data());
+  execve(args[0], args.data(), env.data());
   _exit(127);
 }
 

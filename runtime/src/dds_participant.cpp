@@ -42,6 +42,18 @@ int domain_id_from_environment() {
   return static_cast<int>(id);
 }
 
+int participant_id_from_environment() {
+  const char* value = std::getenv(kParticipantIdVariable);
+  if (value == nullptr || *value == '\0') return -1;
+  char* end = nullptr;
+  const long id = std::strtol(value, &end, 10);
+  // Ports: 7400 + 250 domain + 10 + 2 id (+1) must stay inside the domain's 250.
+  if (*end != '\0' || id < 0 || id > 119)
+    throw std::runtime_error(std::string(kParticipantIdVariable) + ": expected an integer in [0, 119], got '" + value +
+                             "'");
+  return static_cast<int>(id);
+}
+
 dds::DomainParticipantQos loopback_participant_qos(const std::string& name, bool shared_memory) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(name);
@@ -90,6 +102,7 @@ DdsParticipant::DdsParticipant(const std::string& name, ParticipantOptions optio
   } else {
     qos = loopback_participant_qos(name, options.shared_memory);
   }
+  if (const int id = participant_id_from_environment(); id >= 0) qos.wire_protocol().participant_id = id;
   // DDS Security when ROS_SECURITY_ENABLE=true (dds_security.hpp): on either profile.
   if (const auto enclave = security_enclave_from_environment(name)) apply_dds_security(qos, *enclave);
   for (const auto& transport : qos.transport().user_transports)

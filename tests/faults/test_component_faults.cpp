@@ -170,7 +170,8 @@ TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResu
   const auto transitions = transitions_of(run);
   const auto configured = first_reaching(transitions, "hal", "inactive", killed_at);
   const auto activated = first_reaching(transitions, "hal", "active", killed_at);
-  ASSERT_TRUE(configured && activated) << "the respawned HAL's transitions are not in transitions.csv";
+  ASSERT_TRUE(configured && activated) << "the respawned HAL's transitions are not in transitions.csv\n"
+                                       << launch.process->output();
   EXPECT_EQ(configured->start, "configuring");
   EXPECT_EQ(activated->start, "activating");
   EXPECT_LE(configured->sent_unix_time_s, activated->sent_unix_time_s);

@@ -1,9 +1,14 @@
 // The default participant must keep DDS on this machine: every UDP socket it opens is bound to
 // 127.0.0.1 (no wildcard, no multicast group port), and the QoS has no multicast locator.
+#include <arpa/inet.h>
 #include <dirent.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -72,4 +77,56 @@ TEST(LoopbackProfile, EverySocketIsBoundToLoopback) {
     // 127.0.0.1 is 0100007F in /proc's little-endian hex.
     EXPECT_EQ(local.substr(0, 8), "0100007F") << "socket bound to " << local;
   }
+}
+
+namespace {
+
+/// Whether UDP port `port` on 127.0.0.1 is free now (bind and release it).
+bool udp_port_free(int port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0;
+  ::close(fd);
+  return free;
+}
+
+/// Sets an environment variable for one scope.
+struct ScopedVariable {
+  ScopedVariable(const char* name, const std::string& value) : name_(name) { ::setenv(name, value.c_str(), 1); }
+  ~ScopedVariable() { ::unsetenv(name_); }
+  const char* name_;
+};
+
+}  // namespace
+
+TEST(LoopbackProfile, AParticipantIdFromTheEnvironmentGivesItThatIdsPorts) {
+  // The discovery unicast port of participant id `id` (RTPS 9.6.1.1: PB + DG domain + d1 + PG id).
+  const auto port_of = [](int id) { return 7400 + 250 * domain_id_from_environment() + 10 + 2 * id; };
+  int id = 31;
+  while (id > 16 && !(udp_port_free(port_of(id)) && udp_port_free(port_of(id) + 1))) --id;  // others may hold some
+  ScopedVariable variable(kParticipantIdVariable, std::to_string(id));
+  EXPECT_EQ(participant_id_from_environment(), id);
+  DdsParticipant participant(snake_dc::test::fresh("participant_id_probe"));
+  char expected[16];
+  std::snprintf(expected, sizeof(expected), "0100007F:%04X", port_of(id));
+  const auto sockets = own_udp_local_addresses();
+  EXPECT_NE(std::find(sockets.begin(), sockets.end(), expected), sockets.end()) << "no socket on " << expected;
+}
+
+TEST(LoopbackProfile, AMalformedParticipantIdIsRefusedNamingTheVariable) {
+  for (const char* bad : {"x", "120", "-1", "3x"}) {
+    ScopedVariable variable(kParticipantIdVariable, bad);
+    try {
+      DdsParticipant participant(snake_dc::test::fresh("participant_id_bad"));
+      ADD_FAILURE() << bad << " was taken";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()),
+                std::string("SNAKE_DC_DDS_PARTICIPANT_ID: expected an integer in [0, 119], got '") + bad + "'");
+    }
+  }
+  ::unsetenv(kParticipantIdVariable);
+  EXPECT_EQ(participant_id_from_environment(), -1);
 }

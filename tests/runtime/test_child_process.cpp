@@ -57,3 +57,14 @@ TEST(ChildProcess, AProgramThatCannotBeExecutedExitsWith127) {
   EXPECT_EQ(wait_process(pid), 127);
   EXPECT_EQ(wait_process(pid), -1);  // reaped: nothing left to wait for
 }
+
+TEST(ChildProcess, TheEnvironmentGivenIsAddedToOrReplacesTheParents) {
+  ::setenv("SNAKE_DC_TEST_REPLACED", "parent", 1);
+  const std::string log = log_file("child_environment");
+  const pid_t pid = spawn_process({"/bin/sh", "-c", "echo $SNAKE_DC_TEST_ADDED $SNAKE_DC_TEST_REPLACED $HOME"}, log, -1,
+                                  {"SNAKE_DC_TEST_ADDED=added", "SNAKE_DC_TEST_REPLACED=child"});
+  ::unsetenv("SNAKE_DC_TEST_REPLACED");
+  ASSERT_GT(pid, 0);
+  EXPECT_EQ(wait_process(pid), 0);
+  EXPECT_EQ(text_of(log), std::string("added child ") + (std::getenv("HOME") ? std::getenv("HOME") : "") + "\n");
+}

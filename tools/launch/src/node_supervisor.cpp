@@ -11,6 +11,7 @@
 
 #include "snake_dc/launch/component_executables.hpp"
 #include "snake_dc/runtime/child_process.hpp"
+#include "snake_dc/runtime/dds_participant.hpp"
 
 namespace snake_dc::launch {
 
@@ -75,7 +76,9 @@ bool NodeSupervisor::respawn(std::size_t index) {
   args.push_back("--autostart");
   ++n.respawns;
   n.log = (std::filesystem::path(log_dir_) / (n.spec.name + ".respawn" + std::to_string(n.respawns) + ".log")).string();
-  n.pid = runtime::spawn_process(args, n.log);
+  const int participant_id = 31 - respawned_++ % 16;  // the top of the ids every participant probes
+  n.pid = runtime::spawn_process(args, n.log, -1,
+                                 {std::string(runtime::kParticipantIdVariable) + "=" + std::to_string(participant_id)});
   return n.pid > 0;
 }
 

@@ -17,8 +17,10 @@ namespace snake_dc::runtime {
 /// SIGINT/SIGTERM unblocked (component mains block them in their own threads). The child gets
 /// SIGTERM when the calling thread ends (PR_SET_PDEATHSIG), so no child outlives its launcher:
 /// call it from a thread that lives as long as the child should (the main thread). Returns the
-/// pid, or -1 when fork() failed; a program that cannot be executed exits with 127.
-pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log_path, int stdin_fd = -1);
+/// pid, or -1 when fork() failed; a program that cannot be executed exits with 127. `environment`
+/// ("NAME=value") is added to (or replaces in) the child's environment.
+pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log_path, int stdin_fd = -1,
+                    const std::vector<std::string>& environment = {});
 
 /// Waits for `pid`; its exit code, 128 + signal when a signal ended it, -1 on error.
 int wait_process(pid_t pid);

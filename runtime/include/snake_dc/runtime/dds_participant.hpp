@@ -33,6 +33,15 @@ class RosDiscoveryInfo;
 /// DDS domain id: ROS_DOMAIN_ID when set (0..232), else 0.
 int domain_id_from_environment();
 
+/// Participant id to start from: SNAKE_DC_DDS_PARTICIPANT_ID when set (0..119), else -1 (Fast
+/// DDS takes the lowest free one). The launcher sets it for a respawned component, so that it does
+/// not take over the shared-memory port its dead predecessor had: the other processes' handles
+/// to that port stay on the dead one's queue until it fills, and what they send there is lost
+/// (docs/architecture.md "DDS"). Fast DDS moves up from an id whose ports are taken.
+int participant_id_from_environment();
+/// The environment variable participant_id_from_environment() reads.
+inline constexpr const char* kParticipantIdVariable = "SNAKE_DC_DDS_PARTICIPANT_ID";
+
 /// Participant QoS of the loopback-only default profile (see the file comment). Without shared
 /// memory only UDP on 127.0.0.1 is used: short-lived tools take that, since a shared-memory port
 /// reused right after its last owner exited can stall discovery for seconds (Fast DDS 2.9).

@@ -48,7 +48,9 @@ class NodeSupervisor {
   static std::string errors_of(const RunningNode& node);
   /// Starts process node `index` (which exited) again, with --autostart: it configures and
   /// activates itself, as ROS 2 launch's respawn with a lifecycle autostart. Its log goes to
-  /// <name>.respawn<k>.log. False if it could not be started.
+  /// <name>.respawn<k>.log. Its DDS participant starts from id 31, 30, ... 16 (then 31 again), one
+  /// per respawn, not from the lowest free one, which its dead predecessor's was
+  /// (runtime::participant_id_from_environment says why). False if it could not be started.
   bool respawn(std::size_t index);
   /// Stops every node in reverse order (idempotent); a process that ignores SIGTERM for 5 s is killed.
   void stop_all();
@@ -63,6 +65,7 @@ class NodeSupervisor {
  private:
   std::vector<RunningNode> nodes_;
   std::string ns_, log_dir_;
+  int respawned_ = 0;  // respawns of any node: picks the next one's participant id
 };
 
 }  // namespace snake_dc::launch
