@@ -121,9 +121,13 @@
         <profile ns="/snake" node="snake_launch">
           <services request="ALLOW">
             <service>controller/change_state</service>
+            <service>controller/get_state</service>
             <service>foxglove_bridge/change_state</service>
+            <service>foxglove_bridge/get_state</service>
             <service>hal/change_state</service>
+            <service>hal/get_state</service>
             <service>sim/change_state</service>
+            <service>sim/get_state</service>
           </services>
           <topics subscribe="ALLOW">
             <topic>/clock</topic>

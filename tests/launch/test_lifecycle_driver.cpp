@@ -59,29 +59,37 @@ std::vector<launch::RunningNode> one_node(const std::string& name) {
   return nodes;
 }
 
+/// A driver in its own participant for one lossy node in another, under a fresh namespace.
+struct LossyRig {
+  explicit LossyRig(LossyNode::Loses loses)
+      : ns("/" + test::fresh("driver_lossy")),
+        server(ns + "/server"),
+        client(ns + "/client"),
+        node(server, ns + "/probe", loses),
+        nodes(one_node("probe")),
+        driver(client, ns, nodes) {}
+  std::string ns;
+  runtime::DdsParticipant server, client;
+  LossyNode node;
+  std::vector<launch::RunningNode> nodes;
+  launch::LifecycleDriver driver;
+};
+
 }  // namespace
 
 TEST(LifecycleDriver, ALostRequestIsSentAgainWhenTheNodeIsStillAtTheStart) {
-  const std::string ns = "/" + test::fresh("driver_lost_request");
-  runtime::DdsParticipant server(ns + "/server"), client(ns + "/client");
-  LossyNode node(server, ns + "/probe", LossyNode::Loses::kFirstRequest);
-  auto nodes = one_node("probe");
-  launch::LifecycleDriver driver(client, ns, nodes);
-  EXPECT_TRUE(driver.transition(0, Transition::kConfigure));
-  EXPECT_EQ(node.requests(), 2);
-  EXPECT_EQ(node.state(), State::kInactive);
-  EXPECT_FALSE(driver.transition(0, Transition::kConfigure));  // a refusal is not sent again
-  EXPECT_EQ(node.requests(), 3);
+  LossyRig rig(LossyNode::Loses::kFirstRequest);
+  EXPECT_TRUE(rig.driver.transition(0, Transition::kConfigure));
+  EXPECT_EQ(rig.node.requests(), 2);
+  EXPECT_EQ(rig.node.state(), State::kInactive);
+  EXPECT_FALSE(rig.driver.transition(0, Transition::kConfigure));  // a refusal is not sent again
+  EXPECT_EQ(rig.node.requests(), 3);
 }
 
 TEST(LifecycleDriver, ALostReplyIsASuccessWhenTheNodeReachedTheGoal) {
-  const std::string ns = "/" + test::fresh("driver_lost_reply");
-  runtime::DdsParticipant server(ns + "/server"), client(ns + "/client");
-  LossyNode node(server, ns + "/probe", LossyNode::Loses::kReplies);
-  auto nodes = one_node("probe");
-  launch::LifecycleDriver driver(client, ns, nodes);
-  EXPECT_TRUE(driver.transition(0, Transition::kConfigure));
-  EXPECT_TRUE(driver.transition(0, Transition::kActivate));
-  EXPECT_EQ(node.requests(), 2);
-  EXPECT_EQ(node.state(), State::kActive);
+  LossyRig rig(LossyNode::Loses::kReplies);
+  EXPECT_TRUE(rig.driver.transition(0, Transition::kConfigure));
+  EXPECT_TRUE(rig.driver.transition(0, Transition::kActivate));
+  EXPECT_EQ(rig.node.requests(), 2);
+  EXPECT_EQ(rig.node.state(), State::kActive);
 }
