@@ -41,6 +41,7 @@ class Subscription : private eprosima::fastdds::dds::DataReaderListener {
     reader_->set_listener(nullptr);
     subscriber_->delete_datareader(reader_);
     participant_.get()->delete_subscriber(subscriber_);
+    taken_over(this);  // after the last callback (Fast DDS ends them before the reader goes)
   }
   Subscription(const Subscription&) = delete;
   Subscription& operator=(const Subscription&) = delete;
@@ -60,6 +61,7 @@ class Subscription : private eprosima::fastdds::dds::DataReaderListener {
     while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data && callback_) callback_(sample_, info);
     }
+    handed_over(this);  // what the callback did, to whoever destroys this after it
   }
 
   DdsParticipant& participant_;
