@@ -17,6 +17,7 @@
 #include "snake_dc/runtime/serialized_type.hpp"
 #include "snake_dc/runtime/service_wire.hpp"
 #include "snake_dc/runtime/subscription.hpp"
+#include "snake_dc/runtime/thread_handover.hpp"
 #include "snake_dc/runtime/time_conversions.hpp"
 
 namespace snake_dc::launch {
@@ -29,6 +30,7 @@ class BagRecorder::Discovery : public fdds::DomainParticipantListener {
  public:
   explicit Discovery(BagRecorder& r) : recorder_(r) {}
   void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
+    taken_over(&recorder_);
     if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
     {
       std::lock_guard<std::mutex> lock(recorder_.mutex_);
@@ -37,6 +39,7 @@ class BagRecorder::Discovery : public fdds::DomainParticipantListener {
                                       info.info.m_qos.m_durability.kind == fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
     }
     recorder_.cv_.notify_all();
+    handed_over(&recorder_);  // to the destructor, which ends the participant (and so these calls) first
   }
 
  private:
@@ -69,12 +72,19 @@ BagRecorder::BagRecorder(const std::string& path, std::vector<std::string> topic
     : discovery_(std::make_unique<Discovery>(*this)),
       wanted_(topics.begin(), topics.end()),
       writer_(std::make_unique<bag::McapWriter>(path)) {
+  handed_over(this);  // to the participant's discovery thread, by the participant made below
   participant_ = std::make_unique<DdsParticipant>(
       participant_name, ParticipantOptions{domain_id_from_environment(), true, discovery_.get()});
   thread_ = std::thread([this] { run(); });
 }
 
-BagRecorder::~BagRecorder() { finish(); }
+BagRecorder::~BagRecorder() {
+  finish();
+  // The participant first: its discovery listener locks mutex_ and notifies cv_, which are
+  // declared after it and so would otherwise go before it (ThreadSanitizer saw the race).
+  participant_.reset();
+  taken_over(this);
+}
 
 void BagRecorder::run() {
   // An observer: this thread (zstd, file writes) yields the cores to the loop's processes, as the
