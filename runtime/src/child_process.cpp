@@ -24,7 +24,8 @@ pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log
   std::vector<std::string> env_copy = environment;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string entry = *e;
-    const std::string name = entry.substr(0, entry.find('=') + 1);
+    const auto equals = entry.find('=');
+    const std::string name = equals == std::string::npos ? entry + "=" : entry.substr(0, equals + 1);
     bool replaced = false;
     for (const auto& added : environment) replaced = replaced || added.rfind(name, 0) == 0;
     if (!replaced) env_copy.push_back(entry);

@@ -30,29 +30,25 @@ rtps::Locator_t loopback_locator(std::uint32_t port) {
   locator.port = port;
   return locator;
 }
+
+/// The integer in environment variable `name`, within [low, high]; `unset` when it is not set.
+int integer_from_environment(const char* name, long low, long high, int unset) {
+  const char* value = std::getenv(name);
+  if (value == nullptr || *value == '\0') return unset;
+  char* end = nullptr;
+  const long v = std::strtol(value, &end, 10);
+  if (*end != '\0' || v < low || v > high)
+    throw std::runtime_error(std::string(name) + ": expected an integer in [" + std::to_string(low) + ", " +
+                             std::to_string(high) + "], got '" + value + "'");
+  return static_cast<int>(v);
+}
+
 }  // namespace
 
-int domain_id_from_environment() {
-  const char* value = std::getenv("ROS_DOMAIN_ID");
-  if (value == nullptr || *value == '\0') return 0;
-  char* end = nullptr;
-  const long id = std::strtol(value, &end, 10);
-  if (*end != '\0' || id < 0 || id > 232)
-    throw std::runtime_error(std::string("ROS_DOMAIN_ID: expected an integer in [0, 232], got '") + value + "'");
-  return static_cast<int>(id);
-}
+int domain_id_from_environment() { return integer_from_environment("ROS_DOMAIN_ID", 0, 232, 0); }
 
-int participant_id_from_environment() {
-  const char* value = std::getenv(kParticipantIdVariable);
-  if (value == nullptr || *value == '\0') return -1;
-  char* end = nullptr;
-  const long id = std::strtol(value, &end, 10);
-  // Ports: 7400 + 250 domain + 10 + 2 id (+1) must stay inside the domain's 250.
-  if (*end != '\0' || id < 0 || id > 119)
-    throw std::runtime_error(std::string(kParticipantIdVariable) + ": expected an integer in [0, 119], got '" + value +
-                             "'");
-  return static_cast<int>(id);
-}
+// Ports: 7400 + 250 domain + 10 + 2 id (+1) must stay inside the domain's 250.
+int participant_id_from_environment() { return integer_from_environment(kParticipantIdVariable, 0, 119, -1); }
 
 dds::DomainParticipantQos loopback_participant_qos(const std::string& name, bool shared_memory) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
