@@ -154,6 +154,11 @@ TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResu
   ASSERT_TRUE(wait_until([&] { return launch.process->output().find("respawned hal (1)") != std::string::npos; },
                          milliseconds(20000)))
       << launch.process->output();
+  // Then until the launcher hears the new HAL active (its own autostart), and 3 s of sim time more.
+  ASSERT_TRUE(wait_until(
+      [&] { return launch.process->output().find("snake_launch: hal active again (respawn 1)") != std::string::npos; },
+      milliseconds(60000)))
+      << launch.process->output();
   const double respawned_at = last_sim_time(launch.process->output());
   ASSERT_TRUE(reached(*launch.process, respawned_at + 3.0)) << launch.process->output();
   launch.process->signal(SIGTERM);
@@ -222,6 +227,34 @@ TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResu
       "HAL killed: active again after %.3f s of wall time, %.3f s of sim time without joint states; body "
       "speed meanwhile <= %.4f m/s\n",
       outage, gap, fastest);
+}
+
+// A run stopped at once after a respawn: the new controller configures and activates itself
+// after the stop was asked, and the launcher waits to hear it before ending, so transitions.csv
+// holds those transitions (without the wait they were lost: the monitor had not matched it).
+TEST(ComponentFaults, ARunStoppedRightAfterARespawnStillRecordsTheRespawnedNodesTransitions) {
+  Launch launch({"controller"});
+  ASSERT_TRUE(launch.active()) << launch.process->output();
+  const pid_t controller = wait_for_pid(launch.ns, "snake_controller");
+  ASSERT_GT(controller, 0);
+  ASSERT_TRUE(reached(*launch.process, 1.0)) << launch.process->output();
+  const double killed_at = unix_now();
+  ASSERT_EQ(::kill(controller, SIGKILL), 0);
+  ASSERT_TRUE(wait_until([&] { return launch.process->output().find("respawned controller (1)") != std::string::npos; },
+                         milliseconds(20000)))
+      << launch.process->output();
+  launch.process->signal(SIGTERM);  // at once: the new process has not configured itself yet
+  ASSERT_EQ(launch.process->wait(milliseconds(30000)), 0) << launch.process->output();
+  EXPECT_TRUE(processes_with(launch.ns).empty());
+  const auto transitions = transitions_of(launch.run_dir());
+  EXPECT_TRUE(first_reaching(transitions, "controller", "inactive", killed_at) &&
+              first_reaching(transitions, "controller", "active", killed_at))
+      << "the respawned controller's transitions are not in transitions.csv\n"
+      << launch.process->output();
+  const std::string out = launch.process->output();
+  const auto heard = out.find("snake_launch: controller active again (respawn 1)");
+  EXPECT_NE(heard, std::string::npos) << out;
+  EXPECT_LT(heard, out.find("deactivating")) << "heard before the end deactivated it";
 }
 
 TEST(ComponentFaults, AStoppedControllerGetsHoldsThenTheGaitResumes) {

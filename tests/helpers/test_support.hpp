@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -68,6 +69,15 @@ inline std::vector<std::vector<double>> csv_rows(const std::string& file) {
   std::vector<std::vector<double>> rows;
   while (std::getline(in, line)) rows.push_back(csv_numbers(line));
   return rows;
+}
+
+/// A promised bound (a reaction time the README states) stretched for a sanitized build, whose
+/// every process runs several times slower: SNAKE_DC_TEST_TIME_SCALE (`./run sanitize` sets it:
+/// 3 under ThreadSanitizer, 2 under ASan), 1 otherwise, so a normal build checks the promise itself.
+inline std::chrono::milliseconds promised(std::chrono::milliseconds bound) {
+  const char* text = std::getenv("SNAKE_DC_TEST_TIME_SCALE");
+  const double scale = text ? std::max(1.0, std::atof(text)) : 1.0;
+  return std::chrono::milliseconds(static_cast<long long>(static_cast<double>(bound.count()) * scale));
 }
 
 /// Polls `condition` every 5 ms until true or `timeout`; returns its last value.

@@ -63,7 +63,7 @@ TEST(LaunchSession, CtrlCDuringASlowConfigureEndsTheLaunchWithinTwoSeconds) {
   const auto interrupted = std::chrono::steady_clock::now();
   launch.signal(SIGINT);
   EXPECT_EQ(launch.wait(milliseconds(10000)), 130) << launch.output();
-  EXPECT_LT(std::chrono::steady_clock::now() - interrupted, milliseconds(2000)) << launch.output();
+  EXPECT_LT(std::chrono::steady_clock::now() - interrupted, promised(milliseconds(2000))) << launch.output();
   EXPECT_NE(launch.output().find("snake_launch: interrupted during bring-up (second: interrupted during configure)"),
             std::string::npos)
       << launch.output();
@@ -81,9 +81,9 @@ TEST(LaunchSession, ASecondCtrlCKillsEveryComponentAtOnce) {
   const auto again = std::chrono::steady_clock::now();
   launch.signal(SIGINT);
   EXPECT_EQ(launch.wait(milliseconds(10000)), 130) << launch.output();
-  EXPECT_LT(std::chrono::steady_clock::now() - again, milliseconds(2000)) << launch.output();
+  EXPECT_LT(std::chrono::steady_clock::now() - again, promised(milliseconds(2000))) << launch.output();
   EXPECT_NE(launch.output().find("snake_launch: second interrupt: killing every component now"), std::string::npos)
       << launch.output();
-  EXPECT_TRUE(wait_until([&] { return processes_with_argument(probes.ns).empty(); }, milliseconds(2000)))
+  EXPECT_TRUE(wait_until([&] { return processes_with_argument(probes.ns).empty(); }, promised(milliseconds(2000))))
       << "a node outlived its launch";
 }

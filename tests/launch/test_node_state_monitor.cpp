@@ -42,7 +42,12 @@ TEST(NodeStateMonitor, RecordsEveryTransitionAndReportsAnErrorWhileActiveOnce) {
   ASSERT_EQ(node.trigger(Transition::kConfigure).callback_return, runtime::CallbackReturn::kSuccess);
   ASSERT_TRUE(test::wait_until([&] { return monitor.events_from(0) >= 2; }, milliseconds(60000)));
   ASSERT_EQ(node.state(), State::kInactive);
+  EXPECT_FALSE(monitor.active_after(0, 0));  // inactive is not active
   ASSERT_EQ(node.trigger(Transition::kActivate).callback_return, runtime::CallbackReturn::kSuccess);
+  ASSERT_TRUE(test::wait_until([&] { return monitor.events_from(0) >= 4; }, milliseconds(5000)));
+  EXPECT_TRUE(monitor.active_after(0, 2));  // active was its fourth event
+  EXPECT_TRUE(monitor.active_after(0, 3));
+  EXPECT_FALSE(monitor.active_after(0, 4));        // nothing since
   EXPECT_FALSE(monitor.next_fault().has_value());  // configure and activate are not faults
   node.raise_error("modules went quiet");
   ASSERT_TRUE(test::wait_until([&] { return node.state() == State::kUnconfigured; }, milliseconds(5000)));

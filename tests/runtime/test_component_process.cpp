@@ -107,7 +107,17 @@ TEST(ComponentProcess, SnakectlNodeAndParamVerbsWithEitherRmw) {
   ChildProcess component({probe(), "--name", name});
   ASSERT_TRUE(component.started());
   std::string out;
-  ASSERT_EQ(run_command({snakectl(), "node", "info", fqn}, out), 0) << out;
+  // `node info` is a snapshot of the graph (as ros2's): wait until the node has made its last
+  // endpoints (its /diagnostics writer and parameter services come after its lifecycle services;
+  // a slow host, or a sanitizer, shows the node half made for seconds).
+  ASSERT_TRUE(snake_dc::test::wait_until(
+      [&] {
+        return run_command({snakectl(), "node", "info", fqn}, out) == 0 &&
+               out.find("/diagnostics: ") != std::string::npos &&
+               out.find("/set_parameters_atomically: ") != std::string::npos;
+      },
+      milliseconds(60000)))
+      << out;
   EXPECT_NE(out.find(fqn + "\n  Subscribers:\n  Publishers:\n    /diagnostics: diagnostic_msgs/msg/DiagnosticArray\n"
                            "    /parameter_events: rcl_interfaces/msg/ParameterEvent\n"),
             std::string::npos)

@@ -82,10 +82,20 @@ void FoxgloveBridgeComponent::Bridge::start_server() {
   h.on_close = [this](ClientId c) { post([this, c] { closed(c); }); };
   h.on_text = [this](ClientId c, const std::string& text) { post([this, c, text] { on_text(c, text); }); };
   h.on_binary = [this](ClientId c, const std::string& data) { post([this, c, data] { on_binary(c, data); }); };
-  server_ = std::make_unique<WebSocketServer>(o, std::move(h));
+  std::uint16_t port = 0;
+  {
+    // The worker waits while the server is made: a client that connects at once has its opened()
+    // run only once server_ is set, else its serverInfo was sent to no server and dropped (a client
+    // then waited for ever: seen under ThreadSanitizer, issue 46).
+    std::lock_guard<std::mutex> jobs(jobs_mutex_);
+    auto server = std::make_unique<WebSocketServer>(o, std::move(h));
+    port = server->port();
+    std::lock_guard<std::mutex> lock(routes_mutex_);  // send(), forward() and send_time() read it under this
+    server_ = std::move(server);
+  }
   time_loop_ = std::make_unique<RateLoop>(1.0 / settings_.time_rate, [this](double) { send_time(); });
   node_.log_info("Foxglove WebSocket (" + std::string(kSubprotocol) + ") and the page on http://" + settings_.address +
-                 ":" + std::to_string(server_->port()) + "/");
+                 ":" + std::to_string(port) + "/");
 }
 
 ApiReply FoxgloveBridgeComponent::Bridge::api(const std::string& target) {
@@ -110,14 +120,28 @@ ApiReply FoxgloveBridgeComponent::Bridge::api(const std::string& target) {
 
 void FoxgloveBridgeComponent::Bridge::stop_server() {
   time_loop_.reset();
-  server_.reset();  // joins its thread: no handler runs after this
-  std::lock_guard<std::mutex> lock(routes_mutex_);
-  open_clients_.clear();
-  for (auto& [id, c] : channels_) c.subscribers.clear();
-  clients_.clear();
+  std::unique_ptr<WebSocketServer> server;
+  {
+    // Taken under the lock its readers hold (a Fast DDS thread forwarding a sample, the worker
+    // sending), destroyed outside it: its thread's handlers post jobs, which take no route lock.
+    std::lock_guard<std::mutex> lock(routes_mutex_);
+    server = std::move(server_);
+  }
+  server.reset();  // joins its thread: no handler runs after this
+  // The clients' state goes on the worker, after the jobs the server queued before it ended (an
+  // opened() still queued would otherwise add its client back; clients_ is the worker's).
+  post([this] {
+    std::lock_guard<std::mutex> lock(routes_mutex_);
+    open_clients_.clear();
+    for (auto& [id, c] : channels_) c.subscribers.clear();
+    clients_.clear();
+  });
 }
 
-std::uint16_t FoxgloveBridgeComponent::Bridge::port() const { return server_ ? server_->port() : 0; }
+std::uint16_t FoxgloveBridgeComponent::Bridge::port() const {
+  std::lock_guard<std::mutex> lock(routes_mutex_);
+  return server_ ? server_->port() : 0;
+}
 
 void FoxgloveBridgeComponent::Bridge::report(DiagnosticReport& r) const {
   std::lock_guard<std::mutex> lock(routes_mutex_);
@@ -171,6 +195,7 @@ void FoxgloveBridgeComponent::Bridge::work() {
 }
 
 void FoxgloveBridgeComponent::Bridge::send(ClientId c, std::string frame, bool binary) {
+  std::lock_guard<std::mutex> lock(routes_mutex_);  // stop_server() takes server_ under it
   if (server_) server_->send(c, std::move(frame), binary);
 }
 

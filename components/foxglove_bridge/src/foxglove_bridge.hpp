@@ -105,10 +105,10 @@ class FoxgloveBridgeComponent::Bridge : public fdds::DomainParticipantListener {
   std::unique_ptr<ParameterBridge> parameters_;
   std::unique_ptr<runtime::Subscription<rosgraph_msgs::msg::ClockPubSubType>> clock_;
   std::atomic<std::int64_t> clock_ns_{0};
-  std::unique_ptr<WebSocketServer> server_;
+  std::unique_ptr<WebSocketServer> server_;  // under routes_mutex_ (made in start_server, taken in stop_server)
   std::unique_ptr<runtime::RateLoop> time_loop_;
 
-  mutable std::mutex routes_mutex_;  // channels_ (and their subscribers), by_topic_, open_clients_
+  mutable std::mutex routes_mutex_;  // server_, channels_ (and their subscribers), by_topic_, open_clients_
   std::map<std::uint32_t, ChannelState> channels_;
   std::map<std::string, std::uint32_t> by_topic_;
   std::set<ClientId> open_clients_;

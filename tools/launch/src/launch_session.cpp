@@ -48,6 +48,9 @@ std::unique_ptr<LifecycleNode> in_process_node(const NodeSpec& n, LifecycleNode:
   return nullptr;
 }
 
+/// How long the run's end waits to hear a node respawned just before it reach active.
+constexpr auto kRespawnHeardTimeout = std::chrono::seconds(5);
+
 Clock::time_point after_respawn_delay(const RunningNode& n) {
   return Clock::now() +
          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(n.spec.respawn_delay));
@@ -212,6 +215,16 @@ int LaunchSession::run(const std::atomic<bool>& stop) {
     return lost;
   }
   const double wall_total = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  // A node respawned just before the end may not have been matched yet: its configure and activate
+  // reach transitions.csv as its writer's history once it is (bounded: a second Ctrl-C still kills).
+  const auto heard_deadline = Clock::now() + kRespawnHeardTimeout;
+  while (!unheard_respawns_.empty() && Clock::now() < heard_deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    announce_heard_respawns();
+  }
+  for (const auto& [index, events] : unheard_respawns_)
+    std::cerr << "\nsnake_launch: warning: the respawned " << nodes[index].spec.name
+              << " was not heard reaching active: transitions.csv may lack its transitions" << std::endl;
   std::cout << "\nsnake_launch: " << (stop ? "interrupted" : "done") << ", deactivating" << std::endl;
   p.driver->give_up_when(nullptr);  // the orderly end is not interrupted by the Ctrl-C that asked for it
   p.driver->deactivate_all();       // simulator first: physics stops
@@ -286,10 +299,25 @@ int LaunchSession::supervise(const std::atomic<bool>& stop, Clock::time_point wa
       }
       std::cout << "\nsnake_launch: respawned " << nodes[it->first].spec.name << " (" << nodes[it->first].respawns
                 << "), autostart" << std::endl;
+      unheard_respawns_[it->first] = p.monitor->events_from(it->first);
       it = respawn_due.erase(it);
     }
+    announce_heard_respawns();
   }
   return 0;
+}
+
+void LaunchSession::announce_heard_respawns() {
+  Parts& p = *parts_;
+  for (auto it = unheard_respawns_.begin(); it != unheard_respawns_.end();) {
+    if (!p.monitor->active_after(it->first, it->second)) {
+      ++it;
+      continue;
+    }
+    const RunningNode& n = p.supervisor->nodes()[it->first];
+    std::cout << "\nsnake_launch: " << n.spec.name << " active again (respawn " << n.respawns << ")" << std::endl;
+    it = unheard_respawns_.erase(it);
+  }
 }
 
 int LaunchSession::write_artifacts(int code, bool interrupted, double wall_s) {

@@ -26,6 +26,7 @@ NodeStateMonitor::NodeStateMonitor(runtime::DdsParticipant& participant, const s
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     names_.push_back(nodes[i].spec.name);
     counts_.push_back(0);
+    active_at_.push_back(0);
   }
   for (std::size_t i = 0; i < nodes.size(); ++i)
     subscriptions_->events.push_back(std::make_unique<EventSubscription>(
@@ -52,6 +53,7 @@ void NodeStateMonitor::on_event(std::size_t index, std::uint8_t transition, std:
        << "\n"
        << std::flush;
   if (goal == static_cast<std::uint8_t>(State::kErrorProcessing)) faults_.push_back(index);
+  if (goal == static_cast<std::uint8_t>(State::kActive)) active_at_[index] = counts_[index];
 }
 
 std::optional<std::size_t> NodeStateMonitor::next_fault() {
@@ -65,6 +67,11 @@ std::optional<std::size_t> NodeStateMonitor::next_fault() {
 std::size_t NodeStateMonitor::events_from(std::size_t index) const {
   std::lock_guard<std::mutex> lock(mutex_);
   return counts_.at(index);
+}
+
+bool NodeStateMonitor::active_after(std::size_t index, std::size_t events) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return active_at_.at(index) > events;
 }
 
 }  // namespace snake_dc::launch

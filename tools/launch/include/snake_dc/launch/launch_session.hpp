@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -43,6 +44,8 @@ class LaunchSession {
   /// The supervision loop from `wall_start` (when the run began, for the status line's RTF);
   /// 0 at the end of the run, 1 when a node was lost for good.
   int supervise(const std::atomic<bool>& stop, std::chrono::steady_clock::time_point wall_start);
+  /// Prints each respawned node heard reaching active since, and forgets it.
+  void announce_heard_respawns();
   /// summary.json, obstacles.csv, run.mp4 and the plots; the exit code given, or 1 if the
   /// summary could not be written.
   int write_artifacts(int code, bool interrupted, double wall_s);
@@ -53,6 +56,9 @@ class LaunchSession {
   LaunchOptions options_;
   std::filesystem::path run_dir_;
   std::unique_ptr<Parts> parts_;
+  /// Respawned nodes not yet heard reaching active (they autostart): node index -> its
+  /// transition-event count at the respawn. The run's end waits for them (transitions.csv complete).
+  std::map<std::size_t, std::size_t> unheard_respawns_;
 };
 
 }  // namespace snake_dc::launch

@@ -32,6 +32,9 @@ class NodeStateMonitor {
   std::optional<std::size_t> next_fault();
   /// How many transition events arrived from node `index`.
   std::size_t events_from(std::size_t index) const;
+  /// Whether node `index` was heard reaching active after its first `events` events (a respawned
+  /// node's own autostart, from the events_from() at its respawn).
+  bool active_after(std::size_t index, std::size_t events) const;
 
  private:
   void on_event(std::size_t index, std::uint8_t transition, std::uint8_t start, std::uint8_t goal, double sent);
@@ -40,6 +43,7 @@ class NodeStateMonitor {
   mutable std::mutex mutex_;
   std::vector<std::string> names_;
   std::vector<std::size_t> counts_;
+  std::vector<std::size_t> active_at_;  // per node, counts_ when it last reached active (0: never)
   std::ofstream csv_;
   std::deque<std::size_t> faults_;
   std::unique_ptr<Subscriptions> subscriptions_;  // last: destroyed first, no callback after
