@@ -31,9 +31,14 @@ TEST(ComponentFaults, ARespawnedControllerComesBackActiveAndTheGaitResumes) {
         return text.find("autostart: active") != std::string::npos;
       },
       milliseconds(20000)));
-  // Commands flow again: wait two more seconds of run, then end it.
-  const auto progress = launch.process->output().size();
-  ASSERT_TRUE(wait_until([&] { return launch.process->output().size() > progress + 200; }, milliseconds(20000)));
+  // The launcher hears it back; then two more seconds of sim time, and the run ends.
+  ASSERT_TRUE(wait_until(
+      [&] {
+        return launch.process->output().find("snake_launch: controller active again (respawn 1)") != std::string::npos;
+      },
+      milliseconds(60000)))
+      << launch.process->output();
+  ASSERT_TRUE(reached(*launch.process, last_sim_time(launch.process->output()) + 2.0)) << launch.process->output();
   launch.process->signal(SIGTERM);
   ASSERT_EQ(launch.process->wait(milliseconds(30000)), 0) << launch.process->output();
   EXPECT_TRUE(processes_with(launch.ns).empty());

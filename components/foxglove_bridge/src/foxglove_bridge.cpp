@@ -66,6 +66,7 @@ FoxgloveBridgeComponent::Bridge::~Bridge() {
   }
   client_topics_.clear();
   participant_.reset();
+  taken_over(this);     // after its last discovery callback (Fast DDS ends them with the participant)
   parameters_.reset();  // after the participant: its discovery callbacks use it until then
 }
 
@@ -166,6 +167,11 @@ void FoxgloveBridgeComponent::Bridge::on_publisher_discovery(fdds::DomainPartici
 void FoxgloveBridgeComponent::Bridge::on_subscriber_discovery(fdds::DomainParticipant*,
                                                               rtps::ReaderDiscoveryInfo&& info) {
   taken_over(this);
+  // What it read (parameters_), to ~Bridge, which releases parameters_ after the participant.
+  struct HandBack {
+    const void* bridge;
+    ~HandBack() { handed_over(bridge); }
+  } hand_back{this};
   if (info.status != rtps::ReaderDiscoveryInfo::DISCOVERED_READER) return;
   const std::string service = dds_request_to_service(info.info.topicName().to_string());
   const std::string suffix = "/get_parameters";

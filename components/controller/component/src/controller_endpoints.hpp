@@ -27,14 +27,16 @@ struct ControllerComponent::Endpoints {
   // Outputs only while active (a deactivated controller commands nothing).
   LifecyclePublisher<snake_msgs::msg::JointCommandPubSubType> commands;
   LifecyclePublisher<snake_msgs::msg::ControllerStatePubSubType> state;
+  // Before the readers: destroyed after them, so a joint-state callback still running while the
+  // readers go (it publishes outside mutex_) has its messages and writers to the end.
+  snake_msgs::msg::JointCommand command_msg;
+  snake_msgs::msg::ControllerState state_msg;
+  Eigen::VectorXd angles, torques;
   std::unique_ptr<Subscription<sensor_msgs::msg::JointStatePubSubType>> joint_states;
   std::unique_ptr<Subscription<snake_msgs::msg::GaitCommandPubSubType>> gait;
   std::unique_ptr<Subscription<geometry_msgs::msg::TwistPubSubType>> cmd_vel;
   std::unique_ptr<Subscription<sensor_msgs::msg::JoyPubSubType>> joy;
   std::unique_ptr<Subscription<geometry_msgs::msg::PoseStampedPubSubType>> goal_pose;  // reset before traverse_
-  snake_msgs::msg::JointCommand command_msg;
-  snake_msgs::msg::ControllerState state_msg;
-  Eigen::VectorXd angles, torques;
 };
 
 }  // namespace snake_dc::controller

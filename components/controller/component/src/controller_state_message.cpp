@@ -74,10 +74,13 @@ void ControllerComponent::on_joint_state(const sensor_msgs::msg::JointState& js)
     return;
   }
   fill_outputs(js, *gait_time);
+  // Publish outside the lock: an in-process HAL answers synchronously. Through the object taken
+  // under it: release() moves endpoints_ out meanwhile, and the Endpoints live until this
+  // callback's reader is gone (ThreadSanitizer, issue 46).
+  Endpoints& e = *endpoints_;
   guard.unlock();
-  // Publish outside the lock: an in-process HAL answers synchronously.
-  endpoints_->commands.publish(endpoints_->command_msg);
-  endpoints_->state.publish(endpoints_->state_msg);
+  e.commands.publish(e.command_msg);
+  e.state.publish(e.state_msg);
 }
 
 void ControllerComponent::fill_outputs(const sensor_msgs::msg::JointState& js, double gait_time) {
