@@ -233,3 +233,58 @@ TEST(BalanceVelocity, PerAxisIsTheLeastDissipationAndForAStraightBodyTheMedians)
   // 12 iterations (the odometry's count before the law could be chosen) stop short of it.
   EXPECT_GT(power(bent, balance_velocity(bent, 3.0, FrictionLaw::kPerAxis, 12), 3.0), best + 0.01);
 }
+
+TEST(LoadPeaks, AreTheLocalMaximaAboveTheThresholdPlacedByTheirParabola) {
+  const std::vector<double> arc = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
+  std::vector<LoadPeak> peaks;
+  // A symmetric peak at 0.2 m; an asymmetric one at 0.5 m, leaning toward its larger neighbour:
+  // the vertex of the parabola through (0.4, 2), (0.5, -3), (0.6, 1) is at 0.5 - 0.1 / 6 m.
+  load_peaks(arc, {0.0, 1.0, 3.0, 1.0, 2.0, -3.0, 1.0}, 2.5, peaks);
+  ASSERT_EQ(peaks.size(), 2u);
+  EXPECT_NEAR(peaks[0].arc, 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(peaks[0].load, 3.0);
+  EXPECT_NEAR(peaks[1].arc, 0.5 - 0.1 / 6.0, 1e-12);
+  EXPECT_DOUBLE_EQ(peaks[1].load, -3.0);  // signed: the side it presses from
+  // Below the threshold: none; an end station: at its own arc.
+  load_peaks(arc, {0.0, 1.0, 3.0, 1.0, 2.0, -3.0, 1.0}, 3.5, peaks);
+  EXPECT_TRUE(peaks.empty());
+  load_peaks(arc, {4.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0}, 2.0, peaks);
+  ASSERT_EQ(peaks.size(), 1u);
+  EXPECT_DOUBLE_EQ(peaks[0].arc, 0.0);
+}
+
+TEST(ContactVelocity, KeepsThePressingPointStillInTheWorld) {
+  // A straight body along -x from the head, stations 0.1 m apart. The peak moves 1 cm toward the
+  // tail in 0.5 s while the shape stays: the body slid 1 cm forward past the obstacle, 0.02 m/s.
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> arcs;
+  for (int i = 0; i < 8; ++i) {
+    points.emplace_back(-0.1 * i, 0.0, 0.0);
+    arcs.push_back(0.1 * i);
+  }
+  Eigen::Vector2d v;
+  ASSERT_EQ(contact_velocity(points, arcs, {{0.30, 3.0}}, points, arcs, {{0.31, 3.0}}, 0.05, 0.5, v), 1);
+  EXPECT_NEAR(v.x(), 0.02, 1e-12);
+  EXPECT_NEAR(v.y(), 0.0, 1e-12);
+  // A peak on the other side, or beyond the gate, continues nothing.
+  EXPECT_EQ(contact_velocity(points, arcs, {{0.30, 3.0}}, points, arcs, {{0.31, -3.0}}, 0.05, 0.5, v), 0);
+  EXPECT_EQ(v, Eigen::Vector2d::Zero());
+  EXPECT_EQ(contact_velocity(points, arcs, {{0.30, 3.0}}, points, arcs, {{0.31, 3.0}}, 0.005, 0.5, v), 0);
+  // Two continued: their mean (the second says 0.04 m/s).
+  ASSERT_EQ(contact_velocity(points, arcs, {{0.30, 3.0}, {0.60, -4.0}}, points, arcs, {{0.31, 3.0}, {0.62, -4.0}}, 0.05,
+                             0.5, v),
+            2);
+  EXPECT_NEAR(v.x(), 0.03, 1e-12);
+  // The shape changes under a still peak: the station at 0.3 m swings from (-0.3, 0) to (-0.29, 0.05)
+  // relative to the head while it presses the obstacle, so the head moved by (-0.01, -0.05) m in 0.5 s.
+  std::vector<Eigen::Vector3d> bent = points;
+  bent[3] = {-0.29, 0.05, 0.0};
+  std::vector<double> bent_arcs = arcs;
+  for (std::size_t i = 1; i < bent.size(); ++i) bent_arcs[i] = bent_arcs[i - 1] + (bent[i] - bent[i - 1]).norm();
+  ASSERT_EQ(contact_velocity(points, arcs, {{0.30, 3.0}}, bent, bent_arcs, {{bent_arcs[3], 3.0}}, 0.05, 0.5, v), 1);
+  EXPECT_NEAR(v.x(), -0.02, 1e-9);
+  EXPECT_NEAR(v.y(), -0.1, 1e-9);
+  // No time, or no last sample: nothing.
+  EXPECT_EQ(contact_velocity(points, arcs, {{0.30, 3.0}}, points, arcs, {{0.31, 3.0}}, 0.05, 0.0, v), 0);
+  EXPECT_EQ(contact_velocity({}, {}, {}, points, arcs, {{0.31, 3.0}}, 0.05, 0.5, v), 0);
+}

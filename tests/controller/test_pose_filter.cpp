@@ -130,4 +130,5 @@ TEST(OdometryModelNames, AreTheParametersChoices) {
   EXPECT_EQ(to_string(OdometryModel::kFrictionBalance), "friction_balance");
   EXPECT_EQ(to_string(OdometryModel::kHeldSlide), "held_slide");
   EXPECT_EQ(to_string(OdometryModel::kHeldStance), "held_stance");
+  EXPECT_EQ(to_string(OdometryModel::kContactTrack), "contact_track");
 }

@@ -86,9 +86,10 @@ Table make_table() {
       .range(0.0, 10.0);
   t.add_enum("odometry.model", member(&S::odometry, &Odometry::model),
              "the odometry's motion model: friction_balance (open ground), held_slide (links the torques say are "
-             "pushed sideways slide along themselves) or held_stance (they stay put)",
+             "pushed sideways slide along themselves), held_stance (they stay put) or contact_track (the "
+             "obstacles where the sideways load peaks stay put while the body slides past them)",
              std::vector<OdometryModel>{OdometryModel::kFrictionBalance, OdometryModel::kHeldSlide,
-                                        OdometryModel::kHeldStance});
+                                        OdometryModel::kHeldStance, OdometryModel::kContactTrack});
   t.add_enum("odometry.friction_law", member(&S::odometry, &Odometry::friction_law),
              "the friction balance's law: coulomb (against the slip direction, Hu et al.) or per_axis (each "
              "body axis saturates on its own, as the simulator's anchors)",
@@ -102,6 +103,9 @@ Table make_table() {
   t.add("odometry.held_weight", member(&S::odometry, &Odometry::held_weight),
         "held_slide: a held link's no-side-slip row against one sliding module's friction")
       .range(0.0, 1e6);
+  t.add("odometry.contact_gate", member(&S::odometry, &Odometry::contact_gate),
+        "contact_track: a sideways-load peak continues the last sample's on its side within this arc, m")
+      .range(0.001, 1.0);
   t.add("odometry.filter.along_error", member(&S::odometry, &Odometry::filter, &Filter::along_error),
         "the pose filter's prior sigma of the motion model's relative error along the body")
       .range(0.0, 100.0);

@@ -19,6 +19,8 @@ std::string_view to_string(OdometryModel model) {
       return "held_slide";
     case OdometryModel::kHeldStance:
       return "held_stance";
+    case OdometryModel::kContactTrack:
+      return "contact_track";
     default:
       return "friction_balance";
   }
@@ -58,15 +60,74 @@ void sideways_loads(const std::vector<Eigen::Vector3d>& points, const std::vecto
   scratch.load.resize(m);
   for (std::size_t k = 0; k < m; ++k) {
     const double before = k > 0 ? shear(k - 1) : 0.0, after = k + 1 < m ? shear(k) : 0.0;
-    scratch.load[k] = std::abs(after - before);
+    scratch.load[k] = after - before;
   }
   std::size_t k = 0;
   for (std::size_t i = 0; i < n; ++i) {
     while (k + 1 < m && std::abs(static_cast<double>(scratch.joint[k + 1]) - static_cast<double>(i)) <=
                             std::abs(static_cast<double>(scratch.joint[k]) - static_cast<double>(i)))
       ++k;
-    loads[i] = scratch.load[k];
+    loads[i] = std::abs(scratch.load[k]);
   }
+}
+
+void load_peaks(const std::vector<double>& arc, const std::vector<double>& load, double threshold,
+                std::vector<LoadPeak>& out) {
+  out.clear();
+  const std::size_t m = std::min(arc.size(), load.size());
+  for (std::size_t k = 0; k < m; ++k) {
+    const double b = std::abs(load[k]);
+    const double a = k > 0 ? std::abs(load[k - 1]) : 0.0, c = k + 1 < m ? std::abs(load[k + 1]) : 0.0;
+    if (b < threshold || b < a || b <= c) continue;  // a plateau's last station is its peak
+    double s = arc[k];
+    if (k > 0 && k + 1 < m) {  // the vertex of the parabola through the three, in station steps
+      const double curvature = a - 2.0 * b + c;
+      const double step = std::clamp(curvature < 0.0 ? 0.5 * (a - c) / curvature : 0.0, -0.5, 0.5);
+      s += step * (step < 0.0 ? arc[k] - arc[k - 1] : arc[k + 1] - arc[k]);
+    }
+    out.push_back({s, load[k]});
+  }
+}
+
+namespace {
+
+/// The point at arc `s` along the polyline `points` (arcs `arcs`, increasing), clamped to its ends.
+Eigen::Vector3d point_at(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& arcs, double s) {
+  if (s <= arcs.front()) return points.front();
+  for (std::size_t i = 1; i < arcs.size(); ++i)
+    if (s <= arcs[i]) {
+      const double f = (s - arcs[i - 1]) / std::max(1e-9, arcs[i] - arcs[i - 1]);
+      return points[i - 1] + f * (points[i] - points[i - 1]);
+    }
+  return points.back();
+}
+
+}  // namespace
+
+int contact_velocity(const std::vector<Eigen::Vector3d>& last_points, const std::vector<double>& last_arcs,
+                     const std::vector<LoadPeak>& last, const std::vector<Eigen::Vector3d>& points,
+                     const std::vector<double>& arcs, const std::vector<LoadPeak>& now, double gate, double dt,
+                     Eigen::Vector2d& velocity) {
+  velocity.setZero();
+  if (!(dt > 0.0) || points.empty() || last_points.empty() || arcs.size() != points.size() ||
+      last_arcs.size() != last_points.size())
+    return 0;
+  int continued = 0;
+  for (const LoadPeak& p : now) {
+    const LoadPeak* before = nullptr;
+    double nearest = gate;
+    for (const LoadPeak& q : last)
+      if ((q.load > 0.0) == (p.load > 0.0) && std::abs(q.arc - p.arc) <= nearest) {
+        nearest = std::abs(q.arc - p.arc);
+        before = &q;
+      }
+    if (!before) continue;
+    // The obstacle stays put: head + point(before) then = head + point(p) now.
+    velocity += (point_at(last_points, last_arcs, before->arc) - point_at(points, arcs, p.arc)).head<2>() / dt;
+    ++continued;
+  }
+  if (continued > 0) velocity /= continued;
+  return continued;
 }
 
 Eigen::Vector2d balance_velocity(const std::vector<BalanceContact>& contacts, double friction_ratio, FrictionLaw law,
@@ -113,6 +174,8 @@ void BodyOdometry::reset() {
   started_ = false;
   pose_ = internal_ = BodyPose{};
   last_offsets_.clear();
+  last_arcs_.clear();
+  last_peaks_.clear();
   held_.clear();
   head_position_.setZero();
   filter_.reset(0.0);
@@ -149,11 +212,19 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
   for (std::size_t i = 0; i < n; ++i) offsets_[i] = head * shape.module_positions[i];
   const std::vector<Eigen::Vector3d>& offsets = offsets_;
   held_.assign(n, 0.0);
+  arcs_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) arcs_[i] = i == 0 ? 0.0 : arcs_[i - 1] + (offsets[i] - offsets[i - 1]).norm();
+  peaks_.clear();
   if (params_.model != OdometryModel::kFrictionBalance && !effort.empty()) {
     axes_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
       axes_[i] = head * (i == 0 ? Eigen::Matrix3d::Identity() : shape.link_rotations[i - 1]) * chain_.axes[i];
     sideways_loads(offsets, axes_, effort, loads_, loads_scratch_);
+    if (params_.model == OdometryModel::kContactTrack)
+      load_peaks(loads_scratch_.arc, loads_scratch_.load, params_.held_load, peaks_);
+  }
+  if (params_.model != OdometryModel::kFrictionBalance && params_.model != OdometryModel::kContactTrack &&
+      !effort.empty()) {
     // Against the body's median load too: friction loads every link alike, an obstacle a few.
     sorted_loads_ = loads_;
     std::nth_element(sorted_loads_.begin(), sorted_loads_.begin() + static_cast<std::ptrdiff_t>(n / 2),
@@ -184,10 +255,17 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
                               (params_.model == OdometryModel::kHeldStance ? Eigen::Matrix2d::Identity() : across),
                           ((offsets[i] - last_offsets_[i]) / dt).head<2>()});
     }
-    const Eigen::Vector2d v = balance_velocity(contacts, params_.friction_ratio, params_.friction_law);
+    Eigen::Vector2d v = balance_velocity(contacts, params_.friction_ratio, params_.friction_law);
+    Eigen::Vector2d tracked;
+    if (params_.model == OdometryModel::kContactTrack &&
+        contact_velocity(last_offsets_, last_arcs_, last_peaks_, offsets, arcs_, peaks_, params_.contact_gate, dt,
+                         tracked) > 0)
+      v = tracked;
     head_position_.head<2>() += v * dt;
   }
   last_offsets_ = offsets;
+  last_arcs_.assign(arcs_.begin(), arcs_.end());
+  last_peaks_.assign(peaks_.begin(), peaks_.end());
 
   const Eigen::Matrix3d rotation = head * chassis_.rotation;
   Eigen::Vector3d position = head_position_ + head * chassis_.origin;

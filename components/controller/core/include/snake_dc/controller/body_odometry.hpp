@@ -50,8 +50,14 @@ enum class OdometryModel {
   /// "held_stance": as held_slide, but a held link does not move in the world while it pushes
   /// (the stance legs of legged odometry).
   kHeldStance,
+  /// "contact_track": where the joint torques say an obstacle presses (a peak of the sideways
+  /// load along the body), the obstacle stays put while the body slides past it, so the peak
+  /// travels along the body as the body moves: the head moves by the pressing point's change
+  /// relative to it (the peak tracked from sample to sample, a landmark along the body); the
+  /// friction balance where no peak continues.
+  kContactTrack,
 };
-/// "friction_balance", "held_slide" or "held_stance".
+/// "friction_balance", "held_slide", "held_stance" or "contact_track".
 std::string_view to_string(OdometryModel model);
 
 /// How a sliding module's friction depends on its slip direction in the friction balance.
@@ -81,6 +87,9 @@ struct OdometryParams {
   /// held_slide: weight of a fully held link's no-side-slip row against one sliding module's
   /// friction row (dimensionless; large = the constraint wins).
   double held_weight = 50.0;
+  /// contact_track: a load peak (at least held_load) continues the last sample's peak on the same
+  /// side within this arc along the body, m.
+  double contact_gate = 0.05;
   PoseFilterParams filter;  ///< how sure the estimate is (pose_filter.hpp)
 };
 
@@ -94,11 +103,32 @@ std::vector<double> sideways_loads(const std::vector<Eigen::Vector3d>& points,
 /// Storage sideways_loads() reuses between calls.
 struct SidewaysLoadsScratch {
   std::vector<std::size_t> joint;  // the vertical joints' indices
-  std::vector<double> arc, moment, load;
+  std::vector<double> arc, moment;
+  std::vector<double> load;  // per vertical joint, signed, N
 };
 /// The same into `loads`, with `scratch`: no allocation once both have held this many joints.
 void sideways_loads(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& axes_world,
                     const std::vector<double>& effort, std::vector<double>& loads, SidewaysLoadsScratch& scratch);
+
+/// A peak of the sideways load along the body: where an obstacle presses.
+struct LoadPeak {
+  double arc = 0.0;   ///< along the body from its first station, m
+  double load = 0.0;  ///< signed, N (the sign: the side it presses from)
+};
+/// The stations' local maxima of |load| of at least `threshold` (N) into `out`, each placed by
+/// the parabola through it and its neighbours (between stations). `arc` (m) and `load` (N, signed)
+/// per station, as sideways_loads() leaves them in its scratch. No allocation once `out` held as many.
+void load_peaks(const std::vector<double>& arc, const std::vector<double>& load, double threshold,
+                std::vector<LoadPeak>& out);
+/// The head's ground-plane velocity (m/s) that keeps each pressing point still in the world: each
+/// peak of `now` that continues one of `last` (same side, within `gate` m of arc) was at the body
+/// point at the last peak's arc, `dt` s ago, and is at the one at its own arc now; the points are
+/// the modules' positions relative to the head (world axes) at `last_arcs` / `arcs` (m, increasing),
+/// interpolated along the body. The mean over the peaks continued, and how many (0: no velocity).
+int contact_velocity(const std::vector<Eigen::Vector3d>& last_points, const std::vector<double>& last_arcs,
+                     const std::vector<LoadPeak>& last, const std::vector<Eigen::Vector3d>& points,
+                     const std::vector<double>& arcs, const std::vector<LoadPeak>& now, double gate, double dt,
+                     Eigen::Vector2d& velocity);
 
 /// One module in the friction balance (ground plane).
 struct BalanceContact {
@@ -162,6 +192,8 @@ class BodyOdometry {
   std::vector<Eigen::Vector3d> points_, offsets_, axes_;
   std::vector<double> loads_, sorted_loads_;
   SidewaysLoadsScratch loads_scratch_;
+  std::vector<double> arcs_, last_arcs_;      // the modules' arc along the body, m
+  std::vector<LoadPeak> peaks_, last_peaks_;  // contact_track
   std::vector<BalanceContact> contacts_;
 };
 
