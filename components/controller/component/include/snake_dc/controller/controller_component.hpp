@@ -43,7 +43,8 @@
 ///   odometry.friction_ratio (3),
 ///   odometry.contact_height (m, 0.005): the ground the odometry assumes (body_odometry.hpp);
 ///   odometry.model, odometry.held_load, odometry.held_contrast, odometry.held_weight (the
-///   held-link models), odometry.contact_gate (m, 0.05: contact_track), odometry.filter.along_error, odometry.filter.across_error,
+///   held-link models), odometry.contact_gate (m, 0.05: contact_track),
+///   odometry.filter.along_error, odometry.filter.across_error,
 ///   odometry.filter.error_walk, odometry.filter.step_noise, odometry.filter.position_floor (the
 ///   pose filter whose covariance odom carries: pose_filter.hpp), units and defaults in
 ///   controller_settings.cpp's table; gait (a gait of gait_file
