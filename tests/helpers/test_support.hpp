@@ -8,7 +8,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -71,13 +70,17 @@ inline std::vector<std::vector<double>> csv_rows(const std::string& file) {
   return rows;
 }
 
-/// A promised bound (a reaction time the README states) stretched for a sanitized build, whose
-/// every process runs several times slower: SNAKE_DC_TEST_TIME_SCALE (`./run sanitize` sets it:
-/// 3 under ThreadSanitizer, 2 under ASan), 1 otherwise, so a normal build checks the promise itself.
+/// A promised bound (a reaction time the README states) stretched for a sanitized build (`./run
+/// sanitize`), whose every process runs several times slower: 3x under ThreadSanitizer, 2x under
+/// ASan; as stated otherwise, so a normal build checks the promise itself.
 inline std::chrono::milliseconds promised(std::chrono::milliseconds bound) {
-  const char* text = std::getenv("SNAKE_DC_TEST_TIME_SCALE");
-  const double scale = text ? std::max(1.0, std::atof(text)) : 1.0;
-  return std::chrono::milliseconds(static_cast<long long>(static_cast<double>(bound.count()) * scale));
+#if defined(__SANITIZE_THREAD__)
+  return 3 * bound;
+#elif defined(__SANITIZE_ADDRESS__)
+  return 2 * bound;
+#else
+  return bound;
+#endif
 }
 
 /// Polls `condition` every 5 ms until true or `timeout`; returns its last value.
