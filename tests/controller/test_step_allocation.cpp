@@ -50,7 +50,8 @@ snake_dc::geometry::ChainModel chain() {
 // The odometry (both motion models, the pose filter) in the controller's loop: no allocation
 // after its first sample sized its storage.
 TEST(StepAllocation, OdometryUpdateDoesNotAllocate) {
-  for (const auto model : {OdometryModel::kFrictionBalance, OdometryModel::kHeldSlide}) {
+  for (const auto model : {OdometryModel::kFrictionBalance, OdometryModel::kHeldSlide, OdometryModel::kHeldStance,
+                           OdometryModel::kContactTrack}) {
     OdometryParams params;
     params.model = model;
     BodyOdometry odometry(chain(), params);

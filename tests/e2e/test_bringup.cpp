@@ -18,6 +18,7 @@ namespace fs = std::filesystem;
 using snake_dc::test::built;
 using snake_dc::test::first_csv_row;
 using snake_dc::test::fresh;
+using snake_dc::test::fresh_dir;
 using snake_dc::test::run_command;
 using snake_dc::test::source;
 
@@ -44,8 +45,7 @@ double json_number(const std::string& json, const std::string& key) {
 }  // namespace
 
 TEST(Bringup, PegArrayRunThroughRealProcesses) {
-  const fs::path out = fs::path(::testing::TempDir()) / ("e2e_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const fs::path out = fresh_dir("e2e");
   std::string log;
   const std::string ns = "/" + fresh("e2e");
   const int code = run_command({built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "10",
@@ -116,7 +116,7 @@ TEST(Bringup, PegArrayRunThroughRealProcesses) {
 }
 
 TEST(Bringup, FailedConfigureStopsTheLaunchWithItsError) {
-  const fs::path out = fs::path(::testing::TempDir()) / ("e2e_fail_" + std::to_string(::getpid()));
+  const fs::path out = fresh_dir("e2e_fail");
   std::string log;
   EXPECT_EQ(run_command({built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "1",
                          "--output", out.string(), "--no-plots", "--namespace", "/" + fresh("e2e"), "-p",
@@ -129,8 +129,7 @@ TEST(Bringup, FailedConfigureStopsTheLaunchWithItsError) {
 }
 
 TEST(Bringup, SingleProcessCompositionRuns) {
-  const fs::path out = fs::path(::testing::TempDir()) / ("e2e_single_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const fs::path out = fresh_dir("e2e_single");
   std::string log;
   ASSERT_EQ(run_command({built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--duration", "3",
                          "--single-process", "--no-plots", "--output", out.string(), "--namespace", "/" + fresh("e2e")},

@@ -19,12 +19,12 @@
 namespace fs = std::filesystem;
 using snake_dc::test::built;
 using snake_dc::test::fresh;
+using snake_dc::test::fresh_dir;
 using snake_dc::test::run_command;
 using snake_dc::test::source;
 
 TEST(RunRecording, RunMcapHoldsEveryTopicWithTheCsvsValues) {
-  const fs::path out = fs::path(::testing::TempDir()) / ("mcap_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const fs::path out = fresh_dir("mcap");
   const std::string ns = "/" + fresh("mcap");
   std::string log;
   // In a DDS domain of its own (helpers/test_domain.cpp: /clock and /tf are global topics, parallel

@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 
 TEST(Teleop, SnakectlTeleopInATerminalTurnsTheSnakeTheWayTheKeysSay) {
   const std::string ns = unique("/teleop");
-  const fs::path out = fs::temp_directory_path() / fresh("teleop_run");
+  const fs::path out = fresh_dir("teleop_run");
   ChildProcess launch({built("snake_launch"), source("config/launch/teleop_demo.yaml"), "--duration", "25",
                        "--no-plots", "--no-video", "--no-bag", "--output", out.string(), "--namespace", ns,
                        // Realtime on a loaded host (CI, the suite beside a demo): wall-clock timeouts

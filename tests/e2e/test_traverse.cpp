@@ -40,7 +40,7 @@ TEST(Traverse, SnakectlRefusesABadGoalNamingTheField) {
 
 TEST(Traverse, ALaunchGoalAndASnakectlGoalAreReachedOnOpenGround) {
   const std::string ns = unique("/traverse");
-  const fs::path out = fs::temp_directory_path() / fresh("traverse_run");
+  const fs::path out = fresh_dir("traverse_run");
   fs::create_directories(out);
   // teleop_demo.yaml with a goal 0.25 m ahead.
   std::string launch_text = read_text(source("config/launch/teleop_demo.yaml"));

@@ -121,7 +121,7 @@ inline std::string write_launch(const std::string& ns, const std::set<std::strin
 
 struct Launch {
   std::string ns = "/" + fresh("faults");
-  fs::path out = fs::path(::testing::TempDir()) / fresh("faults_runs");
+  fs::path out = fresh_dir("faults_runs");
   std::unique_ptr<ChildProcess> process;
   explicit Launch(const std::set<std::string>& respawn = {}, std::vector<std::string> extra = {},
                   double respawn_delay = 0.2) {

@@ -75,7 +75,7 @@ LinkRun run_across(const TwoHosts& hosts, bool impaired) {
                                        {built("snake_controller"), "--namespace", ns, "--name", "controller",
                                         "--params-file", p + "controller.yaml", "--autostart"}));
   const fs::path file = fs::path(::testing::TempDir()) / (fresh("network_faults_launch") + ".yaml");
-  const fs::path out = fs::path(::testing::TempDir()) / fresh("network_faults_runs");
+  const fs::path out = fresh_dir("network_faults_runs");
   std::ofstream(file) << "launch:\n  name: network_faults\n  namespace: " << ns << "\n  duration: " << kDuration
                       << "\n  plots: false\n  nodes:\n"
                       << "    - {name: sim, executable: snake_sim, params: [" << p << "sim_realtime.yaml, " << p

@@ -56,7 +56,7 @@ std::string brief(json j) {
 
 TEST(FoxgloveBridge, AnIndependentClientAndARealBrowserSeeTheRunningSystemAndSteerIt) {
   const std::string ns = "/" + fresh("foxglove");
-  const fs::path out = fs::path(::testing::TempDir()) / fresh("foxglove_runs");
+  const fs::path out = fresh_dir("foxglove_runs");
   const int port = free_port();
   // Until stopped: on a loaded machine the browser's part alone can outlast a fixed run.
   ChildProcess launch({built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--namespace", ns,
@@ -163,7 +163,7 @@ TEST(FoxgloveBridge, AnIndependentClientAndARealBrowserSeeTheRunningSystemAndSte
             "advertise: clients may publish " + ns + "/{cmd_vel, gait, joy}, not '" + ns + "/joint_commands'");
 
   // 4. The page, in a real browser.
-  const fs::path shots = fs::path(::testing::TempDir()) / fresh("live_page");
+  const fs::path shots = fresh_dir("live_page");
   fs::create_directories(shots);
   std::string text;
   ASSERT_EQ(run_command({"/usr/bin/env", "node", source("tests/foxglove_bridge/browser_check.mjs"),

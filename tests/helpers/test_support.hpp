@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -40,6 +41,16 @@ inline int free_port() {
 inline std::string fresh(const std::string& base) {
   static int n = 0;
   return unique(base) + "_" + std::to_string(n++);
+}
+
+/// A new empty folder for this test's output, <temp>/<base>_<pid>_<n>: a leftover of an earlier
+/// process that had the same pid (pids repeat, the temp folder is not cleaned) is removed first;
+/// no live process can own it. Without that, a test that reads "the run folder in it" read an old run.
+inline std::filesystem::path fresh_dir(const std::string& base) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / fresh(base);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 /// One CSV line's cells, as numbers.

@@ -315,7 +315,7 @@ TEST_F(CycloneddsClient, ReadsTheControllersDiagnostics) {
 
 TEST(CycloneddsCmdVel, ATwistFromCycloneSteersTheSimulatedSnakeClampedToItsLimits) {
   const std::string ns = unique("/cyclone_drive");
-  const fs::path out = fs::temp_directory_path() / fresh("cyclone_drive");
+  const fs::path out = fresh_dir("cyclone_drive");
   ChildProcess launch({built("snake_launch"), source("config/launch/teleop_demo.yaml"), "--duration", "11",
                        "--no-plots", "--no-video", "--no-bag", "--output", out.string(), "--namespace", ns,
                        // Realtime on a loaded host (CI, the suite beside a demo): wall-clock timeouts
@@ -358,7 +358,7 @@ TEST(CycloneddsCmdVel, ATwistFromCycloneSteersTheSimulatedSnakeClampedToItsLimit
 TEST(CycloneddsTraverse, AGoalIsReachedWithFeedbackAndASecondIsCanceled) {
   const std::string ns = unique("/cyclone_traverse");
   const std::string action = ns + "/traverse/_action/";
-  const fs::path out = fs::temp_directory_path() / fresh("cyclone_traverse");
+  const fs::path out = fresh_dir("cyclone_traverse");
   ChildProcess launch({built("snake_launch"), source("config/launch/teleop_demo.yaml"), "--duration", "0", "--no-plots",
                        "--no-video", "--no-bag", "--output", out.string(), "--namespace", ns, "-p",
                        "hal:module_timeout:=2.0", "-p", "hal:command_lifetime:=2.0"});

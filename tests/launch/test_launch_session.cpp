@@ -21,7 +21,7 @@ namespace {
 /// A launch file of two probes, "first" and "second", under its own namespace and output folder.
 struct ProbeLaunch {
   std::string ns = "/" + fresh("launch_probes");
-  fs::path dir = fs::temp_directory_path() / fresh("launch_probes_run");
+  fs::path dir = fresh_dir("launch_probes_run");
   fs::path file = dir / "probes.yaml";
   ProbeLaunch() {
     fs::create_directories(dir);

@@ -28,22 +28,29 @@ namespace {
 /// whose get_state already answers "unconfigured").
 class LossyNode {
  public:
-  enum class Loses { kFirstRequest, kReplies, kLateStart };
+  enum class Loses { kFirstRequest, kReplies, kLateStart, kFirstRequestAndQuietState };
   static constexpr auto kLateServe = std::chrono::seconds(8);
+  /// kFirstRequestAndQuietState: get_state answers nothing this long (a new process whose
+  /// services are not matched yet, beside a crashed one's stale endpoints that answer nothing).
+  static constexpr auto kQuietState = std::chrono::seconds(10);
 
   LossyNode(runtime::DdsParticipant& participant, const std::string& fqn, Loses loses)
       : loses_(loses),
-        change_state_(participant, fqn + "/change_state",
-                      [this](const ls::ChangeState_Request& request, const runtime::RequestId& id) {
-                        if (++requests_ == 1 && loses_ == Loses::kFirstRequest) return;
-                        if (loses_ == Loses::kLateStart) {
-                          std::lock_guard<std::mutex> lock(mutex_);
-                          queued_.push_back({request, id});
-                          return;
-                        }
-                        serve(request, id);
-                      }),
+        change_state_(
+            participant, fqn + "/change_state",
+            [this](const ls::ChangeState_Request& request, const runtime::RequestId& id) {
+              if (++requests_ == 1 && (loses_ == Loses::kFirstRequest || loses_ == Loses::kFirstRequestAndQuietState))
+                return;
+              if (loses_ == Loses::kLateStart) {
+                std::lock_guard<std::mutex> lock(mutex_);
+                queued_.push_back({request, id});
+                return;
+              }
+              serve(request, id);
+            }),
         get_state_(participant, fqn + "/get_state", [this](const ls::GetState_Request&, const runtime::RequestId& id) {
+          if (loses_ == Loses::kFirstRequestAndQuietState && std::chrono::steady_clock::now() < made_ + kQuietState)
+            return;
           ls::GetState_Response reply;
           reply.current_state().id(static_cast<std::uint8_t>(state_.load()));
           get_state_.reply(id, reply);
@@ -76,6 +83,7 @@ class LossyNode {
     change_state_.reply(id, reply);
   }
   Loses loses_;
+  const std::chrono::steady_clock::time_point made_ = std::chrono::steady_clock::now();
   std::mutex mutex_;
   std::deque<std::pair<ls::ChangeState_Request, runtime::RequestId>> queued_;
   std::thread late_;
@@ -124,6 +132,19 @@ TEST(LifecycleDriver, ALostReplyIsASuccessWhenTheNodeReachedTheGoal) {
   EXPECT_TRUE(rig.driver.transition(0, Transition::kActivate));
   EXPECT_EQ(rig.node.requests(), 2);
   EXPECT_EQ(rig.node.state(), State::kActive);
+}
+
+// A lost request while get_state answers nothing (the stress tool's second cycle: the new node's
+// services not yet matched, the crashed one's stale endpoints kept by the DDS lease): sent again
+// after the first state check, not after get_state answers (10 s here; before, a request lost
+// with get_state quiet until the deadline hung the stress tool for its 120 s).
+TEST(LifecycleDriver, ALostRequestIsSentAgainWhenGetStateDoesNotAnswer) {
+  LossyRig rig(LossyNode::Loses::kFirstRequestAndQuietState);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_TRUE(rig.driver.transition(0, Transition::kConfigure));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(8));
+  EXPECT_EQ(rig.node.requests(), 2);
+  EXPECT_EQ(rig.node.state(), State::kInactive);
 }
 
 // Three sends unanswered with the node still unconfigured: the last waits out the deadline (120 s

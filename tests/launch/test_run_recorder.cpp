@@ -16,16 +16,10 @@
 
 using snake_dc::launch::RunRecorder;
 using snake_dc::launch::RunSummary;
+using snake_dc::test::fresh_dir;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("run_recorder_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::string first_line(const fs::path& file) {
   std::ifstream in(file);

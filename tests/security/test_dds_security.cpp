@@ -267,7 +267,7 @@ TEST(SecuredSystem, RunsEndToEndAndOnlyCredentialedParticipantsReadOrWrite) {
                                     {}, ns);
   const std::vector<std::string> secured = {"ROS_SECURITY_ENABLE=true", "ROS_SECURITY_KEYSTORE=" + ks.string(),
                                             "ROS_SECURITY_STRATEGY=Enforce"};
-  const fs::path out = fs::path(::testing::TempDir()) / fresh("secured_runs");
+  const fs::path out = fresh_dir("secured_runs");
   std::vector<std::string> argv = {"/usr/bin/env"};
   argv.insert(argv.end(), secured.begin(), secured.end());
   argv.insert(argv.end(), {built("snake_launch"), source("config/launch/peg_array_demo.yaml"), "--namespace", ns,

@@ -12,6 +12,7 @@
 namespace fs = std::filesystem;
 using namespace snake_dc::video;
 using snake_dc::test::fresh;
+using snake_dc::test::fresh_dir;
 using snake_dc::test::run_command;
 
 namespace {
@@ -19,7 +20,7 @@ namespace {
 // A 3-link body moving along x at 0.2 m/s for 2 s; one lateral window over the whole body, NC
 // until 1 s and PDC after; one peg at (0.5, 0.5).
 fs::path make_run() {
-  const fs::path dir = fs::path(::testing::TempDir()) / fresh("video_run");
+  const fs::path dir = fresh_dir("video_run");
   fs::create_directories(dir / "logs");
   std::ofstream gt(dir / "ground_truth.csv");
   gt << "t,cx,cy,cz,vx,vy,contacts,x0,y0,x1,y1,x2,y2\n";

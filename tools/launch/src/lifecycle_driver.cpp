@@ -91,6 +91,7 @@ bool LifecycleDriver::transition(std::size_t index, runtime::Transition t) {
   // was lost; still at the start, the request was (resent); in the transition state, it works.
   const auto edge = runtime::when_it_succeeds(t);
   enum class Seen { kNothing, kReached, kNotReceived } seen = Seen::kNothing;
+  bool quiet = false;  // the last state check had no answer
   for (int send = 1; send <= kSends; ++send) {
     const auto sent = std::chrono::steady_clock::now();
     auto next_check = sent + kStateCheck;
@@ -99,10 +100,13 @@ bool LifecycleDriver::transition(std::size_t index, runtime::Transition t) {
       if (!edge || std::chrono::steady_clock::now() < next_check) return false;
       next_check = std::chrono::steady_clock::now() + kStateCheck;
       const auto state = state_of(index);
+      quiet = !state;
       if (state == edge->goal) seen = Seen::kReached;
       // The last send waits out the deadline: a node still at the start then is slow to serve
-      // (a sanitized build, a loaded host: its requests wait in its queue), not deaf.
-      if (state == edge->start && send < kSends) seen = Seen::kNotReceived;
+      // (a sanitized build, a loaded host: its requests wait in its queue), not deaf. No answer
+      // at all is taken as not received too: a new process whose services have not matched ours
+      // yet, beside a crashed one's endpoints the DDS lease keeps (a request sent to those is lost).
+      if ((!state || state == edge->start) && send < kSends) seen = Seen::kNotReceived;
       return seen != Seen::kNothing;
     };
     seen = Seen::kNothing;
@@ -119,8 +123,9 @@ bool LifecycleDriver::transition(std::size_t index, runtime::Transition t) {
       return false;
     }
     if (seen != Seen::kNotReceived) break;
-    std::cerr << "snake_launch: " << n.spec.name << " did not receive " << stage << " (still "
-              << runtime::label(edge->start) << " after " << kStateCheck.count() << " s): sent again" << std::endl;
+    std::cerr << "snake_launch: " << n.spec.name << " did not receive " << stage << " ("
+              << (quiet ? std::string("no answer to get_state") : "still " + std::string(runtime::label(edge->start)))
+              << " after " << kStateCheck.count() << " s): sent again" << std::endl;
   }
   explain();
   if (problem_.empty()) std::cerr << "snake_launch: no reply from " << n.spec.name << " to " << stage << std::endl;

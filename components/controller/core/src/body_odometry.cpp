@@ -168,6 +168,8 @@ Eigen::Vector2d balance_velocity(const std::vector<BalanceContact>& contacts, do
 BodyOdometry::BodyOdometry(geometry::ChainModel chain, OdometryParams params)
     : chain_(std::move(chain)), params_(params), filter_(params.filter) {
   contacts_.reserve(chain_.size());
+  peaks_.reserve(chain_.size());  // at most one per station: no allocation in the loop
+  last_peaks_.reserve(chain_.size());
 }
 
 void BodyOdometry::reset() {

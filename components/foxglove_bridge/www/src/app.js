@@ -87,7 +87,8 @@ client.on("time", ({ timestamp }) => {
   $("sim-time").textContent = `${view.simTime.toFixed(2)} s`;
 });
 client.on("serverInfo", (info) => {
-  if (info.capabilities.includes("clientPublish")) twistChannel = goalChannel = null; // advertised once the namespace is known
+  view.clientPublish = info.capabilities.includes("clientPublish");
+  twistChannel = goalChannel = null; // advertised once the namespace is known (onNamespace)
 });
 client.on("advertise", (channels) => {
   for (const c of channels) {
@@ -162,6 +163,13 @@ function subscribeIfWanted(c) {
 
 function onNamespace() {
   const ctl = `${view.ns}/controller`;
+  // The page's writers, made now rather than at the first click: a goal_pose writer made at the
+  // double click sent before the controller's reader had matched it, and that goal was lost
+  // (volatile, reliable: a loaded machine lost it in one of twenty runs of the browser test).
+  if (view.clientPublish) {
+    twistChannel ??= client.advertise({ topic: `${view.ns}/cmd_vel`, encoding: "cdr", schemaName: "geometry_msgs/msg/Twist" });
+    goalChannel ??= client.advertise({ topic: `${view.ns}/goal_pose`, encoding: "cdr", schemaName: "geometry_msgs/msg/PoseStamped" });
+  }
   // The strategy buttons from the choices the controller's parameter table declares.
   fetch(`api/parameters${ctl}`).then((r) => (r.ok ? r.json() : [])).then((descriptors) => {
     const strategy = descriptors.find((d) => d.name === "strategy");
