@@ -34,11 +34,8 @@ inline std::vector<pid_t> processes_with(const std::string& argument) {
 
 /// The pid of the live process running `executable` under namespace `ns`, or -1.
 inline pid_t pid_of(const std::string& ns, const std::string& executable) {
-  for (pid_t pid : processes_with(ns)) {
-    std::ifstream cmd("/proc/" + std::to_string(pid) + "/cmdline");
-    std::string line((std::istreambuf_iterator<char>(cmd)), std::istreambuf_iterator<char>());
-    if (line.find(executable) != std::string::npos) return pid;
-  }
+  for (pid_t pid : processes_with(ns))
+    if (launch::proc_file(pid, "cmdline").find(executable) != std::string::npos) return pid;
   return -1;
 }
 

@@ -1,9 +1,11 @@
 #include "snake_dc/launch/start_stop_stress.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -33,17 +35,37 @@ std::optional<int> terminate(pid_t pid) {
 
 }  // namespace
 
+std::string proc_file(int pid, const std::string& file) {
+  const std::string path = "/proc/" + std::to_string(pid) + "/" + file;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return {};
+  std::string text;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n < 0) text.clear();  // gone while read
+      break;
+    }
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return text;
+}
+
 std::vector<int> processes_with_argument(const std::string& argument) {
   const std::string needle = std::string(1, '\0') + argument + std::string(1, '\0');
   std::vector<int> out;
-  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
-    const std::string name = e.path().filename().string();
+  std::error_code ec;  // a process that ends while the folder is read is skipped, not thrown
+  for (auto it = std::filesystem::directory_iterator("/proc", ec); !ec && it != std::filesystem::directory_iterator();
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos || std::stoi(name) == ::getpid()) continue;
-    std::ifstream cmd(e.path() / "cmdline");
-    const std::string line = std::string(1, '\0') + std::string(std::istreambuf_iterator<char>(cmd), {});
+    const int pid = std::stoi(name);
+    const std::string line = std::string(1, '\0') + proc_file(pid, "cmdline");
     if (line.find(needle) == std::string::npos) continue;
-    std::ifstream stat(e.path() / "stat");
-    const std::string text(std::istreambuf_iterator<char>(stat), {});
+    const std::string text = proc_file(pid, "stat");
     const auto close = text.rfind(')');
     if (close != std::string::npos && close + 2 < text.size() && text[close + 2] == 'Z') continue;
     out.push_back(std::stoi(name));

@@ -34,4 +34,8 @@ StressReport stress_launcher(const std::string& snake_launch, const std::vector<
 /// command line.
 std::vector<int> processes_with_argument(const std::string& argument);
 
+/// /proc/<pid>/<file> whole ("cmdline": the arguments, each ended by NUL), or "" once the process
+/// has gone: a read that races its exit fails (ESRCH), which an std::ifstream reports by throwing.
+std::string proc_file(int pid, const std::string& file);
+
 }  // namespace snake_dc::launch
