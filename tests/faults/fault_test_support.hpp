@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -136,6 +137,30 @@ struct Launch {
 /// Seconds since the Unix epoch (the clock of transitions.csv).
 inline double unix_now() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+/// Once the run has reached `after` s of sim time, kills (SIGKILL) the process running
+/// `executable` and waits until the launcher says it respawned `node`: the kill's Unix time, or
+/// nullopt after adding the failure.
+inline std::optional<double> kill_until_respawned(Launch& launch, const std::string& executable,
+                                                  const std::string& node, double after) {
+  const pid_t pid = wait_for_pid(launch.ns, executable);
+  if (pid <= 0) {
+    ADD_FAILURE() << "no process runs " << executable;  // never signal -1: that is every process
+    return std::nullopt;
+  }
+  if (!reached(*launch.process, after)) {
+    ADD_FAILURE() << "the run did not reach " << after << " s\n" << launch.process->output();
+    return std::nullopt;
+  }
+  const double killed_at = unix_now();
+  ::kill(pid, SIGKILL);
+  const std::string line = "respawned " + node + " (1)";
+  if (!wait_until([&] { return launch.process->output().find(line) != std::string::npos; }, milliseconds(20000))) {
+    ADD_FAILURE() << "no '" << line << "'\n" << launch.process->output();
+    return std::nullopt;
+  }
+  return killed_at;
 }
 
 }  // namespace snake_dc::test::faults

@@ -15,14 +15,8 @@ using namespace snake_dc::test::faults;
 TEST(ComponentFaults, ARespawnedControllerComesBackActiveAndTheGaitResumes) {
   Launch launch({"controller"});
   ASSERT_TRUE(launch.active()) << launch.process->output();
-  const pid_t controller = wait_for_pid(launch.ns, "snake_controller");
-  ASSERT_GT(controller, 0);
   // Let the gait run, then kill the controller outright.
-  ASSERT_TRUE(reached(*launch.process, 2.0)) << launch.process->output();
-  ASSERT_EQ(::kill(controller, SIGKILL), 0);
-  ASSERT_TRUE(wait_until([&] { return launch.process->output().find("respawned controller (1)") != std::string::npos; },
-                         milliseconds(10000)))
-      << launch.process->output();
+  ASSERT_TRUE(kill_until_respawned(launch, "snake_controller", "controller", 2.0));
   const fs::path respawn_log = launch.run_dir() / "logs" / "controller.respawn1.log";
   ASSERT_TRUE(wait_until(
       [&] {
@@ -151,14 +145,9 @@ TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResu
   const double respawn_delay = 2.0;  // long enough an outage to see the modules' command lifetime end
   Launch launch({"hal"}, {}, respawn_delay);
   ASSERT_TRUE(launch.active()) << launch.process->output();
-  const pid_t hal = wait_for_pid(launch.ns, "snake_hal");
-  ASSERT_GT(hal, 0);
-  ASSERT_TRUE(reached(*launch.process, 2.0)) << launch.process->output();
-  const double killed_at = unix_now();
-  ASSERT_EQ(::kill(hal, SIGKILL), 0);
-  ASSERT_TRUE(wait_until([&] { return launch.process->output().find("respawned hal (1)") != std::string::npos; },
-                         milliseconds(20000)))
-      << launch.process->output();
+  const auto killed = kill_until_respawned(launch, "snake_hal", "hal", 2.0);
+  ASSERT_TRUE(killed);
+  const double killed_at = *killed;
   // Then until the launcher hears the new HAL active (its own autostart), and 3 s of sim time more.
   ASSERT_TRUE(wait_until(
       [&] { return launch.process->output().find("snake_launch: hal active again (respawn 1)") != std::string::npos; },
@@ -240,14 +229,9 @@ TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResu
 TEST(ComponentFaults, ARunStoppedRightAfterARespawnStillRecordsTheRespawnedNodesTransitions) {
   Launch launch({"controller"});
   ASSERT_TRUE(launch.active()) << launch.process->output();
-  const pid_t controller = wait_for_pid(launch.ns, "snake_controller");
-  ASSERT_GT(controller, 0);
-  ASSERT_TRUE(reached(*launch.process, 1.0)) << launch.process->output();
-  const double killed_at = unix_now();
-  ASSERT_EQ(::kill(controller, SIGKILL), 0);
-  ASSERT_TRUE(wait_until([&] { return launch.process->output().find("respawned controller (1)") != std::string::npos; },
-                         milliseconds(20000)))
-      << launch.process->output();
+  const auto killed = kill_until_respawned(launch, "snake_controller", "controller", 1.0);
+  ASSERT_TRUE(killed);
+  const double killed_at = *killed;
   launch.process->signal(SIGTERM);  // at once: the new process has not configured itself yet
   ASSERT_EQ(launch.process->wait(milliseconds(30000)), 0) << launch.process->output();
   EXPECT_TRUE(processes_with(launch.ns).empty());

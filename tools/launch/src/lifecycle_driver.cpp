@@ -116,27 +116,37 @@ bool LifecycleDriver::transition(std::size_t index, runtime::Transition t) {
     if (reply && (reply->success() || send == 1)) return reply->success();
     if (reply || seen == Seen::kReached) {
       if (edge && (seen == Seen::kReached || state_of(index) == edge->goal)) {
-        std::cerr << "snake_launch: " << n.spec.name << " reached " << runtime::label(edge->goal)
-                  << " but its reply to " << stage << " was lost" << std::endl;
+        warn(n.spec.name + " reached " + std::string(runtime::label(edge->goal)) + " but its reply to " + stage +
+             " was lost");
         return true;
       }
       return false;
     }
     if (seen != Seen::kNotReceived) break;
-    std::cerr << "snake_launch: " << n.spec.name << " did not receive " << stage << " ("
-              << (quiet ? std::string("no answer to get_state") : "still " + std::string(runtime::label(edge->start)))
-              << " after " << kStateCheck.count() << " s): sent again" << std::endl;
+    warn(n.spec.name + " did not receive " + stage + " (" +
+         (quiet ? std::string("no answer to get_state") : "still " + std::string(runtime::label(edge->start))) +
+         " after " + std::to_string(kStateCheck.count()) + " s): sent again");
   }
   explain();
-  if (problem_.empty()) std::cerr << "snake_launch: no reply from " << n.spec.name << " to " << stage << std::endl;
+  if (problem_.empty()) warn("no reply from " + n.spec.name + " to " + stage);
   return false;
+}
+
+void LifecycleDriver::warn(const std::string& text) {
+  if (line_open_) std::cout << std::endl;
+  line_open_ = false;
+  std::cerr << "snake_launch: " << text << std::endl;
 }
 
 bool LifecycleDriver::bring_up(std::size_t& failed, std::string& what, const std::function<void()>& between) {
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     std::cout << "snake_launch: configure " << nodes_[i].spec.name << std::flush;
+    line_open_ = true;
     const bool ok = transition(i, runtime::Transition::kConfigure);
+    // The line's end, or the whole line again when a warning came between.
+    if (!line_open_) std::cout << "snake_launch: configure " << nodes_[i].spec.name;
     std::cout << (ok ? " ok" : " FAILED") << std::endl;
+    line_open_ = false;
     if (!ok) {
       failed = i;
       what = problem_.empty() ? "failed to configure" : problem_;

@@ -48,6 +48,9 @@ class LifecycleDriver {
   std::unique_ptr<Clients> clients_;
   const std::atomic<bool>* stop_ = nullptr;
   std::string problem_;
+  /// A warning on its own line (ending bring_up's open "configure <node>" line first).
+  void warn(const std::string& text);
+  bool line_open_ = false;  // bring_up printed "configure <node>" and not yet its end
 };
 
 }  // namespace snake_dc::launch
