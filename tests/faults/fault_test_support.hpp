@@ -154,13 +154,22 @@ inline std::optional<double> kill_until_respawned(Launch& launch, const std::str
     return std::nullopt;
   }
   const double killed_at = unix_now();
-  ::kill(pid, SIGKILL);
+  if (::kill(pid, SIGKILL) != 0) {
+    ADD_FAILURE() << "cannot kill " << executable << " (" << pid << ")";
+    return std::nullopt;
+  }
   const std::string line = "respawned " + node + " (1)";
   if (!wait_until([&] { return launch.process->output().find(line) != std::string::npos; }, milliseconds(20000))) {
     ADD_FAILURE() << "no '" << line << "'\n" << launch.process->output();
     return std::nullopt;
   }
   return killed_at;
+}
+
+/// Waits until the launcher says it heard the respawned `node` reach active (its own autostart).
+inline bool heard_active_again(Launch& launch, const std::string& node) {
+  const std::string line = "snake_launch: " + node + " active again (respawn 1)";
+  return wait_until([&] { return launch.process->output().find(line) != std::string::npos; }, milliseconds(60000));
 }
 
 }  // namespace snake_dc::test::faults

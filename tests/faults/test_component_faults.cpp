@@ -26,12 +26,7 @@ TEST(ComponentFaults, ARespawnedControllerComesBackActiveAndTheGaitResumes) {
       },
       milliseconds(20000)));
   // The launcher hears it back; then two more seconds of sim time, and the run ends.
-  ASSERT_TRUE(wait_until(
-      [&] {
-        return launch.process->output().find("snake_launch: controller active again (respawn 1)") != std::string::npos;
-      },
-      milliseconds(60000)))
-      << launch.process->output();
+  ASSERT_TRUE(heard_active_again(launch, "controller")) << launch.process->output();
   ASSERT_TRUE(reached(*launch.process, last_sim_time(launch.process->output()) + 2.0)) << launch.process->output();
   launch.process->signal(SIGTERM);
   ASSERT_EQ(launch.process->wait(milliseconds(30000)), 0) << launch.process->output();
@@ -149,10 +144,7 @@ TEST(ComponentFaults, AKilledHalIsRespawnedTheModulesHoldMeanwhileAndTheGaitResu
   ASSERT_TRUE(killed);
   const double killed_at = *killed;
   // Then until the launcher hears the new HAL active (its own autostart), and 3 s of sim time more.
-  ASSERT_TRUE(wait_until(
-      [&] { return launch.process->output().find("snake_launch: hal active again (respawn 1)") != std::string::npos; },
-      milliseconds(60000)))
-      << launch.process->output();
+  ASSERT_TRUE(heard_active_again(launch, "hal")) << launch.process->output();
   const double respawned_at = last_sim_time(launch.process->output());
   ASSERT_TRUE(reached(*launch.process, respawned_at + 3.0)) << launch.process->output();
   launch.process->signal(SIGTERM);

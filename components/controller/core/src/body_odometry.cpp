@@ -214,19 +214,20 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
   for (std::size_t i = 0; i < n; ++i) offsets_[i] = head * shape.module_positions[i];
   const std::vector<Eigen::Vector3d>& offsets = offsets_;
   held_.assign(n, 0.0);
-  arcs_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) arcs_[i] = i == 0 ? 0.0 : arcs_[i - 1] + (offsets[i] - offsets[i - 1]).norm();
+  const bool tracking = params_.model == OdometryModel::kContactTrack;
   peaks_.clear();
+  if (tracking) {
+    arcs_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) arcs_[i] = i == 0 ? 0.0 : arcs_[i - 1] + (offsets[i] - offsets[i - 1]).norm();
+  }
   if (params_.model != OdometryModel::kFrictionBalance && !effort.empty()) {
     axes_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
       axes_[i] = head * (i == 0 ? Eigen::Matrix3d::Identity() : shape.link_rotations[i - 1]) * chain_.axes[i];
     sideways_loads(offsets, axes_, effort, loads_, loads_scratch_);
-    if (params_.model == OdometryModel::kContactTrack)
-      load_peaks(loads_scratch_.arc, loads_scratch_.load, params_.held_load, peaks_);
+    if (tracking) load_peaks(loads_scratch_.arc, loads_scratch_.load, params_.held_load, peaks_);
   }
-  if (params_.model != OdometryModel::kFrictionBalance && params_.model != OdometryModel::kContactTrack &&
-      !effort.empty()) {
+  if (params_.model != OdometryModel::kFrictionBalance && !tracking && !effort.empty()) {
     // Against the body's median load too: friction loads every link alike, an obstacle a few.
     sorted_loads_ = loads_;
     std::nth_element(sorted_loads_.begin(), sorted_loads_.begin() + static_cast<std::ptrdiff_t>(n / 2),
@@ -259,15 +260,16 @@ bool BodyOdometry::update(double time, const std::vector<double>& q,
     }
     Eigen::Vector2d v = balance_velocity(contacts, params_.friction_ratio, params_.friction_law);
     Eigen::Vector2d tracked;
-    if (params_.model == OdometryModel::kContactTrack &&
-        contact_velocity(last_offsets_, last_arcs_, last_peaks_, offsets, arcs_, peaks_, params_.contact_gate, dt,
-                         tracked) > 0)
+    if (tracking && contact_velocity(last_offsets_, last_arcs_, last_peaks_, offsets, arcs_, peaks_,
+                                     params_.contact_gate, dt, tracked) > 0)
       v = tracked;
     head_position_.head<2>() += v * dt;
   }
   last_offsets_ = offsets;
-  last_arcs_.assign(arcs_.begin(), arcs_.end());
-  last_peaks_.assign(peaks_.begin(), peaks_.end());
+  if (tracking) {
+    last_arcs_.assign(arcs_.begin(), arcs_.end());
+    last_peaks_.assign(peaks_.begin(), peaks_.end());
+  }
 
   const Eigen::Matrix3d rotation = head * chassis_.rotation;
   Eigen::Vector3d position = head_position_ + head * chassis_.origin;
