@@ -6,10 +6,12 @@ prints one table row per gait or terrain: travel, position error (m, % of travel
 heading error (deg, deg per minute), median and worst over the trials, and the pose filter's
 covariance: the share of once-a-second samples whose true position lay inside the estimate's
 2-sigma ellipse (all trials pooled) and the position sigma at the end (median).
---compare runs every field twice, the second time with the overrides given to --compare.
+--compare runs every field twice, the second time with the overrides given to --compare;
+--compare-fixes PERIOD SIGMA gives that second run position fixes of the true chassis (a sensor
+the robot does not have: snake_experiment --position-fixes).
 
 usage: tools/odometry_drift.py [--bin DIR] [--seconds S] [--poses N] [--pose-seed K] [--fields LIST]
-                               [-p NODE:key:=v ...] [--compare NODE:key:=v ...]
+                               [-p NODE:key:=v ...] [--compare NODE:key:=v ...] [--compare-fixes PERIOD SIGMA]
 """
 import argparse
 import csv
@@ -58,12 +60,19 @@ def main():
     a.add_argument("--fields", default="gaits,terrains", help="gaits, terrains or both")
     a.add_argument("-p", action="append", default=[], help="an override for every run (NODE:key:=value)")
     a.add_argument("--compare", nargs="*", default=None, help="overrides of a second run of every field, beside")
+    a.add_argument("--compare-fixes", nargs=2, metavar=("PERIOD", "SIGMA"), default=None,
+                   help="position fixes every PERIOD s with SIGMA m of noise in the second run")
     o = a.parse_args()
     binary = os.path.join(o.bin, "snake_experiment")
     extra = sum((["-p", p] for p in o.p), [])
     variants = [("", extra)]
-    if o.compare is not None:
-        variants.append((" [" + " ".join(o.compare) + "]", extra + sum((["-p", p] for p in o.compare), [])))
+    if o.compare is not None or o.compare_fixes is not None:
+        compare = o.compare or []
+        label = compare + (["fixes every %s s, sigma %s m" % tuple(o.compare_fixes)] if o.compare_fixes else [])
+        args = extra + sum((["-p", p] for p in compare), [])
+        if o.compare_fixes:
+            args += ["--position-fixes"] + o.compare_fixes
+        variants.append((" [" + " ".join(label) + "]", args))
     work = tempfile.mkdtemp(prefix="odometry_drift_")
     print("| ground, gait or strategy | trials | travel [m] | position error [m] median (worst) | of travel | "
           "[m/min] | heading error [deg] median (worst) | [deg/min] | inside 2 sigma | sigma at end [m] |")

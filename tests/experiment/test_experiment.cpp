@@ -170,6 +170,49 @@ TEST(OdometryTrial, PerAxisHalvesTheFrictionBalancesErrorOnAPdcPegBoardTrial) {
       << coulomb.travel << " m";
 }
 
+// A position sensor the robot does not have (experiment.position_fixes): fixes of the true chassis
+// given to the odometry's filter hold its error near their noise on the bare peg board, where the
+// joints alone lose the body (docs/performance.md "Odometry": the body goes tail first there).
+TEST(OdometryTrial, PositionFixesHoldTheErrorNearTheirNoiseWhereTheJointsAloneLoseTheBody) {
+  auto c = peg_array(20.0);
+  c.strategies = {controller::Strategy::kNominal};
+  c.poses = 1;
+  c.trials = 1;
+  c.pose_seed = 901;
+  c.calibration.enabled = false;
+  const TrialResult alone = run_trial_in_process(c, trial_plan(c).front());
+  ASSERT_TRUE(alone.error.empty()) << alone.error;
+  c.position_fixes = {1.0, 0.02};
+  const TrialResult fixed = run_trial_in_process(c, trial_plan(c).front());
+  ASSERT_TRUE(fixed.error.empty()) << fixed.error;
+  EXPECT_EQ(fixed.odometry.travel, alone.odometry.travel) << "the fixes change the estimate, not the trial";
+  ASSERT_GT(alone.odometry.position_error, 0.3) << "the joints alone lose the body here";
+  // The fixes' 0.02 m and the bare board's drift between them (0.04 m/s alone): 0.095 m at the end
+  // of this trial against 0.83 m alone.
+  EXPECT_LT(fixed.odometry.position_error, 0.25 * alone.odometry.position_error);
+  // The filter knows the fixes hold it (0.035 m against 0.41 m); its process noise is the joints'
+  // own, too small for the bare board's drift between fixes, so the truth is inside 2 sigma in a
+  // tenth of the samples (docs/goal_reaching.md "With position fixes"), not asserted here.
+  EXPECT_LT(fixed.odometry.sigma, 0.25 * alone.odometry.sigma);
+}
+
+TEST(ExperimentConfig, ReadsPositionFixesAndNamesWhatIsWrongWithThem) {
+  const auto c = load_experiment_config(
+      write_file("fixes.yaml", std::string(kGood) + "  position_fixes: {period: 5, sigma: 0.1}\n"));
+  EXPECT_EQ(c.position_fixes.period, 5.0);
+  EXPECT_EQ(c.position_fixes.sigma, 0.1);
+  EXPECT_EQ(load_experiment_config(write_file("none.yaml", kGood)).position_fixes.period, 0.0);
+  EXPECT_NE(load_error(std::string(kGood) + "  position_fixes: {sigma: 0.1}\n")
+                .find(":5: key 'experiment.position_fixes.period': expected the seconds between fixes"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kGood) + "  position_fixes: {period: 0}\n")
+                .find(":5: key 'experiment.position_fixes.period': expected a number in [0.001, 100000], got '0'"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kGood) + "  position_fixes: {period: 1, heading: 0.1}\n")
+                .find("unknown key 'experiment.position_fixes.heading'"),
+            std::string::npos);
+}
+
 TEST(ExperimentConfig, EachErrorNamesFileLineAndKey) {
   EXPECT_NE(load_error(std::string(kGood) + "  schedule: [{time: 5, strategy: fast}]\n")
                 .find(":5: key 'experiment.schedule.strategy': expected nc, pdc, ndc, ds or ds_pdc, got 'fast'"),

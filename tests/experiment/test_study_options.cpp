@@ -66,3 +66,31 @@ TEST(StudyOptions, RefusedCombinationsSayWhy) {
     EXPECT_NE(std::string(e.what()).find("-p: no node 'planner' in "), std::string::npos) << e.what();
   }
 }
+
+TEST(StudyOptions, PositionFixesReplaceTheFilesAndAreKeptInTheArgumentsAndTheStudy) {
+  EXPECT_EQ(resolve_study(parse({})).position_fixes.period, 0.0) << "none unless asked";
+  const StudyOptions o = parse({"--position-fixes", "5", "0.05"});
+  const ExperimentConfig fixed = resolve_study(o);
+  EXPECT_DOUBLE_EQ(fixed.position_fixes.period, 5.0);
+  EXPECT_DOUBLE_EQ(fixed.position_fixes.sigma, 0.05);
+  const auto args = study_arguments(o);
+  std::vector<std::string> again(args.begin() + 1, args.end());
+  EXPECT_DOUBLE_EQ(resolve_study(parse(again)).position_fixes.sigma, 0.05);
+  EXPECT_NE(study_file_text(fixed, o).find("\"position_fixes\""), std::string::npos)
+      << "a study with fixes is another study: its folder is not resumed by one without";
+  EXPECT_EQ(study_file_text(resolve_study(parse({})), parse({})).find("position_fixes"), std::string::npos);
+  EXPECT_THROW(parse({"--position-fixes", "5"}), CLI::ParseError);
+  EXPECT_THROW(parse({"--position-fixes", "5", "-0.1"}), CLI::ValidationError);
+  try {
+    resolve_study(parse({"--position-fixes", "0", "0.05"}));
+    FAIL() << "no error";
+  } catch (const StudyError& e) {
+    EXPECT_STREQ(e.what(), "--position-fixes: expected a period above 0 s");
+  }
+  try {
+    resolve_study(parse({"--dds", "--position-fixes", "5", "0.05"}));
+    FAIL() << "no error";
+  } catch (const StudyError& e) {
+    EXPECT_STREQ(e.what(), "position fixes are given in-process only (not through snake_launch)");
+  }
+}

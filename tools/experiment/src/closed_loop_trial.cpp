@@ -83,7 +83,7 @@ TrialResult run_closed_loop(const ExperimentConfig& config, const TrialSpec& tri
     std::string error;
     WindowStatistics modes;
     BodyMotionStatistics motion;
-    OdometryCheck odometry(ss.params.robot_urdf, cs.settings.odometry);
+    OdometryCheck odometry(ss.params.robot_urdf, cs.settings.odometry, config.position_fixes, trial.noise_seed);
     GoalRun goal(config.goal, cs, trial.noise_seed);
     double next_sample = 0.0, last_time = 0.0, last_report = 0.0;
     result.trajectory.reserve(static_cast<std::size_t>(config.duration / config.sample_period) + 2);
@@ -207,6 +207,10 @@ TrialResult run_trial_through_dds(const ExperimentConfig& config, const TrialSpe
   result.spec = trial;
   if (!config.schedule.empty()) {
     result.error = "a strategy schedule runs in-process only (not through snake_launch)";
+    return result;
+  }
+  if (config.position_fixes.period > 0) {
+    result.error = "position fixes are given in-process only (not through snake_launch)";
     return result;
   }
   fs::create_directories(output_dir);

@@ -131,6 +131,16 @@ void read_goal(const YAML::Node& x, const Reader& r, ExperimentConfig& c) {
   }
 }
 
+/// experiment.position_fixes: a position sensor's fixes given to the odometry.
+void read_position_fixes(const YAML::Node& x, const Reader& r, ExperimentConfig& c) {
+  if (const auto f = x["position_fixes"]) {
+    r.only(f, "experiment.position_fixes", {"period", "sigma"});
+    if (!f["period"]) r.fail(f, "experiment.position_fixes.period", "expected the seconds between fixes");
+    c.position_fixes.period = r.number(f["period"], "experiment.position_fixes.period", 1e-3, 1e5);
+    if (f["sigma"]) c.position_fixes.sigma = r.number(f["sigma"], "experiment.position_fixes.sigma", 0.0, 100.0);
+  }
+}
+
 }  // namespace
 
 ExperimentConfig load_experiment_config(const std::string& path) {
@@ -140,7 +150,7 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   if (!x || !x.IsMap()) throw ExperimentConfigError(path + ": expected a top-level 'experiment:' map");
   r.only(x, "experiment",
          {"name", "launch", "overrides", "duration", "strategies", "poses", "pose_seed", "trials", "trial_seed",
-          "perturbation", "jam", "sample_period", "calibration", "schedule", "goal"});
+          "perturbation", "jam", "sample_period", "calibration", "schedule", "goal", "position_fixes"});
   ExperimentConfig c;
   c.file = path;
   if (!x["name"]) throw ExperimentConfigError(r.at(x) + ": key 'experiment.name' is required");
@@ -158,6 +168,7 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   read_schedule(x, r, c);
   if (x["sample_period"]) c.sample_period = r.number(x["sample_period"], "experiment.sample_period", 0.001, 10);
   read_goal(x, r, c);
+  read_position_fixes(x, r, c);
   return c;
 }
 

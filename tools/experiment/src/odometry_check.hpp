@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -20,11 +21,17 @@
 namespace snake_dc::experiment {
 
 /// The controller's odometry beside the truth: the estimate from what the HAL reports, the truth
-/// from the same virtual chassis of the true link poses, compared at the end.
+/// from the same virtual chassis of the true link poses, compared at the end; and the position
+/// fixes of a sensor the robot does not have (PositionFixes), given to the odometry's filter.
 class OdometryCheck {
  public:
-  OdometryCheck(const std::string& urdf_file, const controller::OdometryParams& params)
-      : chain_(read_chain(urdf_file)), odometry_(chain_, params) {}
+  OdometryCheck(const std::string& urdf_file, const controller::OdometryParams& params, const PositionFixes& fixes = {},
+                std::uint64_t seed = 0)
+      : chain_(read_chain(urdf_file)),
+        odometry_(chain_, params),
+        fixes_(fixes),
+        random_(seed ^ 0x5851f42d4c957f2dull),  // its own stream: the simulator's noise draws are unchanged
+        next_fix_(fixes.period) {}
   void update(double time, const hal::JointStates& states, const sim::SnakeSimulator& simulator) {
     std::vector<std::array<double, 4>> orientations(states.imu.size());
     for (std::size_t i = 0; i < states.imu.size(); ++i) orientations[i] = states.imu[i].orientation;
@@ -43,6 +50,7 @@ class OdometryCheck {
       ++checks_;
       covered_ += odometry_.filter().position_distance2((truth_.origin - start_).head<2>()) <= 4.0;
     }
+    if (fixes_.period > 0 && time + 1e-9 >= next_fix_) fix();
     if (have_truth_) travel_ += (truth_.origin - last_).head<2>().norm();
     last_ = truth_.origin;
     have_truth_ = true;
@@ -65,6 +73,20 @@ class OdometryCheck {
   }
 
  private:
+  // A fix of the position alone: its heading is the estimate's own with a variance that says
+  // "not measured", so only the position (and what the filter correlates with it) moves.
+  void fix() {
+    next_fix_ += fixes_.period;
+    Eigen::Vector2d measured = (truth_.origin - start_).head<2>();
+    if (fixes_.sigma > 0) {  // the normal distribution needs a positive sigma
+      std::normal_distribution<double> noise(0.0, fixes_.sigma);
+      measured += Eigen::Vector2d(noise(random_), noise(random_));
+    }
+    const double variance = fixes_.sigma * fixes_.sigma;  // 0: a sure fix
+    const Eigen::Matrix3d covariance = Eigen::Vector3d(variance, variance, kUnmeasured).asDiagonal();
+    odometry_.correct(measured, odometry_.pose().heading, covariance);
+  }
+  static constexpr double kUnmeasured = 1e4;  // rad^2
   static geometry::ChainModel read_chain(const std::string& file) {
     std::ifstream in(file);
     std::stringstream text;
@@ -79,6 +101,9 @@ class OdometryCheck {
   bool have_truth_ = false;
   double next_check_ = 0.0;
   long checks_ = 0, covered_ = 0;
+  PositionFixes fixes_;
+  std::mt19937_64 random_;
+  double next_fix_ = 0.0;
 };
 
 }  // namespace snake_dc::experiment

@@ -90,6 +90,8 @@ std::string study_identity(const ExperimentConfig& c, bool dds) {
     for (const auto& w : c.schedule)
       j["schedule"].push_back({{"time", w.time}, {"strategy", controller::to_string(w.strategy)}});
   }
+  if (c.position_fixes.period > 0)  // only then, as the schedule
+    j["position_fixes"] = {{"period", c.position_fixes.period}, {"sigma", c.position_fixes.sigma}};
   return j.dump(2);
 }
 

@@ -33,6 +33,12 @@ void add_study_options(CLI::App& app, StudyOptions& o) {
   app.add_option("--calibration-drift", o.calibration_drift,
                  "Seconds of sim time the open-ground drift is measured after the calibration (default: the file's)")
       ->check(CLI::Range(0.0, 1e4));
+  app.add_option("--position-fixes", o.position_fixes,
+                 "A position fix of the true chassis every PERIOD s with SIGMA m of noise, given to the odometry "
+                 "(a sensor the robot does not have; default: the file's)")
+      ->expected(2)
+      ->type_name("PERIOD SIGMA")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("-p,--param", o.overrides, "Parameter override NODE:key:=value for a node of the launch (repeatable)")
       ->allow_extra_args(false);
 }
@@ -54,6 +60,8 @@ std::vector<std::string> study_arguments(const StudyOptions& o) {
   if (!o.calibrate_on.empty()) a.insert(a.end(), {"--calibrate-on", o.calibrate_on});
   if (o.no_calibration) a.push_back("--no-calibration");
   if (o.calibration_drift >= 0) a.insert(a.end(), {"--calibration-drift", number(o.calibration_drift)});
+  if (!o.position_fixes.empty())
+    a.insert(a.end(), {"--position-fixes", number(o.position_fixes[0]), number(o.position_fixes[1])});
   for (const auto& p : o.overrides) a.insert(a.end(), {"-p", p});
   return a;
 }
@@ -89,6 +97,12 @@ ExperimentConfig resolve_study(const StudyOptions& o) {
   if (o.duration > 0) config.duration = o.duration;
   if (o.poses > 0) config.poses = o.poses;
   if (o.trials > 0) config.trials = o.trials;
+  if (!o.position_fixes.empty()) {
+    if (o.position_fixes[0] <= 0) throw StudyError("--position-fixes: expected a period above 0 s");
+    config.position_fixes = {o.position_fixes[0], o.position_fixes[1]};
+  }
+  if (o.dds && config.position_fixes.period > 0)
+    throw StudyError("position fixes are given in-process only (not through snake_launch)");
   if (!o.strategies.empty()) {
     config.strategies.clear();
     std::stringstream list(o.strategies);

@@ -66,6 +66,17 @@ struct GoalTask {
   std::string pose_source = "odometry";
 };
 
+/// A position sensor the robot does not have: every `period` s of sim time the true chassis'
+/// position in odom, with Gaussian noise of `sigma` per axis (drawn from the trial's noise seed),
+/// is given to the odometry's filter as the controller's external_pose input takes one (a
+/// position without a heading: a UWB fix, a landmark seen by a camera). What sensor would close
+/// the goals the joints alone do not reach (docs/goal_reaching.md "With position fixes").
+/// In-process trials only.
+struct PositionFixes {
+  double period = 0.0;  ///< s between fixes; 0: none
+  double sigma = 0.05;  ///< m, each axis
+};
+
 struct ExperimentConfig {
   std::string name;
   std::string file;           ///< where it was read from
@@ -85,6 +96,7 @@ struct ExperimentConfig {
   OpenGroundCalibration calibration;     ///< off: each trial calibrates as its parameter files say
   std::vector<StrategySwitch> schedule;  ///< switches after the trial's own strategy, increasing times
   GoalTask goal;                         ///< off: the gait crawls straight on
+  PositionFixes position_fixes;          ///< off: the odometry from the joints alone
   /// Overrides per strategy, after the experiment's (the open-ground calibration file of the
   /// strategy's resting mode), per node name.
   std::map<controller::Strategy, std::map<std::string, std::vector<std::string>>> strategy_overrides;

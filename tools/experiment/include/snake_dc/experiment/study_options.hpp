@@ -29,6 +29,7 @@ struct StudyOptions {
   long long pose_seed = -1, trial_seed = -1;
   bool dds = false, no_calibration = false;
   std::string calibrate_on;
+  std::vector<double> position_fixes;  ///< period (s) and sigma (m), replacing the file's; empty: the file's
 };
 
 /// Adds the study's options and its positional experiment file to `app`.
