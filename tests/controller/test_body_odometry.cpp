@@ -1,7 +1,8 @@
 // The odometry against closed forms: a body standing still stays at the origin with the IMUs'
 // heading; a body that follows its own path (each link along the curve, as the lateral no-slip
 // model assumes) is tracked to a small part of the distance; a body sliding sideways or along
-// itself (what the model cannot see) is not; bad samples change nothing.
+// itself (what the model cannot see) is not; bad samples change nothing. The balance's closed
+// forms per law and with the held-link models' rows (held_slide's channel, held_stance's link).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -287,4 +288,69 @@ TEST(ContactVelocity, KeepsThePressingPointStillInTheWorld) {
   // No time, or no last sample: nothing.
   EXPECT_EQ(contact_velocity(points, arcs, {{0.30, 3.0}}, points, arcs, {{0.31, 3.0}}, 0.05, 0.0, v), 0);
   EXPECT_EQ(contact_velocity({}, {}, {}, points, arcs, {{0.31, 3.0}}, 0.05, 0.5, v), 0);
+}
+
+namespace {
+
+/// A serpentine body of 8 links in a channel of pegs on isotropic ground (friction ratio 1, the
+/// bare board): link i at angle 0.6 sin(0.8 i) to x, every link moving along itself at 0.1 m/s in
+/// the world (the no-side-slip motion a channel forces), so relative to the head's origin at
+/// 0.1 (t_i - t_0); the head's velocity is 0.1 t_0. Each link held across by `held` x n n^T
+/// (held_slide's row) or not at all.
+std::vector<BalanceContact> channel(double held) {
+  std::vector<BalanceContact> cs;
+  const Eigen::Vector2d head_axis(std::cos(0.0), std::sin(0.0));
+  for (int i = 0; i < 8; ++i) {
+    const double a = 0.6 * std::sin(0.8 * i);
+    const Eigen::Vector2d t(std::cos(a), std::sin(a)), n(-t.y(), t.x());
+    cs.push_back({t, false, held * n * n.transpose(), 0.1 * (t - head_axis)});
+  }
+  return cs;
+}
+
+}  // namespace
+
+// held_slide's closed form: in a channel the body slides along itself at the wave's speed. On
+// isotropic ground the friction balance alone cannot see that (friction resists along as much
+// as across, so the head barely moves); the held rows give the wave's speed, to within the
+// friction they are weighed against (the default weight 50), exactly as the weight grows.
+TEST(BalanceVelocity, ABodyHeldAcrossInAChannelSlidesAlongItselfAtTheWavesSpeed) {
+  const Eigen::Vector2d wave(0.1, 0.0);  // the head link's 0.1 m/s along its own axis
+  for (const auto law : {FrictionLaw::kPerAxis, FrictionLaw::kCoulomb}) {
+    const Eigen::Vector2d alone = balance_velocity(channel(0.0), 1.0, law);
+    EXPECT_GT((alone - wave).norm(), 0.5 * wave.norm()) << "friction alone: " << alone.transpose();
+    const Eigen::Vector2d held = balance_velocity(channel(50.0), 1.0, law);
+    EXPECT_LT((held - wave).norm(), 0.2 * wave.norm()) << "held_weight 50: " << held.transpose();
+    const Eigen::Vector2d rigid = balance_velocity(channel(5000.0), 1.0, law);
+    EXPECT_LT((rigid - wave).norm(), 0.01 * wave.norm()) << "held_weight 5000: " << rigid.transpose();
+  }
+}
+
+// A link held across and free along: on a straight body (links along x) one held link sets the
+// head's sideways velocity (that link does not slip across) and leaves the along one to the
+// friction (per_axis: minus the median of the along components, as without it). held_stance's
+// row (the identity) holds the link in the world: the head moves so that link stands still.
+TEST(BalanceVelocity, AHeldLinkIsFixedAcrossAndFreeAlongAStanceLinkFixedInTheWorld) {
+  std::vector<BalanceContact> straight;
+  for (const Eigen::Vector2d& w :
+       {Eigen::Vector2d(0.10, 0.00), Eigen::Vector2d(0.00, 0.10), Eigen::Vector2d(0.20, 0.30),
+        Eigen::Vector2d(-0.05, 0.02), Eigen::Vector2d(0.03, -0.04)})
+    straight.push_back({Eigen::Vector2d::UnitX(), false, Eigen::Matrix2d::Zero(), w});
+  // Free: medians, x 0.03 and y 0.02.
+  const Eigen::Vector2d free = balance_velocity(straight, 3.0, FrictionLaw::kPerAxis);
+  EXPECT_NEAR(free.y(), -0.02, 1e-3);
+  // Link 2 (relative velocity 0.20, 0.30) held across: y is its -0.30, x still the median's -0.03.
+  auto slide = straight;
+  slide[2].held = 5000.0 * Eigen::Vector2d::UnitY() * Eigen::Vector2d::UnitY().transpose();
+  const Eigen::Vector2d v = balance_velocity(slide, 3.0, FrictionLaw::kPerAxis);
+  EXPECT_NEAR(v.x(), -0.03, 1e-3) << "free along";
+  EXPECT_NEAR(v.y(), -0.30, 1e-3) << "held across";
+  // The same link in stance: it does not move in the world, so the head moves at -(0.20, 0.30).
+  auto stance = straight;
+  stance[2].held = 5000.0 * Eigen::Matrix2d::Identity();
+  const Eigen::Vector2d s = balance_velocity(stance, 3.0, FrictionLaw::kPerAxis);
+  EXPECT_NEAR((s + straight[2].velocity).norm(), 0.0, 1e-3) << s.transpose();
+  // A lifted link keeps its held row and loses its friction: the same when every other one is held.
+  stance[2].lifted = true;
+  EXPECT_NEAR((balance_velocity(stance, 3.0, FrictionLaw::kPerAxis) + straight[2].velocity).norm(), 0.0, 1e-3);
 }
