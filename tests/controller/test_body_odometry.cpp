@@ -90,6 +90,17 @@ OnPath on_path(double x0, double a, double wavelength) {
   return p;
 }
 
+/// Five modules of a straight body along x on the ground, each moving relative to the head's
+/// origin at its own velocity (m/s); medians of the components: x 0.03, y 0.02.
+std::vector<BalanceContact> straight_body() {
+  std::vector<BalanceContact> straight;
+  for (const Eigen::Vector2d& w :
+       {Eigen::Vector2d(0.10, 0.00), Eigen::Vector2d(0.00, 0.10), Eigen::Vector2d(0.20, 0.30),
+        Eigen::Vector2d(-0.05, 0.02), Eigen::Vector2d(0.03, -0.04)})
+    straight.push_back({Eigen::Vector2d::UnitX(), false, Eigen::Matrix2d::Zero(), w});
+  return straight;
+}
+
 }  // namespace
 
 TEST(BodyOdometry, ABodyStandingStillStaysAtTheOriginWithTheImusHeading) {
@@ -199,11 +210,7 @@ TEST(BodyOdometry, SamplesThatDoNotFitOrGoBackInTimeChangeNothing) {
 // medians of the module velocities' components; for a bent body it is checked against a search
 // of that power over a grid. coulomb's, for the same straight body, couples the two.
 TEST(BalanceVelocity, PerAxisIsTheLeastDissipationAndForAStraightBodyTheMedians) {
-  std::vector<BalanceContact> straight;
-  for (const Eigen::Vector2d& w :
-       {Eigen::Vector2d(0.10, 0.00), Eigen::Vector2d(0.00, 0.10), Eigen::Vector2d(0.20, 0.30),
-        Eigen::Vector2d(-0.05, 0.02), Eigen::Vector2d(0.03, -0.04)})
-    straight.push_back({Eigen::Vector2d::UnitX(), false, Eigen::Matrix2d::Zero(), w});
+  const std::vector<BalanceContact> straight = straight_body();
   // medians: x of {0.10, 0, 0.20, -0.05, 0.03} = 0.03, y of {0, 0.10, 0.30, 0.02, -0.04} = 0.02
   const Eigen::Vector2d v = balance_velocity(straight, 3.0, FrictionLaw::kPerAxis);
   EXPECT_NEAR(v.x(), -0.03, 1e-3);
@@ -331,11 +338,7 @@ TEST(BalanceVelocity, ABodyHeldAcrossInAChannelSlidesAlongItselfAtTheWavesSpeed)
 // friction (per_axis: minus the median of the along components, as without it). held_stance's
 // row (the identity) holds the link in the world: the head moves so that link stands still.
 TEST(BalanceVelocity, AHeldLinkIsFixedAcrossAndFreeAlongAStanceLinkFixedInTheWorld) {
-  std::vector<BalanceContact> straight;
-  for (const Eigen::Vector2d& w :
-       {Eigen::Vector2d(0.10, 0.00), Eigen::Vector2d(0.00, 0.10), Eigen::Vector2d(0.20, 0.30),
-        Eigen::Vector2d(-0.05, 0.02), Eigen::Vector2d(0.03, -0.04)})
-    straight.push_back({Eigen::Vector2d::UnitX(), false, Eigen::Matrix2d::Zero(), w});
+  const std::vector<BalanceContact> straight = straight_body();
   // Free: medians, x 0.03 and y 0.02.
   const Eigen::Vector2d free = balance_velocity(straight, 3.0, FrictionLaw::kPerAxis);
   EXPECT_NEAR(free.y(), -0.02, 1e-3);

@@ -1,6 +1,8 @@
 #pragma once
 /// Typed DDS publisher of one ROS topic.
 
+#include <chrono>
+#include <cstdint>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <stdexcept>
@@ -42,6 +44,14 @@ class Publisher {
   /// Sends one sample with write parameters (sample identities for request/reply).
   bool publish(const Message& message, eprosima::fastrtps::rtps::WriteParams& params) {
     return writer_->write(const_cast<Message*>(&message), params);
+  }
+  /// Waits until every matched reliable reader has acknowledged every sample written, at most
+  /// `timeout` (rclcpp's wait_for_all_acked); false on timeout. Before a writer's process ends.
+  bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) {
+    const auto ns = timeout.count();
+    const eprosima::fastrtps::Duration_t max_wait(static_cast<std::int32_t>(ns / 1'000'000'000),
+                                                  static_cast<std::uint32_t>(ns % 1'000'000'000));
+    return writer_->wait_for_acknowledgments(max_wait) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   }
   /// Number of matched readers.
   int matched() const {
