@@ -33,13 +33,18 @@ pid_t spawn_process(const std::vector<std::string>& argv, const std::string& log
   std::vector<char*> env;
   for (auto& e : env_copy) env.push_back(e.data());
   env.push_back(nullptr);
-  const std::string log = log_path;
+  // The log is made empty here, before the child exists: opened in the child, a reader of it
+  // right after spawn_process() could still see an older process's log of the same name (pids
+  // repeat) until the child had run (a loaded machine: a test read "all active" from one).
+  const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   const pid_t parent = getpid();
   const pid_t pid = fork();
-  if (pid != 0) return pid;  // parent (or -1)
-  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (pid != 0) {  // parent (or -1)
+    if (fd >= 0) close(fd);
+    return pid;
+  }
   if (fd >= 0) {
-    dup2(fd, 1);
+    dup2(fd, 1);  // dup2 clears close-on-exec on 1 and 2
     dup2(fd, 2);
   }
   if (stdin_fd >= 0) dup2(stdin_fd, 0);  // dup2 clears close-on-exec on 0

@@ -2,6 +2,7 @@
 // that cannot be executed.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -67,4 +68,32 @@ TEST(ChildProcess, TheEnvironmentGivenIsAddedToOrReplacesTheParents) {
   ASSERT_GT(pid, 0);
   EXPECT_EQ(wait_process(pid), 0);
   EXPECT_EQ(text_of(log), std::string("added child ") + (std::getenv("HOME") ? std::getenv("HOME") : "") + "\n");
+}
+
+// The log is empty when spawn_process returns, before the child has run: a log of the same name
+// (pids repeat; the ChildProcess helper names its logs by pid) read right after the spawn must not
+// be an older process's. On one CPU the parent runs on after fork, so a log truncated by the
+// child was still the old one here nearly every time.
+TEST(ChildProcess, TheLogIsEmptyWhenSpawnReturnsNotAnOlderProcesssOfTheSameName) {
+  cpu_set_t all, one;
+  ASSERT_EQ(::sched_getaffinity(0, sizeof(all), &all), 0);
+  CPU_ZERO(&one);
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+    if (CPU_ISSET(cpu, &all)) {
+      CPU_SET(cpu, &one);
+      break;
+    }
+  ASSERT_EQ(::sched_setaffinity(0, sizeof(one), &one), 0);
+  const std::string log = log_file("child_stale");
+  int stale = 0;
+  for (int i = 0; i < 20; ++i) {
+    std::ofstream(log) << "all active\n";  // what an older process of this name wrote
+    const pid_t pid = spawn_process({"/bin/sh", "-c", "echo new"}, log);
+    if (text_of(log).find("all active") != std::string::npos) ++stale;
+    ASSERT_GT(pid, 0);
+    EXPECT_EQ(wait_process(pid), 0);
+    EXPECT_EQ(text_of(log), "new\n");
+  }
+  ::sched_setaffinity(0, sizeof(all), &all);
+  EXPECT_EQ(stale, 0) << "of 20 spawns, read the older log right after the spawn";
 }
