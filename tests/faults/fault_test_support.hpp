@@ -117,14 +117,27 @@ inline std::string write_launch(const std::string& ns, const std::set<std::strin
   return file.string();
 }
 
+/// The HAL's module timeout in these launches, s of wall time: as under a lockstep simulator
+/// (hal_lockstep.yaml). On a shared, loaded test host the simulated bus can stall for the real
+/// robot's 0.5 s (hal.yaml) while a respawned component starts, and the HAL's fault then ended a
+/// test about something else (beside the demo: a respawned controller, RTF 0.68). 2 s still
+/// catches a bus that is really gone (the stopped-simulator tests).
+inline constexpr double kModuleTimeout = 2.0;
+
 struct Launch {
   std::string ns = "/" + fresh("faults");
   fs::path out = fresh_dir("faults_runs");
   std::unique_ptr<ChildProcess> process;
   explicit Launch(const std::set<std::string>& respawn = {}, std::vector<std::string> extra = {},
                   double respawn_delay = 0.2) {
-    std::vector<std::string> argv = {built("snake_launch"), write_launch(ns, respawn, respawn_delay), "--output",
-                                     out.string()};
+    // The HAL's module timeout as under a lockstep simulator (hal_lockstep.yaml: 2 s of wall time):
+    // on a shared, loaded test host the simulated bus can stall for 0.5 s (the real robot's value,
+    // hal.yaml) while a respawned component starts, and the HAL's fault then ended a test about
+    // something else (beside the demo, a respawned controller at RTF 0.68). 2 s still catches a bus
+    // that is really gone (AFaultWithoutRespawn... stops the simulator).
+    std::vector<std::string> argv = {
+        built("snake_launch"),    write_launch(ns, respawn, respawn_delay), "--output", out.string(), "-p",
+        "hal:module_timeout:=2.0"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     process = std::make_unique<ChildProcess>(argv);
   }

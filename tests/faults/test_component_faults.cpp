@@ -5,8 +5,6 @@
 #include <optional>
 #include <thread>
 
-#include <yaml-cpp/yaml.h>
-
 #include "fault_test_support.hpp"
 
 using namespace snake_dc::test;
@@ -281,10 +279,10 @@ TEST(ComponentFaults, AStoppedHalMakesTheControllerHoldThenItResumes) {
 
 TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModulesAnswerAgain) {
   // The simulator stands for the modules: stopped, it sends no feedback. The HAL notices after
-  // module_timeout (0.5 s in the shipped hal.yaml), sends the modules its safe mode and ends unconfigured; the
-  // controller, without joint states, holds. With respawn the launch drives the HAL back through
-  // configure (which waits for the modules) and activate, and the gait resumes.
-  const StoppedRun run = stopped_for("snake_sim", 1.0, {"hal"}, [](ChildProcess& launch) {
+  // module_timeout (kModuleTimeout here, 0.5 s in the shipped hal.yaml), sends the modules its
+  // safe mode and ends unconfigured; the controller, without joint states, holds. With respawn the launch drives the
+  // HAL back through configure (which waits for the modules) and activate, and the gait resumes.
+  const StoppedRun run = stopped_for("snake_sim", kModuleTimeout + 1.0, {"hal"}, [](ChildProcess& launch) {
     return wait_until([&] { return launch.output().find("re-activated hal (1)") != std::string::npos; },
                       milliseconds(20000)) &&
            reached(launch, last_sim_time(launch.output()) + 2.0);
@@ -292,8 +290,7 @@ TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModu
   const auto rows = transitions_of(run.dir);
   const auto fault = first_reaching(rows, "hal", "errorprocessing", run.stopped_at);
   ASSERT_TRUE(fault) << "the HAL did not fault\n" << run.output;
-  const double module_timeout =
-      YAML::LoadFile(source("config/params/hal.yaml"))["hal"]["ros__parameters"]["module_timeout"].as<double>();
+  const double module_timeout = kModuleTimeout;
   const double detection = fault->unix_time_s - run.stopped_at;
   EXPECT_GT(detection, module_timeout - 0.01);  // the last feedback may have left up to a period before the stop
   EXPECT_LT(detection, module_timeout + 0.1);   // + the HAL's 5 ms watchdog tick and delivery
@@ -315,8 +312,8 @@ TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModu
     for (double v : csv_column(run.dir / "joint_states.csv", q))
       ASSERT_TRUE(std::isfinite(v) && std::abs(v) <= 1.6) << v;
   std::printf(
-      "simulator stopped 1.0 s: HAL fault after %.3f s, HAL active again %.3f s after the simulator continued\n",
-      detection, recovery);
+      "simulator stopped %.1f s: HAL fault after %.3f s, HAL active again %.3f s after the simulator continued\n",
+      kModuleTimeout + 1.0, detection, recovery);
 }
 
 TEST(ComponentFaults, AKilledSimulatorWithoutRespawnEndsTheRunNamingIt) {
