@@ -130,14 +130,12 @@ struct Launch {
   std::unique_ptr<ChildProcess> process;
   explicit Launch(const std::set<std::string>& respawn = {}, std::vector<std::string> extra = {},
                   double respawn_delay = 0.2) {
-    // The HAL's module timeout as under a lockstep simulator (hal_lockstep.yaml: 2 s of wall time):
-    // on a shared, loaded test host the simulated bus can stall for 0.5 s (the real robot's value,
-    // hal.yaml) while a respawned component starts, and the HAL's fault then ended a test about
-    // something else (beside the demo, a respawned controller at RTF 0.68). 2 s still catches a bus
-    // that is really gone (AFaultWithoutRespawn... stops the simulator).
-    std::vector<std::string> argv = {
-        built("snake_launch"),    write_launch(ns, respawn, respawn_delay), "--output", out.string(), "-p",
-        "hal:module_timeout:=2.0"};
+    std::vector<std::string> argv = {built("snake_launch"),
+                                     write_launch(ns, respawn, respawn_delay),
+                                     "--output",
+                                     out.string(),
+                                     "-p",
+                                     "hal:module_timeout:=" + std::to_string(kModuleTimeout)};
     argv.insert(argv.end(), extra.begin(), extra.end());
     process = std::make_unique<ChildProcess>(argv);
   }
