@@ -280,8 +280,9 @@ TEST(ComponentFaults, AStoppedHalMakesTheControllerHoldThenItResumes) {
 TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModulesAnswerAgain) {
   // The simulator stands for the modules: stopped, it sends no feedback. The HAL notices after
   // module_timeout (kModuleTimeout here, 0.5 s in the shipped hal.yaml), sends the modules its
-  // safe mode and ends unconfigured; the controller, without joint states, holds. With respawn the launch drives the
-  // HAL back through configure (which waits for the modules) and activate, and the gait resumes.
+  // safe mode and ends unconfigured; the controller, without joint states, holds. With respawn
+  // the launch drives the HAL back through configure (which waits for the modules) and activate,
+  // and the gait resumes.
   const StoppedRun run = stopped_for("snake_sim", kModuleTimeout + 1.0, {"hal"}, [](ChildProcess& launch) {
     return wait_until([&] { return launch.output().find("re-activated hal (1)") != std::string::npos; },
                       milliseconds(20000)) &&
@@ -290,10 +291,9 @@ TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModu
   const auto rows = transitions_of(run.dir);
   const auto fault = first_reaching(rows, "hal", "errorprocessing", run.stopped_at);
   ASSERT_TRUE(fault) << "the HAL did not fault\n" << run.output;
-  const double module_timeout = kModuleTimeout;
   const double detection = fault->unix_time_s - run.stopped_at;
-  EXPECT_GT(detection, module_timeout - 0.01);  // the last feedback may have left up to a period before the stop
-  EXPECT_LT(detection, module_timeout + 0.1);   // + the HAL's 5 ms watchdog tick and delivery
+  EXPECT_GT(detection, kModuleTimeout - 0.01);  // the last feedback may have left up to a period before the stop
+  EXPECT_LT(detection, kModuleTimeout + 0.1);   // + the HAL's 5 ms watchdog tick and delivery
   const auto back = first_reaching(rows, "hal", "active", run.continued_at);
   ASSERT_TRUE(back) << "the HAL was not re-activated\n" << run.output;
   const double recovery = back->unix_time_s - run.continued_at;

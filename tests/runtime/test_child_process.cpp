@@ -84,6 +84,10 @@ TEST(ChildProcess, TheLogIsEmptyWhenSpawnReturnsNotAnOlderProcesssOfTheSameName)
       break;
     }
   ASSERT_EQ(::sched_setaffinity(0, sizeof(one), &one), 0);
+  struct Unpin {  // the other CPUs back however the test ends (an ASSERT returns early)
+    cpu_set_t& cpus;
+    ~Unpin() { ::sched_setaffinity(0, sizeof(cpus), &cpus); }
+  } unpin{all};
   const std::string log = log_file("child_stale");
   int stale = 0;
   for (int i = 0; i < 20; ++i) {
@@ -94,6 +98,5 @@ TEST(ChildProcess, TheLogIsEmptyWhenSpawnReturnsNotAnOlderProcesssOfTheSameName)
     EXPECT_EQ(wait_process(pid), 0);
     EXPECT_EQ(text_of(log), "new\n");
   }
-  ::sched_setaffinity(0, sizeof(all), &all);
   EXPECT_EQ(stale, 0) << "of 20 spawns, read the older log right after the spawn";
 }
