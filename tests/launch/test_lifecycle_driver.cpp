@@ -23,13 +23,16 @@ namespace ls = lifecycle_msgs::srv;
 namespace {
 
 /// A node's change_state and get_state that lose what they are told to: the first request
-/// (dropped unseen) or every reply (the transition is made, nothing is answered); or, kLateStart,
-/// that queue every request and serve them only kLateServe after start (a node slow to serve
-/// whose get_state already answers "unconfigured").
+/// (dropped unseen), the first kLostRequests, or every reply (the transition is made, nothing is
+/// answered); or, kLateStart, that queue every request and serve them only kLateServe after start
+/// (a node slow to serve whose get_state already answers "unconfigured").
 class LossyNode {
  public:
-  enum class Loses { kFirstRequest, kReplies, kLateStart, kFirstRequestAndQuietState };
-  static constexpr auto kLateServe = std::chrono::seconds(8);
+  enum class Loses { kFirstRequest, kFirstRequests, kReplies, kLateStart, kFirstRequestAndQuietState };
+  /// kFirstRequests: how many.
+  static constexpr int kLostRequests = 3;
+  /// kLateStart: between the third send (at 4 s) and the fourth (at 8 s).
+  static constexpr auto kLateServe = std::chrono::seconds(6);
   /// kFirstRequestAndQuietState: get_state answers nothing this long (a new process whose
   /// services are not matched yet, beside a crashed one's stale endpoints that answer nothing).
   static constexpr auto kQuietState = std::chrono::seconds(10);
@@ -39,8 +42,10 @@ class LossyNode {
         change_state_(
             participant, fqn + "/change_state",
             [this](const ls::ChangeState_Request& request, const runtime::RequestId& id) {
-              if (++requests_ == 1 && (loses_ == Loses::kFirstRequest || loses_ == Loses::kFirstRequestAndQuietState))
+              ++requests_;
+              if (requests_ == 1 && (loses_ == Loses::kFirstRequest || loses_ == Loses::kFirstRequestAndQuietState))
                 return;
+              if (requests_ <= kLostRequests && loses_ == Loses::kFirstRequests) return;
               if (loses_ == Loses::kLateStart) {
                 std::lock_guard<std::mutex> lock(mutex_);
                 queued_.push_back({request, id});
@@ -147,14 +152,27 @@ TEST(LifecycleDriver, ALostRequestIsSentAgainWhenGetStateDoesNotAnswer) {
   EXPECT_EQ(rig.node.state(), State::kInactive);
 }
 
-// Three sends unanswered with the node still unconfigured: the last waits out the deadline (120 s
-// for configure) instead of failing at about 6 s, so a node that serves late still comes up.
-TEST(LifecycleDriver, ANodeThatServesLateIsWaitedForAfterTheLastSend) {
+// Three requests lost in a row (the stress tool beside the demo: a new process not matched for
+// seconds): sent a fourth time, at 8 s (before, the third send was the last and waited out the
+// 120 s deadline unanswered).
+TEST(LifecycleDriver, ALostRequestIsSentAgainHoweverManyAreLost) {
+  LossyRig rig(LossyNode::Loses::kFirstRequests);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_TRUE(rig.driver.transition(0, Transition::kConfigure));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+  EXPECT_EQ(rig.node.requests(), LossyNode::kLostRequests + 1);
+  EXPECT_EQ(rig.node.state(), State::kInactive);
+}
+
+// A node that serves late (its requests queued, get_state already "unconfigured") gets copies of
+// the request at growing intervals (0, 2, 4 s before it serves at 6 s), serves the first, refuses
+// the others, and comes up; the driver reads the success from its state.
+TEST(LifecycleDriver, ANodeThatServesLateComesUpAfterAFewCopies) {
   LossyRig rig(LossyNode::Loses::kLateStart);
   const auto start = std::chrono::steady_clock::now();
   rig.node.start_late(start);
   EXPECT_TRUE(rig.driver.transition(0, Transition::kConfigure));
   EXPECT_GE(std::chrono::steady_clock::now() - start, LossyNode::kLateServe);
-  EXPECT_EQ(rig.node.requests(), 3) << "sent three times, then waited";
+  EXPECT_EQ(rig.node.requests(), 3) << "sent at 0, 2 and 4 s; the next at 8 s finds it inactive";
   EXPECT_EQ(rig.node.state(), State::kInactive);
 }

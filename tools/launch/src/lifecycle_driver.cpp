@@ -1,5 +1,7 @@
 #include "snake_dc/launch/lifecycle_driver.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <iostream>
 
 #include "lifecycle_msgs/srv/ChangeStatePubSubTypes.h"
@@ -17,10 +19,11 @@ using GetStateClient = runtime::ServiceClient<lifecycle_msgs::srv::GetState_Requ
 
 namespace {
 
-/// How long a transition goes unanswered before the node's state is asked, and how often then.
+/// How long a send goes unanswered before the node's state is asked (and the request sent again
+/// if it was lost): kStateCheck for the first two sends, then twice as long for each, up to
+/// kLongestCheck, so a node slow to serve gets a few copies of the request, not one every 2 s.
 constexpr auto kStateCheck = std::chrono::seconds(2);
-/// Sends of one transition request at most (the first and the ones after a request was lost).
-constexpr int kSends = 3;
+constexpr auto kLongestCheck = std::chrono::seconds(16);
 
 }  // namespace
 
@@ -87,37 +90,43 @@ bool LifecycleDriver::transition(std::size_t index, runtime::Transition t) {
       std::chrono::steady_clock::now() +
       (t == runtime::Transition::kDeactivate ? std::chrono::milliseconds(5000) : std::chrono::milliseconds(120000));
   // A request or its reply can be lost to discovery racing under load (a server that has not yet
-  // matched us). Unanswered for kStateCheck, the node's state says which: at the goal, the reply
-  // was lost; still at the start, the request was (resent); in the transition state, it works.
+  // matched us). Unanswered for a while, the node's state says which: at the goal, the reply was
+  // lost; still at the start or no answer at all, the request was (sent again, until the
+  // deadline: no number of sends is enough under load, and a lost last send hung the stress
+  // tool); in the transition state, it works. A node slow to serve (a sanitized build, a loaded
+  // host) gets the copies too and refuses those after the first it serves: handled below.
   const auto edge = runtime::when_it_succeeds(t);
   enum class Seen { kNothing, kReached, kNotReceived } seen = Seen::kNothing;
   bool quiet = false;  // the last state check had no answer
-  for (int send = 1; send <= kSends; ++send) {
+  auto check_every = kStateCheck;
+  for (int send = 1;; ++send) {
+    if (send > 2) check_every = std::min(2 * check_every, kLongestCheck);
     const auto sent = std::chrono::steady_clock::now();
-    auto next_check = sent + kStateCheck;
+    auto next_check = sent + check_every;
     auto give_up_or_seen = [&] {
       if (give_up()) return true;
       if (!edge || std::chrono::steady_clock::now() < next_check) return false;
-      next_check = std::chrono::steady_clock::now() + kStateCheck;
+      next_check = std::chrono::steady_clock::now() + check_every;
       const auto state = state_of(index);
       quiet = !state;
       if (state == edge->goal) seen = Seen::kReached;
-      // The last send waits out the deadline: a node still at the start then is slow to serve
-      // (a sanitized build, a loaded host: its requests wait in its queue), not deaf. No answer
-      // at all is taken as not received too: a new process whose services have not matched ours
-      // yet, beside a crashed one's endpoints the DDS lease keeps (a request sent to those is lost).
-      if ((!state || state == edge->start) && send < kSends) seen = Seen::kNotReceived;
+      // No answer is taken as not received too: a new process whose services have not matched
+      // ours yet, beside a crashed one's endpoints the DDS lease keeps (a request sent to those
+      // is lost, and so is a get_state).
+      if (!state || state == edge->start) seen = Seen::kNotReceived;
       return seen != Seen::kNothing;
     };
     seen = Seen::kNothing;
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - sent);
-    const auto reply = client.call(request, std::max(left, std::chrono::milliseconds(0)), give_up_or_seen);
-    // A refusal can be the answer to a second send when the first arrived late and succeeded.
+    if (left <= std::chrono::milliseconds(0)) break;
+    const auto reply = client.call(request, left, give_up_or_seen);
+    // A refusal can be the answer to a later send when an earlier one arrived late and succeeded.
     if (reply && (reply->success() || send == 1)) return reply->success();
     if (reply || seen == Seen::kReached) {
       if (edge && (seen == Seen::kReached || state_of(index) == edge->goal)) {
-        warn(n.spec.name + " reached " + std::string(runtime::label(edge->goal)) + " but its reply to " + stage +
-             " was lost");
+        warn(n.spec.name + " reached " + std::string(runtime::label(edge->goal)) +
+             (reply ? " on an earlier send of " + stage + " (this one refused)"
+                    : " but its reply to " + stage + " was lost"));
         return true;
       }
       return false;
@@ -125,7 +134,7 @@ bool LifecycleDriver::transition(std::size_t index, runtime::Transition t) {
     if (seen != Seen::kNotReceived) break;
     warn(n.spec.name + " did not receive " + stage + " (" +
          (quiet ? std::string("no answer to get_state") : "still " + std::string(runtime::label(edge->start))) +
-         " after " + std::to_string(kStateCheck.count()) + " s): sent again");
+         " after " + std::to_string(check_every.count()) + " s): sent again");
   }
   explain();
   if (problem_.empty()) warn("no reply from " + n.spec.name + " to " + stage);

@@ -26,7 +26,8 @@ class LifecycleDriver {
   /// no longer once the node's process has ended or a stop is asked (checked every 50 ms): then
   /// problem() says which ("died during configure: killed by signal 11 (SIGSEGV)"). Unanswered
   /// for 2 s, it asks the node's state: a lost reply (the node at the goal) is a success, a lost
-  /// request (the node still at the start) is sent again, up to three sends.
+  /// request (the node still at the start, or no answer) is sent again until the deadline, the
+  /// wait between sends doubling from the third on (2, 2, 4, 8, 16, 16 ... s).
   bool transition(std::size_t index, runtime::Transition t);
   /// From now on, a transition in progress gives up as soon as `*stop` is true (Ctrl-C).
   void give_up_when(const std::atomic<bool>* stop) { stop_ = stop; }
