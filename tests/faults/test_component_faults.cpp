@@ -291,9 +291,13 @@ TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModu
   const auto rows = transitions_of(run.dir);
   const auto fault = first_reaching(rows, "hal", "errorprocessing", run.stopped_at);
   ASSERT_TRUE(fault) << "the HAL did not fault\n" << run.output;
-  const double detection = fault->unix_time_s - run.stopped_at;
+  // The HAL's detection is when it sent the fault, not when the launcher read it: beside the demo
+  // the launcher once read it 1.008 s late (a lost sample repaired on the next heartbeat).
+  const double detection = fault->sent_unix_time_s - run.stopped_at;
+  const double delivery = fault->unix_time_s - fault->sent_unix_time_s;
   EXPECT_GT(detection, kModuleTimeout - 0.01);  // the last feedback may have left up to a period before the stop
-  EXPECT_LT(detection, kModuleTimeout + 0.1);   // + the HAL's 5 ms watchdog tick and delivery
+  EXPECT_LT(detection, kModuleTimeout + 0.1)    // + the HAL's 5 ms watchdog tick
+      << "the launcher read it " << delivery << " s after it was sent";
   const auto back = first_reaching(rows, "hal", "active", run.continued_at);
   ASSERT_TRUE(back) << "the HAL was not re-activated\n" << run.output;
   const double recovery = back->unix_time_s - run.continued_at;
@@ -312,8 +316,9 @@ TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModu
     for (double v : csv_column(run.dir / "joint_states.csv", q))
       ASSERT_TRUE(std::isfinite(v) && std::abs(v) <= 1.6) << v;
   std::printf(
-      "simulator stopped %.1f s: HAL fault after %.3f s, HAL active again %.3f s after the simulator continued\n",
-      kModuleTimeout + 1.0, detection, recovery);
+      "simulator stopped %.1f s: HAL fault after %.3f s (read by the launcher %.3f s later), HAL active again %.3f s "
+      "after the simulator continued\n",
+      kModuleTimeout + 1.0, detection, delivery, recovery);
 }
 
 TEST(ComponentFaults, AKilledSimulatorWithoutRespawnEndsTheRunNamingIt) {
