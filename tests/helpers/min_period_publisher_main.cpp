@@ -19,7 +19,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   DdsParticipant participant("min_period_publisher");
-  Publisher<rosgraph_msgs::msg::ClockPubSubType> publisher(participant, argv[1], QosProfile::reliable_default());
+  // Keep-last deeper than the run (about 1000 samples): with ROS's 10, a sample not yet
+  // acknowledged when ten more followed was overwritten, and the test's reliable reader missed it.
+  Publisher<rosgraph_msgs::msg::ClockPubSubType> publisher(participant, argv[1], QosProfile{true, false, 2000});
   for (const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30); publisher.matched() < 2;) {
     if (std::chrono::steady_clock::now() > end) return 1;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

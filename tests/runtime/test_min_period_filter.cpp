@@ -20,13 +20,19 @@ using snake_dc::test::fresh;
 using snake_dc::test::wait_until;
 using Clock = rosgraph_msgs::msg::ClockPubSubType;
 
+/// More samples than min_period_publisher sends (about 1000).
+constexpr int kEverySample = 2000;
+
 TEST(MinPeriodFilter, TheWriterPassesOneSamplePerPeriodToAFilteredReaderAndAllToAnother) {
   const std::string topic = "rt/" + fresh("min_period");
   DdsParticipant readers(fresh("filter_readers"));
   std::atomic<int> filtered{0}, all{0};
   Subscription<Clock> slow(readers, readers.min_period_topic(readers.topic<Clock>(topic), 100'000'000),
                            QosProfile::sensor_data(), [&](const auto&, const auto&) { ++filtered; });
-  Subscription<Clock> fast(readers, topic, QosProfile::reliable_default(), [&](const auto&, const auto&) { ++all; });
+  // Every sample, on a loaded host too: keep-last deep enough for the whole run (as the writer's),
+  // not ROS's 10, which a reader or writer that fell behind under load overwrote (848 of 849).
+  Subscription<Clock> fast(readers, topic, QosProfile{true, false, kEverySample},
+                           [&](const auto&, const auto&) { ++all; });
   ChildProcess writer({built("min_period_publisher"), topic});
   ASSERT_EQ(writer.wait(std::chrono::milliseconds(60000)), 0) << writer.output();
   int sent = 0;

@@ -58,7 +58,7 @@ std::string read_text(const fs::path& p) {
 /// `read_only` ones without a policy, in a fresh temporary folder.
 fs::path keystore_with(const std::vector<std::string>& enclaves, const std::vector<std::string>& read_only = {},
                        const std::string& ns = "/snake") {
-  const fs::path dir = fs::path(::testing::TempDir()) / fresh("keystore");
+  const fs::path dir = fresh_dir("keystore");
   std::string out;
   EXPECT_EQ(snakectl_run({}, {"security", "create_keystore", dir.string()}, out), 0) << out;
   for (const auto& e : enclaves)
@@ -163,8 +163,7 @@ TEST(SecurityEnvironment, ExpiredPermissionsAndExpiredCertificatesAreRefused) {
   }
   // An identity certificate that expired in 2021, signed by the keystore's CA (openssl ca sets
   // both dates; x509 -req cannot make one in the past).
-  const fs::path ca = fs::path(::testing::TempDir()) / fresh("ca");
-  fs::create_directories(ca);
+  const fs::path ca = fresh_dir("ca");
   std::ofstream(ca / "index.txt");
   std::ofstream(ca / "serial") << "1000\n";
   std::ofstream(ca / "ca.cnf")
@@ -218,7 +217,7 @@ TEST(SecurityEnvironment, EnforceRefusesAMissingEnclaveNamingTheFileAndPermissiv
 // before cannot talk to the others (they refuse its handshake); the rest still talk.
 TEST(SecurityEnvironment, ARevokedIdentityCannotStartAndItsPeersRefuseIt) {
   const fs::path ks = keystore_with({"/snake/hal", "/snake/viewer", "/snake/controller"});
-  const fs::path stolen = fs::path(::testing::TempDir()) / fresh("stolen_keystore");
+  const fs::path stolen = fresh_dir("stolen_keystore");
   fs::copy(ks, stolen, fs::copy_options::recursive);
   // Whether `reader` (from `reader_keystore`) hears the HAL's joint states within 8 s.
   auto hears = [&](const fs::path& reader_keystore, const std::string& reader) {
