@@ -292,7 +292,7 @@ TEST(ComponentFaults, AStoppedSimulatorFaultsTheHalWhichIsReactivatedWhenTheModu
   const auto fault = first_reaching(rows, "hal", "errorprocessing", run.stopped_at);
   ASSERT_TRUE(fault) << "the HAL did not fault\n" << run.output;
   // The HAL's detection is when it sent the fault, not when the launcher read it: beside the demo
-  // the launcher once read it 1.008 s late (a lost sample repaired on the next heartbeat).
+  // the launcher once read it 1.008 s late (presumably a lost sample, repaired).
   const double detection = fault->sent_unix_time_s - run.stopped_at;
   const double delivery = fault->unix_time_s - fault->sent_unix_time_s;
   EXPECT_GT(detection, kModuleTimeout - 0.01);  // the last feedback may have left up to a period before the stop

@@ -152,9 +152,8 @@ TEST(LifecycleDriver, ALostRequestIsSentAgainWhenGetStateDoesNotAnswer) {
   EXPECT_EQ(rig.node.state(), State::kInactive);
 }
 
-// Three requests lost in a row (the stress tool beside the demo: a new process not matched for
-// seconds): sent a fourth time, at 8 s (before, the third send was the last and waited out the
-// 120 s deadline unanswered).
+// Three requests lost in a row (discovery racing that long under load): sent a fourth time, at
+// 8 s (before, the third send was the last and waited out the 120 s deadline unanswered).
 TEST(LifecycleDriver, ALostRequestIsSentAgainHoweverManyAreLost) {
   LossyRig rig(LossyNode::Loses::kFirstRequests);
   const auto start = std::chrono::steady_clock::now();
