@@ -92,8 +92,9 @@ bool LifecycleDriver::transition(std::size_t index, runtime::Transition t) {
   // A request or its reply can be lost to discovery racing under load (a server that has not yet
   // matched us). Unanswered for a while, the node's state says which: at the goal, the reply was
   // lost; still at the start or no answer at all, the request was (sent again, until the
-  // deadline: under load three sends were not always enough); in the transition state, it works. A node slow to serve
-  // (a sanitized build, a loaded host) gets the copies too and refuses those after the first it serves: handled below.
+  // deadline: under load three sends were not always enough); in the transition state, it
+  // works. A node slow to serve (a sanitized build, a loaded host) gets the copies too and
+  // refuses those after the first it serves: handled below.
   const auto edge = runtime::when_it_succeeds(t);
   enum class Seen { kNothing, kReached, kNotReceived } seen = Seen::kNothing;
   bool quiet = false;  // the last state check had no answer
