@@ -115,6 +115,7 @@ if(SNAKE_DC_BUILD_SIM)
   snake_dc_add_test(test_launch SOURCES launch/test_launch_spec.cpp launch/test_run_summary.cpp
     launch/test_run_recorder.cpp launch/test_node_supervisor.cpp launch/test_node_state_monitor.cpp
     launch/test_launch_session.cpp launch/test_start_stop_stress.cpp launch/test_lifecycle_driver.cpp
+    launch/test_participant_ids.cpp
     LIBS snake_dc::launch snake_dc::sim snake_dc_test_probe nlohmann_json::nlohmann_json LABELS launch)
   add_dependencies(test_launch snake_sim snake_hal snake_controller lifecycle_probe snake_launch snake_lifecycle_stress
     snake_foxglove_bridge)

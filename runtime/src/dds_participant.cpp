@@ -8,6 +8,8 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -42,6 +44,10 @@ int integer_from_environment(const char* name, long low, long high, int unset) {
                              std::to_string(high) + "], got '" + value + "'");
   return static_cast<int>(v);
 }
+
+/// The ids of the process's live participants taken from the environment's (one per participant).
+std::mutex environment_ids_mutex;
+std::set<int> environment_ids_held;
 
 }  // namespace
 
@@ -98,7 +104,8 @@ DdsParticipant::DdsParticipant(const std::string& name, ParticipantOptions optio
   } else {
     qos = loopback_participant_qos(name, options.shared_memory);
   }
-  if (const int id = participant_id_from_environment(); id >= 0) qos.wire_protocol().participant_id = id;
+  environment_id_ = HeldParticipantId(participant_id_from_environment());
+  if (environment_id_.id >= 0) qos.wire_protocol().participant_id = environment_id_.id;
   // DDS Security when ROS_SECURITY_ENABLE=true (dds_security.hpp): on either profile.
   if (const auto enclave = security_enclave_from_environment(name)) apply_dds_security(qos, *enclave);
   for (const auto& transport : qos.transport().user_transports)
@@ -120,6 +127,24 @@ DdsParticipant::~DdsParticipant() {
   discovery_info_.reset();
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+DdsParticipant::HeldParticipantId::HeldParticipantId(int first) {
+  if (first < 0) return;
+  std::lock_guard<std::mutex> lock(environment_ids_mutex);
+  for (int candidate = first; candidate < first + kParticipantIdsPerProcess && id < 0; ++candidate)
+    if (environment_ids_held.insert(candidate).second) id = candidate;
+}
+
+DdsParticipant::HeldParticipantId& DdsParticipant::HeldParticipantId::operator=(HeldParticipantId&& other) noexcept {
+  std::swap(id, other.id);
+  return *this;
+}
+
+DdsParticipant::HeldParticipantId::~HeldParticipantId() {
+  if (id < 0) return;
+  std::lock_guard<std::mutex> lock(environment_ids_mutex);
+  environment_ids_held.erase(id);
 }
 
 std::uint64_t DdsParticipant::udp_datagrams_received() const {

@@ -116,6 +116,33 @@ TEST(LoopbackProfile, AParticipantIdFromTheEnvironmentGivesItThatIdsPorts) {
   EXPECT_NE(std::find(sockets.begin(), sockets.end(), expected), sockets.end()) << "no socket on " << expected;
 }
 
+TEST(LoopbackProfile, AProcesssParticipantsTakeItsIdsInTurnAndGiveThemBack) {
+  // The bridge has two participants: both from the launcher's id (one each), neither refused as a
+  // duplicate id (Fast DDS aborts the second of one id in a process).
+  const auto port_of = [](int id) { return 7400 + 250 * domain_id_from_environment() + 10 + 2 * id; };
+  const auto free = [&](int id) { return udp_port_free(port_of(id)) && udp_port_free(port_of(id) + 1); };
+  int id = 30;
+  while (id > 16 && !(free(id) && free(id + 1))) --id;
+  ScopedVariable variable(kParticipantIdVariable, std::to_string(id));
+  const auto bound = [&](int on) {
+    char expected[16];
+    std::snprintf(expected, sizeof(expected), "0100007F:%04X", port_of(on));
+    const auto sockets = own_udp_local_addresses();
+    return std::find(sockets.begin(), sockets.end(), expected) != sockets.end();
+  };
+  {
+    DdsParticipant first(snake_dc::test::fresh("participant_id_first"));
+    DdsParticipant second(snake_dc::test::fresh("participant_id_second"));
+    EXPECT_TRUE(bound(id));
+    EXPECT_TRUE(bound(id + 1));
+    DdsParticipant third(snake_dc::test::fresh("participant_id_third"));  // beyond the two: Fast DDS picks
+  }
+  EXPECT_FALSE(bound(id));
+  DdsParticipant again(snake_dc::test::fresh("participant_id_again"));  // the first id is free again
+  EXPECT_TRUE(bound(id));
+  EXPECT_FALSE(bound(id + 1));
+}
+
 TEST(LoopbackProfile, AMalformedParticipantIdIsRefusedNamingTheVariable) {
   for (const char* bad : {"x", "120", "-1", "3x"}) {
     ScopedVariable variable(kParticipantIdVariable, bad);

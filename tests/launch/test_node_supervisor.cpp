@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "../helpers/lifecycle_probe.hpp"
@@ -86,6 +87,33 @@ TEST(NodeSupervisor, AProcessThatDiesIsReportedOnce) {
   ASSERT_TRUE(test::wait_until([&] { return (gone = supervisor.exited()) != nullptr; }, std::chrono::seconds(10)));
   EXPECT_EQ(gone->spec.name, spec.nodes[1].name);
   EXPECT_EQ(supervisor.exited(), nullptr);
+}
+
+// A process started after a crash must not take the crashed one's participant id: Fast DDS 2.9
+// would hand it the lowest free one, the dead one's, and recreate its shared-memory port while
+// the driver's participant keeps writing into the deleted one (participant_ids.hpp). Measured
+// on the old ids: each restart's first get_state went unanswered (3 to 4 s to configure, each
+// time), or, rarely, every request for good (the stress tool's hang).
+TEST(NodeSupervisor, AProcessStartedAfterACrashIsHeardAtOnce) {
+  LaunchSpec spec = probes(false);
+  spec.nodes.pop_back();
+  runtime::DdsParticipant participant("/snake/test_supervisor_crashes");
+  // One pool beside one live driver, as in the stress tool.
+  const auto ids = std::make_shared<launch::ParticipantIds>(runtime::kParticipantIdsPerProcess);
+  std::set<int> taken;
+  for (int round = 0; round < 4; ++round) {
+    NodeSupervisor supervisor(spec, log_dir(), nullptr, ids);
+    const int id = supervisor.nodes()[0].participant_id;
+    EXPECT_TRUE(taken.insert(id).second) << "id " << id << " again, round " << round;
+    LifecycleDriver driver(participant, spec.ns, supervisor.nodes());
+    testing::internal::CaptureStderr();
+    const bool configured = driver.transition(0, Transition::kConfigure);
+    const std::string warnings = testing::internal::GetCapturedStderr();
+    ASSERT_TRUE(configured) << driver.problem();
+    EXPECT_EQ(warnings.find("no answer to get_state"), std::string::npos) << "round " << round << ": " << warnings;
+    supervisor.kill_node(0);  // a crash: its id is retired
+  }
+  EXPECT_EQ(*taken.begin(), 8);
 }
 
 namespace {

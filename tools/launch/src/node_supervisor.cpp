@@ -26,10 +26,23 @@ std::vector<std::string> process_arguments(const std::string& exe, const NodeSpe
   return args;
 }
 
+/// Reaps `pid` (sent SIGTERM): waits up to 5 s, then SIGKILLs it. Its waitpid() status, and
+/// whether it had to be killed.
+std::pair<int, bool> reap_after_sigterm(pid_t pid) {
+  if (const auto status = runtime::wait_process_for(pid, std::chrono::seconds(5))) return {*status, false};
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return {status, true};
+}
+
 }  // namespace
 
-NodeSupervisor::NodeSupervisor(const LaunchSpec& spec, const std::string& log_dir, const LocalNodeFactory& factory)
-    : ns_(spec.ns), log_dir_(log_dir) {
+NodeSupervisor::NodeSupervisor(const LaunchSpec& spec, const std::string& log_dir, const LocalNodeFactory& factory,
+                               std::shared_ptr<ParticipantIds> ids)
+    : ns_(spec.ns),
+      log_dir_(log_dir),
+      ids_(ids ? std::move(ids) : std::make_shared<ParticipantIds>(runtime::kParticipantIdsPerProcess)) {
   try {
     for (const auto& n : spec.nodes) {
       RunningNode r;
@@ -41,9 +54,8 @@ NodeSupervisor::NodeSupervisor(const LaunchSpec& spec, const std::string& log_di
       } else {
         const std::string exe = find_component_executable(n.executable);
         if (exe.empty()) throw std::runtime_error("node '" + n.name + "': executable '" + n.executable + "' not found");
-        const auto args = process_arguments(exe, n, spec.ns);
         r.log = (std::filesystem::path(log_dir) / (n.name + ".log")).string();
-        r.pid = runtime::spawn_process(args, r.log);
+        start(r, process_arguments(exe, n, spec.ns));
         if (r.pid < 0) throw std::runtime_error("node '" + n.name + "': cannot start " + exe);
       }
       nodes_.push_back(std::move(r));
@@ -60,8 +72,7 @@ const RunningNode* NodeSupervisor::exited() {
   for (auto& n : nodes_) {
     int status = 0;
     if (n.pid > 0 && waitpid(n.pid, &status, WNOHANG) == n.pid) {
-      n.pid = -1;
-      n.exit_status = status;
+      reaped(n, status);
       return &n;
     }
   }
@@ -76,10 +87,33 @@ bool NodeSupervisor::respawn(std::size_t index) {
   args.push_back("--autostart");
   ++n.respawns;
   n.log = (std::filesystem::path(log_dir_) / (n.spec.name + ".respawn" + std::to_string(n.respawns) + ".log")).string();
-  const int participant_id = 31 - respawned_++ % 16;  // the top of the ids every participant probes
-  n.pid = runtime::spawn_process(args, n.log, -1,
-                                 {std::string(runtime::kParticipantIdVariable) + "=" + std::to_string(participant_id)});
+  start(n, args);
   return n.pid > 0;
+}
+
+std::optional<int> NodeSupervisor::terminate(std::size_t index) {
+  RunningNode& n = nodes_.at(index);
+  if (n.pid <= 0) return std::nullopt;
+  kill(n.pid, SIGTERM);
+  const auto [status, killed] = reap_after_sigterm(n.pid);
+  reaped(n, status);
+  return killed ? std::nullopt : std::optional<int>(status);
+}
+
+void NodeSupervisor::start(RunningNode& n, const std::vector<std::string>& args) {
+  n.participant_id = ids_->take();
+  std::vector<std::string> environment;
+  if (n.participant_id >= 0)
+    environment.push_back(std::string(runtime::kParticipantIdVariable) + "=" + std::to_string(n.participant_id));
+  n.pid = runtime::spawn_process(args, n.log, -1, environment);
+  if (n.pid < 0) reaped(n, 0);
+}
+
+void NodeSupervisor::reaped(RunningNode& n, int status) {
+  n.pid = -1;
+  n.exit_status = status;
+  ids_->release(n.participant_id, WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  n.participant_id = -1;
 }
 
 std::string NodeSupervisor::errors_of(const RunningNode& n) {
@@ -95,8 +129,9 @@ void NodeSupervisor::kill_node(std::size_t index) {
   RunningNode& n = nodes_.at(index);
   if (n.pid <= 0) return;
   kill(n.pid, SIGKILL);
-  waitpid(n.pid, &n.exit_status, 0);
-  n.pid = -1;
+  int status = 0;
+  waitpid(n.pid, &status, 0);
+  reaped(n, status);
 }
 
 void NodeSupervisor::kill_all_now() const {
@@ -113,12 +148,9 @@ void NodeSupervisor::stop_all() {
   }
   for (auto& n : nodes_) {
     if (n.pid <= 0) continue;
-    if (!runtime::wait_process_for(n.pid, std::chrono::seconds(5))) {
-      kill(n.pid, SIGKILL);
-      runtime::wait_process(n.pid);
-      std::cerr << "snake_launch: " << n.spec.name << " did not stop within 5 s: killed" << std::endl;
-    }
-    n.pid = -1;
+    const auto [status, killed] = reap_after_sigterm(n.pid);
+    if (killed) std::cerr << "snake_launch: " << n.spec.name << " did not stop within 5 s: killed" << std::endl;
+    reaped(n, status);
   }
   for (auto& n : nodes_) n.local.reset();
 }

@@ -22,17 +22,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// SIGTERM, then up to 5 s for the process to end; its status, or nullopt (then SIGKILLed).
-std::optional<int> terminate(pid_t pid) {
-  kill(pid, SIGTERM);
-  const auto status = runtime::wait_process_for(pid, std::chrono::seconds(5));
-  if (!status) {
-    kill(pid, SIGKILL);
-    runtime::wait_process(pid);
-  }
-  return status;
-}
-
 }  // namespace
 
 std::string proc_file(int pid, const std::string& file) {
@@ -77,10 +66,12 @@ StressReport stress_nodes(const LaunchSpec& spec, int cycles, const std::string&
   using runtime::Transition;
   StressReport report;
   runtime::DdsParticipant participant(spec.ns + "/lifecycle_stress");
+  // One pool for every cycle: the participant above outlives them all (participant_ids.hpp).
+  const auto ids = std::make_shared<ParticipantIds>(runtime::kParticipantIdsPerProcess);
   for (int cycle = 1; cycle <= cycles; ++cycle) {
     const std::string dir = log_dir + "/cycle" + std::to_string(cycle);
     std::filesystem::create_directories(dir);
-    NodeSupervisor supervisor(spec, dir, nullptr);
+    NodeSupervisor supervisor(spec, dir, nullptr, ids);
     auto& nodes = supervisor.nodes();
     LifecycleDriver driver(participant, spec.ns, nodes);
     auto request = [&](std::size_t i, Transition t) {
@@ -104,21 +95,20 @@ StressReport stress_nodes(const LaunchSpec& spec, int cycles, const std::string&
       for (std::size_t i = 0; i < nodes.size(); ++i) request(i, Transition::kCleanup);
       for (std::size_t i = 0; i < nodes.size(); ++i) request(i, Transition::kUnconfiguredShutdown);
     }
-    for (auto& n : nodes) {
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const RunningNode& n = nodes[i];
       if (n.pid <= 0) continue;
       if (const auto ended = runtime::child_ended(n.pid)) {
         report.problems.push_back(n.spec.name + " " + *ended + " before its SIGTERM, cycle " + std::to_string(cycle));
-        runtime::wait_process(n.pid);
-        n.pid = -1;
+        supervisor.terminate(i);  // reaps it
         continue;
       }
-      const auto status = terminate(n.pid);
+      const auto status = supervisor.terminate(i);
       if (!status)
         report.problems.push_back(n.spec.name + " did not end within 5 s of SIGTERM, cycle " + std::to_string(cycle));
       else if (!WIFEXITED(*status) || WEXITSTATUS(*status) != 0)
         report.problems.push_back(n.spec.name + " ended " + runtime::describe_wait_status(*status) + ", cycle " +
                                   std::to_string(cycle) + " (log: " + n.log + ")");
-      n.pid = -1;
     }
     if (!processes_with_argument(spec.ns).empty())
       report.problems.push_back("processes left under " + spec.ns + " after cycle " + std::to_string(cycle));

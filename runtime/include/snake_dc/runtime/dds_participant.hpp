@@ -33,14 +33,17 @@ class RosDiscoveryInfo;
 /// DDS domain id: ROS_DOMAIN_ID when set (0..232), else 0.
 int domain_id_from_environment();
 
-/// Participant id to start from: SNAKE_DC_DDS_PARTICIPANT_ID when set (0..119), else -1 (Fast
-/// DDS takes the lowest free one). The launcher sets it for a respawned component, so that it does
-/// not take over the shared-memory port its dead predecessor had: the other processes' handles
-/// to that port stay on the dead one's queue until it fills, and what they send there is lost
-/// (docs/architecture.md "DDS"). Fast DDS moves up from an id whose ports are taken.
+/// The first of the process's participant ids: SNAKE_DC_DDS_PARTICIPANT_ID when set (0..119), else
+/// -1 (Fast DDS takes the lowest free one). The launcher sets it for every process it starts, so
+/// that none takes over the shared-memory port of one that crashed (launch::ParticipantIds says
+/// why). A process's participants take the ids from it up, kParticipantIdsPerProcess of them (the
+/// bridge has two), one not held by another of its live participants; beyond those Fast DDS
+/// picks. Fast DDS moves up from an id whose ports are taken.
 int participant_id_from_environment();
 /// The environment variable participant_id_from_environment() reads.
 inline constexpr const char* kParticipantIdVariable = "SNAKE_DC_DDS_PARTICIPANT_ID";
+/// Participant ids a process owns from participant_id_from_environment() up.
+inline constexpr int kParticipantIdsPerProcess = 2;
 
 /// Participant QoS of the loopback-only default profile (see the file comment). Without shared
 /// memory only UDP on 127.0.0.1 is used: short-lived tools take that, since a shared-memory port
@@ -94,6 +97,16 @@ class DdsParticipant {
   std::uint64_t udp_datagrams_received() const;
 
  private:
+  /// One of the process's ids from participant_id_from_environment(), held while it lives (-1: none).
+  struct HeldParticipantId {
+    int id = -1;
+    HeldParticipantId() = default;
+    /// The first id from `first` up no live participant of the process holds.
+    explicit HeldParticipantId(int first);
+    HeldParticipantId& operator=(HeldParticipantId&& other) noexcept;
+    ~HeldParticipantId();
+  };
+  HeldParticipantId environment_id_;  // before participant_: released after it is deleted
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   std::unique_ptr<RosDiscoveryInfo> discovery_info_;
   std::mutex mutex_;
