@@ -117,23 +117,51 @@ TEST(HostileInput, EveryMalformedSampleIsRefusedAndCountedAndTheGaitGoesOn) {
                          milliseconds(10000)))
       << chain.controller.rejected_joint_states() - controller_before;
 
-  // HAL input: joint commands of wrong lengths and NaN/inf, then a 10 kHz flood of NaN for 0.3 s.
+  // HAL input: joint commands of wrong lengths and NaN/inf, each counted.
   for (std::size_t n : {0u, 15u, 17u, 1000000u}) commands.publish(joint_command(n, 0.1));
   commands.publish(joint_command(16, std::nan("")));
   commands.publish(joint_command(16, -INFINITY));
-  int flood = 0;
+  ASSERT_TRUE(wait_until([&] {
+    const auto c = chain.hal.counters();
+    return c.rejected_wrong_length == hal_before.rejected_wrong_length + 4 &&
+           c.rejected_non_finite == hal_before.rejected_non_finite + 2;
+  })) << chain.hal.counters().rejected_wrong_length - hal_before.rejected_wrong_length
+      << " wrong lengths, " << chain.hal.counters().rejected_non_finite - hal_before.rejected_non_finite
+      << " non-finite";
+
+  // Then a 10 kHz flood of NaN for 0.3 s. The HAL reads commands best effort (sensor data): on a
+  // loaded host some may be dropped before it takes them (its shared-memory queue holds 512), so
+  // the count is not exact; every one it takes is refused and counted, and none reaches the
+  // modules (the simulator refuses a non-finite module command, and would count it).
+  const auto flood_before = chain.hal.counters();
+  const auto sim_refused_before_flood = chain.simulator.rejected_commands();
+  std::uint64_t flood = 0;
   for (const auto end = std::chrono::steady_clock::now() + milliseconds(300); std::chrono::steady_clock::now() < end;) {
     commands.publish(joint_command(16, std::nan("")));
     ++flood;
     std::this_thread::sleep_for(std::chrono::microseconds(100));  // the flood's pace (10 kHz), not a wait
   }
-  ASSERT_TRUE(wait_until(
-      [&] {
-        const auto c = chain.hal.counters();
-        return c.rejected_wrong_length == hal_before.rejected_wrong_length + 4 &&
-               c.rejected_non_finite == hal_before.rejected_non_finite + 2 + static_cast<std::uint64_t>(flood);
-      },
-      milliseconds(10000)));
+  // Taken until nothing more comes for 0.5 s (or all of it came).
+  std::uint64_t taken = 0;
+  for (auto quiet_since = std::chrono::steady_clock::now();
+       taken < flood && std::chrono::steady_clock::now() - quiet_since < milliseconds(500);) {
+    const std::uint64_t now_taken = chain.hal.counters().rejected_non_finite - flood_before.rejected_non_finite;
+    if (now_taken != taken) quiet_since = std::chrono::steady_clock::now();
+    taken = now_taken;
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  const auto after_flood = chain.hal.counters();  // one snapshot, under the HAL's lock
+  std::printf("flood: %llu of %llu NaN commands taken by the HAL, every one refused\n",
+              static_cast<unsigned long long>(taken), static_cast<unsigned long long>(flood));
+  EXPECT_GT(taken, 0u);
+  EXPECT_LE(taken, flood);
+  EXPECT_EQ(after_flood.commands_received - flood_before.commands_received,
+            (after_flood.commands_forwarded - flood_before.commands_forwarded) +
+                (after_flood.rejected_non_finite - flood_before.rejected_non_finite) +
+                (after_flood.rejected_wrong_length - flood_before.rejected_wrong_length) +
+                (after_flood.rejected_out_of_order - flood_before.rejected_out_of_order))
+      << "a command taken during the flood neither forwarded nor refused";
+  EXPECT_EQ(chain.simulator.rejected_commands(), sim_refused_before_flood) << "a refused command reached the modules";
 
   // HAL input from the bus side: feedback with unknown, duplicated and NaN modules.
   snake_msgs::msg::ModuleFeedbackArray bad;

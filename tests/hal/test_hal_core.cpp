@@ -73,6 +73,7 @@ TEST_F(Fixture, CommandsForwardedOnlyWhenActiveAndMatchedToTheirFeedback) {
   EXPECT_EQ(out.modules[2].mode, ModuleMode::kPosition);
   EXPECT_DOUBLE_EQ(out.modules[2].position, 0.02);
   EXPECT_EQ(core.counters().commands_forwarded, 2u);
+  EXPECT_EQ(core.counters().commands_received, 3u);  // the one while inactive too
 }
 
 TEST_F(Fixture, EachRejectedCommandKindIsCountedAndNothingIsWritten) {
@@ -87,6 +88,7 @@ TEST_F(Fixture, EachRejectedCommandKindIsCountedAndNothingIsWritten) {
   EXPECT_EQ(core.counters().rejected_non_finite, 2u);
   EXPECT_EQ(core.counters().rejected_wrong_length, 2u);
   EXPECT_EQ(core.counters().commands_forwarded, 0u);
+  EXPECT_EQ(core.counters().commands_received, 4u);
 }
 
 TEST_F(Fixture, OutOfLimitCommandsAreClampedAndSlewedFromTheMeasuredAngle) {

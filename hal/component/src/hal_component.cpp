@@ -108,6 +108,7 @@ void HalComponent::report_diagnostics(DiagnosticReport& report) const {
   const std::string now = status();
   report.add("status", now);
   report.add("feedback_frames", c.feedback_frames);
+  report.add("commands_received", c.commands_received);
   report.add("commands_forwarded", c.commands_forwarded);
   report.add("rejected_non_finite", c.rejected_non_finite);
   report.add("rejected_wrong_length", c.rejected_wrong_length);

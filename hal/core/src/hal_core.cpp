@@ -174,6 +174,7 @@ bool HalCore::stamp_seen(std::int64_t stamp_ns) const {
 CommandResult HalCore::on_command(std::int64_t stamp_ns, const std::vector<double>& position,
                                   const std::vector<double>& velocity, double now, modules::CommandFrame& out) {
   const std::size_t n = calibration_.modules.size();
+  ++counters_.commands_received;
   if (position.size() != n || (!velocity.empty() && velocity.size() != n)) {
     ++counters_.rejected_wrong_length;
     return CommandResult::kRejectedWrongLength;

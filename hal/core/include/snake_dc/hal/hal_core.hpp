@@ -28,6 +28,7 @@ struct HalParams {
 /// Counters reported in diagnostics.
 struct HalCounters {
   std::uint64_t feedback_frames = 0;
+  std::uint64_t commands_received = 0;  ///< joint commands taken: each forwarded, rejected_* or dropped inactive
   std::uint64_t commands_forwarded = 0;
   std::uint64_t rejected_non_finite = 0;
   std::uint64_t rejected_wrong_length = 0;
