@@ -22,7 +22,7 @@ cleanup() {
 trap cleanup EXIT
 # The demo, realtime, until stopped, in domain 0 under /snake.
 ROS_DOMAIN_ID=0 install/bin/snake_launch install/share/snake_dc/config/launch/peg_array_demo.yaml --duration 0 \
-  --no-plots --no-bag --output "$work/demo" -p sim:mode:=realtime > "$work/demo.log" 2>&1 &
+  --no-plots --no-bag --no-video --output "$work/demo" -p sim:mode:=realtime > "$work/demo.log" 2>&1 &
 demo_pid=$!
 for _ in $(seq 120); do grep -q "all active" "$work/demo.log" && break; sleep 1; done
 grep -q "all active" "$work/demo.log" || { cat "$work/demo.log"; echo "the demo did not come up" >&2; exit 1; }

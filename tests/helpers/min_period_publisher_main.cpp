@@ -1,7 +1,7 @@
 // The writer's side of the min-period filter test, in a process of its own (Fast DDS filters on
 // the writer only between processes; in one process it delivers intra-process and the reader
 // filters): waits for two readers of TOPIC, publishes rosgraph_msgs/Clock at about 1 kHz for
-// 1.05 s, waits until the reliable reader acknowledged them, then prints "sent N refused M" (M:
+// 1.05 s, waits until both (reliable) readers acknowledged them, then prints "sent N refused M" (M:
 // samples its writer held back from filtered readers).
 //   min_period_publisher TOPIC
 #include <chrono>
@@ -34,10 +34,10 @@ int main(int argc, char** argv) {
     publisher.publish(c);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  // The reliable reader's last samples are resent until it acknowledges them: a process that ended
+  // The readers' last samples are resent until they acknowledge them: a process that ended
   // at a fixed 0.5 s lost the last one on a loaded machine (876 of 877, beside the demo).
   if (!publisher.wait_for_acknowledgments(std::chrono::seconds(30))) {
-    std::fprintf(stderr, "the reliable reader did not acknowledge every sample in 30 s\n");
+    std::fprintf(stderr, "the readers did not acknowledge every sample in 30 s\n");
     return 1;
   }
   std::printf("sent %d refused %llu\n", sent, static_cast<unsigned long long>(participant.min_period_refused()));

@@ -27,8 +27,11 @@ TEST(MinPeriodFilter, TheWriterPassesOneSamplePerPeriodToAFilteredReaderAndAllTo
   const std::string topic = "rt/" + fresh("min_period");
   DdsParticipant readers(fresh("filter_readers"));
   std::atomic<int> filtered{0}, all{0};
+  // Reliable, so that every sample the writer passes arrives and the count below is exact: best
+  // effort, a loaded host lost one now and then (refused 802 for sent - filtered 803, beside the
+  // demo). The writer tells a reliable filtered reader of the samples it holds back by GAPs.
   Subscription<Clock> slow(readers, readers.min_period_topic(readers.topic<Clock>(topic), 100'000'000),
-                           QosProfile::sensor_data(), [&](const auto&, const auto&) { ++filtered; });
+                           QosProfile{true, false, kEverySample}, [&](const auto&, const auto&) { ++filtered; });
   // Every sample, on a loaded host too: keep-last deep enough for the whole run (as the writer's),
   // not ROS's 10, which a reader or writer that fell behind under load overwrote (848 of 849).
   Subscription<Clock> fast(readers, topic, QosProfile{true, false, kEverySample},
@@ -39,12 +42,15 @@ TEST(MinPeriodFilter, TheWriterPassesOneSamplePerPeriodToAFilteredReaderAndAllTo
   unsigned long long refused = 0;
   ASSERT_EQ(std::sscanf(writer.output().c_str(), "sent %d refused %llu", &sent, &refused), 2) << writer.output();
   ASSERT_TRUE(wait_until([&] { return all.load() == sent; }, std::chrono::milliseconds(10000))) << all << "/" << sent;
+  // Held back by the writer, not dropped here: the filtered reader gets exactly what the writer
+  // did not hold back, and this participant's filter refused nothing.
+  ASSERT_TRUE(
+      wait_until([&] { return filtered.load() == sent - static_cast<int>(refused); }, std::chrono::milliseconds(10000)))
+      << filtered << " of " << sent - static_cast<int>(refused) << " passed";
+  EXPECT_EQ(readers.min_period_refused(), 0u);
   // 1.05 s at about 1 kHz: 11 periods of 100 ms begin in it (10 on a slow start).
   EXPECT_GE(filtered.load(), 10);
   EXPECT_LE(filtered.load(), 12);
-  // Held back by the writer, not dropped here: nothing was sent that did not pass.
-  EXPECT_EQ(refused, static_cast<unsigned long long>(sent - filtered.load()));
-  EXPECT_EQ(readers.min_period_refused(), 0u);
 }
 
 TEST(MinPeriodFilter, TheFactoryRefusesOtherClassesAndBadExpressions) {
