@@ -143,13 +143,15 @@ TEST(HostileInput, EveryMalformedSampleIsRefusedAndCountedAndTheGaitGoesOn) {
   }
   // Taken until nothing more comes for 0.5 s (or all of it came).
   std::uint64_t taken = 0;
-  for (auto quiet_since = std::chrono::steady_clock::now();
-       taken < flood && std::chrono::steady_clock::now() - quiet_since < milliseconds(500);) {
-    const std::uint64_t now_taken = chain.hal.counters().rejected_non_finite - flood_before.rejected_non_finite;
-    if (now_taken != taken) quiet_since = std::chrono::steady_clock::now();
-    taken = now_taken;
-    std::this_thread::sleep_for(milliseconds(10));
-  }
+  auto quiet_since = std::chrono::steady_clock::now();
+  wait_until(
+      [&] {
+        const std::uint64_t now_taken = chain.hal.counters().rejected_non_finite - flood_before.rejected_non_finite;
+        if (now_taken != taken) quiet_since = std::chrono::steady_clock::now();
+        taken = now_taken;
+        return taken == flood || std::chrono::steady_clock::now() - quiet_since >= milliseconds(500);
+      },
+      milliseconds(10000));
   const auto after_flood = chain.hal.counters();  // one snapshot, under the HAL's lock
   std::printf("flood: %llu of %llu NaN commands taken by the HAL, every one refused\n",
               static_cast<unsigned long long>(taken), static_cast<unsigned long long>(flood));
