@@ -44,7 +44,7 @@ snake_dc_add_test(test_runtime_pure
   SOURCES runtime/test_lifecycle_state_machine.cpp runtime/test_parameters.cpp runtime/test_parameter_table.cpp
           runtime/test_rate_loop.cpp runtime/test_child_process.cpp
           runtime/test_command_line.cpp runtime/test_parameter_services.cpp runtime/test_service_wire.cpp
-          runtime/test_action_goals.cpp
+          runtime/test_action_goals.cpp runtime/test_shared_memory_leftovers.cpp
   LIBS snake_dc::runtime LABELS runtime)
 
 add_executable(dds_echo_peer helpers/dds_echo_peer.cpp)

@@ -1,6 +1,8 @@
 // The launch's node supervisor and lifecycle driver with the test probe, as processes and in-process.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -114,6 +116,52 @@ TEST(NodeSupervisor, AProcessStartedAfterACrashIsHeardAtOnce) {
     supervisor.kill_node(0);  // a crash: its id is retired
   }
   EXPECT_EQ(*taken.begin(), 8);
+}
+
+namespace {
+/// The Fast DDS segments (/dev/shm/fastrtps_<id>) whose lock files process `pid` holds: the
+/// inodes of its flock() locks in /proc/locks ("1: FLOCK ADVISORY WRITE <pid> <maj>:<min>:<inode> 0 EOF").
+std::set<std::string> segments_held_by(pid_t pid) {
+  std::set<ino_t> inodes;
+  std::ifstream locks("/proc/locks");
+  for (std::string line; std::getline(locks, line);) {
+    std::istringstream fields(line);
+    std::string id, type, mode, access, owner, device;
+    if (fields >> id >> type >> mode >> access >> owner >> device && type == "FLOCK" && owner == std::to_string(pid))
+      inodes.insert(std::stoul(device.substr(device.rfind(':') + 1)));
+  }
+  std::set<std::string> segments;
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
+    const std::string name = entry.path().filename().string();
+    struct stat file {};
+    if (name.rfind("fastrtps_", 0) == 0 && name.size() > 3 && name.compare(name.size() - 3, 3, "_el") == 0 &&
+        name.find("port") == std::string::npos && ::stat(entry.path().c_str(), &file) == 0 && inodes.count(file.st_ino))
+      segments.insert(name.substr(0, name.size() - 3));
+  }
+  return segments;
+}
+}  // namespace
+
+// Fast DDS removes a participant's segments (0.5 MB each) when it is destroyed, not when its
+// process is killed: without the supervisor's clean-up every crash left them in /dev/shm for good.
+TEST(NodeSupervisor, ACrashedProcesssSharedMemoryIsRemovedAndALiveOnesIsNot) {
+  LaunchSpec spec = probes(false);
+  spec.nodes.pop_back();
+  runtime::DdsParticipant participant("/snake/test_supervisor_leftovers");  // live, beside
+  NodeSupervisor supervisor(spec, log_dir(), nullptr);
+  const pid_t pid = supervisor.nodes()[0].pid;
+  std::set<std::string> probe_segments;
+  ASSERT_TRUE(
+      test::wait_until([&] { return !(probe_segments = segments_held_by(pid)).empty(); }, std::chrono::seconds(10)));
+  const std::set<std::string> ours = segments_held_by(::getpid());
+  ASSERT_FALSE(ours.empty());
+  supervisor.kill_node(0);
+  for (const auto& segment : probe_segments) {
+    EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + segment)) << segment;
+    EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + segment + "_el")) << segment;
+  }
+  for (const auto& segment : ours) EXPECT_TRUE(std::filesystem::exists("/dev/shm/" + segment)) << segment;
+  EXPECT_EQ(segments_held_by(::getpid()), ours);
 }
 
 namespace {

@@ -12,6 +12,7 @@
 #include "snake_dc/launch/component_executables.hpp"
 #include "snake_dc/runtime/child_process.hpp"
 #include "snake_dc/runtime/dds_participant.hpp"
+#include "snake_dc/runtime/shared_memory_leftovers.hpp"
 
 namespace snake_dc::launch {
 
@@ -110,10 +111,13 @@ void NodeSupervisor::start(RunningNode& n, const std::vector<std::string>& args)
 }
 
 void NodeSupervisor::reaped(RunningNode& n, int status) {
+  const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
   n.pid = -1;
   n.exit_status = status;
-  ids_->release(n.participant_id, WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  ids_->release(n.participant_id, clean);
   n.participant_id = -1;
+  // Fast DDS removes a participant's segments only when it is destroyed: a crash's stay for good.
+  if (!clean) runtime::remove_shared_memory_leftovers();
 }
 
 std::string NodeSupervisor::errors_of(const RunningNode& n) {

@@ -2,7 +2,8 @@
 /// The launch's nodes as running things: one child process per node (its log in the run folder),
 /// or in-process nodes built by a factory (--single-process), and their orderly end: stopped in
 /// reverse order, SIGTERM then SIGKILL after 5 s. Every process gets a DDS participant id of its
-/// own (ParticipantIds: never one a crashed process had).
+/// own (ParticipantIds: never one a crashed process had); after a crash, the shared-memory
+/// segments of dead processes are removed (runtime/shared_memory_leftovers.hpp).
 
 #include <sys/types.h>
 
@@ -73,7 +74,8 @@ class NodeSupervisor {
  private:
   /// Starts node `n`'s process with `args` and a participant id from ids_.
   void start(RunningNode& n, const std::vector<std::string>& args);
-  /// Node `n`'s process ended with waitpid() status `status`: its id back to ids_.
+  /// Node `n`'s process ended with waitpid() status `status`: its id back to ids_ and, when it
+  /// did not exit 0, the shared-memory segments of dead processes removed.
   void reaped(RunningNode& n, int status);
 
   std::vector<RunningNode> nodes_;
