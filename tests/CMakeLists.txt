@@ -96,7 +96,7 @@ snake_dc_add_test(test_controller_component SOURCES controller/test_controller_c
   controller/test_traverse_server.cpp
   LIBS snake_dc::controller LABELS controller)
 if(SNAKE_DC_BUILD_SIM)
-  snake_dc_add_test(test_hal_with_simulator SOURCES hal/test_hal_with_simulator.cpp
+  snake_dc_add_test(test_hal_with_simulator SOURCES hal/test_hal_with_simulator.cpp hal/test_dds_module_bus.cpp
     LIBS snake_dc::hal snake_dc::sim LABELS hal TIMEOUT 180)
   snake_dc_add_test(test_e2e SOURCES e2e/test_bringup.cpp e2e/test_command_lines.cpp e2e/test_run_recording.cpp
     e2e/test_teleop.cpp e2e/test_traverse.cpp

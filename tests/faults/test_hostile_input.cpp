@@ -33,8 +33,11 @@ namespace {
 struct Chain {
   std::string ns = "/" + fresh("hostile");
   sim::SimulatorComponent simulator{{"sim", ns, {}, {"world_file:=worlds/flat.yaml", "mode:=realtime"}}};
-  hal::HalComponent hal{{"hal", ns, {}, {"configure_timeout:=5.0"}}};
-  controller::ControllerComponent controller{{"controller", ns, {}, {"friction_calibration:=none"}}};
+  // Timeouts of 2 s, not 0.25 and 0.1: what is checked is what the hostile samples do, and on a
+  // loaded host a starved simulator's 0.25 s gap faulted the HAL (resetting its counters).
+  hal::HalComponent hal{{"hal", ns, {}, {"configure_timeout:=5.0", "module_timeout:=2.0"}}};
+  controller::ControllerComponent controller{
+      {"controller", ns, {}, {"friction_calibration:=none", "state_timeout:=2.0"}}};
   bool up() {
     for (LifecycleNode* n : std::initializer_list<LifecycleNode*>{&simulator, &hal, &controller})
       if (n->trigger(Transition::kConfigure).callback_return != CallbackReturn::kSuccess) return false;

@@ -61,8 +61,12 @@ FoxgloveBridgeComponent::Bridge::~Bridge() {
   worker_.join();
   clock_.reset();
   {  // endpoints before the participant; the listener (this) outlives it
-    std::lock_guard<std::mutex> lock(routes_mutex_);
-    for (auto& [id, c] : channels_) c.subscription.reset();
+    std::vector<std::unique_ptr<Subscription<SerializedType>>> gone;
+    {
+      std::lock_guard<std::mutex> lock(routes_mutex_);
+      for (auto& [id, c] : channels_) gone.push_back(std::move(c.subscription));
+    }
+    // Deleted here, outside routes_mutex_, which their callback (forward) takes.
   }
   client_topics_.clear();
   participant_.reset();

@@ -50,8 +50,14 @@ bool DdsModuleBus::open(FeedbackHandler handler, std::string& error) {
 }
 
 void DdsModuleBus::close() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  endpoints_.reset();
+  std::unique_ptr<Endpoints> closing;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing = std::move(endpoints_);
+  }
+  // Deleted outside the lock: deleting the feedback reader waits for a callback in progress,
+  // which may be in write() waiting for the lock (the HAL answers feedback with commands). Under
+  // it, the HAL's shutdown hung (HostileInput, 2 of about 200 runs beside the demo; gdb stacks).
 }
 
 bool DdsModuleBus::write(const modules::CommandFrame& frame) {

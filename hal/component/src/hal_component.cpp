@@ -169,7 +169,7 @@ CallbackReturn HalComponent::on_configure(const Parameters& p) {
         participant(), topic_to_dds(resolve("joint_commands")), QosProfile::sensor_data(),
         [this](const snake_msgs::msg::JointCommand& m, const auto&) {
           std::unique_lock<std::mutex> guard(mutex_);
-          if (!core_) return;
+          if (!core_ || !endpoints_) return;
           modules::CommandFrame& frame = endpoints_->command_frame;
           const auto result =
               core_->on_command(to_ns(m.header().stamp()), m.position(), m.velocity(), steady_seconds(), frame);
@@ -306,11 +306,19 @@ CallbackReturn HalComponent::on_deactivate() {
 }
 
 void HalComponent::release() {
-  watchdog_.reset();  // stops and joins (never called from the watchdog: raise_error queues)
-  if (bus_) bus_->close();
+  watchdog_.reset();        // stops and joins (never called from the watchdog: raise_error queues)
+  if (bus_) bus_->close();  // no feedback callback after this
+  std::unique_ptr<Endpoints> endpoints;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    configured_ = false;
+    endpoints = std::move(endpoints_);
+  }
+  // Outside the lock: a command callback in progress may be waiting for it. Its reader first: such
+  // a callback may still be writing the command frame.
+  if (endpoints) endpoints->commands.reset();
+  endpoints.reset();
   std::lock_guard<std::mutex> lock(mutex_);
-  configured_ = false;
-  endpoints_.reset();
   bus_.reset();
   core_.reset();
 }

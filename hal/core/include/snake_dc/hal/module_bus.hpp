@@ -20,7 +20,8 @@ class ModuleBus {
   /// Starts delivering feedback to `handler` (from the bus's own thread). False + error if the
   /// bus cannot be opened.
   virtual bool open(FeedbackHandler handler, std::string& error) = 0;
-  /// Stops delivering feedback; no command is written after close().
+  /// Stops delivering feedback; no command is written after close(). It waits for a handler in
+  /// progress, which may call write(): hold nothing write() needs while waiting.
   virtual void close() = 0;
   /// Sends one command frame; false if the bus refused it.
   virtual bool write(const modules::CommandFrame& frame) = 0;
