@@ -21,7 +21,7 @@ using snake_dc::test::fresh;
 using snake_dc::test::wait_until;
 
 // Under the old close() (the bus's lock held while the reader was deleted) this deadlocked every
-// time: the HAL's shutdown hung so (HostileInput, 2 runs of about 200 beside the demo).
+// time, as the HAL's shutdown did now and then (HostileInput: 1 run in 32 of a loop beside the demo).
 TEST(DdsModuleBus, ClosesWhileItsHandlerAnswersFeedbackWithACommand) {
   const std::string ns = "/" + fresh("bus_close");
   DdsParticipant participant(fresh("bus_close"));

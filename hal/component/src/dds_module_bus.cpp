@@ -57,7 +57,7 @@ void DdsModuleBus::close() {
   }
   // Deleted outside the lock: deleting the feedback reader waits for a callback in progress,
   // which may be in write() waiting for the lock (the HAL answers feedback with commands). Under
-  // it, the HAL's shutdown hung (HostileInput, 2 of about 200 runs beside the demo; gdb stacks).
+  // it, the HAL's shutdown deadlocked (docs/reliability.md, session 28).
 }
 
 bool DdsModuleBus::write(const modules::CommandFrame& frame) {
