@@ -28,7 +28,6 @@ struct HalComponent::Endpoints {
   Publisher<sensor_msgs::msg::JointStatePubSubType> joint_states;
   Publisher<snake_msgs::msg::HalDiagnosticsPubSubType> diagnostics;
   Publisher<snake_msgs::msg::ImuArrayPubSubType> imu;
-  std::unique_ptr<Subscription<snake_msgs::msg::JointCommandPubSubType>> commands;
   sensor_msgs::msg::JointState state_msg;    // touched by the feedback thread only
   snake_msgs::msg::HalDiagnostics diag_msg;  // idem
   snake_msgs::msg::ImuArray imu_msg;         // idem
@@ -37,6 +36,8 @@ struct HalComponent::Endpoints {
   std::condition_variable first_cv;
   bool first_seen = false;
   std::vector<std::string> first_problems;
+  // Last, so destroyed first: its callback writes command_frame until the reader is gone.
+  std::unique_ptr<Subscription<snake_msgs::msg::JointCommandPubSubType>> commands;
 
   explicit Endpoints(HalComponent& c)
       : joint_states(c.participant(), topic_to_dds(c.resolve("joint_states")), QosProfile::sensor_data()),
@@ -314,10 +315,7 @@ void HalComponent::release() {
     configured_ = false;
     endpoints = std::move(endpoints_);
   }
-  // Outside the lock: a command callback in progress may be waiting for it. Its reader first: such
-  // a callback may still be writing the command frame.
-  if (endpoints) endpoints->commands.reset();
-  endpoints.reset();
+  endpoints.reset();  // outside the lock: a command callback in progress may be waiting for it
   std::lock_guard<std::mutex> lock(mutex_);
   bus_.reset();
   core_.reset();
